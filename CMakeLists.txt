@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(dlls VERSION 0.1.0 LANGUAGES C CXX)
+
+# DLLS: Dual-Layer Light Source SDK.
+#   sdk/        public C ABI headers + header-only C++ wrapper and loader (what hosts use)
+#   plugin/     the libdlls MODULE (C ABI layer over a C++ core)
+#   host-demo/  dlls-demo, a host that only uses sdk/
+#   tests/      GoogleTest suites driven by ctest
+
+option(DLLS_BUILD_TESTS "Build the test suite" ON)
+option(DLLS_BUILD_DEMO "Build the dlls-demo host" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Executables and the plugin module land side by side: dlls-demo finds libdlls.so next to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+set(DLLS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+
+add_subdirectory(sdk)
+add_subdirectory(plugin)
+if(DLLS_BUILD_DEMO)
+    add_subdirectory(host-demo)
+endif()
+if(DLLS_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+endif()

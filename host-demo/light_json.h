@@ -1,0 +1,13 @@
+// light_json.h: the derived light as the JSON of `dlls-demo light --json` (DESIGN.md 5).
+#pragma once
+
+#include <dlls/dlls.h>
+
+#include <nlohmann/json.hpp>
+
+namespace demo {
+
+nlohmann::ordered_json lightToJson(const dlls_light_params &params,
+                                   const dlls_light_derived &derived);
+
+}  // namespace demo

@@ -1,0 +1,74 @@
+#include "light_options.h"
+
+#include <stdexcept>
+
+#include "cli_numbers.h"
+
+namespace demo {
+
+void LightOptions::addTo(CLI::App &app) {
+    app.add_option("--gel", gel, "gel image (PNG, JPEG, EXR, TIFF); default: white")
+        ->group("Light");
+    app.add_option("--rect", rect, "texture rectangle X,Y,W,H (default: the whole canvas)")
+        ->group("Light");
+    app.add_option("--shadow-dir", shadowDir, "direction shadows fall DX,DY (default 1,1)")
+        ->group("Light");
+    app.add_option("--alpha-s", alphaS, "shadow length: cos of the light angle, (0,1] (0.8)")
+        ->group("Light");
+    app.add_option("--blur", blur, "blur ellipse on the canvas KA,KB[,DEG] (default 0,0)")
+        ->group("Light");
+    app.add_option("--alpha-e", alphaE, "emitter ratio z_g/z_e in [0,1) (default 0)")
+        ->group("Light");
+    app.add_option("--gel-height", gelHeight, "gel height z_g (default 1.5 x tallest object)")
+        ->group("Light");
+    app.add_option("--intensity", intensity, "irradiance at the texture centre (default 1)")
+        ->group("Light");
+    app.add_option("--ambient", ambient, "light in full shadow, [0,1] (default 0.2)")
+        ->group("Light");
+    app.add_option("--normalize", normalize, "exact|paper (default exact)")->group("Light");
+}
+
+bool LightOptions::anyGiven(const CLI::App &app) const {
+    for (const char *name : {"--gel", "--rect", "--shadow-dir", "--alpha-s", "--blur",
+                             "--alpha-e", "--gel-height", "--intensity", "--ambient",
+                             "--normalize"})
+        if (app.count(name) > 0) return true;
+    return false;
+}
+
+void LightOptions::apply(dlls_light_params &params) const {
+    if (!rect.empty()) {
+        const auto v = parseList(rect, "--rect", 4, 4);
+        params.texture_rect = {v[0], v[1], v[2], v[3]};
+    }
+    if (!shadowDir.empty()) {
+        const auto v = parseList(shadowDir, "--shadow-dir", 2, 2);
+        params.shadow_dir[0] = v[0];
+        params.shadow_dir[1] = v[1];
+    }
+    if (!alphaS.empty()) params.alpha_s = parseNumber(alphaS, "--alpha-s");
+    if (!blur.empty()) {
+        const auto v = parseList(blur, "--blur", 2, 3);
+        params.blur_a = v[0];
+        params.blur_b = v[1];
+        params.blur_angle_deg = v.size() > 2 ? v[2] : 0.0;
+    }
+    if (!alphaE.empty()) params.alpha_e = parseNumber(alphaE, "--alpha-e");
+    if (!gelHeight.empty()) {
+        params.gel_height = parseNumber(gelHeight, "--gel-height");
+        // In the ABI 0 means "automatic"; on the command line a given height must be real.
+        if (!(params.gel_height > 0))
+            throw std::invalid_argument("--gel-height must be > 0, got '" + gelHeight + "'");
+    }
+    if (!intensity.empty()) params.intensity = parseNumber(intensity, "--intensity");
+    if (!ambient.empty()) params.ambient = parseNumber(ambient, "--ambient");
+    if (normalize == "exact")
+        params.normalization = DLLS_NORMALIZE_EXACT;
+    else if (normalize == "paper")
+        params.normalization = DLLS_NORMALIZE_PAPER;
+    else
+        throw std::invalid_argument("--normalize must be 'exact' or 'paper', got '" + normalize +
+                                    "'");
+}
+
+}  // namespace demo

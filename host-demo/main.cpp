@@ -1,0 +1,83 @@
+// dlls-demo: the demo host. Its command line is a contract (DESIGN.md section 5):
+//
+//   dlls-demo light [light] --json       prints the derived 3-D light as JSON
+//
+// Every failure prints one line on stderr and exits non-zero.
+#include <CLI/CLI.hpp>
+#include <dlls/cpp/dlls.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "light_json.h"
+#include "light_options.h"
+#include "plugin_path.h"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+int runLight(const std::string &pluginPath, const demo::LightOptions &options, bool json) {
+    const dlls::Plugin plugin(demo::findPlugin(pluginPath));
+    const dlls::Instance instance(plugin);
+    const dlls::LightApi light(instance);
+    dlls_light_params params = light.defaults();
+    options.apply(params);
+    const dlls_light_derived derived = light.derive(params);
+    const auto description = demo::lightToJson(params, derived);
+    if (json) {
+        std::cout << description.dump(2) << "\n";
+    } else {
+        std::cout << "emitter: " << description["emitter_kind"].get<std::string>() << "\n"
+                  << "omega_l: " << description["omega_l"].dump() << "\n"
+                  << "gel_center: " << description["gel_center"].dump() << "\n"
+                  << "gel_size: " << description["gel_size"].dump() << "\n"
+                  << "center_irradiance_paper: " << description["center_irradiance_paper"]
+                  << "\n";
+    }
+    return std::cout.flush() ? 0 : kExitFailure;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    CLI::App app{"dlls-demo: renders SVG scenes lit by a Dual-Layer Light Source"};
+    app.require_subcommand(1);
+    std::string pluginPath;
+    app.add_option("--plugin", pluginPath, "the plugin module (default: libdlls.so beside me)");
+
+    CLI::App *lightCommand = app.add_subcommand("light", "print the derived 3-D light");
+    demo::LightOptions lightOptions;
+    lightOptions.addTo(*lightCommand);
+    bool json = false;
+    lightCommand->add_flag("--json", json, "print JSON");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError &e) {
+        std::string message = e.what();
+        for (char &c : message)
+            if (c == '\n') c = ' ';
+        std::fprintf(stderr, "dlls-demo: error: %s\n", message.c_str());
+        return kExitUsage;
+    }
+
+    try {
+        if (lightCommand->parsed()) return runLight(pluginPath, lightOptions, json);
+    } catch (const std::invalid_argument &e) {
+        std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
+        return kExitUsage;
+    } catch (const dlls::Failure &e) {
+        std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
+        return kExitFailure;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
+        return kExitFailure;
+    }
+    return kExitFailure;
+}

@@ -1,0 +1,58 @@
+// entry.cpp: the one exported symbol, reference-counted init/deinit, interface lookup.
+#include <dlls/dlls.h>
+
+#include <atomic>
+#include <cstring>
+#include <mutex>
+
+#include "abi/guard.h"
+#include "abi/interfaces.h"
+
+namespace dlls::abi {
+namespace {
+
+std::mutex gInitMutex;
+std::atomic<int> gInitCount{0};
+
+dlls_result DLLS_ABI pluginInit() {
+    std::lock_guard lock(gInitMutex);
+    gInitCount.fetch_add(1);
+    return DLLS_OK;
+}
+
+void DLLS_ABI pluginDeinit() {
+    std::lock_guard lock(gInitMutex);
+    if (gInitCount.load() > 0) gInitCount.fetch_sub(1);
+}
+
+const void *DLLS_ABI pluginGetInterface(const char *id) {
+    if (!id || gInitCount.load() == 0) return nullptr;
+    if (std::strcmp(id, DLLS_CORE_ID) == 0) return &coreInterfaceV1();
+    if (std::strcmp(id, DLLS_LIGHT_ID) == 0) return &lightInterfaceV1();
+    return nullptr;
+}
+
+}  // namespace
+
+bool moduleInitialized() { return gInitCount.load() > 0; }
+
+dlls_result fail(dlls_instance inst, dlls_result code, std::string message) {
+    if (dlls_instance_t *instance = liveInstance(inst))
+        instance->setError(std::move(message));
+    else
+        setOrphanError(std::move(message));
+    return code;
+}
+
+}  // namespace dlls::abi
+
+extern "C" {
+const dlls_plugin_entry dlls_entry = {  // exported by its declaration in dlls_entry.h
+    {DLLS_ABI_VERSION_MAJOR, DLLS_ABI_VERSION_MINOR, DLLS_ABI_VERSION_PATCH},
+    "org.dlls.reference",
+    DLLS_PLUGIN_VERSION,
+    dlls::abi::pluginInit,
+    dlls::abi::pluginDeinit,
+    dlls::abi::pluginGetInterface,
+};
+}

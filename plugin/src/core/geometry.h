@@ -1,0 +1,58 @@
+// geometry.h: points and vectors in the canvas frame, kept apart by type (pbrt style).
+#pragma once
+
+#include <cmath>
+
+namespace dlls {
+
+struct Vector2 {
+    double x = 0, y = 0;
+    constexpr Vector2() = default;
+    constexpr Vector2(double x_, double y_) : x(x_), y(y_) {}
+    constexpr Vector2 operator+(Vector2 v) const { return {x + v.x, y + v.y}; }
+    constexpr Vector2 operator-(Vector2 v) const { return {x - v.x, y - v.y}; }
+    constexpr Vector2 operator-() const { return {-x, -y}; }
+    constexpr Vector2 operator*(double s) const { return {x * s, y * s}; }
+    constexpr Vector2 operator/(double s) const { return {x / s, y / s}; }
+    constexpr bool operator==(const Vector2 &) const = default;
+};
+constexpr Vector2 operator*(double s, Vector2 v) { return v * s; }
+constexpr double dot(Vector2 a, Vector2 b) { return a.x * b.x + a.y * b.y; }
+constexpr double cross(Vector2 a, Vector2 b) { return a.x * b.y - a.y * b.x; }
+constexpr double lengthSquared(Vector2 v) { return dot(v, v); }
+inline double length(Vector2 v) { return std::hypot(v.x, v.y); }
+// Component-wise division (the ⊘ of DESIGN.md).
+constexpr Vector2 divide(Vector2 a, Vector2 b) { return {a.x / b.x, a.y / b.y}; }
+
+struct Point2 {
+    double x = 0, y = 0;
+    constexpr Point2() = default;
+    constexpr Point2(double x_, double y_) : x(x_), y(y_) {}
+    constexpr Point2 operator+(Vector2 v) const { return {x + v.x, y + v.y}; }
+    constexpr Point2 operator-(Vector2 v) const { return {x - v.x, y - v.y}; }
+    constexpr Vector2 operator-(Point2 p) const { return {x - p.x, y - p.y}; }
+    constexpr bool operator==(const Point2 &) const = default;
+};
+
+struct Vector3 {
+    double x = 0, y = 0, z = 0;
+};
+
+struct Point3 {
+    double x = 0, y = 0, z = 0;
+};
+
+// A unit vector at `degrees` from +x toward +y (clockwise on screen, like SVG rotate()).
+inline Vector2 unitFromDegrees(double degrees) {
+    const double radians = degrees * (M_PI / 180.0);
+    return {std::cos(radians), std::sin(radians)};
+}
+
+// A rectangle in canvas units, SVG convention (x, y is the top-left corner, y down).
+struct Rect {
+    double x = 0, y = 0, width = 0, height = 0;
+    Point2 center() const { return {x + 0.5 * width, y + 0.5 * height}; }
+    Vector2 size() const { return {width, height}; }
+};
+
+}  // namespace dlls

@@ -1,0 +1,37 @@
+/* dlls_version.h: ABI version and compatibility policy.
+ *
+ * Policy: the ABI version is major.minor.patch.
+ *   major: a breaking change. A host refuses a plugin whose major differs from its own.
+ *   minor: additive only: new interfaces (new ids), new trailing struct fields, new result codes,
+ *          new enum values. A host built for 1.M works with any plugin 1.N, N >= M, and with
+ *          an older plugin (N < M) as long as it only asks for interfaces that plugin has.
+ *   patch: no ABI change at all.
+ * A published struct layout or function table never changes; a changed interface is published
+ * under a new id ("dlls.light/2") and the old one stays.
+ *
+ * History:
+ *   1.0.0  dlls.core/1, dlls.light/1 (gestures -> derived light, slope-form helpers).
+ */
+#ifndef DLLS_VERSION_H
+#define DLLS_VERSION_H
+
+#include "dlls_platform.h"
+
+#define DLLS_ABI_VERSION_MAJOR 1u
+#define DLLS_ABI_VERSION_MINOR 0u
+#define DLLS_ABI_VERSION_PATCH 0u
+
+typedef struct dlls_version {
+    uint32_t major;
+    uint32_t minor;
+    uint32_t patch;
+} dlls_version;
+
+/* True when a plugin reporting `plugin` can be used by a host built against these headers.
+ * Minor mismatches are allowed in both directions (see the policy above); interfaces the
+ * plugin lacks are reported as NULL by get_interface. */
+static inline dlls_bool dlls_version_is_compatible(dlls_version plugin) {
+    return plugin.major == DLLS_ABI_VERSION_MAJOR ? DLLS_TRUE : DLLS_FALSE;
+}
+
+#endif /* DLLS_VERSION_H */
