@@ -53,6 +53,23 @@ int main(int argc, char **argv) {
     bool json = false;
     lightCommand->add_flag("--json", json, "print JSON");
 
+    // Name an unknown command instead of CLI11's "A subcommand is required".
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--plugin") {
+            ++i;
+            continue;
+        }
+        if (arg.rfind("-", 0) == 0) continue;
+        const auto commands = app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
+        if (commands.empty()) {
+            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: light)\n",
+                         arg.c_str());
+            return kExitUsage;
+        }
+        break;
+    }
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp &e) {

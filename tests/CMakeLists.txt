@@ -1,1 +1,70 @@
+include(GoogleTest)
 
+# Unit tests of the C++ core (linked statically, no ABI involved).
+add_executable(dlls_unit_tests
+    unit/light_geometry_test.cpp
+    unit/light_params_test.cpp
+    unit/normalization_test.cpp
+    unit/quadrature_test.cpp
+)
+target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main)
+target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})
+gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
+
+# ABI tests: the real module through dlopen, as a host would load it.
+add_executable(dlls_abi_tests
+    abi/abi_test.cpp
+    abi/loader_test.cpp
+)
+target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
+target_compile_definitions(dlls_abi_tests PRIVATE
+    DLLS_PLUGIN_PATH="$<TARGET_FILE:dlls>"
+    DLLS_BAD_VERSION_PLUGIN_PATH="$<TARGET_FILE:dlls_bad_version>")
+target_compile_options(dlls_abi_tests PRIVATE ${DLLS_WARNINGS})
+add_dependencies(dlls_abi_tests dlls dlls_bad_version)
+gtest_discover_tests(dlls_abi_tests DISCOVERY_TIMEOUT 60)
+
+# A module that claims ABI 99: hosts must refuse it before calling anything.
+add_library(dlls_bad_version MODULE abi/bad_version_plugin.c)
+target_link_libraries(dlls_bad_version PRIVATE dlls::sdk)
+target_compile_definitions(dlls_bad_version PRIVATE DLLS_BUILDING_PLUGIN)
+set_target_properties(dlls_bad_version PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# A host written in C99 against the public headers, compiled -pedantic -Werror.
+add_executable(dlls_c_host_test abi/c_host_test.c)
+target_link_libraries(dlls_c_host_test PRIVATE dlls::sdk m)
+set_target_properties(dlls_c_host_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(dlls_c_host_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+add_dependencies(dlls_c_host_test dlls)
+add_test(NAME abi.c_host COMMAND dlls_c_host_test $<TARGET_FILE:dlls>)
+
+# Every public header compiles alone as C99 -pedantic -Werror and as C++20.
+file(GLOB DLLS_PUBLIC_HEADERS ${PROJECT_SOURCE_DIR}/sdk/include/dlls/*.h)
+foreach(header ${DLLS_PUBLIC_HEADERS})
+    get_filename_component(name ${header} NAME_WE)
+    foreach(lang c cpp)
+        set(src ${CMAKE_CURRENT_BINARY_DIR}/header_${name}.${lang})
+        file(WRITE ${src} "#include <dlls/${name}.h>\nint dlls_header_${name}_compiles;\n")
+        list(APPEND DLLS_HEADER_SOURCES ${src})
+    endforeach()
+endforeach()
+add_library(dlls_header_compile OBJECT ${DLLS_HEADER_SOURCES})
+target_link_libraries(dlls_header_compile PRIVATE dlls::sdk)
+target_compile_options(dlls_header_compile PRIVATE
+    $<$<COMPILE_LANGUAGE:C>:-std=c99 -pedantic -Wall -Wextra -Werror>
+    $<$<COMPILE_LANGUAGE:CXX>:-pedantic -Wall -Wextra -Werror>)
+add_test(NAME abi.headers_compile_as_c99_and_cpp
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dlls_header_compile)
+
+# Hidden visibility: the module exports exactly one symbol, dlls_entry.
+add_test(NAME abi.exported_symbols
+    COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:dlls> -DNM=${CMAKE_NM}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
+
+# The command-line contract of dlls-demo.
+add_executable(dlls_cli_tests cli/cli_test.cpp)
+target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>")
+target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
+add_dependencies(dlls_cli_tests dlls-demo dlls)
+gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,16 @@
+# Fails unless MODULE exports exactly the dynamic symbol dlls_entry.
+execute_process(COMMAND ${NM} -D --defined-only ${MODULE}
+                OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "nm failed on ${MODULE}")
+endif()
+string(REGEX MATCHALL "[^\n]+" lines "${symbols}")
+set(names "")
+foreach(line ${lines})
+    string(REGEX REPLACE "^[0-9a-fA-F]* *[A-Za-z] " "" name "${line}")
+    list(APPEND names ${name})
+endforeach()
+message(STATUS "exported: ${names}")
+if(NOT names STREQUAL "dlls_entry")
+    message(FATAL_ERROR "expected exactly one exported symbol dlls_entry, got: ${names}")
+endif()

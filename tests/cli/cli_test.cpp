@@ -1,0 +1,99 @@
+// The command-line contract of dlls-demo (DESIGN.md section 5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "run_demo.h"
+
+namespace {
+
+using nlohmann::json;
+
+json lightJson(const std::vector<std::string> &options) {
+    std::vector<std::string> args{"light"};
+    args.insert(args.end(), options.begin(), options.end());
+    args.push_back("--json");
+    const DemoResult r = runDemo(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    return json::parse(r.out);
+}
+
+// One line on stderr, non-zero exit, nothing on stdout.
+void expectOneLineError(const std::vector<std::string> &args, const std::string &needle) {
+    const DemoResult r = runDemo(args);
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.out, "");
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST(CliLight, DefaultsArePointAtInfinity) {
+    const json j = lightJson({});
+    const double s = std::sqrt(1 - 0.8 * 0.8) / std::sqrt(2.0);
+    EXPECT_NEAR(j["omega_l"][0].get<double>(), -s, 1e-15);
+    EXPECT_NEAR(j["omega_l"][1].get<double>(), -s, 1e-15);
+    EXPECT_DOUBLE_EQ(j["omega_l"][2].get<double>(), 0.8);
+    EXPECT_TRUE(j["emitter_center"].is_null());
+    EXPECT_TRUE(j["emitter_semi_axes"].is_null());
+    EXPECT_TRUE(j["z_e"].is_null());
+    EXPECT_TRUE(j["L_e_paper"].is_null());
+    EXPECT_TRUE(j["L_e_exact"].is_null());
+    EXPECT_EQ(j["center_irradiance_paper"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(j["gel_center"][2].get<double>(), 100);
+    EXPECT_EQ(j["emitter_kind"], "point_at_infinity");
+}
+
+TEST(CliLight, FullLightMatchesTheEquations) {
+    const json j = lightJson({"--rect", "-10,20,300,100", "--shadow-dir", "0,-2", "--alpha-s",
+                              "0.5", "--blur", "12,6,30", "--alpha-e", "0.25", "--gel-height",
+                              "60", "--intensity", "2", "--normalize", "paper"});
+    const double tau = std::sqrt(3.0);
+    EXPECT_NEAR(j["gel_center"][0].get<double>(), 140, 1e-12);
+    EXPECT_NEAR(j["gel_center"][1].get<double>(), 70 + tau * 60, 1e-12);
+    EXPECT_DOUBLE_EQ(j["gel_size"][0].get<double>(), 225);
+    EXPECT_DOUBLE_EQ(j["z_e"].get<double>(), 240);
+    EXPECT_NEAR(j["emitter_center"][1].get<double>(), 70 + tau * 240, 1e-9);
+    EXPECT_DOUBLE_EQ(j["emitter_semi_axes"][0].get<double>(), 36);
+    EXPECT_DOUBLE_EQ(j["emitter_semi_axes"][1].get<double>(), 18);
+    const double le = 2 * 60 * 60 / (M_PI * 0.75 * 0.75 * 0.0625 * 72);
+    EXPECT_NEAR(j["L_e_paper"].get<double>() / le, 1, 1e-12);
+    const double ratio = j["center_irradiance_paper"].get<double>();
+    EXPECT_NEAR(j["L_e_exact"].get<double>() * ratio / le, 1, 1e-12);
+    EXPECT_GT(std::abs(ratio - 1), 1e-5);
+    EXPECT_EQ(j["normalization"], "paper");
+    EXPECT_EQ(j["normalization_factor"].get<double>(), 1.0);
+}
+
+TEST(CliLight, ExtremesPrintFiniteNumbers) {
+    for (const char *alphaS : {"1", "1e-4", "1e-9"}) {
+        for (const char *alphaE : {"0", "1e-12", "0.999999"}) {
+            const json j = lightJson({"--alpha-s", alphaS, "--alpha-e", alphaE, "--blur", "5,5"});
+            for (const auto &key : {"omega_l", "gel_center", "gel_size"})
+                for (const auto &v : j[key]) EXPECT_TRUE(v.is_number()) << key;
+            EXPECT_TRUE(j["center_irradiance_paper"].is_number());
+        }
+    }
+}
+
+TEST(CliLight, BadInputIsOneLineAndNonZero) {
+    expectOneLineError({"light", "--alpha-s", "1.5", "--json"}, "alpha_s must be in (0, 1]");
+    expectOneLineError({"light", "--alpha-s", "nan", "--json"}, "alpha_s must be a finite number");
+    expectOneLineError({"light", "--alpha-s", "0.5x", "--json"}, "--alpha-s: '0.5x' is not a number");
+    expectOneLineError({"light", "--alpha-e", "1", "--json"}, "alpha_e must be in [0, 1)");
+    expectOneLineError({"light", "--rect", "0,0,10", "--json"}, "--rect: expected 4");
+    expectOneLineError({"light", "--rect", "0,0,-10,10", "--json"}, "texture_rect.width must be > 0");
+    expectOneLineError({"light", "--blur", "-1,2", "--json"}, "blur_a must be >= 0");
+    expectOneLineError({"light", "--blur", "1,2,3,4", "--json"}, "--blur: expected 2 or 3");
+    expectOneLineError({"light", "--shadow-dir", "0,0", "--json"}, "shadow_dir must not be zero");
+    expectOneLineError({"light", "--gel-height", "0", "--json"}, "--gel-height must be > 0");
+    expectOneLineError({"light", "--normalize", "fast", "--json"}, "--normalize must be");
+    expectOneLineError({"light", "--intensity", "-1", "--json"}, "intensity must be > 0");
+    expectOneLineError({"light", "--bogus", "--json"}, "--bogus");
+    expectOneLineError({"frobnicate"}, "unknown command 'frobnicate'");
+    expectOneLineError({"--plugin", "/nonexistent.so", "light", "--json"}, "cannot load plugin");
+}
+
+}  // namespace
