@@ -5,6 +5,7 @@ add_executable(dlls-demo
     light_json.cpp
     light_options.cpp
     plugin_path.cpp
+    render_command.cpp
 )
 target_link_libraries(dlls-demo PRIVATE dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(dlls-demo PRIVATE ${DLLS_WARNINGS})

@@ -1,5 +1,6 @@
 // dlls-demo: the demo host. Its command line is a contract (DESIGN.md section 5):
 //
+//   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S]
 //   dlls-demo light [light] --json       prints the derived 3-D light as JSON
 //
 // Every failure prints one line on stderr and exits non-zero.
@@ -12,6 +13,7 @@
 #include "light_json.h"
 #include "light_options.h"
 #include "plugin_path.h"
+#include "render_command.h"
 
 namespace {
 
@@ -47,6 +49,10 @@ int main(int argc, char **argv) {
     std::string pluginPath;
     app.add_option("--plugin", pluginPath, "the plugin module (default: libdlls.so beside me)");
 
+    CLI::App *renderCommand = app.add_subcommand("render", "render a lit SVG scene to PNG");
+    demo::RenderOptions renderOptions;
+    renderOptions.addTo(*renderCommand);
+
     CLI::App *lightCommand = app.add_subcommand("light", "print the derived 3-D light");
     demo::LightOptions lightOptions;
     lightOptions.addTo(*lightCommand);
@@ -63,7 +69,7 @@ int main(int argc, char **argv) {
         if (arg.rfind("-", 0) == 0) continue;
         const auto commands = app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
         if (commands.empty()) {
-            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: light)\n",
+            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: render or light)\n",
                          arg.c_str());
             return kExitUsage;
         }
@@ -86,6 +92,7 @@ int main(int argc, char **argv) {
 
     try {
         if (lightCommand->parsed()) return runLight(pluginPath, lightOptions, json);
+        if (renderCommand->parsed()) return renderOptions.run(pluginPath);
     } catch (const std::invalid_argument &e) {
         std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
         return kExitUsage;

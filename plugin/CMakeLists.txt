@@ -1,13 +1,22 @@
 # The C++ core: a static library the module and the unit tests share. It knows nothing of the
 # ABI.
 add_library(dlls_core STATIC
+    src/composite/composite.cpp
     src/core/error.cpp
+    src/core/parallel.cpp
+    src/image/color.cpp
+    src/image/gel.cpp
     src/light/light.cpp
     src/light/light_params.cpp
     src/light/normalization.cpp
+    src/render/irradiance.cpp
+    src/scene/occluders.cpp
+    src/scene/scene.cpp
+    src/scene/svg_objects.cpp
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(dlls_core PUBLIC glm::glm Threads::Threads)
+target_link_libraries(dlls_core PUBLIC glm::glm Threads::Threads PkgConfig::OIIO
+    PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::LIBXML2)
 target_compile_options(dlls_core PRIVATE ${DLLS_WARNINGS})
 set_target_properties(dlls_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
@@ -16,8 +25,11 @@ add_library(dlls MODULE
     src/abi/core_api.cpp
     src/abi/entry.cpp
     src/abi/handles.cpp
+    src/abi/image_io_api.cpp
     src/abi/light_api.cpp
     src/abi/light_convert.cpp
+    src/abi/render_api.cpp
+    src/abi/scene_api.cpp
 )
 target_link_libraries(dlls PRIVATE dlls_core dlls::sdk)
 target_compile_definitions(dlls PRIVATE DLLS_BUILDING_PLUGIN DLLS_PLUGIN_VERSION="${PROJECT_VERSION}")

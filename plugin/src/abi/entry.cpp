@@ -29,6 +29,10 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (!id || gInitCount.load() == 0) return nullptr;
     if (std::strcmp(id, DLLS_CORE_ID) == 0) return &coreInterfaceV1();
     if (std::strcmp(id, DLLS_LIGHT_ID) == 0) return &lightInterfaceV1();
+    if (std::strcmp(id, DLLS_SCENE_ID) == 0) return &sceneInterfaceV1();
+    if (std::strcmp(id, DLLS_GEL_ID) == 0) return &gelInterfaceV1();
+    if (std::strcmp(id, DLLS_RENDER_ID) == 0) return &renderInterfaceV1();
+    if (std::strcmp(id, DLLS_IMAGE_IO_ID) == 0) return &imageIoInterfaceV1();
     return nullptr;
 }
 

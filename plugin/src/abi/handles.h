@@ -13,7 +13,7 @@
 
 namespace dlls::abi {
 
-enum class HandleKind { Instance };
+enum class HandleKind { Instance, Scene, Gel };
 
 void registerHandle(const void *handle, HandleKind kind);
 void unregisterHandle(const void *handle);
@@ -35,6 +35,12 @@ private:
 };
 
 namespace dlls::abi {
+
+// The object behind a handle of `kind`, or nullptr when it is not live.
+template <class T>
+T *liveObject(T *handle, HandleKind kind) {
+    return isLiveHandle(handle, kind) ? handle : nullptr;
+}
 
 // The instance if the handle is live, else nullptr.
 dlls_instance_t *liveInstance(dlls_instance handle);

@@ -40,6 +40,26 @@ public:
         const double r = onePlusTan2 / (1 + lengthSquared(sigma));
         return r * r;
     }
+    // The same forms for a receiver at height h (the top of a raised object): the canvas
+    // moves up to z = h. With D = 1 - alpha_e h / z_g:
+    //   sigma_h = sigma(p, kappa) / D
+    //   u_h     = [(p - c_t) + s tau h + kappa (1 - h / z_g)] / (w_t, h_t) / D + 1/2
+    //   G / G_c = ((1 + tau^2) / (1 + |sigma_h|^2))^2 / D^2
+    double receiverScale(double h) const { return 1 - alphaE * h / gelHeight; }
+    Vector2 slopeAt(Point2 p, double h, Vector2 kappa) const {
+        return slope(p, kappa) / receiverScale(h);
+    }
+    Point2 gelCoordAt(Point2 p, double h, Vector2 kappa) const {
+        const Vector2 d = (p - textureCenter) + shadowDir * (tanTheta * h) +
+                          kappa * (1 - h / gelHeight);
+        const Vector2 u = divide(d, textureSize) / receiverScale(h);
+        return {u.x + 0.5, u.y + 0.5};
+    }
+    double geometryRatioAt(Vector2 sigmaH, double h) const {
+        const double d = receiverScale(h);
+        return geometryRatio(sigmaH) / (d * d);
+    }
+
     // Maps a point v of the unit disk to kappa on the blur ellipse.
     Vector2 kappaFromDisk(Vector2 v) const { return kernelAxisA * v.x + kernelAxisB * v.y; }
 

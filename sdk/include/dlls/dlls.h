@@ -7,7 +7,9 @@
 #include "dlls_host.h"
 #include "dlls_light.h"
 #include "dlls_platform.h"
+#include "dlls_render.h"
 #include "dlls_result.h"
+#include "dlls_scene.h"
 #include "dlls_types.h"
 #include "dlls_version.h"
 

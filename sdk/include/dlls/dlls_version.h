@@ -10,7 +10,8 @@
  * under a new id ("dlls.light/2") and the old one stays.
  *
  * History:
- *   1.0.0  dlls.core/1, dlls.light/1 (gestures -> derived light, slope-form helpers).
+ *   1.0.0  dlls.core/1, dlls.light/1 (gestures -> derived light, slope-form helpers),
+ *          dlls.scene/1, dlls.gel/1, dlls.render/1, dlls.image-io/1.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H

@@ -87,4 +87,84 @@ private:
     const dlls_light_v1 &table_;
 };
 
+// An owned dlls_scene / dlls_gel (move-only).
+template <class Handle, class Table>
+class Owned {
+public:
+    Owned() = default;
+    Owned(const Table *table, Handle handle) : table_(table), handle_(handle) {}
+    Owned(Owned &&o) noexcept : table_(o.table_), handle_(o.handle_) { o.handle_ = nullptr; }
+    Owned &operator=(Owned &&o) noexcept {
+        std::swap(table_, o.table_);
+        std::swap(handle_, o.handle_);
+        return *this;
+    }
+    Owned(const Owned &) = delete;
+    Owned &operator=(const Owned &) = delete;
+    ~Owned() {
+        if (handle_) table_->destroy(handle_);
+    }
+    Handle get() const { return handle_; }
+
+private:
+    const Table *table_ = nullptr;
+    Handle handle_ = nullptr;
+};
+using Scene = Owned<dlls_scene, dlls_scene_v1>;
+using Gel = Owned<dlls_gel, dlls_gel_v1>;
+
+// "dlls.scene/1", "dlls.gel/1", "dlls.render/1", "dlls.image-io/1" with typed, throwing calls.
+class RenderApi {
+public:
+    explicit RenderApi(const Instance &instance)
+        : instance_(instance),
+          scene_(instance.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID)),
+          gel_(instance.plugin().require<dlls_gel_v1>(DLLS_GEL_ID)),
+          render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
+          io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)) {}
+
+    Scene loadScene(const void *svg, size_t size, const char *baseDir = nullptr,
+                    const dlls_height_override *overrides = nullptr, uint32_t count = 0) const {
+        dlls_scene_desc desc{};
+        desc.struct_size = sizeof desc;
+        desc.svg_data = static_cast<const uint8_t *>(svg);
+        desc.svg_size = size;
+        desc.base_dir = baseDir;
+        desc.overrides = overrides;
+        desc.override_count = count;
+        dlls_scene scene = nullptr;
+        instance_.check(scene_.create(instance_.get(), &desc, &scene));
+        return Scene(&scene_, scene);
+    }
+    dlls_scene_info info(const Scene &scene) const {
+        dlls_scene_info info{};
+        info.struct_size = sizeof info;
+        instance_.check(scene_.get_info(instance_.get(), scene.get(), &info));
+        return info;
+    }
+    Gel loadGel(const std::string &path) const {
+        dlls_gel gel = nullptr;
+        instance_.check(gel_.load_file(instance_.get(), path.c_str(), &gel));
+        return Gel(&gel_, gel);
+    }
+    dlls_render_stats render(const Scene &scene, const dlls_light_params &light, const Gel *gel,
+                             const dlls_render_request &request) const {
+        dlls_render_stats stats{};
+        stats.struct_size = sizeof stats;
+        instance_.check(render_.render(instance_.get(), scene.get(), &light,
+                                       gel ? gel->get() : nullptr, &request, &stats));
+        return stats;
+    }
+    void writeImage(const std::string &path, const dlls_image_view &view) const {
+        instance_.check(io_.write(instance_.get(), path.c_str(), &view));
+    }
+
+private:
+    const Instance &instance_;
+    const dlls_scene_v1 &scene_;
+    const dlls_gel_v1 &gel_;
+    const dlls_render_v1 &render_;
+    const dlls_image_io_v1 &io_;
+};
+
 }  // namespace dlls

@@ -1,0 +1,101 @@
+// image_io_api.cpp: "dlls.image-io/1": PNG and EXR output through OpenImageIO, atomically.
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "abi/guard.h"
+#include "abi/interfaces.h"
+#include "abi/objects.h"
+#include "image/color.h"
+
+namespace dlls::abi {
+namespace {
+
+dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls_image_view *view) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(path, "path");
+        requirePointer(view, "pixels");
+        if (view->width <= 0 || view->height <= 0) throwInvalid("the image is empty");
+        checkView(view, "pixels", view->width, view->height,
+                  {DLLS_PIXEL_RGB_F32, DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
+        std::string ext = std::filesystem::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+        const bool png = ext == ".png", exr = ext == ".exr";
+        if (!png && !exr)
+            throw Error(ErrorCode::Unsupported, std::string("cannot write ") + path +
+                                                    ": the extension must be .png or .exr");
+        const int w = view->width, h = view->height;
+        const bool inputFloat = view->format != DLLS_PIXEL_RGBA8_SRGB;
+        const int inChannels = view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
+        const int outChannels = exr ? 3 : (view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4);
+
+        // Convert into a packed buffer of the file's type.
+        std::vector<float> floats;
+        std::vector<uint8_t> bytes;
+        for (int j = 0; j < h; ++j) {
+            const auto *row = static_cast<const uint8_t *>(view->pixels) + int64_t(j) * view->row_bytes;
+            for (int i = 0; i < w; ++i) {
+                float px[4] = {0, 0, 0, 1};
+                uint8_t bx[4] = {0, 0, 0, 255};
+                if (inputFloat) {
+                    std::memcpy(px, row + size_t(i) * inChannels * 4, size_t(inChannels) * 4);
+                } else {
+                    std::memcpy(bx, row + size_t(i) * 4, 4);
+                    for (int c = 0; c < 3; ++c) px[c] = srgbToLinear(bx[c] / 255.0f);
+                    px[3] = bx[3] / 255.0f;
+                }
+                for (int c = 0; c < outChannels; ++c) {
+                    if (exr) {
+                        floats.push_back(px[c]);
+                    } else if (inputFloat) {
+                        bytes.push_back(c < 3 ? linearToSrgb8(px[c])
+                                              : uint8_t(std::lround(std::clamp(px[3], 0.0f, 1.0f) * 255)));
+                    } else {
+                        bytes.push_back(bx[c]);
+                    }
+                }
+            }
+        }
+
+        // Write beside the target, then rename: the target is never partial or clobbered.
+        const std::filesystem::path target(path);
+        const std::filesystem::path temp =
+            target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + ext);
+        auto out = OIIO::ImageOutput::create(temp.string());
+        if (!out) {
+            (void)OIIO::geterror();
+            throw Error(ErrorCode::Io, std::string("cannot write ") + path);
+        }
+        OIIO::ImageSpec spec(w, h, outChannels, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+        if (png) spec.attribute("oiio:ColorSpace", "sRGB");
+        if (exr) spec.attribute("compression", "zip");
+        const bool ok = out->open(temp.string(), spec) &&
+                        out->write_image(exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
+                                         exr ? static_cast<const void *>(floats.data()) : bytes.data()) &&
+                        out->close();
+        if (!ok) {
+            const std::string why = out->geterror();
+            std::error_code ec;
+            std::filesystem::remove(temp, ec);
+            throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
+        }
+        std::error_code ec;
+        std::filesystem::rename(temp, target, ec);
+        if (ec) {
+            std::filesystem::remove(temp, ec);
+            throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + ec.message());
+        }
+    });
+}
+
+}  // namespace
+
+const dlls_image_io_v1 &imageIoInterfaceV1() {
+    static const dlls_image_io_v1 table = {writeImage};
+    return table;
+}
+
+}  // namespace dlls::abi

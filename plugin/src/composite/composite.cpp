@@ -1,0 +1,88 @@
+#include "composite/composite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "image/color.h"
+
+namespace dlls {
+namespace {
+
+// Rasterizes with `draw` into a w x h ARGB32 surface; returns linear premultiplied RGBA.
+template <class Draw>
+std::vector<float> rasterize(int w, int h, Draw &&draw) {
+    cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(surface);
+        throw Error(ErrorCode::OutOfMemory, "cannot allocate a " + std::to_string(w) + " x " +
+                                                std::to_string(h) + " raster");
+    }
+    cairo_t *cr = cairo_create(surface);
+    try {
+        draw(cr);
+    } catch (...) {
+        cairo_destroy(cr);
+        cairo_surface_destroy(surface);
+        throw;
+    }
+    cairo_destroy(cr);
+    std::vector<float> rgba = linearRgbaFromCairo(surface);
+    cairo_surface_destroy(surface);
+    return rgba;
+}
+
+}  // namespace
+
+void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
+                     const float *irradiance, const IrradianceEstimator &estimator,
+                     const CompositeOptions &options, float *out, int threads) {
+    const int w = x1 - x0, h = y1 - y0;
+    const double ambient = options.ambient;
+    const std::vector<float> flat =
+        rasterize(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
+    for (size_t p = 0; p < size_t(w) * h; ++p) {
+        const float a = flat[p * 4 + 3];
+        for (int c = 0; c < 3; ++c) {
+            const float backdrop = flat[p * 4 + c] + (1 - a) * options.background[c];
+            const float m = float(ambient + (1 - ambient) * irradiance[p * 3 + c]);
+            out[p * 4 + c] = backdrop * m;
+        }
+        out[p * 4 + 3] = 1;
+    }
+
+    for (size_t index = 0; index < scene.objects().size(); ++index) {
+        const SceneObject &object = scene.objects()[index];
+        // The object's pixels within the window.
+        const int bx0 = std::max(x0, int(std::floor((object.bounds.x - grid.origin.x) * grid.scale)) - 1);
+        const int by0 = std::max(y0, int(std::floor((object.bounds.y - grid.origin.y) * grid.scale)) - 1);
+        const int bx1 = std::min(x1, int(std::ceil((object.bounds.x + object.bounds.width - grid.origin.x) * grid.scale)) + 1);
+        const int by1 = std::min(y1, int(std::ceil((object.bounds.y + object.bounds.height - grid.origin.y) * grid.scale)) + 1);
+        if (bx0 >= bx1 || by0 >= by1) continue;
+        const int bw = bx1 - bx0, bh = by1 - by0;
+        const std::vector<float> art =
+            rasterize(bw, bh, [&](cairo_t *cr) { scene.drawObject(index, cr, grid, bx0, by0); });
+        parallelTiles(
+            {bx0, by0, bx1, by1}, 32, threads,
+            [&](const TileWindow &t) {
+                for (int j = t.y0; j < t.y1; ++j) {
+                    for (int i = t.x0; i < t.x1; ++i) {
+                        const float *a = &art[(size_t(j - by0) * bw + (i - bx0)) * 4];
+                        if (a[3] <= 0) continue;
+                        Rgb m{1, 1, 1};
+                        if (options.lightArt) {
+                            const Rgb e = estimator.pixel(grid, i, j, object.top());
+                            for (int c = 0; c < 3; ++c) m[c] = float(ambient + (1 - ambient) * e[c]);
+                        }
+                        float *o = &out[(size_t(j - y0) * w + (i - x0)) * 4];
+                        for (int c = 0; c < 3; ++c) o[c] = a[c] * m[c] + (1 - a[3]) * o[c];
+                    }
+                }
+            },
+            nullptr);
+    }
+}
+
+}  // namespace dlls

@@ -1,0 +1,28 @@
+// composite.h: the lit design, in linear light (DESIGN.md section 4).
+//
+//   backdrop = flat art over the canvas background
+//   lit      = backdrop * (ambient + (1 - ambient) E)
+//   raised objects painted over it in document order, unlit, or (lightArt) each multiplied by
+//   the irradiance at its own top, shadowed by taller objects.
+#pragma once
+
+#include <functional>
+
+#include "render/irradiance.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+struct CompositeOptions {
+    double ambient = 0.2;
+    bool lightArt = false;
+    Rgb background{1, 1, 1};  // linear
+};
+
+// irradiance: the window's E (RGB, 3 floats per pixel, row-major). out: RGBA linear,
+// straight alpha = 1, 4 floats per pixel, row-major. estimator is used only with lightArt.
+void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
+                     const float *irradiance, const IrradianceEstimator &estimator,
+                     const CompositeOptions &options, float *out, int threads);
+
+}  // namespace dlls

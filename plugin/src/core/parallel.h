@@ -1,0 +1,23 @@
+// parallel.h: runs a body over the tiles of a pixel window on several threads.
+//
+// The calling thread works too and is the only one that reports progress, so the host's
+// callback is always called on the thread that made the call. A cancel stops handing out
+// tiles; an exception in any worker is rethrown on the caller.
+#pragma once
+
+#include <functional>
+
+namespace dlls {
+
+struct TileWindow {
+    int x0, y0, x1, y1;
+};
+
+// progress(fraction) returns true to cancel. Returns false when cancelled.
+bool parallelTiles(const TileWindow &window, int tileSize, int threads,
+                   const std::function<void(const TileWindow &)> &body,
+                   const std::function<bool(double)> &progress);
+
+int defaultThreadCount();
+
+}  // namespace dlls

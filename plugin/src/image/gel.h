@@ -1,0 +1,45 @@
+// gel.h: the lighting gel's transmission, linear RGB with alpha already multiplied in.
+//
+// Lookup convention (DESIGN.md section 3): texel (i, j) of a W x H image covers
+// u in [i/W, (i+1)/W] x [j/H, (j+1)/H]; row 0 is the top of the rectangle (toward -y).
+// Values are bilinear between texel centres, clamped to the edge texels inside the unit
+// square, and exactly 0 outside it (no light passes beside the gel).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace dlls {
+
+using Rgb = std::array<float, 3>;
+
+class Gel {
+public:
+    // width x height texels of linear RGB transmission (alpha multiplied in).
+    Gel(int width, int height, std::vector<float> rgb);
+
+    // Reads PNG, JPEG, TIFF, EXR (OpenImageIO; 8/16-bit files are sRGB-decoded) or SVG
+    // (librsvg, rasterized at svgResolution texels on the long side). Throws Error.
+    static std::shared_ptr<const Gel> load(const std::string &path, int svgResolution = 1024);
+
+    Rgb sample(Point2 u) const;
+    int width() const { return width_; }
+    int height() const { return height_; }
+    const std::vector<float> &texels() const { return rgb_; }
+    Rgb mean() const;
+
+private:
+    int width_, height_;
+    std::vector<float> rgb_;
+};
+
+// Limits for untrusted gels.
+inline constexpr int64_t kMaxGelPixels = int64_t(1) << 26;  // 64 Mpx
+inline constexpr int kMaxGelSide = 32768;
+
+}  // namespace dlls

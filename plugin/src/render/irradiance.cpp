@@ -1,0 +1,68 @@
+#include "render/irradiance.h"
+
+#include "core/parallel.h"
+#include "render/sampler.h"
+
+namespace dlls {
+
+IrradianceEstimator::IrradianceEstimator(const Light &light, const Gel *gel,
+                                         const OccluderSet *occluders, int samples, uint64_t seed)
+    : light_(light),
+      gel_(gel),
+      occluders_(occluders && !occluders->empty() ? occluders : nullptr),
+      samples_(std::max(1, samples)),
+      seed_(seed),
+      scale_(light.params.intensity * light.normalizationFactor) {}
+
+Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
+                               double receiverHeight) const {
+    const bool blur = light_.hasBlur();
+    const PixelSampler sampler(i, j, seed_, blur ? 4 : 2);
+    double sum[3] = {0, 0, 0};
+    for (int n = 0; n < samples_; ++n) {
+        const Point2 q = grid.canvasFromPixel(double(i) + sampler.get(n, 0),
+                                              double(j) + sampler.get(n, 1));
+        const Vector2 kappa =
+            blur ? light_.kappaFromDisk(concentricDisk(sampler.get(n, 2), sampler.get(n, 3)))
+                 : Vector2{0, 0};
+        const Point2 u = light_.gelCoordAt(q, receiverHeight, kappa);
+        if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) continue;  // beside the gel
+        const Vector2 sigma = light_.slopeAt(q, receiverHeight, kappa);
+        double weight = light_.geometryRatioAt(sigma, receiverHeight);
+        if (occluders_) {
+            weight *= occluders_->transmittance(q, sigma, receiverHeight);
+            if (weight == 0) continue;
+        }
+        if (gel_) {
+            const Rgb f = gel_->sample(u);
+            for (int c = 0; c < 3; ++c) sum[c] += f[c] * weight;
+        } else {
+            for (double &s : sum) s += weight;
+        }
+    }
+    const double k = scale_ / samples_;
+    return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
+}
+
+bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid, int x0, int y0,
+                      int x1, int y1, float *out, int64_t rowFloats, int channels, int threads,
+                      const std::function<bool(double)> &progress) {
+    return parallelTiles(
+        {x0, y0, x1, y1}, 32, threads,
+        [&](const TileWindow &t) {
+            for (int j = t.y0; j < t.y1; ++j) {
+                float *row = out + int64_t(j - y0) * rowFloats;
+                for (int i = t.x0; i < t.x1; ++i) {
+                    const Rgb e = estimator.pixel(grid, i, j);
+                    float *px = row + int64_t(i - x0) * channels;
+                    px[0] = e[0];
+                    px[1] = e[1];
+                    px[2] = e[2];
+                    if (channels == 4) px[3] = 1;
+                }
+            }
+        },
+        progress);
+}
+
+}  // namespace dlls

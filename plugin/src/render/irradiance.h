@@ -1,0 +1,47 @@
+// irradiance.h: the reference estimator of DESIGN.md section 3, in the stable slope form.
+//
+//   E(p) = I_c N mean over (pixel area x kernel) of [ f_t(u) V (cos(theta) / alpha_s)^4 ]
+//
+// Point emitters (no blur) use kappa = 0 exactly; elliptical emitters (distant or finite) are
+// sampled by kappa uniform over the blur ellipse. Each output pixel is the average over its
+// area (box filter). The estimate of a pixel depends only on its global coordinates, the
+// seed and the sample count, never on tiling or threads.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "image/gel.h"
+#include "light/light.h"
+#include "scene/occluders.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+class IrradianceEstimator {
+public:
+    // gel and occluders may be null (white gel; nothing raised).
+    IrradianceEstimator(const Light &light, const Gel *gel, const OccluderSet *occluders,
+                        int samples, uint64_t seed);
+
+    // Irradiance of pixel (i, j) of `grid` for a receiver at height `receiverHeight`.
+    Rgb pixel(const PixelGrid &grid, int64_t i, int64_t j, double receiverHeight = 0) const;
+
+    int samples() const { return samples_; }
+
+private:
+    const Light &light_;
+    const Gel *gel_;
+    const OccluderSet *occluders_;
+    int samples_;
+    uint64_t seed_;
+    double scale_;  // I_c N
+};
+
+// Renders the window of `grid` into out (channels 3 or 4; alpha set to 1), row r of the window
+// at out + r * rowFloats. Returns false when progress() asked to cancel.
+bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid,
+                      int x0, int y0, int x1, int y1, float *out, int64_t rowFloats,
+                      int channels, int threads, const std::function<bool(double)> &progress);
+
+}  // namespace dlls

@@ -1,0 +1,75 @@
+// occluders.h: the raised objects as binary masks (the 0.5 contour of their coverage,
+// rasterized at mask resolution) and the exact shadow-segment test against them.
+//
+// An object occupying z in [b, b + h] with shape S blocks the ray from receiver point p (at
+// height hr) with slope sigma iff the segment {p + (z - hr) sigma : z in [max(b, hr), b + h]}
+// meets S. The segment is clipped to the object's bounds, so the cost stays bounded however
+// long shadows grow (alpha_s -> 0), and traversed on an 8x8-block grid that skips empty
+// blocks and stops at full ones.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/geometry.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+class OccluderMask {
+public:
+    // Rasterizes object `index` of `scene` at `maskScale` pixels per canvas unit.
+    OccluderMask(const Scene &scene, size_t index, double maskScale);
+
+    // True when the canvas-space segment a -> b touches an inside cell.
+    bool segmentHits(Point2 a, Point2 b) const;
+    bool inside(Point2 p) const;
+
+    const Rect &bounds() const { return bounds_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    enum Block : uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
+    static constexpr int kBlock = 8;
+
+    bool cell(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
+    bool traverseCells(double ax, double ay, double bx, double by, int bi, int bj) const;
+
+    Rect bounds_;        // canvas-space rectangle the mask covers
+    double scale_ = 1;   // mask pixels per canvas unit
+    int width_ = 0, height_ = 0, blocksX_ = 0, blocksY_ = 0;
+    std::vector<uint8_t> cells_;   // 1 = inside
+    std::vector<uint8_t> blocks_;  // Block per 8x8 block
+};
+
+struct Occluder {
+    double bottom = 0, top = 0;
+    double transmittance = 0;  // 1 - opacity
+    std::shared_ptr<const OccluderMask> mask;
+};
+
+class OccluderSet {
+public:
+    OccluderSet(const Scene &scene, double maskScale);
+
+    // Fraction of light passing all objects along the ray from (p, receiverHeight) with slope
+    // sigma. Objects entirely below the receiver do not count.
+    double transmittance(Point2 p, Vector2 sigma, double receiverHeight = 0) const;
+
+    bool empty() const { return occluders_.empty(); }
+    const std::vector<Occluder> &occluders() const { return occluders_; }
+    double maskScale() const { return maskScale_; }
+
+private:
+    std::vector<Occluder> occluders_;
+    double maskScale_;
+};
+
+// The mask resolution for a render at `outputScale`: at least the output resolution, capped so
+// that no mask exceeds kMaxMaskSide pixels per side.
+inline constexpr int kMaxMaskSide = 8192;
+double maskScaleFor(const Scene &scene, double outputScale);
+
+}  // namespace dlls

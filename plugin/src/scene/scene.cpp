@@ -1,0 +1,131 @@
+#include "scene/scene.h"
+
+#include <gio/gio.h>
+#include <librsvg/rsvg.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace dlls {
+namespace {
+
+RsvgHandle *loadHandle(const std::string &data, const std::string &baseDir) {
+    RsvgHandle *handle = rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE);  // never UNLIMITED
+    if (!baseDir.empty()) {
+        // librsvg resolves files only inside the base file's directory (and no network).
+        GFile *base = g_file_new_for_path((baseDir + "/scene.svg").c_str());
+        rsvg_handle_set_base_gfile(handle, base);
+        g_object_unref(base);
+    }
+    GInputStream *stream =
+        g_memory_input_stream_new_from_data(data.data(), static_cast<gssize>(data.size()), nullptr);
+    GError *error = nullptr;
+    const gboolean ok = rsvg_handle_read_stream_sync(handle, stream, nullptr, &error);
+    g_object_unref(stream);
+    if (!ok) {
+        const std::string message = error ? error->message : "unknown error";
+        if (error) g_error_free(error);
+        g_object_unref(handle);
+        throw Error(ErrorCode::Parse, "librsvg cannot load the SVG: " + message);
+    }
+    return handle;
+}
+
+Rect canvasOf(RsvgHandle *handle) {
+    gboolean hasWidth, hasHeight, hasViewBox;
+    RsvgLength width, height;
+    RsvgRectangle viewBox;
+    rsvg_handle_get_intrinsic_dimensions(handle, &hasWidth, &width, &hasHeight, &height,
+                                         &hasViewBox, &viewBox);
+    Rect canvas;
+    if (hasViewBox) {
+        canvas = {viewBox.x, viewBox.y, viewBox.width, viewBox.height};
+    } else {
+        double w = 0, h = 0;
+        if (!rsvg_handle_get_intrinsic_size_in_pixels(handle, &w, &h))
+            throw Error(ErrorCode::Parse,
+                        "the SVG has neither a viewBox nor an absolute width and height");
+        canvas = {0, 0, w, h};
+    }
+    if (!(std::isfinite(canvas.width) && std::isfinite(canvas.height) && canvas.width > 0 &&
+          canvas.height > 0 && std::isfinite(canvas.x) && std::isfinite(canvas.y)))
+        throw Error(ErrorCode::Parse, "the SVG canvas must have a positive, finite size, got " +
+                                          formatNumber(canvas.width) + " x " +
+                                          formatNumber(canvas.height));
+    return canvas;
+}
+
+}  // namespace
+
+std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std::string &baseDir,
+                                         const std::vector<HeightOverride> &overrides) {
+    const SvgDocuments docs = prepareSvg(svg, overrides);
+    std::shared_ptr<Scene> scene(new Scene());
+    scene->full_ = loadHandle(docs.full, baseDir);
+    scene->flat_ = loadHandle(docs.flat, baseDir);
+    scene->shapes_ = loadHandle(docs.shapes, baseDir);
+    scene->canvas_ = canvasOf(scene->full_);
+
+    const RsvgRectangle viewport{scene->canvas_.x, scene->canvas_.y, scene->canvas_.width,
+                                 scene->canvas_.height};
+    for (const SvgObject &o : docs.objects) {
+        SceneObject object{o.id, o.elevation, o.height, o.opacity, {}};
+        RsvgRectangle ink{}, logical{};
+        GError *error = nullptr;
+        const std::string ref = "#" + o.id;
+        if (!rsvg_handle_get_geometry_for_layer(scene->shapes_, ref.c_str(), &viewport, &ink,
+                                                &logical, &error)) {
+            const std::string message = error ? error->message : "unknown error";
+            if (error) g_error_free(error);
+            throw Error(ErrorCode::Parse, "cannot measure object \"" + o.id + "\": " + message);
+        }
+        object.bounds = {ink.x, ink.y, ink.width, ink.height};
+        if (!(ink.width > 0 && ink.height > 0)) continue;  // draws nothing: casts nothing
+        scene->objects_.push_back(object);
+    }
+    return scene;
+}
+
+Scene::~Scene() {
+    for (RsvgHandle *h : {full_, flat_, shapes_})
+        if (h) g_object_unref(h);
+}
+
+double Scene::tallestTop() const {
+    double top = 0;
+    for (const auto &o : objects_) top = std::max(top, o.top());
+    return top;
+}
+
+void Scene::draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
+                 int y0) const {
+    const RsvgRectangle viewport{(canvas_.x - grid.origin.x) * grid.scale - x0,
+                                 (canvas_.y - grid.origin.y) * grid.scale - y0,
+                                 canvas_.width * grid.scale, canvas_.height * grid.scale};
+    std::lock_guard lock(rsvgMutex_);
+    GError *error = nullptr;
+    const gboolean ok = id ? rsvg_handle_render_layer(handle, cr, id, &viewport, &error)
+                           : rsvg_handle_render_document(handle, cr, &viewport, &error);
+    if (!ok) {
+        const std::string message = error ? error->message : "unknown error";
+        if (error) g_error_free(error);
+        throw Error(ErrorCode::Parse, "librsvg cannot render the SVG: " + message);
+    }
+}
+
+void Scene::drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
+    draw(flat_, nullptr, cr, grid, x0, y0);
+}
+
+void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
+    draw(full_, ("#" + objects_.at(index).id).c_str(), cr, grid, x0, y0);
+}
+
+void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
+                            int y0) const {
+    draw(shapes_, ("#" + objects_.at(index).id).c_str(), cr, grid, x0, y0);
+}
+
+}  // namespace dlls

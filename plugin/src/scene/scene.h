@@ -1,0 +1,71 @@
+// scene.h: an immutable SVG scene: the canvas, its raised objects and the librsvg documents
+// that draw it. Built once from bytes; rendered from any thread (librsvg calls are serialized
+// inside, since an RsvgHandle is not thread-safe).
+#pragma once
+
+#include <cairo.h>
+
+#include <memory>
+#include <mutex>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "scene/svg_objects.h"
+
+typedef struct _RsvgHandle RsvgHandle;
+
+namespace dlls {
+
+struct SceneObject {
+    std::string id;
+    double elevation = 0, height = 0;  // z in [elevation, elevation + height]
+    double opacity = 1;                // transmits 1 - opacity
+    Rect bounds;                       // ink bounds in canvas units
+    double top() const { return elevation + height; }
+};
+
+// Maps canvas units to a pixel grid: pixel (i, j) covers canvas
+// [origin.x + i/scale, origin.x + (i+1)/scale] x [origin.y + j/scale, ...].
+struct PixelGrid {
+    Point2 origin;
+    double scale = 1;
+    Point2 canvasFromPixel(double i, double j) const {
+        return {origin.x + i / scale, origin.y + j / scale};
+    }
+};
+
+class Scene {
+public:
+    // svg: the document bytes; baseDir: where relative references may resolve (empty: only
+    // data: URLs); overrides: per-id heights that replace data-height.
+    static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg,
+                                             const std::string &baseDir,
+                                             const std::vector<HeightOverride> &overrides);
+    ~Scene();
+    Scene(const Scene &) = delete;
+    Scene &operator=(const Scene &) = delete;
+
+    const Rect &canvas() const { return canvas_; }
+    const std::vector<SceneObject> &objects() const { return objects_; }
+    double tallestTop() const;
+
+    // Draws into `cr` (whose device space is the pixel grid's pixels, translated so that pixel
+    // (x0, y0) is at the surface origin). Thread-safe.
+    void drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
+    void drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
+    void drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
+
+private:
+    Scene() = default;
+    void draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
+              int y0) const;
+
+    Rect canvas_;
+    std::vector<SceneObject> objects_;
+    RsvgHandle *full_ = nullptr, *flat_ = nullptr, *shapes_ = nullptr;
+    mutable std::mutex rsvgMutex_;
+};
+
+}  // namespace dlls

@@ -1,0 +1,43 @@
+// svg_objects.h: the XML pass over an untrusted SVG (libxml2, never hand-written parsing).
+//
+// It refuses what librsvg 2.54 does not protect against (entity declarations, XInclude,
+// unbounded feTurbulence octaves, embedded images that are not PNG/JPEG, element floods),
+// finds the raised objects (data-height / data-elevation, or host overrides by id), gives
+// every object an id, and serializes two documents for librsvg: the full one and the flat one
+// (raised objects removed).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace dlls {
+
+struct HeightOverride {
+    std::string id;
+    double height = 0;     // 0 makes the element flat
+    double elevation = 0;
+};
+
+struct SvgObject {
+    std::string id;
+    double elevation = 0, height = 0;  // occupies z in [elevation, elevation + height]
+    double opacity = 1;                // effective opacity: transmits 1 - opacity
+};
+
+struct SvgDocuments {
+    std::string full;  // every element, raised objects carrying ids
+    std::string flat;  // raised objects removed
+    std::string shapes;  // raised objects and their ancestors at full opacity (occluder masks)
+    std::vector<SvgObject> objects;  // in document order
+};
+
+// Limits for untrusted input (documented in the README).
+inline constexpr size_t kMaxSvgBytes = 64u << 20;
+inline constexpr size_t kMaxSvgElements = 200000;
+
+// Throws Error(Parse | Limit | InvalidArgument) naming what was wrong.
+SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides);
+
+}  // namespace dlls

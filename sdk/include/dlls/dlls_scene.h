@@ -1,0 +1,85 @@
+/* dlls_scene.h: "dlls.scene/1" (SVG scenes with per-object heights) and "dlls.gel/1" (gels).
+ *
+ * A scene is an immutable snapshot of one SVG document: build it once, render it from any
+ * number of threads. Raised objects come from data-height / data-elevation attributes (the
+ * element's or its nearest ancestor's; a group with data-height is one object) or from
+ * overrides by element id. Untrusted input is the norm: entity declarations, XInclude,
+ * non-PNG/JPEG embedded images, feTurbulence above 9 octaves, more than 200000 elements or
+ * 64 MiB are refused, nothing is fetched from the network, and files are read only inside
+ * base_dir (when given).
+ */
+#ifndef DLLS_SCENE_H
+#define DLLS_SCENE_H
+
+#include "dlls_core.h"
+#include "dlls_types.h"
+
+DLLS_EXTERN_C_BEGIN
+
+#define DLLS_SCENE_ID "dlls.scene/1"
+#define DLLS_GEL_ID "dlls.gel/1"
+
+typedef struct dlls_scene_t *dlls_scene;
+typedef struct dlls_gel_t *dlls_gel;
+
+typedef struct dlls_height_override {
+    const char *id;   /* element id, UTF-8 */
+    double height;    /* > 0 raises the element; 0 makes it flat */
+    double elevation; /* >= 0: the object occupies z in [elevation, elevation + height] */
+} dlls_height_override;
+
+typedef struct dlls_scene_desc {
+    uint32_t struct_size;    /* sizeof(dlls_scene_desc) */
+    uint32_t override_count; /* entries in overrides */
+    const uint8_t *svg_data; /* [borrowed: during the call] the SVG document */
+    uint64_t svg_size;
+    const char *base_dir; /* [optional] directory relative references resolve in */
+    const dlls_height_override *overrides; /* [optional] [borrowed: during the call] */
+} dlls_scene_desc;
+
+typedef struct dlls_scene_info {
+    uint32_t struct_size;  /* sizeof(dlls_scene_info) */
+    uint32_t object_count; /* raised objects */
+    dlls_rect_d canvas;    /* the viewBox (or 0, 0, width, height) in canvas units */
+    double tallest_top;    /* highest elevation + height; 0 without raised objects */
+    double auto_gel_height; /* the gel height used when a light's gel_height is 0 */
+} dlls_scene_info;
+
+#define DLLS_ID_CAPACITY 256
+typedef struct dlls_object_info {
+    uint32_t struct_size; /* sizeof(dlls_object_info) */
+    uint32_t reserved;
+    char id[DLLS_ID_CAPACITY]; /* NUL-terminated, truncated if longer */
+    double height, elevation;
+    double opacity; /* transmits 1 - opacity */
+    dlls_rect_d bounds; /* ink bounds in canvas units */
+} dlls_object_info;
+
+typedef struct dlls_scene_v1 {
+    /* [any-thread] Parses and measures the scene. *out is [transfer: release with destroy]. */
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_scene_desc *desc,
+                                  dlls_scene *out);
+    /* [any-thread, not concurrently with renders of this scene] NULL and destroyed handles are
+     * ignored. */
+    void(DLLS_ABI *destroy)(dlls_scene scene);
+    /* [reentrant] */
+    dlls_result(DLLS_ABI *get_info)(dlls_instance inst, dlls_scene scene, dlls_scene_info *out);
+    /* [reentrant] index < object_count, in document order. */
+    dlls_result(DLLS_ABI *get_object)(dlls_instance inst, dlls_scene scene, uint32_t index,
+                                      dlls_object_info *out);
+} dlls_scene_v1;
+
+typedef struct dlls_gel_v1 {
+    /* [any-thread] Reads a gel: PNG, JPEG, TIFF (8/16-bit: sRGB, linearized), EXR (linear), or
+     * SVG (rasterized with librsvg). Alpha multiplies the transmission. At most 64 Mpx. */
+    dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
+    /* [any-thread] A gel from host pixels: DLLS_PIXEL_RGBA_F32 (linear, straight alpha) or
+     * DLLS_PIXEL_RGBA8_SRGB. The pixels are copied. */
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
+                                  dlls_gel *out);
+    void(DLLS_ABI *destroy)(dlls_gel gel);
+} dlls_gel_v1;
+
+DLLS_EXTERN_C_END
+
+#endif /* DLLS_SCENE_H */
