@@ -6,6 +6,8 @@ add_executable(dlls_unit_tests
     unit/light_params_test.cpp
     unit/normalization_test.cpp
     unit/quadrature_test.cpp
+    unit/render_test.cpp
+    unit/scene_test.cpp
 )
 target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main)
 target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})
@@ -15,6 +17,7 @@ gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(dlls_abi_tests
     abi/abi_test.cpp
     abi/loader_test.cpp
+    abi/render_abi_test.cpp
 )
 target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
 target_compile_definitions(dlls_abi_tests PRIVATE
@@ -64,7 +67,7 @@ add_test(NAME abi.exported_symbols
 # The command-line contract of dlls-demo.
 add_executable(dlls_cli_tests cli/cli_test.cpp)
 target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>")
+target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>" DLLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls_cli_tests dlls-demo dlls)
 gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)

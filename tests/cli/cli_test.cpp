@@ -1,6 +1,7 @@
 // The command-line contract of dlls-demo (DESIGN.md section 5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -94,6 +95,75 @@ TEST(CliLight, BadInputIsOneLineAndNonZero) {
     expectOneLineError({"light", "--bogus", "--json"}, "--bogus");
     expectOneLineError({"frobnicate"}, "unknown command 'frobnicate'");
     expectOneLineError({"--plugin", "/nonexistent.so", "light", "--json"}, "cannot load plugin");
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kSceneDir = std::string(DLLS_SOURCE_DIR) + "/samples/still-life";
+
+struct TempDir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("dlls-render-" + std::to_string(::getpid()));
+    TempDir() { std::filesystem::create_directories(path); }
+    ~TempDir() { std::filesystem::remove_all(path); }
+    std::string operator/(const std::string &name) const { return (path / name).string(); }
+};
+
+TEST(CliRender, WritesThePngAndTheIrradianceExr) {
+    TempDir dir;
+    const DemoResult r = runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "out.png",
+                                  "--irradiance", dir / "e.exr", "--quality", "draft",
+                                  "--scale", "0.25", "--gel", kSceneDir + "/blinds.svg"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
+    const std::string png = readFile(dir / "out.png"), exr = readFile(dir / "e.exr");
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    ASSERT_GT(exr.size(), 4u);
+    EXPECT_EQ(static_cast<unsigned char>(exr[0]), 0x76);  // OpenEXR magic
+}
+
+TEST(CliRender, BadInputFailsWithoutClobberingTheOutput) {
+    TempDir dir;
+    {
+        std::ofstream(dir / "keep.png") << "previous";
+        std::ofstream(dir / "bad.svg") << "<svg xmlns='http://www.w3.org/2000/svg'><rect>";
+        std::ofstream(dir / "laughs.svg")
+            << "<!DOCTYPE svg [<!ENTITY a 'aaaaaaaa'><!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;'>]>"
+               "<svg xmlns='http://www.w3.org/2000/svg'><text>&b;</text></svg>";
+        std::ofstream(dir / "huge.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1e6 1e6'/>";
+        std::ofstream(dir / "gel.png") << "not an image";
+    }
+    const std::string keep = dir / "keep.png", scene = kSceneDir + "/scene.svg";
+    const std::vector<std::vector<std::string>> cases = {
+        {"render", dir / "missing.svg", "-o", keep},
+        {"render", dir / "bad.svg", "-o", keep},
+        {"render", dir / "laughs.svg", "-o", keep},
+        {"render", dir / "huge.svg", "-o", keep},
+        {"render", scene, "-o", keep, "--gel", dir / "gel.png"},
+        {"render", scene, "-o", keep, "--gel", dir / "nope.png"},
+        {"render", scene, "-o", keep, "--scale", "-1"},
+        {"render", scene, "-o", keep, "--scale", "1e9"},
+        {"render", scene, "-o", keep, "--quality", "ultra"},
+        {"render", scene, "-o", keep, "--samples", "2.5"},
+        {"render", scene, "-o", keep, "--alpha-s", "0"},
+        {"render", scene, "-o", keep, "--gel-height", "10"},
+        {"render", scene, "-o", dir / "out.jpg"},
+        {"render", scene},
+    };
+    for (const auto &args : cases) {
+        const DemoResult r = runDemo(args);
+        EXPECT_NE(r.status, 0) << args[1];
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(readFile(keep), "previous") << args[1];
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.jpg"));
+    // No temporary files are left behind.
+    int files = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(dir.path)) files += entry.is_regular_file();
+    EXPECT_EQ(files, 5);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+// The SVG scene: heights, overrides, ids, and refusal of hostile documents.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene.h"
+
+namespace dlls {
+namespace {
+
+std::shared_ptr<const Scene> load(const std::string &svg, std::vector<HeightOverride> overrides = {}) {
+    return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, "", overrides);
+}
+
+void expectRejected(const std::string &svg, const std::string &needle) {
+    try {
+        load(svg);
+        ADD_FAILURE() << "accepted; expected '" << needle << "'";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+}
+
+const char *kHead = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='10 20 300 200'>";
+
+TEST(Scene, HeightsElevationsGroupsAndOverrides) {
+    const auto scene = load(std::string(kHead) +
+        "<rect id='flat' x='0' y='0' width='10' height='10'/>"
+        "<rect id='tall' x='20' y='30' width='10' height='10' data-height='12.5'/>"
+        "<g id='group' data-height='4' data-elevation='3'><rect x='50' y='50' width='5' height='5'/>"
+        "<rect x='70' y='50' width='5' height='5' data-height='99'/></g>"
+        "<circle cx='100' cy='100' r='5' data-height='2'/></svg>");
+    EXPECT_EQ(scene->canvas().x, 10);
+    EXPECT_EQ(scene->canvas().width, 300);
+    ASSERT_EQ(scene->objects().size(), 3u);
+    EXPECT_EQ(scene->objects()[0].id, "tall");
+    EXPECT_EQ(scene->objects()[0].height, 12.5);
+    EXPECT_NEAR(scene->objects()[0].bounds.x, 20, 1e-9);
+    EXPECT_EQ(scene->objects()[1].id, "group");  // one object: the union of its children
+    EXPECT_EQ(scene->objects()[1].elevation, 3);
+    EXPECT_NEAR(scene->objects()[1].bounds.width, 25, 1e-9);
+    EXPECT_EQ(scene->objects()[2].id.rfind("dlls-object-", 0), 0u);  // an id was assigned
+    EXPECT_EQ(scene->tallestTop(), 12.5);
+
+    const auto overridden = load(std::string(kHead) +
+        "<rect id='a' x='0' y='0' width='10' height='10'/>"
+        "<rect id='b' x='20' y='0' width='10' height='10' data-height='5'/></svg>",
+        {{"a", 7, 1}, {"b", 0, 0}});
+    ASSERT_EQ(overridden->objects().size(), 1u);
+    EXPECT_EQ(overridden->objects()[0].id, "a");
+    EXPECT_EQ(overridden->objects()[0].top(), 8);
+    EXPECT_THROW(load(std::string(kHead) + "</svg>", {{"missing", 1, 0}}), Error);
+}
+
+TEST(Scene, RefusesMalformedAndHostileDocuments) {
+    expectRejected("", "empty");
+    expectRejected("<svg xmlns='http://www.w3.org/2000/svg'><rect></svg>", "malformed SVG");
+    expectRejected("<html/>", "not <svg>");
+    expectRejected(std::string(kHead) + "<rect data-height='tall'/></svg>", "data-height");
+    expectRejected(std::string(kHead) + "<rect data-height='-3'/></svg>", "data-height");
+    expectRejected(std::string(kHead) + "<rect data-height='1' data-elevation='nan'/></svg>", "data-elevation");
+    // Billion laughs: entity declarations are refused before anything expands.
+    expectRejected("<?xml version='1.0'?><!DOCTYPE svg [<!ENTITY a 'aaaaaaaaaa'>"
+                   "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'><!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>]>"
+                   "<svg xmlns='http://www.w3.org/2000/svg'><text>&c;</text></svg>", "entit");
+    expectRejected("<!DOCTYPE svg [<!ENTITY x SYSTEM 'file:///etc/passwd'>]>"
+                   "<svg xmlns='http://www.w3.org/2000/svg'><text>&x;</text></svg>", "entities");
+    expectRejected(std::string(kHead) + "<xi:include xmlns:xi='http://www.w3.org/2001/XInclude' href='/etc/passwd' parse='text'/></svg>", "XInclude");
+    expectRejected(std::string(kHead) + "<filter><feTurbulence numOctaves='100000'/></filter></svg>", "numOctaves");
+    expectRejected(std::string(kHead) + "<image href='data:image/svg+xml;base64,PHN2Zy8+' width='1' height='1'/></svg>", "PNG or JPEG");
+    expectRejected("<svg xmlns='http://www.w3.org/2000/svg' width='0' height='10'/>", "canvas");
+    std::string flood(kHead);
+    for (int i = 0; i < 200001; ++i) flood += "<g/>";
+    expectRejected(flood + "</svg>", "more than 200000 elements");
+}
+
+}  // namespace
+}  // namespace dlls
