@@ -64,6 +64,53 @@ int main(int argc, char **argv) {
     CHECK(strstr(message, "alpha_s") != NULL);
     CHECK(strcmp(core->result_name(DLLS_ERR_INVALID_ARGUMENT), "DLLS_ERR_INVALID_ARGUMENT") == 0);
 
+    /* Render a small scene through the ABI, from C. */
+    {
+        static const char svg[] =
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+            "<rect x='10' y='10' width='8' height='8' data-height='6'/></svg>";
+        const dlls_scene_v1 *scenes = (const dlls_scene_v1 *)entry->get_interface(DLLS_SCENE_ID);
+        const dlls_render_v1 *render = (const dlls_render_v1 *)entry->get_interface(DLLS_RENDER_ID);
+        dlls_scene_desc desc;
+        dlls_scene scene = NULL;
+        dlls_scene_info info;
+        dlls_render_request request;
+        dlls_image_view view;
+        static float irradiance[40 * 30 * 3];
+        CHECK(scenes != NULL && render != NULL);
+        if (!scenes || !render) return 1;
+        memset(&desc, 0, sizeof desc);
+        desc.struct_size = sizeof desc;
+        desc.svg_data = (const uint8_t *)svg;
+        desc.svg_size = sizeof svg - 1;
+        CHECK(scenes->create(inst, &desc, &scene) == DLLS_OK);
+        memset(&info, 0, sizeof info);
+        info.struct_size = sizeof info;
+        CHECK(scenes->get_info(inst, scene, &info) == DLLS_OK);
+        CHECK(info.object_count == 1 && info.canvas.width == 40 && info.tallest_top == 6);
+
+        CHECK(light->params_default(inst, &params) == DLLS_OK);
+        params.texture_rect = info.canvas;
+        params.alpha_s = 1.0; /* overhead: the shadow is the footprint */
+        memset(&view, 0, sizeof view);
+        view.pixels = irradiance;
+        view.row_bytes = 40 * 3 * (int64_t)sizeof(float);
+        view.width = 40;
+        view.height = 30;
+        view.format = DLLS_PIXEL_RGB_F32;
+        memset(&request, 0, sizeof request);
+        request.struct_size = sizeof request;
+        request.quality = DLLS_QUALITY_DRAFT;
+        request.scale = 1.0;
+        request.window.x1 = 40;
+        request.window.y1 = 30;
+        request.irradiance = &view;
+        CHECK(render->render(inst, scene, &params, NULL, &request, NULL) == DLLS_OK);
+        CHECK(irradiance[(14 * 40 + 14) * 3] == 0.0f);            /* under the block */
+        CHECK(fabs(irradiance[(25 * 40 + 30) * 3] - 1.0) < 1e-3); /* open canvas */
+        scenes->destroy(scene);
+    }
+
     core->instance_destroy(inst);
     entry->deinit();
     dlclose(module);
