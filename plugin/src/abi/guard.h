@@ -53,15 +53,21 @@ inline void requirePointer(const void *pointer, const char *name) {
 
 // Reads a struct_size-versioned input struct: the known prefix is copied, a larger struct is
 // accepted when the unknown tail is zero. minSize is the size of the 1.0 layout.
-template <class T>
-T readVersionedInput(const T *input, const char *name, size_t minSize = sizeof(T)) {
-    requirePointer(input, name);
+// The struct_size of a versioned struct, checked against the 1.0 layout's size.
+inline uint32_t requireStructSize(const void *s, const char *name, size_t minSize) {
+    requirePointer(s, name);
     uint32_t size = 0;
-    std::memcpy(&size, input, sizeof size);
+    std::memcpy(&size, s, sizeof size);
     if (size < minSize)
         throw Error(ErrorCode::StructSize, std::string(name) + "->struct_size is " +
                                                std::to_string(size) + ", expected at least " +
                                                std::to_string(minSize));
+    return size;
+}
+
+template <class T>
+T readVersionedInput(const T *input, const char *name, size_t minSize = sizeof(T)) {
+    const uint32_t size = requireStructSize(input, name, minSize);
     T value{};
     std::memcpy(&value, input, std::min<size_t>(size, sizeof(T)));
     const auto *bytes = reinterpret_cast<const unsigned char *>(input);
@@ -76,13 +82,7 @@ T readVersionedInput(const T *input, const char *name, size_t minSize = sizeof(T
 // Checks an output struct's struct_size before anything is computed.
 template <class T>
 void checkVersionedOutput(const T *output, const char *name, size_t minSize = sizeof(T)) {
-    requirePointer(output, name);
-    uint32_t size = 0;
-    std::memcpy(&size, output, sizeof size);
-    if (size < minSize)
-        throw Error(ErrorCode::StructSize, std::string(name) + "->struct_size is " +
-                                               std::to_string(size) + ", expected at least " +
-                                               std::to_string(minSize));
+    requireStructSize(output, name, minSize);
 }
 
 // Writes the prefix of `value` that fits the caller's struct_size (struct_size is kept); a
