@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # Unit tests of the C++ core (linked statically, no ABI involved).
 add_executable(dlls_unit_tests
+    unit/gel_test.cpp
     unit/light_geometry_test.cpp
     unit/light_params_test.cpp
     unit/normalization_test.cpp
@@ -9,7 +10,7 @@ add_executable(dlls_unit_tests
     unit/render_test.cpp
     unit/scene_test.cpp
 )
-target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main)
+target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO)
 target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})
 gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 

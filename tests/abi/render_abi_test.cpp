@@ -143,6 +143,19 @@ TEST_F(RenderAbi, CompositeAndErrors) {
     // Shadowed backdrop right of the card is darker than lit backdrop far left.
     EXPECT_LT(rgba[(50 * w + 80) * 4], rgba[(50 * w + 10) * 4]);
 
+    // Lighting the art: the card is multiplied by the irradiance at its own top (lit, < 1 off
+    // the texture centre, > ambient), so its colour changes; the backdrop does not.
+    std::vector<uint8_t> litArt(rgba.size());
+    dlls_image_view litView{litArt.data(), w * 4, w, h, DLLS_PIXEL_RGBA8_SRGB, 0};
+    dlls_render_request art = r;
+    art.composite = &litView;
+    art.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
+    api_.render(scene_, params_, nullptr, art);
+    EXPECT_NE(litArt[(50 * w + 55) * 4 + 2], card[2]);
+    EXPECT_EQ(litArt[(100 * w + 10) * 4], rgba[(100 * w + 10) * 4]);
+    // A fully shadowed top would keep only `ambient` of the art; a lit one more than that.
+    EXPECT_GT(litArt[(50 * w + 55) * 4 + 2], 0x70 / 2);
+
     const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
     dlls_render_request bad = r;
     bad.window = {0, 0, 20000, 10};
