@@ -52,7 +52,8 @@ foreach(header ${DLLS_PUBLIC_HEADERS})
         list(APPEND DLLS_HEADER_SOURCES ${src})
     endforeach()
 endforeach()
-add_library(dlls_header_compile OBJECT ${DLLS_HEADER_SOURCES})
+# Not part of `all`: the ctest below is what compiles it, so a broken header fails a named test.
+add_library(dlls_header_compile OBJECT EXCLUDE_FROM_ALL ${DLLS_HEADER_SOURCES})
 target_link_libraries(dlls_header_compile PRIVATE dlls::sdk)
 target_compile_options(dlls_header_compile PRIVATE
     $<$<COMPILE_LANGUAGE:C>:-std=c99 -pedantic -Wall -Wextra -Werror>

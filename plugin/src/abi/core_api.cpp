@@ -11,8 +11,7 @@ namespace {
 
 dlls_result DLLS_ABI instanceCreate(const dlls_host *host, dlls_instance *out) {
     if (!moduleInitialized())
-        return fail(nullptr, DLLS_ERR_NOT_INITIALIZED,
-                    "the plugin is not initialized: call dlls_entry.init() first");
+        return fail(nullptr, DLLS_ERR_NOT_INITIALIZED, kNotInitializedMessage);
     if (!out) return fail(nullptr, DLLS_ERR_NULL_POINTER, "instance_create: out is NULL");
     if (host && host->struct_size < sizeof(dlls_host))
         return fail(nullptr, DLLS_ERR_STRUCT_SIZE,
@@ -29,12 +28,7 @@ dlls_result DLLS_ABI instanceCreate(const dlls_host *host, dlls_instance *out) {
     }
 }
 
-void DLLS_ABI instanceDestroy(dlls_instance inst) {
-    dlls_instance_t *instance = liveInstance(inst);
-    if (!instance) return;
-    unregisterHandle(instance);
-    delete instance;
-}
+void DLLS_ABI instanceDestroy(dlls_instance inst) { destroyHandle(inst, HandleKind::Instance); }
 
 uint64_t DLLS_ABI lastError(dlls_instance inst, char *buffer, uint64_t capacity) {
     try {

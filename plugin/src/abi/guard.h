@@ -17,6 +17,8 @@
 namespace dlls::abi {
 
 bool moduleInitialized();
+inline constexpr const char *kNotInitializedMessage =
+    "the plugin is not initialized: call dlls_entry.init() first";
 
 // Reports a failure: on the instance when it is live, else on the calling thread.
 dlls_result fail(dlls_instance inst, dlls_result code, std::string message);
@@ -24,8 +26,7 @@ dlls_result fail(dlls_instance inst, dlls_result code, std::string message);
 template <class Body>
 dlls_result guarded(dlls_instance inst, Body &&body) noexcept {
     if (!moduleInitialized())
-        return fail(nullptr, DLLS_ERR_NOT_INITIALIZED,
-                    "the plugin is not initialized: call dlls_entry.init() first");
+        return fail(nullptr, DLLS_ERR_NOT_INITIALIZED, kNotInitializedMessage);
     dlls_instance_t *instance = liveInstance(inst);
     if (!instance)
         return fail(nullptr, DLLS_ERR_INVALID_HANDLE,

@@ -42,6 +42,15 @@ T *liveObject(T *handle, HandleKind kind) {
     return isLiveHandle(handle, kind) ? handle : nullptr;
 }
 
+// Destroys the object behind a live handle of `kind`; NULL and dead handles are ignored.
+template <class T>
+void destroyHandle(T *handle, HandleKind kind) {
+    if (T *object = liveObject(handle, kind)) {
+        unregisterHandle(object);
+        delete object;
+    }
+}
+
 // The instance if the handle is live, else nullptr.
 dlls_instance_t *liveInstance(dlls_instance handle);
 

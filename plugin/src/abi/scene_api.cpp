@@ -74,12 +74,7 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
     });
 }
 
-void DLLS_ABI sceneDestroy(dlls_scene handle) {
-    if (dlls_scene_t *scene = liveObject(handle, HandleKind::Scene)) {
-        unregisterHandle(scene);
-        delete scene;
-    }
-}
+void DLLS_ABI sceneDestroy(dlls_scene handle) { destroyHandle(handle, HandleKind::Scene); }
 
 dlls_result DLLS_ABI sceneGetInfo(dlls_instance inst, dlls_scene handle, dlls_scene_info *out) {
     return guarded(inst, [&](dlls_instance_t &) {
@@ -162,12 +157,7 @@ dlls_result DLLS_ABI gelCreate(dlls_instance inst, const dlls_image_view *view, 
     });
 }
 
-void DLLS_ABI gelDestroy(dlls_gel handle) {
-    if (dlls_gel_t *gel = liveObject(handle, HandleKind::Gel)) {
-        unregisterHandle(gel);
-        delete gel;
-    }
-}
+void DLLS_ABI gelDestroy(dlls_gel handle) { destroyHandle(handle, HandleKind::Gel); }
 
 }  // namespace
 

@@ -9,40 +9,13 @@
 #include "image/color.h"
 
 namespace dlls {
-namespace {
-
-// Rasterizes with `draw` into a w x h ARGB32 surface; returns linear premultiplied RGBA.
-template <class Draw>
-std::vector<float> rasterize(int w, int h, Draw &&draw) {
-    cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(surface);
-        throw Error(ErrorCode::OutOfMemory, "cannot allocate a " + std::to_string(w) + " x " +
-                                                std::to_string(h) + " raster");
-    }
-    cairo_t *cr = cairo_create(surface);
-    try {
-        draw(cr);
-    } catch (...) {
-        cairo_destroy(cr);
-        cairo_surface_destroy(surface);
-        throw;
-    }
-    cairo_destroy(cr);
-    std::vector<float> rgba = linearRgbaFromCairo(surface);
-    cairo_surface_destroy(surface);
-    return rgba;
-}
-
-}  // namespace
-
 void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
                      const float *irradiance, const IrradianceEstimator &estimator,
                      const CompositeOptions &options, float *out, int threads) {
     const int w = x1 - x0, h = y1 - y0;
     const double ambient = options.ambient;
     const std::vector<float> flat =
-        rasterize(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
+        rasterizeLinearRgba(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
     for (size_t p = 0; p < size_t(w) * h; ++p) {
         const float a = flat[p * 4 + 3];
         for (int c = 0; c < 3; ++c) {
@@ -63,7 +36,7 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
         if (bx0 >= bx1 || by0 >= by1) continue;
         const int bw = bx1 - bx0, bh = by1 - by0;
         const std::vector<float> art =
-            rasterize(bw, bh, [&](cairo_t *cr) { scene.drawObject(index, cr, grid, bx0, by0); });
+            rasterizeLinearRgba(bw, bh, [&](cairo_t *cr) { scene.drawObject(index, cr, grid, bx0, by0); });
         parallelTiles(
             {bx0, by0, bx1, by1}, 32, threads,
             [&](const TileWindow &t) {

@@ -1,9 +1,6 @@
 #include "image/gel.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
-#include <cairo.h>
 #include <gio/gio.h>
 #include <librsvg/rsvg.h>
 
@@ -83,20 +80,21 @@ std::shared_ptr<const Gel> loadSvgGel(const std::string &path, int resolution) {
     }
     const double s = resolution / std::max(w, h);
     const int width = std::max(1, int(std::lround(w * s))), height = std::max(1, int(std::lround(h * s)));
-    cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
-    cairo_t *cr = cairo_create(surface);
-    const RsvgRectangle viewport{0, 0, double(width), double(height)};
-    const gboolean ok = rsvg_handle_render_document(handle, cr, &viewport, &error);
-    cairo_destroy(cr);
-    g_object_unref(handle);
-    if (!ok) {
-        cairo_surface_destroy(surface);
-        const std::string message = error ? error->message : "unknown error";
-        if (error) g_error_free(error);
-        throw Error(ErrorCode::Parse, "cannot render gel " + path + ": " + message);
+    std::vector<float> rgba;
+    try {
+        rgba = rasterizeLinearRgba(width, height, [&](cairo_t *cr) {
+            const RsvgRectangle viewport{0, 0, double(width), double(height)};
+            if (!rsvg_handle_render_document(handle, cr, &viewport, &error)) {
+                const std::string message = error ? error->message : "unknown error";
+                if (error) g_error_free(error);
+                throw Error(ErrorCode::Parse, "cannot render gel " + path + ": " + message);
+            }
+        });
+    } catch (...) {
+        g_object_unref(handle);
+        throw;
     }
-    std::vector<float> rgba = linearRgbaFromCairo(surface);
-    cairo_surface_destroy(surface);
+    g_object_unref(handle);
     std::vector<float> rgb(size_t(width) * height * 3);
     for (size_t p = 0; p < size_t(width) * height; ++p)
         for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = rgba[p * 4 + c];  // premultiplied
@@ -128,13 +126,6 @@ std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution)
     if (spec.nchannels < 1 || spec.nchannels > 4)
         throw Error(ErrorCode::Unsupported,
                     "gel " + path + " has " + std::to_string(spec.nchannels) + " channels");
-    input->close();
-
-    OIIO::ImageBuf buf(path);
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        (void)OIIO::geterror();
-        throw Error(ErrorCode::Parse, "cannot read gel " + path + ": " + buf.geterror());
-    }
     // 8- and 16-bit integer files carry sRGB-encoded colour; float files are linear.
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     const bool isSrgb = colorSpace == "sRGB" ||
@@ -142,8 +133,12 @@ std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution)
     const int nc = spec.nchannels;
     const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc == 4 ? nc - 1 : -1);
     std::vector<float> pixels(size_t(spec.width) * spec.height * nc);
-    buf.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, nc), OIIO::TypeDesc::FLOAT,
-                   pixels.data());
+    if (!input->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
+        const std::string why = input->geterror();
+        (void)OIIO::geterror();
+        throw Error(ErrorCode::Parse, "cannot read gel " + path + ": " + why);
+    }
+    input->close();
     std::vector<float> rgb(size_t(spec.width) * spec.height * 3);
     // OIIO hands back associated (premultiplied) alpha: decode colour unpremultiplied, then
     // multiply the transmission by alpha.

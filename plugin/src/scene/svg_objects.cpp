@@ -96,7 +96,7 @@ public:
         for (const auto &o : overrides) overrides_[o.id] = o;
     }
 
-    void checkSafety(xmlNode *node, int depth) {
+    void checkSafety(xmlNode *node) {
         for (xmlNode *n = node; n; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
             if (++elements_ > kMaxSvgElements)
@@ -131,7 +131,7 @@ public:
                     throw Error(ErrorCode::Parse,
                                 "embedded images must be PNG or JPEG " + describe(n));
             }
-            if (n->children) checkSafety(n->children, depth + 1);
+            if (n->children) checkSafety(n->children);
         }
     }
 
@@ -272,7 +272,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
         throw Error(ErrorCode::Parse, "the document's root element is not <svg>");
 
     Walker walker(overrides);
-    walker.checkSafety(root, 0);
+    walker.checkSafety(root);
     walker.collectIds(root);
     walker.findObjects(root, 1.0);
     walker.checkOverridesUsed();
