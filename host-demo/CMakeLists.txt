@@ -1,12 +1,15 @@
 # dlls-demo: a host that loads libdlls only through the public C ABI (sdk/), like any host.
+# The option parsing and plugin lookup, shared with dlls-bench.
+add_library(dlls_demo_options STATIC cli_numbers.cpp light_options.cpp plugin_path.cpp)
+target_include_directories(dlls_demo_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dlls_demo_options PUBLIC dlls::sdk CLI11::CLI11)
+target_compile_options(dlls_demo_options PRIVATE ${DLLS_WARNINGS})
+
 add_executable(dlls-demo
     main.cpp
-    cli_numbers.cpp
     light_json.cpp
-    light_options.cpp
-    plugin_path.cpp
     render_command.cpp
 )
-target_link_libraries(dlls-demo PRIVATE dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dlls-demo PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(dlls-demo PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls-demo dlls)

@@ -9,7 +9,12 @@ add_library(dlls_core STATIC
     src/light/light.cpp
     src/light/light_params.cpp
     src/light/normalization.cpp
+    src/render/gel_filter.cpp
+    src/render/geometry_field.cpp
+    src/render/hard_shadows.cpp
     src/render/irradiance.cpp
+    src/render/render_state.cpp
+    src/render/shadow_sweep.cpp
     src/scene/occluders.cpp
     src/scene/scene.cpp
     src/scene/svg_objects.cpp
@@ -30,6 +35,7 @@ add_library(dlls MODULE
     src/abi/light_convert.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp
+    src/abi/scene_caches.cpp
 )
 target_link_libraries(dlls PRIVATE dlls_core dlls::sdk)
 target_compile_definitions(dlls PRIVATE DLLS_BUILDING_PLUGIN DLLS_PLUGIN_VERSION="${PROJECT_VERSION}")

@@ -33,7 +33,8 @@ protected:
 
     // Renders window [x0,x1) x [y0,y1) of the grid at `scale` into rows of `stride` floats.
     void render(std::vector<float> &out, int stride, int x0, int y0, int x1, int y1, double scale,
-                uint32_t threads, uint32_t samples = 16) {
+                uint32_t threads, uint32_t samples = 16,
+                uint32_t quality = DLLS_QUALITY_REFERENCE) {
         dlls_image_view view{&out[(size_t(y0) * stride + x0) * 3], int64_t(stride) * 12,
                              x1 - x0, y1 - y0, DLLS_PIXEL_RGB_F32, 0};
         dlls_render_request r{};
@@ -41,6 +42,7 @@ protected:
         r.scale = scale;
         r.window = {x0, y0, x1, y1};
         r.samples = samples;
+        r.quality = quality;
         r.threads = threads;
         r.seed = 42;
         r.irradiance = &view;
@@ -109,6 +111,7 @@ TEST_F(RenderAbi, CancelAndProgress) {
         int calls = 0;
         double last = 0;
     } counter;
+    r.quality = DLLS_QUALITY_REFERENCE;
     r.progress = [](void *user, double f) -> uint32_t {
         auto *c = static_cast<Counter *>(user);
         ++c->calls;

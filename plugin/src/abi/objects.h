@@ -1,12 +1,15 @@
 // objects.h: the objects behind dlls_scene and dlls_gel.
 #pragma once
 
+#include <list>
 #include <map>
 #include <memory>
 #include <mutex>
 
 #include "abi/handles.h"
+#include "composite/composite.h"
 #include "image/gel.h"
+#include "render/render_state.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 
@@ -14,17 +17,29 @@ struct dlls_scene_t {
     std::shared_ptr<const dlls::Scene> scene;
 
     // Occluder masks per mask scale, built on first use and shared by later renders (a light
-    // gesture never re-rasterizes the SVG).
-    std::shared_ptr<const dlls::OccluderSet> occluders(double maskScale) const {
-        std::lock_guard lock(mutex_);
-        auto &slot = cache_[maskScale];
-        if (!slot) slot = std::make_shared<dlls::OccluderSet>(*scene, maskScale);
-        return slot;
-    }
+    // gesture never re-rasterizes the SVG). Counts a rasterization per object built.
+    std::shared_ptr<const dlls::OccluderSet> occluders(double maskScale,
+                                                       dlls::WorkCounters &work) const;
+    // The art layers of the most recently composited views (a few), for the same reason.
+    std::shared_ptr<const dlls::ArtLayers> artLayers(const dlls::PixelGrid &grid, int x0, int y0,
+                                                     int x1, int y1,
+                                                     dlls::WorkCounters &work) const;
 
 private:
+    struct ArtKey {
+        double ox, oy, scale;
+        int x0, y0, x1, y1;
+        bool operator==(const ArtKey &) const = default;
+    };
     mutable std::mutex mutex_;
-    mutable std::map<double, std::shared_ptr<const dlls::OccluderSet>> cache_;
+    mutable std::map<double, std::shared_ptr<const dlls::OccluderSet>> occluders_;
+    mutable std::list<std::pair<ArtKey, std::shared_ptr<const dlls::ArtLayers>>> art_;
+};
+
+// A host-owned progressive accumulation state ("dlls.progressive/1").
+struct dlls_accumulator_t {
+    std::mutex mutex;  // one pass at a time per accumulator
+    dlls::RenderState state;
 };
 
 struct dlls_gel_t {

@@ -1,5 +1,6 @@
 // render_api.cpp: "dlls.render/1".
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "abi/guard.h"
@@ -11,6 +12,7 @@
 #include "image/color.h"
 #include "render/irradiance.h"
 #include "render/quality.h"
+#include "render/render_state.h"
 
 namespace dlls::abi {
 namespace {
@@ -58,76 +60,212 @@ void writeView(const dlls_image_view &view, Write &&writePixel) {
     }
 }
 
+// Everything a render needs, validated, with the scene's caches looked up.
+struct Prepared {
+    const Scene *scene = nullptr;
+    dlls_render_request request{};
+    RenderInputs inputs;
+    int width = 0, height = 0;
+    WorkCounters work;
+    // Where E is rendered: straight into the host's RGB float buffer when it has one (no copy),
+    // else into `scratch`.
+    std::vector<float> scratch;
+    float *target = nullptr;
+    int64_t targetRowFloats = 0;
+    bool direct = false;
+};
+
+Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, dlls_gel gelHandle,
+                 const dlls_render_request *request, dlls_render_stats *stats, bool progressive) {
+    Prepared p;
+    const dlls_scene_t &sceneObject = requireScene(sceneHandle);
+    p.scene = sceneObject.scene.get();
+    const dlls_gel_t *gel = optionalGel(gelHandle);
+    const dlls_render_request r = readVersionedInput(request, "request");
+    validateRequest(r);
+    if (stats) checkVersionedOutput(stats, "stats", offsetof(dlls_render_stats, pass));
+    p.request = r;
+    p.width = r.window.x1 - r.window.x0;
+    p.height = r.window.y1 - r.window.y0;
+    if (r.irradiance) checkView(r.irradiance, "request->irradiance", p.width, p.height, {DLLS_PIXEL_RGB_F32, DLLS_PIXEL_RGBA_F32});
+    if (r.composite) checkView(r.composite, "request->composite", p.width, p.height, {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
+
+    RenderInputs &in = p.inputs;
+    in.light = deriveForScene(lightParams, *p.scene);
+    in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
+    in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
+    if (!p.scene->objects().empty()) {
+        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), p.work);
+        // Draft and preview work on a coarser grid; reference and final never ask for these.
+        if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
+            in.coarseOccluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale / kCoarseFactor), p.work);
+    }
+    if (gel) in.gel = gel->gel;
+    in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
+    in.seed = r.seed;
+    in.sampleCap = int(std::min<uint32_t>(r.samples, 1u << 20));
+    const dlls_image_view *v = r.irradiance;
+    p.direct = v && v->format == DLLS_PIXEL_RGB_F32 && v->row_bytes > 0 && v->row_bytes % 4 == 0 &&
+               r.composite_mode == DLLS_COMPOSITE_UNDER_ART;
+    if (p.direct) {
+        p.target = static_cast<float *>(v->pixels);
+        p.targetRowFloats = v->row_bytes / 4;
+    } else {
+        p.scratch.resize(size_t(p.width) * p.height * 3);
+        p.target = p.scratch.data();
+        p.targetRowFloats = int64_t(p.width) * 3;
+    }
+    return p;
+}
+
+// Writes E and the composite into the host's buffers and fills stats.
+void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassReport &report,
+             int samples, dlls_render_stats *stats) {
+    const dlls_render_request &r = p.request;
+    const int w = p.width, h = p.height, x0 = r.window.x0, y0 = r.window.y0;
+    WorkCounters work = p.work;
+    if (r.irradiance && !p.direct) {
+        const dlls_image_view &v = *r.irradiance;
+        for (int j = 0; j < h; ++j) {
+            auto *row = reinterpret_cast<float *>(static_cast<uint8_t *>(v.pixels) + int64_t(j) * v.row_bytes);
+            const float *src = p.target + int64_t(j) * p.targetRowFloats;
+            if (v.format == DLLS_PIXEL_RGB_F32) {
+                std::memcpy(row, src, size_t(w) * 12);
+            } else {
+                for (int i = 0; i < w; ++i) {
+                    std::memcpy(row + i * 4, src + i * 3, 12);
+                    row[i * 4 + 3] = 1;
+                }
+            }
+        }
+    }
+    if (r.composite) {
+        const Light &light = p.inputs.light;
+        std::vector<float> rgba(size_t(w) * h * 4);
+        if (r.composite_mode == DLLS_COMPOSITE_LIGHT_ART) {
+            CompositeOptions options;
+            options.ambient = light.params.ambient;
+            options.lightArt = true;
+            const IrradianceEstimator estimator(
+                light, p.inputs.gel.get(), p.inputs.occluders.get(),
+                defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)), light.hasBlur()),
+                r.seed);
+            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target,
+                            estimator, options, rgba.data(), p.inputs.threads);
+            work.rasterizations += 1 + p.scene->objects().size();
+        } else {
+            const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
+            compositeUnderArt(*layers, p.target, p.targetRowFloats, light.params.ambient,
+                              rgba.data(), p.inputs.threads);
+        }
+        const bool srgb8 = r.composite->format == DLLS_PIXEL_RGBA8_SRGB;
+        writeView(*r.composite, [&](uint8_t *row, int i, int j) {
+            const float *px = &rgba[(size_t(j) * w + i) * 4];
+            if (srgb8) {
+                uint8_t *dst = row + i * 4;
+                for (int c = 0; c < 3; ++c) dst[c] = linearToSrgb8(px[c]);
+                dst[3] = 255;
+            } else {
+                std::memcpy(row + i * 16, px, 16);
+            }
+        });
+    }
+    if (r.progress) r.progress(r.progress_user, 1.0);
+    if (stats) {
+        dlls_render_stats s{};
+        s.struct_size = sizeof s;
+        s.samples = uint32_t(samples);
+        s.pixels = uint64_t(w) * h;
+        s.gel_height = p.inputs.light.gelHeight;
+        s.pass = uint32_t(report.pass);
+        s.hard_passes = uint32_t(report.hardPasses);
+        s.penumbra_samples = uint32_t(report.penumbraSamples);
+        s.converged = report.converged ? DLLS_TRUE : DLLS_FALSE;
+        s.estimated_error = report.estimatedError;
+        s.work = {work.tilesShaded,    work.tilesSkipped,  work.shadowTiles,
+                  work.hardPasses,     work.shadowSweeps,  work.shadowRays,
+                  work.penumbraPixels, work.penumbraSamples, work.rasterizations,
+                  work.gelFilterings};
+        writeVersionedOutput(stats, s);
+    }
+}
+
 dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
                             const dlls_light_params *lightParams, dlls_gel gelHandle,
                             const dlls_render_request *request, dlls_render_stats *stats) {
     return guarded(inst, [&](dlls_instance_t &) {
-        const dlls_scene_t &sceneObject = requireScene(sceneHandle);
-        const Scene &scene = *sceneObject.scene;
-        const dlls_gel_t *gel = optionalGel(gelHandle);
-        const dlls_render_request r = readVersionedInput(request, "request");
-        validateRequest(r);
-        if (stats) checkVersionedOutput(stats, "stats");
-        const int x0 = r.window.x0, y0 = r.window.y0, x1 = r.window.x1, y1 = r.window.y1;
-        const int w = x1 - x0, h = y1 - y0;
-        if (r.irradiance) checkView(r.irradiance, "request->irradiance", w, h, {DLLS_PIXEL_RGB_F32, DLLS_PIXEL_RGBA_F32});
-        if (r.composite) checkView(r.composite, "request->composite", w, h, {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
-
-        const Light light = deriveForScene(lightParams, scene);
-        const PixelGrid grid{{r.origin[0], r.origin[1]}, r.scale};
-        std::shared_ptr<const OccluderSet> occluders;
-        if (!scene.objects().empty()) occluders = sceneObject.occluders(maskScaleFor(scene, r.scale));
-        const int samples = r.samples > 0 ? int(std::min<uint32_t>(r.samples, 1u << 20))
-                                          : defaultSamples(Quality(r.quality), light.hasBlur());
-        const IrradianceEstimator estimator(light, gel ? gel->gel.get() : nullptr,
-                                            occluders.get(), samples, r.seed);
-        const int threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
-
-        const double irradianceShare = r.composite ? 0.8 : 1.0;
-        auto progress = [&](double f) {
-            return r.progress && r.progress(r.progress_user, f * irradianceShare) != 0;
-        };
-        std::vector<float> irradiance(size_t(w) * h * 3);
-        if (!renderIrradiance(estimator, grid, x0, y0, x1, y1, irradiance.data(), int64_t(w) * 3, 3,
-                              threads, progress))
-            throw Error(ErrorCode::Cancelled, "the render was cancelled");
-
-        if (r.irradiance) {
-            const int channels = r.irradiance->format == DLLS_PIXEL_RGBA_F32 ? 4 : 3;
-            writeView(*r.irradiance, [&](uint8_t *row, int i, int j) {
-                float px[4] = {0, 0, 0, 1};
-                std::memcpy(px, &irradiance[(size_t(j) * w + i) * 3], 12);
-                std::memcpy(row + i * channels * 4, px, size_t(channels) * 4);
-            });
+        Prepared p = prepare(sceneHandle, lightParams, gelHandle, request, stats, false);
+        const dlls_render_request &r = p.request;
+        RenderInputs &in = p.inputs;
+        PassReport report;
+        int samples = 0;
+        if (r.quality == DLLS_QUALITY_REFERENCE) {
+            samples = in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Reference, in.light.hasBlur());
+            const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples, in.seed);
+            const double share = r.composite ? 0.8 : 1.0;
+            auto progress = [&](double f) {
+                return r.progress && r.progress(r.progress_user, f * share) != 0;
+            };
+            if (!renderIrradiance(estimator, in.grid, in.window.x0, in.window.y0, in.window.x1,
+                                  in.window.y1, p.target, p.targetRowFloats, 3, in.threads,
+                                  progress))
+                throw Error(ErrorCode::Cancelled, "the render was cancelled");
+            p.work.shadowRays += in.occluders ? uint64_t(samples) * p.width * p.height : 0;
+            report.converged = true;
+        } else {
+            RenderState state;
+            const double share = r.composite ? 0.8 : 1.0;
+            p.inputs.progress = [&](double f) {
+                return r.progress && r.progress(r.progress_user, f * share) != 0;
+            };
+            report = state.renderLevel(p.inputs, Quality(r.quality), p.target, p.targetRowFloats, p.work);
+            samples = report.penumbraSamples;
+            report.converged = true;
         }
-        if (r.composite) {
-            CompositeOptions options;
-            options.ambient = light.params.ambient;
-            options.lightArt = r.composite_mode == DLLS_COMPOSITE_LIGHT_ART;
-            std::vector<float> rgba(size_t(w) * h * 4);
-            compositeWindow(scene, grid, x0, y0, x1, y1, irradiance.data(), estimator, options,
-                            rgba.data(), threads);
-            const bool srgb8 = r.composite->format == DLLS_PIXEL_RGBA8_SRGB;
-            writeView(*r.composite, [&](uint8_t *row, int i, int j) {
-                const float *px = &rgba[(size_t(j) * w + i) * 4];
-                if (srgb8) {
-                    uint8_t *dst = row + i * 4;
-                    for (int c = 0; c < 3; ++c) dst[c] = linearToSrgb8(px[c]);
-                    dst[3] = 255;
-                } else {
-                    std::memcpy(row + i * 16, px, 16);
-                }
-            });
-            if (r.progress) r.progress(r.progress_user, 1.0);
+        deliver(p, requireScene(sceneHandle), report, samples, stats);
+    });
+}
+
+dlls_accumulator_t &requireAccumulator(dlls_accumulator handle) {
+    dlls_accumulator_t *a = liveObject(handle, HandleKind::Accumulator);
+    if (!a)
+        throw Error(ErrorCode::InvalidArgument, handle ? "the accumulator handle is not valid (destroyed or foreign)"
+                                                       : "the accumulator handle is NULL");
+    return *a;
+}
+
+dlls_result DLLS_ABI accumulatorCreate(dlls_instance inst, dlls_accumulator *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(out, "out");
+        auto a = std::make_unique<dlls_accumulator_t>();
+        registerHandle(a.get(), HandleKind::Accumulator);
+        *out = a.release();
+    });
+}
+
+void DLLS_ABI accumulatorDestroy(dlls_accumulator handle) {
+    destroyHandle(handle, HandleKind::Accumulator);
+}
+
+dlls_result DLLS_ABI renderPass(dlls_instance inst, dlls_accumulator accumulator,
+                                dlls_scene sceneHandle, const dlls_light_params *lightParams,
+                                dlls_gel gelHandle, const dlls_render_request *request,
+                                dlls_render_stats *stats) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        dlls_accumulator_t &acc = requireAccumulator(accumulator);
+        Prepared p = prepare(sceneHandle, lightParams, gelHandle, request, stats, true);
+        const uint32_t q = p.request.quality;
+        if (q == DLLS_QUALITY_FINAL && p.inputs.sampleCap == 0)
+            p.inputs.sampleCap = defaultSamples(Quality::Final, p.inputs.light.hasBlur());
+        std::lock_guard lock(acc.mutex);
+        PassReport report;
+        if (q <= DLLS_QUALITY_PREVIEW) {
+            report = acc.state.renderLevel(p.inputs, Quality(q), p.target, p.targetRowFloats, p.work);
+            report.converged = true;
+        } else {
+            report = acc.state.advance(p.inputs, p.target, p.targetRowFloats, p.work);
         }
-        if (stats) {
-            dlls_render_stats s{};
-            s.struct_size = sizeof s;
-            s.samples = uint32_t(samples);
-            s.pixels = uint64_t(w) * h;
-            s.gel_height = light.gelHeight;
-            writeVersionedOutput(stats, s);
-        }
+        deliver(p, requireScene(sceneHandle), report, report.penumbraSamples, stats);
     });
 }
 
@@ -135,6 +273,11 @@ dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
 
 const dlls_render_v1 &renderInterfaceV1() {
     static const dlls_render_v1 table = {render};
+    return table;
+}
+
+const dlls_progressive_v1 &progressiveInterfaceV1() {
+    static const dlls_progressive_v1 table = {accumulatorCreate, accumulatorDestroy, renderPass};
     return table;
 }
 

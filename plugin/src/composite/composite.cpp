@@ -9,6 +9,45 @@
 #include "image/color.h"
 
 namespace dlls {
+
+ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
+                             int y1, const Rgb &background) {
+    ArtLayers layers;
+    layers.width = x1 - x0;
+    layers.height = y1 - y0;
+    const std::vector<float> flat = rasterizeLinearRgba(
+        layers.width, layers.height, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
+    layers.backdrop.resize(size_t(layers.width) * layers.height * 3);
+    for (size_t p = 0; p < size_t(layers.width) * layers.height; ++p)
+        for (int c = 0; c < 3; ++c)
+            layers.backdrop[p * 3 + c] = flat[p * 4 + c] + (1 - flat[p * 4 + 3]) * background[c];
+    layers.raised = rasterizeLinearRgba(layers.width, layers.height, [&](cairo_t *cr) {
+        for (size_t index = 0; index < scene.objects().size(); ++index)
+            scene.drawObject(index, cr, grid, x0, y0);
+    });
+    return layers;
+}
+
+void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
+                       double ambient, float *out, int threads) {
+    const int w = layers.width;
+    const float a = float(ambient), b = float(1 - ambient);
+    parallelTiles(
+        {0, 0, 1, layers.height}, 16, threads,
+        [&](const TileWindow &t) {
+            for (int j = t.y0; j < t.y1; ++j) {
+                const float *e = irradiance + int64_t(j) * rowFloats;
+                for (size_t i = 0, p = size_t(j) * w; i < size_t(w); ++i, ++p) {
+                    const float *r = &layers.raised[p * 4];
+                    for (int c = 0; c < 3; ++c)
+                        out[p * 4 + c] = r[c] + (1 - r[3]) * layers.backdrop[p * 3 + c] * (a + b * e[i * 3 + c]);
+                    out[p * 4 + 3] = 1;
+                }
+            }
+        },
+        nullptr);
+}
+
 void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
                      const float *irradiance, const IrradianceEstimator &estimator,
                      const CompositeOptions &options, float *out, int threads) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "render/irradiance.h"
 #include "scene/scene.h"
@@ -18,6 +19,21 @@ struct CompositeOptions {
     bool lightArt = false;
     Rgb background{1, 1, 1};  // linear
 };
+
+// The art of a window, rasterized once per scene and view and reused by every light: the
+// backdrop (flat art over the background, linear RGB) and all raised objects composited in
+// document order over transparent (linear premultiplied RGBA; "over" is associative).
+struct ArtLayers {
+    int width = 0, height = 0;
+    std::vector<float> backdrop, raised;
+};
+ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
+                             int y1, const Rgb &background);
+
+// out = raised + (1 - raised.alpha) backdrop (ambient + (1 - ambient) E), 4 floats per pixel;
+// irradiance rows are rowFloats apart.
+void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
+                       double ambient, float *out, int threads);
 
 // irradiance: the window's E (RGB, 3 floats per pixel, row-major). out: RGBA linear,
 // straight alpha = 1, 4 floats per pixel, row-major. estimator is used only with lightArt.

@@ -1,7 +1,6 @@
 #include "render/irradiance.h"
 
 #include "core/parallel.h"
-#include "render/sampler.h"
 
 namespace dlls {
 
@@ -14,31 +13,35 @@ IrradianceEstimator::IrradianceEstimator(const Light &light, const Gel *gel,
       seed_(seed),
       scale_(light.params.intensity * light.normalizationFactor) {}
 
+bool IrradianceEstimator::sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
+                                 int64_t j, int n, double receiverHeight, Rgb &fg, double &v) const {
+    const Point2 q = grid.canvasFromPixel(double(i) + sampler.get(n, 0), double(j) + sampler.get(n, 1));
+    const Vector2 kappa = light_.hasBlur()
+                              ? light_.kappaFromDisk(concentricDisk(sampler.get(n, 2), sampler.get(n, 3)))
+                              : Vector2{0, 0};
+    const Point2 u = light_.gelCoordAt(q, receiverHeight, kappa);
+    if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) return false;  // beside the gel
+    const Vector2 sigma = light_.slopeAt(q, receiverHeight, kappa);
+    const double weight = light_.geometryRatioAt(sigma, receiverHeight);
+    v = occluders_ ? occluders_->transmittance(q, sigma, receiverHeight) : 1.0;
+    if (gel_) {
+        fg = gel_->sample(u);
+        for (float &c : fg) c = float(c * weight);
+    } else {
+        fg = {float(weight), float(weight), float(weight)};
+    }
+    return true;
+}
+
 Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
                                double receiverHeight) const {
-    const bool blur = light_.hasBlur();
-    const PixelSampler sampler(i, j, seed_, blur ? 4 : 2);
+    const PixelSampler sampler = samplerFor(i, j);
     double sum[3] = {0, 0, 0};
+    Rgb fg;
+    double v;
     for (int n = 0; n < samples_; ++n) {
-        const Point2 q = grid.canvasFromPixel(double(i) + sampler.get(n, 0),
-                                              double(j) + sampler.get(n, 1));
-        const Vector2 kappa =
-            blur ? light_.kappaFromDisk(concentricDisk(sampler.get(n, 2), sampler.get(n, 3)))
-                 : Vector2{0, 0};
-        const Point2 u = light_.gelCoordAt(q, receiverHeight, kappa);
-        if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) continue;  // beside the gel
-        const Vector2 sigma = light_.slopeAt(q, receiverHeight, kappa);
-        double weight = light_.geometryRatioAt(sigma, receiverHeight);
-        if (occluders_) {
-            weight *= occluders_->transmittance(q, sigma, receiverHeight);
-            if (weight == 0) continue;
-        }
-        if (gel_) {
-            const Rgb f = gel_->sample(u);
-            for (int c = 0; c < 3; ++c) sum[c] += f[c] * weight;
-        } else {
-            for (double &s : sum) s += weight;
-        }
+        if (!sample(grid, sampler, i, j, n, receiverHeight, fg, v) || v == 0) continue;
+        for (int c = 0; c < 3; ++c) sum[c] += double(fg[c]) * v;
     }
     const double k = scale_ / samples_;
     return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};

@@ -13,6 +13,7 @@
 
 #include "image/gel.h"
 #include "light/light.h"
+#include "render/sampler.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 
@@ -26,6 +27,16 @@ public:
 
     // Irradiance of pixel (i, j) of `grid` for a receiver at height `receiverHeight`.
     Rgb pixel(const PixelGrid &grid, int64_t i, int64_t j, double receiverHeight = 0) const;
+
+    // Sample n of pixel (i, j) (receiver on the canvas): the gel transmission times the
+    // geometry ratio in fg and the ray's visibility in v. False when the ray misses the gel.
+    // The per-pixel sequence is the one pixel() uses, so sums over n agree with it.
+    bool sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n,
+                double receiverHeight, Rgb &fg, double &v) const;
+    PixelSampler samplerFor(int64_t i, int64_t j) const {
+        return PixelSampler(i, j, seed_, light_.hasBlur() ? 4 : 2);
+    }
+    double scale() const { return scale_; }
 
     int samples() const { return samples_; }
 

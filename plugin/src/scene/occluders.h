@@ -27,6 +27,8 @@ public:
     bool inside(Point2 p) const;
 
     const Rect &bounds() const { return bounds_; }
+    double scale() const { return scale_; }  // mask cells per canvas unit
+    bool cellAt(int i, int j) const { return cell(i, j); }
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -17,8 +17,13 @@ DLLS_EXTERN_C_BEGIN
 #define DLLS_RENDER_ID "dlls.render/1"
 #define DLLS_IMAGE_IO_ID "dlls.image-io/1"
 
-/* Quality levels: samples per pixel by default (area emitter / point emitter):
- * draft 4/1, preview 16/4, final 64/16, reference 256/64. */
+/* Quality levels (README "Quality levels" has the algorithms, costs and measured errors):
+ *   draft      analytic unshadowed light x 1 hard-shadow pass
+ *   preview    analytic unshadowed light x the mean of 8 hard-shadow passes (4 without blur)
+ *   final      as preview with 16 passes, plus per-pixel samples (64 / 16 without blur) of the
+ *              exact shadow ratio wherever the passes disagree (penumbrae, edges)
+ *   reference  the per-pixel Monte Carlo estimator everywhere, 256 / 64 samples per pixel
+ * `samples` overrides the per-pixel count of final (penumbra) and reference (every pixel). */
 enum {
     DLLS_QUALITY_DRAFT = 0,
     DLLS_QUALITY_PREVIEW = 1,
@@ -55,11 +60,32 @@ typedef struct dlls_render_request {
     const dlls_image_view *composite;
 } dlls_render_request;
 
+/* What a call did, counted (since 1.1). Tiles are 32 x 32 output pixels. */
+typedef struct dlls_work_counters {
+    uint64_t tiles_shaded;     /* tiles inside the light's footprint */
+    uint64_t tiles_skipped;    /* tiles outside it: written as zero light, no work */
+    uint64_t shadow_tiles;     /* tiles inside some object's shadow sweep (cumulative) */
+    uint64_t hard_passes;      /* hard-shadow passes added */
+    uint64_t shadow_sweeps;    /* per-object sheared sweep tables built */
+    uint64_t shadow_rays;      /* exact shadow-ray queries */
+    uint64_t penumbra_pixels;  /* pixels that received per-pixel penumbra samples */
+    uint64_t penumbra_samples; /* those samples */
+    uint64_t rasterizations;   /* SVG rasterizations (occluder masks, art layers) */
+    uint64_t gel_filterings;   /* gel resampled and convolved with the blur ellipse */
+} dlls_work_counters;
+
 typedef struct dlls_render_stats {
     uint32_t struct_size; /* sizeof(dlls_render_stats) */
-    uint32_t samples;     /* samples per pixel used */
+    uint32_t samples;     /* reference: samples per pixel; final: per penumbra pixel */
     uint64_t pixels;      /* pixels rendered */
     double gel_height;    /* z_g used */
+    /* since 1.1 */
+    uint32_t pass;             /* progressive: passes since the accumulator last reset */
+    uint32_t hard_passes;      /* hard-shadow passes in the estimate */
+    uint32_t penumbra_samples; /* most per-pixel penumbra samples in the estimate */
+    dlls_bool converged;       /* progressive: further passes would change nothing */
+    double estimated_error;    /* largest per-tile RMS error estimate in penumbrae (E units) */
+    dlls_work_counters work;
 } dlls_render_stats;
 
 typedef struct dlls_render_v1 {
@@ -71,6 +97,37 @@ typedef struct dlls_render_v1 {
                                   const dlls_light_params *light, dlls_gel gel,
                                   const dlls_render_request *request, dlls_render_stats *stats);
 } dlls_render_v1;
+
+/* "dlls.progressive/1" (since 1.1): refinement into an accumulation state the host owns.
+ *
+ * An accumulator caches what a light gesture does not change (the filtered gel, hard-shadow
+ * passes, penumbra samples, per scene, light, gel and view) and accumulates passes. Each
+ * render_pass call adds one bounded pass and writes the current estimate into the request's
+ * buffers, so a host can show every pass and stop at any time. When the scene, light, gel or
+ * view differ from the previous call, only what they invalidate is dropped: a shadow-handle
+ * drag keeps the filtered gel and the occluder masks; a rect drag under a distant emitter
+ * keeps the hard-shadow passes.
+ *
+ * request->quality is the ceiling: DRAFT and PREVIEW converge after one pass; FINAL refines
+ * penumbrae to 64 samples per pixel (16 without blur); REFERENCE until every penumbra tile's
+ * error estimate is below 1/4 of an 8-bit level, or request->samples (default 1024 / 256). */
+#define DLLS_PROGRESSIVE_ID "dlls.progressive/1"
+
+typedef struct dlls_accumulator_t *dlls_accumulator;
+
+typedef struct dlls_progressive_v1 {
+    /* [any-thread] *out is [transfer: release with accumulator_destroy]. */
+    dlls_result(DLLS_ABI *accumulator_create)(dlls_instance inst, dlls_accumulator *out);
+    /* [any-thread] NULL and already-destroyed handles are ignored. */
+    void(DLLS_ABI *accumulator_destroy)(dlls_accumulator accumulator);
+    /* [reentrant across accumulators; calls on one accumulator are serialized] One pass, as
+     * render() otherwise (same buffers, same errors). stats->pass, converged and
+     * estimated_error describe the refinement. */
+    dlls_result(DLLS_ABI *render_pass)(dlls_instance inst, dlls_accumulator accumulator,
+                                       dlls_scene scene, const dlls_light_params *light,
+                                       dlls_gel gel, const dlls_render_request *request,
+                                       dlls_render_stats *stats);
+} dlls_progressive_v1;
 
 typedef struct dlls_image_io_v1 {
     /* [any-thread] Writes pixels to path: ".png" (8-bit sRGB; float input is encoded) or

@@ -12,6 +12,9 @@
  * History:
  *   1.0.0  dlls.core/1, dlls.light/1 (gestures -> derived light, slope-form helpers),
  *          dlls.scene/1, dlls.gel/1, dlls.render/1, dlls.image-io/1.
+ *   1.1.0  dlls.progressive/1 (accumulators); dlls_render_stats gains pass, hard_passes,
+ *          penumbra_samples, converged, estimated_error and work counters (trailing fields);
+ *          draft, preview and final become the analytic/hard-shadow split paths.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -19,7 +22,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 0u
+#define DLLS_ABI_VERSION_MINOR 1u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

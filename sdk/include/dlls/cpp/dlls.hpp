@@ -167,4 +167,32 @@ private:
     const dlls_image_io_v1 &io_;
 };
 
+// "dlls.progressive/1": an owned accumulator and its passes.
+class Accumulator {
+public:
+    explicit Accumulator(const Instance &instance)
+        : instance_(instance),
+          table_(instance.plugin().require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID)) {
+        instance_.check(table_.accumulator_create(instance_.get(), &handle_));
+    }
+    ~Accumulator() { table_.accumulator_destroy(handle_); }
+    Accumulator(const Accumulator &) = delete;
+    Accumulator &operator=(const Accumulator &) = delete;
+
+    dlls_render_stats renderPass(const Scene &scene, const dlls_light_params &light,
+                                 const Gel *gel, const dlls_render_request &request) const {
+        dlls_render_stats stats{};
+        stats.struct_size = sizeof stats;
+        instance_.check(table_.render_pass(instance_.get(), handle_, scene.get(), &light,
+                                           gel ? gel->get() : nullptr, &request, &stats));
+        return stats;
+    }
+    dlls_accumulator get() const { return handle_; }
+
+private:
+    const Instance &instance_;
+    const dlls_progressive_v1 &table_;
+    dlls_accumulator handle_ = nullptr;
+};
+
 }  // namespace dlls

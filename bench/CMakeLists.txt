@@ -1,0 +1,8 @@
+# dlls-bench: the speed-for-accuracy measurements (README "Performance"). A host like any
+# other: it loads libdlls through the public ABI only.
+add_executable(dlls-bench main.cpp bench_scene.cpp metrics.cpp peers.cpp plot.cpp)
+target_link_libraries(dlls-bench PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11
+    PkgConfig::CAIRO PkgConfig::RSVG)
+target_compile_definitions(dlls-bench PRIVATE DLLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(dlls-bench PRIVATE ${DLLS_WARNINGS})
+add_dependencies(dlls-bench dlls)

@@ -1,0 +1,66 @@
+#include "bench_scene.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include "light_options.h"
+
+namespace bench {
+namespace {
+
+std::vector<char> readFile(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+BenchScene loadBenchScene(const std::string &samplesDir, const std::string &name,
+                          const dlls::LightApi &light, const dlls::RenderApi &api) {
+    BenchScene s;
+    s.name = name;
+    s.dir = samplesDir + "/" + name;
+    s.svg = readFile(s.dir + "/scene.svg");
+    const dlls::Scene scene = api.loadScene(s.svg.data(), s.svg.size(), s.dir.c_str());
+    const dlls_scene_info info = api.info(scene);
+    s.canvasX = info.canvas.x;
+    s.canvasY = info.canvas.y;
+    s.canvasWidth = info.canvas.width;
+    s.canvasHeight = info.canvas.height;
+
+    // light.args holds dlls-demo light options; parse them with the demo's own parser.
+    std::vector<std::string> args;
+    {
+        const std::vector<char> text = readFile(s.dir + "/light.args");
+        std::istringstream in(std::string(text.begin(), text.end()));
+        for (std::string w; in >> w;) args.push_back(w);
+    }
+    CLI::App app;
+    demo::LightOptions options;
+    options.addTo(app);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
+    s.light = light.defaults();
+    s.light.texture_rect = {info.canvas.x, info.canvas.y, info.canvas.width, info.canvas.height};
+    options.apply(s.light);
+    if (!options.gel.empty()) s.gelPath = s.dir + "/" + options.gel;
+    return s;
+}
+
+View fillView(const BenchScene &scene, int width, int height) {
+    View v;
+    v.scale = std::max(width / scene.canvasWidth, height / scene.canvasHeight);
+    v.width = width;
+    v.height = height;
+    v.origin[0] = scene.canvasX + 0.5 * (scene.canvasWidth - width / v.scale);
+    v.origin[1] = scene.canvasY + 0.5 * (scene.canvasHeight - height / v.scale);
+    return v;
+}
+
+}  // namespace bench

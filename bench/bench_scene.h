@@ -1,0 +1,32 @@
+// bench_scene.h: a sample scene as the benchmark renders it (SVG, gel, light, view).
+#pragma once
+
+#include <dlls/cpp/dlls.hpp>
+
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct BenchScene {
+    std::string name, dir;
+    std::vector<char> svg;
+    std::string gelPath;  // empty: white
+    dlls_light_params light{};
+    double canvasX = 0, canvasY = 0, canvasWidth = 0, canvasHeight = 0;
+};
+
+// Loads samples/<name>/scene.svg and the light of samples/<name>/light.args (dlls-demo
+// light options). Throws std::runtime_error.
+BenchScene loadBenchScene(const std::string &samplesDir, const std::string &name,
+                          const dlls::LightApi &light, const dlls::RenderApi &api);
+
+// A width x height view that covers the canvas (scale to fill, centred crop).
+struct View {
+    double origin[2] = {0, 0};
+    double scale = 1;
+    int width = 0, height = 0;
+};
+View fillView(const BenchScene &scene, int width, int height);
+
+}  // namespace bench

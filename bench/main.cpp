@@ -1,0 +1,301 @@
+// dlls-bench: time and error of every quality level, the progressive curve and two SVG peers,
+// on the sample scenes, against a converged reference computed in the same run.
+//
+//   dlls-bench [--scenes a,b] [--size 1920x1080] [--runs 7] [--ref-samples 512]
+//              [--csv docs/bench.csv] [--plot docs/bench.png] [--quick]
+//
+// Writes CSV rows scene,method,quality,samples,width,height,ms_median,rel_rmse,p99_err (and
+// per-region errors to the --regions CSV) and a log-log plot of error against time.
+#include <CLI/CLI.hpp>
+#include <dlls/cpp/dlls.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "bench_scene.h"
+#include "metrics.h"
+#include "peers.h"
+#include "plot.h"
+#include "plugin_path.h"
+#include "timing.h"
+
+namespace {
+
+using bench::BenchScene;
+using bench::View;
+
+struct Row {
+    std::string scene, method, quality;
+    uint32_t samples = 0;
+    int width = 0, height = 0;
+    double ms = 0;
+    bool hasError = false;
+    bench::ErrorStats error;
+    double maxPassMs = 0;
+};
+
+struct Options {
+    std::string plugin, samplesDir = DLLS_SOURCE_DIR "/samples";
+    std::vector<std::string> scenes{"still-life", "poster", "low-sun", "overhead-spot"};
+    std::string size = "1920x1080";
+    int runs = 7;
+    uint32_t refSamples = 512;
+    std::string csv = DLLS_SOURCE_DIR "/docs/bench.csv";
+    std::string regionsCsv = DLLS_SOURCE_DIR "/docs/bench-regions.csv";
+    std::string plot = DLLS_SOURCE_DIR "/docs/bench.png";
+    uint32_t threads = 0;
+    bool quick = false;
+};
+
+class SceneBench {
+public:
+    SceneBench(const dlls::Instance &instance, const BenchScene &s, const View &v, const Options &o)
+        : instance_(instance), api_(instance), s_(s), view_(v), options_(o),
+          scene_(api_.loadScene(s.svg.data(), s.svg.size(), s.dir.c_str())) {
+        if (!s.gelPath.empty()) gel_ = api_.loadGel(s.gelPath);
+    }
+
+    dlls_render_request request(uint32_t quality, uint32_t samples, std::vector<float> &out,
+                                dlls_image_view &view) const {
+        out.assign(size_t(view_.width) * view_.height * 3, 0.0f);
+        view = {out.data(), int64_t(view_.width) * 12, view_.width, view_.height, DLLS_PIXEL_RGB_F32, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.quality = quality;
+        r.origin[0] = view_.origin[0];
+        r.origin[1] = view_.origin[1];
+        r.scale = view_.scale;
+        r.window = {0, 0, view_.width, view_.height};
+        r.samples = samples;
+        r.threads = options_.threads;
+        r.seed = 7;
+        r.irradiance = &view;
+        return r;
+    }
+
+    const dlls::Gel *gel() const { return gel_.get() ? &gel_ : nullptr; }
+
+    dlls_render_stats render(const dlls::Scene &scene, const dlls_light_params &light, uint32_t quality,
+                             uint32_t samples, std::vector<float> &out) const {
+        dlls_image_view view;
+        const dlls_render_request r = request(quality, samples, out, view);
+        return api_.render(scene, light, gel(), r);
+    }
+
+    void run(std::vector<Row> &rows, bench::Panel &panel) {
+        const int w = view_.width, h = view_.height;
+        std::fprintf(stderr, "%s: reference (%u spp) ...\n", s_.name.c_str(), options_.refSamples);
+        std::vector<float> reference, unshadowed, image;
+        const dlls_render_stats refStats = render(scene_, s_.light, DLLS_QUALITY_REFERENCE, options_.refSamples, reference);
+        // The same scene with every object flat, same samples: E/U is the sampled visibility.
+        dlls_light_params flatLight = s_.light;
+        flatLight.gel_height = refStats.gel_height;
+        const dlls::Scene flat = flatScene();
+        render(flat, flatLight, DLLS_QUALITY_REFERENCE, options_.refSamples, unshadowed);
+        regions_ = bench::classifyRegions(reference, unshadowed);
+
+        auto add = [&](const std::string &method, const std::string &quality, uint32_t samples,
+                       double ms, const std::vector<float> *img, double maxPass = 0) {
+            Row row{s_.name, method, quality, samples, w, h, ms, img != nullptr, {}, maxPass};
+            if (img) row.error = bench::compare(*img, reference, regions_);
+            rows.push_back(row);
+            std::fprintf(stderr, "  %-20s %-10s %6u spp %10.2f ms  rel %.5f  p99 %.5f\n", method.c_str(),
+                         quality.c_str(), samples, ms, row.error.relRmse, row.error.p99);
+            return row;
+        };
+        const char *names[] = {"draft", "preview", "final", "reference"};
+        bench::Curve levels{"dlls-levels", {}}, finalSpp{"dlls-final-spp", {}},
+            referenceSpp{"dlls-reference-spp", {}}, progressive{"dlls-progressive", {}};
+
+        // The levels as a host calls them: one stateless render call each.
+        for (uint32_t q = DLLS_QUALITY_DRAFT; q <= DLLS_QUALITY_FINAL; ++q) {
+            dlls_render_stats st{};
+            const double ms = bench::medianMilliseconds(options_.runs, [&] { st = render(scene_, s_.light, q, 0, image); });
+            const Row r = add("dlls", names[q], st.samples, ms, &image);
+            levels.points.push_back({ms, r.error.relRmse});
+        }
+        // Interactive: a shadow-handle drag (the direction alternates every frame) into one
+        // accumulator at preview quality; the gel filter and masks stay cached.
+        {
+            dlls::Accumulator acc(instance_);
+            dlls_light_params a = s_.light, b = s_.light;
+            const double turn = 2 * M_PI / 180;
+            b.shadow_dir[0] = std::cos(turn) * a.shadow_dir[0] - std::sin(turn) * a.shadow_dir[1];
+            b.shadow_dir[1] = std::sin(turn) * a.shadow_dir[0] + std::cos(turn) * a.shadow_dir[1];
+            dlls_image_view view;
+            dlls_render_request r = request(DLLS_QUALITY_PREVIEW, 0, image, view);
+            acc.renderPass(scene_, b, gel(), r);
+            int frame = 0;
+            const double ms = bench::medianMilliseconds(std::max(9, options_.runs * 2), [&] {
+                acc.renderPass(scene_, frame++ % 2 ? b : a, gel(), r);
+            });
+            acc.renderPass(scene_, a, gel(), r);
+            add("dlls-drag", "preview", 0, ms, &image);
+        }
+        // Final with more or fewer penumbra samples.
+        for (uint32_t spp : {16u, 32u, 128u, 256u}) {
+            if (options_.quick && spp > 32) break;
+            const double ms = bench::medianMilliseconds(std::max(1, options_.runs / 2),
+                                                        [&] { render(scene_, s_.light, DLLS_QUALITY_FINAL, spp, image); });
+            const Row r = add("dlls-final-spp", "final", spp, ms, &image);
+            finalSpp.points.push_back({ms, r.error.relRmse});
+        }
+        std::sort(finalSpp.points.begin(), finalSpp.points.end());
+        // The reference estimator everywhere (the Monte Carlo baseline).
+        for (uint32_t spp : {4u, 16u, 64u, 256u}) {
+            if (options_.quick && spp > 16) break;
+            const int runs = spp >= 64 ? 1 : std::max(1, options_.runs / 3);
+            const double ms = bench::medianMilliseconds(runs, [&] { render(scene_, s_.light, DLLS_QUALITY_REFERENCE, spp, image); });
+            const Row r = add("dlls-reference-spp", spp == 256 ? "reference" : "reference", spp, ms, &image);
+            referenceSpp.points.push_back({ms, r.error.relRmse});
+        }
+        runProgressive(rows, progressive, reference, add);
+
+        const double art = bench::timeLibrsvgArt(s_, view_, options_.runs);
+        add("librsvg-art", "-", 0, art, nullptr);
+        const double spot = bench::timeLibrsvgSpotLight(s_, view_, std::max(1, options_.runs / 2));
+        add("librsvg-fespotlight", "-", 0, spot, nullptr);
+
+        panel.title = s_.name + " (" + std::to_string(w) + "x" + std::to_string(h) + ")";
+        panel.curves = {levels, progressive, finalSpp, referenceSpp};
+        panel.markers = {{"librsvg-art", art}, {"librsvg-fespotlight", spot}};
+    }
+
+private:
+    dlls::Scene flatScene() const {
+        const auto &table = instance_.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID);
+        const dlls_scene_info info = api_.info(scene_);
+        std::vector<std::string> ids;
+        for (uint32_t i = 0; i < info.object_count; ++i) {
+            dlls_object_info o{};
+            o.struct_size = sizeof o;
+            instance_.check(table.get_object(instance_.get(), scene_.get(), i, &o));
+            ids.emplace_back(o.id);
+        }
+        std::vector<dlls_height_override> overrides;
+        for (const std::string &id : ids) overrides.push_back({id.c_str(), 0, 0});
+        return api_.loadScene(s_.svg.data(), s_.svg.size(), s_.dir.c_str(), overrides.data(),
+                              uint32_t(overrides.size()));
+    }
+
+    template <class Add>
+    void runProgressive(std::vector<Row> &, bench::Curve &curve, const std::vector<float> &,
+                        Add &&add) {
+        // Pass after pass into one accumulator, up to convergence (REFERENCE ceiling). Pass
+        // times are medians over repeated runs of the whole sequence.
+        const int repeats = options_.quick ? 1 : 3, maxPasses = options_.quick ? 6 : 48;
+        std::vector<std::vector<double>> passMs;
+        std::vector<std::vector<float>> images;
+        std::vector<uint32_t> samples;
+        for (int rep = 0; rep < repeats; ++rep) {
+            dlls::Accumulator acc(instance_);
+            std::vector<float> image;
+            dlls_image_view view;
+            const dlls_render_request r = request(DLLS_QUALITY_REFERENCE, 0, image, view);
+            for (int pass = 0; pass < maxPasses; ++pass) {
+                dlls_render_stats st{};
+                const double ms = bench::medianMilliseconds(1, [&] { st = acc.renderPass(scene_, s_.light, gel(), r); });
+                if (int(passMs.size()) <= pass) passMs.emplace_back();
+                passMs[size_t(pass)].push_back(ms);
+                if (rep == 0) {
+                    images.push_back(image);
+                    samples.push_back(st.penumbra_samples);
+                }
+                if (st.converged) break;
+            }
+        }
+        double total = 0, maxPass = 0;
+        for (size_t p = 0; p < images.size(); ++p) {
+            std::vector<double> &v = passMs[p];
+            std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+            const double ms = v[v.size() / 2];
+            total += ms;
+            maxPass = std::max(maxPass, ms);
+            const auto row = add("dlls-progressive", "pass-" + std::to_string(p + 1), samples[p], total,
+                                 &images[p], ms);
+            curve.points.push_back({total, row.error.relRmse});
+        }
+    }
+
+    const dlls::Instance &instance_;
+    dlls::RenderApi api_;
+    const BenchScene &s_;
+    View view_;
+    const Options &options_;
+    dlls::Scene scene_;
+    dlls::Gel gel_;
+    std::vector<bench::Region> regions_;
+};
+
+std::string number(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    Options o;
+    CLI::App app("dlls-bench: time and error of the DLLS quality levels and SVG peers");
+    app.add_option("--plugin", o.plugin, "path to libdlls.so (default: next to this program)");
+    app.add_option("--samples", o.samplesDir, "the samples directory");
+    app.add_option("--scenes", o.scenes, "scenes to run")->delimiter(',');
+    app.add_option("--size", o.size, "view WxH (default 1920x1080)");
+    app.add_option("--runs", o.runs, "repeated runs per median (default 7)");
+    app.add_option("--ref-samples", o.refSamples, "samples per pixel of the converged reference (512)");
+    app.add_option("--threads", o.threads, "render threads (0 = one per core)");
+    app.add_option("--csv", o.csv, "CSV output");
+    app.add_option("--regions-csv", o.regionsCsv, "per-region error CSV output");
+    app.add_option("--plot", o.plot, "PNG plot output");
+    app.add_flag("--quick", o.quick, "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
+    CLI11_PARSE(app, argc, argv);
+    if (o.quick) {
+        if (app.count("--size") == 0) o.size = "320x200";
+        if (app.count("--runs") == 0) o.runs = 2;
+        if (app.count("--ref-samples") == 0) o.refSamples = 64;
+    }
+    int width = 0, height = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
+        std::fprintf(stderr, "dlls-bench: error: --size must be WxH, got '%s'\n", o.size.c_str());
+        return 2;
+    }
+    try {
+        const dlls::Plugin plugin(demo::findPlugin(o.plugin));
+        const dlls::Instance instance(plugin);
+        const dlls::LightApi light(instance);
+        const dlls::RenderApi api(instance);
+        std::vector<Row> rows;
+        std::vector<bench::Panel> panels;
+        for (const std::string &name : o.scenes) {
+            const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, light, api);
+            const View view = bench::fillView(scene, width, height);
+            SceneBench b(instance, scene, view, o);
+            panels.emplace_back();
+            b.run(rows, panels.back());
+        }
+        std::ofstream csv(o.csv), regions(o.regionsCsv);
+        if (!csv || !regions) throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);
+        csv << "scene,method,quality,samples,width,height,ms_median,rel_rmse,p99_err\n";
+        regions << "scene,method,quality,samples,max_err_lit,max_err_umbra,penumbra_rel_rmse,pass_ms\n";
+        for (const Row &r : rows) {
+            csv << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ',' << r.width
+                << ',' << r.height << ',' << number(r.ms) << ',' << (r.hasError ? number(r.error.relRmse) : "")
+                << ',' << (r.hasError ? number(r.error.p99) : "") << '\n';
+            if (r.hasError)
+                regions << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ','
+                        << number(r.error.maxLit) << ',' << number(r.error.maxUmbra) << ','
+                        << number(r.error.penumbraRelRmse) << ',' << number(r.maxPassMs) << '\n';
+        }
+        bench::writeErrorTimePlot(panels, o.plot);
+        std::fprintf(stderr, "wrote %s, %s, %s\n", o.csv.c_str(), o.regionsCsv.c_str(), o.plot.c_str());
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "dlls-bench: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,36 @@
+// scene_caches.cpp: what a scene handle keeps between renders (occluder masks, art layers).
+#include "abi/objects.h"
+
+std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScale,
+                                                                 dlls::WorkCounters &work) const {
+    std::lock_guard lock(mutex_);
+    auto &slot = occluders_[maskScale];
+    if (!slot) {
+        slot = std::make_shared<dlls::OccluderSet>(*scene, maskScale);
+        work.rasterizations += scene->objects().size();
+    }
+    return slot;
+}
+
+std::shared_ptr<const dlls::ArtLayers> dlls_scene_t::artLayers(const dlls::PixelGrid &grid, int x0,
+                                                               int y0, int x1, int y1,
+                                                               dlls::WorkCounters &work) const {
+    constexpr size_t kViews = 2;  // an editor's view and one export, say
+    const ArtKey key{grid.origin.x, grid.origin.y, grid.scale, x0, y0, x1, y1};
+    {
+        std::lock_guard lock(mutex_);
+        for (auto it = art_.begin(); it != art_.end(); ++it)
+            if (it->first == key) {
+                art_.splice(art_.begin(), art_, it);
+                return art_.front().second;
+            }
+    }
+    // Rasterized outside the lock (the Scene serializes librsvg itself).
+    auto layers = std::make_shared<const dlls::ArtLayers>(
+        dlls::rasterizeArtLayers(*scene, grid, x0, y0, x1, y1, {1, 1, 1}));
+    work.rasterizations += 2;
+    std::lock_guard lock(mutex_);
+    art_.emplace_front(key, layers);
+    if (art_.size() > kViews) art_.pop_back();
+    return layers;
+}

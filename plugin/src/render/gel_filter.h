@@ -1,0 +1,62 @@
+// gel_filter.h: the gel term of the unshadowed irradiance, on a window of a pixel grid.
+//
+//   F0(p) = (box_pixel * gel_on_rect * K)(p),  K = the uniform blur ellipse, normalized
+//
+// The gel is averaged over each pixel (supersampled when its texels are smaller than pixels;
+// the rectangle's edge by exact coverage), then convolved with K by row spans: per kernel row
+// one run of full-weight taps from a row prefix sum plus a few fractional taps at its ends, so
+// the ellipse is exact and anti-aliased (not a Gaussian) at O(kernel height) per pixel.
+// F0 depends on the gel, the texture rectangle and the blur only: shadow-handle, alpha_e and
+// gel-height gestures never re-filter it.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/parallel.h"
+#include "image/gel.h"
+#include "light/light.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+// The blur ellipse in pixel offsets: per row, a run of full taps and fractional end taps.
+struct EllipseKernel {
+    struct Tap {
+        int dx;
+        float weight;
+    };
+    struct Row {
+        int dy;
+        int fullLo = 0, fullHi = -1;  // taps dx in [fullLo, fullHi] have weight 1
+        std::vector<Tap> partial;
+    };
+    std::vector<Row> rows;
+    int radiusX = 0, radiusY = 0;
+    double totalWeight = 1;
+
+    // Semi-axes a, b in pixels along angle degrees; axes thinner than kMinAxis pixels are
+    // widened to it (below the pixel's own box filter).
+    static EllipseKernel build(double a, double b, double degrees);
+    static constexpr double kMinAxis = 0.25;
+};
+
+class FilteredGel {
+public:
+    // Filters over `window` (usually the footprint's pixels). gel may be null (white).
+    FilteredGel(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
+                int threads);
+
+    const TileWindow &window() const { return window_; }
+    // Planar channel c of row j (absolute pixel row), indexed by absolute column i.
+    const float &value(int c, int i, int j) const {
+        return planes_[size_t((j - window_.y0) * 3 + c) * width_ + (i - window_.x0)];
+    }
+
+private:
+    TileWindow window_;
+    int width_ = 0;
+    std::vector<float> planes_;  // rows x 3 planes x width
+};
+
+}  // namespace dlls

@@ -1,0 +1,208 @@
+#include "render/hard_shadows.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+
+#include "render/footprint.h"
+#include "render/sampler.h"
+#include "render/shadow_sweep.h"
+
+namespace dlls {
+
+HardShadows::HardShadows(const TileWindow &region, int tileSize) : tileSize_(tileSize) {
+    reset(region);
+}
+
+void HardShadows::reset(const TileWindow &region) {
+    region_ = region;
+    touched_ = {region.x0, region.y0, region.x0, region.y0};
+    passes_ = 0;
+    const size_t n = size_t(std::max(0, region.x1 - region.x0)) * std::max(0, region.y1 - region.y0);
+    occlusion_.assign(n, 0.0f);
+    low_.assign(n, 255);
+    high_.assign(n, 0);
+    shadowed_.assign(n, 0);
+    shadowTiles_.clear();
+}
+
+void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk) {
+    // R_d (Roberts) from the centre: pass 0 is the pixel centre and the emitter centre.
+    static constexpr double g4 = 1.16730397826141868425, g2 = 1.32471795724474602596;
+    auto frac = [](double v) { return v - std::floor(v); };
+    if (light.hasBlur()) {
+        ox = frac(0.5 + n / g4);
+        oy = frac(0.5 + n / (g4 * g4));
+        disk = concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)));
+    } else {
+        ox = frac(0.5 + n / g2);
+        oy = frac(0.5 + n / (g2 * g2));
+        disk = {0, 0};
+    }
+}
+
+double HardShadows::penumbraWidthPixels(const Light &light, const OccluderSet &occluders,
+                                        double scale) {
+    if (!light.hasBlur()) return 0;
+    double top = 0;
+    for (const Occluder &o : occluders.occluders()) top = std::max(top, o.top);
+    const double k = std::max(light.params.blurA, light.params.blurB);
+    return 2 * k * light.oneMinusAlphaE * top / light.gelHeight * scale;
+}
+
+namespace {
+
+struct PassObject {
+    const Occluder *occluder;
+    TileWindow pixels;  // the object's shadow box for this pass
+    std::unique_ptr<ShadowSweep> sweep;  // parallel rays only
+};
+
+struct Pass {
+    double ox = 0.5, oy = 0.5;
+    Vector2 kappa;
+    std::vector<PassObject> objects;
+};
+
+// The receiver points whose ray (slope w - a p) meets the box `b` at a height in [z0, z1]:
+// p = (q - z w) / (1 - z a), extreme at the box corners and at z0, z1.
+Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (double z : {z0, z1})
+        for (double qx : {b.x, b.x + b.width})
+            for (double qy : {b.y, b.y + b.height}) {
+                const double d = 1 - z * a;
+                const double px = (qx - z * w.x) / d, py = (qy - z * w.y) / d;
+                x0 = std::min(x0, px);
+                y0 = std::min(y0, py);
+                x1 = std::max(x1, px);
+                y1 = std::max(y1, py);
+            }
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+}  // namespace
+
+bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
+                            const PixelGrid &grid, int count, int threads, WorkCounters &work,
+                            const std::function<bool(double)> &progress) {
+    count = std::min(count, kMaxPasses - passes_);
+    if (count <= 0 || emptyWindow(region_)) return true;
+    const bool parallelRays = light.alphaE == 0;
+    const double a = light.alphaE / light.gelHeight;
+    const int first = passes_;
+    std::vector<Pass> passes(count);
+    TileWindow span{region_.x1, region_.y1, region_.x0, region_.y0};
+    const int tilesX = (region_.x1 - region_.x0 + tileSize_ - 1) / tileSize_;
+    const int tilesY = (region_.y1 - region_.y0 + tileSize_ - 1) / tileSize_;
+    shadowTiles_.resize(size_t(tilesX) * tilesY, 0);
+    struct Build {
+        PassObject *object;
+        Vector2 slope;
+    };
+    std::vector<Build> builds;
+    for (int k = 0; k < count; ++k) {
+        Pass &pass = passes[k];
+        Vector2 disk;
+        passPoint(light, first + k, pass.ox, pass.oy, disk);
+        pass.kappa = light.kappaFromDisk(disk);
+        // slope(p) = w - a p
+        const Vector2 w = light.centerSlope +
+                          ((light.textureCenter - Point2{0, 0}) * light.alphaE +
+                           pass.kappa * light.oneMinusAlphaE) / light.gelHeight;
+        pass.objects.reserve(occluders.occluders().size());
+        for (const Occluder &o : occluders.occluders()) {
+            const TileWindow box = pixelsCovering(
+                shadowBox(o.mask->bounds(), w, a, o.bottom, o.top), grid, region_);
+            if (emptyWindow(box)) continue;
+            pass.objects.push_back({&o, box, nullptr});
+            span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0),
+                    std::max(span.x1, box.x1), std::max(span.y1, box.y1)};
+            for (int ty = (box.y0 - region_.y0) / tileSize_; ty <= (box.y1 - 1 - region_.y0) / tileSize_; ++ty)
+                for (int tx = (box.x0 - region_.x0) / tileSize_; tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
+                    shadowTiles_[size_t(ty) * tilesX + tx] = 1;
+        }
+        if (parallelRays)
+            for (PassObject &po : pass.objects) builds.push_back({&po, w});
+    }
+    passes_ += count;
+    work.hardPasses += uint64_t(count);
+    if (span.x0 >= span.x1) return true;  // no pass casts anything here
+    touched_ = emptyWindow(touched_) ? span
+                                     : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
+                                                  std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    parallelTiles(
+        {0, 0, 1, int(builds.size())}, 1, threads,
+        [&](const TileWindow &t) {
+            for (int b = t.y0; b < t.y1; ++b)
+                builds[b].object->sweep =
+                    std::make_unique<ShadowSweep>(*builds[b].object->occluder->mask, builds[b].slope);
+        },
+        nullptr);
+    work.shadowSweeps += builds.size();
+
+
+    std::atomic<uint64_t> rays{0};
+    const int spanWidth = span.x1 - span.x0;
+    const bool finished = parallelTiles(
+        {0, span.y0, 1, span.y1}, 4, threads,
+        [&](const TileWindow &t) {
+            std::vector<float> v(static_cast<size_t>(spanWidth));
+            uint64_t localRays = 0;
+            for (int j = t.y0; j < t.y1; ++j) {
+                for (const Pass &pass : passes) {
+                    // The columns this pass's objects can shadow on row j.
+                    int lo = span.x1, hi = span.x0;
+                    for (const PassObject &po : pass.objects)
+                        if (j >= po.pixels.y0 && j < po.pixels.y1) {
+                            lo = std::min(lo, po.pixels.x0);
+                            hi = std::max(hi, po.pixels.x1);
+                        }
+                    if (lo >= hi) continue;
+                    std::fill(v.begin() + (lo - span.x0), v.begin() + (hi - span.x0), 1.0f);
+                    for (const PassObject &po : pass.objects) {
+                        if (j < po.pixels.y0 || j >= po.pixels.y1) continue;
+                        const Occluder &o = *po.occluder;
+                        const double y = grid.origin.y + (j + pass.oy) / grid.scale;
+                        float *row = &v[size_t(po.pixels.x0 - span.x0)];
+                        const int n = po.pixels.x1 - po.pixels.x0;
+                        if (po.sweep) {
+                            // Rows beyond the sweep's lines are rejected inside; stay in range:
+                            // |coordinates| < 1e9 holds for any window of the pixel budget.
+                            po.sweep->hitRow(grid.origin.x + (po.pixels.x0 + pass.ox) / grid.scale,
+                                             1 / grid.scale, y, n, o.bottom, o.top,
+                                             float(o.transmittance), row);
+                            continue;
+                        }
+                        for (int q = 0; q < n; ++q) {
+                            if (row[q] == 0) continue;
+                            const Point2 p{grid.origin.x + (po.pixels.x0 + q + pass.ox) / grid.scale, y};
+                            const Vector2 sigma = light.slope(p, pass.kappa);
+                            if (o.mask->segmentHits(p + sigma * o.bottom, p + sigma * o.top))
+                                row[q] *= float(o.transmittance);
+                            ++localRays;
+                        }
+                    }
+                    // A lit pass changes nothing (the sums start lit), so only shadowed pixels
+                    // are written.
+                    const size_t base = index(span.x0, j);
+                    for (int q = lo - span.x0; q < hi - span.x0; ++q) {
+                        const float vi = v[size_t(q)];
+                        if (vi == 1) continue;
+                        occlusion_[base + q] += 1 - vi;
+                        const uint8_t level = uint8_t(vi * 255 + 0.5f);
+                        low_[base + q] = std::min(low_[base + q], level);
+                        high_[base + q] = std::max(high_[base + q], level);
+                        ++shadowed_[base + q];
+                    }
+                }
+            }
+            rays += localRays;
+        },
+        progress);
+    work.shadowRays += rays.load();
+    return finished;
+}
+
+}  // namespace dlls

@@ -1,0 +1,79 @@
+// hard_shadows.h: visibility as an average of hard-shadow passes (accumulated hard shadows,
+// after Heckbert & Herf), one pass per point of a 4-D low-discrepancy set over (pixel area x
+// emitter ellipse).
+//
+// Pass n tests, for every pixel, the ray from one sub-pixel position toward one emitter point.
+// With a distant emitter (alpha_e = 0) all rays of a pass are parallel and each object's
+// shadow comes from one ShadowSweep (O(1) per pixel); with a finite emitter the rays fan out
+// from the emitter point and each pixel is tested exactly against the masks. Work is confined
+// to each object's shadow bounding box for that pass; pixels outside every box stay lit
+// without being touched. Passes extend: adding passes continues the same sequence, so the
+// estimate after K passes never depends on how the passes were grouped.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/parallel.h"
+#include "light/light.h"
+#include "render/work_counters.h"
+#include "scene/occluders.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+class HardShadows {
+public:
+    HardShadows(const TileWindow &region, int tileSize = 32);
+    // Forgets every pass and covers `region` (reusing the buffers: a drag resets per frame).
+    void reset(const TileWindow &region);
+    static constexpr int kMaxPasses = 4096;
+
+    // Adds passes [passes(), passes() + count). Returns false when progress() cancelled; the
+    // sums are then partial and the object must be discarded.
+    bool addPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
+                   int count, int threads, WorkCounters &work,
+                   const std::function<bool(double)> &progress = nullptr);
+
+    int passes() const { return passes_; }
+    const TileWindow &region() const { return region_; }
+    // Mean visibility over the passes (1 where no pass found a shadow).
+    float visibility(int i, int j) const {
+        return passes_ ? 1 - occlusion_[index(i, j)] / float(passes_) : 1.0f;
+    }
+    // True when the passes disagree at (i, j): the pixel is in a penumbra or on an edge.
+    bool mixed(int i, int j) const {
+        const size_t k = index(i, j);
+        const int n = shadowed_[k];
+        return (n > 0 && n < passes_) || (n > 0 && low_[k] < high_[k]);
+    }
+    // The pixels that some pass did shadow work on, as a bounding window (maybe empty).
+    const TileWindow &touched() const { return touched_; }
+    // Tiles of the region inside some pass's shadow box.
+    uint64_t shadowTileCount() const {
+        return uint64_t(std::count(shadowTiles_.begin(), shadowTiles_.end(), uint8_t(1)));
+    }
+
+    // Largest displacement of a shadow edge, in pixels, between two emitter points.
+    static double penumbraWidthPixels(const Light &light, const OccluderSet &occluders,
+                                      double scale);
+    // The n-th point of the pass sequence: sub-pixel offset and unit-disk emitter point.
+    static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
+
+private:
+    size_t index(int i, int j) const {
+        return size_t(j - region_.y0) * size_t(region_.x1 - region_.x0) + size_t(i - region_.x0);
+    }
+    TileWindow region_;
+    TileWindow touched_;
+    int passes_ = 0;
+    int tileSize_;
+    std::vector<float> occlusion_;      // sum over passes of 1 - V
+    std::vector<uint8_t> low_, high_;   // min and max of V over shadowed passes (1/255 units)
+    std::vector<uint16_t> shadowed_;    // passes with V < 1
+    std::vector<uint8_t> shadowTiles_;
+};
+
+}  // namespace dlls

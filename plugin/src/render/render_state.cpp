@@ -1,0 +1,409 @@
+#include "render/render_state.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "core/error.h"
+#include "render/footprint.h"
+#include "render/geometry_field.h"
+#include "render/irradiance.h"
+
+namespace dlls {
+namespace {
+
+constexpr int kTile = 32;                         // adaptive-sampling tiles, on the global grid
+constexpr int64_t kPassSampleBudget = 1 << 18;    // penumbra samples per progressive pass
+constexpr double kTileErrorTarget = 0.25 / 255;   // per-tile RMS error estimate to stop at
+constexpr int kMinSamplesToStop = 16;
+
+int progressiveCap(const RenderInputs &in) {
+    if (in.sampleCap > 0) return in.sampleCap;
+    return in.light.hasBlur() ? 1024 : 256;
+}
+
+// Counts the window's tiles inside and outside the footprint.
+void countTiles(const TileWindow &window, const TileWindow &footprint, WorkCounters &work) {
+    for (int y = window.y0; y < window.y1; y += kTile)
+        for (int x = window.x0; x < window.x1; x += kTile) {
+            const bool inside = x < footprint.x1 && x + kTile > footprint.x0 &&
+                                y < footprint.y1 && y + kTile > footprint.y0 && !emptyWindow(footprint);
+            ++(inside ? work.tilesShaded : work.tilesSkipped);
+        }
+}
+
+void checkpoint(const RenderInputs &in, double fraction) {
+    if (in.progress && in.progress(fraction))
+        throw Error(ErrorCode::Cancelled, "the render was cancelled");
+}
+
+// Maps a stage's progress into [lo, hi] of the call's.
+std::function<bool(double)> stage(const RenderInputs &in, double lo, double hi) {
+    if (!in.progress) return nullptr;
+    return [&in, lo, hi](double f) { return in.progress(lo + (hi - lo) * f); };
+}
+
+int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+}  // namespace
+
+void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
+    const Light &l = in.light;
+    const LightParams &p = l.params;
+    const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
+    countTiles(in.window, footprint, work);
+
+    const GelKey gelKey{in.gel.get(), l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
+                        l.textureSize.y, p.blurA, p.blurB, p.blurAngleDeg, in.grid.origin.x,
+                        in.grid.origin.y, in.grid.scale, footprint.x0, footprint.y0,
+                        footprint.x1, footprint.y1};
+    bool resetSamples = false;
+    if (!gelKey_ || !(*gelKey_ == gelKey)) {
+        gel_ = std::make_unique<FilteredGel>(l, in.gel.get(), in.grid, footprint, in.threads);
+        if (!emptyWindow(footprint)) ++work.gelFilterings;
+        gelKey_ = gelKey;
+        resetSamples = true;
+        checkpoint(in, 0.1);
+    }
+
+    if (hasOccluders(in)) {
+        // The classification looks at neighbours: keep a halo so a pixel's level never
+        // depends on where the window was cut.
+        const int halo = 2 + int(std::ceil(HardShadows::penumbraWidthPixels(l, *in.occluders, in.grid.scale) /
+                                           kClassifyPasses));
+        if (syncLayer(fine_, in, *in.occluders, 1, halo)) {
+            classified_ = false;
+            tiles_.clear();
+            resetSamples = true;
+        }
+        if (syncLayer(coarse_, in, in.coarseOccluders ? *in.coarseOccluders : *in.occluders,
+                      kCoarseFactor, 2))
+            resetSamples = true;
+    } else if (fine_.shadows || coarse_.shadows) {
+        fine_ = {};
+        coarse_ = {};
+        classified_ = false;
+        tiles_.clear();
+        resetSamples = true;
+    }
+    if (resetSamples) {
+        for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, false};
+        std::fill(sums_.begin(), sums_.end(), 0.0);
+        pass_ = 0;
+        converged_ = false;
+    }
+}
+
+bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
+                            const OccluderSet &occluders, int factor, int halo) {
+    const Light &l = in.light;
+    const LightParams &p = l.params;
+    const PixelGrid grid{in.grid.origin, in.grid.scale / factor};
+    const TileWindow grown{floorDiv(in.window.x0, factor) - halo, floorDiv(in.window.y0, factor) - halo,
+                           floorDiv(in.window.x1 + factor - 1, factor) + halo,
+                           floorDiv(in.window.y1 + factor - 1, factor) + halo};
+    const TileWindow region = pixelsCovering(lightFootprint(l), grid, grown);
+    const bool fan = l.alphaE > 0;  // the rect moves the fan's apex only then
+    const ShadowKey key{&occluders, l.shadowDir.x, l.shadowDir.y, p.alphaS, p.blurA, p.blurB,
+                        p.blurAngleDeg, l.alphaE, l.gelHeight, fan ? l.textureCenter.x : 0,
+                        fan ? l.textureCenter.y : 0, grid.origin.x, grid.origin.y, grid.scale,
+                        region.x0, region.y0, region.x1, region.y1, in.seed};
+    if (layer.key && *layer.key == key) return false;
+    layer.key = key;
+    layer.grid = grid;
+    layer.factor = factor;
+    layer.region = region;
+    layer.stale = true;
+    if (!layer.shadows) layer.shadows = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
+    return true;
+}
+
+void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
+                                const OccluderSet &occluders, int total, WorkCounters &work) {
+    if (!layer.shadows) return;
+    if (layer.stale) {
+        layer.shadows->reset(layer.region);
+        layer.stale = false;
+    }
+    if (layer.shadows->passes() >= total) return;
+    const bool done = layer.shadows->addPasses(in.light, occluders, layer.grid,
+                                               total - layer.shadows->passes(), in.threads, work,
+                                               stage(in, 0.1, 0.5));
+    work.shadowTiles = layer.shadows->shadowTileCount();
+    if (!done) {
+        layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
+        throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    }
+}
+
+float RenderState::coarseVisibility(int i, int j) const {
+    const HardShadows &h = *coarse_.shadows;
+    const TileWindow &r = h.region();
+    const double f = coarse_.factor;
+    const double x = (i + 0.5) / f - 0.5, y = (j + 0.5) / f - 0.5;
+    const int a = int(std::floor(x)), b = int(std::floor(y));
+    const float fx = float(x - a), fy = float(y - b);
+    auto at = [&](int u, int v) {
+        return h.visibility(std::clamp(u, r.x0, r.x1 - 1), std::clamp(v, r.y0, r.y1 - 1));
+    };
+    const float top = at(a, b) + (at(a + 1, b) - at(a, b)) * fx;
+    const float bottom = at(a, b + 1) + (at(a + 1, b + 1) - at(a, b + 1)) * fx;
+    return top + (bottom - top) * fy;
+}
+
+void RenderState::classify(const RenderInputs &in) {
+    if (!fine_.shadows || classified_) return;
+    const HardShadows &fine = *fine_.shadows;
+    classified_ = true;
+    tiles_.clear();
+    sums_.clear();
+    const TileWindow &r = fine.region();
+    const int w = r.x1 - r.x0, h = r.y1 - r.y0;
+    slot_.assign(size_t(std::max(0, w)) * std::max(0, h), -1);
+    const TileWindow &t = fine.touched();
+    if (emptyWindow(t)) return;
+    // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
+    // neighbouring emitter points (and one pixel for the sweep's digital lines).
+    const int radius = 1 + int(std::ceil(HardShadows::penumbraWidthPixels(in.light, *in.occluders,
+                                                                           in.grid.scale) /
+                                         std::max(1, fine.passes())));
+    const int x0 = std::max(r.x0, t.x0 - radius), x1 = std::min(r.x1, t.x1 + radius);
+    const int y0 = std::max(r.y0, t.y0 - radius), y1 = std::min(r.y1, t.y1 + radius);
+    const int bw = x1 - x0, bh = y1 - y0;
+    std::vector<uint8_t> mixed(size_t(bw) * bh, 0), grown(size_t(bw) * bh, 0);
+    for (int j = std::max(y0, t.y0); j < std::min(y1, t.y1); ++j)
+        for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
+            mixed[size_t(j - y0) * bw + (i - x0)] = fine.mixed(i, j);
+    // Separable square dilation by running counts.
+    std::vector<int> count(size_t(bw) * bh, 0);
+    for (int j = 0; j < bh; ++j) {
+        int run = 0;
+        for (int i = -radius; i < bw; ++i) {
+            if (i + radius < bw) run += mixed[size_t(j) * bw + i + radius];
+            if (i - radius - 1 >= 0) run -= mixed[size_t(j) * bw + i - radius - 1];
+            if (i >= 0) count[size_t(j) * bw + i] = run;
+        }
+    }
+    for (int i = 0; i < bw; ++i) {
+        int run = 0;
+        for (int j = -radius; j < bh; ++j) {
+            if (j + radius < bh) run += count[size_t(j + radius) * bw + i] > 0;
+            if (j - radius - 1 >= 0) run -= count[size_t(j - radius - 1) * bw + i] > 0;
+            if (j >= 0) grown[size_t(j) * bw + i] = run > 0;
+        }
+    }
+    // Tiles on the global 32-pixel grid, so adaptivity does not depend on the window origin.
+    const TileWindow &win = in.window;
+    const int cx0 = std::max(x0, win.x0), cx1 = std::min(x1, win.x1);
+    const int cy0 = std::max(y0, win.y0), cy1 = std::min(y1, win.y1);
+    if (cx0 >= cx1 || cy0 >= cy1) return;
+    const int tx0 = floorDiv(cx0, kTile), ty0 = floorDiv(cy0, kTile);
+    const int tilesX = floorDiv(cx1 - 1, kTile) - tx0 + 1;
+    const int tilesY = floorDiv(cy1 - 1, kTile) - ty0 + 1;
+    std::vector<PenumbraTile> tiles(size_t(tilesX) * tilesY);
+    int32_t slots = 0;
+    for (int j = cy0; j < cy1; ++j)
+        for (int i = cx0; i < cx1; ++i) {
+            if (!grown[size_t(j - y0) * bw + (i - x0)]) continue;
+            const size_t index = size_t(j - r.y0) * w + (i - r.x0);
+            slot_[index] = slots++;
+            tiles[size_t(floorDiv(j, kTile) - ty0) * tilesX + (floorDiv(i, kTile) - tx0)]
+                .pixels.push_back(uint32_t(index));
+        }
+    for (PenumbraTile &tile : tiles)
+        if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
+    sums_.assign(size_t(slots) * 12, 0.0);
+}
+
+void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
+                                 WorkCounters &work) {
+    if (tiles_.empty()) return;
+    std::vector<PenumbraTile *> active;
+    int64_t activePixels = 0;
+    for (PenumbraTile &t : tiles_)
+        if (!t.converged && t.samples < cap) {
+            active.push_back(&t);
+            activePixels += int64_t(t.pixels.size());
+        }
+    if (active.empty()) return;
+    const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
+    const GeometryField geometry(in.light, in.grid, gel_->window());
+    const TileWindow &r = fine_.shadows->region();
+    const int rw = r.x1 - r.x0;
+    std::atomic<uint64_t> samples{0}, pixels{0};
+    parallelTiles(
+        {0, 0, 1, int(active.size())}, 1, in.threads,
+        [&](const TileWindow &range) {
+            for (int a = range.y0; a < range.y1; ++a) {
+                PenumbraTile &tile = *active[size_t(a)];
+                int batch = cap - tile.samples;
+                if (adaptive) {
+                    const int64_t share = std::max<int64_t>(2, budget / std::max<int64_t>(1, activePixels));
+                    batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
+                }
+                if (batch <= 0) continue;
+                double errorSquares = 0;
+                int errorCount = 0;
+                for (uint32_t index : tile.pixels) {
+                    const int i = r.x0 + int(index % uint32_t(rw)), j = r.y0 + int(index / uint32_t(rw));
+                    double *s = &sums_[size_t(slot_[index]) * 12];
+                    const PixelSampler sampler = estimator.samplerFor(i, j);
+                    Rgb fg;
+                    double v;
+                    for (int n = tile.samples; n < tile.samples + batch; ++n) {
+                        if (!estimator.sample(in.grid, sampler, i, j, n, 0, fg, v)) continue;
+                        double *half = s + (n & 1) * 6;
+                        for (int c = 0; c < 3; ++c) {
+                            half[c] += fg[c] * v;
+                            half[3 + c] += fg[c];
+                        }
+                    }
+                    // Error estimate: half the gap between the even- and odd-sample ratios.
+                    const double e0 = estimator.scale() * geometry.value(i, j);
+                    double worst = 0;
+                    for (int c = 0; c < 3; ++c) {
+                        if (s[3 + c] <= 0 || s[9 + c] <= 0) continue;
+                        const double gap = std::abs(s[c] / s[3 + c] - s[6 + c] / s[9 + c]);
+                        worst = std::max(worst, 0.5 * gap * e0 * gel_->value(c, i, j));
+                    }
+                    errorSquares += worst * worst;
+                    ++errorCount;
+                }
+                tile.samples += batch;
+                tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
+                tile.converged = tile.samples >= cap ||
+                                 (adaptive && tile.samples >= kMinSamplesToStop &&
+                                  tile.error < kTileErrorTarget);
+                samples += uint64_t(batch) * tile.pixels.size();
+                pixels += tile.pixels.size();
+            }
+        },
+        stage(in, 0.5, 0.95));
+    checkpoint(in, 0.95);
+    work.penumbraSamples += samples.load();
+    work.penumbraPixels += pixels.load();
+    work.shadowRays += samples.load();
+}
+
+void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) const {
+    const TileWindow &win = in.window, &fp = gel_->window();
+    const GeometryField geometry(in.light, in.grid, fp);
+    const double scale = in.light.params.intensity * in.light.normalizationFactor;
+    const HardShadows *fine = fine_.active() ? fine_.shadows.get() : nullptr;
+    const HardShadows *coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
+    parallelTiles(
+        {0, win.y0, 1, win.y1}, 8, in.threads,
+        [&](const TileWindow &t) {
+            for (int j = t.y0; j < t.y1; ++j) {
+                float *row = out + int64_t(j - win.y0) * rowFloats;
+                std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                if (j < fp.y0 || j >= fp.y1) continue;
+                const float *f[3] = {&gel_->value(0, fp.x0, j), &gel_->value(1, fp.x0, j),
+                                     &gel_->value(2, fp.x0, j)};
+                float *px = row + int64_t(fp.x0 - win.x0) * 3;
+                const int n = fp.x1 - fp.x0;
+                for (int q = 0; q < n; ++q) {
+                    const float e0 = float(scale * geometry.value(fp.x0 + q, j));
+                    for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
+                }
+                if (fine) {
+                    const TileWindow &r = fine->region();
+                    const TileWindow &touched = fine->touched();
+                    if (j < touched.y0 || j >= touched.y1) continue;
+                    // Only where some pass found a shadow does the ratio differ from 1.
+                    const int i0 = std::max(fp.x0, touched.x0), i1 = std::min(fp.x1, touched.x1);
+                    for (int i = i0; i < i1; ++i) {
+                        const size_t index = size_t(j - r.y0) * (r.x1 - r.x0) + (i - r.x0);
+                        float *p = px + int64_t(i - fp.x0) * 3;
+                        const int32_t slot = classified_ ? slot_[index] : -1;
+                        const float hard = fine->visibility(i, j);
+                        if (slot >= 0) {
+                            const double *s = &sums_[size_t(slot) * 12];
+                            for (int c = 0; c < 3; ++c) {
+                                const double den = s[3 + c] + s[9 + c];
+                                p[c] *= den > 0 ? float((s[c] + s[6 + c]) / den) : hard;
+                            }
+                        } else if (hard != 1) {
+                            for (int c = 0; c < 3; ++c) p[c] *= hard;
+                        }
+                    }
+                } else if (coarse) {
+                    const TileWindow &touched = coarse->touched();
+                    const int k = coarse_.factor;
+                    if (j < (touched.y0 - 1) * k || j >= (touched.y1 + 1) * k) continue;
+                    const int i0 = std::max(fp.x0, (touched.x0 - 1) * k);
+                    const int i1 = std::min(fp.x1, (touched.x1 + 1) * k);
+                    for (int i = i0; i < i1; ++i) {
+                        const float v = coarseVisibility(i, j);
+                        if (v == 1) continue;
+                        float *p = px + int64_t(i - fp.x0) * 3;
+                        for (int c = 0; c < 3; ++c) p[c] *= v;
+                    }
+                }
+            }
+        },
+        nullptr);
+}
+
+PassReport RenderState::report() const {
+    PassReport r;
+    r.pass = pass_;
+    r.hardPasses = fine_.active() ? fine_.shadows->passes()
+                                  : coarse_.active() ? coarse_.shadows->passes() : 0;
+    for (const PenumbraTile &t : tiles_) {
+        r.penumbraSamples = std::max(r.penumbraSamples, t.samples);
+        r.penumbraPixels += t.pixels.size();
+        r.estimatedError = std::max(r.estimatedError, t.error);
+    }
+    r.converged = converged_;
+    return r;
+}
+
+PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float *out,
+                                    int64_t rowFloats, WorkCounters &work) {
+    sync(in, work);
+    const bool blur = in.light.hasBlur();
+    const OccluderSet *coarseSet = in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
+    switch (level) {
+    case Quality::Draft: addHardPasses(coarse_, in, *coarseSet, 1, work); break;
+    case Quality::Preview:
+        addHardPasses(coarse_, in, *coarseSet, blur ? kPreviewPasses : kPreviewPassesSharp, work);
+        break;
+    default:
+        addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
+        classify(in);
+        samplePenumbra(in, in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur),
+                       0, false, work);
+        break;
+    }
+    pass_ = std::max(pass_, 1);
+    write(in, out, rowFloats);
+    return report();
+}
+
+PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowFloats,
+                                WorkCounters &work) {
+    sync(in, work);
+    if (!converged_) {
+        ++pass_;
+        const bool blur = in.light.hasBlur();
+        if (!fine_.shadows) {
+            converged_ = true;  // nothing raised: E0 is the whole answer
+        } else if (pass_ == 1) {
+            addHardPasses(coarse_, in, in.coarseOccluders ? *in.coarseOccluders : *in.occluders,
+                          blur ? kPreviewPasses : kPreviewPassesSharp, work);
+        } else if (pass_ == 2) {
+            addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
+            classify(in);
+            converged_ = tiles_.empty();
+        } else {
+            samplePenumbra(in, progressiveCap(in), int(kPassSampleBudget), true, work);
+            converged_ = std::all_of(tiles_.begin(), tiles_.end(),
+                                     [](const PenumbraTile &t) { return t.converged; });
+        }
+    }
+    write(in, out, rowFloats);
+    return report();
+}
+
+}  // namespace dlls

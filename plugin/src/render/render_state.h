@@ -1,0 +1,138 @@
+// render_state.h: the fast quality levels and progressive refinement, over caches that each
+// gesture invalidates only as far as it must.
+//
+//   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/geometry_field.h, gel_filter.h)
+//
+// R is the shadow ratio (Heitz et al. 2018: analytic unshadowed light times a stochastic
+// shadow ratio, so noise appears only inside shadows):
+//   draft      R = one hard-shadow pass (pixel centre, emitter centre) on a half-resolution
+//              grid, interpolated
+//   preview    R = mean of 8 hard-shadow passes over pixel area x emitter (4 without blur),
+//              on the half-resolution grid, interpolated
+//   final      16 passes classify pixels; where they disagree (penumbrae, edges; dilated)
+//              R = sum f G V / sum f G over per-pixel samples with exact segment tests, the
+//              reference estimator's own samples; elsewhere R is the (unanimous) passes' value
+//   progressive  pass 1 = preview, pass 2 = 16 passes + classification, then bounded batches
+//              of penumbra samples per 32 x 32 tile until each tile's error estimate (the
+//              difference of its even- and odd-sample estimates) is below 1/4 of an 8-bit level
+//
+// Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
+// direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid.
+// Penumbra samples <- both. Gbar is recomputed per call (microseconds at alpha_e = 0).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "image/gel.h"
+#include "light/light.h"
+#include "render/gel_filter.h"
+#include "render/hard_shadows.h"
+#include "render/quality.h"
+#include "render/work_counters.h"
+#include "scene/occluders.h"
+#include "scene/scene.h"
+
+namespace dlls {
+
+struct RenderInputs {
+    std::shared_ptr<const OccluderSet> occluders;  // null or empty: nothing raised
+    // The same objects with masks at kCoarseFactor times coarser resolution (draft, preview);
+    // null: use `occluders`.
+    std::shared_ptr<const OccluderSet> coarseOccluders;
+    Light light;
+    std::shared_ptr<const Gel> gel;  // null: white
+    PixelGrid grid;
+    TileWindow window;
+    int threads = 1;
+    uint64_t seed = 0;
+    int sampleCap = 0;  // penumbra samples per pixel (0: the level's default)
+    // [optional] fraction done; returns true to cancel (RenderState then throws Cancelled).
+    std::function<bool(double)> progress;
+};
+
+struct PassReport {
+    int pass = 0;               // passes since the state last reset
+    int hardPasses = 0;
+    int penumbraSamples = 0;    // most samples any penumbra pixel has
+    uint64_t penumbraPixels = 0;
+    double estimatedError = 0;  // largest per-tile RMS error estimate, irradiance units
+    bool converged = false;
+};
+
+inline constexpr int kPreviewPasses = 8, kPreviewPassesSharp = 4, kClassifyPasses = 16;
+// Draft and preview take their hard-shadow passes on a grid this many times coarser and
+// interpolate the visibility bilinearly (shadow edges soften by about one output pixel).
+inline constexpr int kCoarseFactor = 2;
+
+class RenderState {
+public:
+    // Renders the level in one call. Reference is not handled here (render/irradiance.h).
+    PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
+                           WorkCounters &work);
+    // One bounded progressive pass; writes the current estimate.
+    PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
+
+private:
+    struct GelKey {
+        const Gel *gel;
+        double cx, cy, w, h, blurA, blurB, angle, ox, oy, scale;
+        int x0, y0, x1, y1;
+        bool operator==(const GelKey &) const = default;
+    };
+    struct ShadowKey {
+        const OccluderSet *occluders;
+        double sx, sy, alphaS, blurA, blurB, angle, alphaE, gelHeight, cx, cy, ox, oy, scale;
+        int x0, y0, x1, y1;
+        uint64_t seed;
+        bool operator==(const ShadowKey &) const = default;
+    };
+    struct PenumbraTile {
+        std::vector<uint32_t> pixels;  // indices into the hard-shadow region
+        int samples = 0;
+        double error = 0;
+        bool converged = false;
+    };
+
+    // Hard-shadow passes on one grid (the output grid, or kCoarseFactor times coarser).
+    struct ShadowLayer {
+        std::optional<ShadowKey> key;
+        std::unique_ptr<HardShadows> shadows;
+        PixelGrid grid;
+        TileWindow region{0, 0, 0, 0};
+        int factor = 1;
+        bool stale = true;  // the key changed; buffers are reset on first use (lazily)
+        bool active() const { return shadows && !stale && shadows->passes() > 0; }
+    };
+
+    void sync(const RenderInputs &in, WorkCounters &work);
+    bool syncLayer(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
+                   int factor, int halo);
+    void addHardPasses(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
+                       int total, WorkCounters &work);
+    // Visibility of output pixel (i, j) from the coarse layer (bilinear).
+    float coarseVisibility(int i, int j) const;
+    void classify(const RenderInputs &in);
+    void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
+                        WorkCounters &work);
+    void write(const RenderInputs &in, float *out, int64_t rowFloats) const;
+    PassReport report() const;
+    bool hasOccluders(const RenderInputs &in) const {
+        return in.occluders && !in.occluders->empty();
+    }
+
+    std::optional<GelKey> gelKey_;
+    std::unique_ptr<FilteredGel> gel_;
+    ShadowLayer fine_, coarse_;
+    bool classified_ = false;
+    std::vector<PenumbraTile> tiles_;
+    std::vector<double> sums_;       // 12 per region pixel in a penumbra: fgv/fg even, odd
+    std::vector<int32_t> slot_;      // region pixel -> sums_ slot, -1 outside penumbrae
+    int pass_ = 0;
+    bool converged_ = false;
+};
+
+}  // namespace dlls
