@@ -95,15 +95,16 @@ public:
         flatLight.gel_height = refStats.gel_height;
         const dlls::Scene flat = flatScene();
         render(flat, flatLight, DLLS_QUALITY_REFERENCE, options_.refSamples, unshadowed);
-        regions_ = bench::classifyRegions(reference, unshadowed);
+        regions_ = bench::classifyRegions(reference, unshadowed, w);
 
         auto add = [&](const std::string &method, const std::string &quality, uint32_t samples,
                        double ms, const std::vector<float> *img, double maxPass = 0) {
             Row row{s_.name, method, quality, samples, w, h, ms, img != nullptr, {}, maxPass};
             if (img) row.error = bench::compare(*img, reference, regions_);
             rows.push_back(row);
-            std::fprintf(stderr, "  %-20s %-10s %6u spp %10.2f ms  rel %.5f  p99 %.5f\n", method.c_str(),
-                         quality.c_str(), samples, ms, row.error.relRmse, row.error.p99);
+            std::fprintf(stderr, "  %-20s %-10s %6u spp %10.2f ms  rel %.5f  p99 %.5f  lit99 %.5f umbra99 %.5f pen %.4f\n",
+                         method.c_str(), quality.c_str(), samples, ms, row.error.relRmse, row.error.p99,
+                         row.error.p99Lit, row.error.p99Umbra, row.error.penumbraRelRmse);
             return row;
         };
         const char *names[] = {"draft", "preview", "final", "reference"};
@@ -281,14 +282,14 @@ int main(int argc, char **argv) {
         std::ofstream csv(o.csv), regions(o.regionsCsv);
         if (!csv || !regions) throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);
         csv << "scene,method,quality,samples,width,height,ms_median,rel_rmse,p99_err\n";
-        regions << "scene,method,quality,samples,max_err_lit,max_err_umbra,penumbra_rel_rmse,pass_ms\n";
+        regions << "scene,method,quality,samples,p99_err_lit,p99_err_umbra,penumbra_rel_rmse,pass_ms\n";
         for (const Row &r : rows) {
             csv << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ',' << r.width
                 << ',' << r.height << ',' << number(r.ms) << ',' << (r.hasError ? number(r.error.relRmse) : "")
                 << ',' << (r.hasError ? number(r.error.p99) : "") << '\n';
             if (r.hasError)
                 regions << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ','
-                        << number(r.error.maxLit) << ',' << number(r.error.maxUmbra) << ','
+                        << number(r.error.p99Lit) << ',' << number(r.error.p99Umbra) << ','
                         << number(r.error.penumbraRelRmse) << ',' << number(r.maxPassMs) << '\n';
         }
         bench::writeErrorTimePlot(panels, o.plot);

@@ -6,7 +6,7 @@
 namespace bench {
 
 std::vector<Region> classifyRegions(const std::vector<float> &reference,
-                                    const std::vector<float> &unshadowed) {
+                                    const std::vector<float> &unshadowed, int width, int margin) {
     std::vector<Region> regions(reference.size() / 3);
     for (size_t p = 0; p < regions.size(); ++p) {
         float e = 0, u = 0;
@@ -21,14 +21,44 @@ std::vector<Region> classifyRegions(const std::vector<float> &reference,
             regions[p] = v > 0.9999f ? Region::Lit : v < 1e-4f ? Region::Umbra : Region::Penumbra;
         }
     }
-    return regions;
+    // "Fully" lit or umbra: the whole neighbourhood is; pixels next to an edge count as
+    // penumbra (a pixel-accurate edge is the penumbra's business).
+    const int height = int(regions.size()) / width;
+    std::vector<Region> out = regions;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            Region &r = out[size_t(j) * width + i];
+            if (r != Region::Lit && r != Region::Umbra) continue;
+            for (int dj = -margin; dj <= margin && r != Region::Penumbra; ++dj)
+                for (int di = -margin; di <= margin; ++di) {
+                    const int x = i + di, y = j + dj;
+                    if (x < 0 || y < 0 || x >= width || y >= height) continue;
+                    const Region n = regions[size_t(y) * width + x];
+                    if (n != Region::Dark && n != regions[size_t(j) * width + i]) {
+                        r = Region::Penumbra;
+                        break;
+                    }
+                }
+        }
+    return out;
 }
+
+namespace {
+
+double percentile99(std::vector<float> &v) {
+    if (v.empty()) return 0;
+    const size_t k = std::min(v.size() - 1, size_t(0.99 * double(v.size())));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k];
+}
+
+}  // namespace
 
 ErrorStats compare(const std::vector<float> &image, const std::vector<float> &reference,
                    const std::vector<Region> &regions) {
     ErrorStats s;
     double err = 0, ref = 0, penErr = 0, penRef = 0;
-    std::vector<float> perPixel(regions.size());
+    std::vector<float> perPixel(regions.size()), lit, umbra;
     for (size_t p = 0; p < regions.size(); ++p) {
         float worst = 0;
         for (int c = 0; c < 3; ++c) {
@@ -43,16 +73,14 @@ ErrorStats compare(const std::vector<float> &image, const std::vector<float> &re
             worst = std::max(worst, float(std::abs(d)));
         }
         perPixel[p] = worst;
-        if (regions[p] == Region::Lit) s.maxLit = std::max(s.maxLit, double(worst));
-        if (regions[p] == Region::Umbra) s.maxUmbra = std::max(s.maxUmbra, double(worst));
+        if (regions[p] == Region::Lit) lit.push_back(worst);
+        if (regions[p] == Region::Umbra) umbra.push_back(worst);
     }
+    s.p99Lit = percentile99(lit);
+    s.p99Umbra = percentile99(umbra);
     s.relRmse = ref > 0 ? std::sqrt(err / ref) : 0;
     s.penumbraRelRmse = penRef > 0 ? std::sqrt(penErr / penRef) : 0;
-    if (!perPixel.empty()) {
-        const size_t k = std::min(perPixel.size() - 1, size_t(0.99 * double(perPixel.size())));
-        std::nth_element(perPixel.begin(), perPixel.begin() + k, perPixel.end());
-        s.p99 = perPixel[k];
-    }
+    s.p99 = percentile99(perPixel);
     return s;
 }
 

@@ -185,7 +185,7 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
         s.work = {work.tilesShaded,    work.tilesSkipped,  work.shadowTiles,
                   work.hardPasses,     work.shadowSweeps,  work.shadowRays,
                   work.penumbraPixels, work.penumbraSamples, work.rasterizations,
-                  work.gelFilterings};
+                  work.gelFilterings,  work.blurFilterings};
         writeVersionedOutput(stats, s);
     }
 }

@@ -13,34 +13,48 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
         const double p = (x * u.x + y * u.y) / a, q = (x * v.x + y * v.y) / b;
         return p * p + q * q <= 1;
     };
+    // Each tap weighs the ellipse with a pixel tent (box * box): the pixel-averaged gel times
+    // these weights is then exact for the rectangle's edge (pixel-constant between pixel
+    // boundaries), tends to the identity as the ellipse shrinks (the tent vanishes at +-1), and
+    // over-blurs a smooth gel by one pixel box at most. The ellipse is integrated on a fine
+    // grid splatted into the taps; taps whose whole support is inside are exactly 1.
     EllipseKernel k;
     const double ex = std::hypot(a * u.x, b * v.x), ey = std::hypot(a * u.y, b * v.y);
-    k.radiusX = int(std::ceil(ex + 0.5));
-    k.radiusY = int(std::ceil(ey + 0.5));
-    constexpr int kSub = 8;  // coverage of a boundary cell from 8 x 8 sub-points
+    k.radiusX = int(std::ceil(ex + 1));
+    k.radiusY = int(std::ceil(ey + 1));
+    const int tw = 2 * k.radiusX + 1, th = 2 * k.radiusY + 1;
+    std::vector<double> w(size_t(tw) * th, 0.0);
+    const double h = std::max({std::min(0.125, std::min(a, b) / 8), std::sqrt(a * b) / 400, 1e-4});
+    const int nx = int(std::ceil(ex / h)), ny = int(std::ceil(ey / h));
+    for (int gy = -ny; gy <= ny; ++gy)
+        for (int gx = -nx; gx <= nx; ++gx) {
+            const double x = gx * h, y = gy * h;
+            if (!inside(x, y)) continue;
+            const int ix = int(std::floor(x)), iy = int(std::floor(y));
+            const double fx = x - ix, fy = y - iy;  // tent weights of the 4 nearest taps
+            const double wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy};
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx)
+                    w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] += wx[dx] * wy[dy] * h * h;
+        }
+    double area = 0;  // the splatted area, for a threshold relative to it (a vanishing
+    for (double v : w) area += v;  // ellipse keeps its single tap)
     double total = 0;
     for (int dy = -k.radiusY; dy <= k.radiusY; ++dy) {
         Row row;
         row.dy = dy;
         for (int dx = -k.radiusX; dx <= k.radiusX; ++dx) {
-            const double x0 = dx - 0.5, y0 = dy - 0.5;
-            float w;
-            if (inside(x0, y0) && inside(x0 + 1, y0) && inside(x0, y0 + 1) && inside(x0 + 1, y0 + 1)) {
-                w = 1;  // convex: all corners inside means the whole cell is
-            } else {
-                int count = 0;
-                for (int sy = 0; sy < kSub; ++sy)
-                    for (int sx = 0; sx < kSub; ++sx)
-                        count += inside(x0 + (sx + 0.5) / kSub, y0 + (sy + 0.5) / kSub);
-                w = float(count) / (kSub * kSub);
-            }
-            if (w <= 0) continue;
-            total += w;
-            if (w == 1) {
+            float weight = float(w[size_t(dy + k.radiusY) * tw + (dx + k.radiusX)]);
+            if (inside(dx - 1, dy - 1) && inside(dx + 1, dy - 1) && inside(dx - 1, dy + 1) &&
+                inside(dx + 1, dy + 1))
+                weight = 1;  // convex: the whole support is inside
+            if (!(weight > 1e-7 * area)) continue;
+            total += weight;
+            if (weight == 1) {
                 if (row.fullHi < row.fullLo) row.fullLo = dx;
                 row.fullHi = dx;
             } else {
-                row.partial.push_back({dx, w});
+                row.partial.push_back({dx, weight});
             }
         }
         if (row.fullHi >= row.fullLo || !row.partial.empty()) k.rows.push_back(std::move(row));
@@ -121,45 +135,65 @@ FilteredGel::FilteredGel(const Light &light, const Gel *gel, const PixelGrid &gr
         planes_ = std::move(averaged);
         return;
     }
-    // Row prefix sums (double accumulation, float storage: exact to ~1e-7 relative per tap).
-    std::vector<float> prefix(size_t(ph) * 3 * (pw + 1));
-    parallelTiles(
-        {0, 0, 1, ph * 3}, 48, threads,
-        [&](const TileWindow &t) {
-            for (int r = t.y0; r < t.y1; ++r) {
-                const float *src = &averaged[size_t(r) * pw];
-                float *dst = &prefix[size_t(r) * (pw + 1)];
-                double acc = 0;
-                dst[0] = 0;
-                for (int q = 0; q < pw; ++q) dst[q + 1] = float(acc += src[q]);
-            }
-        },
-        nullptr);
-    const float norm = float(1 / kernel.totalWeight);
+    // Per output row, kernel row and channel, running sums along x (double: no drift) of the
+    // run's taps S0 = sum P(x + d) and first moment S1 = sum d P(x + d):
+    //   S0(x+1) = S0(x) - P(x+lo) + P(x+hi+1)
+    //   S1(x+1) = S1(x) - lo P(x+lo) + (hi+1) P(x+hi+1) - S0(x+1)
+    // plus the fractional end taps. The moments let E0 carry the first-order covariance of
+    // gel and geometry across the kernel (render/geometry_field.h).
+    planes_.assign(size_t(height) * 9 * width_, 0.0f);
+    const double norm = 1 / kernel.totalWeight;
     parallelTiles(
         {0, 0, 1, height}, 8, threads,
         [&](const TileWindow &t) {
+            const size_t n = static_cast<size_t>(width_);
+            std::vector<double> f0(n), mx(n), my(n);
             for (int r = t.y0; r < t.y1; ++r) {
                 for (int c = 0; c < 3; ++c) {
-                    float *out = &planes_[(size_t(r) * 3 + c) * width_];
+                    std::fill(f0.begin(), f0.end(), 0.0);
+                    std::fill(mx.begin(), mx.end(), 0.0);
+                    std::fill(my.begin(), my.end(), 0.0);
                     for (const EllipseKernel::Row &row : kernel.rows) {
                         const int sr = r + padY + row.dy;  // padded source row
-                        const float *pre = &prefix[(size_t(sr) * 3 + c) * (pw + 1)];
-                        const float *val = &averaged[(size_t(sr) * 3 + c) * pw];
+                        const float *val = &averaged[(size_t(sr) * 3 + c) * pw] + padX;
                         if (row.fullHi >= row.fullLo) {
-                            const int lo = padX + row.fullLo, hi = padX + row.fullHi + 1;
-                            for (int q = 0; q < width_; ++q) out[q] += pre[q + hi] - pre[q + lo];
+                            const int lo = row.fullLo, hi = row.fullHi;
+                            double s0 = 0, s1 = 0;
+                            for (int d = lo; d <= hi; ++d) {
+                                s0 += val[d];
+                                s1 += d * double(val[d]);
+                            }
+                            for (int q = 0; q < width_; ++q) {
+                                f0[size_t(q)] += s0;
+                                mx[size_t(q)] += s1;
+                                my[size_t(q)] += row.dy * s0;
+                                const double out = val[q + lo], in = val[q + hi + 1];
+                                s0 += in - out;
+                                s1 += (hi + 1) * in - lo * out - s0;
+                            }
                         }
                         for (const EllipseKernel::Tap &tap : row.partial) {
-                            const float *src = val + padX + tap.dx;
-                            for (int q = 0; q < width_; ++q) out[q] += tap.weight * src[q];
+                            const float *src = val + tap.dx;
+                            for (int q = 0; q < width_; ++q) {
+                                const double v = tap.weight * double(src[q]);
+                                f0[size_t(q)] += v;
+                                mx[size_t(q)] += tap.dx * v;
+                                my[size_t(q)] += row.dy * v;
+                            }
                         }
                     }
-                    for (int q = 0; q < width_; ++q) out[q] = std::max(0.0f, out[q] * norm);
+                    float *o0 = &planes_[(size_t(r) * 9 + c) * width_];
+                    float *ox = o0 + size_t(3) * width_, *oy = o0 + size_t(6) * width_;
+                    for (int q = 0; q < width_; ++q) {
+                        o0[q] = float(std::max(0.0, f0[size_t(q)] * norm));
+                        ox[q] = float(mx[size_t(q)] * norm);
+                        oy[q] = float(my[size_t(q)] * norm);
+                    }
                 }
             }
         },
         nullptr);
+    planeCount_ = 9;
 }
 
 }  // namespace dlls

@@ -4,8 +4,9 @@
 //
 // The gel is averaged over each pixel (supersampled when its texels are smaller than pixels;
 // the rectangle's edge by exact coverage), then convolved with K by row spans: per kernel row
-// one run of full-weight taps from a row prefix sum plus a few fractional taps at its ends, so
-// the ellipse is exact and anti-aliased (not a Gaussian) at O(kernel height) per pixel.
+// one run of full-weight taps kept as a running sum plus a few fractional taps at its ends, so
+// the ellipse is exact and anti-aliased (not a Gaussian) at O(kernel height) per pixel. The
+// same pass gives the kernel's first moments (for the gel-geometry covariance).
 // F0 depends on the gel, the texture rectangle and the blur only: shadow-handle, alpha_e and
 // gel-height gestures never re-filter it.
 #pragma once
@@ -35,10 +36,10 @@ struct EllipseKernel {
     int radiusX = 0, radiusY = 0;
     double totalWeight = 1;
 
-    // Semi-axes a, b in pixels along angle degrees; axes thinner than kMinAxis pixels are
-    // widened to it (below the pixel's own box filter).
+    // Semi-axes a, b in pixels along angle degrees; an axis below kMinAxis pixels is widened
+    // to it (a line blur stays a line, far below the pixel's own box filter).
     static EllipseKernel build(double a, double b, double degrees);
-    static constexpr double kMinAxis = 0.25;
+    static constexpr double kMinAxis = 1e-3;
 };
 
 class FilteredGel {
@@ -48,15 +49,19 @@ public:
                 int threads);
 
     const TileWindow &window() const { return window_; }
-    // Planar channel c of row j (absolute pixel row), indexed by absolute column i.
+    // Plane c of row j (absolute pixel row), indexed by absolute column i. Planes 0-2: F0 per
+    // channel; with blur, 3-5 and 6-8: the kernel's first moments, mean of f(p + d) d_x and
+    // f(p + d) d_y with d in pixels (zero without blur).
     const float &value(int c, int i, int j) const {
-        return planes_[size_t((j - window_.y0) * 3 + c) * width_ + (i - window_.x0)];
+        return planes_[size_t((j - window_.y0) * planeCount_ + c) * width_ + (i - window_.x0)];
     }
+    bool hasMoments() const { return planeCount_ == 9; }
 
 private:
     TileWindow window_;
     int width_ = 0;
-    std::vector<float> planes_;  // rows x 3 planes x width
+    int planeCount_ = 3;
+    std::vector<float> planes_;  // rows x planes x width
 };
 
 }  // namespace dlls

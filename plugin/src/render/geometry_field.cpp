@@ -3,19 +3,60 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/sampler.h"
 
 namespace dlls {
 namespace {
 
-// A fixed quadrature of the blur ellipse: the 2-D R_d sequence mapped concentrically (the
-// integrand is smooth, so 64 points reach ~1e-5).
-constexpr int kKernelPoints = 64;
+// A product Gauss rule on the unit disk: 5-point Gauss-Legendre in t = r^2 (uniform in area)
+// times 12 equally spaced angles. Exact for polynomials of degree 9 in kappa, so the smooth G
+// (and its linear fit) integrate to ~1e-8; a low-discrepancy set would leave O(1/N) of G's
+// linear trend in the mean.
+struct KernelPoint {
+    Vector2 disk;
+    double weight;
+};
+std::vector<KernelPoint> diskRule() {
+    static const double t[5] = {0.04691007703066800, 0.23076534494715845, 0.5,
+                                0.76923465505284155, 0.95308992296933200};
+    static const double w[5] = {0.11846344252809454, 0.23931433524968324, 0.28444444444444444,
+                                0.23931433524968324, 0.11846344252809454};
+    constexpr int kAngles = 12;
+    std::vector<KernelPoint> rule;
+    for (int a = 0; a < 5; ++a)
+        for (int k = 0; k < kAngles; ++k) {
+            const double phi = (k + 0.5) * (2 * M_PI / kAngles), r = std::sqrt(t[a]);
+            rule.push_back({{r * std::cos(phi), r * std::sin(phi)}, w[a] / kAngles});
+        }
+    return rule;
+}
 
-double meanGeometry(const Light &light, Point2 p, const std::vector<Vector2> &kappas) {
-    double sum = 0;
-    for (const Vector2 &k : kappas) sum += light.geometryRatio(light.slope(p, k));
-    return sum / double(kappas.size());
+// Gbar and the least-squares slope g of G over the kernel (offsets in pixels).
+GeometryTerms fitGeometry(const Light &light, Point2 p, const std::vector<Vector2> &kappas,
+                          const std::vector<double> &weights, double scale) {
+    double mean = 0;
+    std::vector<double> g(kappas.size());
+    for (size_t n = 0; n < kappas.size(); ++n) {
+        g[n] = light.geometryRatio(light.slope(p, kappas[n]));
+        mean += weights[n] * g[n];
+    }
+    GeometryTerms t;
+    t.mean = float(mean);
+    if (kappas.size() < 3) return t;
+    double cxx = 0, cxy = 0, cyy = 0, bx = 0, by = 0;
+    for (size_t n = 0; n < kappas.size(); ++n) {
+        const double dx = kappas[n].x * scale, dy = kappas[n].y * scale;
+        const double w = weights[n], dg = g[n] - mean;
+        cxx += w * dx * dx;
+        cxy += w * dx * dy;
+        cyy += w * dy * dy;
+        bx += w * dx * dg;
+        by += w * dy * dg;
+    }
+    const double det = cxx * cyy - cxy * cxy;
+    if (!(std::abs(det) > 1e-30 * (cxx * cyy + 1e-300))) return t;  // a line kernel: no fit
+    t.gx = float((cyy * bx - cxy * by) / det);
+    t.gy = float((cxx * by - cxy * bx) / det);
+    return t;
 }
 
 }  // namespace
@@ -23,19 +64,19 @@ double meanGeometry(const Light &light, Point2 p, const std::vector<Vector2> &ka
 GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window)
     : window_(window) {
     std::vector<Vector2> kappas;
+    std::vector<double> weights;
     if (light.hasBlur()) {
-        for (int n = 0; n < kKernelPoints; ++n) {
-            // An unshifted, centred lattice: the n-th R_2 point.
-            const double u = std::fmod(0.5 + (n + 1) * 0.7548776662466927, 1.0);
-            const double v = std::fmod(0.5 + (n + 1) * 0.5698402909980532, 1.0);
-            kappas.push_back(light.kappaFromDisk(concentricDisk(u, v)));
+        for (const KernelPoint &k : diskRule()) {
+            kappas.push_back(light.kappaFromDisk(k.disk));
+            weights.push_back(k.weight);
         }
     } else {
         kappas.push_back({0, 0});
+        weights.push_back(1);
     }
     if (light.alphaE == 0) {
-        // The slope is the same at every p: one number.
-        nodes_.push_back(float(meanGeometry(light, light.textureCenter, kappas)));
+        // The slope is the same at every p: one set of terms.
+        nodes_.push_back(fitGeometry(light, light.textureCenter, kappas, weights, grid.scale));
         return;
     }
     constant_ = false;
@@ -48,7 +89,7 @@ GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const Ti
         for (int a = 0; a < columns_; ++a) {
             const Point2 p = grid.canvasFromPixel(window.x0 + a * spacing_ + 0.5,
                                                   window.y0 + b * spacing_ + 0.5);
-            nodes_[size_t(b) * columns_ + a] = float(meanGeometry(light, p, kappas));
+            nodes_[size_t(b) * columns_ + a] = fitGeometry(light, p, kappas, weights, grid.scale);
         }
 }
 

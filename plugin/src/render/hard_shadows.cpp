@@ -28,18 +28,14 @@ void HardShadows::reset(const TileWindow &region) {
 }
 
 void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk) {
-    // R_d (Roberts) from the centre: pass 0 is the pixel centre and the emitter centre.
-    static constexpr double g4 = 1.16730397826141868425, g2 = 1.32471795724474602596;
+    // R_4 (Roberts) from the centre: pass 0 is the pixel centre and the emitter centre. The
+    // same 4-D points with or without blur, so the passes are continuous as k -> 0.
+    static constexpr double g4 = 1.16730397826141868425;
     auto frac = [](double v) { return v - std::floor(v); };
-    if (light.hasBlur()) {
-        ox = frac(0.5 + n / g4);
-        oy = frac(0.5 + n / (g4 * g4));
-        disk = concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)));
-    } else {
-        ox = frac(0.5 + n / g2);
-        oy = frac(0.5 + n / (g2 * g2));
-        disk = {0, 0};
-    }
+    ox = frac(0.5 + n / g4);
+    oy = frac(0.5 + n / (g4 * g4));
+    disk = light.hasBlur() ? concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)))
+                           : Vector2{0, 0};
 }
 
 double HardShadows::penumbraWidthPixels(const Light &light, const OccluderSet &occluders,

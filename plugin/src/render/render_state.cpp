@@ -60,7 +60,10 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
         gel_ = std::make_unique<FilteredGel>(l, in.gel.get(), in.grid, footprint, in.threads);
-        if (!emptyWindow(footprint)) ++work.gelFilterings;
+        if (!emptyWindow(footprint)) {
+            ++work.gelFilterings;
+            if (l.hasBlur()) ++work.blurFilterings;
+        }
         gelKey_ = gelKey;
         resetSamples = true;
         checkpoint(in, 0.1);
@@ -89,6 +92,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
     if (resetSamples) {
         for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, false};
         std::fill(sums_.begin(), sums_.end(), 0.0);
+        std::fill(slotSamples_.begin(), slotSamples_.end(), 0);
         pass_ = 0;
         converged_ = false;
     }
@@ -213,6 +217,7 @@ void RenderState::classify(const RenderInputs &in) {
     for (PenumbraTile &tile : tiles)
         if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
     sums_.assign(size_t(slots) * 12, 0.0);
+    slotSamples_.assign(size_t(slots), 0);
 }
 
 void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
@@ -259,7 +264,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                         }
                     }
                     // Error estimate: half the gap between the even- and odd-sample ratios.
-                    const double e0 = estimator.scale() * geometry.value(i, j);
+                    const double e0 = estimator.scale() * geometry.value(i, j).mean;
                     double worst = 0;
                     for (int c = 0; c < 3; ++c) {
                         if (s[3 + c] <= 0 || s[9 + c] <= 0) continue;
@@ -270,6 +275,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     ++errorCount;
                 }
                 tile.samples += batch;
+                for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
                 tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
                 tile.converged = tile.samples >= cap ||
                                  (adaptive && tile.samples >= kMinSamplesToStop &&
@@ -298,13 +304,25 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                 float *row = out + int64_t(j - win.y0) * rowFloats;
                 std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
                 if (j < fp.y0 || j >= fp.y1) continue;
-                const float *f[3] = {&gel_->value(0, fp.x0, j), &gel_->value(1, fp.x0, j),
-                                     &gel_->value(2, fp.x0, j)};
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
                 const int n = fp.x1 - fp.x0;
-                for (int q = 0; q < n; ++q) {
-                    const float e0 = float(scale * geometry.value(fp.x0 + q, j));
-                    for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
+                const float k = float(scale);
+                if (gel_->hasMoments()) {
+                    const float *f[9];
+                    for (int c = 0; c < 9; ++c) f[c] = &gel_->value(c, fp.x0, j);
+                    for (int q = 0; q < n; ++q) {
+                        const GeometryTerms g = geometry.value(fp.x0 + q, j);
+                        for (int c = 0; c < 3; ++c)
+                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c][q] + g.gx * f[3 + c][q] +
+                                                                   g.gy * f[6 + c][q]);
+                    }
+                } else {
+                    const float *f[3] = {&gel_->value(0, fp.x0, j), &gel_->value(1, fp.x0, j),
+                                         &gel_->value(2, fp.x0, j)};
+                    for (int q = 0; q < n; ++q) {
+                        const float e0 = k * geometry.value(fp.x0 + q, j).mean;
+                        for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
+                    }
                 }
                 if (fine) {
                     const TileWindow &r = fine->region();
@@ -318,10 +336,18 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                         const int32_t slot = classified_ ? slot_[index] : -1;
                         const float hard = fine->visibility(i, j);
                         if (slot >= 0) {
+                            // The sampled ratio, with the K hard passes as a prior worth K
+                            // samples fading to none at 2K samples: the first few samples
+                            // cannot make the estimate worse than the passes, and from 2K on
+                            // the estimate is the sampled ratio alone (unbiased).
                             const double *s = &sums_[size_t(slot) * 12];
+                            const double taken = slotSamples_[size_t(slot)];
+                            const double passes = fine->passes();
+                            const double prior = passes * std::max(0.0, 1 - taken / (2 * passes));
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s[3 + c] + s[9 + c];
-                                p[c] *= den > 0 ? float((s[c] + s[6 + c]) / den) : hard;
+                                const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
+                                p[c] *= float((prior * hard + taken * mc) / (prior + taken));
                             }
                         } else if (hard != 1) {
                             for (int c = 0; c < 3; ++c) p[c] *= hard;
@@ -329,10 +355,10 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                     }
                 } else if (coarse) {
                     const TileWindow &touched = coarse->touched();
-                    const int k = coarse_.factor;
-                    if (j < (touched.y0 - 1) * k || j >= (touched.y1 + 1) * k) continue;
-                    const int i0 = std::max(fp.x0, (touched.x0 - 1) * k);
-                    const int i1 = std::min(fp.x1, (touched.x1 + 1) * k);
+                    const int f = coarse_.factor;
+                    if (j < (touched.y0 - 1) * f || j >= (touched.y1 + 1) * f) continue;
+                    const int i0 = std::max(fp.x0, (touched.x0 - 1) * f);
+                    const int i1 = std::min(fp.x1, (touched.x1 + 1) * f);
                     for (int i = i0; i < i1; ++i) {
                         const float v = coarseVisibility(i, j);
                         if (v == 1) continue;
@@ -367,7 +393,7 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
     switch (level) {
     case Quality::Draft: addHardPasses(coarse_, in, *coarseSet, 1, work); break;
     case Quality::Preview:
-        addHardPasses(coarse_, in, *coarseSet, blur ? kPreviewPasses : kPreviewPassesSharp, work);
+        addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
         break;
     default:
         addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
@@ -386,12 +412,11 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     sync(in, work);
     if (!converged_) {
         ++pass_;
-        const bool blur = in.light.hasBlur();
         if (!fine_.shadows) {
             converged_ = true;  // nothing raised: E0 is the whole answer
         } else if (pass_ == 1) {
             addHardPasses(coarse_, in, in.coarseOccluders ? *in.coarseOccluders : *in.occluders,
-                          blur ? kPreviewPasses : kPreviewPassesSharp, work);
+                          kPreviewPasses, work);
         } else if (pass_ == 2) {
             addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
             classify(in);

@@ -7,7 +7,7 @@
 // shadow ratio, so noise appears only inside shadows):
 //   draft      R = one hard-shadow pass (pixel centre, emitter centre) on a half-resolution
 //              grid, interpolated
-//   preview    R = mean of 8 hard-shadow passes over pixel area x emitter (4 without blur),
+//   preview    R = mean of 8 hard-shadow passes over pixel area x emitter,
 //              on the half-resolution grid, interpolated
 //   final      16 passes classify pixels; where they disagree (penumbrae, edges; dilated)
 //              R = sum f G V / sum f G over per-pixel samples with exact segment tests, the
@@ -63,7 +63,7 @@ struct PassReport {
     bool converged = false;
 };
 
-inline constexpr int kPreviewPasses = 8, kPreviewPassesSharp = 4, kClassifyPasses = 16;
+inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 // Draft and preview take their hard-shadow passes on a grid this many times coarser and
 // interpolate the visibility bilinearly (shadow edges soften by about one output pixel).
 inline constexpr int kCoarseFactor = 2;
@@ -131,6 +131,7 @@ private:
     std::vector<PenumbraTile> tiles_;
     std::vector<double> sums_;       // 12 per region pixel in a penumbra: fgv/fg even, odd
     std::vector<int32_t> slot_;      // region pixel -> sums_ slot, -1 outside penumbrae
+    std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;
     bool converged_ = false;
 };

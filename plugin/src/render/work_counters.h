@@ -16,7 +16,8 @@ struct WorkCounters {
     uint64_t penumbraPixels = 0;  // pixels that received stochastic penumbra samples
     uint64_t penumbraSamples = 0; // those samples
     uint64_t rasterizations = 0;  // SVG rasterizations (occluder masks, art layers)
-    uint64_t gelFilterings = 0;   // gel resampled and convolved with the blur ellipse
+    uint64_t gelFilterings = 0;   // gel resampled onto the pixel grid
+    uint64_t blurFilterings = 0;  // of those, convolved with the blur ellipse
 };
 
 }  // namespace dlls

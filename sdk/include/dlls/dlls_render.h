@@ -71,7 +71,8 @@ typedef struct dlls_work_counters {
     uint64_t penumbra_pixels;  /* pixels that received per-pixel penumbra samples */
     uint64_t penumbra_samples; /* those samples */
     uint64_t rasterizations;   /* SVG rasterizations (occluder masks, art layers) */
-    uint64_t gel_filterings;   /* gel resampled and convolved with the blur ellipse */
+    uint64_t gel_filterings;   /* gel resampled onto the pixel grid (unshadowed light) */
+    uint64_t blur_filterings;  /* of those, convolved with the blur ellipse (0 without blur) */
 } dlls_work_counters;
 
 typedef struct dlls_render_stats {

@@ -1,0 +1,350 @@
+// The fast paths against the reference path: the ellipse kernel, the sheared shadow sweep,
+// every quality level per region, progressive convergence, tiling and thread invariance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "render/gel_filter.h"
+#include "render/irradiance.h"
+#include "render/render_state.h"
+#include "render/shadow_sweep.h"
+#include "scene/occluders.h"
+#include "scene/scene.h"
+
+namespace dlls {
+namespace {
+
+std::shared_ptr<const Scene> sceneFrom(const std::string &body, int w = 160, int h = 120) {
+    const std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " +
+                            std::to_string(w) + " " + std::to_string(h) + "'>" + body + "</svg>";
+    return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, "", {});
+}
+
+// A smooth two-colour gel (converges fast under the reference, still coloured and varying).
+std::shared_ptr<const Gel> gradientGel() {
+    const int w = 32, h = 32;
+    std::vector<float> rgb(size_t(w) * h * 3);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            float *t = &rgb[(size_t(j) * w + i) * 3];
+            t[0] = 0.4f + 0.6f * float(i) / (w - 1);
+            t[1] = 0.9f - 0.5f * float(j) / (h - 1);
+            t[2] = 0.7f;
+        }
+    return std::make_shared<Gel>(w, h, std::move(rgb));
+}
+
+const char *kObjects =
+    "<rect id='card' x='40' y='30' width='30' height='40' data-height='15'/>"
+    "<circle id='float' cx='110' cy='70' r='14' data-height='5' data-elevation='10' opacity='0.6'/>"
+    "<rect id='post' x='120' y='20' width='6' height='6' data-height='20'/>";
+
+LightParams softLight() {
+    LightParams p;
+    p.textureRect = {0, 0, 160, 120};
+    p.shadowDir = {1, 0.4};
+    p.alphaS = 0.7;
+    p.blurA = 3;
+    p.blurB = 1.5;
+    p.blurAngleDeg = 20;
+    p.gelHeight = 40;
+    return p;
+}
+
+struct Images {
+    std::vector<float> e;
+    int w, h;
+};
+
+Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullptr) {
+    Images out{std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
+               in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
+    RenderState local;
+    WorkCounters work;
+    (state ? *state : local).renderLevel(in, q, out.e.data(), int64_t(out.w) * 3, work);
+    return out;
+}
+
+Images renderReference(const RenderInputs &in, int samples) {
+    Images out{std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
+               in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
+    const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples, in.seed);
+    EXPECT_TRUE(renderIrradiance(estimator, in.grid, in.window.x0, in.window.y0, in.window.x1,
+                                 in.window.y1, out.e.data(), int64_t(out.w) * 3, 3, 2, nullptr));
+    return out;
+}
+
+double relRmse(const Images &a, const Images &ref) {
+    double err = 0, sum = 0;
+    for (size_t i = 0; i < a.e.size(); ++i) {
+        err += (a.e[i] - ref.e[i]) * double(a.e[i] - ref.e[i]);
+        sum += ref.e[i] * double(ref.e[i]);
+    }
+    return std::sqrt(err / sum);
+}
+
+// Per region, from the reference and its unshadowed twin (same samples, so the ratio is the
+// sampled visibility). Lit and umbra interiors exclude pixels within `margin` of another
+// region and the light's own soft border (the blur band along the rectangle's edge, where a
+// 1024-sample reference is itself ~1 % noisy).
+struct RegionErrors {
+    double maxLit = 0, maxUmbra = 0;
+    size_t lit = 0, umbra = 0;
+};
+RegionErrors regionErrors(const Images &a, const Images &ref, const Images &unshadowed, int margin,
+                          int border) {
+    const int w = ref.w, h = ref.h;
+    std::vector<int> cls(size_t(w) * h);  // 0 lit, 1 umbra, 2 other
+    for (size_t p = 0; p < cls.size(); ++p) {
+        const double v = ref.e[p * 3] / std::max(1e-9f, unshadowed.e[p * 3]);
+        cls[p] = v > 0.9999 ? 0 : v < 1e-4 ? 1 : 2;
+    }
+    RegionErrors r;
+    const int edge = std::max(margin, border);
+    for (int j = edge; j < h - edge; ++j)
+        for (int i = edge; i < w - edge; ++i) {
+            const int c = cls[size_t(j) * w + i];
+            bool interior = c != 2;
+            for (int dj = -margin; dj <= margin && interior; ++dj)
+                for (int di = -margin; di <= margin; ++di) interior &= cls[size_t(j + dj) * w + i + di] == c;
+            if (!interior) continue;
+            double worst = 0;
+            for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::abs(a.e[(size_t(j) * w + i) * 3 + k] - ref.e[(size_t(j) * w + i) * 3 + k])));
+            if (c == 0) {
+                r.maxLit = std::max(r.maxLit, worst);
+                ++r.lit;
+            } else {
+                r.maxUmbra = std::max(r.maxUmbra, worst);
+                ++r.umbra;
+            }
+        }
+    return r;
+}
+
+TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
+    for (const auto &[a, b, deg] : {std::tuple{6.0, 2.5, 20.0}, {12.0, 12.0, 0.0}, {3.0, 1.0, 75.0}, {40.0, 9.0, 135.0}}) {
+        const EllipseKernel k = EllipseKernel::build(a, b, deg);
+        EXPECT_NEAR(k.totalWeight / (M_PI * a * b), 1, 0.02) << a << " " << b << " " << deg;
+        // Point symmetry: row dy mirrors row -dy.
+        double first = 0, second = 0;
+        for (const auto &row : k.rows) {
+            const double full = std::max(0, row.fullHi - row.fullLo + 1);
+            double part = 0;
+            for (const auto &t : row.partial) part += t.weight;
+            (row.dy < 0 ? first : second) += (full + part) * (row.dy < 0 ? 1 : (row.dy > 0 ? 1 : 0));
+        }
+        EXPECT_NEAR(first, second, 1e-3 * k.totalWeight);
+    }
+    // A degenerate (line) blur is widened, never empty.
+    const EllipseKernel line = EllipseKernel::build(5, 0, 30);
+    EXPECT_GT(line.totalWeight, 0);
+}
+
+TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
+    const auto scene = sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
+    const OccluderSet set(*scene, 1.5);
+    const OccluderMask &mask = *set.occluders()[0].mask;
+    int disagree = 0, total = 0, farDisagree = 0;
+    for (const Vector2 slope : {Vector2{1.2, 0.4}, Vector2{-0.3, 2.0}, Vector2{0.0, 0.0}, Vector2{-3, -3}}) {
+        const ShadowSweep sweep(mask, slope);
+        for (double y = 0.25; y < 120; y += 1.1)
+            for (double x = 0.25; x < 160; x += 1.3) {
+                const Point2 p{x, y};
+                const bool fast = sweep.hits(p, 0, 10);
+                const bool exact = mask.segmentHits(p, p + slope * 10);
+                ++total;
+                if (fast == exact) continue;
+                ++disagree;
+                // Disagreements lie within a cell of the boundary: shifting the exact segment
+                // by a cell either way changes its answer.
+                bool nearEdge = false;
+                for (const Vector2 d : {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
+                    const Point2 q = p + d * (1.5 / 1.5);
+                    nearEdge |= mask.segmentHits(q, q + slope * 10) != exact;
+                }
+                farDisagree += !nearEdge;
+            }
+    }
+    EXPECT_LT(double(disagree) / total, 0.02);
+    EXPECT_EQ(farDisagree, 0);
+}
+
+class FastPaths : public ::testing::Test {
+protected:
+    // The scene, light and converged references are shared by the suite (1024 spp each).
+    static void SetUpTestSuite() {
+        shared_ = new Shared;
+        Shared &s = *shared_;
+        s.scene = sceneFrom(std::string("<rect width='160' height='120' fill='#ccc'/>") + kObjects);
+        s.in.light = Light::derive(softLight());
+        s.in.occluders = std::make_shared<OccluderSet>(*s.scene, 2.0);
+        s.in.coarseOccluders = std::make_shared<OccluderSet>(*s.scene, 1.0);
+        s.in.gel = gradientGel();
+        s.in.grid = {{0, 0}, 2.0};
+        s.in.window = {0, 0, 320, 240};
+        s.in.threads = 2;
+        s.in.seed = 5;
+        s.reference = renderReference(s.in, 1024);
+        RenderInputs flat = s.in;
+        flat.occluders = nullptr;
+        s.unshadowed = renderReference(flat, 1024);
+    }
+    static void TearDownTestSuite() {
+        delete shared_;
+        shared_ = nullptr;
+    }
+    FastPaths() : in_(shared_->in), reference_(shared_->reference), unshadowed_(shared_->unshadowed) {}
+
+    struct Shared {
+        std::shared_ptr<const Scene> scene;
+        RenderInputs in;
+        Images reference, unshadowed;
+    };
+    static inline Shared *shared_ = nullptr;
+    RenderInputs in_;
+    const Images &reference_, &unshadowed_;
+};
+
+TEST_F(FastPaths, EveryLevelAgainstTheReferencePerRegion) {
+    struct Bound {
+        Quality q;
+        double rel, region;
+        int margin;  // preview's half-resolution edges sit within ~2 output pixels
+    };
+    // Lit and umbra interiors within 1/255 at preview and final; draft only in total.
+    const int border = 8;  // blur semi-axis 3 units = 6 px, plus 2
+    for (const Bound b : {Bound{Quality::Draft, 0.06, 1.0, 2}, Bound{Quality::Preview, 0.05, 1.0 / 255, 4},
+                          Bound{Quality::Final, 0.01, 1.0 / 255, 2}}) {
+        const Images img = renderLevel(in_, b.q);
+        EXPECT_LT(relRmse(img, reference_), b.rel) << int(b.q);
+        const RegionErrors r = regionErrors(img, reference_, unshadowed_, b.margin, border);
+        EXPECT_GT(r.lit, 1000u);
+        EXPECT_GT(r.umbra, 100u);
+        EXPECT_LT(r.maxLit, b.region) << int(b.q);
+        EXPECT_LT(r.maxUmbra, b.region) << int(b.q);
+    }
+}
+
+TEST_F(FastPaths, UnshadowedLightMatchesTheReferenceWithoutObjects) {
+    RenderInputs flat = in_;
+    flat.occluders = flat.coarseOccluders = nullptr;
+    const Images fast = renderLevel(flat, Quality::Preview);
+    EXPECT_LT(relRmse(fast, unshadowed_), 0.004);
+    // Exactly zero beside the footprint: a rect in the middle leaves the border dark.
+    LightParams p = softLight();
+    p.textureRect = {60, 40, 40, 30};
+    flat.light = Light::derive(p);
+    const Images small = renderLevel(flat, Quality::Preview);
+    EXPECT_EQ(small.e[0], 0.0f);
+    EXPECT_GT(small.e[(size_t(110) * small.w + 160) * 3], 0.5f);
+}
+
+// The same inputs without the (costly) references.
+class FastPathsNoReference : public ::testing::Test {
+protected:
+    FastPathsNoReference() {
+        scene_ = sceneFrom(std::string("<rect width='160' height='120' fill='#ccc'/>") + kObjects);
+        in_.light = Light::derive(softLight());
+        in_.occluders = std::make_shared<OccluderSet>(*scene_, 2.0);
+        in_.coarseOccluders = std::make_shared<OccluderSet>(*scene_, 1.0);
+        in_.gel = gradientGel();
+        in_.grid = {{0, 0}, 2.0};
+        in_.window = {0, 0, 320, 240};
+        in_.threads = 2;
+        in_.seed = 5;
+    }
+    std::shared_ptr<const Scene> scene_;
+    RenderInputs in_;
+};
+
+TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) {
+    for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
+        RenderInputs one = in_;
+        one.threads = 1;
+        const Images a = renderLevel(in_, q), b = renderLevel(one, q);
+        EXPECT_EQ(std::memcmp(a.e.data(), b.e.data(), a.e.size() * 4), 0) << int(q);
+        // Odd windows, stitched.
+        Images stitched{std::vector<float>(a.e.size()), a.w, a.h};
+        const int xs[] = {0, 77, 203, 320}, ys[] = {0, 61, 240};
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 2; ++j) {
+                RenderInputs part = in_;
+                part.window = {xs[i], ys[j], xs[i + 1], ys[j + 1]};
+                const Images piece = renderLevel(part, q);
+                for (int y = 0; y < piece.h; ++y)
+                    std::memcpy(&stitched.e[(size_t(ys[j] + y) * a.w + xs[i]) * 3],
+                                &piece.e[size_t(y) * piece.w * 3], size_t(piece.w) * 12);
+            }
+        double worst = 0;
+        for (size_t k = 0; k < a.e.size(); ++k) worst = std::max(worst, double(std::abs(a.e[k] - stitched.e[k])));
+        EXPECT_LT(worst, 1e-4) << int(q);
+    }
+}
+
+TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
+    RenderState state;
+    RenderInputs in = in_;
+    in.sampleCap = 256;
+    Images img{std::vector<float>(reference_.e.size()), reference_.w, reference_.h};
+    double previous = 1e9;
+    int passes = 0;
+    PassReport report;
+    for (; passes < 200 && !report.converged; ++passes) {
+        WorkCounters work;
+        report = state.advance(in, img.e.data(), int64_t(img.w) * 3, work);
+        const double e = relRmse(img, reference_);
+        EXPECT_LE(e, previous * 1.02 + 1e-5) << "pass " << report.pass;
+        previous = std::min(previous, e);
+        EXPECT_EQ(report.pass, passes + 1);
+    }
+    EXPECT_TRUE(report.converged);
+    EXPECT_GT(passes, 3);
+    EXPECT_LT(previous, 0.006);
+    // A converged state does no more work.
+    WorkCounters work;
+    state.advance(in, img.e.data(), int64_t(img.w) * 3, work);
+    EXPECT_EQ(work.penumbraSamples, 0u);
+    EXPECT_EQ(work.hardPasses, 0u);
+}
+
+TEST_F(FastPathsNoReference, ExtremeLightsStayFinite) {
+    for (const auto &[alphaS, alphaE, blur] : {std::tuple{1e-4, 0.0, 3.0}, {1.0, 0.0, 0.0}, {0.7, 0.999, 2.0},
+                                               {0.7, 0.5, 1e-9}, {0.05, 0.9, 40.0}}) {
+        LightParams p = softLight();
+        p.alphaS = alphaS;
+        p.alphaE = alphaE;
+        p.blurA = blur;
+        p.blurB = blur / 2;
+        RenderInputs in = in_;
+        in.light = Light::derive(p);
+        for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
+            const Images img = renderLevel(in, q);
+            for (float v : img.e) ASSERT_TRUE(std::isfinite(v) && v >= 0) << alphaS << " " << alphaE << " " << blur;
+        }
+    }
+}
+
+TEST_F(FastPathsNoReference, ContinuousAsTheBlurVanishes) {
+    LightParams sharp = softLight(), tiny = softLight();
+    sharp.blurA = sharp.blurB = 0;
+    tiny.blurA = 1e-6;
+    tiny.blurB = 1e-6;
+    RenderInputs a = in_, b = in_;
+    a.light = Light::derive(sharp);
+    b.light = Light::derive(tiny);
+    a.sampleCap = b.sampleCap = 256;  // equal sampling, so only the blur differs
+    for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
+        const Images ia = renderLevel(a, q), ib = renderLevel(b, q);
+        EXPECT_LT(relRmse(ib, ia), 0.01) << int(q);
+    }
+    RenderInputs fa = a, fb = b;
+    fa.occluders = fb.occluders = fa.coarseOccluders = fb.coarseOccluders = nullptr;
+    EXPECT_LT(relRmse(renderLevel(fb, Quality::Final), renderLevel(fa, Quality::Final)), 1e-4);
+}
+
+}  // namespace
+}  // namespace dlls
