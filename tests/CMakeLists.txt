@@ -19,6 +19,7 @@ gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(dlls_abi_tests
     abi/abi_test.cpp
     abi/loader_test.cpp
+    abi/progressive_abi_test.cpp
     abi/render_abi_test.cpp
 )
 target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)

@@ -111,8 +111,13 @@ bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
     const ShadowKey key{&occluders, l.shadowDir.x, l.shadowDir.y, p.alphaS, p.blurA, p.blurB,
                         p.blurAngleDeg, l.alphaE, l.gelHeight, fan ? l.textureCenter.x : 0,
                         fan ? l.textureCenter.y : 0, grid.origin.x, grid.origin.y, grid.scale,
-                        region.x0, region.y0, region.x1, region.y1, in.seed};
-    if (layer.key && *layer.key == key) return false;
+                        grown.x0, grown.y0, grown.x1, grown.y1, in.seed};
+    // The passes cover the footprint they were made for; a footprint inside it (a rect drag
+    // that does not grow the light) keeps them.
+    const TileWindow &old = layer.region;
+    const bool covered = emptyWindow(region) || (region.x0 >= old.x0 && region.y0 >= old.y0 &&
+                                                 region.x1 <= old.x1 && region.y1 <= old.y1);
+    if (layer.key && *layer.key == key && covered) return false;
     layer.key = key;
     layer.grid = grid;
     layer.factor = factor;

@@ -17,7 +17,8 @@
 //              difference of its even- and odd-sample estimates) is below 1/4 of an 8-bit level
 //
 // Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
-// direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid.
+// direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
+// and a footprint no larger than the one they were made for.
 // Penumbra samples <- both. Gbar is recomputed per call (microseconds at alpha_e = 0).
 #pragma once
 
