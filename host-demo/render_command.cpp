@@ -1,6 +1,7 @@
 #include "render_command.h"
 
 #include <dlls/cpp/dlls.hpp>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -76,8 +78,12 @@ struct ProgressBar {
 
 void RenderOptions::addTo(CLI::App &command) {
     command.add_option("scene", scene, "the SVG scene")->required();
-    command.add_option("-o,--output", output, "the lit design (PNG)")->required();
-    command.add_option("--irradiance", irradiance, "also write E(p) as linear float EXR");
+    command.add_option("-o,--output", output, "the lit design (PNG or EXR; tiled: EXR or TIFF)")->required();
+    command.add_option("--irradiance", irradiance, "also write E(p) as linear float EXR (tiled: or TIFF)");
+    command.add_option("--tile", tile, "render tile by tile (N x N, a multiple of 16) into tiled EXR/TIFF; "
+                                       "automatic beyond 16384 per side or 67 Mpx");
+    command.add_option("--region", region, "canvas region X,Y,W,H to render (default: the canvas)");
+    command.add_flag("--report", report, "print size, time and peak memory to stderr");
     command.add_option("--quality", quality, "draft|preview|final|reference (default final)")
         ->group("Quality");
     command.add_option("--samples", samples, "samples per pixel (default: per quality)")
@@ -89,15 +95,42 @@ void RenderOptions::addTo(CLI::App &command) {
     light.addTo(command);
 }
 
+namespace {
+
+bool isTiledFormat(const std::string &path) {
+    const std::string ext = extensionOf(path);
+    return ext == ".exr" || ext == ".tif" || ext == ".tiff";
+}
+
+double peakRssMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
+}
+
+// Progress over many tiles: the tile's own fraction mapped into the whole.
+struct TiledProgress {
+    ProgressBar *bar;
+    double done, share;
+    static uint32_t DLLS_ABI callback(void *self, double fraction) {
+        auto *t = static_cast<TiledProgress *>(self);
+        return ProgressBar::callback(t->bar, t->done + t->share * fraction);
+    }
+};
+
+}  // namespace
+
 int RenderOptions::run(const std::string &pluginPath) const {
     // Everything that can be checked before the render is checked first.
-    if (extensionOf(output) != ".png")
-        throw std::invalid_argument("-o must name a .png file, got '" + output + "'");
-    if (!irradiance.empty() && extensionOf(irradiance) != ".exr")
-        throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance + "'");
     const double s = parseNumber(scale, "--scale");
     if (!(std::isfinite(s) && s > 0))
         throw std::invalid_argument("--scale must be a finite number > 0, got '" + scale + "'");
+    int tileSize = 0;
+    if (!tile.empty()) {
+        tileSize = int(parseCount(tile, "--tile", 4096));
+        if (tileSize < 16 || tileSize % 16 != 0)
+            throw std::invalid_argument("--tile must be a multiple of 16 in [16, 4096], got '" + tile + "'");
+    }
     dlls_render_request request{};
     request.struct_size = sizeof request;
     request.quality = qualityFromName(quality);
@@ -115,48 +148,110 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), baseDir.c_str());
     const dlls_scene_info info = api.info(sceneHandle);
 
+    dlls_rect_d area = info.canvas;
+    if (!region.empty()) {
+        const auto v = parseList(region, "--region", 4, 4);
+        if (!(v[2] > 0 && v[3] > 0))
+            throw std::invalid_argument("--region needs a width and height > 0, got '" + region + "'");
+        area = {v[0], v[1], v[2], v[3]};
+    }
+    const double widthPx = std::ceil(area.width * s - 1e-9);
+    const double heightPx = std::ceil(area.height * s - 1e-9);
+    if (!(widthPx <= 1 << 20 && heightPx <= 1 << 20))
+        throw std::invalid_argument("a " + std::to_string(int64_t(widthPx)) + " x " +
+                                    std::to_string(int64_t(heightPx)) +
+                                    " render is too large (at most 1048576 pixels per side)");
+    const bool overBudget = !(widthPx <= DLLS_MAX_RENDER_SIDE && heightPx <= DLLS_MAX_RENDER_SIDE &&
+                              widthPx * heightPx <= double(DLLS_MAX_RENDER_PIXELS));
+    const bool tiled = tileSize > 0 || overBudget;
+    if (tiled && tileSize == 0) tileSize = 1024;
+    if (tiled) {
+        if (!isTiledFormat(output))
+            throw std::invalid_argument("a tiled render writes -o as .exr or .tif (" +
+                                        std::string(overBudget ? "the render exceeds one call's budget" : "--tile was given") +
+                                        "), got '" + output + "'");
+        if (!irradiance.empty() && !isTiledFormat(irradiance))
+            throw std::invalid_argument("a tiled render writes --irradiance as .exr or .tif, got '" + irradiance + "'");
+    } else {
+        if (extensionOf(output) != ".png" && extensionOf(output) != ".exr")
+            throw std::invalid_argument("-o must name a .png or .exr file, got '" + output + "'");
+        if (!irradiance.empty() && extensionOf(irradiance) != ".exr")
+            throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance + "'");
+    }
+
     dlls_light_params params = lightApi.defaults();
     params.texture_rect = info.canvas;  // default: the whole canvas
     light.apply(params);
     lightApi.validate(params);
     dlls::Gel gel;
     if (!light.gel.empty()) gel = api.loadGel(light.gel);
+    const dlls::Gel *gelPointer = light.gel.empty() ? nullptr : &gel;
 
-    const double widthPx = std::ceil(info.canvas.width * s - 1e-9);
-    const double heightPx = std::ceil(info.canvas.height * s - 1e-9);
-    if (!(widthPx <= DLLS_MAX_RENDER_SIDE && heightPx <= DLLS_MAX_RENDER_SIDE &&
-          widthPx * heightPx <= double(DLLS_MAX_RENDER_PIXELS)))
-        throw std::invalid_argument("a " + std::to_string(int64_t(widthPx)) + " x " +
-                                    std::to_string(int64_t(heightPx)) +
-                                    " render exceeds the pixel budget (16384 per side, 67 Mpx)");
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
-    request.origin[0] = info.canvas.x;
-    request.origin[1] = info.canvas.y;
+    request.origin[0] = area.x;
+    request.origin[1] = area.y;
     request.scale = s;
-    request.window = {0, 0, w, h};
-
-    std::vector<uint8_t> composite(size_t(w) * h * 4);
-    dlls_image_view compositeView{composite.data(), int64_t(w) * 4, w, h, DLLS_PIXEL_RGBA8_SRGB, 0};
-    request.composite = &compositeView;
-    std::vector<float> irradianceBuffer;
-    dlls_image_view irradianceView{};
-    if (!irradiance.empty()) {
-        irradianceBuffer.resize(size_t(w) * h * 3);
-        irradianceView = {irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
-        request.irradiance = &irradianceView;
-    }
+    const auto start = std::chrono::steady_clock::now();
     ProgressBar bar;
-    request.progress = &ProgressBar::callback;
-    request.progress_user = &bar;
+    // Float composites for EXR files, sRGB bytes otherwise.
+    const uint32_t compositeFormat = extensionOf(output) == ".exr" ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
+    const int compositeBytes = compositeFormat == DLLS_PIXEL_RGBA_F32 ? 16 : 4;
+    int tileCount = 1;
     try {
-        api.render(sceneHandle, params, light.gel.empty() ? nullptr : &gel, request);
+        if (!tiled) {
+            request.window = {0, 0, w, h};
+            std::vector<uint8_t> composite(size_t(w) * h * compositeBytes);
+            dlls_image_view compositeView{composite.data(), int64_t(w) * compositeBytes, w, h, compositeFormat, 0};
+            request.composite = &compositeView;
+            std::vector<float> irradianceBuffer;
+            dlls_image_view irradianceView{};
+            if (!irradiance.empty()) {
+                irradianceBuffer.resize(size_t(w) * h * 3);
+                irradianceView = {irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
+                request.irradiance = &irradianceView;
+            }
+            request.progress = &ProgressBar::callback;
+            request.progress_user = &bar;
+            api.render(sceneHandle, params, gelPointer, request);
+            if (!irradiance.empty()) api.writeImage(irradiance, irradianceView);
+            api.writeImage(output, compositeView);
+        } else {
+            // Tile by tile into the streams; nothing appears at the paths unless all succeed.
+            dlls::ImageStream out(instance, output, w, h, tileSize, compositeFormat);
+            std::unique_ptr<dlls::ImageStream> irr;
+            if (!irradiance.empty())
+                irr = std::make_unique<dlls::ImageStream>(instance, irradiance, w, h, tileSize, DLLS_PIXEL_RGB_F32);
+            const int tilesX = (w + tileSize - 1) / tileSize, tilesY = (h + tileSize - 1) / tileSize;
+            tileCount = tilesX * tilesY;
+            std::vector<uint8_t> composite(size_t(tileSize) * tileSize * compositeBytes);
+            std::vector<float> irradianceBuffer(irr ? size_t(tileSize) * tileSize * 3 : 0);
+            for (int t = 0; t < tileCount; ++t) {
+                const int x0 = (t % tilesX) * tileSize, y0 = (t / tilesX) * tileSize;
+                const int tw = std::min(tileSize, w - x0), th = std::min(tileSize, h - y0);
+                request.window = {x0, y0, x0 + tw, y0 + th};
+                dlls_image_view compositeView{composite.data(), int64_t(tw) * compositeBytes, tw, th, compositeFormat, 0};
+                dlls_image_view irradianceView{irradianceBuffer.data(), int64_t(tw) * 12, tw, th, DLLS_PIXEL_RGB_F32, 0};
+                request.composite = &compositeView;
+                request.irradiance = irr ? &irradianceView : nullptr;
+                TiledProgress progress{&bar, double(t) / tileCount, 1.0 / tileCount};
+                request.progress = &TiledProgress::callback;
+                request.progress_user = &progress;
+                api.render(sceneHandle, params, gelPointer, request);
+                out.writeTile(x0, y0, compositeView);
+                if (irr) irr->writeTile(x0, y0, irradianceView);
+            }
+            if (irr) irr->commit();
+            out.commit();
+        }
     } catch (...) {
         bar.finish();
         throw;
     }
     bar.finish();
-    if (!irradiance.empty()) api.writeImage(irradiance, irradianceView);
-    api.writeImage(output, compositeView);
+    if (report)
+        std::fprintf(stderr, "dlls-demo: rendered %d x %d (%d tile%s) in %.2f s, peak RSS %.0f MiB\n", w, h,
+                     tileCount, tileCount == 1 ? "" : "s",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), peakRssMiB());
     return 0;
 }
 

@@ -1,4 +1,6 @@
 // render_command.h: `dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] ...`.
+// Renders beyond one call's pixel budget (or with --tile N) go tile by tile into tiled
+// EXR / TIFF files ("dlls.image-stream/1"), in memory bounded by the tile size.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,8 +13,8 @@ namespace demo {
 
 struct RenderOptions {
     std::string scene, output, irradiance;
-    std::string quality = "final", samples, seed, scale = "1", threads;
-    bool lightArt = false;
+    std::string quality = "final", samples, seed, scale = "1", threads, tile, region;
+    bool lightArt = false, report = false;
     LightOptions light;
 
     void addTo(CLI::App &command);

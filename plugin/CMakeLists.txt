@@ -31,8 +31,10 @@ add_library(dlls MODULE
     src/abi/entry.cpp
     src/abi/handles.cpp
     src/abi/image_io_api.cpp
+    src/abi/image_stream_api.cpp
     src/abi/light_api.cpp
     src/abi/light_convert.cpp
+    src/abi/pixel_pack.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp
     src/abi/scene_caches.cpp

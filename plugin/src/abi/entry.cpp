@@ -34,6 +34,7 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (std::strcmp(id, DLLS_RENDER_ID) == 0) return &renderInterfaceV1();
     if (std::strcmp(id, DLLS_PROGRESSIVE_ID) == 0) return &progressiveInterfaceV1();
     if (std::strcmp(id, DLLS_IMAGE_IO_ID) == 0) return &imageIoInterfaceV1();
+    if (std::strcmp(id, DLLS_IMAGE_STREAM_ID) == 0) return &imageStreamInterfaceV1();
     return nullptr;
 }
 

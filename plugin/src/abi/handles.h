@@ -13,7 +13,7 @@
 
 namespace dlls::abi {
 
-enum class HandleKind { Instance, Scene, Gel, Accumulator };
+enum class HandleKind { Instance, Scene, Gel, Accumulator, ImageStream };
 
 void registerHandle(const void *handle, HandleKind kind);
 void unregisterHandle(const void *handle);

@@ -9,7 +9,7 @@
 #include "abi/guard.h"
 #include "abi/interfaces.h"
 #include "abi/objects.h"
-#include "image/color.h"
+#include "abi/pixel_pack.h"
 
 namespace dlls::abi {
 namespace {
@@ -28,37 +28,10 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
             throw Error(ErrorCode::Unsupported, std::string("cannot write ") + path +
                                                     ": the extension must be .png or .exr");
         const int w = view->width, h = view->height;
-        const bool inputFloat = view->format != DLLS_PIXEL_RGBA8_SRGB;
-        const int inChannels = view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
         const int outChannels = exr ? 3 : (view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4);
-
-        // Convert into a packed buffer of the file's type.
-        std::vector<float> floats;
-        std::vector<uint8_t> bytes;
-        for (int j = 0; j < h; ++j) {
-            const auto *row = static_cast<const uint8_t *>(view->pixels) + int64_t(j) * view->row_bytes;
-            for (int i = 0; i < w; ++i) {
-                float px[4] = {0, 0, 0, 1};
-                uint8_t bx[4] = {0, 0, 0, 255};
-                if (inputFloat) {
-                    std::memcpy(px, row + size_t(i) * inChannels * 4, size_t(inChannels) * 4);
-                } else {
-                    std::memcpy(bx, row + size_t(i) * 4, 4);
-                    for (int c = 0; c < 3; ++c) px[c] = srgbToLinear(bx[c] / 255.0f);
-                    px[3] = bx[3] / 255.0f;
-                }
-                for (int c = 0; c < outChannels; ++c) {
-                    if (exr) {
-                        floats.push_back(px[c]);
-                    } else if (inputFloat) {
-                        bytes.push_back(c < 3 ? linearToSrgb8(px[c])
-                                              : uint8_t(std::lround(std::clamp(px[3], 0.0f, 1.0f) * 255)));
-                    } else {
-                        bytes.push_back(bx[c]);
-                    }
-                }
-            }
-        }
+        const PackedPixels packed = packPixels(*view, exr, outChannels);
+        const std::vector<float> &floats = packed.floats;
+        const std::vector<uint8_t> &bytes = packed.bytes;
 
         // Write beside the target, then rename: the target is never partial or clobbered.
         const std::filesystem::path target(path);

@@ -12,5 +12,6 @@ const dlls_gel_v1 &gelInterfaceV1();
 const dlls_render_v1 &renderInterfaceV1();
 const dlls_progressive_v1 &progressiveInterfaceV1();
 const dlls_image_io_v1 &imageIoInterfaceV1();
+const dlls_image_stream_v1 &imageStreamInterfaceV1();
 
 }  // namespace dlls::abi

@@ -38,7 +38,7 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
                     w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] += wx[dx] * wy[dy] * h * h;
         }
     double area = 0;  // the splatted area, for a threshold relative to it (a vanishing
-    for (double v : w) area += v;  // ellipse keeps its single tap)
+    for (double value : w) area += value;  // ellipse keeps its single tap)
     double total = 0;
     for (int dy = -k.radiusY; dy <= k.radiusY; ++dy) {
         Row row;
@@ -74,7 +74,45 @@ double overlap(double a0, double a1, double b0, double b1) {
 
 FilteredGel::FilteredGel(const Light &light, const Gel *gel, const PixelGrid &grid,
                          const TileWindow &window, int threads)
-    : window_(window), width_(window.x1 - window.x0) {
+    : window_(window) {
+    // A wide kernel leaves no detail finer than a fraction of its minor axis: filter on a grid
+    // `factor_` times coarser (per-pixel cost stays O(1) in the output resolution) and
+    // interpolate bilinearly.
+    const double minorPixels = std::min(light.params.blurA, light.params.blurB) * grid.scale;
+    factor_ = light.hasBlur() ? std::clamp(int(minorPixels / kPixelsPerCoarseCell), 1, 16) : 1;
+    if (factor_ == 1) {
+        build(light, gel, grid, window, threads);
+        return;
+    }
+    const PixelGrid coarse{grid.origin, grid.scale / factor_};
+    auto down = [&](int v) { return v >= 0 ? v / factor_ : -((-v + factor_ - 1) / factor_); };
+    build(light, gel, coarse,
+          {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2, down(window.y1 - 1) + 2},
+          threads);
+}
+
+void FilteredGel::sample(int i, int j, float out[9]) const {
+    if (factor_ == 1) {
+        for (int c = 0; c < planeCount_; ++c) out[c] = value(c, i, j);
+        return;
+    }
+    const double x = (i + 0.5) / factor_ - 0.5, y = (j + 0.5) / factor_ - 0.5;
+    const int a = std::clamp(int(std::floor(x)), planeWindow_.x0, planeWindow_.x1 - 2);
+    const int b = std::clamp(int(std::floor(y)), planeWindow_.y0, planeWindow_.y1 - 2);
+    const float fx = float(std::clamp(x - a, 0.0, 1.0)), fy = float(std::clamp(y - b, 0.0, 1.0));
+    for (int c = 0; c < planeCount_; ++c) {
+        const float *r0 = &planes_[size_t((b - planeWindow_.y0) * planeCount_ + c) * width_ + (a - planeWindow_.x0)];
+        const float *r1 = r0 + size_t(planeCount_) * width_;
+        const float top = r0[0] + (r0[1] - r0[0]) * fx, bottom = r1[0] + (r1[1] - r1[0]) * fx;
+        // Moments are in coarse pixels of offset: scale them to output pixels.
+        out[c] = (top + (bottom - top) * fy) * (c >= 3 ? float(factor_) : 1.0f);
+    }
+}
+
+void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &grid,
+                        const TileWindow &window, int threads) {
+    planeWindow_ = window;
+    width_ = window.x1 - window.x0;
     const int height = window.y1 - window.y0;
     planes_.assign(size_t(std::max(0, height)) * 3 * std::max(0, width_), 0.0f);
     if (width_ <= 0 || height <= 0) return;

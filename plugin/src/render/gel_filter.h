@@ -49,16 +49,28 @@ public:
                 int threads);
 
     const TileWindow &window() const { return window_; }
-    // Plane c of row j (absolute pixel row), indexed by absolute column i. Planes 0-2: F0 per
-    // channel; with blur, 3-5 and 6-8: the kernel's first moments, mean of f(p + d) d_x and
-    // f(p + d) d_y with d in pixels (zero without blur).
+    // Plane c of row j (absolute pixel row), indexed by absolute column i, when filtered at
+    // output resolution (coarse() == false). Planes 0-2: F0 per channel; with blur, 3-5 and
+    // 6-8: the kernel's first moments, mean of f(p + d) d_x and f(p + d) d_y, d in pixels.
     const float &value(int c, int i, int j) const {
-        return planes_[size_t((j - window_.y0) * planeCount_ + c) * width_ + (i - window_.x0)];
+        return planes_[size_t((j - planeWindow_.y0) * planeCount_ + c) * width_ + (i - planeWindow_.x0)];
     }
+    // All planes at output pixel (i, j), interpolated when coarse().
+    void sample(int i, int j, float out[9]) const;
     bool hasMoments() const { return planeCount_ == 9; }
+    bool coarse() const { return factor_ > 1; }
+
+    // A kernel whose minor semi-axis spans this many output pixels per coarse cell or more
+    // is filtered on the coarser grid.
+    static constexpr double kPixelsPerCoarseCell = 6;
 
 private:
-    TileWindow window_;
+    void build(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
+               int threads);
+
+    TileWindow window_;       // the output pixels covered
+    TileWindow planeWindow_;  // the pixels of the grid the planes are on
+    int factor_ = 1;
     int width_ = 0;
     int planeCount_ = 3;
     std::vector<float> planes_;  // rows x planes x width

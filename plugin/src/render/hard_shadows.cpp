@@ -131,9 +131,17 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
     parallelTiles(
         {0, 0, 1, int(builds.size())}, 1, threads,
         [&](const TileWindow &t) {
-            for (int b = t.y0; b < t.y1; ++b)
-                builds[b].object->sweep =
-                    std::make_unique<ShadowSweep>(*builds[b].object->occluder->mask, builds[b].slope);
+            for (int b = t.y0; b < t.y1; ++b) {
+                PassObject &po = *builds[b].object;
+                // The canvas cells this pass's segments from the object's pixels can reach.
+                const Vector2 v = builds[b].slope;
+                const double px0 = grid.origin.x + po.pixels.x0 / grid.scale, px1 = grid.origin.x + po.pixels.x1 / grid.scale;
+                const double py0 = grid.origin.y + po.pixels.y0 / grid.scale, py1 = grid.origin.y + po.pixels.y1 / grid.scale;
+                const double z0 = po.occluder->bottom, z1 = po.occluder->top;
+                const Rect reach{px0 + std::min(z0 * v.x, z1 * v.x), py0 + std::min(z0 * v.y, z1 * v.y),
+                                 px1 - px0 + std::abs((z1 - z0) * v.x), py1 - py0 + std::abs((z1 - z0) * v.y)};
+                po.sweep = std::make_unique<ShadowSweep>(*po.occluder->mask, v, &reach);
+            }
         },
         nullptr);
     work.shadowSweeps += builds.size();

@@ -270,11 +270,13 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     }
                     // Error estimate: half the gap between the even- and odd-sample ratios.
                     const double e0 = estimator.scale() * geometry.value(i, j).mean;
+                    float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+                    gel_->sample(i, j, f0);
                     double worst = 0;
                     for (int c = 0; c < 3; ++c) {
                         if (s[3 + c] <= 0 || s[9 + c] <= 0) continue;
                         const double gap = std::abs(s[c] / s[3 + c] - s[6 + c] / s[9 + c]);
-                        worst = std::max(worst, 0.5 * gap * e0 * gel_->value(c, i, j));
+                        worst = std::max(worst, 0.5 * gap * e0 * f0[c]);
                     }
                     errorSquares += worst * worst;
                     ++errorCount;
@@ -312,7 +314,15 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
                 const int n = fp.x1 - fp.x0;
                 const float k = float(scale);
-                if (gel_->hasMoments()) {
+                if (gel_->coarse()) {
+                    float f[9];
+                    for (int q = 0; q < n; ++q) {
+                        const GeometryTerms g = geometry.value(fp.x0 + q, j);
+                        gel_->sample(fp.x0 + q, j, f);
+                        for (int c = 0; c < 3; ++c)
+                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c] + g.gx * f[3 + c] + g.gy * f[6 + c]);
+                    }
+                } else if (gel_->hasMoments()) {
                     const float *f[9];
                     for (int c = 0; c < 9; ++c) f[c] = &gel_->value(c, fp.x0, j);
                     for (int q = 0; q < n; ++q) {

@@ -1,38 +1,56 @@
 #include "render/shadow_sweep.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dlls {
 
-ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope)
+ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant)
     : origin_{mask.bounds().x, mask.bounds().y}, scale_(mask.scale()) {
     const Vector2 d = slope * scale_;
     transposed_ = std::abs(d.y) > std::abs(d.x);
     const double along = transposed_ ? d.y : d.x, across = transposed_ ? d.x : d.y;
     step_ = along;
     slopeRatio_ = along != 0 ? across / along : 0;
-    columns_ = transposed_ ? mask.height() : mask.width();
-    const int crossSize = transposed_ ? mask.width() : mask.height();
+    // The cells that matter: all of them, or those inside `relevant` (a tile's segments can
+    // only reach these), so a tiled render does not rebuild the whole mask per tile.
+    int x0 = 0, y0 = 0, x1 = mask.width(), y1 = mask.height();
+    if (relevant) {
+        auto cell = [&](double v, double o) { return std::clamp(std::floor((v - o) * scale_), -1.0, 1e9); };
+        x0 = std::max(x0, int(cell(relevant->x, origin_.x)) - 1);
+        y0 = std::max(y0, int(cell(relevant->y, origin_.y)) - 1);
+        x1 = std::min(x1, int(cell(relevant->x + relevant->width, origin_.x)) + 2);
+        y1 = std::min(y1, int(cell(relevant->y + relevant->height, origin_.y)) + 2);
+        if (x0 >= x1 || y0 >= y1) x0 = x1 = y0 = y1 = 0;
+    }
+    const int colLo = transposed_ ? y0 : x0, colHi = transposed_ ? y1 : x1;
+    const int crossLo = transposed_ ? x0 : y0, crossHi = transposed_ ? x1 : y1;
+    columnOffset_ = colLo;
+    columns_ = std::max(0, colHi - colLo);
     auto inside = [&](int column, int cross) {
         return transposed_ ? mask.cellAt(cross, column) : mask.cellAt(column, cross);
     };
     // Column c is shifted by R(c) = round((c + 1/2) m): line k holds cells (c, k + R(c)).
-    std::vector<int> shift(columns_);
+    std::vector<int> shift(static_cast<size_t>(columns_));
     int minShift = 0, maxShift = 0;
     for (int c = 0; c < columns_; ++c) {
-        shift[c] = int(std::floor((c + 0.5) * slopeRatio_ + 0.5));
-        minShift = c == 0 ? shift[c] : std::min(minShift, shift[c]);
-        maxShift = c == 0 ? shift[c] : std::max(maxShift, shift[c]);
+        shift[size_t(c)] = int(std::floor((c + colLo + 0.5) * slopeRatio_ + 0.5));
+        minShift = c == 0 ? shift[0] : std::min(minShift, shift[size_t(c)]);
+        maxShift = c == 0 ? shift[0] : std::max(maxShift, shift[size_t(c)]);
     }
-    kMin_ = -maxShift;
-    lines_ = crossSize - 1 - minShift - kMin_ + 1;
+    if (columns_ == 0 || crossHi <= crossLo) {
+        lines_ = 0;
+        return;
+    }
+    kMin_ = crossLo - maxShift;
+    lines_ = (crossHi - 1 - minShift) - kMin_ + 1;
     prefix_.assign(size_t(lines_) * (columns_ + 1), 0);
     for (int k = 0; k < lines_; ++k) {
         uint16_t *row = &prefix_[size_t(k) * (columns_ + 1)];
         uint16_t count = 0;
         for (int c = 0; c < columns_; ++c) {
-            const int cross = k + kMin_ + shift[c];
-            if (cross >= 0 && cross < crossSize && inside(c, cross)) ++count;
+            const int cross = k + kMin_ + shift[size_t(c)];
+            if (cross >= crossLo && cross < crossHi && inside(c + colLo, cross)) ++count;
             row[c + 1] = count;
         }
     }

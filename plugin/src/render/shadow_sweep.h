@@ -21,7 +21,8 @@ namespace dlls {
 
 class ShadowSweep {
 public:
-    ShadowSweep(const OccluderMask &mask, Vector2 slope);
+    // relevant: [optional] the canvas rectangle the queried segments stay in.
+    ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant = nullptr);
 
     // True when the segment p + z sigma, z in [z0, z1], meets the mask.
     bool hits(Point2 p, double z0, double z1) const {
@@ -37,8 +38,8 @@ public:
         // Columns whose centre lies on the run; a run shorter than a cell tests its middle.
         int c0 = -floorInt(0.5 - lo), c1 = floorInt(hi - 0.5);
         if (c0 > c1) c0 = c1 = floorInt(0.5 * (lo + hi));
-        c0 = std::max(c0, 0);
-        c1 = std::min(c1, columns_ - 1);
+        c0 = std::max(c0 - columnOffset_, 0);
+        c1 = std::min(c1 - columnOffset_, columns_ - 1);
         if (c0 > c1) return false;
         const uint16_t *row = &prefix_[size_t(k) * (columns_ + 1)];
         return row[c1 + 1] != row[c0];
@@ -71,8 +72,8 @@ public:
             qHi = std::min(qHi, std::ceil(t1) + 1);
         };
         clip(line0, dLine, kMin_, kMin_ + lines_);
-        clip(a0, dqx, -1e300, columns_ + 0.5);
-        clip(b0, dqx, -1.5, 1e300);
+        clip(a0, dqx, -1e300, columnOffset_ + columns_ + 0.5);
+        clip(b0, dqx, columnOffset_ - 1.5, 1e300);
         const int first = int(std::max(0.0, qLo)), last = int(std::min(double(n), qHi));
         for (int q = first; q < last; ++q) {
             if (v[q] == 0) continue;
@@ -82,8 +83,8 @@ public:
             const double lo = a0 + q * dqx, hi = b0 + q * dqx;
             int c0 = -floorInt(0.5 - lo), c1 = floorInt(hi - 0.5);
             if (c0 > c1) c0 = c1 = floorInt(0.5 * (lo + hi));
-            c0 = std::max(c0, 0);
-            c1 = std::min(c1, columns_ - 1);
+            c0 = std::max(c0 - columnOffset_, 0);
+            c1 = std::min(c1 - columnOffset_, columns_ - 1);
             if (c0 > c1) continue;
             const uint16_t *row = &prefix_[size_t(k) * (columns_ + 1)];
             if (row[c1 + 1] != row[c0]) v[q] *= transmittance;
@@ -102,6 +103,7 @@ private:
     double step_ = 0;          // sweep-axis cells per unit height
     double slopeRatio_ = 0;    // cross-axis / sweep-axis
     int columns_ = 0, lines_ = 0, kMin_ = 0;
+    int columnOffset_ = 0;  // first mask column (sweep axis) the table holds
     std::vector<uint16_t> prefix_;  // per line, count of inside cells before each column
 };
 

@@ -138,6 +138,33 @@ typedef struct dlls_image_io_v1 {
                                  const dlls_image_view *pixels);
 } dlls_image_io_v1;
 
+/* "dlls.image-stream/1" (since 1.1): an image written tile by tile, for renders larger than
+ * one call's pixel budget, in bounded memory. The file appears at `path` only when close()
+ * commits with every tile written; until then (and on any failure) it lives in a temporary
+ * file beside `path` that close() removes: `path` is never partial or clobbered.
+ *   .exr         float RGB (linear), from DLLS_PIXEL_RGB_F32 or RGBA_F32 tiles
+ *   .tif, .tiff  8-bit RGBA (sRGB) from RGBA8_SRGB tiles, or float RGB from float tiles */
+#define DLLS_IMAGE_STREAM_ID "dlls.image-stream/1"
+
+typedef struct dlls_image_stream_t *dlls_image_stream;
+
+typedef struct dlls_image_stream_v1 {
+    /* [any-thread] tile_size: 16..4096, a multiple of 16. format: the DLLS_PIXEL_* of every
+     * tile to come. *out is [transfer: release with close]. */
+    dlls_result(DLLS_ABI *open)(dlls_instance inst, const char *path, int32_t width,
+                                int32_t height, int32_t tile_size, uint32_t format,
+                                dlls_image_stream *out);
+    /* [one thread per stream at a time] The tile with top-left pixel (x, y), both multiples
+     * of tile_size; the view is tile_size square, clipped at the right and bottom edges. Any
+     * order, each tile once. */
+    dlls_result(DLLS_ABI *write_tile)(dlls_instance inst, dlls_image_stream stream, int32_t x,
+                                      int32_t y, const dlls_image_view *tile);
+    /* [any-thread] Always releases the stream. commit = DLLS_TRUE renames the finished file
+     * into place (DLLS_ERR_INVALID_ARGUMENT, and nothing at path, if tiles are missing);
+     * DLLS_FALSE discards it. */
+    dlls_result(DLLS_ABI *close)(dlls_instance inst, dlls_image_stream stream, dlls_bool commit);
+} dlls_image_stream_v1;
+
 DLLS_EXTERN_C_END
 
 #endif /* DLLS_RENDER_H */

@@ -12,7 +12,8 @@
  * History:
  *   1.0.0  dlls.core/1, dlls.light/1 (gestures -> derived light, slope-form helpers),
  *          dlls.scene/1, dlls.gel/1, dlls.render/1, dlls.image-io/1.
- *   1.1.0  dlls.progressive/1 (accumulators); dlls_render_stats gains pass, hard_passes,
+ *   1.1.0  dlls.progressive/1 (accumulators), dlls.image-stream/1 (tiled EXR/TIFF output);
+ *          dlls_render_stats gains pass, hard_passes,
  *          penumbra_samples, converged, estimated_error and work counters (trailing fields);
  *          draft, preview and final become the analytic/hard-shadow split paths.
  */

@@ -195,4 +195,34 @@ private:
     dlls_accumulator handle_ = nullptr;
 };
 
+// "dlls.image-stream/1": a tiled image file; discarded unless commit() succeeds.
+class ImageStream {
+public:
+    ImageStream(const Instance &instance, const std::string &path, int32_t width, int32_t height,
+                int32_t tileSize, uint32_t format)
+        : instance_(instance),
+          table_(instance.plugin().require<dlls_image_stream_v1>(DLLS_IMAGE_STREAM_ID)) {
+        instance_.check(table_.open(instance_.get(), path.c_str(), width, height, tileSize, format, &handle_));
+    }
+    ~ImageStream() {
+        if (handle_) table_.close(instance_.get(), handle_, DLLS_FALSE);
+    }
+    ImageStream(const ImageStream &) = delete;
+    ImageStream &operator=(const ImageStream &) = delete;
+
+    void writeTile(int32_t x, int32_t y, const dlls_image_view &tile) const {
+        instance_.check(table_.write_tile(instance_.get(), handle_, x, y, &tile));
+    }
+    void commit() {
+        dlls_image_stream h = handle_;
+        handle_ = nullptr;
+        instance_.check(table_.close(instance_.get(), h, DLLS_TRUE));
+    }
+
+private:
+    const Instance &instance_;
+    const dlls_image_stream_v1 &table_;
+    dlls_image_stream handle_ = nullptr;
+};
+
 }  // namespace dlls

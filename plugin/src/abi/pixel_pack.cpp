@@ -1,0 +1,41 @@
+#include "abi/pixel_pack.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "image/color.h"
+
+namespace dlls::abi {
+
+PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channels) {
+    PackedPixels out;
+    const int w = view.width, h = view.height;
+    const bool inputFloat = view.format != DLLS_PIXEL_RGBA8_SRGB;
+    const int inChannels = view.format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
+    (floatFile ? out.floats.reserve(size_t(w) * h * channels) : out.bytes.reserve(size_t(w) * h * channels));
+    for (int j = 0; j < h; ++j) {
+        const auto *row = static_cast<const uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
+        for (int i = 0; i < w; ++i) {
+            float px[4] = {0, 0, 0, 1};
+            uint8_t bx[4] = {0, 0, 0, 255};
+            if (inputFloat) {
+                std::memcpy(px, row + size_t(i) * inChannels * 4, size_t(inChannels) * 4);
+            } else {
+                std::memcpy(bx, row + size_t(i) * 4, 4);
+                for (int c = 0; c < 3; ++c) px[c] = srgbToLinear(bx[c] / 255.0f);
+                px[3] = bx[3] / 255.0f;
+            }
+            for (int c = 0; c < channels; ++c) {
+                if (floatFile) out.floats.push_back(px[c]);
+                else if (inputFloat)
+                    out.bytes.push_back(c < 3 ? linearToSrgb8(px[c])
+                                              : uint8_t(std::lround(std::clamp(px[3], 0.0f, 1.0f) * 255)));
+                else out.bytes.push_back(bx[c]);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace dlls::abi
