@@ -70,7 +70,7 @@ add_test(NAME abi.exported_symbols
 
 # The command-line contract of dlls-demo.
 add_executable(dlls_cli_tests cli/cli_test.cpp)
-target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
 target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>" DLLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls_cli_tests dlls-demo dlls)

@@ -1,4 +1,5 @@
 // The command-line contract of dlls-demo (DESIGN.md section 5).
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -164,6 +165,70 @@ TEST(CliRender, BadInputFailsWithoutClobberingTheOutput) {
     int files = 0;
     for (const auto &entry : std::filesystem::directory_iterator(dir.path)) files += entry.is_regular_file();
     EXPECT_EQ(files, 5);
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<float> readExr(const std::string &path, int &w, int &h, int &tile) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return {};
+    const OIIO::ImageSpec &spec = in->spec();
+    w = spec.width;
+    h = spec.height;
+    tile = spec.tile_width;
+    std::vector<float> pixels(size_t(w) * h * spec.nchannels);
+    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+    return pixels;
+}
+
+TEST(CliRender, TiledRenderStreamsTheSameImage) {
+    TempDir dir;
+    const std::string scene = kSceneDir + "/scene.svg";
+    std::vector<std::string> common = {"--quality", "final", "--scale", "0.4", "--gel", kSceneDir + "/blinds.svg",
+                                       "--blur", "3,1.5,20", "--shadow-dir", "1,0.35", "--alpha-s", "0.75"};
+    std::vector<std::string> whole = {"render", scene, "-o", dir / "whole.exr", "--irradiance", dir / "whole-e.exr"};
+    std::vector<std::string> tiled = {"render", scene, "-o", dir / "tiled.exr", "--irradiance", dir / "tiled-e.tif",
+                                      "--tile", "64", "--report"};
+    whole.insert(whole.end(), common.begin(), common.end());
+    tiled.insert(tiled.end(), common.begin(), common.end());
+    ASSERT_EQ(runDemo(whole).status, 0);
+    const DemoResult r = runDemo(tiled);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("(20 tiles)"), std::string::npos) << r.err;  // 320 x 200 in 64-pixel tiles
+    EXPECT_NE(r.err.find("peak RSS"), std::string::npos);
+    for (const auto &[a, b] : {std::pair{"whole.exr", "tiled.exr"}, std::pair{"whole-e.exr", "tiled-e.tif"}}) {
+        int wa = 0, ha = 0, ta = 0, wb = 0, hb = 0, tb = 0;
+        const std::vector<float> pa = readExr(dir / a, wa, ha, ta), pb = readExr(dir / b, wb, hb, tb);
+        ASSERT_EQ(wa, 320);
+        ASSERT_EQ(ha, 200);
+        ASSERT_EQ(wb, wa);
+        ASSERT_EQ(hb, ha);
+        EXPECT_EQ(tb, 64);  // a tiled file
+        ASSERT_EQ(pa.size(), pb.size());
+        double worst = 0;
+        for (size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, double(std::abs(pa[i] - pb[i])));
+        // Irradiance to float rounding; the composite's art is rasterized per tile by Cairo,
+        // whose anti-aliasing may differ by a fraction of an 8-bit level at tile seams.
+        EXPECT_LT(worst, std::string(b) == "tiled.exr" ? 2e-3 : 1e-4) << b;
+    }
+}
+
+TEST(CliRender, TiledRenderRefusesUntiledFormatsAndBadTiles) {
+    TempDir dir;
+    const std::string scene = kSceneDir + "/scene.svg";
+    for (const auto &args : std::vector<std::vector<std::string>>{
+             {"render", scene, "-o", dir / "out.png", "--tile", "64"},
+             {"render", scene, "-o", dir / "out.exr", "--tile", "50"},
+             {"render", scene, "-o", dir / "out.exr", "--tile", "64", "--irradiance", dir / "e.png"},
+             {"render", scene, "-o", dir / "out.png", "--scale", "40"},  // over one call's budget
+             {"render", scene, "-o", dir / "out.exr", "--region", "0,0,-5,10"}}) {
+        const DemoResult r = runDemo(args);
+        EXPECT_NE(r.status, 0) << args.back();
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path));
 }
 
 }  // namespace
