@@ -18,6 +18,7 @@ gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 # ABI tests: the real module through dlopen, as a host would load it.
 add_executable(dlls_abi_tests
     abi/abi_test.cpp
+    abi/image_stream_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp
     abi/render_abi_test.cpp
