@@ -48,6 +48,7 @@ struct Options {
     std::string plot = DLLS_SOURCE_DIR "/docs/bench.png";
     uint32_t threads = 0;
     bool quick = false;
+    std::string scalingCsv;  // non-empty: also measure time against pixel count
 };
 
 class SceneBench {
@@ -135,6 +136,15 @@ public:
             });
             acc.renderPass(scene_, a, gel(), r);
             add("dlls-drag", "preview", 0, ms, &image);
+            // The same drag at draft quality (one half-resolution pass).
+            dlls_render_request d = r;
+            d.quality = DLLS_QUALITY_DRAFT;
+            acc.renderPass(scene_, b, gel(), d);
+            const double draftMs = bench::medianMilliseconds(std::max(9, options_.runs * 2), [&] {
+                acc.renderPass(scene_, frame++ % 2 ? b : a, gel(), d);
+            });
+            acc.renderPass(scene_, a, gel(), d);
+            add("dlls-drag", "draft", 0, draftMs, &image);
         }
         // Final with more or fewer penumbra samples.
         for (uint32_t spp : {16u, 32u, 128u, 256u}) {
@@ -231,6 +241,48 @@ private:
     std::vector<bench::Region> regions_;
 };
 
+// Time against pixel count: the first scene at 1, 4, 16 and 64 Mpx (square views), rendered
+// as a host would beyond one call's budget: 1024 x 1024 windows, one render call each.
+void runScaling(const dlls::Instance &instance, const BenchScene &s, const Options &o) {
+    const dlls::RenderApi api(instance);
+    const dlls::Scene scene = api.loadScene(s.svg.data(), s.svg.size(), s.dir.c_str());
+    dlls::Gel gel;
+    if (!s.gelPath.empty()) gel = api.loadGel(s.gelPath);
+    std::ofstream csv(o.scalingCsv);
+    if (!csv) throw std::runtime_error("cannot write " + o.scalingCsv);
+    csv << "scene,quality,width,height,mpx,ms_median,ns_per_pixel\n";
+    const int tile = 1024;
+    std::vector<float> out(size_t(tile) * tile * 3);
+    for (int side : {1024, 2048, 4096, 8192}) {
+        if (o.quick && side > 2048) break;
+        const View v = bench::fillView(s, side, side);
+        for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+            const int runs = side >= 8192 ? 1 : 3;
+            const double ms = bench::medianMilliseconds(runs, [&] {
+                for (int y = 0; y < side; y += tile)
+                    for (int x = 0; x < side; x += tile) {
+                        dlls_image_view view{out.data(), int64_t(tile) * 12, tile, tile, DLLS_PIXEL_RGB_F32, 0};
+                        dlls_render_request r{};
+                        r.struct_size = sizeof r;
+                        r.quality = q;
+                        r.origin[0] = v.origin[0];
+                        r.origin[1] = v.origin[1];
+                        r.scale = v.scale;
+                        r.window = {x, y, x + tile, y + tile};
+                        r.threads = o.threads;
+                        r.irradiance = &view;
+                        api.render(scene, s.light, s.gelPath.empty() ? nullptr : &gel, r);
+                    }
+            });
+            const double mpx = double(side) * side / 1e6;
+            std::fprintf(stderr, "scaling %s %5d^2 (%5.1f Mpx) %-8s %10.1f ms  %6.1f ns/px\n", s.name.c_str(), side,
+                         mpx, q == DLLS_QUALITY_PREVIEW ? "preview" : "final", ms, ms * 1e6 / (mpx * 1e6));
+            csv << s.name << ',' << (q == DLLS_QUALITY_PREVIEW ? "preview" : "final") << ',' << side << ',' << side
+                << ',' << mpx << ',' << ms << ',' << ms * 1e6 / (mpx * 1e6) << '\n';
+        }
+    }
+}
+
 std::string number(double v) {
     std::ostringstream s;
     s.precision(6);
@@ -253,6 +305,7 @@ int main(int argc, char **argv) {
     app.add_option("--csv", o.csv, "CSV output");
     app.add_option("--regions-csv", o.regionsCsv, "per-region error CSV output");
     app.add_option("--plot", o.plot, "PNG plot output");
+    app.add_option("--scaling", o.scalingCsv, "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
     app.add_flag("--quick", o.quick, "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
     CLI11_PARSE(app, argc, argv);
     if (o.quick) {
@@ -272,6 +325,8 @@ int main(int argc, char **argv) {
         const dlls::RenderApi api(instance);
         std::vector<Row> rows;
         std::vector<bench::Panel> panels;
+        if (!o.scalingCsv.empty() && !o.scenes.empty())
+            runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], light, api), o);
         for (const std::string &name : o.scenes) {
             const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, light, api);
             const View view = bench::fillView(scene, width, height);

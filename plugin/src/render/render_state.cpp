@@ -309,8 +309,13 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
         [&](const TileWindow &t) {
             for (int j = t.y0; j < t.y1; ++j) {
                 float *row = out + int64_t(j - win.y0) * rowFloats;
-                std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
-                if (j < fp.y0 || j >= fp.y1) continue;
+                if (j < fp.y0 || j >= fp.y1 || fp.x0 >= fp.x1) {
+                    std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                    continue;
+                }
+                // Beside the footprint: exactly dark.
+                std::fill(row, row + int64_t(fp.x0 - win.x0) * 3, 0.0f);
+                std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
                 const int n = fp.x1 - fp.x0;
                 const float k = float(scale);
