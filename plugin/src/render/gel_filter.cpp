@@ -37,8 +37,8 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
                 for (int dx = 0; dx < 2; ++dx)
                     w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] += wx[dx] * wy[dy] * h * h;
         }
-    double area = 0;  // the splatted area, for a threshold relative to it (a vanishing
-    for (double value : w) area += value;  // ellipse keeps its single tap)
+    double peak = 0;  // taps below 1e-4 of the largest are dropped (relative: a vanishing
+    for (double value : w) peak = std::max(peak, value);  // ellipse keeps its single tap)
     double total = 0;
     for (int dy = -k.radiusY; dy <= k.radiusY; ++dy) {
         Row row;
@@ -48,7 +48,7 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
             if (inside(dx - 1, dy - 1) && inside(dx + 1, dy - 1) && inside(dx - 1, dy + 1) &&
                 inside(dx + 1, dy + 1))
                 weight = 1;  // convex: the whole support is inside
-            if (!(weight > 1e-7 * area)) continue;
+            if (!(weight > 1e-4 * peak)) continue;
             total += weight;
             if (weight == 1) {
                 if (row.fullHi < row.fullLo) row.fullLo = dx;
@@ -64,6 +64,26 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
 }
 
 namespace {
+
+// The convolution's inner loops, cloned for AVX2 where the CPU has it (the baseline x86-64
+// build is SSE2 only); the default clone is the same code.
+__attribute__((target_clones("avx2", "default"))) void accumulateTap(const float *src, float w,
+                                                                     float dx, int n, float *sum,
+                                                                     float *moment) {
+    const float wx = w * dx;
+    for (int q = 0; q < n; ++q) {
+        sum[q] += w * src[q];
+        moment[q] += wx * src[q];
+    }
+}
+
+__attribute__((target_clones("avx2", "default"))) void addRow(const float *rowSum, float dy, int n,
+                                                              float *f0, float *my) {
+    for (int q = 0; q < n; ++q) {
+        f0[q] += rowSum[q];
+        my[q] += dy * rowSum[q];
+    }
+}
 
 // Overlap length of [a0, a1] and [b0, b1].
 double overlap(double a0, double a1, double b0, double b1) {
@@ -173,59 +193,70 @@ void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &gri
         planes_ = std::move(averaged);
         return;
     }
-    // Per output row, kernel row and channel, running sums along x (double: no drift) of the
-    // run's taps S0 = sum P(x + d) and first moment S1 = sum d P(x + d):
-    //   S0(x+1) = S0(x) - P(x+lo) + P(x+hi+1)
-    //   S1(x+1) = S1(x) - lo P(x+lo) + (hi+1) P(x+hi+1) - S0(x+1)
-    // plus the fractional end taps. The moments let E0 carry the first-order covariance of
+    // Per band of output rows, double prefix tables of the band's source rows: A(q) = sum of P
+    // before q and B(q) = sum of q' P(q') before q. A kernel row's run [lo, hi] at output q is
+    // then S0 = A(x+hi+1) - A(x+lo), S1 = sum d P(x+d) = B(x+hi+1) - B(x+lo) - x S0 (x the
+    // output's column in the padded row): two loads each, no dependency chain, vectorizable.
+    // Plus the fractional end taps. The moments let E0 carry the first-order covariance of
     // gel and geometry across the kernel (render/geometry_field.h).
     planes_.assign(size_t(height) * 9 * width_, 0.0f);
-    const double norm = 1 / kernel.totalWeight;
+    const float normF = float(1 / kernel.totalWeight);
+    constexpr int kBand = 32;
     parallelTiles(
-        {0, 0, 1, height}, 8, threads,
+        {0, 0, 1, (height + kBand - 1) / kBand}, 1, threads,
         [&](const TileWindow &t) {
-            const size_t n = static_cast<size_t>(width_);
-            std::vector<double> f0(n), mx(n), my(n);
-            for (int r = t.y0; r < t.y1; ++r) {
-                for (int c = 0; c < 3; ++c) {
-                    std::fill(f0.begin(), f0.end(), 0.0);
-                    std::fill(mx.begin(), mx.end(), 0.0);
-                    std::fill(my.begin(), my.end(), 0.0);
-                    for (const EllipseKernel::Row &row : kernel.rows) {
-                        const int sr = r + padY + row.dy;  // padded source row
-                        const float *val = &averaged[(size_t(sr) * 3 + c) * pw] + padX;
-                        if (row.fullHi >= row.fullLo) {
-                            const int lo = row.fullLo, hi = row.fullHi;
-                            double s0 = 0, s1 = 0;
-                            for (int d = lo; d <= hi; ++d) {
-                                s0 += val[d];
-                                s1 += d * double(val[d]);
-                            }
-                            for (int q = 0; q < width_; ++q) {
-                                f0[size_t(q)] += s0;
-                                mx[size_t(q)] += s1;
-                                my[size_t(q)] += row.dy * s0;
-                                const double out = val[q + lo], in = val[q + hi + 1];
-                                s0 += in - out;
-                                s1 += (hi + 1) * in - lo * out - s0;
-                            }
-                        }
-                        for (const EllipseKernel::Tap &tap : row.partial) {
-                            const float *src = val + tap.dx;
-                            for (int q = 0; q < width_; ++q) {
-                                const double v = tap.weight * double(src[q]);
-                                f0[size_t(q)] += v;
-                                mx[size_t(q)] += tap.dx * v;
-                                my[size_t(q)] += row.dy * v;
-                            }
+            const size_t n = static_cast<size_t>(width_), stride = static_cast<size_t>(pw) + 1;
+            // Single precision per tap (exact to ~1e-7 of the kernel sum), double prefix tables.
+            std::vector<float> f0(n), mx(n), my(n), rowSum(n);
+            std::vector<double> prefixA, prefixB;
+            for (int band = t.y0; band < t.y1; ++band) {
+                const int r0 = band * kBand, r1 = std::min(height, r0 + kBand);
+                const int s0 = r0, s1 = r1 + 2 * padY;  // padded source rows the band reads
+                prefixA.assign(size_t(s1 - s0) * 3 * stride, 0.0);
+                prefixB.assign(prefixA.size(), 0.0);
+                for (int sr = s0; sr < s1; ++sr)
+                    for (int c = 0; c < 3; ++c) {
+                        const float *src = &averaged[(size_t(sr) * 3 + c) * pw];
+                        double *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
+                        double *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
+                        double accA = 0, accB = 0;
+                        for (int q = 0; q < pw; ++q) {
+                            pa[q + 1] = accA += src[q];
+                            pb[q + 1] = accB += double(q) * src[q];
                         }
                     }
-                    float *o0 = &planes_[(size_t(r) * 9 + c) * width_];
-                    float *ox = o0 + size_t(3) * width_, *oy = o0 + size_t(6) * width_;
-                    for (int q = 0; q < width_; ++q) {
-                        o0[q] = float(std::max(0.0, f0[size_t(q)] * norm));
-                        ox[q] = float(mx[size_t(q)] * norm);
-                        oy[q] = float(my[size_t(q)] * norm);
+                for (int r = r0; r < r1; ++r) {
+                    for (int c = 0; c < 3; ++c) {
+                        std::fill(f0.begin(), f0.end(), 0.0f);
+                        std::fill(mx.begin(), mx.end(), 0.0f);
+                        std::fill(my.begin(), my.end(), 0.0f);
+                        for (const EllipseKernel::Row &row : kernel.rows) {
+                            const int sr = r + padY + row.dy;  // padded source row
+                            // This kernel row's share of F0 (its My contribution is dy times it).
+                            std::fill(rowSum.begin(), rowSum.end(), 0.0f);
+                            if (row.fullHi >= row.fullLo) {
+                                const double *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
+                                const double *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
+                                const int lo = padX + row.fullLo, hi = padX + row.fullHi + 1;
+                                for (int q = 0; q < width_; ++q) {
+                                    const double sum = pa[q + hi] - pa[q + lo];
+                                    rowSum[size_t(q)] = float(sum);
+                                    mx[size_t(q)] += float((pb[q + hi] - pb[q + lo]) - double(q + padX) * sum);
+                                }
+                            }
+                            const float *val = &averaged[(size_t(sr) * 3 + c) * pw] + padX;
+                            for (const EllipseKernel::Tap &tap : row.partial)
+                                accumulateTap(val + tap.dx, tap.weight, float(tap.dx), width_,
+                                              rowSum.data(), mx.data());
+                            addRow(rowSum.data(), float(row.dy), width_, f0.data(), my.data());
+                        }
+                        float *o0 = &planes_[(size_t(r) * 9 + c) * width_];
+                        float *ox = o0 + size_t(3) * width_, *oy = o0 + size_t(6) * width_;
+                        for (int q = 0; q < width_; ++q) {
+                            o0[q] = std::max(0.0f, f0[size_t(q)] * normF);
+                            ox[q] = mx[size_t(q)] * normF;
+                            oy[q] = my[size_t(q)] * normF;
+                        }
                     }
                 }
             }
