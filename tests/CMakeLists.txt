@@ -76,3 +76,8 @@ target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:
 target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls_cli_tests dlls-demo dlls)
 gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The benchmark tool runs and writes what the README documents (numbers are not asserted).
+add_test(NAME bench.quick_smoke
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:dlls-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.cmake)

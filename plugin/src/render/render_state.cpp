@@ -15,7 +15,11 @@ namespace {
 constexpr int kTile = 32;                         // adaptive-sampling tiles, on the global grid
 constexpr int64_t kPassSampleBudget = 1 << 18;    // penumbra samples per progressive pass
 constexpr double kTileErrorTarget = 0.25 / 255;   // per-tile RMS error estimate to stop at
-constexpr int kMinSamplesToStop = 16;
+constexpr int kMinSamplesToStop = 64;
+constexpr int kSlot = 15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
+// QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
+// N^-0.75 rate of a discontinuous integrand.
+constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
 
 int progressiveCap(const RenderInputs &in) {
     if (in.sampleCap > 0) return in.sampleCap;
@@ -221,7 +225,7 @@ void RenderState::classify(const RenderInputs &in) {
         }
     for (PenumbraTile &tile : tiles)
         if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
-    sums_.assign(size_t(slots) * 12, 0.0);
+    sums_.assign(size_t(slots) * kSlot, 0.0);
     slotSamples_.assign(size_t(slots), 0);
 }
 
@@ -250,13 +254,19 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 if (adaptive) {
                     const int64_t share = std::max<int64_t>(2, budget / std::max<int64_t>(1, activePixels));
                     batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
+                    // Land on the next power of two, where the error is estimated.
+                    int next = 16;
+                    while (next <= tile.samples) next *= 2;
+                    batch = std::min(batch, next - tile.samples);
                 }
                 if (batch <= 0) continue;
+                const int reached = tile.samples + batch;
+                const bool doubling = reached >= 32 && (reached & (reached - 1)) == 0;
                 double errorSquares = 0;
                 int errorCount = 0;
                 for (uint32_t index : tile.pixels) {
                     const int i = r.x0 + int(index % uint32_t(rw)), j = r.y0 + int(index / uint32_t(rw));
-                    double *s = &sums_[size_t(slot_[index]) * 12];
+                    double *s = &sums_[size_t(slot_[index]) * kSlot];
                     const PixelSampler sampler = estimator.samplerFor(i, j);
                     Rgb fg;
                     double v;
@@ -268,24 +278,27 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                             half[3 + c] += fg[c];
                         }
                     }
-                    // Error estimate: half the gap between the even- and odd-sample ratios.
+                    // At each power of two: the change of the ratio since the last one.
+                    if (!doubling && reached != 16) continue;
                     const double e0 = estimator.scale() * geometry.value(i, j).mean;
                     float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
                     gel_->sample(i, j, f0);
                     double worst = 0;
                     for (int c = 0; c < 3; ++c) {
-                        if (s[3 + c] <= 0 || s[9 + c] <= 0) continue;
-                        const double gap = std::abs(s[c] / s[3 + c] - s[6 + c] / s[9 + c]);
-                        worst = std::max(worst, 0.5 * gap * e0 * f0[c]);
+                        const double den = s[3 + c] + s[9 + c];
+                        if (den <= 0) continue;
+                        const double ratio = (s[c] + s[6 + c]) / den;
+                        if (doubling) worst = std::max(worst, kHalvingToError * std::abs(ratio - s[12 + c]) * e0 * f0[c]);
+                        if (doubling || reached == 16) s[12 + c] = ratio;
                     }
                     errorSquares += worst * worst;
                     ++errorCount;
                 }
                 tile.samples += batch;
                 for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
-                tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
+                if (doubling) tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
                 tile.converged = tile.samples >= cap ||
-                                 (adaptive && tile.samples >= kMinSamplesToStop &&
+                                 (adaptive && doubling && tile.samples >= kMinSamplesToStop &&
                                   tile.error < kTileErrorTarget);
                 samples += uint64_t(batch) * tile.pixels.size();
                 pixels += tile.pixels.size();
@@ -360,7 +373,7 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                             // samples fading to none at 2K samples: the first few samples
                             // cannot make the estimate worse than the passes, and from 2K on
                             // the estimate is the sampled ratio alone (unbiased).
-                            const double *s = &sums_[size_t(slot) * 12];
+                            const double *s = &sums_[size_t(slot) * kSlot];
                             const double taken = slotSamples_[size_t(slot)];
                             const double passes = fine->passes();
                             const double prior = passes * std::max(0.0, 1 - taken / (2 * passes));

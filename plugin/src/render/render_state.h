@@ -13,8 +13,9 @@
 //              R = sum f G V / sum f G over per-pixel samples with exact segment tests, the
 //              reference estimator's own samples; elsewhere R is the (unanimous) passes' value
 //   progressive  pass 1 = preview, pass 2 = 16 passes + classification, then bounded batches
-//              of penumbra samples per 32 x 32 tile until each tile's error estimate (the
-//              difference of its even- and odd-sample estimates) is below 1/4 of an 8-bit level
+//              of penumbra samples per 32 x 32 tile until, from 64 samples on, each tile's error
+//              estimate (the change of its estimate since half as many samples, scaled by the
+//              N^-3/4 convergence of QMC on an edge) is below 1/4 of an 8-bit level
 //
 // Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
 // direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
@@ -130,7 +131,7 @@ private:
     ShadowLayer fine_, coarse_;
     bool classified_ = false;
     std::vector<PenumbraTile> tiles_;
-    std::vector<double> sums_;       // 12 per region pixel in a penumbra: fgv/fg even, odd
+    std::vector<double> sums_;       // per penumbra pixel: fgv/fg even, odd, ratio at N/2
     std::vector<int32_t> slot_;      // region pixel -> sums_ slot, -1 outside penumbrae
     std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;

@@ -1,0 +1,30 @@
+# Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
+# for every level, the progressive curve and both peers, and a PNG plot.
+# Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.csv
+                        --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
+                RESULT_VARIABLE status ERROR_VARIABLE log)
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
+endif()
+file(STRINGS ${OUT}/bench.csv lines)
+list(GET lines 0 header)
+if(NOT header STREQUAL "scene,method,quality,samples,width,height,ms_median,rel_rmse,p99_err")
+    message(FATAL_ERROR "unexpected CSV header: ${header}")
+endif()
+foreach(needle "still-life,dlls,draft," "still-life,dlls,preview," "still-life,dlls,final,"
+               "still-life,dlls-drag,preview," "still-life,dlls-progressive,pass-3,"
+               "still-life,dlls-reference-spp,reference," "still-life,librsvg-art,"
+               "still-life,librsvg-fespotlight,")
+    string(FIND "${lines}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the CSV")
+    endif()
+endforeach()
+file(READ ${OUT}/bench.png magic LIMIT 8 HEX)
+if(NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "the plot is not a PNG")
+endif()
+message(STATUS "dlls-bench --quick wrote ${OUT}/bench.csv and bench.png")
