@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
@@ -13,7 +14,8 @@ namespace dlls {
 namespace {
 
 constexpr int kTile = 32;                         // adaptive-sampling tiles, on the global grid
-constexpr int64_t kPassSampleBudget = 1 << 18;    // penumbra samples per progressive pass
+constexpr int64_t kBatchSampleBudget = 1 << 15;   // penumbra samples per batch within a pass
+constexpr int kPassBudgetMicros = 22000;          // work per progressive pass, before writing
 constexpr double kTileErrorTarget = 0.25 / 255;   // per-tile RMS error estimate to stop at
 constexpr int kMinSamplesToStop = 64;
 constexpr int kSlot = 15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
@@ -240,6 +242,21 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
             activePixels += int64_t(t.pixels.size());
         }
     if (active.empty()) return;
+    if (adaptive) {
+        // A bounded batch: when the budget cannot give every active tile 2 samples, the tiles
+        // take turns (round robin), so a wide penumbra does not make one batch unbounded.
+        std::rotate(active.begin(), active.begin() + long(cursor_ % active.size()), active.end());
+        size_t taken = 0;
+        int64_t pixelsTaken = 0;
+        while (taken < active.size() &&
+               (taken == 0 || (pixelsTaken + int64_t(active[taken]->pixels.size())) * 2 <= budget)) {
+            pixelsTaken += int64_t(active[taken]->pixels.size());
+            ++taken;
+        }
+        cursor_ += taken;
+        active.resize(taken);
+        activePixels = pixelsTaken;
+    }
     const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
     const GeometryField geometry(in.light, in.grid, gel_->window());
     const TileWindow &r = fine_.shadows->region();
@@ -315,7 +332,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
     const TileWindow &win = in.window, &fp = gel_->window();
     const GeometryField geometry(in.light, in.grid, fp);
     const double scale = in.light.params.intensity * in.light.normalizationFactor;
-    const HardShadows *fine = fine_.active() ? fine_.shadows.get() : nullptr;
+    // The full-resolution passes show once they can classify (16), the coarse ones before.
+    const HardShadows *fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
     const HardShadows *coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
     parallelTiles(
         {0, win.y0, 1, win.y1}, 8, in.threads,
@@ -370,13 +388,14 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                         const float hard = fine->visibility(i, j);
                         if (slot >= 0) {
                             // The sampled ratio, with the K hard passes as a prior worth K
-                            // samples fading to none at 2K samples: the first few samples
-                            // cannot make the estimate worse than the passes, and from 2K on
-                            // the estimate is the sampled ratio alone (unbiased).
+                            // samples fading to none at 2K samples: the first samples cannot
+                            // make the estimate worse than the passes, and from 2K on the
+                            // estimate is the sampled ratio alone (unbiased).
                             const double *s = &sums_[size_t(slot) * kSlot];
                             const double taken = slotSamples_[size_t(slot)];
                             const double passes = fine->passes();
-                            const double prior = passes * std::max(0.0, 1 - taken / (2 * passes));
+                            // Fewer than 8 samples are noisier than the passes: not used yet.
+                            const double prior = taken < 8 ? 1e30 : passes * std::max(0.0, 1 - taken / (2 * passes));
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s[3 + c] + s[9 + c];
                                 const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
@@ -442,22 +461,41 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
 
 PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowFloats,
                                 WorkCounters &work) {
+    // Each pass does units of work until its time budget is spent (at least one unit), so a
+    // pass stays bounded whatever the scene costs per unit. Only the grouping into passes
+    // depends on timing: every unit continues a fixed sequence (hard passes, per-pixel
+    // samples in order, stopping decisions at powers of two), so the converged image does not.
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point deadline = Clock::now() + std::chrono::microseconds(kPassBudgetMicros);
     sync(in, work);
     if (!converged_) {
         ++pass_;
+        const OccluderSet *coarseSet = in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
         if (!fine_.shadows) {
             converged_ = true;  // nothing raised: E0 is the whole answer
-        } else if (pass_ == 1) {
-            addHardPasses(coarse_, in, in.coarseOccluders ? *in.coarseOccluders : *in.occluders,
-                          kPreviewPasses, work);
-        } else if (pass_ == 2) {
-            addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
-            classify(in);
-            converged_ = tiles_.empty();
         } else {
-            samplePenumbra(in, progressiveCap(in), int(kPassSampleBudget), true, work);
-            converged_ = std::all_of(tiles_.begin(), tiles_.end(),
-                                     [](const PenumbraTile &t) { return t.converged; });
+            bool spent = false;
+            // 1. The preview's coarse passes (what a drag shows).
+            while (!spent && (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses)) {
+                addHardPasses(coarse_, in, *coarseSet, coarse_.active() ? coarse_.shadows->passes() + 1 : 1, work);
+                spent = Clock::now() >= deadline;
+            }
+            // 2. Full-resolution passes to classify penumbrae (shown once all are in).
+            while (!spent && !classified_) {
+                addHardPasses(fine_, in, *in.occluders, fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
+                if (fine_.shadows->passes() >= kClassifyPasses) {
+                    classify(in);
+                    converged_ = tiles_.empty();
+                }
+                spent = Clock::now() >= deadline;
+            }
+            // 3. Penumbra samples in small batches.
+            while (!spent && classified_ && !converged_) {
+                samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
+                converged_ = std::all_of(tiles_.begin(), tiles_.end(),
+                                         [](const PenumbraTile &t) { return t.converged; });
+                spent = Clock::now() >= deadline;
+            }
         }
     }
     write(in, out, rowFloats);

@@ -136,6 +136,7 @@ private:
     std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;
     bool converged_ = false;
+    size_t cursor_ = 0;  // round-robin start among active penumbra tiles
 };
 
 }  // namespace dlls

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
+Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]"""
+import csv
+import sys
+
+
+def load(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def fmt_ms(v):
+    v = float(v)
+    return f"{v:.0f}" if v >= 100 else f"{v:.1f}" if v >= 10 else f"{v:.2f}"
+
+
+def num(v):
+    return "—" if v in ("", None) else f"{float(v):.4f}"
+
+
+def pct(v):
+    return "—" if v in ("", None) else f"{100 * float(v):.2f} %"
+
+
+def main():
+    rows = load(sys.argv[1])
+    regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in load(sys.argv[2])}
+    scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    print("| scene | method | quality | spp | ms (median) | rel. RMSE | p99 abs | penumbra rel. RMSE | p99 lit | p99 umbra |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for scene in scenes:
+        mine = [r for r in rows if r["scene"] == scene]
+        pick = []
+        for r in mine:
+            m, q = r["method"], r["quality"]
+            if m in ("dlls", "dlls-drag", "librsvg-art", "librsvg-fespotlight"):
+                pick.append(r)
+            elif m == "dlls-reference-spp" and r["samples"] == "256":
+                pick.append(r)
+        # The progressive curve: first pass, and the first pass at or below 1 % penumbra error.
+        prog = [r for r in mine if r["method"] == "dlls-progressive"]
+        if prog:
+            pick.append(prog[0])
+            for r in prog:
+                reg = regions.get((scene, r["method"], r["quality"], r["samples"]))
+                if reg and float(reg["penumbra_rel_rmse"]) <= 0.01:
+                    pick.append(r)
+                    break
+            pick.append(prog[-1])
+        seen = set()
+        for r in pick:
+            key = (r["method"], r["quality"], r["samples"])
+            if key in seen:
+                continue
+            seen.add(key)
+            reg = regions.get((scene, r["method"], r["quality"], r["samples"]), {})
+            cells = [scene, r["method"], r["quality"], r["samples"], fmt_ms(r["ms_median"]),
+                     pct(r["rel_rmse"]), num(r["p99_err"]), pct(reg.get("penumbra_rel_rmse", "")),
+                     num(reg.get("p99_err_lit", "")), num(reg.get("p99_err_umbra", ""))]
+            print("| " + " | ".join(cells) + " |")
+    if len(sys.argv) > 3:
+        print()
+        print("| view | Mpx | preview ms | preview ns/px | final ms | final ns/px |")
+        print("|---|---|---|---|---|---|")
+        scaling = load(sys.argv[3])
+        sizes = list(dict.fromkeys((r["width"], r["height"]) for r in scaling))
+        for w, h in sizes:
+            p = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "preview")
+            f = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "final")
+            print(f"| {w} × {h} | {float(p['mpx']):.1f} | {fmt_ms(p['ms_median'])} | {float(p['ns_per_pixel']):.0f} | "
+                  f"{fmt_ms(f['ms_median'])} | {float(f['ns_per_pixel']):.0f} |")
+
+
+if __name__ == "__main__":
+    main()
