@@ -146,10 +146,12 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             CompositeOptions options;
             options.ambient = light.params.ambient;
             options.lightArt = true;
-            const IrradianceEstimator estimator(
-                light, p.inputs.gel.get(), p.inputs.occluders.get(),
-                defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)), light.hasBlur()),
-                r.seed);
+            // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
+            const int artSamples = std::max(light.hasBlur() ? 4 : 1,
+                                            defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)),
+                                                           light.hasBlur()));
+            const IrradianceEstimator estimator(light, p.inputs.gel.get(), p.inputs.occluders.get(),
+                                                artSamples, r.seed);
             compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target,
                             estimator, options, rgba.data(), p.inputs.threads);
             work.rasterizations += 1 + p.scene->objects().size();

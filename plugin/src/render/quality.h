@@ -1,8 +1,8 @@
-// quality.h: the quality levels and their default sample counts per pixel.
+// quality.h: the quality levels and their default per-pixel sample counts.
 //
-// Every level uses the same estimator (render/irradiance.h); they differ in samples per pixel.
-// An area emitter samples pixel area x blur ellipse jointly (4-D); a point emitter (no blur)
-// needs samples only to average the pixel's area (anti-aliased gel and shadow edges).
+// Draft and preview take no per-pixel samples (render/render_state.h); final takes these per
+// penumbra pixel, reference per pixel everywhere (render/irradiance.h). Without blur the
+// samples only average the pixel's area (anti-aliased gel and shadow edges), so fewer do.
 #pragma once
 
 namespace dlls {
@@ -10,8 +10,8 @@ namespace dlls {
 enum class Quality { Draft = 0, Preview = 1, Final = 2, Reference = 3 };
 
 inline int defaultSamples(Quality q, bool hasBlur) {
-    static constexpr int blurred[4] = {4, 16, 64, 256};
-    static constexpr int sharp[4] = {1, 4, 16, 64};
+    static constexpr int blurred[4] = {0, 0, 64, 256};
+    static constexpr int sharp[4] = {0, 0, 16, 64};
     const int i = static_cast<int>(q);
     return hasBlur ? blurred[i] : sharp[i];
 }
