@@ -151,21 +151,6 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
     }
 }
 
-float RenderState::coarseVisibility(int i, int j) const {
-    const HardShadows &h = *coarse_.shadows;
-    const TileWindow &r = h.region();
-    const double f = coarse_.factor;
-    const double x = (i + 0.5) / f - 0.5, y = (j + 0.5) / f - 0.5;
-    const int a = int(std::floor(x)), b = int(std::floor(y));
-    const float fx = float(x - a), fy = float(y - b);
-    auto at = [&](int u, int v) {
-        return h.visibility(std::clamp(u, r.x0, r.x1 - 1), std::clamp(v, r.y0, r.y1 - 1));
-    };
-    const float top = at(a, b) + (at(a + 1, b) - at(a, b)) * fx;
-    const float bottom = at(a, b + 1) + (at(a + 1, b + 1) - at(a, b + 1)) * fx;
-    return top + (bottom - top) * fy;
-}
-
 void RenderState::classify(const RenderInputs &in) {
     if (!fine_.shadows || classified_) return;
     const HardShadows &fine = *fine_.shadows;
@@ -335,6 +320,22 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
     // The full-resolution passes show once they can classify (16), the coarse ones before.
     const HardShadows *fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
     const HardShadows *coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
+    // The coarse visibility over its touched window, padded by one cell of edge values.
+    TileWindow cv{0, 0, 0, 0};
+    std::vector<float> coarseRows;
+    int cw = 0;
+    if (!fine && coarse && !emptyWindow(coarse->touched())) {
+        const TileWindow &t = coarse->touched(), &r = coarse->region();
+        cv = {t.x0 - 1, t.y0 - 1, t.x1 + 1, t.y1 + 1};
+        cw = cv.x1 - cv.x0;
+        coarseRows.resize(size_t(cw) * (cv.y1 - cv.y0));
+        for (int b = cv.y0; b < cv.y1; ++b)
+            for (int a = cv.x0; a < cv.x1; ++a)
+                coarseRows[size_t(b - cv.y0) * cw + (a - cv.x0)] =
+                    coarse->visibility(std::clamp(a, r.x0, r.x1 - 1), std::clamp(b, r.y0, r.y1 - 1));
+    } else {
+        coarse = nullptr;
+    }
     parallelTiles(
         {0, win.y0, 1, win.y1}, 8, in.threads,
         [&](const TileWindow &t) {
@@ -406,13 +407,21 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                         }
                     }
                 } else if (coarse) {
-                    const TileWindow &touched = coarse->touched();
                     const int f = coarse_.factor;
-                    if (j < (touched.y0 - 1) * f || j >= (touched.y1 + 1) * f) continue;
-                    const int i0 = std::max(fp.x0, (touched.x0 - 1) * f);
-                    const int i1 = std::min(fp.x1, (touched.x1 + 1) * f);
+                    // Bilinear from the padded coarse visibility (no clamps in the loop); pixels
+                    // whose four cells are not all in it are lit.
+                    const double y = (j + 0.5) / f - 0.5;
+                    const int b = int(std::floor(y));
+                    if (b < cv.y0 || b + 1 >= cv.y1) continue;
+                    const float fy = float(y - b);
+                    const float *r0 = &coarseRows[size_t(b - cv.y0) * cw], *r1 = r0 + cw;
+                    const int i0 = std::max(fp.x0, cv.x0 * f + f / 2), i1 = std::min(fp.x1, (cv.x1 - 1) * f + f / 2);
                     for (int i = i0; i < i1; ++i) {
-                        const float v = coarseVisibility(i, j);
+                        const double x = (i + 0.5) / f - 0.5;
+                        const int a = int(std::floor(x)) - cv.x0;
+                        const float fx = float(x - std::floor(x));
+                        const float top = r0[a] + (r0[a + 1] - r0[a]) * fx;
+                        const float v = top + (r1[a] + (r1[a + 1] - r1[a]) * fx - top) * fy;
                         if (v == 1) continue;
                         float *p = px + int64_t(i - fp.x0) * 3;
                         for (int c = 0; c < 3; ++c) p[c] *= v;
@@ -474,10 +483,11 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         if (!fine_.shadows) {
             converged_ = true;  // nothing raised: E0 is the whole answer
         } else {
+            // 1. The whole preview first (what a drag shows): partial sets of hard passes are
+            // not monotone in error (one central pass can beat three), so it is one unit.
             bool spent = false;
-            // 1. The preview's coarse passes (what a drag shows).
-            while (!spent && (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses)) {
-                addHardPasses(coarse_, in, *coarseSet, coarse_.active() ? coarse_.shadows->passes() + 1 : 1, work);
+            if (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses) {
+                addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
                 spent = Clock::now() >= deadline;
             }
             // 2. Full-resolution passes to classify penumbrae (shown once all are in).

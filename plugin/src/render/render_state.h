@@ -115,8 +115,6 @@ private:
                    int factor, int halo);
     void addHardPasses(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
                        int total, WorkCounters &work);
-    // Visibility of output pixel (i, j) from the coarse layer (bilinear).
-    float coarseVisibility(int i, int j) const;
     void classify(const RenderInputs &in);
     void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
                         WorkCounters &work);
