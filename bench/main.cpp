@@ -52,9 +52,13 @@ struct Options {
 };
 
 class SceneBench {
-public:
+  public:
     SceneBench(const dlls::Instance &instance, const BenchScene &s, const View &v, const Options &o)
-        : instance_(instance), api_(instance), s_(s), view_(v), options_(o),
+        : instance_(instance),
+          api_(instance),
+          s_(s),
+          view_(v),
+          options_(o),
           scene_(api_.loadScene(s.svg.data(), s.svg.size(), s.dir.c_str())) {
         if (!s.gelPath.empty()) gel_ = api_.loadGel(s.gelPath);
     }
@@ -62,7 +66,8 @@ public:
     dlls_render_request request(uint32_t quality, uint32_t samples, std::vector<float> &out,
                                 dlls_image_view &view) const {
         out.assign(size_t(view_.width) * view_.height * 3, 0.0f);
-        view = {out.data(), int64_t(view_.width) * 12, view_.width, view_.height, DLLS_PIXEL_RGB_F32, 0};
+        view = {out.data(),   int64_t(view_.width) * 12, view_.width,
+                view_.height, DLLS_PIXEL_RGB_F32,        0};
         dlls_render_request r{};
         r.struct_size = sizeof r;
         r.quality = quality;
@@ -79,8 +84,8 @@ public:
 
     const dlls::Gel *gel() const { return gel_.get() ? &gel_ : nullptr; }
 
-    dlls_render_stats render(const dlls::Scene &scene, const dlls_light_params &light, uint32_t quality,
-                             uint32_t samples, std::vector<float> &out) const {
+    dlls_render_stats render(const dlls::Scene &scene, const dlls_light_params &light,
+                             uint32_t quality, uint32_t samples, std::vector<float> &out) const {
         dlls_image_view view;
         const dlls_render_request r = request(quality, samples, out, view);
         return api_.render(scene, light, gel(), r);
@@ -90,7 +95,8 @@ public:
         const int w = view_.width, h = view_.height;
         std::fprintf(stderr, "%s: reference (%u spp) ...\n", s_.name.c_str(), options_.refSamples);
         std::vector<float> reference, unshadowed, image;
-        const dlls_render_stats refStats = render(scene_, s_.light, DLLS_QUALITY_REFERENCE, options_.refSamples, reference);
+        const dlls_render_stats refStats =
+            render(scene_, s_.light, DLLS_QUALITY_REFERENCE, options_.refSamples, reference);
         // The same scene with every object flat, same samples: E/U is the sampled visibility.
         dlls_light_params flatLight = s_.light;
         flatLight.gel_height = refStats.gel_height;
@@ -103,9 +109,12 @@ public:
             Row row{s_.name, method, quality, samples, w, h, ms, img != nullptr, {}, maxPass};
             if (img) row.error = bench::compare(*img, reference, regions_);
             rows.push_back(row);
-            std::fprintf(stderr, "  %-20s %-10s %6u spp %10.2f ms  rel %.5f  p99 %.5f  lit99 %.5f umbra99 %.5f pen %.4f\n",
-                         method.c_str(), quality.c_str(), samples, ms, row.error.relRmse, row.error.p99,
-                         row.error.p99Lit, row.error.p99Umbra, row.error.penumbraRelRmse);
+            std::fprintf(stderr,
+                         "  %-20s %-10s %6u spp %10.2f ms  rel %.5f  p99 %.5f  lit99 %.5f umbra99 "
+                         "%.5f pen %.4f\n",
+                         method.c_str(), quality.c_str(), samples, ms, row.error.relRmse,
+                         row.error.p99, row.error.p99Lit, row.error.p99Umbra,
+                         row.error.penumbraRelRmse);
             return row;
         };
         const char *names[] = {"draft", "preview", "final", "reference"};
@@ -115,7 +124,8 @@ public:
         // The levels as a host calls them: one stateless render call each.
         for (uint32_t q = DLLS_QUALITY_DRAFT; q <= DLLS_QUALITY_FINAL; ++q) {
             dlls_render_stats st{};
-            const double ms = bench::medianMilliseconds(options_.runs, [&] { st = render(scene_, s_.light, q, 0, image); });
+            const double ms = bench::medianMilliseconds(
+                options_.runs, [&] { st = render(scene_, s_.light, q, 0, image); });
             const Row r = add("dlls", names[q], st.samples, ms, &image);
             levels.points.push_back({ms, r.error.relRmse});
         }
@@ -149,8 +159,9 @@ public:
         // Final with more or fewer penumbra samples.
         for (uint32_t spp : {16u, 32u, 128u, 256u}) {
             if (options_.quick && spp > 32) break;
-            const double ms = bench::medianMilliseconds(std::max(1, options_.runs / 2),
-                                                        [&] { render(scene_, s_.light, DLLS_QUALITY_FINAL, spp, image); });
+            const double ms = bench::medianMilliseconds(std::max(1, options_.runs / 2), [&] {
+                render(scene_, s_.light, DLLS_QUALITY_FINAL, spp, image);
+            });
             const Row r = add("dlls-final-spp", "final", spp, ms, &image);
             finalSpp.points.push_back({ms, r.error.relRmse});
         }
@@ -159,8 +170,10 @@ public:
         for (uint32_t spp : {4u, 16u, 64u, 256u}) {
             if (options_.quick && spp > 16) break;
             const int runs = spp >= 64 ? 1 : std::max(1, options_.runs / 3);
-            const double ms = bench::medianMilliseconds(runs, [&] { render(scene_, s_.light, DLLS_QUALITY_REFERENCE, spp, image); });
-            const Row r = add("dlls-reference-spp", spp == 256 ? "reference" : "reference", spp, ms, &image);
+            const double ms = bench::medianMilliseconds(
+                runs, [&] { render(scene_, s_.light, DLLS_QUALITY_REFERENCE, spp, image); });
+            const Row r =
+                add("dlls-reference-spp", spp == 256 ? "reference" : "reference", spp, ms, &image);
             referenceSpp.points.push_back({ms, r.error.relRmse});
         }
         runProgressive(rows, progressive, reference, add);
@@ -175,7 +188,7 @@ public:
         panel.markers = {{"librsvg-art", art}, {"librsvg-fespotlight", spot}};
     }
 
-private:
+  private:
     dlls::Scene flatScene() const {
         const auto &table = instance_.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID);
         const dlls_scene_info info = api_.info(scene_);
@@ -208,7 +221,8 @@ private:
             const dlls_render_request r = request(DLLS_QUALITY_REFERENCE, 0, image, view);
             for (int pass = 0; pass < maxPasses; ++pass) {
                 dlls_render_stats st{};
-                const double ms = bench::medianMilliseconds(1, [&] { st = acc.renderPass(scene_, s_.light, gel(), r); });
+                const double ms = bench::medianMilliseconds(
+                    1, [&] { st = acc.renderPass(scene_, s_.light, gel(), r); });
                 if (int(passMs.size()) <= pass) passMs.emplace_back();
                 passMs[size_t(pass)].push_back(ms);
                 if (rep == 0) {
@@ -225,8 +239,8 @@ private:
             const double ms = v[v.size() / 2];
             total += ms;
             maxPass = std::max(maxPass, ms);
-            const auto row = add("dlls-progressive", "pass-" + std::to_string(p + 1), samples[p], total,
-                                 &images[p], ms);
+            const auto row = add("dlls-progressive", "pass-" + std::to_string(p + 1), samples[p],
+                                 total, &images[p], ms);
             curve.points.push_back({total, row.error.relRmse});
         }
     }
@@ -261,7 +275,8 @@ void runScaling(const dlls::Instance &instance, const BenchScene &s, const Optio
             const double ms = bench::medianMilliseconds(runs, [&] {
                 for (int y = 0; y < side; y += tile)
                     for (int x = 0; x < side; x += tile) {
-                        dlls_image_view view{out.data(), int64_t(tile) * 12, tile, tile, DLLS_PIXEL_RGB_F32, 0};
+                        dlls_image_view view{out.data(), int64_t(tile) * 12, tile,
+                                             tile,       DLLS_PIXEL_RGB_F32, 0};
                         dlls_render_request r{};
                         r.struct_size = sizeof r;
                         r.quality = q;
@@ -275,10 +290,11 @@ void runScaling(const dlls::Instance &instance, const BenchScene &s, const Optio
                     }
             });
             const double mpx = double(side) * side / 1e6;
-            std::fprintf(stderr, "scaling %s %5d^2 (%5.1f Mpx) %-8s %10.1f ms  %6.1f ns/px\n", s.name.c_str(), side,
-                         mpx, q == DLLS_QUALITY_PREVIEW ? "preview" : "final", ms, ms * 1e6 / (mpx * 1e6));
-            csv << s.name << ',' << (q == DLLS_QUALITY_PREVIEW ? "preview" : "final") << ',' << side << ',' << side
-                << ',' << mpx << ',' << ms << ',' << ms * 1e6 / (mpx * 1e6) << '\n';
+            std::fprintf(stderr, "scaling %s %5d^2 (%5.1f Mpx) %-8s %10.1f ms  %6.1f ns/px\n",
+                         s.name.c_str(), side, mpx, q == DLLS_QUALITY_PREVIEW ? "preview" : "final",
+                         ms, ms * 1e6 / (mpx * 1e6));
+            csv << s.name << ',' << (q == DLLS_QUALITY_PREVIEW ? "preview" : "final") << ',' << side
+                << ',' << side << ',' << mpx << ',' << ms << ',' << ms * 1e6 / (mpx * 1e6) << '\n';
         }
     }
 }
@@ -300,13 +316,16 @@ int main(int argc, char **argv) {
     app.add_option("--scenes", o.scenes, "scenes to run")->delimiter(',');
     app.add_option("--size", o.size, "view WxH (default 1920x1080)");
     app.add_option("--runs", o.runs, "repeated runs per median (default 7)");
-    app.add_option("--ref-samples", o.refSamples, "samples per pixel of the converged reference (512)");
+    app.add_option("--ref-samples", o.refSamples,
+                   "samples per pixel of the converged reference (512)");
     app.add_option("--threads", o.threads, "render threads (0 = one per core)");
     app.add_option("--csv", o.csv, "CSV output");
     app.add_option("--regions-csv", o.regionsCsv, "per-region error CSV output");
     app.add_option("--plot", o.plot, "PNG plot output");
-    app.add_option("--scaling", o.scalingCsv, "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
-    app.add_flag("--quick", o.quick, "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
+    app.add_option("--scaling", o.scalingCsv,
+                   "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
+    app.add_flag("--quick", o.quick,
+                 "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
     CLI11_PARSE(app, argc, argv);
     if (o.quick) {
         if (app.count("--size") == 0) o.size = "320x200";
@@ -335,20 +354,24 @@ int main(int argc, char **argv) {
             b.run(rows, panels.back());
         }
         std::ofstream csv(o.csv), regions(o.regionsCsv);
-        if (!csv || !regions) throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);
+        if (!csv || !regions)
+            throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);
         csv << "scene,method,quality,samples,width,height,ms_median,rel_rmse,p99_err\n";
-        regions << "scene,method,quality,samples,p99_err_lit,p99_err_umbra,penumbra_rel_rmse,pass_ms\n";
+        regions
+            << "scene,method,quality,samples,p99_err_lit,p99_err_umbra,penumbra_rel_rmse,pass_ms\n";
         for (const Row &r : rows) {
-            csv << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ',' << r.width
-                << ',' << r.height << ',' << number(r.ms) << ',' << (r.hasError ? number(r.error.relRmse) : "")
-                << ',' << (r.hasError ? number(r.error.p99) : "") << '\n';
+            csv << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ','
+                << r.width << ',' << r.height << ',' << number(r.ms) << ','
+                << (r.hasError ? number(r.error.relRmse) : "") << ','
+                << (r.hasError ? number(r.error.p99) : "") << '\n';
             if (r.hasError)
                 regions << r.scene << ',' << r.method << ',' << r.quality << ',' << r.samples << ','
                         << number(r.error.p99Lit) << ',' << number(r.error.p99Umbra) << ','
                         << number(r.error.penumbraRelRmse) << ',' << number(r.maxPassMs) << '\n';
         }
         bench::writeErrorTimePlot(panels, o.plot);
-        std::fprintf(stderr, "wrote %s, %s, %s\n", o.csv.c_str(), o.regionsCsv.c_str(), o.plot.c_str());
+        std::fprintf(stderr, "wrote %s, %s, %s\n", o.csv.c_str(), o.regionsCsv.c_str(),
+                     o.plot.c_str());
     } catch (const std::exception &e) {
         std::fprintf(stderr, "dlls-bench: error: %s\n", e.what());
         return 1;

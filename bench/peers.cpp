@@ -22,12 +22,14 @@ double timeDocument(const std::string &svg, const BenchScene &scene, const View 
         throw std::runtime_error("librsvg: " + message);
     }
     const auto once = [&] {
-        cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, view.width, view.height);
+        cairo_surface_t *surface =
+            cairo_image_surface_create(CAIRO_FORMAT_ARGB32, view.width, view.height);
         cairo_t *cr = cairo_create(surface);
         // The same canvas-to-pixel map as the DLLS render.
         const RsvgRectangle viewport{-view.origin[0] * view.scale + scene.canvasX * view.scale,
                                      -view.origin[1] * view.scale + scene.canvasY * view.scale,
-                                     scene.canvasWidth * view.scale, scene.canvasHeight * view.scale};
+                                     scene.canvasWidth * view.scale,
+                                     scene.canvasHeight * view.scale};
         GError *e = nullptr;
         const bool ok = rsvg_handle_render_document(handle, cr, &viewport, &e);
         if (e) g_error_free(e);
@@ -54,7 +56,8 @@ std::string spotLightDocument(const BenchScene &scene) {
     const double cy = l.texture_rect.y + 0.5 * l.texture_rect.height;
     const double z = std::max(l.texture_rect.width, l.texture_rect.height);
     std::string inner(scene.svg.begin(), scene.svg.end());
-    if (const size_t decl = inner.find("?>"); inner.rfind("<?xml", 0) == 0 && decl != std::string::npos)
+    if (const size_t decl = inner.find("?>");
+        inner.rfind("<?xml", 0) == 0 && decl != std::string::npos)
         inner = inner.substr(decl + 2);
     std::ostringstream svg;
     svg << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='" << scene.canvasX << ' '

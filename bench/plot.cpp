@@ -17,7 +17,7 @@ struct Colour {
 
 Colour colourFor(const std::string &method) {
     static const std::map<std::string, Colour> known = {
-        {"dlls-levels", {0.80, 0.33, 0.10}},   {"dlls-progressive", {0.12, 0.47, 0.71}},
+        {"dlls-levels", {0.80, 0.33, 0.10}},    {"dlls-progressive", {0.12, 0.47, 0.71}},
         {"dlls-final-spp", {0.17, 0.63, 0.17}}, {"dlls-reference-spp", {0.50, 0.50, 0.50}},
         {"librsvg-art", {0.58, 0.40, 0.74}},    {"librsvg-fespotlight", {0.84, 0.15, 0.16}}};
     const auto it = known.find(method);
@@ -34,8 +34,10 @@ void text(cairo_t *cr, double x, double y, const std::string &s, double size, bo
 
 std::string decade(int e) {
     char buf[32];
-    if (e >= 0) std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, e));
-    else std::snprintf(buf, sizeof buf, "1e%d", e);
+    if (e >= 0)
+        std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, e));
+    else
+        std::snprintf(buf, sizeof buf, "1e%d", e);
     return buf;
 }
 
@@ -57,9 +59,12 @@ void drawPanel(cairo_t *cr, const Panel &panel, double x0, double y0, double w, 
     }
     if (tMin > tMax) return;
     const int tLo = int(std::floor(std::log10(tMin))), tHi = int(std::ceil(std::log10(tMax)));
-    const int eLo = int(std::floor(std::log10(eMin))), eHi = std::max(eLo + 1, int(std::ceil(std::log10(eMax))));
+    const int eLo = int(std::floor(std::log10(eMin))),
+              eHi = std::max(eLo + 1, int(std::ceil(std::log10(eMax))));
     auto px = [&](double t) { return left + (std::log10(t) - tLo) / (tHi - tLo) * (right - left); };
-    auto py = [&](double e) { return bottom - (std::log10(e) - eLo) / (eHi - eLo) * (bottom - top); };
+    auto py = [&](double e) {
+        return bottom - (std::log10(e) - eLo) / (eHi - eLo) * (bottom - top);
+    };
 
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     text(cr, left, y0 + 20, panel.title, 15);
@@ -108,8 +113,10 @@ void drawPanel(cairo_t *cr, const Panel &panel, double x0, double y0, double w, 
         bool first = true;
         for (auto [t, e] : curve.points) {
             if (!(t > 0 && e > 0)) continue;
-            if (first) cairo_move_to(cr, px(t), py(e));
-            else cairo_line_to(cr, px(t), py(e));
+            if (first)
+                cairo_move_to(cr, px(t), py(e));
+            else
+                cairo_line_to(cr, px(t), py(e));
             first = false;
         }
         cairo_stroke(cr);

@@ -1,7 +1,7 @@
 // "dlls.image-stream/1": tiles in any order, an atomic commit, nothing at the path otherwise.
-#include <dlls/cpp/dlls.hpp>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <dlls/cpp/dlls.hpp>
 
 #include <filesystem>
 #include <string>
@@ -10,9 +10,10 @@
 namespace {
 
 class ImageStream : public ::testing::Test {
-protected:
+  protected:
     ImageStream()
-        : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_),
+        : plugin_(DLLS_PLUGIN_PATH),
+          instance_(plugin_),
           table_(plugin_.require<dlls_image_stream_v1>(DLLS_IMAGE_STREAM_ID)) {
         std::filesystem::create_directories(dir_);
     }
@@ -20,7 +21,8 @@ protected:
 
     dlls_image_stream open(const std::string &name, int w, int h, int tile, uint32_t format) {
         dlls_image_stream s = nullptr;
-        EXPECT_EQ(table_.open(instance_.get(), (dir_ / name).c_str(), w, h, tile, format, &s), DLLS_OK)
+        EXPECT_EQ(table_.open(instance_.get(), (dir_ / name).c_str(), w, h, tile, format, &s),
+                  DLLS_OK)
             << instance_.lastError();
         return s;
     }
@@ -35,7 +37,8 @@ protected:
         return n;
     }
 
-    std::filesystem::path dir_ = std::filesystem::temp_directory_path() / ("dlls-stream-" + std::to_string(::getpid()));
+    std::filesystem::path dir_ =
+        std::filesystem::temp_directory_path() / ("dlls-stream-" + std::to_string(::getpid()));
     dlls::Plugin plugin_;
     dlls::Instance instance_;
     const dlls_image_stream_v1 &table_;
@@ -47,7 +50,8 @@ TEST_F(ImageStream, TilesInAnyOrderThenCommit) {
     // 3 x 2 tiles, edge tiles clipped, written backwards.
     for (int t = 5; t >= 0; --t) {
         const int x = (t % 3) * 16, y = (t / 3) * 16;
-        ASSERT_EQ(write(s, x, y, std::min(16, 40 - x), std::min(16, 20 - y)), DLLS_OK) << instance_.lastError();
+        ASSERT_EQ(write(s, x, y, std::min(16, 40 - x), std::min(16, 20 - y)), DLLS_OK)
+            << instance_.lastError();
     }
     EXPECT_FALSE(std::filesystem::exists(dir_ / "a.exr"));  // not before the commit
     ASSERT_EQ(table_.close(instance_.get(), s, DLLS_TRUE), DLLS_OK) << instance_.lastError();
@@ -76,12 +80,20 @@ TEST_F(ImageStream, MissingRepeatedOrMisplacedTilesSaveNothing) {
 TEST_F(ImageStream, BadParametersAreRefused) {
     dlls_image_stream s = nullptr;
     const std::string path = (dir_ / "x.exr").string();
-    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 0, 10, 16, DLLS_PIXEL_RGB_F32, &s), DLLS_ERR_INVALID_ARGUMENT);
-    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 10, 10, 24, DLLS_PIXEL_RGB_F32, &s), DLLS_ERR_INVALID_ARGUMENT);
-    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 10, 10, 16, DLLS_PIXEL_RGBA8_SRGB, &s), DLLS_ERR_UNSUPPORTED);
-    EXPECT_EQ(table_.open(instance_.get(), (dir_ / "x.png").c_str(), 10, 10, 16, DLLS_PIXEL_RGB_F32, &s), DLLS_ERR_UNSUPPORTED);
-    EXPECT_EQ(table_.open(instance_.get(), "/nonexistent-dir/x.exr", 10, 10, 16, DLLS_PIXEL_RGB_F32, &s), DLLS_ERR_IO);
-    EXPECT_EQ(table_.open(instance_.get(), nullptr, 10, 10, 16, DLLS_PIXEL_RGB_F32, &s), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 0, 10, 16, DLLS_PIXEL_RGB_F32, &s),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 10, 10, 24, DLLS_PIXEL_RGB_F32, &s),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table_.open(instance_.get(), path.c_str(), 10, 10, 16, DLLS_PIXEL_RGBA8_SRGB, &s),
+              DLLS_ERR_UNSUPPORTED);
+    EXPECT_EQ(
+        table_.open(instance_.get(), (dir_ / "x.png").c_str(), 10, 10, 16, DLLS_PIXEL_RGB_F32, &s),
+        DLLS_ERR_UNSUPPORTED);
+    EXPECT_EQ(
+        table_.open(instance_.get(), "/nonexistent-dir/x.exr", 10, 10, 16, DLLS_PIXEL_RGB_F32, &s),
+        DLLS_ERR_IO);
+    EXPECT_EQ(table_.open(instance_.get(), nullptr, 10, 10, 16, DLLS_PIXEL_RGB_F32, &s),
+              DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_EQ(s, nullptr);
     EXPECT_EQ(table_.close(instance_.get(), nullptr, DLLS_TRUE), DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_EQ(files(), 0u);

@@ -1,7 +1,7 @@
 // Through the ABI: work counters (what a render did, never how long it took), accumulators
 // and progressive refinement, gestures that invalidate only what they change.
-#include <dlls/cpp/dlls.hpp>
 #include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -21,8 +21,9 @@ const std::string kFlatScene =
     "</svg>";
 
 class ProgressiveAbi : public ::testing::Test {
-protected:
-    ProgressiveAbi() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), light_(instance_), api_(instance_) {
+  protected:
+    ProgressiveAbi()
+        : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), light_(instance_), api_(instance_) {
         scene_ = api_.loadScene(kScene.data(), kScene.size());
         params_ = light_.defaults();
         params_.texture_rect = {0, 0, 200, 150};
@@ -81,7 +82,8 @@ TEST_F(ProgressiveAbi, NoShadowWorkWithoutRaisedObjects) {
 TEST_F(ProgressiveAbi, ShadowWorkOnlyInsideTheShadowSweep) {
     std::vector<float> out;
     dlls_image_view view;
-    const dlls_render_stats s = api_.render(scene_, params_, nullptr, request(DLLS_QUALITY_FINAL, out, view));
+    const dlls_render_stats s =
+        api_.render(scene_, params_, nullptr, request(DLLS_QUALITY_FINAL, out, view));
     // One small object in a corner: its sweep covers a small part of the canvas.
     EXPECT_GT(s.work.shadow_tiles, 0u);
     EXPECT_LT(s.work.shadow_tiles * 6, s.work.tiles_shaded);
@@ -104,8 +106,8 @@ TEST_F(ProgressiveAbi, NothingOutsideTheFootprintAndNoBlurWorkWithoutBlur) {
     EXPECT_GT(s.work.tiles_skipped, s.work.tiles_shaded);
     EXPECT_EQ(s.work.gel_filterings, 1u);
     EXPECT_EQ(s.work.blur_filterings, 0u);
-    EXPECT_EQ(out[0], 0.0f);                                     // outside: exactly dark
-    EXPECT_GT(out[(size_t(220) * w_ + 300) * 3], 0.5f);           // inside: lit
+    EXPECT_EQ(out[0], 0.0f);                             // outside: exactly dark
+    EXPECT_GT(out[(size_t(220) * w_ + 300) * 3], 0.5f);  // inside: lit
     p.blur_a = 2;
     s = api_.render(scene_, p, nullptr, request(DLLS_QUALITY_PREVIEW, out, view));
     EXPECT_EQ(s.work.blur_filterings, 1u);
@@ -188,8 +190,9 @@ TEST_F(ProgressiveAbi, BadHandlesAndOldStats) {
     std::vector<float> out;
     dlls_image_view view;
     const dlls_render_request r = request(DLLS_QUALITY_PREVIEW, out, view);
-    EXPECT_EQ(table.render_pass(instance_.get(), nullptr, scene_.get(), &params_, nullptr, &r, nullptr),
-              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(
+        table.render_pass(instance_.get(), nullptr, scene_.get(), &params_, nullptr, &r, nullptr),
+        DLLS_ERR_INVALID_ARGUMENT);
     dlls_accumulator acc = nullptr;
     ASSERT_EQ(table.accumulator_create(instance_.get(), &acc), DLLS_OK);
     table.accumulator_destroy(acc);

@@ -61,8 +61,9 @@ struct Images {
 };
 
 Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullptr) {
-    Images out{std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
-               in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
+    Images out{
+        std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
+        in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
     RenderState local;
     WorkCounters work;
     (state ? *state : local).renderLevel(in, q, out.e.data(), int64_t(out.w) * 3, work);
@@ -70,9 +71,11 @@ Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullp
 }
 
 Images renderReference(const RenderInputs &in, int samples) {
-    Images out{std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
-               in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
-    const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples, in.seed);
+    Images out{
+        std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
+        in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
+    const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples,
+                                        in.seed);
     EXPECT_TRUE(renderIrradiance(estimator, in.grid, in.window.x0, in.window.y0, in.window.x1,
                                  in.window.y1, out.e.data(), int64_t(out.w) * 3, 3, 2, nullptr));
     return out;
@@ -110,10 +113,13 @@ RegionErrors regionErrors(const Images &a, const Images &ref, const Images &unsh
             const int c = cls[size_t(j) * w + i];
             bool interior = c != 2;
             for (int dj = -margin; dj <= margin && interior; ++dj)
-                for (int di = -margin; di <= margin; ++di) interior &= cls[size_t(j + dj) * w + i + di] == c;
+                for (int di = -margin; di <= margin; ++di)
+                    interior &= cls[size_t(j + dj) * w + i + di] == c;
             if (!interior) continue;
             double worst = 0;
-            for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::abs(a.e[(size_t(j) * w + i) * 3 + k] - ref.e[(size_t(j) * w + i) * 3 + k])));
+            for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, double(std::abs(a.e[(size_t(j) * w + i) * 3 + k] -
+                                                        ref.e[(size_t(j) * w + i) * 3 + k])));
             if (c == 0) {
                 r.maxLit = std::max(r.maxLit, worst);
                 ++r.lit;
@@ -126,7 +132,8 @@ RegionErrors regionErrors(const Images &a, const Images &ref, const Images &unsh
 }
 
 TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
-    for (const auto &[a, b, deg] : {std::tuple{6.0, 2.5, 20.0}, {12.0, 12.0, 0.0}, {3.0, 1.0, 75.0}, {40.0, 9.0, 135.0}}) {
+    for (const auto &[a, b, deg] :
+         {std::tuple{6.0, 2.5, 20.0}, {12.0, 12.0, 0.0}, {3.0, 1.0, 75.0}, {40.0, 9.0, 135.0}}) {
         const EllipseKernel k = EllipseKernel::build(a, b, deg);
         EXPECT_NEAR(k.totalWeight / (M_PI * a * b), 1, 0.02) << a << " " << b << " " << deg;
         // Point symmetry: row dy mirrors row -dy.
@@ -135,7 +142,8 @@ TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
             const double full = std::max(0, row.fullHi - row.fullLo + 1);
             double part = 0;
             for (const auto &t : row.partial) part += t.weight;
-            (row.dy < 0 ? first : second) += (full + part) * (row.dy < 0 ? 1 : (row.dy > 0 ? 1 : 0));
+            (row.dy < 0 ? first : second) +=
+                (full + part) * (row.dy < 0 ? 1 : (row.dy > 0 ? 1 : 0));
         }
         EXPECT_NEAR(first, second, 1e-3 * k.totalWeight);
     }
@@ -145,11 +153,13 @@ TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
 }
 
 TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
-    const auto scene = sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
+    const auto scene =
+        sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
     const OccluderSet set(*scene, 1.5);
     const OccluderMask &mask = *set.occluders()[0].mask;
     int disagree = 0, total = 0, farDisagree = 0;
-    for (const Vector2 slope : {Vector2{1.2, 0.4}, Vector2{-0.3, 2.0}, Vector2{0.0, 0.0}, Vector2{-3, -3}}) {
+    for (const Vector2 slope :
+         {Vector2{1.2, 0.4}, Vector2{-0.3, 2.0}, Vector2{0.0, 0.0}, Vector2{-3, -3}}) {
         const ShadowSweep sweep(mask, slope);
         for (double y = 0.25; y < 120; y += 1.1)
             for (double x = 0.25; x < 160; x += 1.3) {
@@ -162,7 +172,8 @@ TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
                 // Disagreements lie within a cell of the boundary: shifting the exact segment
                 // by a cell either way changes its answer.
                 bool nearEdge = false;
-                for (const Vector2 d : {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
+                for (const Vector2 d :
+                     {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
                     const Point2 q = p + d * (1.5 / 1.5);
                     nearEdge |= mask.segmentHits(q, q + slope * 10) != exact;
                 }
@@ -174,7 +185,7 @@ TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
 }
 
 class FastPaths : public ::testing::Test {
-protected:
+  protected:
     // The scene, light and converged references are shared by the suite (1024 spp each).
     static void SetUpTestSuite() {
         shared_ = new Shared;
@@ -197,7 +208,8 @@ protected:
         delete shared_;
         shared_ = nullptr;
     }
-    FastPaths() : in_(shared_->in), reference_(shared_->reference), unshadowed_(shared_->unshadowed) {}
+    FastPaths()
+        : in_(shared_->in), reference_(shared_->reference), unshadowed_(shared_->unshadowed) {}
 
     struct Shared {
         std::shared_ptr<const Scene> scene;
@@ -217,8 +229,9 @@ TEST_F(FastPaths, EveryLevelAgainstTheReferencePerRegion) {
     };
     // Lit and umbra interiors within 1/255 at preview and final; draft only in total.
     const int border = 8;  // blur semi-axis 3 units = 6 px, plus 2
-    for (const Bound b : {Bound{Quality::Draft, 0.06, 1.0, 2}, Bound{Quality::Preview, 0.05, 1.0 / 255, 4},
-                          Bound{Quality::Final, 0.01, 1.0 / 255, 2}}) {
+    for (const Bound b :
+         {Bound{Quality::Draft, 0.06, 1.0, 2}, Bound{Quality::Preview, 0.05, 1.0 / 255, 4},
+          Bound{Quality::Final, 0.01, 1.0 / 255, 2}}) {
         const Images img = renderLevel(in_, b.q);
         EXPECT_LT(relRmse(img, reference_), b.rel) << int(b.q);
         const RegionErrors r = regionErrors(img, reference_, unshadowed_, b.margin, border);
@@ -245,7 +258,7 @@ TEST_F(FastPaths, UnshadowedLightMatchesTheReferenceWithoutObjects) {
 
 // The same inputs without the (costly) references.
 class FastPathsNoReference : public ::testing::Test {
-protected:
+  protected:
     FastPathsNoReference() {
         scene_ = sceneFrom(std::string("<rect width='160' height='120' fill='#ccc'/>") + kObjects);
         in_.light = Light::derive(softLight());
@@ -280,7 +293,8 @@ TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) 
                                 &piece.e[size_t(y) * piece.w * 3], size_t(piece.w) * 12);
             }
         double worst = 0;
-        for (size_t k = 0; k < a.e.size(); ++k) worst = std::max(worst, double(std::abs(a.e[k] - stitched.e[k])));
+        for (size_t k = 0; k < a.e.size(); ++k)
+            worst = std::max(worst, double(std::abs(a.e[k] - stitched.e[k])));
         EXPECT_LT(worst, 1e-4) << int(q);
     }
 }
@@ -312,8 +326,11 @@ TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
 }
 
 TEST_F(FastPathsNoReference, ExtremeLightsStayFinite) {
-    for (const auto &[alphaS, alphaE, blur] : {std::tuple{1e-4, 0.0, 3.0}, {1.0, 0.0, 0.0}, {0.7, 0.999, 2.0},
-                                               {0.7, 0.5, 1e-9}, {0.05, 0.9, 40.0}}) {
+    for (const auto &[alphaS, alphaE, blur] : {std::tuple{1e-4, 0.0, 3.0},
+                                               {1.0, 0.0, 0.0},
+                                               {0.7, 0.999, 2.0},
+                                               {0.7, 0.5, 1e-9},
+                                               {0.05, 0.9, 40.0}}) {
         LightParams p = softLight();
         p.alphaS = alphaS;
         p.alphaE = alphaE;
@@ -323,7 +340,8 @@ TEST_F(FastPathsNoReference, ExtremeLightsStayFinite) {
         in.light = Light::derive(p);
         for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
             const Images img = renderLevel(in, q);
-            for (float v : img.e) ASSERT_TRUE(std::isfinite(v) && v >= 0) << alphaS << " " << alphaE << " " << blur;
+            for (float v : img.e)
+                ASSERT_TRUE(std::isfinite(v) && v >= 0) << alphaS << " " << alphaE << " " << blur;
         }
     }
 }

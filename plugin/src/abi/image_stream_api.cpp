@@ -39,8 +39,9 @@ std::atomic<uint64_t> streamSerial{0};
 dlls_image_stream_t &requireStream(dlls_image_stream handle) {
     dlls_image_stream_t *s = liveObject(handle, HandleKind::ImageStream);
     if (!s)
-        throw Error(ErrorCode::InvalidArgument, handle ? "the image stream handle is not valid (closed or foreign)"
-                                                       : "the image stream handle is NULL");
+        throw Error(ErrorCode::InvalidArgument,
+                    handle ? "the image stream handle is not valid (closed or foreign)"
+                           : "the image stream handle is NULL");
     return *s;
 }
 
@@ -53,9 +54,12 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
             throwInvalid("the image must be at least 1 x 1, got " + std::to_string(width) + " x " +
                          std::to_string(height));
         if (tileSize < 16 || tileSize > 4096 || tileSize % 16 != 0)
-            throwInvalid("tile_size must be a multiple of 16 in [16, 4096], got " + std::to_string(tileSize));
-        if (format != DLLS_PIXEL_RGB_F32 && format != DLLS_PIXEL_RGBA_F32 && format != DLLS_PIXEL_RGBA8_SRGB)
-            throw Error(ErrorCode::Unsupported, "pixel format " + std::to_string(format) + " is not accepted here");
+            throwInvalid("tile_size must be a multiple of 16 in [16, 4096], got " +
+                         std::to_string(tileSize));
+        if (format != DLLS_PIXEL_RGB_F32 && format != DLLS_PIXEL_RGBA_F32 &&
+            format != DLLS_PIXEL_RGBA8_SRGB)
+            throw Error(ErrorCode::Unsupported,
+                        "pixel format " + std::to_string(format) + " is not accepted here");
         std::string ext = std::filesystem::path(path).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
         const bool exr = ext == ".exr", tif = ext == ".tif" || ext == ".tiff";
@@ -63,7 +67,8 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
             throw Error(ErrorCode::Unsupported, std::string("cannot stream ") + path +
                                                     ": the extension must be .exr, .tif or .tiff");
         if (exr && format == DLLS_PIXEL_RGBA8_SRGB)
-            throw Error(ErrorCode::Unsupported, "an EXR stream takes float tiles (RGB_F32 or RGBA_F32)");
+            throw Error(ErrorCode::Unsupported,
+                        "an EXR stream takes float tiles (RGB_F32 or RGBA_F32)");
         auto s = std::make_unique<dlls_image_stream_t>();
         s->target = path;
         s->temp = s->target.parent_path() /
@@ -75,7 +80,8 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
         s->format = format;
         s->floatFile = format != DLLS_PIXEL_RGBA8_SRGB;
         s->channels = s->floatFile ? 3 : 4;
-        const int64_t tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
+        const int64_t tilesX = (width + tileSize - 1) / tileSize,
+                      tilesY = (height + tileSize - 1) / tileSize;
         s->written.assign(size_t(tilesX * tilesY), 0);
         s->remaining = tilesX * tilesY;
         s->out = OIIO::ImageOutput::create(s->temp.string());
@@ -83,7 +89,8 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
             (void)OIIO::geterror();
             throw Error(ErrorCode::Io, std::string("cannot write tiles to ") + path);
         }
-        OIIO::ImageSpec spec(width, height, s->channels, s->floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+        OIIO::ImageSpec spec(width, height, s->channels,
+                             s->floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
         spec.tile_width = spec.tile_height = tileSize;
         if (exr) spec.attribute("compression", "zip");
         if (!s->floatFile) spec.attribute("oiio:ColorSpace", "sRGB");
@@ -97,8 +104,8 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
     });
 }
 
-dlls_result DLLS_ABI streamWriteTile(dlls_instance inst, dlls_image_stream handle, int32_t x, int32_t y,
-                                     const dlls_image_view *tile) {
+dlls_result DLLS_ABI streamWriteTile(dlls_instance inst, dlls_image_stream handle, int32_t x,
+                                     int32_t y, const dlls_image_view *tile) {
     return guarded(inst, [&](dlls_instance_t &) {
         dlls_image_stream_t &s = requireStream(handle);
         std::lock_guard lock(s.mutex);
@@ -108,17 +115,24 @@ dlls_result DLLS_ABI streamWriteTile(dlls_instance inst, dlls_image_stream handl
                          std::to_string(s.height) + " image");
         const int w = std::min(s.tile, s.width - x), h = std::min(s.tile, s.height - y);
         checkView(tile, "tile", w, h, {s.format});
-        const size_t index = size_t(y / s.tile) * ((s.width + s.tile - 1) / s.tile) + size_t(x / s.tile);
-        if (s.written[index]) throwInvalid("tile (" + std::to_string(x) + ", " + std::to_string(y) + ") was already written");
+        const size_t index =
+            size_t(y / s.tile) * ((s.width + s.tile - 1) / s.tile) + size_t(x / s.tile);
+        if (s.written[index])
+            throwInvalid("tile (" + std::to_string(x) + ", " + std::to_string(y) +
+                         ") was already written");
         // OpenImageIO takes whole tiles: pad the edge tiles.
         const PackedPixels packed = packPixels(*tile, s.floatFile, s.channels);
         const size_t pixel = size_t(s.channels) * (s.floatFile ? 4 : 1);
         std::vector<uint8_t> full(size_t(s.tile) * s.tile * pixel, 0);
-        const auto *src = s.floatFile ? reinterpret_cast<const uint8_t *>(packed.floats.data()) : packed.bytes.data();
+        const auto *src = s.floatFile ? reinterpret_cast<const uint8_t *>(packed.floats.data())
+                                      : packed.bytes.data();
         for (int j = 0; j < h; ++j)
-            std::memcpy(&full[size_t(j) * s.tile * pixel], src + size_t(j) * w * pixel, size_t(w) * pixel);
-        if (!s.out->write_tile(x, y, 0, s.floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, full.data()))
-            throw Error(ErrorCode::Io, "cannot write a tile of " + s.target.string() + ": " + s.out->geterror());
+            std::memcpy(&full[size_t(j) * s.tile * pixel], src + size_t(j) * w * pixel,
+                        size_t(w) * pixel);
+        if (!s.out->write_tile(x, y, 0, s.floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
+                               full.data()))
+            throw Error(ErrorCode::Io,
+                        "cannot write a tile of " + s.target.string() + ": " + s.out->geterror());
         s.written[index] = 1;
         --s.remaining;
     });
@@ -139,7 +153,8 @@ dlls_result DLLS_ABI streamClose(dlls_instance inst, dlls_image_stream handle, d
         if (!closed) throw Error(ErrorCode::Io, "cannot write " + s.target.string() + ": " + why);
         std::error_code ec;
         std::filesystem::rename(s.temp, s.target, ec);
-        if (ec) throw Error(ErrorCode::Io, "cannot write " + s.target.string() + ": " + ec.message());
+        if (ec)
+            throw Error(ErrorCode::Io, "cannot write " + s.target.string() + ": " + ec.message());
         s.temp.clear();  // committed: nothing to discard
     });
 }

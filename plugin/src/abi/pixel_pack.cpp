@@ -13,7 +13,8 @@ PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channel
     const int w = view.width, h = view.height;
     const bool inputFloat = view.format != DLLS_PIXEL_RGBA8_SRGB;
     const int inChannels = view.format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
-    (floatFile ? out.floats.reserve(size_t(w) * h * channels) : out.bytes.reserve(size_t(w) * h * channels));
+    (floatFile ? out.floats.reserve(size_t(w) * h * channels)
+               : out.bytes.reserve(size_t(w) * h * channels));
     for (int j = 0; j < h; ++j) {
         const auto *row = static_cast<const uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
         for (int i = 0; i < w; ++i) {
@@ -27,11 +28,14 @@ PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channel
                 px[3] = bx[3] / 255.0f;
             }
             for (int c = 0; c < channels; ++c) {
-                if (floatFile) out.floats.push_back(px[c]);
+                if (floatFile)
+                    out.floats.push_back(px[c]);
                 else if (inputFloat)
-                    out.bytes.push_back(c < 3 ? linearToSrgb8(px[c])
-                                              : uint8_t(std::lround(std::clamp(px[3], 0.0f, 1.0f) * 255)));
-                else out.bytes.push_back(bx[c]);
+                    out.bytes.push_back(
+                        c < 3 ? linearToSrgb8(px[c])
+                              : uint8_t(std::lround(std::clamp(px[3], 0.0f, 1.0f) * 255)));
+                else
+                    out.bytes.push_back(bx[c]);
             }
         }
     }

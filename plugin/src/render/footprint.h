@@ -42,6 +42,8 @@ inline TileWindow pixelsCovering(const Rect &r, const PixelGrid &grid, const Til
     return p;
 }
 
-inline bool emptyWindow(const TileWindow &w) { return w.x0 >= w.x1 || w.y0 >= w.y1; }
+inline bool emptyWindow(const TileWindow &w) {
+    return w.x0 >= w.x1 || w.y0 >= w.y1;
+}
 
 }  // namespace dlls

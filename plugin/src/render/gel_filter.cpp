@@ -35,7 +35,8 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
             const double wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy};
             for (int dy = 0; dy < 2; ++dy)
                 for (int dx = 0; dx < 2; ++dx)
-                    w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] += wx[dx] * wy[dy] * h * h;
+                    w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] +=
+                        wx[dx] * wy[dy] * h * h;
         }
     double peak = 0;  // taps below 1e-4 of the largest are dropped (relative: a vanishing
     for (double value : w) peak = std::max(peak, value);  // ellipse keeps its single tap)
@@ -107,7 +108,8 @@ FilteredGel::FilteredGel(const Light &light, const Gel *gel, const PixelGrid &gr
     const PixelGrid coarse{grid.origin, grid.scale / factor_};
     auto down = [&](int v) { return v >= 0 ? v / factor_ : -((-v + factor_ - 1) / factor_); };
     build(light, gel, coarse,
-          {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2, down(window.y1 - 1) + 2},
+          {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
+           down(window.y1 - 1) + 2},
           threads);
 }
 
@@ -121,7 +123,8 @@ void FilteredGel::sample(int i, int j, float out[9]) const {
     const int b = std::clamp(int(std::floor(y)), planeWindow_.y0, planeWindow_.y1 - 2);
     const float fx = float(std::clamp(x - a, 0.0, 1.0)), fy = float(std::clamp(y - b, 0.0, 1.0));
     for (int c = 0; c < planeCount_; ++c) {
-        const float *r0 = &planes_[size_t((b - planeWindow_.y0) * planeCount_ + c) * width_ + (a - planeWindow_.x0)];
+        const float *r0 = &planes_[size_t((b - planeWindow_.y0) * planeCount_ + c) * width_ +
+                                   (a - planeWindow_.x0)];
         const float *r1 = r0 + size_t(planeCount_) * width_;
         const float top = r0[0] + (r0[1] - r0[0]) * fx, bottom = r1[0] + (r1[1] - r1[0]) * fx;
         // Moments are in coarse pixels of offset: scale them to output pixels.
@@ -174,8 +177,8 @@ void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &gri
                     sum[0] = sum[1] = sum[2] = 0;
                     for (int sy = 0; sy < sub; ++sy)
                         for (int sx = 0; sx < sub; ++sx) {
-                            const Point2 p = grid.canvasFromPixel(i + (sx + 0.5) / sub,
-                                                                  j + (sy + 0.5) / sub);
+                            const Point2 p =
+                                grid.canvasFromPixel(i + (sx + 0.5) / sub, j + (sy + 0.5) / sub);
                             Point2 uv = light.gelCoord(p, {0, 0});
                             uv = {std::clamp(uv.x, 0.0, 1.0), std::clamp(uv.y, 0.0, 1.0)};
                             const Rgb f = gel->sample(uv);
@@ -241,7 +244,8 @@ void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &gri
                                 for (int q = 0; q < width_; ++q) {
                                     const double sum = pa[q + hi] - pa[q + lo];
                                     rowSum[size_t(q)] = float(sum);
-                                    mx[size_t(q)] += float((pb[q + hi] - pb[q + lo]) - double(q + padX) * sum);
+                                    mx[size_t(q)] +=
+                                        float((pb[q + hi] - pb[q + lo]) - double(q + padX) * sum);
                                 }
                             }
                             const float *val = &averaged[(size_t(sr) * 3 + c) * pw] + padX;

@@ -43,7 +43,7 @@ struct EllipseKernel {
 };
 
 class FilteredGel {
-public:
+  public:
     // Filters over `window` (usually the footprint's pixels). gel may be null (white).
     FilteredGel(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
                 int threads);
@@ -53,7 +53,8 @@ public:
     // output resolution (coarse() == false). Planes 0-2: F0 per channel; with blur, 3-5 and
     // 6-8: the kernel's first moments, mean of f(p + d) d_x and f(p + d) d_y, d in pixels.
     const float &value(int c, int i, int j) const {
-        return planes_[size_t((j - planeWindow_.y0) * planeCount_ + c) * width_ + (i - planeWindow_.x0)];
+        return planes_[size_t((j - planeWindow_.y0) * planeCount_ + c) * width_ +
+                       (i - planeWindow_.x0)];
     }
     // All planes at output pixel (i, j), interpolated when coarse().
     void sample(int i, int j, float out[9]) const;
@@ -64,7 +65,7 @@ public:
     // is filtered on the coarser grid.
     static constexpr double kPixelsPerCoarseCell = 6;
 
-private:
+  private:
     void build(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
                int threads);
 

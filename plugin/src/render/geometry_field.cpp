@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace dlls {
 namespace {
 
@@ -16,8 +15,8 @@ struct KernelPoint {
     double weight;
 };
 std::vector<KernelPoint> diskRule() {
-    static const double t[5] = {0.04691007703066800, 0.23076534494715845, 0.5,
-                                0.76923465505284155, 0.95308992296933200};
+    static const double t[5] = {0.04691007703066800, 0.23076534494715845, 0.5, 0.76923465505284155,
+                                0.95308992296933200};
     static const double w[5] = {0.11846344252809454, 0.23931433524968324, 0.28444444444444444,
                                 0.23931433524968324, 0.11846344252809454};
     constexpr int kAngles = 12;

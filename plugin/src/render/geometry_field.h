@@ -28,7 +28,7 @@ struct GeometryTerms {
 };
 
 class GeometryField {
-public:
+  public:
     GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window);
 
     // At the centre of pixel (i, j).
@@ -48,7 +48,7 @@ public:
     bool constant() const { return constant_; }
     int spacing() const { return spacing_; }
 
-private:
+  private:
     TileWindow window_;
     bool constant_ = true;
     int spacing_ = 1, columns_ = 1, rows_ = 1;

@@ -19,7 +19,8 @@ void HardShadows::reset(const TileWindow &region) {
     region_ = region;
     touched_ = {region.x0, region.y0, region.x0, region.y0};
     passes_ = 0;
-    const size_t n = size_t(std::max(0, region.x1 - region.x0)) * std::max(0, region.y1 - region.y0);
+    const size_t n =
+        size_t(std::max(0, region.x1 - region.x0)) * std::max(0, region.y1 - region.y0);
     occlusion_.assign(n, 0.0f);
     low_.assign(n, 255);
     high_.assign(n, 0);
@@ -34,8 +35,9 @@ void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, V
     auto frac = [](double v) { return v - std::floor(v); };
     ox = frac(0.5 + n / g4);
     oy = frac(0.5 + n / (g4 * g4));
-    disk = light.hasBlur() ? concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)))
-                           : Vector2{0, 0};
+    disk = light.hasBlur()
+               ? concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)))
+               : Vector2{0, 0};
 }
 
 double HardShadows::penumbraWidthPixels(const Light &light, const OccluderSet &occluders,
@@ -51,7 +53,7 @@ namespace {
 
 struct PassObject {
     const Occluder *occluder;
-    TileWindow pixels;  // the object's shadow box for this pass
+    TileWindow pixels;                   // the object's shadow box for this pass
     std::unique_ptr<ShadowSweep> sweep;  // parallel rays only
 };
 
@@ -80,8 +82,8 @@ Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
 
 }  // namespace
 
-bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
-                            const PixelGrid &grid, int count, int threads, WorkCounters &work,
+bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
+                            int count, int threads, WorkCounters &work,
                             const std::function<bool(double)> &progress) {
     count = std::min(count, kMaxPasses - passes_);
     if (count <= 0 || emptyWindow(region_)) return true;
@@ -104,19 +106,21 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
         passPoint(light, first + k, pass.ox, pass.oy, disk);
         pass.kappa = light.kappaFromDisk(disk);
         // slope(p) = w - a p
-        const Vector2 w = light.centerSlope +
-                          ((light.textureCenter - Point2{0, 0}) * light.alphaE +
-                           pass.kappa * light.oneMinusAlphaE) / light.gelHeight;
+        const Vector2 w = light.centerSlope + ((light.textureCenter - Point2{0, 0}) * light.alphaE +
+                                               pass.kappa * light.oneMinusAlphaE) /
+                                                  light.gelHeight;
         pass.objects.reserve(occluders.occluders().size());
         for (const Occluder &o : occluders.occluders()) {
-            const TileWindow box = pixelsCovering(
-                shadowBox(o.mask->bounds(), w, a, o.bottom, o.top), grid, region_);
+            const TileWindow box =
+                pixelsCovering(shadowBox(o.mask->bounds(), w, a, o.bottom, o.top), grid, region_);
             if (emptyWindow(box)) continue;
             pass.objects.push_back({&o, box, nullptr});
-            span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0),
-                    std::max(span.x1, box.x1), std::max(span.y1, box.y1)};
-            for (int ty = (box.y0 - region_.y0) / tileSize_; ty <= (box.y1 - 1 - region_.y0) / tileSize_; ++ty)
-                for (int tx = (box.x0 - region_.x0) / tileSize_; tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
+            span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0), std::max(span.x1, box.x1),
+                    std::max(span.y1, box.y1)};
+            for (int ty = (box.y0 - region_.y0) / tileSize_;
+                 ty <= (box.y1 - 1 - region_.y0) / tileSize_; ++ty)
+                for (int tx = (box.x0 - region_.x0) / tileSize_;
+                     tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
                     shadowTiles_[size_t(ty) * tilesX + tx] = 1;
         }
         if (parallelRays)
@@ -125,9 +129,10 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
     passes_ += count;
     work.hardPasses += uint64_t(count);
     if (span.x0 >= span.x1) return true;  // no pass casts anything here
-    touched_ = emptyWindow(touched_) ? span
-                                     : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
-                                                  std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    touched_ = emptyWindow(touched_)
+                   ? span
+                   : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
+                                std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
     parallelTiles(
         {0, 0, 1, int(builds.size())}, 1, threads,
         [&](const TileWindow &t) {
@@ -135,17 +140,19 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
                 PassObject &po = *builds[b].object;
                 // The canvas cells this pass's segments from the object's pixels can reach.
                 const Vector2 v = builds[b].slope;
-                const double px0 = grid.origin.x + po.pixels.x0 / grid.scale, px1 = grid.origin.x + po.pixels.x1 / grid.scale;
-                const double py0 = grid.origin.y + po.pixels.y0 / grid.scale, py1 = grid.origin.y + po.pixels.y1 / grid.scale;
+                const double px0 = grid.origin.x + po.pixels.x0 / grid.scale,
+                             px1 = grid.origin.x + po.pixels.x1 / grid.scale;
+                const double py0 = grid.origin.y + po.pixels.y0 / grid.scale,
+                             py1 = grid.origin.y + po.pixels.y1 / grid.scale;
                 const double z0 = po.occluder->bottom, z1 = po.occluder->top;
-                const Rect reach{px0 + std::min(z0 * v.x, z1 * v.x), py0 + std::min(z0 * v.y, z1 * v.y),
-                                 px1 - px0 + std::abs((z1 - z0) * v.x), py1 - py0 + std::abs((z1 - z0) * v.y)};
+                const Rect reach{
+                    px0 + std::min(z0 * v.x, z1 * v.x), py0 + std::min(z0 * v.y, z1 * v.y),
+                    px1 - px0 + std::abs((z1 - z0) * v.x), py1 - py0 + std::abs((z1 - z0) * v.y)};
                 po.sweep = std::make_unique<ShadowSweep>(*po.occluder->mask, v, &reach);
             }
         },
         nullptr);
     work.shadowSweeps += builds.size();
-
 
     std::atomic<uint64_t> rays{0};
     const int spanWidth = span.x1 - span.x0;
@@ -181,7 +188,8 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders,
                         }
                         for (int q = 0; q < n; ++q) {
                             if (row[q] == 0) continue;
-                            const Point2 p{grid.origin.x + (po.pixels.x0 + q + pass.ox) / grid.scale, y};
+                            const Point2 p{
+                                grid.origin.x + (po.pixels.x0 + q + pass.ox) / grid.scale, y};
                             const Vector2 sigma = light.slope(p, pass.kappa);
                             if (o.mask->segmentHits(p + sigma * o.bottom, p + sigma * o.top))
                                 row[q] *= float(o.transmittance);

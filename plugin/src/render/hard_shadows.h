@@ -25,7 +25,7 @@
 namespace dlls {
 
 class HardShadows {
-public:
+  public:
     HardShadows(const TileWindow &region, int tileSize = 32);
     // Forgets every pass and covers `region` (reusing the buffers: a drag resets per frame).
     void reset(const TileWindow &region);
@@ -62,7 +62,7 @@ public:
     // The n-th point of the pass sequence: sub-pixel offset and unit-disk emitter point.
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
-private:
+  private:
     size_t index(int i, int j) const {
         return size_t(j - region_.y0) * size_t(region_.x1 - region_.x0) + size_t(i - region_.x0);
     }
@@ -70,9 +70,9 @@ private:
     TileWindow touched_;
     int passes_ = 0;
     int tileSize_;
-    std::vector<float> occlusion_;      // sum over passes of 1 - V
-    std::vector<uint8_t> low_, high_;   // min and max of V over shadowed passes (1/255 units)
-    std::vector<uint16_t> shadowed_;    // passes with V < 1
+    std::vector<float> occlusion_;     // sum over passes of 1 - V
+    std::vector<uint8_t> low_, high_;  // min and max of V over shadowed passes (1/255 units)
+    std::vector<uint16_t> shadowed_;   // passes with V < 1
     std::vector<uint8_t> shadowTiles_;
 };
 

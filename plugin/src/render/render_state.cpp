@@ -13,12 +13,13 @@
 namespace dlls {
 namespace {
 
-constexpr int kTile = 32;                         // adaptive-sampling tiles, on the global grid
-constexpr int64_t kBatchSampleBudget = 1 << 15;   // penumbra samples per batch within a pass
-constexpr int kPassBudgetMicros = 22000;          // work per progressive pass, before writing
-constexpr double kTileErrorTarget = 0.25 / 255;   // per-tile RMS error estimate to stop at
+constexpr int kTile = 32;                        // adaptive-sampling tiles, on the global grid
+constexpr int64_t kBatchSampleBudget = 1 << 15;  // penumbra samples per batch within a pass
+constexpr int kPassBudgetMicros = 22000;         // work per progressive pass, before writing
+constexpr double kTileErrorTarget = 0.25 / 255;  // per-tile RMS error estimate to stop at
 constexpr int kMinSamplesToStop = 64;
-constexpr int kSlot = 15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
+constexpr int kSlot =
+    15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
 // QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
 // N^-0.75 rate of a discontinuous integrand.
 constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
@@ -32,8 +33,8 @@ int progressiveCap(const RenderInputs &in) {
 void countTiles(const TileWindow &window, const TileWindow &footprint, WorkCounters &work) {
     for (int y = window.y0; y < window.y1; y += kTile)
         for (int x = window.x0; x < window.x1; x += kTile) {
-            const bool inside = x < footprint.x1 && x + kTile > footprint.x0 &&
-                                y < footprint.y1 && y + kTile > footprint.y0 && !emptyWindow(footprint);
+            const bool inside = x < footprint.x1 && x + kTile > footprint.x0 && y < footprint.y1 &&
+                                y + kTile > footprint.y0 && !emptyWindow(footprint);
             ++(inside ? work.tilesShaded : work.tilesSkipped);
         }
 }
@@ -49,7 +50,9 @@ std::function<bool(double)> stage(const RenderInputs &in, double lo, double hi) 
     return [&in, lo, hi](double f) { return in.progress(lo + (hi - lo) * f); };
 }
 
-int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int floorDiv(int a, int b) {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 }  // namespace
 
@@ -59,10 +62,10 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
     const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
     countTiles(in.window, footprint, work);
 
-    const GelKey gelKey{in.gel.get(), l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
-                        l.textureSize.y, p.blurA, p.blurB, p.blurAngleDeg, in.grid.origin.x,
-                        in.grid.origin.y, in.grid.scale, footprint.x0, footprint.y0,
-                        footprint.x1, footprint.y1};
+    const GelKey gelKey{in.gel.get(),     l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
+                        l.textureSize.y,  p.blurA,           p.blurB,           p.blurAngleDeg,
+                        in.grid.origin.x, in.grid.origin.y,  in.grid.scale,     footprint.x0,
+                        footprint.y0,     footprint.x1,      footprint.y1};
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
         gel_ = std::make_unique<FilteredGel>(l, in.gel.get(), in.grid, footprint, in.threads);
@@ -78,8 +81,9 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
         // depends on where the window was cut.
-        const int halo = 2 + int(std::ceil(HardShadows::penumbraWidthPixels(l, *in.occluders, in.grid.scale) /
-                                           kClassifyPasses));
+        const int halo =
+            2 + int(std::ceil(HardShadows::penumbraWidthPixels(l, *in.occluders, in.grid.scale) /
+                              kClassifyPasses));
         if (syncLayer(fine_, in, *in.occluders, 1, halo)) {
             classified_ = false;
             tiles_.clear();
@@ -109,15 +113,31 @@ bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
     const Light &l = in.light;
     const LightParams &p = l.params;
     const PixelGrid grid{in.grid.origin, in.grid.scale / factor};
-    const TileWindow grown{floorDiv(in.window.x0, factor) - halo, floorDiv(in.window.y0, factor) - halo,
+    const TileWindow grown{floorDiv(in.window.x0, factor) - halo,
+                           floorDiv(in.window.y0, factor) - halo,
                            floorDiv(in.window.x1 + factor - 1, factor) + halo,
                            floorDiv(in.window.y1 + factor - 1, factor) + halo};
     const TileWindow region = pixelsCovering(lightFootprint(l), grid, grown);
     const bool fan = l.alphaE > 0;  // the rect moves the fan's apex only then
-    const ShadowKey key{&occluders, l.shadowDir.x, l.shadowDir.y, p.alphaS, p.blurA, p.blurB,
-                        p.blurAngleDeg, l.alphaE, l.gelHeight, fan ? l.textureCenter.x : 0,
-                        fan ? l.textureCenter.y : 0, grid.origin.x, grid.origin.y, grid.scale,
-                        grown.x0, grown.y0, grown.x1, grown.y1, in.seed};
+    const ShadowKey key{&occluders,
+                        l.shadowDir.x,
+                        l.shadowDir.y,
+                        p.alphaS,
+                        p.blurA,
+                        p.blurB,
+                        p.blurAngleDeg,
+                        l.alphaE,
+                        l.gelHeight,
+                        fan ? l.textureCenter.x : 0,
+                        fan ? l.textureCenter.y : 0,
+                        grid.origin.x,
+                        grid.origin.y,
+                        grid.scale,
+                        grown.x0,
+                        grown.y0,
+                        grown.x1,
+                        grown.y1,
+                        in.seed};
     // The passes cover the footprint they were made for; a footprint inside it (a rect drag
     // that does not grow the light) keeps them.
     const TileWindow &old = layer.region;
@@ -129,7 +149,8 @@ bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
     layer.factor = factor;
     layer.region = region;
     layer.stale = true;
-    if (!layer.shadows) layer.shadows = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
+    if (!layer.shadows)
+        layer.shadows = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
     return true;
 }
 
@@ -141,9 +162,9 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
         layer.stale = false;
     }
     if (layer.shadows->passes() >= total) return;
-    const bool done = layer.shadows->addPasses(in.light, occluders, layer.grid,
-                                               total - layer.shadows->passes(), in.threads, work,
-                                               stage(in, 0.1, 0.5));
+    const bool done =
+        layer.shadows->addPasses(in.light, occluders, layer.grid, total - layer.shadows->passes(),
+                                 in.threads, work, stage(in, 0.1, 0.5));
     work.shadowTiles = layer.shadows->shadowTileCount();
     if (!done) {
         layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
@@ -164,9 +185,9 @@ void RenderState::classify(const RenderInputs &in) {
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
     // neighbouring emitter points (and one pixel for the sweep's digital lines).
-    const int radius = 1 + int(std::ceil(HardShadows::penumbraWidthPixels(in.light, *in.occluders,
-                                                                           in.grid.scale) /
-                                         std::max(1, fine.passes())));
+    const int radius =
+        1 + int(std::ceil(HardShadows::penumbraWidthPixels(in.light, *in.occluders, in.grid.scale) /
+                          std::max(1, fine.passes())));
     const int x0 = std::max(r.x0, t.x0 - radius), x1 = std::min(r.x1, t.x1 + radius);
     const int y0 = std::max(r.y0, t.y0 - radius), y1 = std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;
@@ -233,8 +254,9 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         std::rotate(active.begin(), active.begin() + long(cursor_ % active.size()), active.end());
         size_t taken = 0;
         int64_t pixelsTaken = 0;
-        while (taken < active.size() &&
-               (taken == 0 || (pixelsTaken + int64_t(active[taken]->pixels.size())) * 2 <= budget)) {
+        while (
+            taken < active.size() &&
+            (taken == 0 || (pixelsTaken + int64_t(active[taken]->pixels.size())) * 2 <= budget)) {
             pixelsTaken += int64_t(active[taken]->pixels.size());
             ++taken;
         }
@@ -254,7 +276,8 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 PenumbraTile &tile = *active[size_t(a)];
                 int batch = cap - tile.samples;
                 if (adaptive) {
-                    const int64_t share = std::max<int64_t>(2, budget / std::max<int64_t>(1, activePixels));
+                    const int64_t share =
+                        std::max<int64_t>(2, budget / std::max<int64_t>(1, activePixels));
                     batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
                     // Land on the next power of two, where the error is estimated.
                     int next = 16;
@@ -267,7 +290,8 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 double errorSquares = 0;
                 int errorCount = 0;
                 for (uint32_t index : tile.pixels) {
-                    const int i = r.x0 + int(index % uint32_t(rw)), j = r.y0 + int(index / uint32_t(rw));
+                    const int i = r.x0 + int(index % uint32_t(rw)),
+                              j = r.y0 + int(index / uint32_t(rw));
                     double *s = &sums_[size_t(slot_[index]) * kSlot];
                     const PixelSampler sampler = estimator.samplerFor(i, j);
                     Rgb fg;
@@ -290,14 +314,17 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                         const double den = s[3 + c] + s[9 + c];
                         if (den <= 0) continue;
                         const double ratio = (s[c] + s[6 + c]) / den;
-                        if (doubling) worst = std::max(worst, kHalvingToError * std::abs(ratio - s[12 + c]) * e0 * f0[c]);
+                        if (doubling)
+                            worst = std::max(
+                                worst, kHalvingToError * std::abs(ratio - s[12 + c]) * e0 * f0[c]);
                         if (doubling || reached == 16) s[12 + c] = ratio;
                     }
                     errorSquares += worst * worst;
                     ++errorCount;
                 }
                 tile.samples += batch;
-                for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
+                for (uint32_t index : tile.pixels)
+                    slotSamples_[size_t(slot_[index])] = tile.samples;
                 if (doubling) tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
                 tile.converged = tile.samples >= cap ||
                                  (adaptive && doubling && tile.samples >= kMinSamplesToStop &&
@@ -331,8 +358,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
         coarseRows.resize(size_t(cw) * (cv.y1 - cv.y0));
         for (int b = cv.y0; b < cv.y1; ++b)
             for (int a = cv.x0; a < cv.x1; ++a)
-                coarseRows[size_t(b - cv.y0) * cw + (a - cv.x0)] =
-                    coarse->visibility(std::clamp(a, r.x0, r.x1 - 1), std::clamp(b, r.y0, r.y1 - 1));
+                coarseRows[size_t(b - cv.y0) * cw + (a - cv.x0)] = coarse->visibility(
+                    std::clamp(a, r.x0, r.x1 - 1), std::clamp(b, r.y0, r.y1 - 1));
     } else {
         coarse = nullptr;
     }
@@ -347,7 +374,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                 }
                 // Beside the footprint: exactly dark.
                 std::fill(row, row + int64_t(fp.x0 - win.x0) * 3, 0.0f);
-                std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3,
+                          0.0f);
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
                 const int n = fp.x1 - fp.x0;
                 const float k = float(scale);
@@ -357,7 +385,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                         const GeometryTerms g = geometry.value(fp.x0 + q, j);
                         gel_->sample(fp.x0 + q, j, f);
                         for (int c = 0; c < 3; ++c)
-                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c] + g.gx * f[3 + c] + g.gy * f[6 + c]);
+                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c] + g.gx * f[3 + c] +
+                                                                   g.gy * f[6 + c]);
                     }
                 } else if (gel_->hasMoments()) {
                     const float *f[9];
@@ -365,8 +394,9 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                     for (int q = 0; q < n; ++q) {
                         const GeometryTerms g = geometry.value(fp.x0 + q, j);
                         for (int c = 0; c < 3; ++c)
-                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c][q] + g.gx * f[3 + c][q] +
-                                                                   g.gy * f[6 + c][q]);
+                            px[q * 3 + c] =
+                                k * std::max(0.0f, g.mean * f[c][q] + g.gx * f[3 + c][q] +
+                                                       g.gy * f[6 + c][q]);
                     }
                 } else {
                     const float *f[3] = {&gel_->value(0, fp.x0, j), &gel_->value(1, fp.x0, j),
@@ -396,7 +426,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                             const double taken = slotSamples_[size_t(slot)];
                             const double passes = fine->passes();
                             // Fewer than 8 samples are noisier than the passes: not used yet.
-                            const double prior = taken < 8 ? 1e30 : passes * std::max(0.0, 1 - taken / (2 * passes));
+                            const double prior =
+                                taken < 8 ? 1e30 : passes * std::max(0.0, 1 - taken / (2 * passes));
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s[3 + c] + s[9 + c];
                                 const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
@@ -415,7 +446,8 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
                     if (b < cv.y0 || b + 1 >= cv.y1) continue;
                     const float fy = float(y - b);
                     const float *r0 = &coarseRows[size_t(b - cv.y0) * cw], *r1 = r0 + cw;
-                    const int i0 = std::max(fp.x0, cv.x0 * f + f / 2), i1 = std::min(fp.x1, (cv.x1 - 1) * f + f / 2);
+                    const int i0 = std::max(fp.x0, cv.x0 * f + f / 2),
+                              i1 = std::min(fp.x1, (cv.x1 - 1) * f + f / 2);
                     for (int i = i0; i < i1; ++i) {
                         const double x = (i + 0.5) / f - 0.5;
                         const int a = int(std::floor(x)) - cv.x0;
@@ -435,8 +467,9 @@ void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) c
 PassReport RenderState::report() const {
     PassReport r;
     r.pass = pass_;
-    r.hardPasses = fine_.active() ? fine_.shadows->passes()
-                                  : coarse_.active() ? coarse_.shadows->passes() : 0;
+    r.hardPasses = fine_.active()     ? fine_.shadows->passes()
+                   : coarse_.active() ? coarse_.shadows->passes()
+                                      : 0;
     for (const PenumbraTile &t : tiles_) {
         r.penumbraSamples = std::max(r.penumbraSamples, t.samples);
         r.penumbraPixels += t.pixels.size();
@@ -450,18 +483,22 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
                                     int64_t rowFloats, WorkCounters &work) {
     sync(in, work);
     const bool blur = in.light.hasBlur();
-    const OccluderSet *coarseSet = in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
+    const OccluderSet *coarseSet =
+        in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
     switch (level) {
-    case Quality::Draft: addHardPasses(coarse_, in, *coarseSet, 1, work); break;
-    case Quality::Preview:
-        addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-        break;
-    default:
-        addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
-        classify(in);
-        samplePenumbra(in, in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur),
-                       0, false, work);
-        break;
+        case Quality::Draft:
+            addHardPasses(coarse_, in, *coarseSet, 1, work);
+            break;
+        case Quality::Preview:
+            addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
+            break;
+        default:
+            addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
+            classify(in);
+            samplePenumbra(in,
+                           in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur),
+                           0, false, work);
+            break;
     }
     pass_ = std::max(pass_, 1);
     write(in, out, rowFloats);
@@ -479,7 +516,8 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     sync(in, work);
     if (!converged_) {
         ++pass_;
-        const OccluderSet *coarseSet = in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
+        const OccluderSet *coarseSet =
+            in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
         if (!fine_.shadows) {
             converged_ = true;  // nothing raised: E0 is the whole answer
         } else {
@@ -492,7 +530,8 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             }
             // 2. Full-resolution passes to classify penumbrae (shown once all are in).
             while (!spent && !classified_) {
-                addHardPasses(fine_, in, *in.occluders, fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
+                addHardPasses(fine_, in, *in.occluders,
+                              fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
                 if (fine_.shadows->passes() >= kClassifyPasses) {
                     classify(in);
                     converged_ = tiles_.empty();

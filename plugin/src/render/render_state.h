@@ -57,9 +57,9 @@ struct RenderInputs {
 };
 
 struct PassReport {
-    int pass = 0;               // passes since the state last reset
+    int pass = 0;  // passes since the state last reset
     int hardPasses = 0;
-    int penumbraSamples = 0;    // most samples any penumbra pixel has
+    int penumbraSamples = 0;  // most samples any penumbra pixel has
     uint64_t penumbraPixels = 0;
     double estimatedError = 0;  // largest per-tile RMS error estimate, irradiance units
     bool converged = false;
@@ -71,14 +71,14 @@ inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 inline constexpr int kCoarseFactor = 2;
 
 class RenderState {
-public:
+  public:
     // Renders the level in one call. Reference is not handled here (render/irradiance.h).
     PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
                            WorkCounters &work);
     // One bounded progressive pass; writes the current estimate.
     PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
 
-private:
+  private:
     struct GelKey {
         const Gel *gel;
         double cx, cy, w, h, blurA, blurB, angle, ox, oy, scale;
@@ -129,8 +129,8 @@ private:
     ShadowLayer fine_, coarse_;
     bool classified_ = false;
     std::vector<PenumbraTile> tiles_;
-    std::vector<double> sums_;       // per penumbra pixel: fgv/fg even, odd, ratio at N/2
-    std::vector<int32_t> slot_;      // region pixel -> sums_ slot, -1 outside penumbrae
+    std::vector<double> sums_;          // per penumbra pixel: fgv/fg even, odd, ratio at N/2
+    std::vector<int32_t> slot_;         // region pixel -> sums_ slot, -1 outside penumbrae
     std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;
     bool converged_ = false;

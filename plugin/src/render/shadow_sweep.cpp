@@ -16,7 +16,9 @@ ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *re
     // only reach these), so a tiled render does not rebuild the whole mask per tile.
     int x0 = 0, y0 = 0, x1 = mask.width(), y1 = mask.height();
     if (relevant) {
-        auto cell = [&](double v, double o) { return std::clamp(std::floor((v - o) * scale_), -1.0, 1e9); };
+        auto cell = [&](double v, double o) {
+            return std::clamp(std::floor((v - o) * scale_), -1.0, 1e9);
+        };
         x0 = std::max(x0, int(cell(relevant->x, origin_.x)) - 1);
         y0 = std::max(y0, int(cell(relevant->y, origin_.y)) - 1);
         x1 = std::min(x1, int(cell(relevant->x + relevant->width, origin_.x)) + 2);

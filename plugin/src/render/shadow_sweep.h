@@ -20,7 +20,7 @@
 namespace dlls {
 
 class ShadowSweep {
-public:
+  public:
     // relevant: [optional] the canvas rectangle the queried segments stay in.
     ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant = nullptr);
 
@@ -91,7 +91,7 @@ public:
         }
     }
 
-private:
+  private:
     // floor() for |v| < 2^31 without a libm call (the baseline x86-64 has no roundsd).
     static int floorInt(double v) {
         const int i = int(v);
@@ -103,7 +103,7 @@ private:
     double step_ = 0;          // sweep-axis cells per unit height
     double slopeRatio_ = 0;    // cross-axis / sweep-axis
     int columns_ = 0, lines_ = 0, kMin_ = 0;
-    int columnOffset_ = 0;  // first mask column (sweep axis) the table holds
+    int columnOffset_ = 0;          // first mask column (sweep axis) the table holds
     std::vector<uint16_t> prefix_;  // per line, count of inside cells before each column
 };
 
