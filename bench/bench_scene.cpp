@@ -63,4 +63,17 @@ View fillView(const BenchScene &scene, int width, int height) {
     return v;
 }
 
+dlls_render_request viewRequest(const View &view, uint32_t quality, dlls_rect_i window,
+                                uint32_t threads) {
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.quality = quality;
+    r.origin[0] = view.origin[0];
+    r.origin[1] = view.origin[1];
+    r.scale = view.scale;
+    r.window = window;
+    r.threads = threads;
+    return r;
+}
+
 }  // namespace bench

@@ -29,4 +29,8 @@ struct View {
 };
 View fillView(const BenchScene &scene, int width, int height);
 
+// A request for `window` of the view's pixel grid at `quality` (no buffers attached).
+dlls_render_request viewRequest(const View &view, uint32_t quality, dlls_rect_i window,
+                                uint32_t threads);
+
 }  // namespace bench

@@ -68,15 +68,9 @@ class SceneBench {
         out.assign(size_t(view_.width) * view_.height * 3, 0.0f);
         view = {out.data(),   int64_t(view_.width) * 12, view_.width,
                 view_.height, DLLS_PIXEL_RGB_F32,        0};
-        dlls_render_request r{};
-        r.struct_size = sizeof r;
-        r.quality = quality;
-        r.origin[0] = view_.origin[0];
-        r.origin[1] = view_.origin[1];
-        r.scale = view_.scale;
-        r.window = {0, 0, view_.width, view_.height};
+        dlls_render_request r = bench::viewRequest(view_, quality, {0, 0, view_.width, view_.height},
+                                                   options_.threads);
         r.samples = samples;
-        r.threads = options_.threads;
         r.seed = 7;
         r.irradiance = &view;
         return r;
@@ -277,14 +271,8 @@ void runScaling(const dlls::Instance &instance, const BenchScene &s, const Optio
                     for (int x = 0; x < side; x += tile) {
                         dlls_image_view view{out.data(), int64_t(tile) * 12, tile,
                                              tile,       DLLS_PIXEL_RGB_F32, 0};
-                        dlls_render_request r{};
-                        r.struct_size = sizeof r;
-                        r.quality = q;
-                        r.origin[0] = v.origin[0];
-                        r.origin[1] = v.origin[1];
-                        r.scale = v.scale;
-                        r.window = {x, y, x + tile, y + tile};
-                        r.threads = o.threads;
+                        dlls_render_request r =
+                            bench::viewRequest(v, q, {x, y, x + tile, y + tile}, o.threads);
                         r.irradiance = &view;
                         api.render(scene, s.light, s.gelPath.empty() ? nullptr : &gel, r);
                     }

@@ -10,6 +10,7 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
+#include "abi/temporary_path.h"
 
 namespace dlls::abi {
 namespace {
@@ -35,8 +36,7 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
 
         // Write beside the target, then rename: the target is never partial or clobbered.
         const std::filesystem::path target(path);
-        const std::filesystem::path temp =
-            target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + ext);
+        const std::filesystem::path temp = temporaryPathBeside(target, ext);
         auto out = OIIO::ImageOutput::create(temp.string());
         if (!out) {
             (void)OIIO::geterror();

@@ -13,6 +13,7 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
+#include "abi/temporary_path.h"
 
 struct dlls_image_stream_t {
     std::mutex mutex;
@@ -33,8 +34,6 @@ struct dlls_image_stream_t {
 
 namespace dlls::abi {
 namespace {
-
-std::atomic<uint64_t> streamSerial{0};
 
 dlls_image_stream_t &requireStream(dlls_image_stream handle) {
     dlls_image_stream_t *s = liveObject(handle, HandleKind::ImageStream);
@@ -71,9 +70,7 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
                         "an EXR stream takes float tiles (RGB_F32 or RGBA_F32)");
         auto s = std::make_unique<dlls_image_stream_t>();
         s->target = path;
-        s->temp = s->target.parent_path() /
-                  ("." + s->target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                   std::to_string(streamSerial++) + ext);
+        s->temp = temporaryPathBeside(s->target, ext);
         s->width = width;
         s->height = height;
         s->tile = tileSize;

@@ -46,7 +46,6 @@ class GeometryField {
         return {lerp(&GeometryTerms::mean), lerp(&GeometryTerms::gx), lerp(&GeometryTerms::gy)};
     }
     bool constant() const { return constant_; }
-    int spacing() const { return spacing_; }
 
   private:
     TileWindow window_;

@@ -38,7 +38,6 @@ public:
     }
     double scale() const { return scale_; }
 
-    int samples() const { return samples_; }
 
 private:
     const Light &light_;

@@ -265,7 +265,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         activePixels = pixelsTaken;
     }
     const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
-    const GeometryField geometry(in.light, in.grid, gel_->window());
+    const GeometryField &geometry = geometryFor(in);
     const TileWindow &r = fine_.shadows->region();
     const int rw = r.x1 - r.x0;
     std::atomic<uint64_t> samples{0}, pixels{0};
@@ -340,9 +340,23 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     work.shadowRays += samples.load();
 }
 
-void RenderState::write(const RenderInputs &in, float *out, int64_t rowFloats) const {
+const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
+    const Light &l = in.light;
+    const TileWindow &fp = gel_->window();
+    const GeometryKey key{l.centerSlope.x, l.centerSlope.y, l.textureCenter.x, l.textureCenter.y,
+                          l.alphaE, l.gelHeight, l.onePlusTan2, l.kernelAxisA.x, l.kernelAxisA.y,
+                          l.kernelAxisB.x, l.kernelAxisB.y, in.grid.origin.x, in.grid.origin.y,
+                          in.grid.scale, fp.x0, fp.y0, fp.x1, fp.y1};
+    if (!geometry_ || !(*geometryKey_ == key)) {
+        geometry_ = std::make_unique<GeometryField>(l, in.grid, fp);
+        geometryKey_ = key;
+    }
+    return *geometry_;
+}
+
+void RenderState::write(const RenderInputs &in, const GeometryField &geometry, float *out,
+                        int64_t rowFloats) const {
     const TileWindow &win = in.window, &fp = gel_->window();
-    const GeometryField geometry(in.light, in.grid, fp);
     const double scale = in.light.params.intensity * in.light.normalizationFactor;
     // The full-resolution passes show once they can classify (16), the coarse ones before.
     const HardShadows *fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
@@ -501,7 +515,7 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
             break;
     }
     pass_ = std::max(pass_, 1);
-    write(in, out, rowFloats);
+    write(in, geometryFor(in), out, rowFloats);
     return report();
 }
 
@@ -547,7 +561,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             }
         }
     }
-    write(in, out, rowFloats);
+    write(in, geometryFor(in), out, rowFloats);
     return report();
 }
 

@@ -32,6 +32,7 @@
 #include "image/gel.h"
 #include "light/light.h"
 #include "render/gel_filter.h"
+#include "render/geometry_field.h"
 #include "render/hard_shadows.h"
 #include "render/quality.h"
 #include "render/work_counters.h"
@@ -118,7 +119,11 @@ class RenderState {
     void classify(const RenderInputs &in);
     void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
                         WorkCounters &work);
-    void write(const RenderInputs &in, float *out, int64_t rowFloats) const;
+    // Gbar and g for the current light and view, rebuilt only when they change (a progressive
+    // pass runs many penumbra batches against the same light).
+    const GeometryField &geometryFor(const RenderInputs &in);
+    void write(const RenderInputs &in, const GeometryField &geometry, float *out,
+               int64_t rowFloats) const;
     PassReport report() const;
     bool hasOccluders(const RenderInputs &in) const {
         return in.occluders && !in.occluders->empty();
@@ -127,6 +132,13 @@ class RenderState {
     std::optional<GelKey> gelKey_;
     std::unique_ptr<FilteredGel> gel_;
     ShadowLayer fine_, coarse_;
+    struct GeometryKey {
+        double sx, sy, cx, cy, alphaE, gelHeight, tan2, ax, ay, bx, by, ox, oy, scale;
+        int x0, y0, x1, y1;
+        bool operator==(const GeometryKey &) const = default;
+    };
+    std::optional<GeometryKey> geometryKey_;
+    std::unique_ptr<GeometryField> geometry_;
     bool classified_ = false;
     std::vector<PenumbraTile> tiles_;
     std::vector<double> sums_;          // per penumbra pixel: fgv/fg even, odd, ratio at N/2

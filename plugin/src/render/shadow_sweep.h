@@ -26,23 +26,9 @@ class ShadowSweep {
 
     // True when the segment p + z sigma, z in [z0, z1], meets the mask.
     bool hits(Point2 p, double z0, double z1) const {
-        double qx = (p.x - origin_.x) * scale_, qy = (p.y - origin_.y) * scale_;
-        if (transposed_) std::swap(qx, qy);
-        const double line = qy - qx * slopeRatio_;
-        if (!(line > -1e9 && line < 1e9)) return false;
-        const int k = floorInt(line) - kMin_;
-        if (unsigned(k) >= unsigned(lines_)) return false;
-        const double a = qx + z0 * step_, b = qx + z1 * step_;
-        const double lo = std::min(a, b), hi = std::max(a, b);
-        if (!(hi > -1e9 && lo < 1e9)) return false;
-        // Columns whose centre lies on the run; a run shorter than a cell tests its middle.
-        int c0 = -floorInt(0.5 - lo), c1 = floorInt(hi - 0.5);
-        if (c0 > c1) c0 = c1 = floorInt(0.5 * (lo + hi));
-        c0 = std::max(c0 - columnOffset_, 0);
-        c1 = std::min(c1 - columnOffset_, columns_ - 1);
-        if (c0 > c1) return false;
-        const uint16_t *row = &prefix_[size_t(k) * (columns_ + 1)];
-        return row[c1 + 1] != row[c0];
+        float v = 1;
+        hitRow(p.x, 0, p.y, 1, z0, z1, 0.0f, &v);
+        return v == 0;
     }
 
     // Row form of hits() for n receiver points p_q = (x0 + q dx, y), q = 0..n-1: multiplies
