@@ -15,6 +15,8 @@ add_library(dlls_core STATIC
     src/render/irradiance.cpp
     src/render/render_state.cpp
     src/render/shadow_sweep.cpp
+    src/render/radial_sweep.cpp
+    src/render/unshadowed_image.cpp
     src/scene/occluders.cpp
     src/scene/scene.cpp
     src/scene/svg_objects.cpp

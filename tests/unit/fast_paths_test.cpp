@@ -11,6 +11,7 @@
 #include "render/gel_filter.h"
 #include "render/irradiance.h"
 #include "render/render_state.h"
+#include "render/radial_sweep.h"
 #include "render/shadow_sweep.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
@@ -184,6 +185,43 @@ TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
     EXPECT_EQ(farDisagree, 0);
 }
 
+TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
+    const auto scene =
+        sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
+    const OccluderSet set(*scene, 1.5);
+    const OccluderMask &mask = *set.occluders()[0].mask;
+    int disagree = 0, total = 0, farDisagree = 0;
+    // Emitter feet outside the shape (one face or two), inside it, and far away.
+    for (const auto &[c, a] : {std::pair{Point2{140, 60}, 0.02}, {Point2{-20, -30}, 0.05},
+                               {Point2{60, 50}, 0.03}, {Point2{5000, 900}, 0.001}}) {
+        const RadialSweep sweep(mask, c, a);
+        for (double y = 0.25; y < 120; y += 1.1)
+            for (double x = 0.25; x < 160; x += 1.3) {
+                const Point2 p{x, y};
+                auto end = [&](Point2 q, double z) { return c + (q - c) * (1 - z * a); };
+                const bool fast = sweep.hits(p, 2, 10);
+                const bool exact = mask.segmentHits(end(p, 2), end(p, 10));
+                ++total;
+                if (fast == exact) continue;
+                ++disagree;
+                bool nearEdge = false;
+                for (const Vector2 d :
+                     {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
+                    const Point2 q = p + d * 1.5;
+                    nearEdge |= mask.segmentHits(end(q, 2), end(q, 10)) != exact;
+                }
+                // Or near a run's end: two cells more or less at either end change the answer
+                // (nearest-cell resampling and run rounding each move an end by half a cell).
+                const double dz = 2 / (mask.scale() * a * std::hypot(p.x - c.x, p.y - c.y));
+                nearEdge |= mask.segmentHits(end(p, 2 - dz), end(p, 10 + dz)) != exact;
+                nearEdge |= mask.segmentHits(end(p, 2 + dz), end(p, 10 - dz)) != exact;
+                farDisagree += !nearEdge;
+            }
+    }
+    EXPECT_LT(double(disagree) / total, 0.02);
+    EXPECT_EQ(farDisagree, 0);
+}
+
 class FastPaths : public ::testing::Test {
   protected:
     // The scene, light and converged references are shared by the suite (1024 spp each).
@@ -240,6 +278,36 @@ TEST_F(FastPaths, EveryLevelAgainstTheReferencePerRegion) {
         EXPECT_LT(r.maxLit, b.region) << int(b.q);
         EXPECT_LT(r.maxUmbra, b.region) << int(b.q);
     }
+}
+
+// A lamp at finite distance (alpha_e > 0): every pass's rays fan out (RadialSweep).
+TEST_F(FastPaths, FanRaysEveryLevelAgainstTheReferencePerRegion) {
+    LightParams p = softLight();
+    p.alphaE = 0.3;
+    RenderInputs in = in_;
+    in.light = Light::derive(p);
+    const Images reference = renderReference(in, 1024);
+    RenderInputs flat = in;
+    flat.occluders = flat.coarseOccluders = nullptr;
+    const Images unshadowed = renderReference(flat, 1024);
+    for (const auto &[q, rel, region, margin] :
+         {std::tuple{Quality::Preview, 0.05, 1.0 / 255, 4}, {Quality::Final, 0.01, 1.0 / 255, 2}}) {
+        const Images img = renderLevel(in, q);
+        EXPECT_LT(relRmse(img, reference), rel) << int(q);
+        const RegionErrors r = regionErrors(img, reference, unshadowed, margin, 8);
+        EXPECT_GT(r.lit, 1000u);
+        EXPECT_GT(r.umbra, 100u);
+        EXPECT_LT(r.maxLit, region) << int(q);
+        EXPECT_LT(r.maxUmbra, region) << int(q);
+    }
+    // And the fan is continuous into parallel rays as alpha_e -> 0.
+    LightParams nearly = softLight(), parallel = softLight();
+    nearly.alphaE = 1e-9;
+    RenderInputs a = in_, b = in_;
+    a.light = Light::derive(parallel);
+    b.light = Light::derive(nearly);
+    for (Quality q : {Quality::Preview, Quality::Final})
+        EXPECT_LT(relRmse(renderLevel(b, q), renderLevel(a, q)), 1e-3) << int(q);
 }
 
 TEST_F(FastPaths, UnshadowedLightMatchesTheReferenceWithoutObjects) {
@@ -303,11 +371,12 @@ TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
     RenderState state;
     RenderInputs in = in_;
     in.sampleCap = 256;
+    in.passBudgetMicros = 1;  // one unit of work per pass: the finest sequence of estimates
     Images img{std::vector<float>(reference_.e.size()), reference_.w, reference_.h};
     double previous = 1e9;
     int passes = 0;
     PassReport report;
-    for (; passes < 200 && !report.converged; ++passes) {
+    for (; passes < 2000 && !report.converged; ++passes) {
         WorkCounters work;
         report = state.advance(in, img.e.data(), int64_t(img.w) * 3, work);
         const double e = relRmse(img, reference_);
@@ -316,7 +385,7 @@ TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
         EXPECT_EQ(report.pass, passes + 1);
     }
     EXPECT_TRUE(report.converged);
-    EXPECT_GT(passes, 3);
+    EXPECT_GT(passes, 17);  // preview, 16 full-resolution passes, classification, samples
     EXPECT_LT(previous, 0.006);
     // A converged state does no more work.
     WorkCounters work;

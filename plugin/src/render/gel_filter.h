@@ -60,6 +60,13 @@ class FilteredGel {
     void sample(int i, int j, float out[9]) const;
     bool hasMoments() const { return planeCount_ == 9; }
     bool coarse() const { return factor_ > 1; }
+    // The grid the planes are on: output pixels divided by factor() (1 unless coarse()).
+    int factor() const { return factor_; }
+    const TileWindow &planeWindow() const { return planeWindow_; }
+    // Plane c of plane-grid row b, indexed from planeWindow().x0 (moments in plane cells).
+    const float *planeRow(int c, int b) const {
+        return &planes_[size_t((b - planeWindow_.y0) * planeCount_ + c) * width_];
+    }
 
     // A kernel whose minor semi-axis spans this many output pixels per coarse cell or more
     // is filtered on the coarser grid.

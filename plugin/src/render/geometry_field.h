@@ -32,9 +32,12 @@ class GeometryField {
     GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window);
 
     // At the centre of pixel (i, j).
-    GeometryTerms value(int i, int j) const {
+    GeometryTerms value(int i, int j) const { return at(i, j); }
+    // At a point in pixel-index units (pixel i's centre is x = i), clamped to the window.
+    GeometryTerms at(double px, double py) const {
         if (constant_) return nodes_[0];
-        const double x = double(i - window_.x0) / spacing_, y = double(j - window_.y0) / spacing_;
+        const double x = std::clamp((px - window_.x0) / spacing_, 0.0, columns_ - 1.0);
+        const double y = std::clamp((py - window_.y0) / spacing_, 0.0, rows_ - 1.0);
         const int a = std::min(int(x), columns_ - 2), b = std::min(int(y), rows_ - 2);
         const float fx = float(x - a), fy = float(y - b);
         const GeometryTerms *n0 = &nodes_[size_t(b) * columns_ + a], *n1 = n0 + columns_;

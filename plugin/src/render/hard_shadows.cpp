@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "render/footprint.h"
+#include "render/radial_sweep.h"
 #include "render/sampler.h"
 #include "render/shadow_sweep.h"
 
@@ -54,7 +55,8 @@ namespace {
 struct PassObject {
     const Occluder *occluder;
     TileWindow pixels;                   // the object's shadow box for this pass
-    std::unique_ptr<ShadowSweep> sweep;  // parallel rays only
+    std::unique_ptr<ShadowSweep> sweep;   // parallel rays (or a fan too narrow to matter)
+    std::unique_ptr<RadialSweep> radial;  // rays fanning out from an emitter point
 };
 
 struct Pass {
@@ -114,7 +116,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
             const TileWindow box =
                 pixelsCovering(shadowBox(o.mask->bounds(), w, a, o.bottom, o.top), grid, region_);
             if (emptyWindow(box)) continue;
-            pass.objects.push_back({&o, box, nullptr});
+            pass.objects.push_back({&o, box, nullptr, nullptr});
             span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0), std::max(span.x1, box.x1),
                     std::max(span.y1, box.y1)};
             for (int ty = (box.y0 - region_.y0) / tileSize_;
@@ -123,8 +125,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                      tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
                     shadowTiles_[size_t(ty) * tilesX + tx] = 1;
         }
-        if (parallelRays)
-            for (PassObject &po : pass.objects) builds.push_back({&po, w});
+        for (PassObject &po : pass.objects) builds.push_back({&po, w});
     }
     passes_ += count;
     work.hardPasses += uint64_t(count);
@@ -138,29 +139,52 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
         [&](const TileWindow &t) {
             for (int b = t.y0; b < t.y1; ++b) {
                 PassObject &po = *builds[b].object;
-                // The canvas cells this pass's segments from the object's pixels can reach.
-                const Vector2 v = builds[b].slope;
-                const double px0 = grid.origin.x + po.pixels.x0 / grid.scale,
-                             px1 = grid.origin.x + po.pixels.x1 / grid.scale;
-                const double py0 = grid.origin.y + po.pixels.y0 / grid.scale,
-                             py1 = grid.origin.y + po.pixels.y1 / grid.scale;
-                const double z0 = po.occluder->bottom, z1 = po.occluder->top;
-                const Rect reach{
-                    px0 + std::min(z0 * v.x, z1 * v.x), py0 + std::min(z0 * v.y, z1 * v.y),
-                    px1 - px0 + std::abs((z1 - z0) * v.x), py1 - py0 + std::abs((z1 - z0) * v.y)};
-                po.sweep = std::make_unique<ShadowSweep>(*po.occluder->mask, v, &reach);
+                const Occluder &o = *po.occluder;
+                const Rect pixels{grid.origin.x + po.pixels.x0 / grid.scale,
+                                  grid.origin.y + po.pixels.y0 / grid.scale,
+                                  (po.pixels.x1 - po.pixels.x0) / grid.scale,
+                                  (po.pixels.y1 - po.pixels.y0) / grid.scale};
+                const Vector2 w = builds[b].slope;
+                // A fan whose rays over this box stay within a twentieth of a mask cell of
+                // parallel is swept as parallel (also keeps alpha_e -> 0 continuous).
+                const double diagonal = std::hypot(pixels.width, pixels.height);
+                if (parallelRays || o.top * a * diagonal * o.mask->scale() < 0.05) {
+                    const Point2 mid{pixels.x + pixels.width / 2, pixels.y + pixels.height / 2};
+                    const Vector2 v = w - (mid - Point2{0, 0}) * a;
+                    // The canvas cells this pass's segments from the object's pixels reach.
+                    const double z0 = o.bottom, z1 = o.top;
+                    const Rect reach{pixels.x + std::min(z0 * v.x, z1 * v.x),
+                                     pixels.y + std::min(z0 * v.y, z1 * v.y),
+                                     pixels.width + std::abs((z1 - z0) * v.x),
+                                     pixels.height + std::abs((z1 - z0) * v.y)};
+                    po.sweep = std::make_unique<ShadowSweep>(*o.mask, v, &reach);
+                    continue;
+                }
+                // Rays converge on c = w / a: segments from the box lie in the box scaled
+                // about c by 1 - z a for z in [bottom, top].
+                const Point2 c{w.x / a, w.y / a};
+                double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+                for (const double f : {1 - o.top * a, 1 - o.bottom * a})
+                    for (const double x : {pixels.x, pixels.x + pixels.width})
+                        for (const double y : {pixels.y, pixels.y + pixels.height}) {
+                            const double qx = c.x + (x - c.x) * f, qy = c.y + (y - c.y) * f;
+                            x0 = std::min(x0, qx);
+                            y0 = std::min(y0, qy);
+                            x1 = std::max(x1, qx);
+                            y1 = std::max(y1, qy);
+                        }
+                const Rect reach{x0, y0, x1 - x0, y1 - y0};
+                po.radial = std::make_unique<RadialSweep>(*o.mask, c, a, &reach);
             }
         },
         nullptr);
     work.shadowSweeps += builds.size();
 
-    std::atomic<uint64_t> rays{0};
     const int spanWidth = span.x1 - span.x0;
     const bool finished = parallelTiles(
         {0, span.y0, 1, span.y1}, 4, threads,
         [&](const TileWindow &t) {
             std::vector<float> v(static_cast<size_t>(spanWidth));
-            uint64_t localRays = 0;
             for (int j = t.y0; j < t.y1; ++j) {
                 for (const Pass &pass : passes) {
                     // The columns this pass's objects can shadow on row j.
@@ -178,23 +202,15 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                         const double y = grid.origin.y + (j + pass.oy) / grid.scale;
                         float *row = &v[size_t(po.pixels.x0 - span.x0)];
                         const int n = po.pixels.x1 - po.pixels.x0;
-                        if (po.sweep) {
-                            // Rows beyond the sweep's lines are rejected inside; stay in range:
-                            // |coordinates| < 1e9 holds for any window of the pixel budget.
-                            po.sweep->hitRow(grid.origin.x + (po.pixels.x0 + pass.ox) / grid.scale,
-                                             1 / grid.scale, y, n, o.bottom, o.top,
+                        const double x0 = grid.origin.x + (po.pixels.x0 + pass.ox) / grid.scale;
+                        // Rows beyond the sweep's lines are rejected inside; stay in range:
+                        // |coordinates| < 1e9 holds for any window of the pixel budget.
+                        if (po.sweep)
+                            po.sweep->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
                                              float(o.transmittance), row);
-                            continue;
-                        }
-                        for (int q = 0; q < n; ++q) {
-                            if (row[q] == 0) continue;
-                            const Point2 p{
-                                grid.origin.x + (po.pixels.x0 + q + pass.ox) / grid.scale, y};
-                            const Vector2 sigma = light.slope(p, pass.kappa);
-                            if (o.mask->segmentHits(p + sigma * o.bottom, p + sigma * o.top))
-                                row[q] *= float(o.transmittance);
-                            ++localRays;
-                        }
+                        else
+                            po.radial->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
+                                              float(o.transmittance), row);
                     }
                     // A lit pass changes nothing (the sums start lit), so only shadowed pixels
                     // are written.
@@ -210,10 +226,8 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                     }
                 }
             }
-            rays += localRays;
         },
         progress);
-    work.shadowRays += rays.load();
     return finished;
 }
 

@@ -15,7 +15,6 @@ namespace {
 
 constexpr int kTile = 32;                        // adaptive-sampling tiles, on the global grid
 constexpr int64_t kBatchSampleBudget = 1 << 15;  // penumbra samples per batch within a pass
-constexpr int kPassBudgetMicros = 22000;         // work per progressive pass, before writing
 constexpr double kTileErrorTarget = 0.25 / 255;  // per-tile RMS error estimate to stop at
 constexpr int kMinSamplesToStop = 64;
 constexpr int kSlot =
@@ -69,6 +68,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
         gel_ = std::make_unique<FilteredGel>(l, in.gel.get(), in.grid, footprint, in.threads);
+        ++gelBuilds_;
         if (!emptyWindow(footprint)) {
             ++work.gelFilterings;
             if (l.hasBlur()) ++work.blurFilterings;
@@ -191,28 +191,46 @@ void RenderState::classify(const RenderInputs &in) {
     const int x0 = std::max(r.x0, t.x0 - radius), x1 = std::min(r.x1, t.x1 + radius);
     const int y0 = std::max(r.y0, t.y0 - radius), y1 = std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;
-    std::vector<uint8_t> mixed(size_t(bw) * bh, 0), grown(size_t(bw) * bh, 0);
-    for (int j = std::max(y0, t.y0); j < std::min(y1, t.y1); ++j)
-        for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
-            mixed[size_t(j - y0) * bw + (i - x0)] = fine.mixed(i, j);
-    // Separable square dilation by running counts.
+    std::vector<uint8_t> grown(size_t(bw) * bh, 0);
     std::vector<int> count(size_t(bw) * bh, 0);
-    for (int j = 0; j < bh; ++j) {
-        int run = 0;
-        for (int i = -radius; i < bw; ++i) {
-            if (i + radius < bw) run += mixed[size_t(j) * bw + i + radius];
-            if (i - radius - 1 >= 0) run -= mixed[size_t(j) * bw + i - radius - 1];
-            if (i >= 0) count[size_t(j) * bw + i] = run;
-        }
-    }
-    for (int i = 0; i < bw; ++i) {
-        int run = 0;
-        for (int j = -radius; j < bh; ++j) {
-            if (j + radius < bh) run += count[size_t(j + radius) * bw + i] > 0;
-            if (j - radius - 1 >= 0) run -= count[size_t(j - radius - 1) * bw + i] > 0;
-            if (j >= 0) grown[size_t(j) * bw + i] = run > 0;
-        }
-    }
+    // Separable square dilation by running counts: rows in parallel, then column strips.
+    parallelTiles(
+        {0, 0, 1, bh}, 16, in.threads,
+        [&](const TileWindow &tile) {
+            std::vector<uint8_t> mixed(static_cast<size_t>(bw));
+            for (int j = tile.y0; j < tile.y1; ++j) {
+                std::fill(mixed.begin(), mixed.end(), uint8_t(0));
+                if (j + y0 >= t.y0 && j + y0 < t.y1)
+                    for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
+                        mixed[size_t(i - x0)] = fine.mixed(i, j + y0);
+                int run = 0;
+                for (int i = -radius; i < bw; ++i) {
+                    if (i + radius < bw) run += mixed[size_t(i + radius)];
+                    if (i - radius - 1 >= 0) run -= mixed[size_t(i - radius - 1)];
+                    if (i >= 0) count[size_t(j) * bw + i] = run;
+                }
+            }
+        },
+        nullptr);
+    parallelTiles(
+        {0, 0, bw, 1}, 256, in.threads,
+        [&](const TileWindow &strip) {
+            const int i0 = strip.x0, n = strip.x1 - strip.x0;
+            std::vector<int> run(static_cast<size_t>(n), 0);
+            for (int j = -radius; j < bh; ++j) {
+                if (j + radius < bh) {
+                    const int *add = &count[size_t(j + radius) * bw + i0];
+                    for (int i = 0; i < n; ++i) run[size_t(i)] += add[i] > 0;
+                }
+                if (j - radius - 1 >= 0) {
+                    const int *drop = &count[size_t(j - radius - 1) * bw + i0];
+                    for (int i = 0; i < n; ++i) run[size_t(i)] -= drop[i] > 0;
+                }
+                if (j >= 0)
+                    for (int i = 0; i < n; ++i) grown[size_t(j) * bw + i0 + i] = run[size_t(i)] > 0;
+            }
+        },
+        nullptr);
     // Tiles on the global 32-pixel grid, so adaptivity does not depend on the window origin.
     const TileWindow &win = in.window;
     const int cx0 = std::max(x0, win.x0), cx1 = std::min(x1, win.x1);
@@ -349,15 +367,28 @@ const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
                           in.grid.scale, fp.x0, fp.y0, fp.x1, fp.y1};
     if (!geometry_ || !(*geometryKey_ == key)) {
         geometry_ = std::make_unique<GeometryField>(l, in.grid, fp);
+        ++geometryBuilds_;
         geometryKey_ = key;
     }
     return *geometry_;
 }
 
-void RenderState::write(const RenderInputs &in, const GeometryField &geometry, float *out,
+const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in) {
+    const GeometryField &geometry = geometryFor(in);
+    const UnshadowedKey key{gelBuilds_, geometryBuilds_,
+                            in.light.params.intensity * in.light.normalizationFactor};
+    if (!unshadowedKey_ || !(*unshadowedKey_ == key)) {
+        unshadowed_.prepare(*gel_, geometry, float(key.scale), in.threads);
+        unshadowedKey_ = key;
+    } else {
+        unshadowed_.materialise(in.threads);  // asked again: worth storing
+    }
+    return unshadowed_;
+}
+
+void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                         int64_t rowFloats) const {
-    const TileWindow &win = in.window, &fp = gel_->window();
-    const double scale = in.light.params.intensity * in.light.normalizationFactor;
+    const TileWindow &win = in.window, &fp = e0.window();
     // The full-resolution passes show once they can classify (16), the coarse ones before.
     const HardShadows *fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
     const HardShadows *coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
@@ -391,35 +422,7 @@ void RenderState::write(const RenderInputs &in, const GeometryField &geometry, f
                 std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3,
                           0.0f);
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
-                const int n = fp.x1 - fp.x0;
-                const float k = float(scale);
-                if (gel_->coarse()) {
-                    float f[9];
-                    for (int q = 0; q < n; ++q) {
-                        const GeometryTerms g = geometry.value(fp.x0 + q, j);
-                        gel_->sample(fp.x0 + q, j, f);
-                        for (int c = 0; c < 3; ++c)
-                            px[q * 3 + c] = k * std::max(0.0f, g.mean * f[c] + g.gx * f[3 + c] +
-                                                                   g.gy * f[6 + c]);
-                    }
-                } else if (gel_->hasMoments()) {
-                    const float *f[9];
-                    for (int c = 0; c < 9; ++c) f[c] = &gel_->value(c, fp.x0, j);
-                    for (int q = 0; q < n; ++q) {
-                        const GeometryTerms g = geometry.value(fp.x0 + q, j);
-                        for (int c = 0; c < 3; ++c)
-                            px[q * 3 + c] =
-                                k * std::max(0.0f, g.mean * f[c][q] + g.gx * f[3 + c][q] +
-                                                       g.gy * f[6 + c][q]);
-                    }
-                } else {
-                    const float *f[3] = {&gel_->value(0, fp.x0, j), &gel_->value(1, fp.x0, j),
-                                         &gel_->value(2, fp.x0, j)};
-                    for (int q = 0; q < n; ++q) {
-                        const float e0 = k * geometry.value(fp.x0 + q, j).mean;
-                        for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
-                    }
-                }
+                e0.row(j, px);
                 if (fine) {
                     const TileWindow &r = fine->region();
                     const TileWindow &touched = fine->touched();
@@ -515,7 +518,7 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
             break;
     }
     pass_ = std::max(pass_, 1);
-    write(in, geometryFor(in), out, rowFloats);
+    write(in, unshadowedFor(in), out, rowFloats);
     return report();
 }
 
@@ -526,7 +529,9 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     // depends on timing: every unit continues a fixed sequence (hard passes, per-pixel
     // samples in order, stopping decisions at powers of two), so the converged image does not.
     using Clock = std::chrono::steady_clock;
-    const Clock::time_point deadline = Clock::now() + std::chrono::microseconds(kPassBudgetMicros);
+    const Clock::time_point start = Clock::now();
+    const Clock::time_point deadline =
+        start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeMicros_));
     sync(in, work);
     if (!converged_) {
         ++pass_;
@@ -535,33 +540,56 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         if (!fine_.shadows) {
             converged_ = true;  // nothing raised: E0 is the whole answer
         } else {
+            // A unit starts only when the last unit of its kind would still end before the
+            // deadline (the first unit of a pass always runs), so a pass overshoots its budget
+            // by at most the misjudgement of one unit, not by a whole unit.
+            // Storing E0 (the second pass over one light) counts as this pass's first unit.
+            const bool wasStored = unshadowed_.materialised();
+            unshadowedFor(in);
+            bool first = wasStored || !unshadowed_.materialised();
+            auto fits = [&](double unitMicros) {
+                const bool ok = first || Clock::now() + std::chrono::microseconds(int64_t(
+                                                            unitMicros)) <= deadline;
+                first = false;
+                return ok;
+            };
+            auto timed = [](double &unitMicros, auto &&unit) {
+                const Clock::time_point t0 = Clock::now();
+                unit();
+                unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+            };
             // 1. The whole preview first (what a drag shows): partial sets of hard passes are
             // not monotone in error (one central pass can beat three), so it is one unit.
-            bool spent = false;
             if (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses) {
+                first = false;
                 addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-                spent = Clock::now() >= deadline;
             }
             // 2. Full-resolution passes to classify penumbrae (shown once all are in).
-            while (!spent && !classified_) {
-                addHardPasses(fine_, in, *in.occluders,
-                              fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
-                if (fine_.shadows->passes() >= kClassifyPasses) {
+            // Classifying scans the same pixels as a hard pass: it is a unit of that size.
+            while (!classified_ && fits(hardPassMicros_)) {
+                if (fine_.active() && fine_.shadows->passes() >= kClassifyPasses) {
                     classify(in);
                     converged_ = tiles_.empty();
+                    continue;
                 }
-                spent = Clock::now() >= deadline;
+                timed(hardPassMicros_, [&] {
+                    addHardPasses(fine_, in, *in.occluders,
+                                  fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
+                });
             }
             // 3. Penumbra samples in small batches.
-            while (!spent && classified_ && !converged_) {
-                samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
-                converged_ = std::all_of(tiles_.begin(), tiles_.end(),
-                                         [](const PenumbraTile &t) { return t.converged; });
-                spent = Clock::now() >= deadline;
-            }
+            while (classified_ && !converged_ && fits(batchMicros_))
+                timed(batchMicros_, [&] {
+                    samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
+                    converged_ = std::all_of(tiles_.begin(), tiles_.end(),
+                                             [](const PenumbraTile &t) { return t.converged; });
+                });
         }
     }
-    write(in, geometryFor(in), out, rowFloats);
+    const UnshadowedImage &e0 = unshadowedFor(in);
+    const Clock::time_point writeStart = Clock::now();
+    write(in, e0, out, rowFloats);
+    writeMicros_ = std::chrono::duration<double, std::micro>(Clock::now() - writeStart).count();
     return report();
 }
 

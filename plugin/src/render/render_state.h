@@ -33,6 +33,7 @@
 #include "light/light.h"
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
+#include "render/unshadowed_image.h"
 #include "render/hard_shadows.h"
 #include "render/quality.h"
 #include "render/work_counters.h"
@@ -53,6 +54,9 @@ struct RenderInputs {
     int threads = 1;
     uint64_t seed = 0;
     int sampleCap = 0;  // penumbra samples per pixel (0: the level's default)
+    // Wall-time target of one progressive pass, writing included (each pass does at least
+    // one unit of work, so a tiny budget means one unit per pass).
+    int passBudgetMicros = 30000;
     // [optional] fraction done; returns true to cancel (RenderState then throws Cancelled).
     std::function<bool(double)> progress;
 };
@@ -122,7 +126,9 @@ class RenderState {
     // Gbar and g for the current light and view, rebuilt only when they change (a progressive
     // pass runs many penumbra batches against the same light).
     const GeometryField &geometryFor(const RenderInputs &in);
-    void write(const RenderInputs &in, const GeometryField &geometry, float *out,
+    // E0 for the current gel filter, geometry and intensity (recomposed only when they change).
+    const UnshadowedImage &unshadowedFor(const RenderInputs &in);
+    void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
     PassReport report() const;
     bool hasOccluders(const RenderInputs &in) const {
@@ -139,6 +145,15 @@ class RenderState {
     };
     std::optional<GeometryKey> geometryKey_;
     std::unique_ptr<GeometryField> geometry_;
+    // Builds of gel_ and geometry_ so far: E0 is current while both and the scale match.
+    uint64_t gelBuilds_ = 0, geometryBuilds_ = 0;
+    struct UnshadowedKey {
+        uint64_t gel, geometry;
+        double scale;
+        bool operator==(const UnshadowedKey &) const = default;
+    };
+    std::optional<UnshadowedKey> unshadowedKey_;
+    UnshadowedImage unshadowed_;
     bool classified_ = false;
     std::vector<PenumbraTile> tiles_;
     std::vector<double> sums_;          // per penumbra pixel: fgv/fg even, odd, ratio at N/2
@@ -147,6 +162,8 @@ class RenderState {
     int pass_ = 0;
     bool converged_ = false;
     size_t cursor_ = 0;  // round-robin start among active penumbra tiles
+    // Wall time of the last progressive unit of each kind (to keep passes within budget).
+    double hardPassMicros_ = 0, batchMicros_ = 0, writeMicros_ = 0;
 };
 
 }  // namespace dlls

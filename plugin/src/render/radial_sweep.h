@@ -1,0 +1,100 @@
+// radial_sweep.h: one object's hard shadow for one emitter point at finite distance,
+// queried in O(1) per pixel: the central-projection twin of ShadowSweep.
+//
+// With alpha_e > 0 the rays of one emitter point fan out: the ray from receiver point p
+// reaches q(z) = c + (p - c)(1 - z a) at height z, where c is the canvas point under the
+// emitter point and a = alpha_e / h. Every segment therefore lies on the line through c and
+// p, on p's side of c. Resampling the mask on the four "faces" around c (the cone where x or
+// y dominates, with coordinates s = minor / major, constant along each such line, and
+// t = |major|, linear along it) makes every segment a run of one row, and a row prefix count
+// answers "does the run meet the shape" with two loads, for any length. Rows are spaced so
+// that neighbouring lines stay within one mask cell of each other at the far end of the
+// face and samples half a cell apart along each line; nearest-cell resampling adds half a
+// cell, so the answer is within about two cells of
+// the exact test (the sheared sweep: one), and the
+// final and progressive levels re-test penumbra and edge pixels exactly.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.h"
+#include "scene/occluders.h"
+
+namespace dlls {
+
+class RadialSweep {
+  public:
+    // center: the canvas point c rays converge to; a > 0: the convergence per unit height;
+    // relevant: [optional] the canvas rectangle the queried segments stay in.
+    RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant = nullptr);
+
+    // True when the segment q(z), z in [z0, z1], from receiver point p meets the mask.
+    bool hits(Point2 p, double z0, double z1) const {
+        float v = 1;
+        hitRow(p.x, 0, p.y, 1, z0, z1, 0.0f, &v);
+        return v == 0;
+    }
+
+    // Row form of hits() for p_q = (x0 + q dx, y), q = 0..n-1: multiplies v[q] by
+    // `transmittance` where the segment hits.
+    void hitRow(double x0, double dx, double y, int n, double z0, double z1, float transmittance,
+                float *v) const {
+        const double f0 = 1 - z1 * a_, f1 = 1 - z0 * a_;  // 0 < f0 <= f1 <= 1
+        const double ry = y - center_.y;
+        for (int q = 0; q < n; ++q) {
+            if (v[q] == 0) continue;
+            const double rx = x0 + q * dx - center_.x;
+            const bool xMajor = std::abs(rx) >= std::abs(ry);
+            const double major = xMajor ? rx : ry, minor = xMajor ? ry : rx;
+            const double m = std::abs(major);
+            if (m == 0) {  // p = c: every height sees the point under the emitter
+                if (centerInside_) v[q] *= transmittance;
+                continue;
+            }
+            const Face &face = faces_[size_t(xMajor ? 0 : 2) + (major < 0)];
+            if (face.rows == 0) continue;
+            const double row = (minor / m - face.s0) * face.invDs;
+            if (!(row >= 0 && row < face.rows)) continue;
+            const double lo = (m * f0 - face.t0) * face.invDt,
+                         hi = (m * f1 - face.t0) * face.invDt;
+            if (!(hi > -0.5 && lo < face.cols - 0.5)) continue;
+            // Cells whose centres lie in [lo, hi]; a run shorter than a cell takes the
+            // nearest one.
+            const double l = std::max(lo, -1.0), h = std::min(hi, face.cols + 1.0);
+            int c0 = -floorInt(0.5 - l), c1 = floorInt(h - 0.5);
+            if (c0 > c1) c0 = c1 = floorInt(0.5 * (l + h));
+            c0 = std::max(c0, 0);
+            c1 = std::min(c1, face.cols - 1);
+            if (c0 > c1) continue;
+            const uint16_t *r = &face.prefix[size_t(int(row)) * (face.cols + 1)];
+            if (r[c1 + 1] != r[c0]) v[q] *= transmittance;
+        }
+    }
+
+    // Cells in the resampled tables (the build cost).
+    size_t cells() const;
+
+  private:
+    static int floorInt(double v) {
+        const int i = int(v);
+        return i - (double(i) > v);
+    }
+    struct Face {
+        int rows = 0, cols = 0;
+        double s0 = 0, invDs = 0;  // row k spans s in s0 + [k, k + 1) / invDs
+        double t0 = 0, invDt = 0;  // column c spans t in t0 + [c, c + 1) / invDt
+        std::vector<uint16_t> prefix;
+    };
+    void buildFace(Face &face, bool xMajor, double sign, const Rect &box,
+                   const OccluderMask &mask);
+
+    Point2 center_;
+    double a_ = 0;
+    bool centerInside_ = false;
+    std::array<Face, 4> faces_;  // +x, -x, +y, -y
+};
+
+}  // namespace dlls
