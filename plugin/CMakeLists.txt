@@ -4,6 +4,10 @@ add_library(dlls_core STATIC
     src/composite/composite.cpp
     src/core/error.cpp
     src/core/parallel.cpp
+    src/edit/gestures.cpp
+    src/edit/handles.cpp
+    src/edit/light_document.cpp
+    src/edit/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp
     src/light/light.cpp
@@ -20,16 +24,20 @@ add_library(dlls_core STATIC
     src/scene/occluders.cpp
     src/scene/scene.cpp
     src/scene/svg_objects.cpp
+    src/scene/svg_xml.cpp
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dlls_core PUBLIC glm::glm Threads::Threads PkgConfig::OIIO
-    PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::LIBXML2)
+    PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::LIBXML2
+    nlohmann_json::nlohmann_json)
 target_compile_options(dlls_core PRIVATE ${DLLS_WARNINGS})
 set_target_properties(dlls_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # The plugin module: the thin ABI layer over the core. One exported symbol: dlls_entry.
 add_library(dlls MODULE
     src/abi/core_api.cpp
+    src/abi/document_api.cpp
+    src/abi/edit_api.cpp
     src/abi/entry.cpp
     src/abi/handles.cpp
     src/abi/image_io_api.cpp

@@ -12,17 +12,11 @@
 #include <set>
 
 #include "core/error.h"
+#include "scene/svg_xml.h"
 
 namespace dlls {
 namespace {
 
-struct DocDeleter {
-    void operator()(xmlDoc *doc) const { xmlFreeDoc(doc); }
-};
-struct CtxtDeleter {
-    void operator()(xmlParserCtxt *ctxt) const { xmlFreeParserCtxt(ctxt); }
-};
-using DocPtr = std::unique_ptr<xmlDoc, DocDeleter>;
 
 std::string attribute(xmlNode *node, const char *name) {
     xmlChar *value = xmlGetProp(node, reinterpret_cast<const xmlChar *>(name));
@@ -238,10 +232,6 @@ std::string serialize(xmlDoc *doc) {
 }  // namespace
 
 SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides) {
-    if (svg.empty()) throw Error(ErrorCode::Parse, "the SVG is empty");
-    if (svg.size() > kMaxSvgBytes)
-        throw Error(ErrorCode::Limit, "the SVG is larger than " +
-                                          std::to_string(kMaxSvgBytes >> 20) + " MiB");
     for (const auto &o : overrides) {
         if (o.id.empty()) throwInvalid("height override with an empty id");
         if (!std::isfinite(o.height) || o.height < 0)
@@ -252,24 +242,8 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
                          formatNumber(o.elevation));
     }
 
-    xmlInitParser();  // idempotent; xmlCleanupParser is never called (it belongs to the host)
-    std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
-    if (!ctxt) throw Error(ErrorCode::OutOfMemory, "cannot create an XML parser");
-    // No network, no entity substitution, no DTD loading, no XInclude, no HUGE.
-    const int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
-    DocPtr doc(xmlCtxtReadMemory(ctxt.get(), reinterpret_cast<const char *>(svg.data()),
-                                 static_cast<int>(svg.size()), "scene.svg", nullptr, options));
-    if (!doc) {
-        const xmlError *e = xmlCtxtGetLastError(ctxt.get());
-        std::string message = e && e->message ? trim(e->message) : "unknown error";
-        throw Error(ErrorCode::Parse, "malformed SVG (line " + std::to_string(e ? e->line : 0) +
-                                          "): " + message);
-    }
-    if (doc->intSubset && (doc->intSubset->entities || doc->intSubset->pentities))
-        throw Error(ErrorCode::Parse, "SVG declares XML entities, which are not accepted");
+    XmlDocPtr doc = parseSvgXml(svg);
     xmlNode *root = xmlDocGetRootElement(doc.get());
-    if (!root || name(root) != "svg")
-        throw Error(ErrorCode::Parse, "the document's root element is not <svg>");
 
     Walker walker(overrides);
     walker.checkSafety(root);

@@ -3,6 +3,8 @@
 #define DLLS_H
 
 #include "dlls_core.h"
+#include "dlls_document.h"
+#include "dlls_edit.h"
 #include "dlls_entry.h"
 #include "dlls_host.h"
 #include "dlls_light.h"

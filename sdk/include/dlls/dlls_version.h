@@ -16,6 +16,8 @@
  *          dlls_render_stats gains pass, hard_passes,
  *          penumbra_samples, converged, estimated_error and work counters (trailing fields);
  *          draft, preview and final become the analytic/hard-shadow split paths.
+ *   1.2.0  dlls.edit/1 (on-canvas handles, hit-testing, drag gestures) and dlls.document/1
+ *          (light JSON, the light stored in the SVG's metadata).
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -23,7 +25,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 1u
+#define DLLS_ABI_VERSION_MINOR 2u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

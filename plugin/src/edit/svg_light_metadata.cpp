@@ -1,0 +1,150 @@
+#include "edit/svg_light_metadata.h"
+
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "scene/svg_xml.h"
+
+namespace dlls {
+
+namespace {
+
+constexpr std::string_view kBlockOpen = "<metadata id=\"dlls-light\">";
+constexpr std::string_view kBlockClose = "</metadata>";
+
+void findLights(xmlNode *node, std::vector<xmlNode *> &found) {
+    for (xmlNode *n = node; n; n = n->next) {
+        if (n->type != XML_ELEMENT_NODE) continue;
+        if (n->ns && n->ns->href &&
+            std::strcmp(reinterpret_cast<const char *>(n->ns->href), kLightNamespace) == 0 &&
+            std::strcmp(reinterpret_cast<const char *>(n->name), "light") == 0)
+            found.push_back(n);
+        findLights(n->children, found);
+    }
+}
+
+std::string escapeText(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (char ch : s) {
+        if (ch == '&') out += "&amp;";
+        else if (ch == '<') out += "&lt;";
+        else if (ch == '>') out += "&gt;";
+        else out += ch;
+    }
+    return out;
+}
+
+// Offset just past the root element's start tag, and whether that tag is self-closing.
+// Skips the prolog (BOM, XML declaration, comments, processing instructions, DOCTYPE).
+size_t rootStartTagEnd(std::string_view s, bool &selfClosing) {
+    size_t i = s.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+    auto fail = []() -> size_t {
+        throw Error(ErrorCode::Parse, "cannot find the SVG root element's start tag");
+    };
+    while (true) {
+        i = s.find('<', i);
+        if (i == std::string_view::npos) fail();
+        if (s.compare(i, 4, "<!--") == 0) {
+            i = s.find("-->", i + 4);
+            if (i == std::string_view::npos) fail();
+            i += 3;
+        } else if (s.compare(i, 2, "<?") == 0) {
+            i = s.find("?>", i + 2);
+            if (i == std::string_view::npos) fail();
+            i += 2;
+        } else if (s.compare(i, 2, "<!") == 0) {  // DOCTYPE, maybe with an internal subset
+            int depth = 0;
+            for (++i; i < s.size(); ++i) {
+                if (s[i] == '[') ++depth;
+                else if (s[i] == ']') --depth;
+                else if (s[i] == '>' && depth <= 0) break;
+            }
+            if (i >= s.size()) fail();
+            ++i;
+        } else {
+            break;
+        }
+    }
+    char quote = 0;
+    for (size_t k = i + 1; k < s.size(); ++k) {
+        const char ch = s[k];
+        if (quote) {
+            if (ch == quote) quote = 0;
+        } else if (ch == '"' || ch == '\'') {
+            quote = ch;
+        } else if (ch == '>') {
+            selfClosing = s[k - 1] == '/';
+            return k + 1;
+        }
+    }
+    return fail();
+}
+
+// The root element's qualified name, from its start tag at `open` ('<').
+std::string rootName(std::string_view s, size_t tagEnd) {
+    size_t open = s.rfind('<', tagEnd);
+    // rfind from the end lands on '<' of the start tag only if no '<' is inside attribute
+    // values; attribute values cannot contain '<' in well-formed XML.
+    size_t e = open + 1;
+    while (e < s.size() && !std::strchr(" \t\r\n/>", s[e])) ++e;
+    return std::string(s.substr(open + 1, e - open - 1));
+}
+
+}  // namespace
+
+std::optional<StoredLight> readSvgLight(std::span<const uint8_t> svg) {
+    XmlDocPtr doc = parseSvgXml(svg);
+    std::vector<xmlNode *> found;
+    findLights(xmlDocGetRootElement(doc.get()), found);
+    if (found.empty()) return std::nullopt;
+    if (found.size() > 1)
+        throw Error(ErrorCode::Parse, "the SVG stores " + std::to_string(found.size()) +
+                                          " DLLS lights; it must store at most one");
+    xmlChar *content = xmlNodeGetContent(found[0]);
+    const std::string json = content ? reinterpret_cast<const char *>(content) : "";
+    xmlFree(content);
+    return lightFromJson(json);
+}
+
+std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light) {
+    readSvgLight(svg);  // the input must be well-formed, with at most one light
+    std::string text(reinterpret_cast<const char *>(svg.data()), svg.size());
+    // Remove the blocks this writer made (with the line break and indent before them).
+    for (size_t at; (at = text.find(kBlockOpen)) != std::string::npos;) {
+        const size_t close = text.find(kBlockClose, at);
+        if (close == std::string::npos) break;
+        size_t from = at;
+        while (from > 0 && (text[from - 1] == ' ' || text[from - 1] == '\t')) --from;
+        if (from > 0 && text[from - 1] == '\n') --from;
+        text.erase(from, close + kBlockClose.size() - from);
+    }
+    if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
+        throw Error(ErrorCode::Unsupported,
+                    "the SVG stores a DLLS light outside <metadata id=\"dlls-light\">; remove "
+                    "it by hand before storing a new one");
+    if (light) {
+        const std::string block = "\n  " + std::string(kBlockOpen) +
+                                  "<dlls:light xmlns:dlls=\"" + kLightNamespace + "\">" +
+                                  escapeText(lightToJson(*light)) + "</dlls:light>" +
+                                  std::string(kBlockClose);
+        bool selfClosing = false;
+        const size_t end = rootStartTagEnd(text, selfClosing);
+        if (selfClosing) {
+            const std::string name = rootName(text, end - 1);
+            text.replace(end - 2, 2, ">" + block + "\n</" + name + ">");
+        } else {
+            text.insert(end, block);
+        }
+    }
+    // Read back: exactly the light written (or none).
+    const std::optional<StoredLight> back =
+        readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()});
+    if (bool(back) != bool(light) || (light && !(*back == *light)))
+        throw Error(ErrorCode::Internal, "the SVG with the stored light does not read back");
+    return text;
+}
+
+}  // namespace dlls

@@ -1,0 +1,49 @@
+#include "scene/svg_xml.h"
+
+#include <cstring>
+#include <string>
+
+#include "core/error.h"
+#include "scene/svg_objects.h"
+
+namespace dlls {
+namespace {
+
+struct CtxtDeleter {
+    void operator()(xmlParserCtxt *ctxt) const { xmlFreeParserCtxt(ctxt); }
+};
+
+std::string trim(const std::string &s) {
+    const size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
+    if (svg.empty()) throw Error(ErrorCode::Parse, "the SVG is empty");
+    if (svg.size() > kMaxSvgBytes)
+        throw Error(ErrorCode::Limit, "the SVG is larger than " +
+                                          std::to_string(kMaxSvgBytes >> 20) + " MiB");
+    xmlInitParser();  // idempotent; xmlCleanupParser is never called (it belongs to the host)
+    std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
+    if (!ctxt) throw Error(ErrorCode::OutOfMemory, "cannot create an XML parser");
+    // No network, no entity substitution, no DTD loading, no XInclude, no HUGE.
+    const int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+    XmlDocPtr doc(xmlCtxtReadMemory(ctxt.get(), reinterpret_cast<const char *>(svg.data()),
+                                    static_cast<int>(svg.size()), "scene.svg", nullptr, options));
+    if (!doc) {
+        const xmlError *e = xmlCtxtGetLastError(ctxt.get());
+        std::string message = e && e->message ? trim(e->message) : "unknown error";
+        throw Error(ErrorCode::Parse, "malformed SVG (line " + std::to_string(e ? e->line : 0) +
+                                          "): " + message);
+    }
+    if (doc->intSubset && (doc->intSubset->entities || doc->intSubset->pentities))
+        throw Error(ErrorCode::Parse, "SVG declares XML entities, which are not accepted");
+    xmlNode *root = xmlDocGetRootElement(doc.get());
+    if (!root || std::strcmp(reinterpret_cast<const char *>(root->name), "svg") != 0)
+        throw Error(ErrorCode::Parse, "the document's root element is not <svg>");
+    return doc;
+}
+
+}  // namespace dlls
