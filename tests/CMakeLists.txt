@@ -19,6 +19,7 @@ gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 # ABI tests: the real module through dlopen, as a host would load it.
 add_executable(dlls_abi_tests
     abi/abi_test.cpp
+    abi/edit_abi_test.cpp
     abi/image_stream_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp
@@ -82,3 +83,10 @@ gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench.quick_smoke
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:dlls-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
             -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.cmake)
+
+# The Cairo overlay helper in sdk/ (header-only C): draws what the overlay says.
+add_executable(dlls_overlay_cairo_test abi/overlay_cairo_test.c)
+target_link_libraries(dlls_overlay_cairo_test PRIVATE dlls::sdk PkgConfig::CAIRO m)
+set_target_properties(dlls_overlay_cairo_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(dlls_overlay_cairo_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+add_test(NAME abi.overlay_cairo_helper COMMAND dlls_overlay_cairo_test)

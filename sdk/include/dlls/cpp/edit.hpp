@@ -1,0 +1,142 @@
+// edit.hpp: "dlls.edit/1" and "dlls.document/1" with typed, throwing calls (header-only).
+#pragma once
+
+#include <dlls/cpp/dlls.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dlls {
+
+// On-canvas handles: overlay, hit-testing and drags. Every call is pure.
+class EditApi {
+public:
+    explicit EditApi(const Instance &instance)
+        : instance_(instance), table_(instance.plugin().require<dlls_edit_v1>(DLLS_EDIT_ID)) {}
+
+    dlls_edit_options defaults() const {
+        dlls_edit_options o{};
+        o.struct_size = sizeof o;
+        instance_.check(table_.options_default(instance_.get(), &o));
+        return o;
+    }
+    // Defaults sized for a scene: the reference height is its tallest object (20 without
+    // one), the gel may not sink to the objects' tops.
+    dlls_edit_options defaultsFor(const dlls_scene_info &scene) const {
+        dlls_edit_options o = defaults();
+        if (scene.tallest_top > 0) {
+            o.reference_height = scene.tallest_top;
+            o.min_gel_height = scene.tallest_top;
+        }
+        if (scene.auto_gel_height > 0) o.automatic_gel_height = scene.auto_gel_height;
+        return o;
+    }
+    dlls_overlay overlay(const dlls_light_params &params, const dlls_edit_options &options,
+                         const dlls_affine &view) const {
+        dlls_overlay out{};
+        out.struct_size = sizeof out;
+        instance_.check(table_.overlay(instance_.get(), &params, &options, &view, &out));
+        return out;
+    }
+    uint32_t hitTest(const dlls_light_params &params, const dlls_edit_options &options,
+                     const dlls_affine &view, double x, double y, double tolerancePx) const {
+        const double p[2] = {x, y};
+        uint32_t handle = DLLS_HANDLE_NONE;
+        instance_.check(
+            table_.hit_test(instance_.get(), &params, &options, &view, p, tolerancePx, &handle));
+        return handle;
+    }
+    dlls_drag begin(const dlls_light_params &params, const dlls_edit_options &options,
+                    const dlls_affine &view, uint32_t handle, double x, double y) const {
+        const double p[2] = {x, y};
+        dlls_drag drag{};
+        drag.struct_size = sizeof drag;
+        instance_.check(
+            table_.drag_begin(instance_.get(), &params, &options, &view, handle, p, &drag));
+        return drag;
+    }
+    dlls_light_params update(const dlls_drag &drag, double x, double y, uint32_t modifiers) const {
+        const double p[2] = {x, y};
+        dlls_light_params out{};
+        out.struct_size = sizeof out;
+        instance_.check(table_.drag_update(instance_.get(), &drag, p, modifiers, &out));
+        return out;
+    }
+    dlls_light_params end(const dlls_drag &drag, double x, double y, uint32_t modifiers) const {
+        const double p[2] = {x, y};
+        dlls_light_params out{};
+        out.struct_size = sizeof out;
+        instance_.check(table_.drag_end(instance_.get(), &drag, p, modifiers, &out));
+        return out;
+    }
+
+private:
+    const Instance &instance_;
+    const dlls_edit_v1 &table_;
+};
+
+// The light as JSON and stored in an SVG.
+class DocumentApi {
+public:
+    explicit DocumentApi(const Instance &instance)
+        : instance_(instance),
+          table_(instance.plugin().require<dlls_document_v1>(DLLS_DOCUMENT_ID)) {}
+
+    static dlls_stored_light stored(const dlls_light_params &params, const std::string &gel) {
+        dlls_stored_light s{};
+        s.struct_size = sizeof s;
+        s.params = params;
+        if (gel.size() >= sizeof s.gel)
+            throw Failure(DLLS_ERR_LIMIT, "gel path longer than " +
+                                              std::to_string(sizeof s.gel - 1) + " bytes");
+        gel.copy(s.gel, gel.size());
+        return s;
+    }
+    std::string toJson(const dlls_stored_light &light) const {
+        size_t length = 0;
+        const dlls_result r = table_.light_to_json(instance_.get(), &light, nullptr, 0, &length);
+        if (r != DLLS_ERR_LIMIT) instance_.check(r);
+        std::string json(length, '\0');
+        instance_.check(
+            table_.light_to_json(instance_.get(), &light, json.data(), length + 1, &length));
+        return json;
+    }
+    dlls_stored_light fromJson(const std::string &json) const {
+        dlls_stored_light out{};
+        out.struct_size = sizeof out;
+        instance_.check(table_.light_from_json(instance_.get(), json.data(), json.size(), &out));
+        return out;
+    }
+    std::optional<dlls_stored_light> readSvg(const std::vector<char> &svg) const {
+        dlls_stored_light out{};
+        out.struct_size = sizeof out;
+        dlls_bool found = 0;
+        instance_.check(table_.svg_read_light(instance_.get(),
+                                              reinterpret_cast<const uint8_t *>(svg.data()),
+                                              svg.size(), &out, &found));
+        if (!found) return std::nullopt;
+        return out;
+    }
+    // The SVG with `light` stored (nullptr: removed).
+    std::vector<char> writeSvg(const std::vector<char> &svg,
+                               const dlls_stored_light *light) const {
+        const auto *bytes = reinterpret_cast<const uint8_t *>(svg.data());
+        size_t size = 0;
+        const dlls_result r =
+            table_.svg_write_light(instance_.get(), bytes, svg.size(), light, nullptr, 0, &size);
+        if (r != DLLS_ERR_LIMIT) instance_.check(r);
+        std::vector<char> out(size);
+        instance_.check(table_.svg_write_light(instance_.get(), bytes, svg.size(), light,
+                                               reinterpret_cast<uint8_t *>(out.data()),
+                                               out.size(), &size));
+        return out;
+    }
+
+private:
+    const Instance &instance_;
+    const dlls_document_v1 &table_;
+};
+
+}  // namespace dlls

@@ -1,0 +1,144 @@
+// Through the ABI: handles, drags and the stored light, as a host uses them, and the errors a
+// host gets for bad input.
+#include <gtest/gtest.h>
+#include <dlls/cpp/edit.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+class EditAbi : public ::testing::Test {
+  protected:
+    EditAbi()
+        : plugin_(DLLS_PLUGIN_PATH),
+          instance_(plugin_),
+          light_(instance_),
+          edit_(instance_),
+          document_(instance_),
+          table_(plugin_.require<dlls_edit_v1>(DLLS_EDIT_ID)),
+          documents_(plugin_.require<dlls_document_v1>(DLLS_DOCUMENT_ID)) {
+        params_ = light_.defaults();
+        params_.texture_rect = {10, 20, 100, 60};
+        params_.shadow_dir[0] = 1;
+        params_.shadow_dir[1] = 0;
+        params_.alpha_s = 0.6;
+        options_ = edit_.defaults();
+    }
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::LightApi light_;
+    dlls::EditApi edit_;
+    dlls::DocumentApi document_;
+    const dlls_edit_v1 &table_;
+    const dlls_document_v1 &documents_;
+    dlls_light_params params_;
+    dlls_edit_options options_;
+    dlls_affine view_{3, 0, 0, 3, -5, 7};  // zoom 3 and a pan
+};
+
+TEST_F(EditAbi, EveryHandleHitsWhereTheOverlayDrawsIt) {
+    const dlls_overlay o = edit_.overlay(params_, options_, view_);
+    for (uint32_t h = DLLS_HANDLE_RECT_TOP_LEFT; h < DLLS_HANDLE_COUNT; ++h) {
+        ASSERT_TRUE(o.handles[h].visible) << h;
+        EXPECT_EQ(o.handles[h].kind, h);
+        EXPECT_EQ(o.handles[h].screen[0], 3 * o.handles[h].canvas[0] - 5);
+        EXPECT_EQ(edit_.hitTest(params_, options_, view_, o.handles[h].screen[0] + 1,
+                                o.handles[h].screen[1], 5),
+                  h);
+    }
+    EXPECT_NEAR(o.shadow_length, options_.reference_height * 0.8 / 0.6, 1e-12);
+    EXPECT_EQ(o.reference_height, options_.reference_height);
+}
+
+TEST_F(EditAbi, ADragIsAPureFunctionOfItsStartAndThePointer) {
+    const dlls_overlay o = edit_.overlay(params_, options_, view_);
+    const double *at = o.handles[DLLS_HANDLE_SHADOW].screen;
+    const dlls_drag d = edit_.begin(params_, options_, view_, DLLS_HANDLE_SHADOW, at[0], at[1]);
+    EXPECT_EQ(std::memcmp(&d.start, &params_, sizeof params_), 0);
+    // Intermediate positions do not matter: update(A) then update(B) equals update(B).
+    const dlls_light_params b = edit_.update(d, at[0] + 30, at[1] + 60, 0);
+    edit_.update(d, at[0] - 300, at[1], DLLS_MODIFIER_SHIFT);
+    const dlls_light_params again = edit_.update(d, at[0] + 30, at[1] + 60, 0);
+    EXPECT_EQ(std::memcmp(&b, &again, sizeof b), 0);
+    const dlls_light_params end = edit_.end(d, at[0] + 30, at[1] + 60, 0);
+    EXPECT_EQ(std::memcmp(&b, &end, sizeof b), 0);
+    light_.validate(end);
+    EXPECT_GT(end.shadow_dir[1], 0);  // the pointer went down: shadows turn toward +y
+    EXPECT_LT(end.alpha_s, params_.alpha_s);  // and further out: longer shadows
+}
+
+TEST_F(EditAbi, BadInputFailsWithACodeAndAMessage) {
+    const double p[2] = {1, 1};
+    uint32_t handle = 0;
+    dlls_affine singular{0, 0, 0, 0, 0, 0};
+    EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &options_, &singular, p, 4, &handle),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("screen_from_canvas"), std::string::npos);
+    const double nan[2] = {NAN, 0};
+    EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &options_, &view_, nan, 4, &handle),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &options_, &view_, p, 4, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+    dlls_edit_options small = options_;
+    small.struct_size = 8;
+    EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &small, &view_, p, 4, &handle),
+              DLLS_ERR_STRUCT_SIZE);
+    dlls_drag drag{};
+    drag.struct_size = sizeof drag;
+    EXPECT_EQ(table_.drag_begin(instance_.get(), &params_, &options_, &view_, 99, p, &drag),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("handle 99"), std::string::npos);
+    EXPECT_EQ(table_.drag_begin(nullptr, &params_, &options_, &view_, 1, p, &drag),
+              DLLS_ERR_INVALID_HANDLE);
+    dlls_light_params bad = params_;
+    bad.texture_rect.width = -1;
+    EXPECT_EQ(table_.drag_begin(instance_.get(), &bad, &options_, &view_, 1, p, &drag),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("texture_rect.width"), std::string::npos);
+}
+
+TEST_F(EditAbi, TheLightRoundTripsThroughJsonAndTheSvg) {
+    params_.blur_a = 0.1 + 0.2;
+    params_.alpha_e = 1.0 / 3;
+    const dlls_stored_light s = dlls::DocumentApi::stored(params_, "gels/warm.png");
+    const std::string json = document_.toJson(s);
+    const dlls_stored_light back = document_.fromJson(json);
+    EXPECT_EQ(std::memcmp(&back.params, &s.params, sizeof s.params), 0);
+    EXPECT_STREQ(back.gel, "gels/warm.png");
+
+    const std::string text = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'/>";
+    const std::vector<char> svg(text.begin(), text.end());
+    EXPECT_FALSE(document_.readSvg(svg));
+    const std::vector<char> stored = document_.writeSvg(svg, &s);
+    const auto read = document_.readSvg(stored);
+    ASSERT_TRUE(read);
+    EXPECT_EQ(std::memcmp(&read->params, &s.params, sizeof s.params), 0);
+    EXPECT_FALSE(document_.readSvg(document_.writeSvg(stored, nullptr)));
+
+    // Too small a buffer: DLLS_ERR_LIMIT with the size needed, nothing written.
+    std::vector<char> small(4, 'x');
+    size_t length = 0;
+    EXPECT_EQ(documents_.light_to_json(instance_.get(), &s, small.data(), small.size(), &length),
+              DLLS_ERR_LIMIT);
+    EXPECT_EQ(length, json.size());
+    EXPECT_EQ(std::string(small.begin(), small.end()), "xxxx");
+    // Hostile metadata: a clear parse error, the output untouched.
+    const std::string hostile = "<svg xmlns='http://www.w3.org/2000/svg'><metadata>"
+                                "<l:light xmlns:l='urn:dlls:light:1'>{\"format\":\"dlls.light\","
+                                "\"version\":1,\"alpha_s\":[1]}</l:light></metadata></svg>";
+    dlls_stored_light out{};
+    out.struct_size = sizeof out;
+    dlls_bool found = 7;
+    EXPECT_EQ(documents_.svg_read_light(instance_.get(),
+                                        reinterpret_cast<const uint8_t *>(hostile.data()),
+                                        hostile.size(), &out, &found),
+              DLLS_ERR_PARSE);
+    EXPECT_NE(instance_.lastError().find("alpha_s"), std::string::npos);
+    EXPECT_EQ(found, 7u);
+    EXPECT_EQ(out.params.struct_size, 0u);
+}
+
+}  // namespace
