@@ -1,14 +1,12 @@
 #include "bench_scene.h"
 
-#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 
-#include "light_options.h"
+
 
 namespace bench {
 namespace {
@@ -22,7 +20,7 @@ std::vector<char> readFile(const std::string &path) {
 }  // namespace
 
 BenchScene loadBenchScene(const std::string &samplesDir, const std::string &name,
-                          const dlls::LightApi &light, const dlls::RenderApi &api) {
+                          const dlls::Instance &instance, const dlls::RenderApi &api) {
     BenchScene s;
     s.name = name;
     s.dir = samplesDir + "/" + name;
@@ -34,22 +32,12 @@ BenchScene loadBenchScene(const std::string &samplesDir, const std::string &name
     s.canvasWidth = info.canvas.width;
     s.canvasHeight = info.canvas.height;
 
-    // light.args holds dlls-demo light options; parse them with the demo's own parser.
-    std::vector<std::string> args;
-    {
-        const std::vector<char> text = readFile(s.dir + "/light.args");
-        std::istringstream in(std::string(text.begin(), text.end()));
-        for (std::string w; in >> w;) args.push_back(w);
-    }
-    CLI::App app;
-    demo::LightOptions options;
-    options.addTo(app);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-    s.light = light.defaults();
-    s.light.texture_rect = {info.canvas.x, info.canvas.y, info.canvas.width, info.canvas.height};
-    options.apply(s.light);
-    if (!options.gel.empty()) s.gelPath = s.dir + "/" + options.gel;
+    // Each sample stores the light it is designed for in its own metadata.
+    const dlls::DocumentApi documents(instance);
+    const auto stored = documents.readSvg(s.svg);
+    if (!stored) throw std::runtime_error(s.dir + "/scene.svg stores no light");
+    s.light = stored->params;
+    if (stored->gel[0]) s.gelPath = s.dir + "/" + stored->gel;
     return s;
 }
 

@@ -1,7 +1,7 @@
 // bench_scene.h: a sample scene as the benchmark renders it (SVG, gel, light, view).
 #pragma once
 
-#include <dlls/cpp/dlls.hpp>
+#include <dlls/cpp/edit.hpp>
 
 #include <string>
 #include <vector>
@@ -16,10 +16,10 @@ struct BenchScene {
     double canvasX = 0, canvasY = 0, canvasWidth = 0, canvasHeight = 0;
 };
 
-// Loads samples/<name>/scene.svg and the light of samples/<name>/light.args (dlls-demo
-// light options). Throws std::runtime_error.
+// Loads samples/<name>/scene.svg and the light it stores (dlls.document/1). Throws
+// std::runtime_error.
 BenchScene loadBenchScene(const std::string &samplesDir, const std::string &name,
-                          const dlls::LightApi &light, const dlls::RenderApi &api);
+                          const dlls::Instance &instance, const dlls::RenderApi &api);
 
 // A width x height view that covers the canvas (scale to fill, centred crop).
 struct View {

@@ -333,9 +333,9 @@ int main(int argc, char **argv) {
         std::vector<Row> rows;
         std::vector<bench::Panel> panels;
         if (!o.scalingCsv.empty() && !o.scenes.empty())
-            runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], light, api), o);
+            runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api), o);
         for (const std::string &name : o.scenes) {
-            const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, light, api);
+            const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
             const View view = bench::fillView(scene, width, height);
             SceneBench b(instance, scene, view, o);
             panels.emplace_back();

@@ -2,7 +2,11 @@
 //
 //   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S]
 //   dlls-demo light [light] --json       prints the derived 3-D light as JSON
+//   dlls-demo store SCENE.svg [light] [-o OUT.svg] [--remove] [--print]
+//                                        the light stored in the SVG's metadata
+//   dlls-demo edit SCENE.svg             the interactive editor (GTK 3)
 //
+// render and edit use the light stored in the SVG when no light option is given.
 // Every failure prints one line on stderr and exits non-zero.
 #include <CLI/CLI.hpp>
 #include <dlls/cpp/dlls.hpp>
@@ -14,6 +18,7 @@
 #include "light_options.h"
 #include "plugin_path.h"
 #include "render_command.h"
+#include "store_command.h"
 
 namespace {
 
@@ -53,6 +58,11 @@ int main(int argc, char **argv) {
     demo::RenderOptions renderOptions;
     renderOptions.addTo(*renderCommand);
 
+    CLI::App *storeCommand =
+        app.add_subcommand("store", "store a light in the SVG (or print or remove it)");
+    demo::StoreOptions storeOptions;
+    storeOptions.addTo(*storeCommand);
+
     CLI::App *lightCommand = app.add_subcommand("light", "print the derived 3-D light");
     demo::LightOptions lightOptions;
     lightOptions.addTo(*lightCommand);
@@ -69,7 +79,7 @@ int main(int argc, char **argv) {
         if (arg.rfind("-", 0) == 0) continue;
         const auto commands = app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
         if (commands.empty()) {
-            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: render or light)\n",
+            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: render, store, edit or light)\n",
                          arg.c_str());
             return kExitUsage;
         }
@@ -93,6 +103,7 @@ int main(int argc, char **argv) {
     try {
         if (lightCommand->parsed()) return runLight(pluginPath, lightOptions, json);
         if (renderCommand->parsed()) return renderOptions.run(pluginPath);
+        if (storeCommand->parsed()) return storeOptions.run(pluginPath);
     } catch (const std::invalid_argument &e) {
         std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
         return kExitUsage;

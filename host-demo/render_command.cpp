@@ -1,5 +1,7 @@
 #include "render_command.h"
 
+#include "scene_light.h"
+
 #include <dlls/cpp/dlls.hpp>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -15,20 +17,11 @@
 #include <vector>
 
 #include "cli_numbers.h"
+#include "file_io.h"
 #include "plugin_path.h"
 
 namespace demo {
 namespace {
-
-std::vector<char> readFile(const std::string &path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw std::runtime_error("cannot read " + path + ": no such file");
-    std::ifstream in(path, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw std::runtime_error("cannot read " + path);
-    return bytes;
-}
 
 std::string extensionOf(const std::string &path) {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -77,6 +70,7 @@ struct ProgressBar {
 }  // namespace
 
 void RenderOptions::addTo(CLI::App &command) {
+    command_ = &command;
     command.add_option("scene", scene, "the SVG scene")->required();
     command.add_option("-o,--output", output, "the lit design (PNG or EXR; tiled: EXR or TIFF)")->required();
     command.add_option("--irradiance", irradiance, "also write E(p) as linear float EXR (tiled: or TIFF)");
@@ -179,13 +173,13 @@ int RenderOptions::run(const std::string &pluginPath) const {
             throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance + "'");
     }
 
-    dlls_light_params params = lightApi.defaults();
-    params.texture_rect = info.canvas;  // default: the whole canvas
-    light.apply(params);
-    lightApi.validate(params);
+    // The light options, else the light stored in the SVG, else the defaults.
+    const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light,
+                                                    command_ && light.anyGiven(*command_));
+    const dlls_light_params params = sceneLight.params;
     dlls::Gel gel;
-    if (!light.gel.empty()) gel = api.loadGel(light.gel);
-    const dlls::Gel *gelPointer = light.gel.empty() ? nullptr : &gel;
+    if (!sceneLight.gelPath.empty()) gel = api.loadGel(sceneLight.gelPath);
+    const dlls::Gel *gelPointer = sceneLight.gelPath.empty() ? nullptr : &gel;
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
     request.origin[0] = area.x;

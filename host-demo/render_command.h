@@ -16,6 +16,7 @@ struct RenderOptions {
     std::string quality = "final", samples, seed, scale = "1", threads, tile, region;
     bool lightArt = false, report = false;
     LightOptions light;
+    const CLI::App *command_ = nullptr;  // to tell whether any light option was given
 
     void addTo(CLI::App &command);
     int run(const std::string &pluginPath) const;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Renders every sample into docs/ (PNG), each with the light it is designed for
-# (samples/NAME/light.args: dlls-demo light options, paths relative to the sample).
+# Renders every sample into docs/ (PNG), each with the light it is designed for (stored in
+# its scene.svg's metadata: `dlls-demo store scene.svg --print` shows it).
 # Usage: samples/render-all.sh [BUILD_DIR] [QUALITY]
 #   still-life     window blinds across a still life, slightly soft (the flagship)
 #   poster         stained glass on a poster with floating cards; a lamp at finite distance
@@ -14,8 +14,6 @@ docs="$here/../docs"
 mkdir -p "$docs"
 docs="$(cd "$docs" && pwd)"
 for name in still-life poster low-sun overhead-spot; do
-    # shellcheck disable=SC2046 # light.args is a word list by design
-    (cd "$here/$name" && "$build/bin/dlls-demo" render scene.svg -o "$docs/$name.png" \
-        --quality "$quality" $(cat light.args))
+    "$build/bin/dlls-demo" render "$here/$name/scene.svg" -o "$docs/$name.png" --quality "$quality"
 done
 echo "wrote $docs/{still-life,poster,low-sun,overhead-spot}.png"

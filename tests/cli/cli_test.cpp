@@ -232,3 +232,62 @@ TEST(CliRender, TiledRenderRefusesUntiledFormatsAndBadTiles) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliStore, StoresTheLightThatRenderThenUses) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("dlls-store-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string svg = (dir / "scene.svg").string();
+    {
+        std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                              "<rect width='40' height='30' fill='#fff'/>"
+                              "<rect id='box' x='10' y='10' width='8' height='8' data-height='6'/>"
+                              "</svg>";
+    }
+    DemoResult r = runDemo({"store", svg, "--alpha-s", "0.5", "--shadow-dir", "0,1",
+                            "--rect", "0,0,20,30", "--ambient", "0"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runDemo({"store", svg, "--print"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json stored = json::parse(r.out);
+    EXPECT_EQ(stored["alpha_s"], 0.5);
+    EXPECT_EQ(stored["texture_rect"], json::parse("[0.0,0.0,20.0,30.0]"));
+    // render without light options uses the stored light: the right half is dark (the
+    // rectangle covers the left half), and explicit options override it.
+    const std::string png = (dir / "out.exr").string();
+    r = runDemo({"render", svg, "-o", (dir / "e.png").string(), "--irradiance", png,
+                 "--quality", "draft"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto in = OIIO::ImageInput::open(png);
+    ASSERT_TRUE(in);
+    std::vector<float> e(40 * 30 * 3);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, e.data()));
+    EXPECT_GT(e[(5 * 40 + 3) * 3], 0.5f);
+    EXPECT_EQ(e[(5 * 40 + 35) * 3], 0.0f);
+    // Removing restores the original bytes.
+    r = runDemo({"store", svg, "--remove"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readFile(svg).find("dlls-light"), std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CliStore, HostileStoredLightIsOneLineAndLeavesTheFile) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("dlls-store-bad-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string svg = (dir / "scene.svg").string();
+    const std::string text =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><metadata>"
+        "<x:light xmlns:x='urn:dlls:light:1'>{\"format\":\"dlls.light\",\"version\":1,"
+        "\"alpha_s\":-4}</x:light></metadata></svg>";
+    { std::ofstream(svg) << text; }
+    expectOneLineError({"render", svg, "-o", (dir / "out.png").string()}, "alpha_s");
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+    expectOneLineError({"store", svg, "--alpha-s", "0.5"}, "alpha_s");
+    EXPECT_EQ(readFile(svg), text);
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,53 @@
+#include "store_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "file_io.h"
+#include "plugin_path.h"
+#include "scene_light.h"
+
+namespace demo {
+
+void StoreOptions::addTo(CLI::App &command) {
+    command_ = &command;
+    command.add_option("scene", scene, "the SVG scene")->required();
+    command.add_option("-o,--output", output, "write here instead of over SCENE");
+    command.add_flag("--remove", remove, "remove the stored light instead");
+    command.add_flag("--print", print, "print the stored light's JSON instead of writing");
+    light.addTo(command);
+}
+
+int StoreOptions::run(const std::string &pluginPath) const {
+    const std::vector<char> svg = readFile(scene);
+    const dlls::Plugin plugin(findPlugin(pluginPath));
+    const dlls::Instance instance(plugin);
+    const dlls::RenderApi api(instance);
+    const dlls::DocumentApi documents(instance);
+    const std::string svgDir = std::filesystem::absolute(scene).parent_path().string();
+    if (print) {
+        const auto stored = documents.readSvg(svg);
+        if (!stored) throw std::runtime_error(scene + " stores no light");
+        std::cout << documents.toJson(*stored) << "\n";
+        return std::cout.flush() ? 0 : 1;
+    }
+    std::vector<char> result;
+    if (remove) {
+        result = documents.writeSvg(svg, nullptr);
+    } else {
+        const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), svgDir.c_str());
+        const std::string outDir =
+            std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
+        const SceneLight sceneLight = resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas,
+                                                        light, command_ && light.anyGiven(*command_));
+        const std::string gel = sceneLight.gelPath.empty()
+                                    ? std::string()
+                                    : gelPathForDocument(sceneLight.gelPath, outDir);
+        const dlls_stored_light stored = dlls::DocumentApi::stored(sceneLight.params, gel);
+        result = documents.writeSvg(svg, &stored);
+    }
+    writeFileAtomically(output.empty() ? scene : output, result);
+    return 0;
+}
+
+}  // namespace demo

@@ -1,0 +1,23 @@
+// store_command.h: `dlls-demo store SCENE.svg [light] [-o OUT.svg] [--remove]`: writes the
+// light into the SVG's metadata (in place unless -o), so the lit design travels as one file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "light_options.h"
+
+namespace demo {
+
+struct StoreOptions {
+    std::string scene, output;
+    bool remove = false, print = false;
+    LightOptions light;
+    const CLI::App *command_ = nullptr;
+
+    void addTo(CLI::App &command);
+    int run(const std::string &pluginPath) const;
+};
+
+}  // namespace demo
