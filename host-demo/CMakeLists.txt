@@ -7,12 +7,15 @@ target_compile_options(dlls_demo_options PRIVATE ${DLLS_WARNINGS})
 
 add_executable(dlls-demo
     main.cpp
+    editor/editor.cpp
     file_io.cpp
     light_json.cpp
     render_command.cpp
     scene_light.cpp
     store_command.cpp
 )
-target_link_libraries(dlls-demo PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(dlls-demo PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json
+    PkgConfig::GTK3)
+target_include_directories(dlls-demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dlls-demo PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls-demo dlls)

@@ -16,11 +16,11 @@ double parseNumber(const std::string &text, const std::string &option) {
 }
 
 std::vector<double> parseList(const std::string &text, const std::string &option,
-                              size_t minCount, size_t maxCount) {
+                              size_t minCount, size_t maxCount, char separator) {
     std::vector<double> values;
     size_t start = 0;
     while (true) {
-        const size_t comma = text.find(',', start);
+        const size_t comma = text.find(separator, start);
         values.push_back(parseNumber(text.substr(start, comma - start), option));
         if (comma == std::string::npos) break;
         start = comma + 1;
@@ -30,7 +30,7 @@ std::vector<double> parseList(const std::string &text, const std::string &option
             ? std::to_string(minCount)
             : std::to_string(minCount) + " or " + std::to_string(maxCount);
         throw std::invalid_argument(option + ": expected " + expected +
-                                    " comma-separated numbers, got '" + text + "'");
+                                    std::string(separator == ',' ? " comma" : " '") + (separator == ',' ? "" : std::string(1, separator) + "'") + "-separated numbers, got '" + text + "'");
     }
     return values;
 }

@@ -10,8 +10,9 @@ namespace demo {
 // naming `option` when anything is left over or nothing is a number.
 double parseNumber(const std::string &text, const std::string &option);
 
-// Parses "a,b,c" into between minCount and maxCount numbers (no spaces).
+// Parses "a,b,c" (or another separator: "WxH") into between minCount and maxCount numbers
+// (no spaces).
 std::vector<double> parseList(const std::string &text, const std::string &option,
-                              size_t minCount, size_t maxCount);
+                              size_t minCount, size_t maxCount, char separator = ',');
 
 }  // namespace demo

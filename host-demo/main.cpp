@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli_numbers.h"
+#include "editor/editor.h"
 #include "light_json.h"
 #include "light_options.h"
 #include "plugin_path.h"
@@ -63,6 +65,15 @@ int main(int argc, char **argv) {
     demo::StoreOptions storeOptions;
     storeOptions.addTo(*storeCommand);
 
+    CLI::App *editCommand = app.add_subcommand("edit", "edit the light on the canvas (GTK 3)");
+    demo::EditorOptions editorOptions;
+    std::string editSize = "960x640";
+    editCommand->add_option("scene", editorOptions.scene, "the SVG scene")->required();
+    editCommand->add_option("--save-to", editorOptions.saveTo, "Ctrl+S writes here (default: SCENE)");
+    editCommand->add_option("--export", editorOptions.exportTo, "Ctrl+E writes this PNG");
+    editCommand->add_option("--size", editSize, "canvas area WxH in pixels (default 960x640)");
+    editCommand->add_flag("--trace", editorOptions.trace, "print one JSON line per event");
+
     CLI::App *lightCommand = app.add_subcommand("light", "print the derived 3-D light");
     demo::LightOptions lightOptions;
     lightOptions.addTo(*lightCommand);
@@ -104,6 +115,15 @@ int main(int argc, char **argv) {
         if (lightCommand->parsed()) return runLight(pluginPath, lightOptions, json);
         if (renderCommand->parsed()) return renderOptions.run(pluginPath);
         if (storeCommand->parsed()) return storeOptions.run(pluginPath);
+        if (editCommand->parsed()) {
+            const auto size = demo::parseList(editSize, "--size", 2, 2, 'x');
+            if (!(size[0] >= 64 && size[1] >= 64 && size[0] <= 8192 && size[1] <= 8192))
+                throw std::invalid_argument("--size must be WxH within 64..8192, got '" + editSize + "'");
+            editorOptions.width = int(size[0]);
+            editorOptions.height = int(size[1]);
+            editorOptions.pluginPath = pluginPath;
+            return demo::runEditor(editorOptions);
+        }
     } catch (const std::invalid_argument &e) {
         std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
         return kExitUsage;

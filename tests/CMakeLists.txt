@@ -90,3 +90,12 @@ target_link_libraries(dlls_overlay_cairo_test PRIVATE dlls::sdk PkgConfig::CAIRO
 set_target_properties(dlls_overlay_cairo_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(dlls_overlay_cairo_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_test(NAME abi.overlay_cairo_helper COMMAND dlls_overlay_cairo_test)
+
+# dlls-demo edit under Xvfb, driven by xdotool (real X events), checked by screenshots.
+add_executable(dlls_editor_tests editor/editor_test.cpp)
+target_link_libraries(dlls_editor_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
+target_compile_definitions(dlls_editor_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>")
+target_compile_options(dlls_editor_tests PRIVATE ${DLLS_WARNINGS})
+add_dependencies(dlls_editor_tests dlls-demo dlls)
+add_test(NAME editor.xvfb_drag_save_screenshot COMMAND dlls_editor_tests)
+set_tests_properties(editor.xvfb_drag_save_screenshot PROPERTIES TIMEOUT 300)

@@ -1,0 +1,490 @@
+#include "editor/editor.h"
+
+#include <dlls/cairo/dlls_overlay_cairo.h>
+#include <dlls/cpp/edit.hpp>
+#include <gtk/gtk.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "file_io.h"
+#include "plugin_path.h"
+#include "scene_light.h"
+
+namespace demo {
+namespace {
+
+constexpr double kHitTolerancePx = 8;
+const char *kQualityNames[] = {"draft", "preview", "final", "reference"};
+
+struct CairoSurfaceDeleter {
+    void operator()(cairo_surface_t *s) const { cairo_surface_destroy(s); }
+};
+
+class Editor {
+  public:
+    explicit Editor(const EditorOptions &o)
+        : options_(o),
+          plugin_(findPlugin(o.pluginPath)),
+          instance_(plugin_),
+          light_(instance_),
+          api_(instance_),
+          edit_(instance_),
+          documents_(instance_) {
+        svg_ = readFile(o.scene);
+        svgDir_ = std::filesystem::absolute(o.scene).parent_path().string();
+        scene_ = api_.loadScene(svg_.data(), svg_.size(), svgDir_.c_str());
+        info_ = api_.info(scene_);
+        const SceneLight sl = resolveSceneLight(instance_, svg_, svgDir_, info_.canvas, {}, false);
+        params_ = sl.params;
+        storedGel_ = sl.storedGel;
+        if (!sl.gelPath.empty()) gel_ = api_.loadGel(sl.gelPath);
+        editOptions_ = edit_.defaultsFor(info_);
+        accumulator_ = std::make_unique<dlls::Accumulator>(instance_);
+    }
+
+    void build() {
+        window_ = gtk_window_new(GTK_WINDOW_TOPLEVEL);
+        gtk_window_set_title(GTK_WINDOW(window_), ("dlls-demo edit " + options_.scene).c_str());
+        GtkWidget *box = gtk_box_new(GTK_ORIENTATION_VERTICAL, 0);
+        area_ = gtk_drawing_area_new();
+        gtk_widget_set_size_request(area_, options_.width, options_.height);
+        gtk_widget_set_can_focus(area_, TRUE);
+        gtk_widget_add_events(area_, GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK |
+                                         GDK_POINTER_MOTION_MASK | GDK_SCROLL_MASK |
+                                         GDK_SMOOTH_SCROLL_MASK | GDK_KEY_PRESS_MASK);
+        status_ = gtk_label_new("");
+        gtk_label_set_xalign(GTK_LABEL(status_), 0);
+        gtk_widget_set_margin_start(status_, 6);
+        gtk_box_pack_start(GTK_BOX(box), area_, TRUE, TRUE, 0);
+        gtk_box_pack_start(GTK_BOX(box), status_, FALSE, FALSE, 2);
+        gtk_container_add(GTK_CONTAINER(window_), box);
+        g_signal_connect(window_, "destroy", G_CALLBACK(gtk_main_quit), nullptr);
+        g_signal_connect(area_, "draw", G_CALLBACK(+[](GtkWidget *, cairo_t *cr, gpointer self) {
+                             static_cast<Editor *>(self)->draw(cr);
+                             return TRUE;
+                         }),
+                         this);
+        g_signal_connect(area_, "size-allocate",
+                         G_CALLBACK(+[](GtkWidget *, GdkRectangle *a, gpointer self) {
+                             static_cast<Editor *>(self)->resize(a->width, a->height);
+                         }),
+                         this);
+        g_signal_connect(area_, "button-press-event",
+                         G_CALLBACK(+[](GtkWidget *, GdkEventButton *e, gpointer self) {
+                             return static_cast<Editor *>(self)->press(e);
+                         }),
+                         this);
+        g_signal_connect(area_, "button-release-event",
+                         G_CALLBACK(+[](GtkWidget *, GdkEventButton *e, gpointer self) {
+                             return static_cast<Editor *>(self)->release(e);
+                         }),
+                         this);
+        g_signal_connect(area_, "motion-notify-event",
+                         G_CALLBACK(+[](GtkWidget *, GdkEventMotion *e, gpointer self) {
+                             return static_cast<Editor *>(self)->motion(e);
+                         }),
+                         this);
+        g_signal_connect(area_, "scroll-event",
+                         G_CALLBACK(+[](GtkWidget *, GdkEventScroll *e, gpointer self) {
+                             return static_cast<Editor *>(self)->scroll(e);
+                         }),
+                         this);
+        g_signal_connect(window_, "key-press-event",
+                         G_CALLBACK(+[](GtkWidget *, GdkEventKey *e, gpointer self) {
+                             return static_cast<Editor *>(self)->key(e);
+                         }),
+                         this);
+        gtk_widget_show_all(window_);
+        gtk_widget_grab_focus(area_);
+    }
+
+  private:
+    // screen = (canvas - origin) * zoom
+    dlls_affine view() const { return {zoom_, 0, 0, zoom_, -origin_[0] * zoom_, -origin_[1] * zoom_}; }
+
+    void fit() {
+        if (width_ <= 0 || height_ <= 0) return;
+        const dlls_rect_d &c = info_.canvas;
+        zoom_ = 0.95 * std::min(width_ / c.width, height_ / c.height);
+        origin_[0] = c.x + 0.5 * c.width - 0.5 * width_ / zoom_;
+        origin_[1] = c.y + 0.5 * c.height - 0.5 * height_ / zoom_;
+    }
+
+    void resize(int w, int h) {
+        if (w == width_ && h == height_) return;
+        const bool first = width_ == 0;
+        width_ = w;
+        height_ = h;
+        if (first) fit();
+        rgba_.assign(size_t(w) * h * 4, 0);
+        image_.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
+        schedule(false);
+    }
+
+    // One render pass on idle: coalesces the pointer events that arrive meanwhile.
+    void schedule(bool interactive) {
+        interactive_ = interactive;
+        converged_ = false;
+        if (!idle_)
+            idle_ = g_idle_add_full(G_PRIORITY_DEFAULT_IDLE,
+                                    +[](gpointer self) -> gboolean {
+                                        return static_cast<Editor *>(self)->pass();
+                                    },
+                                    this, nullptr);
+    }
+
+    gboolean pass() {
+        if (width_ <= 0 || height_ <= 0) {
+            idle_ = 0;
+            return G_SOURCE_REMOVE;
+        }
+        const uint32_t quality = interactive_ ? std::min<uint32_t>(restQuality_, DLLS_QUALITY_PREVIEW)
+                                              : restQuality_;
+        dlls_image_view composite{rgba_.data(), int64_t(width_) * 4, width_, height_,
+                                  DLLS_PIXEL_RGBA8_SRGB, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.quality = quality;
+        r.origin[0] = origin_[0];
+        r.origin[1] = origin_[1];
+        r.scale = zoom_;
+        r.window = {0, 0, width_, height_};
+        r.seed = 1;
+        r.composite = &composite;
+        const auto start = std::chrono::steady_clock::now();
+        try {
+            stats_ = accumulator_->renderPass(scene_, params_, gel_.get() ? &gel_ : nullptr, r);
+        } catch (const std::exception &e) {
+            setStatus(std::string("render failed: ") + e.what());
+            idle_ = 0;
+            return G_SOURCE_REMOVE;
+        }
+        frameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                       .count();
+        lastQuality_ = quality;
+        copyToSurface();
+        // Preview and draft passes are complete images; a drag shows one per frame.
+        converged_ = stats_.converged || quality <= DLLS_QUALITY_PREVIEW;
+        updateStatus();
+        gtk_widget_queue_draw(area_);
+        trace("frame");
+        if (converged_ || interactive_) {
+            idle_ = 0;
+            return G_SOURCE_REMOVE;
+        }
+        return G_SOURCE_CONTINUE;
+    }
+
+    void copyToSurface() {
+        cairo_surface_flush(image_.get());
+        unsigned char *dst = cairo_image_surface_get_data(image_.get());
+        const int stride = cairo_image_surface_get_stride(image_.get());
+        // Beyond the canvas the design is transparent: show the window's backdrop there.
+        const int backdrop[3] = {46, 46, 51};
+        for (int y = 0; y < height_; ++y) {
+            const uint8_t *s = &rgba_[size_t(y) * width_ * 4];
+            auto *d = reinterpret_cast<uint32_t *>(dst + size_t(y) * stride);
+            for (int x = 0; x < width_; ++x) {
+                const int a = s[x * 4 + 3];
+                uint32_t c[3];
+                for (int k = 0; k < 3; ++k)
+                    c[k] = uint32_t((s[x * 4 + k] * a + backdrop[k] * (255 - a) + 127) / 255);
+                d[x] = (c[0] << 16) | (c[1] << 8) | c[2];
+            }
+        }
+        cairo_surface_mark_dirty(image_.get());
+    }
+
+    void draw(cairo_t *cr) {
+        cairo_set_source_rgb(cr, 0.18, 0.18, 0.2);
+        cairo_paint(cr);
+        if (image_) {
+            cairo_set_source_surface(cr, image_.get(), 0, 0);
+            cairo_paint(cr);
+        }
+        if (!overlayVisible_) return;
+        try {
+            const dlls_affine v = view();
+            const dlls_overlay o = edit_.overlay(params_, editOptions_, v);
+            const dlls_overlay_style style = dlls_overlay_style_default();
+            dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
+        } catch (const std::exception &) {
+            // An invalid light has no overlay; the status line says why.
+        }
+    }
+
+    static uint32_t modifiers(guint state) {
+        uint32_t m = 0;
+        if (state & GDK_SHIFT_MASK) m |= DLLS_MODIFIER_SHIFT;
+        if (state & GDK_MOD1_MASK) m |= DLLS_MODIFIER_ALT;
+        return m;
+    }
+
+    gboolean press(GdkEventButton *e) {
+        if (e->type != GDK_BUTTON_PRESS) return FALSE;
+        gtk_widget_grab_focus(area_);
+        uint32_t handle = DLLS_HANDLE_NONE;
+        if (e->button == 1 && overlayVisible_)
+            handle = edit_.hitTest(params_, editOptions_, view(), e->x, e->y, kHitTolerancePx);
+        if (handle != DLLS_HANDLE_NONE) {
+            drag_ = edit_.begin(params_, editOptions_, view(), handle, e->x, e->y);
+            dragging_ = true;
+            undo_.push_back(params_);
+        } else if (e->button == 1 || e->button == 2) {
+            panning_ = true;
+            panStart_[0] = e->x;
+            panStart_[1] = e->y;
+            originStart_[0] = origin_[0];
+            originStart_[1] = origin_[1];
+        }
+        return TRUE;
+    }
+
+    gboolean motion(GdkEventMotion *e) {
+        if (dragging_) {
+            params_ = edit_.update(drag_, e->x, e->y, modifiers(e->state));
+            modified_ = true;
+            schedule(true);
+        } else if (panning_) {
+            origin_[0] = originStart_[0] - (e->x - panStart_[0]) / zoom_;
+            origin_[1] = originStart_[1] - (e->y - panStart_[1]) / zoom_;
+            schedule(true);
+        } else if (overlayVisible_) {
+            const uint32_t hot =
+                edit_.hitTest(params_, editOptions_, view(), e->x, e->y, kHitTolerancePx);
+            if (hot != hot_) {
+                hot_ = hot;
+                gtk_widget_queue_draw(area_);
+            }
+        }
+        return TRUE;
+    }
+
+    gboolean release(GdkEventButton *e) {
+        if (dragging_) {
+            params_ = edit_.end(drag_, e->x, e->y, modifiers(e->state));
+            dragging_ = false;
+            trace("drag-end");
+            schedule(false);
+        } else if (panning_) {
+            panning_ = false;
+            schedule(false);
+        }
+        return TRUE;
+    }
+
+    gboolean scroll(GdkEventScroll *e) {
+        double dy = 0;
+        if (e->direction == GDK_SCROLL_UP) dy = -1;
+        else if (e->direction == GDK_SCROLL_DOWN) dy = 1;
+        else if (e->direction == GDK_SCROLL_SMOOTH) dy = e->delta_y;
+        if (dy == 0) return FALSE;
+        // Zoom about the pointer: the canvas point under it stays put.
+        const double factor = std::pow(1.15, -dy);
+        const double cx = origin_[0] + e->x / zoom_, cy = origin_[1] + e->y / zoom_;
+        zoom_ = std::clamp(zoom_ * factor, 1e-3, 1e4);
+        origin_[0] = cx - e->x / zoom_;
+        origin_[1] = cy - e->y / zoom_;
+        schedule(true);
+        scrollRest();
+        return TRUE;
+    }
+
+    // A wheel has no release: refine once it has been still for a moment.
+    void scrollRest() {
+        if (restTimer_) g_source_remove(restTimer_);
+        restTimer_ = g_timeout_add(150, +[](gpointer self) -> gboolean {
+            auto *editor = static_cast<Editor *>(self);
+            editor->restTimer_ = 0;
+            editor->schedule(false);
+            return G_SOURCE_REMOVE;
+        }, this);
+    }
+
+    gboolean key(GdkEventKey *e) {
+        const bool ctrl = e->state & GDK_CONTROL_MASK;
+        switch (e->keyval) {
+            case GDK_KEY_s:
+                if (!ctrl) return FALSE;
+                save();
+                return TRUE;
+            case GDK_KEY_e:
+                if (!ctrl) return FALSE;
+                exportPng();
+                return TRUE;
+            case GDK_KEY_z:
+                if (!ctrl || undo_.empty()) return FALSE;
+                params_ = undo_.back();
+                undo_.pop_back();
+                schedule(false);
+                return TRUE;
+            case GDK_KEY_1:
+            case GDK_KEY_2:
+            case GDK_KEY_3:
+            case GDK_KEY_4:
+                restQuality_ = uint32_t(e->keyval - GDK_KEY_1);
+                schedule(false);
+                return TRUE;
+            case GDK_KEY_o:
+            case GDK_KEY_O:
+                overlayVisible_ = !overlayVisible_;
+                gtk_widget_queue_draw(area_);
+                return TRUE;
+            case GDK_KEY_f:
+            case GDK_KEY_F:
+                fit();
+                schedule(false);
+                return TRUE;
+            case GDK_KEY_Escape:
+                if (!dragging_) return FALSE;
+                params_ = drag_.start;
+                dragging_ = false;
+                undo_.pop_back();
+                schedule(false);
+                return TRUE;
+            default:
+                return FALSE;
+        }
+    }
+
+    std::string savePath() const { return options_.saveTo.empty() ? options_.scene : options_.saveTo; }
+
+    void save() {
+        try {
+            const std::string path = savePath();
+            const std::string outDir = std::filesystem::absolute(path).parent_path().string();
+            // The gel as the saved document should name it (relative to its folder).
+            const std::string gel = storedGel_.empty()
+                                        ? std::string()
+                                        : gelPathForDocument(
+                                              (std::filesystem::path(svgDir_) / storedGel_).string(),
+                                              outDir);
+            const dlls_stored_light stored = dlls::DocumentApi::stored(params_, gel);
+            writeFileAtomically(path, documents_.writeSvg(svg_, &stored));
+            modified_ = false;
+            setStatus("saved " + path);
+            trace("saved");
+        } catch (const std::exception &e) {
+            setStatus(std::string("save failed: ") + e.what());
+        }
+    }
+
+    void exportPng() {
+        try {
+            const std::string path = options_.exportTo.empty()
+                                         ? (std::filesystem::path(options_.scene).replace_extension(".png")).string()
+                                         : options_.exportTo;
+            // The whole canvas at one pixel per unit, final quality.
+            const dlls_rect_d &c = info_.canvas;
+            const int w = std::max(1, int(std::ceil(c.width))), h = std::max(1, int(std::ceil(c.height)));
+            std::vector<uint8_t> pixels(size_t(w) * h * 4);
+            dlls_image_view out{pixels.data(), int64_t(w) * 4, w, h, DLLS_PIXEL_RGBA8_SRGB, 0};
+            dlls_render_request r{};
+            r.struct_size = sizeof r;
+            r.quality = DLLS_QUALITY_FINAL;
+            r.origin[0] = c.x;
+            r.origin[1] = c.y;
+            r.scale = 1;
+            r.window = {0, 0, w, h};
+            r.composite = &out;
+            api_.render(scene_, params_, gel_.get() ? &gel_ : nullptr, r);
+            api_.writeImage(path, out);
+            setStatus("exported " + path);
+            trace("exported", path);
+        } catch (const std::exception &e) {
+            setStatus(std::string("export failed: ") + e.what());
+        }
+    }
+
+    void updateStatus() {
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s%s  pass %u  %.1f ms  penumbra %u spp%s  |  zoom %.0f%%  |  α_s %.3f  "
+                      "blur %.2f×%.2f@%.0f°  α_e %.2f%s",
+                      kQualityNames[lastQuality_], dragging_ ? " (dragging)" : "", stats_.pass,
+                      frameMs_, stats_.penumbra_samples, converged_ ? "  converged" : "",
+                      zoom_ * 100, params_.alpha_s, params_.blur_a, params_.blur_b,
+                      params_.blur_angle_deg, params_.alpha_e, modified_ ? "  [modified]" : "");
+        setStatus(text);
+    }
+    void setStatus(const std::string &text) { gtk_label_set_text(GTK_LABEL(status_), text.c_str()); }
+
+    // One JSON line on stdout per event (--trace), with the handles where they are drawn.
+    void trace(const char *event, const std::string &path = {}) {
+        if (!options_.trace) return;
+        nlohmann::json j;
+        j["event"] = event;
+        j["quality"] = kQualityNames[lastQuality_];
+        j["converged"] = converged_;
+        j["dragging"] = dragging_;
+        j["view"] = {zoom_, origin_[0], origin_[1], width_, height_};
+        if (event == std::string("saved")) j["path"] = savePath();
+        if (!path.empty()) j["path"] = path;
+        try {
+            const dlls_overlay o = edit_.overlay(params_, editOptions_, view());
+            for (const auto &[name, h] :
+                 {std::pair{"shadow", DLLS_HANDLE_SHADOW}, {"blur_a", DLLS_HANDLE_BLUR_A},
+                  {"blur_b", DLLS_HANDLE_BLUR_B}, {"move", DLLS_HANDLE_RECT_MOVE},
+                  {"bottom_right", DLLS_HANDLE_RECT_BOTTOM_RIGHT}})
+                j["handles"][name] = {o.handles[h].screen[0], o.handles[h].screen[1]};
+        } catch (const std::exception &) {
+        }
+        std::printf("%s\n", j.dump().c_str());
+        std::fflush(stdout);
+    }
+
+    EditorOptions options_;
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::LightApi light_;
+    dlls::RenderApi api_;
+    dlls::EditApi edit_;
+    dlls::DocumentApi documents_;
+    std::vector<char> svg_;
+    std::string svgDir_, storedGel_;
+    dlls::Scene scene_;
+    dlls_scene_info info_{};
+    dlls::Gel gel_;
+    dlls_light_params params_{};
+    dlls_edit_options editOptions_{};
+    std::unique_ptr<dlls::Accumulator> accumulator_;
+    std::vector<dlls_light_params> undo_;
+
+    GtkWidget *window_ = nullptr, *area_ = nullptr, *status_ = nullptr;
+    std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> image_;
+    std::vector<uint8_t> rgba_;
+    int width_ = 0, height_ = 0;
+    double zoom_ = 1, origin_[2] = {0, 0};
+    guint idle_ = 0, restTimer_ = 0;
+    bool interactive_ = false, converged_ = false, dragging_ = false, panning_ = false;
+    bool overlayVisible_ = true, modified_ = false;
+    dlls_drag drag_{};
+    uint32_t hot_ = DLLS_HANDLE_NONE;
+    double panStart_[2] = {0, 0}, originStart_[2] = {0, 0};
+    uint32_t restQuality_ = DLLS_QUALITY_FINAL, lastQuality_ = DLLS_QUALITY_PREVIEW;
+    dlls_render_stats stats_{};
+    double frameMs_ = 0;
+};
+
+}  // namespace
+
+int runEditor(const EditorOptions &options) {
+    int argc = 0;
+    char **argv = nullptr;
+    if (!gtk_init_check(&argc, &argv))
+        throw std::runtime_error("cannot open a display (is DISPLAY set?)");
+    Editor editor(options);
+    editor.build();
+    gtk_main();
+    return 0;
+}
+
+}  // namespace demo
