@@ -239,6 +239,16 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     ASSERT_FALSE(editor_.waitFor("frame", true).is_null());
     ASSERT_TRUE(x("key ctrl+s"));
     ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+    // Ctrl+E exports the lit design (the canvas at one pixel per unit) as PNG.
+    ASSERT_TRUE(x("key ctrl+e"));
+    const json exported = editor_.waitFor("exported", false, 30000);
+    ASSERT_FALSE(exported.is_null());
+    {
+        auto png = OIIO::ImageInput::open(exported["path"].get<std::string>());
+        ASSERT_TRUE(png);
+        EXPECT_EQ(png->spec().width, 400);
+        EXPECT_EQ(png->spec().height, 300);
+    }
     ASSERT_TRUE(x("key o"));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     const Shot after = screenshot("after.png");

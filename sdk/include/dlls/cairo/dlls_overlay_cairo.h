@@ -3,13 +3,15 @@
  * Header-only C (static inline); include after cairo.h. The context's transform should be
  * the identity in screen pixels (the overlay is already on screen). Handles are drawn as
  * small squares (rectangle), discs (shadow, blur), a diamond (alpha_e) and a triangle
- * (gel height); `hot` (a DLLS_HANDLE_*, or 0) is drawn highlighted.
+ * (gel height); `hot` (a DLLS_HANDLE_*, or 0) is drawn highlighted. The shadow handle is
+ * labelled with the reference height and the length of the shadow it casts.
  */
 #ifndef DLLS_OVERLAY_CAIRO_H
 #define DLLS_OVERLAY_CAIRO_H
 
 #include <cairo.h>
 #include <math.h>
+#include <stdio.h>
 
 #include "../dlls_edit.h"
 
@@ -112,6 +114,24 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
         if (k == 0) cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
         else cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
         cairo_stroke(cr);
+    }
+    /* The shadow guide's meaning: the reference height and the length of its shadow. */
+    {
+        const double *end = o->shadow_guide_screen[1];
+        if (o->handles[DLLS_HANDLE_SHADOW].visible && isfinite(end[0]) && isfinite(end[1]) &&
+            fabs(end[0]) < 1e6 && fabs(end[1]) < 1e6) {
+            char label[96];
+            snprintf(label, sizeof label, "h %.3g \xe2\x86\x92 shadow %.3g", o->reference_height,
+                     o->shadow_length);
+            cairo_set_font_size(cr, 11);
+            cairo_move_to(cr, end[0] + 9, end[1] - 7);
+            cairo_text_path(cr, label);
+            cairo_set_source_rgba(cr, 0, 0, 0, 0.6);
+            cairo_set_line_width(cr, 3);
+            cairo_stroke_preserve(cr);
+            cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
+            cairo_fill(cr);
+        }
     }
     /* Handles on top. */
     for (h = DLLS_HANDLE_RECT_TOP_LEFT; h < DLLS_HANDLE_COUNT; ++h) {
