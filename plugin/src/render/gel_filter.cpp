@@ -93,24 +93,39 @@ double overlap(double a0, double a1, double b0, double b1) {
 
 }  // namespace
 
-FilteredGel::FilteredGel(const Light &light, const Gel *gel, const PixelGrid &grid,
-                         const TileWindow &window, int threads)
-    : window_(window) {
+int FilteredGel::naturalFactor(const Light &light, const PixelGrid &grid) {
     // A wide kernel leaves no detail finer than a fraction of its minor axis: filter on a grid
     // `factor_` times coarser (per-pixel cost stays O(1) in the output resolution) and
     // interpolate bilinearly.
     const double minorPixels = std::min(light.params.blurA, light.params.blurB) * grid.scale;
-    factor_ = light.hasBlur() ? std::clamp(int(minorPixels / kPixelsPerCoarseCell), 1, 16) : 1;
+    return light.hasBlur() ? std::clamp(int(minorPixels / kPixelsPerCoarseCell), 1, 16) : 1;
+}
+
+bool FilteredGel::previewDiffers(const Light &light, const PixelGrid &grid) {
+    // Kernels narrower than kPreviewMinPixels keep full resolution: halving the grid would
+    // add more blur than they have (and break continuity as k -> 0).
+    const double minorPixels = std::min(light.params.blurA, light.params.blurB) * grid.scale;
+    return light.hasBlur() && naturalFactor(light, grid) == 1 && minorPixels >= kPreviewMinPixels;
+}
+
+FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, const PixelGrid &grid,
+                         const TileWindow &window, int threads, Mode mode)
+    : window_(window), gel_(std::move(gel)) {
+    factor_ = naturalFactor(light, grid);
+    const bool preview = mode == Mode::Preview && previewDiffers(light, grid);
+    if (preview) factor_ = 2;
     if (factor_ == 1) {
-        build(light, gel, grid, window, threads);
+        prepare(light, grid, window, threads, false);
+        if (mode != Mode::Deferred) refine(bandCount_, threads);
         return;
     }
     const PixelGrid coarse{grid.origin, grid.scale / factor_};
     auto down = [&](int v) { return v >= 0 ? v / factor_ : -((-v + factor_ - 1) / factor_); };
-    build(light, gel, coarse,
-          {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
-           down(window.y1 - 1) + 2},
-          threads);
+    prepare(light, coarse,
+            {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
+             down(window.y1 - 1) + 2},
+            threads, preview);
+    refine(bandCount_, threads);  // a coarse grid is cheap: never deferred
 }
 
 void FilteredGel::sample(int i, int j, float out[9]) const {
@@ -132,81 +147,114 @@ void FilteredGel::sample(int i, int j, float out[9]) const {
     }
 }
 
-void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &grid,
-                        const TileWindow &window, int threads) {
+void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileWindow &window,
+                          int threads, bool lessSupersampling) {
     planeWindow_ = window;
     width_ = window.x1 - window.x0;
     const int height = window.y1 - window.y0;
-    planes_.assign(size_t(std::max(0, height)) * 3 * std::max(0, width_), 0.0f);
+    planes_.clear();
     if (width_ <= 0 || height <= 0) return;
 
     const double s = grid.scale;
     const bool blur = light.hasBlur();
-    const EllipseKernel kernel =
-        blur ? EllipseKernel::build(light.params.blurA * s, light.params.blurB * s,
-                                    light.params.blurAngleDeg)
-             : EllipseKernel{};
+    kernel_ = blur ? EllipseKernel::build(light.params.blurA * s, light.params.blurB * s,
+                                          light.params.blurAngleDeg)
+                   : EllipseKernel{};
     // The pixel-averaged gel on the window grown by the kernel radius (zero beside the
     // rectangle), planar, so the convolution's inner loop has no bounds checks.
-    const int padX = blur ? kernel.radiusX + 1 : 0, padY = blur ? kernel.radiusY : 0;
-    const int px0 = window.x0 - padX, py0 = window.y0 - padY;
-    const int pw = width_ + 2 * padX, ph = height + 2 * padY;
-    const Rect rect{light.textureCenter.x - 0.5 * light.textureSize.x,
-                    light.textureCenter.y - 0.5 * light.textureSize.y, light.textureSize.x,
-                    light.textureSize.y};
-    int sub = 1;  // sub-samples per pixel side where gel texels are smaller than pixels
-    if (gel)
-        sub = std::clamp(int(std::ceil(std::max(gel->width() / (rect.width * s),
-                                                gel->height() / (rect.height * s)))),
-                         1, 4);
-    std::vector<float> averaged(size_t(ph) * 3 * pw, 0.0f);
-    auto averageRows = [&](const TileWindow &t) {
-        for (int r = t.y0; r < t.y1; ++r) {
-            const int j = py0 + r;
-            const double y0 = grid.origin.y + j / s, y1 = grid.origin.y + (j + 1) / s;
-            const double cy = overlap(y0, y1, rect.y, rect.y + rect.height) * s;
-            if (cy <= 0) continue;
-            float *plane = &averaged[size_t(r) * 3 * pw];
-            for (int q = 0; q < pw; ++q) {
-                const int i = px0 + q;
-                const double x0 = grid.origin.x + i / s, x1 = grid.origin.x + (i + 1) / s;
-                const double coverage = cy * overlap(x0, x1, rect.x, rect.x + rect.width) * s;
-                if (coverage <= 0) continue;
-                double sum[3] = {1, 1, 1};
-                if (gel) {
-                    sum[0] = sum[1] = sum[2] = 0;
-                    for (int sy = 0; sy < sub; ++sy)
-                        for (int sx = 0; sx < sub; ++sx) {
-                            const Point2 p =
-                                grid.canvasFromPixel(i + (sx + 0.5) / sub, j + (sy + 0.5) / sub);
-                            Point2 uv = light.gelCoord(p, {0, 0});
-                            uv = {std::clamp(uv.x, 0.0, 1.0), std::clamp(uv.y, 0.0, 1.0)};
-                            const Rgb f = gel->sample(uv);
-                            for (int c = 0; c < 3; ++c) sum[c] += f[c];
-                        }
-                    for (double &v : sum) v /= sub * sub;
-                }
-                for (int c = 0; c < 3; ++c) plane[size_t(c) * pw + q] = float(sum[c] * coverage);
-            }
-        }
-    };
-    parallelTiles({0, 0, 1, ph}, 16, threads, averageRows, nullptr);
-
-    if (!blur) {
-        planes_ = std::move(averaged);
+    padX_ = blur ? kernel_.radiusX + 1 : 0;
+    padY_ = blur ? kernel_.radiusY : 0;
+    paddedWidth_ = width_ + 2 * padX_;
+    paddedHeight_ = height + 2 * padY_;
+    height_ = height;
+    light_ = light;
+    grid_ = grid;
+    rect_ = {light.textureCenter.x - 0.5 * light.textureSize.x,
+             light.textureCenter.y - 0.5 * light.textureSize.y, light.textureSize.x,
+             light.textureSize.y};
+    sub_ = 1;  // sub-samples per pixel side where gel texels are smaller than pixels
+    if (gel_)
+        sub_ = std::clamp(int(std::ceil(std::max(gel_->width() / (rect_.width * s),
+                                                 gel_->height() / (rect_.height * s)))),
+                          1, 4);
+    if (lessSupersampling) sub_ = std::max(1, sub_ / 2);
+    averaged_.resize(size_t(paddedHeight_) * 3 * paddedWidth_);
+    averagedRows_ = 0;
+    if (!blur) {  // the averaged gel is the answer
+        averageRows(paddedHeight_, threads);
+        planes_ = std::move(averaged_);
+        averaged_ = {};
         return;
     }
+    planes_.resize(size_t(height) * 9 * width_);  // every value is written by its band
+    planeCount_ = 9;
+    nextBand_ = 0;
+    bandCount_ = (height + kBand - 1) / kBand;
+}
+
+void FilteredGel::averageRows(int rows, int threads) {
+    rows = std::min(rows, paddedHeight_);
+    if (rows <= averagedRows_) return;
+    const double s = grid_.scale;
+    const int px0 = planeWindow_.x0 - padX_, py0 = planeWindow_.y0 - padY_, pw = paddedWidth_;
+    const Rect &rect = rect_;
+    const Gel *gel = gel_.get();
+    const int sub = sub_;
+    parallelTiles(
+        {0, averagedRows_, 1, rows}, 16, threads,
+        [&](const TileWindow &t) {
+            for (int r = t.y0; r < t.y1; ++r) {
+                const int j = py0 + r;
+                const double y0 = grid_.origin.y + j / s, y1 = grid_.origin.y + (j + 1) / s;
+                const double cy = overlap(y0, y1, rect.y, rect.y + rect.height) * s;
+                float *plane = &averaged_[size_t(r) * 3 * pw];
+                std::fill(plane, plane + size_t(3) * pw, 0.0f);  // zero beside the rectangle
+                if (cy <= 0) continue;
+                for (int q = 0; q < pw; ++q) {
+                    const int i = px0 + q;
+                    const double x0 = grid_.origin.x + i / s, x1 = grid_.origin.x + (i + 1) / s;
+                    const double coverage = cy * overlap(x0, x1, rect.x, rect.x + rect.width) * s;
+                    if (coverage <= 0) continue;
+                    double sum[3] = {1, 1, 1};
+                    if (gel) {
+                        sum[0] = sum[1] = sum[2] = 0;
+                        for (int sy = 0; sy < sub; ++sy)
+                            for (int sx = 0; sx < sub; ++sx) {
+                                const Point2 p = grid_.canvasFromPixel(i + (sx + 0.5) / sub,
+                                                                       j + (sy + 0.5) / sub);
+                                Point2 uv = light_.gelCoord(p, {0, 0});
+                                uv = {std::clamp(uv.x, 0.0, 1.0), std::clamp(uv.y, 0.0, 1.0)};
+                                const Rgb f = gel->sample(uv);
+                                for (int c = 0; c < 3; ++c) sum[c] += f[c];
+                            }
+                        for (double &v : sum) v /= sub * sub;
+                    }
+                    for (int c = 0; c < 3; ++c)
+                        plane[size_t(c) * pw + q] = float(sum[c] * coverage);
+                }
+            }
+        },
+        nullptr);
+    averagedRows_ = rows;
+}
+
+void FilteredGel::refine(int bands, int threads) {
+    const int first = nextBand_, last = std::min(bandCount_, nextBand_ + std::max(0, bands));
+    if (first >= last) return;
+    // The padded source rows these bands read.
+    averageRows(std::min(height_, last * kBand) + 2 * padY_, threads);
+    const EllipseKernel &kernel = kernel_;
+    const FloatPlanes &averaged = averaged_;
+    const int padX = padX_, padY = padY_, pw = paddedWidth_, height = height_;
     // Per band of output rows, double prefix tables of the band's source rows: A(q) = sum of P
     // before q and B(q) = sum of q' P(q') before q. A kernel row's run [lo, hi] at output q is
     // then S0 = A(x+hi+1) - A(x+lo), S1 = sum d P(x+d) = B(x+hi+1) - B(x+lo) - x S0 (x the
     // output's column in the padded row): two loads each, no dependency chain, vectorizable.
     // Plus the fractional end taps. The moments let E0 carry the first-order covariance of
     // gel and geometry across the kernel (render/geometry_field.h).
-    planes_.assign(size_t(height) * 9 * width_, 0.0f);
     const float normF = float(1 / kernel.totalWeight);
-    constexpr int kBand = 32;
     parallelTiles(
-        {0, 0, 1, (height + kBand - 1) / kBand}, 1, threads,
+        {0, first, 1, last}, 1, threads,
         [&](const TileWindow &t) {
             const size_t n = static_cast<size_t>(width_), stride = static_cast<size_t>(pw) + 1;
             // Single precision per tap (exact to ~1e-7 of the kernel sum), double prefix tables.
@@ -266,7 +314,12 @@ void FilteredGel::build(const Light &light, const Gel *gel, const PixelGrid &gri
             }
         },
         nullptr);
-    planeCount_ = 9;
+    nextBand_ = last;
+    if (complete()) {  // the inputs are no longer needed
+        averaged_ = {};
+        kernel_ = {};
+        gel_.reset();
+    }
 }
 
 }  // namespace dlls

@@ -21,6 +21,29 @@
 
 namespace dlls {
 
+// A vector allocator that leaves resized floats uninitialized: the filter writes every value
+// it keeps, and zero-filling ~100 MB of planes first would cost a whole progressive pass in
+// page faults.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U> &) {}
+    template <class U>
+    void construct(U *p) noexcept {
+        ::new (static_cast<void *>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U *p, Args &&...args) {
+        ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
+    }
+};
+using FloatPlanes = std::vector<float, UninitializedAllocator<float>>;
+
 // The blur ellipse in pixel offsets: per row, a run of full taps and fractional end taps.
 struct EllipseKernel {
     struct Tap {
@@ -44,9 +67,22 @@ struct EllipseKernel {
 
 class FilteredGel {
   public:
+    // Immediate: filtered at output resolution (or coarser for a wide kernel) before the
+    // constructor returns. Preview: twice coarser when the blur's minor semi-axis spans at
+    // least kPreviewMinPixels (4x cheaper; the interactive levels). Deferred: like Immediate, but the convolution runs later, band
+    // by band, through refine() (progressive passes stay bounded).
+    enum class Mode { Immediate, Preview, Deferred };
+
     // Filters over `window` (usually the footprint's pixels). gel may be null (white).
-    FilteredGel(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
-                int threads);
+    // (The gel is kept while bands remain.)
+    FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, const PixelGrid &grid,
+                const TileWindow &window, int threads, Mode mode = Mode::Immediate);
+
+    // Deferred filters: convolves the next `bands` bands of rows; complete() once all are.
+    void refine(int bands, int threads);
+    bool complete() const { return nextBand_ >= bandCount_; }
+    // True when Preview would filter differently from Immediate (a blur at full resolution).
+    static bool previewDiffers(const Light &light, const PixelGrid &grid);
 
     const TileWindow &window() const { return window_; }
     // Plane c of row j (absolute pixel row), indexed by absolute column i, when filtered at
@@ -71,17 +107,35 @@ class FilteredGel {
     // A kernel whose minor semi-axis spans this many output pixels per coarse cell or more
     // is filtered on the coarser grid.
     static constexpr double kPixelsPerCoarseCell = 6;
+    // The least minor semi-axis (output pixels) the Preview mode filters twice coarser.
+    static constexpr double kPreviewMinPixels = 2;
 
   private:
-    void build(const Light &light, const Gel *gel, const PixelGrid &grid, const TileWindow &window,
-               int threads);
+    // Averages the gel per pixel and, without blur, is done; with blur, sets up the bands.
+    // lessSupersampling: half the gel sub-samples per pixel side (the preview's coarse grid).
+    void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window,
+                 int threads, bool lessSupersampling);
+    // Averages the gel over padded rows [averagedRows_, rows).
+    void averageRows(int rows, int threads);
+    static int naturalFactor(const Light &light, const PixelGrid &grid);
 
     TileWindow window_;       // the output pixels covered
     TileWindow planeWindow_;  // the pixels of the grid the planes are on
     int factor_ = 1;
     int width_ = 0;
     int planeCount_ = 3;
-    std::vector<float> planes_;  // rows x planes x width
+    FloatPlanes planes_;  // rows x planes x width
+    // The convolution's inputs while bands remain (released once complete).
+    static constexpr int kBand = 32;
+    FloatPlanes averaged_;  // padded rows x 3 x padded width (each row written when averaged)
+    EllipseKernel kernel_;
+    int padX_ = 0, padY_ = 0, paddedWidth_ = 0, paddedHeight_ = 0, height_ = 0;
+    int averagedRows_ = 0, sub_ = 1;
+    std::shared_ptr<const Gel> gel_;
+    Light light_;
+    PixelGrid grid_;
+    Rect rect_;
+    int nextBand_ = 0, bandCount_ = 0;
 };
 
 }  // namespace dlls

@@ -55,7 +55,7 @@ int floorDiv(int a, int b) {
 
 }  // namespace
 
-void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
+void RenderState::sync(const RenderInputs &in, WorkCounters &work, bool fullGel) {
     const Light &l = in.light;
     const LightParams &p = l.params;
     const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
@@ -67,7 +67,11 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
                         footprint.y0,     footprint.x1,      footprint.y1};
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
-        gel_ = std::make_unique<FilteredGel>(l, in.gel.get(), in.grid, footprint, in.threads);
+        gelIsPreview_ = !fullGel && FilteredGel::previewDiffers(l, in.grid);
+        gel_ = std::make_unique<FilteredGel>(
+            l, in.gel, in.grid, footprint, in.threads,
+            gelIsPreview_ ? FilteredGel::Mode::Preview : FilteredGel::Mode::Immediate);
+        fullGel_.reset();
         ++gelBuilds_;
         if (!emptyWindow(footprint)) {
             ++work.gelFilterings;
@@ -77,6 +81,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work) {
         resetSamples = true;
         checkpoint(in, 0.1);
     }
+    while (fullGel && gelIsPreview_) refineGel(in, work);
 
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
@@ -170,6 +175,22 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
         layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
         throw Error(ErrorCode::Cancelled, "the render was cancelled");
     }
+}
+
+void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
+    if (!gelIsPreview_) return;
+    if (!fullGel_) {
+        // Set up only: the averaging and the convolution run band by band below.
+        fullGel_ = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, gel_->window(),
+                                                 in.threads, FilteredGel::Mode::Deferred);
+    }
+    fullGel_->refine(4, in.threads);
+    if (!fullGel_->complete()) return;
+    gel_ = std::move(fullGel_);
+    gelIsPreview_ = false;
+    ++gelBuilds_;
+    ++work.gelFilterings;
+    ++work.blurFilterings;  // only a blur has a preview stand-in
 }
 
 void RenderState::classify(const RenderInputs &in) {
@@ -498,7 +519,7 @@ PassReport RenderState::report() const {
 
 PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float *out,
                                     int64_t rowFloats, WorkCounters &work) {
-    sync(in, work);
+    sync(in, work, level >= Quality::Final);
     const bool blur = in.light.hasBlur();
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
@@ -532,39 +553,42 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     const Clock::time_point start = Clock::now();
     const Clock::time_point deadline =
         start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeMicros_));
-    sync(in, work);
+    sync(in, work, false);
     if (!converged_) {
         ++pass_;
         const OccluderSet *coarseSet =
             in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
-        if (!fine_.shadows) {
-            converged_ = true;  // nothing raised: E0 is the whole answer
-        } else {
-            // A unit starts only when the last unit of its kind would still end before the
-            // deadline (the first unit of a pass always runs), so a pass overshoots its budget
-            // by at most the misjudgement of one unit, not by a whole unit.
-            // Storing E0 (the second pass over one light) counts as this pass's first unit.
-            const bool wasStored = unshadowed_.materialised();
-            unshadowedFor(in);
-            bool first = wasStored || !unshadowed_.materialised();
-            auto fits = [&](double unitMicros) {
-                const bool ok = first || Clock::now() + std::chrono::microseconds(int64_t(
-                                                            unitMicros)) <= deadline;
-                first = false;
-                return ok;
-            };
-            auto timed = [](double &unitMicros, auto &&unit) {
-                const Clock::time_point t0 = Clock::now();
-                unit();
-                unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-            };
-            // 1. The whole preview first (what a drag shows): partial sets of hard passes are
-            // not monotone in error (one central pass can beat three), so it is one unit.
-            if (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses) {
-                first = false;
-                addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-            }
-            // 2. Full-resolution passes to classify penumbrae (shown once all are in).
+        // A unit starts only when the last unit of its kind would still end before the
+        // deadline (the first unit of a pass always runs), so a pass overshoots its budget by
+        // at most the misjudgement of one unit, not by a whole unit.
+        // Storing E0 (the second pass over one light) counts as this pass's first unit.
+        const bool wasStored = unshadowed_.materialised();
+        unshadowedFor(in);
+        bool first = wasStored || !unshadowed_.materialised();
+        auto fits = [&](double unitMicros) {
+            const bool ok = first || Clock::now() + std::chrono::microseconds(int64_t(
+                                                        unitMicros)) <= deadline;
+            first = false;
+            return ok;
+        };
+        auto timed = [](double &unitMicros, auto &&unit) {
+            const Clock::time_point t0 = Clock::now();
+            unit();
+            unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        };
+        // 1. The whole preview first (what a drag shows): partial sets of hard passes are not
+        // monotone in error (one central pass can beat three), so it is one unit.
+        if (fine_.shadows && (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses)) {
+            first = false;
+            addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
+        }
+        // 2. The full-resolution gel filter, band by band, in place of the preview's coarser
+        // one (before any penumbra sample, whose weights it gives).
+        while (gelIsPreview_ && fits(gelUnitMicros_))
+            timed(gelUnitMicros_, [&] { refineGel(in, work); });
+        if (!gelIsPreview_ && !fine_.shadows) converged_ = true;  // E0 is the whole answer
+        if (!gelIsPreview_ && fine_.shadows) {
+            // 3. Full-resolution passes to classify penumbrae (shown once all are in).
             // Classifying scans the same pixels as a hard pass: it is a unit of that size.
             while (!classified_ && fits(hardPassMicros_)) {
                 if (fine_.active() && fine_.shadows->passes() >= kClassifyPasses) {
@@ -577,7 +601,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                                   fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
                 });
             }
-            // 3. Penumbra samples in small batches.
+            // 4. Penumbra samples in small batches.
             while (classified_ && !converged_ && fits(batchMicros_))
                 timed(batchMicros_, [&] {
                     samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);

@@ -115,7 +115,12 @@ class RenderState {
         bool active() const { return shadows && !stale && shadows->passes() > 0; }
     };
 
-    void sync(const RenderInputs &in, WorkCounters &work);
+    // fullGel: filter the gel at full resolution now (else a preview filter may stand in
+    // until refineGel() completes the full one).
+    void sync(const RenderInputs &in, WorkCounters &work, bool fullGel);
+    // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
+    // few bands of the convolution); swaps it in when complete.
+    void refineGel(const RenderInputs &in, WorkCounters &work);
     bool syncLayer(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
                    int factor, int halo);
     void addHardPasses(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
@@ -136,7 +141,9 @@ class RenderState {
     }
 
     std::optional<GelKey> gelKey_;
-    std::unique_ptr<FilteredGel> gel_;
+    std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
+    bool gelIsPreview_ = false;             // gel_ is the coarser stand-in
+    std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
     ShadowLayer fine_, coarse_;
     struct GeometryKey {
         double sx, sy, cx, cy, alphaE, gelHeight, tan2, ax, ay, bx, by, ox, oy, scale;
@@ -163,7 +170,7 @@ class RenderState {
     bool converged_ = false;
     size_t cursor_ = 0;  // round-robin start among active penumbra tiles
     // Wall time of the last progressive unit of each kind (to keep passes within budget).
-    double hardPassMicros_ = 0, batchMicros_ = 0, writeMicros_ = 0;
+    double hardPassMicros_ = 0, batchMicros_ = 0, writeMicros_ = 0, gelUnitMicros_ = 0;
 };
 
 }  // namespace dlls
