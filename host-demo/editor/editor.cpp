@@ -146,8 +146,16 @@ class Editor {
             idle_ = 0;
             return G_SOURCE_REMOVE;
         }
-        const uint32_t quality = interactive_ ? std::min<uint32_t>(restQuality_, DLLS_QUALITY_PREVIEW)
-                                              : restQuality_;
+        // Dragging: preview, or draft for the handles that re-filter the gel (rectangle and
+        // blur: draft filters it on a coarser grid, 4x cheaper); resting: the chosen quality.
+        uint32_t quality = restQuality_;
+        if (interactive_) {
+            quality = std::min<uint32_t>(restQuality_, DLLS_QUALITY_PREVIEW);
+            const uint32_t h = dragging_ ? drag_.handle : DLLS_HANDLE_NONE;
+            if ((h >= DLLS_HANDLE_RECT_MOVE && h <= DLLS_HANDLE_RECT_LEFT) ||
+                h == DLLS_HANDLE_BLUR_A || h == DLLS_HANDLE_BLUR_B)
+                quality = DLLS_QUALITY_DRAFT;
+        }
         dlls_image_view composite{rgba_.data(), int64_t(width_) * 4, width_, height_,
                                   DLLS_PIXEL_RGBA8_SRGB, 0};
         dlls_render_request r{};

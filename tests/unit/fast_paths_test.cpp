@@ -313,10 +313,10 @@ TEST_F(FastPaths, FanRaysEveryLevelAgainstTheReferencePerRegion) {
 TEST_F(FastPaths, UnshadowedLightMatchesTheReferenceWithoutObjects) {
     RenderInputs flat = in_;
     flat.occluders = flat.coarseOccluders = nullptr;
-    // Final filters the gel at full resolution; preview (and draft) twice coarser.
-    EXPECT_LT(relRmse(renderLevel(flat, Quality::Final), unshadowed_), 0.004);
+    // Preview and final filter the gel at full resolution; draft twice coarser.
     const Images fast = renderLevel(flat, Quality::Preview);
-    EXPECT_LT(relRmse(fast, unshadowed_), 0.006);
+    EXPECT_LT(relRmse(fast, unshadowed_), 0.004);
+    EXPECT_LT(relRmse(renderLevel(flat, Quality::Draft), unshadowed_), 0.006);
     // Exactly zero beside the footprint: a rect in the middle leaves the border dark.
     LightParams p = softLight();
     p.textureRect = {60, 40, 40, 30};

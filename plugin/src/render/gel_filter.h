@@ -69,7 +69,7 @@ class FilteredGel {
   public:
     // Immediate: filtered at output resolution (or coarser for a wide kernel) before the
     // constructor returns. Preview: twice coarser when the blur's minor semi-axis spans at
-    // least kPreviewMinPixels (4x cheaper; the interactive levels). Deferred: like Immediate, but the convolution runs later, band
+    // least kPreviewMinPixels (4x cheaper: draft, and the first progressive pass). Deferred: like Immediate, but the convolution runs later, band
     // by band, through refine() (progressive passes stay bounded).
     enum class Mode { Immediate, Preview, Deferred };
 

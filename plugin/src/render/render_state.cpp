@@ -519,7 +519,9 @@ PassReport RenderState::report() const {
 
 PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float *out,
                                     int64_t rowFloats, WorkCounters &work) {
-    sync(in, work, level >= Quality::Final);
+    // Draft may use the coarser gel stand-in; preview and final filter at full resolution
+    // (the stand-in misses sharp gel detail by up to ~10/255 in lit regions).
+    sync(in, work, level != Quality::Draft);
     const bool blur = in.light.hasBlur();
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
