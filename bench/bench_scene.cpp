@@ -1,12 +1,9 @@
 #include "bench_scene.h"
 
-
 #include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
-
-
 
 namespace bench {
 namespace {

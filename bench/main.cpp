@@ -68,8 +68,8 @@ class SceneBench {
         out.assign(size_t(view_.width) * view_.height * 3, 0.0f);
         view = {out.data(),   int64_t(view_.width) * 12, view_.width,
                 view_.height, DLLS_PIXEL_RGB_F32,        0};
-        dlls_render_request r = bench::viewRequest(view_, quality, {0, 0, view_.width, view_.height},
-                                                   options_.threads);
+        dlls_render_request r =
+            bench::viewRequest(view_, quality, {0, 0, view_.width, view_.height}, options_.threads);
         r.samples = samples;
         r.seed = 7;
         r.irradiance = &view;
@@ -333,7 +333,8 @@ int main(int argc, char **argv) {
         std::vector<Row> rows;
         std::vector<bench::Panel> panels;
         if (!o.scalingCsv.empty() && !o.scenes.empty())
-            runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api), o);
+            runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api),
+                       o);
         for (const std::string &name : o.scenes) {
             const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
             const View view = bench::fillView(scene, width, height);

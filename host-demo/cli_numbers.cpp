@@ -15,8 +15,8 @@ double parseNumber(const std::string &text, const std::string &option) {
     return value;
 }
 
-std::vector<double> parseList(const std::string &text, const std::string &option,
-                              size_t minCount, size_t maxCount, char separator) {
+std::vector<double> parseList(const std::string &text, const std::string &option, size_t minCount,
+                              size_t maxCount, char separator) {
     std::vector<double> values;
     size_t start = 0;
     while (true) {
@@ -26,11 +26,13 @@ std::vector<double> parseList(const std::string &text, const std::string &option
         start = comma + 1;
     }
     if (values.size() < minCount || values.size() > maxCount) {
-        const std::string expected = minCount == maxCount
-            ? std::to_string(minCount)
-            : std::to_string(minCount) + " or " + std::to_string(maxCount);
+        const std::string expected =
+            minCount == maxCount ? std::to_string(minCount)
+                                 : std::to_string(minCount) + " or " + std::to_string(maxCount);
         throw std::invalid_argument(option + ": expected " + expected +
-                                    std::string(separator == ',' ? " comma" : " '") + (separator == ',' ? "" : std::string(1, separator) + "'") + "-separated numbers, got '" + text + "'");
+                                    std::string(separator == ',' ? " comma" : " '") +
+                                    (separator == ',' ? "" : std::string(1, separator) + "'") +
+                                    "-separated numbers, got '" + text + "'");
     }
     return values;
 }

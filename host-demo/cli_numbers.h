@@ -12,7 +12,7 @@ double parseNumber(const std::string &text, const std::string &option);
 
 // Parses "a,b,c" (or another separator: "WxH") into between minCount and maxCount numbers
 // (no spaces).
-std::vector<double> parseList(const std::string &text, const std::string &option,
-                              size_t minCount, size_t maxCount, char separator = ',');
+std::vector<double> parseList(const std::string &text, const std::string &option, size_t minCount,
+                              size_t maxCount, char separator = ',');
 
 }  // namespace demo

@@ -42,8 +42,7 @@ int runLight(const std::string &pluginPath, const demo::LightOptions &options, b
                   << "omega_l: " << description["omega_l"].dump() << "\n"
                   << "gel_center: " << description["gel_center"].dump() << "\n"
                   << "gel_size: " << description["gel_size"].dump() << "\n"
-                  << "center_irradiance_paper: " << description["center_irradiance_paper"]
-                  << "\n";
+                  << "center_irradiance_paper: " << description["center_irradiance_paper"] << "\n";
     }
     return std::cout.flush() ? 0 : kExitFailure;
 }
@@ -69,7 +68,8 @@ int main(int argc, char **argv) {
     demo::EditorOptions editorOptions;
     std::string editSize = "960x640";
     editCommand->add_option("scene", editorOptions.scene, "the SVG scene")->required();
-    editCommand->add_option("--save-to", editorOptions.saveTo, "Ctrl+S writes here (default: SCENE)");
+    editCommand->add_option("--save-to", editorOptions.saveTo,
+                            "Ctrl+S writes here (default: SCENE)");
     editCommand->add_option("--export", editorOptions.exportTo, "Ctrl+E writes this PNG");
     editCommand->add_option("--size", editSize, "canvas area WxH in pixels (default 960x640)");
     editCommand->add_flag("--trace", editorOptions.trace, "print one JSON line per event");
@@ -88,10 +88,13 @@ int main(int argc, char **argv) {
             continue;
         }
         if (arg.rfind("-", 0) == 0) continue;
-        const auto commands = app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
+        const auto commands =
+            app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
         if (commands.empty()) {
-            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (expected: render, store, edit or light)\n",
-                         arg.c_str());
+            std::fprintf(
+                stderr,
+                "dlls-demo: error: unknown command '%s' (expected: render, store, edit or light)\n",
+                arg.c_str());
             return kExitUsage;
         }
         break;
@@ -118,7 +121,8 @@ int main(int argc, char **argv) {
         if (editCommand->parsed()) {
             const auto size = demo::parseList(editSize, "--size", 2, 2, 'x');
             if (!(size[0] >= 64 && size[1] >= 64 && size[0] <= 8192 && size[1] <= 8192))
-                throw std::invalid_argument("--size must be WxH within 64..8192, got '" + editSize + "'");
+                throw std::invalid_argument("--size must be WxH within 64..8192, got '" + editSize +
+                                            "'");
             editorOptions.width = int(size[0]);
             editorOptions.height = int(size[1]);
             editorOptions.pluginPath = pluginPath;

@@ -2,9 +2,9 @@
 
 #include "scene_light.h"
 
-#include <dlls/cpp/dlls.hpp>
 #include <sys/resource.h>
 #include <unistd.h>
+#include <dlls/cpp/dlls.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -56,8 +56,8 @@ struct ProgressBar {
         if (bar->enabled && percent != bar->lastPercent) {
             bar->lastPercent = percent;
             const int filled = percent * 40 / 100;
-            std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
-                         40 - filled, "", percent);
+            std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled,
+                         "########################################", 40 - filled, "", percent);
             std::fflush(stderr);
         }
         return 0;
@@ -72,10 +72,13 @@ struct ProgressBar {
 void RenderOptions::addTo(CLI::App &command) {
     command_ = &command;
     command.add_option("scene", scene, "the SVG scene")->required();
-    command.add_option("-o,--output", output, "the lit design (PNG or EXR; tiled: EXR or TIFF)")->required();
-    command.add_option("--irradiance", irradiance, "also write E(p) as linear float EXR (tiled: or TIFF)");
-    command.add_option("--tile", tile, "render tile by tile (N x N, a multiple of 16) into tiled EXR/TIFF; "
-                                       "automatic beyond 16384 per side or 67 Mpx");
+    command.add_option("-o,--output", output, "the lit design (PNG or EXR; tiled: EXR or TIFF)")
+        ->required();
+    command.add_option("--irradiance", irradiance,
+                       "also write E(p) as linear float EXR (tiled: or TIFF)");
+    command.add_option("--tile", tile,
+                       "render tile by tile (N x N, a multiple of 16) into tiled EXR/TIFF; "
+                       "automatic beyond 16384 per side or 67 Mpx");
     command.add_option("--region", region, "canvas region X,Y,W,H to render (default: the canvas)");
     command.add_flag("--report", report, "print size, time and peak memory to stderr");
     command.add_option("--quality", quality, "draft|preview|final|reference (default final)")
@@ -123,7 +126,8 @@ int RenderOptions::run(const std::string &pluginPath) const {
     if (!tile.empty()) {
         tileSize = int(parseCount(tile, "--tile", 4096));
         if (tileSize < 16 || tileSize % 16 != 0)
-            throw std::invalid_argument("--tile must be a multiple of 16 in [16, 4096], got '" + tile + "'");
+            throw std::invalid_argument("--tile must be a multiple of 16 in [16, 4096], got '" +
+                                        tile + "'");
     }
     dlls_render_request request{};
     request.struct_size = sizeof request;
@@ -146,7 +150,8 @@ int RenderOptions::run(const std::string &pluginPath) const {
     if (!region.empty()) {
         const auto v = parseList(region, "--region", 4, 4);
         if (!(v[2] > 0 && v[3] > 0))
-            throw std::invalid_argument("--region needs a width and height > 0, got '" + region + "'");
+            throw std::invalid_argument("--region needs a width and height > 0, got '" + region +
+                                        "'");
         area = {v[0], v[1], v[2], v[3]};
     }
     const double widthPx = std::ceil(area.width * s - 1e-9);
@@ -162,15 +167,19 @@ int RenderOptions::run(const std::string &pluginPath) const {
     if (tiled) {
         if (!isTiledFormat(output))
             throw std::invalid_argument("a tiled render writes -o as .exr or .tif (" +
-                                        std::string(overBudget ? "the render exceeds one call's budget" : "--tile was given") +
+                                        std::string(overBudget
+                                                        ? "the render exceeds one call's budget"
+                                                        : "--tile was given") +
                                         "), got '" + output + "'");
         if (!irradiance.empty() && !isTiledFormat(irradiance))
-            throw std::invalid_argument("a tiled render writes --irradiance as .exr or .tif, got '" + irradiance + "'");
+            throw std::invalid_argument(
+                "a tiled render writes --irradiance as .exr or .tif, got '" + irradiance + "'");
     } else {
         if (extensionOf(output) != ".png" && extensionOf(output) != ".exr")
             throw std::invalid_argument("-o must name a .png or .exr file, got '" + output + "'");
         if (!irradiance.empty() && extensionOf(irradiance) != ".exr")
-            throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance + "'");
+            throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance +
+                                        "'");
     }
 
     // The light options, else the light stored in the SVG, else the defaults.
@@ -188,20 +197,23 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar bar;
     // Float composites for EXR files, sRGB bytes otherwise.
-    const uint32_t compositeFormat = extensionOf(output) == ".exr" ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
+    const uint32_t compositeFormat =
+        extensionOf(output) == ".exr" ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
     const int compositeBytes = compositeFormat == DLLS_PIXEL_RGBA_F32 ? 16 : 4;
     int tileCount = 1;
     try {
         if (!tiled) {
             request.window = {0, 0, w, h};
             std::vector<uint8_t> composite(size_t(w) * h * compositeBytes);
-            dlls_image_view compositeView{composite.data(), int64_t(w) * compositeBytes, w, h, compositeFormat, 0};
+            dlls_image_view compositeView{
+                composite.data(), int64_t(w) * compositeBytes, w, h, compositeFormat, 0};
             request.composite = &compositeView;
             std::vector<float> irradianceBuffer;
             dlls_image_view irradianceView{};
             if (!irradiance.empty()) {
                 irradianceBuffer.resize(size_t(w) * h * 3);
-                irradianceView = {irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
+                irradianceView = {
+                    irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
                 request.irradiance = &irradianceView;
             }
             request.progress = &ProgressBar::callback;
@@ -214,8 +226,10 @@ int RenderOptions::run(const std::string &pluginPath) const {
             dlls::ImageStream out(instance, output, w, h, tileSize, compositeFormat);
             std::unique_ptr<dlls::ImageStream> irr;
             if (!irradiance.empty())
-                irr = std::make_unique<dlls::ImageStream>(instance, irradiance, w, h, tileSize, DLLS_PIXEL_RGB_F32);
-            const int tilesX = (w + tileSize - 1) / tileSize, tilesY = (h + tileSize - 1) / tileSize;
+                irr = std::make_unique<dlls::ImageStream>(instance, irradiance, w, h, tileSize,
+                                                          DLLS_PIXEL_RGB_F32);
+            const int tilesX = (w + tileSize - 1) / tileSize,
+                      tilesY = (h + tileSize - 1) / tileSize;
             tileCount = tilesX * tilesY;
             std::vector<uint8_t> composite(size_t(tileSize) * tileSize * compositeBytes);
             std::vector<float> irradianceBuffer(irr ? size_t(tileSize) * tileSize * 3 : 0);
@@ -223,8 +237,10 @@ int RenderOptions::run(const std::string &pluginPath) const {
                 const int x0 = (t % tilesX) * tileSize, y0 = (t / tilesX) * tileSize;
                 const int tw = std::min(tileSize, w - x0), th = std::min(tileSize, h - y0);
                 request.window = {x0, y0, x0 + tw, y0 + th};
-                dlls_image_view compositeView{composite.data(), int64_t(tw) * compositeBytes, tw, th, compositeFormat, 0};
-                dlls_image_view irradianceView{irradianceBuffer.data(), int64_t(tw) * 12, tw, th, DLLS_PIXEL_RGB_F32, 0};
+                dlls_image_view compositeView{
+                    composite.data(), int64_t(tw) * compositeBytes, tw, th, compositeFormat, 0};
+                dlls_image_view irradianceView{
+                    irradianceBuffer.data(), int64_t(tw) * 12, tw, th, DLLS_PIXEL_RGB_F32, 0};
                 request.composite = &compositeView;
                 request.irradiance = irr ? &irradianceView : nullptr;
                 TiledProgress progress{&bar, double(t) / tileCount, 1.0 / tileCount};
@@ -243,9 +259,11 @@ int RenderOptions::run(const std::string &pluginPath) const {
     }
     bar.finish();
     if (report)
-        std::fprintf(stderr, "dlls-demo: rendered %d x %d (%d tile%s) in %.2f s, peak RSS %.0f MiB\n", w, h,
-                     tileCount, tileCount == 1 ? "" : "s",
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), peakRssMiB());
+        std::fprintf(
+            stderr, "dlls-demo: rendered %d x %d (%d tile%s) in %.2f s, peak RSS %.0f MiB\n", w, h,
+            tileCount, tileCount == 1 ? "" : "s",
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            peakRssMiB());
     return 0;
 }
 

@@ -38,8 +38,9 @@ int StoreOptions::run(const std::string &pluginPath) const {
         const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), svgDir.c_str());
         const std::string outDir =
             std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
-        const SceneLight sceneLight = resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas,
-                                                        light, command_ && light.anyGiven(*command_));
+        const SceneLight sceneLight =
+            resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light,
+                              command_ && light.anyGiven(*command_));
         const std::string gel = sceneLight.gelPath.empty()
                                     ? std::string()
                                     : gelPathForDocument(sceneLight.gelPath, outDir);

@@ -1,8 +1,8 @@
 #include "editor/editor.h"
 
 #include <dlls/cairo/dlls_overlay_cairo.h>
-#include <dlls/cpp/edit.hpp>
 #include <gtk/gtk.h>
+#include <dlls/cpp/edit.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -108,7 +108,9 @@ class Editor {
 
   private:
     // screen = (canvas - origin) * zoom
-    dlls_affine view() const { return {zoom_, 0, 0, zoom_, -origin_[0] * zoom_, -origin_[1] * zoom_}; }
+    dlls_affine view() const {
+        return {zoom_, 0, 0, zoom_, -origin_[0] * zoom_, -origin_[1] * zoom_};
+    }
 
     void fit() {
         if (width_ <= 0 || height_ <= 0) return;
@@ -134,11 +136,10 @@ class Editor {
         interactive_ = interactive;
         converged_ = false;
         if (!idle_)
-            idle_ = g_idle_add_full(G_PRIORITY_DEFAULT_IDLE,
-                                    +[](gpointer self) -> gboolean {
-                                        return static_cast<Editor *>(self)->pass();
-                                    },
-                                    this, nullptr);
+            idle_ = g_idle_add_full(
+                G_PRIORITY_DEFAULT_IDLE,
+                +[](gpointer self) -> gboolean { return static_cast<Editor *>(self)->pass(); },
+                this, nullptr);
     }
 
     gboolean pass() {
@@ -156,8 +157,8 @@ class Editor {
                 h == DLLS_HANDLE_BLUR_A || h == DLLS_HANDLE_BLUR_B)
                 quality = DLLS_QUALITY_DRAFT;
         }
-        dlls_image_view composite{rgba_.data(), int64_t(width_) * 4, width_, height_,
-                                  DLLS_PIXEL_RGBA8_SRGB, 0};
+        dlls_image_view composite{rgba_.data(), int64_t(width_) * 4,   width_,
+                                  height_,      DLLS_PIXEL_RGBA8_SRGB, 0};
         dlls_render_request r{};
         r.struct_size = sizeof r;
         r.quality = quality;
@@ -175,8 +176,9 @@ class Editor {
             idle_ = 0;
             return G_SOURCE_REMOVE;
         }
-        frameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                       .count();
+        frameMs_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         lastQuality_ = quality;
         copyToSurface();
         // Preview and draft passes are complete images; a drag shows one per frame.
@@ -291,9 +293,12 @@ class Editor {
 
     gboolean scroll(GdkEventScroll *e) {
         double dy = 0;
-        if (e->direction == GDK_SCROLL_UP) dy = -1;
-        else if (e->direction == GDK_SCROLL_DOWN) dy = 1;
-        else if (e->direction == GDK_SCROLL_SMOOTH) dy = e->delta_y;
+        if (e->direction == GDK_SCROLL_UP)
+            dy = -1;
+        else if (e->direction == GDK_SCROLL_DOWN)
+            dy = 1;
+        else if (e->direction == GDK_SCROLL_SMOOTH)
+            dy = e->delta_y;
         if (dy == 0) return FALSE;
         // Zoom about the pointer: the canvas point under it stays put.
         const double factor = std::pow(1.15, -dy);
@@ -309,12 +314,15 @@ class Editor {
     // A wheel has no release: refine once it has been still for a moment.
     void scrollRest() {
         if (restTimer_) g_source_remove(restTimer_);
-        restTimer_ = g_timeout_add(150, +[](gpointer self) -> gboolean {
-            auto *editor = static_cast<Editor *>(self);
-            editor->restTimer_ = 0;
-            editor->schedule(false);
-            return G_SOURCE_REMOVE;
-        }, this);
+        restTimer_ = g_timeout_add(
+            150,
+            +[](gpointer self) -> gboolean {
+                auto *editor = static_cast<Editor *>(self);
+                editor->restTimer_ = 0;
+                editor->schedule(false);
+                return G_SOURCE_REMOVE;
+            },
+            this);
     }
 
     gboolean key(GdkEventKey *e) {
@@ -363,18 +371,20 @@ class Editor {
         }
     }
 
-    std::string savePath() const { return options_.saveTo.empty() ? options_.scene : options_.saveTo; }
+    std::string savePath() const {
+        return options_.saveTo.empty() ? options_.scene : options_.saveTo;
+    }
 
     void save() {
         try {
             const std::string path = savePath();
             const std::string outDir = std::filesystem::absolute(path).parent_path().string();
             // The gel as the saved document should name it (relative to its folder).
-            const std::string gel = storedGel_.empty()
-                                        ? std::string()
-                                        : gelPathForDocument(
-                                              (std::filesystem::path(svgDir_) / storedGel_).string(),
-                                              outDir);
+            const std::string gel =
+                storedGel_.empty()
+                    ? std::string()
+                    : gelPathForDocument((std::filesystem::path(svgDir_) / storedGel_).string(),
+                                         outDir);
             const dlls_stored_light stored = dlls::DocumentApi::stored(params_, gel);
             writeFileAtomically(path, documents_.writeSvg(svg_, &stored));
             modified_ = false;
@@ -387,12 +397,14 @@ class Editor {
 
     void exportPng() {
         try {
-            const std::string path = options_.exportTo.empty()
-                                         ? (std::filesystem::path(options_.scene).replace_extension(".png")).string()
-                                         : options_.exportTo;
+            const std::string path =
+                options_.exportTo.empty()
+                    ? (std::filesystem::path(options_.scene).replace_extension(".png")).string()
+                    : options_.exportTo;
             // The whole canvas at one pixel per unit, final quality.
             const dlls_rect_d &c = info_.canvas;
-            const int w = std::max(1, int(std::ceil(c.width))), h = std::max(1, int(std::ceil(c.height)));
+            const int w = std::max(1, int(std::ceil(c.width))),
+                      h = std::max(1, int(std::ceil(c.height)));
             std::vector<uint8_t> pixels(size_t(w) * h * 4);
             dlls_image_view out{pixels.data(), int64_t(w) * 4, w, h, DLLS_PIXEL_RGBA8_SRGB, 0};
             dlls_render_request r{};
@@ -423,7 +435,9 @@ class Editor {
                       params_.blur_angle_deg, params_.alpha_e, modified_ ? "  [modified]" : "");
         setStatus(text);
     }
-    void setStatus(const std::string &text) { gtk_label_set_text(GTK_LABEL(status_), text.c_str()); }
+    void setStatus(const std::string &text) {
+        gtk_label_set_text(GTK_LABEL(status_), text.c_str());
+    }
 
     // One JSON line on stdout per event (--trace), with the handles where they are drawn.
     void trace(const char *event, const std::string &path = {}) {
@@ -438,10 +452,11 @@ class Editor {
         if (!path.empty()) j["path"] = path;
         try {
             const dlls_overlay o = edit_.overlay(params_, editOptions_, view());
-            for (const auto &[name, h] :
-                 {std::pair{"shadow", DLLS_HANDLE_SHADOW}, {"blur_a", DLLS_HANDLE_BLUR_A},
-                  {"blur_b", DLLS_HANDLE_BLUR_B}, {"move", DLLS_HANDLE_RECT_MOVE},
-                  {"bottom_right", DLLS_HANDLE_RECT_BOTTOM_RIGHT}})
+            for (const auto &[name, h] : {std::pair{"shadow", DLLS_HANDLE_SHADOW},
+                                          {"blur_a", DLLS_HANDLE_BLUR_A},
+                                          {"blur_b", DLLS_HANDLE_BLUR_B},
+                                          {"move", DLLS_HANDLE_RECT_MOVE},
+                                          {"bottom_right", DLLS_HANDLE_RECT_BOTTOM_RIGHT}})
                 j["handles"][name] = {o.handles[h].screen[0], o.handles[h].screen[1]};
         } catch (const std::exception &) {
         }

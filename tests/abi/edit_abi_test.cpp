@@ -66,7 +66,7 @@ TEST_F(EditAbi, ADragIsAPureFunctionOfItsStartAndThePointer) {
     const dlls_light_params end = edit_.end(d, at[0] + 30, at[1] + 60, 0);
     EXPECT_EQ(std::memcmp(&b, &end, sizeof b), 0);
     light_.validate(end);
-    EXPECT_GT(end.shadow_dir[1], 0);  // the pointer went down: shadows turn toward +y
+    EXPECT_GT(end.shadow_dir[1], 0);          // the pointer went down: shadows turn toward +y
     EXPECT_LT(end.alpha_s, params_.alpha_s);  // and further out: longer shadows
 }
 
@@ -126,9 +126,10 @@ TEST_F(EditAbi, TheLightRoundTripsThroughJsonAndTheSvg) {
     EXPECT_EQ(length, json.size());
     EXPECT_EQ(std::string(small.begin(), small.end()), "xxxx");
     // Hostile metadata: a clear parse error, the output untouched.
-    const std::string hostile = "<svg xmlns='http://www.w3.org/2000/svg'><metadata>"
-                                "<l:light xmlns:l='urn:dlls:light:1'>{\"format\":\"dlls.light\","
-                                "\"version\":1,\"alpha_s\":[1]}</l:light></metadata></svg>";
+    const std::string hostile =
+        "<svg xmlns='http://www.w3.org/2000/svg'><metadata>"
+        "<l:light xmlns:l='urn:dlls:light:1'>{\"format\":\"dlls.light\","
+        "\"version\":1,\"alpha_s\":[1]}</l:light></metadata></svg>";
     dlls_stored_light out{};
     out.struct_size = sizeof out;
     dlls_bool found = 7;

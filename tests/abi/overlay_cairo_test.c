@@ -7,12 +7,12 @@
 #include <dlls/cairo/dlls_overlay_cairo.h>
 
 static int failures = 0;
-#define CHECK(cond)                                             \
-    do {                                                        \
-        if (!(cond)) {                                          \
+#define CHECK(cond)                                                    \
+    do {                                                               \
+        if (!(cond)) {                                                 \
             fprintf(stderr, "%s:%d: %s\n", __FILE__, __LINE__, #cond); \
-            ++failures;                                         \
-        }                                                       \
+            ++failures;                                                \
+        }                                                              \
     } while (0)
 
 static const unsigned char *pixel(cairo_surface_t *s, int x, int y) {

@@ -50,8 +50,8 @@ TEST(CliLight, DefaultsArePointAtInfinity) {
 
 TEST(CliLight, FullLightMatchesTheEquations) {
     const json j = lightJson({"--rect", "-10,20,300,100", "--shadow-dir", "0,-2", "--alpha-s",
-                              "0.5", "--blur", "12,6,30", "--alpha-e", "0.25", "--gel-height",
-                              "60", "--intensity", "2", "--normalize", "paper"});
+                              "0.5", "--blur", "12,6,30", "--alpha-e", "0.25", "--gel-height", "60",
+                              "--intensity", "2", "--normalize", "paper"});
     const double tau = std::sqrt(3.0);
     EXPECT_NEAR(j["gel_center"][0].get<double>(), 140, 1e-12);
     EXPECT_NEAR(j["gel_center"][1].get<double>(), 70 + tau * 60, 1e-12);
@@ -83,10 +83,12 @@ TEST(CliLight, ExtremesPrintFiniteNumbers) {
 TEST(CliLight, BadInputIsOneLineAndNonZero) {
     expectOneLineError({"light", "--alpha-s", "1.5", "--json"}, "alpha_s must be in (0, 1]");
     expectOneLineError({"light", "--alpha-s", "nan", "--json"}, "alpha_s must be a finite number");
-    expectOneLineError({"light", "--alpha-s", "0.5x", "--json"}, "--alpha-s: '0.5x' is not a number");
+    expectOneLineError({"light", "--alpha-s", "0.5x", "--json"},
+                       "--alpha-s: '0.5x' is not a number");
     expectOneLineError({"light", "--alpha-e", "1", "--json"}, "alpha_e must be in [0, 1)");
     expectOneLineError({"light", "--rect", "0,0,10", "--json"}, "--rect: expected 4");
-    expectOneLineError({"light", "--rect", "0,0,-10,10", "--json"}, "texture_rect.width must be > 0");
+    expectOneLineError({"light", "--rect", "0,0,-10,10", "--json"},
+                       "texture_rect.width must be > 0");
     expectOneLineError({"light", "--blur", "-1,2", "--json"}, "blur_a must be >= 0");
     expectOneLineError({"light", "--blur", "1,2,3,4", "--json"}, "--blur: expected 2 or 3");
     expectOneLineError({"light", "--shadow-dir", "0,0", "--json"}, "shadow_dir must not be zero");
@@ -105,8 +107,8 @@ namespace {
 const std::string kSceneDir = std::string(DLLS_SOURCE_DIR) + "/samples/still-life";
 
 struct TempDir {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("dlls-render-" + std::to_string(::getpid()));
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("dlls-render-" + std::to_string(::getpid()));
     TempDir() { std::filesystem::create_directories(path); }
     ~TempDir() { std::filesystem::remove_all(path); }
     std::string operator/(const std::string &name) const { return (path / name).string(); }
@@ -115,8 +117,8 @@ struct TempDir {
 TEST(CliRender, WritesThePngAndTheIrradianceExr) {
     TempDir dir;
     const DemoResult r = runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "out.png",
-                                  "--irradiance", dir / "e.exr", "--quality", "draft",
-                                  "--scale", "0.25", "--gel", kSceneDir + "/blinds.svg"});
+                                  "--irradiance", dir / "e.exr", "--quality", "draft", "--scale",
+                                  "0.25", "--gel", kSceneDir + "/blinds.svg"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
     const std::string png = readFile(dir / "out.png"), exr = readFile(dir / "e.exr");
@@ -134,7 +136,8 @@ TEST(CliRender, BadInputFailsWithoutClobberingTheOutput) {
         std::ofstream(dir / "laughs.svg")
             << "<!DOCTYPE svg [<!ENTITY a 'aaaaaaaa'><!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;'>]>"
                "<svg xmlns='http://www.w3.org/2000/svg'><text>&b;</text></svg>";
-        std::ofstream(dir / "huge.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1e6 1e6'/>";
+        std::ofstream(dir / "huge.svg")
+            << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1e6 1e6'/>";
         std::ofstream(dir / "gel.png") << "not an image";
     }
     const std::string keep = dir / "keep.png", scene = kSceneDir + "/scene.svg";
@@ -163,7 +166,8 @@ TEST(CliRender, BadInputFailsWithoutClobberingTheOutput) {
     EXPECT_FALSE(std::filesystem::exists(dir / "out.jpg"));
     // No temporary files are left behind.
     int files = 0;
-    for (const auto &entry : std::filesystem::directory_iterator(dir.path)) files += entry.is_regular_file();
+    for (const auto &entry : std::filesystem::directory_iterator(dir.path))
+        files += entry.is_regular_file();
     EXPECT_EQ(files, 5);
 }
 
@@ -186,11 +190,14 @@ std::vector<float> readExr(const std::string &path, int &w, int &h, int &tile) {
 TEST(CliRender, TiledRenderStreamsTheSameImage) {
     TempDir dir;
     const std::string scene = kSceneDir + "/scene.svg";
-    std::vector<std::string> common = {"--quality", "final", "--scale", "0.4", "--gel", kSceneDir + "/blinds.svg",
-                                       "--blur", "3,1.5,20", "--shadow-dir", "1,0.35", "--alpha-s", "0.75"};
-    std::vector<std::string> whole = {"render", scene, "-o", dir / "whole.exr", "--irradiance", dir / "whole-e.exr"};
-    std::vector<std::string> tiled = {"render", scene, "-o", dir / "tiled.exr", "--irradiance", dir / "tiled-e.tif",
-                                      "--tile", "64", "--report"};
+    std::vector<std::string> common = {
+        "--quality", "final",    "--scale",      "0.4",    "--gel",     kSceneDir + "/blinds.svg",
+        "--blur",    "3,1.5,20", "--shadow-dir", "1,0.35", "--alpha-s", "0.75"};
+    std::vector<std::string> whole = {"render",          scene,          "-o",
+                                      dir / "whole.exr", "--irradiance", dir / "whole-e.exr"};
+    std::vector<std::string> tiled = {"render",          scene,          "-o",
+                                      dir / "tiled.exr", "--irradiance", dir / "tiled-e.tif",
+                                      "--tile",          "64",           "--report"};
     whole.insert(whole.end(), common.begin(), common.end());
     tiled.insert(tiled.end(), common.begin(), common.end());
     ASSERT_EQ(runDemo(whole).status, 0);
@@ -198,9 +205,11 @@ TEST(CliRender, TiledRenderStreamsTheSameImage) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.err.find("(20 tiles)"), std::string::npos) << r.err;  // 320 x 200 in 64-pixel tiles
     EXPECT_NE(r.err.find("peak RSS"), std::string::npos);
-    for (const auto &[a, b] : {std::pair{"whole.exr", "tiled.exr"}, std::pair{"whole-e.exr", "tiled-e.tif"}}) {
+    for (const auto &[a, b] :
+         {std::pair{"whole.exr", "tiled.exr"}, std::pair{"whole-e.exr", "tiled-e.tif"}}) {
         int wa = 0, ha = 0, ta = 0, wb = 0, hb = 0, tb = 0;
-        const std::vector<float> pa = readExr(dir / a, wa, ha, ta), pb = readExr(dir / b, wb, hb, tb);
+        const std::vector<float> pa = readExr(dir / a, wa, ha, ta),
+                                 pb = readExr(dir / b, wb, hb, tb);
         ASSERT_EQ(wa, 320);
         ASSERT_EQ(ha, 200);
         ASSERT_EQ(wb, wa);
@@ -208,7 +217,8 @@ TEST(CliRender, TiledRenderStreamsTheSameImage) {
         EXPECT_EQ(tb, 64);  // a tiled file
         ASSERT_EQ(pa.size(), pb.size());
         double worst = 0;
-        for (size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, double(std::abs(pa[i] - pb[i])));
+        for (size_t i = 0; i < pa.size(); ++i)
+            worst = std::max(worst, double(std::abs(pa[i] - pb[i])));
         // Irradiance to float rounding; the composite's art is rasterized per tile by Cairo,
         // whose anti-aliasing may differ by a fraction of an 8-bit level at tile seams.
         EXPECT_LT(worst, std::string(b) == "tiled.exr" ? 2e-3 : 1e-4) << b;
@@ -221,7 +231,8 @@ TEST(CliRender, TiledRenderRefusesUntiledFormatsAndBadTiles) {
     for (const auto &args : std::vector<std::vector<std::string>>{
              {"render", scene, "-o", dir / "out.png", "--tile", "64"},
              {"render", scene, "-o", dir / "out.exr", "--tile", "50"},
-             {"render", scene, "-o", dir / "out.exr", "--tile", "64", "--irradiance", dir / "e.png"},
+             {"render", scene, "-o", dir / "out.exr", "--tile", "64", "--irradiance",
+              dir / "e.png"},
              {"render", scene, "-o", dir / "out.png", "--scale", "40"},  // over one call's budget
              {"render", scene, "-o", dir / "out.exr", "--region", "0,0,-5,10"}}) {
         const DemoResult r = runDemo(args);
@@ -236,8 +247,8 @@ TEST(CliRender, TiledRenderRefusesUntiledFormatsAndBadTiles) {
 namespace {
 
 TEST(CliStore, StoresTheLightThatRenderThenUses) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("dlls-store-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("dlls-store-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string svg = (dir / "scene.svg").string();
     {
@@ -246,8 +257,8 @@ TEST(CliStore, StoresTheLightThatRenderThenUses) {
                               "<rect id='box' x='10' y='10' width='8' height='8' data-height='6'/>"
                               "</svg>";
     }
-    DemoResult r = runDemo({"store", svg, "--alpha-s", "0.5", "--shadow-dir", "0,1",
-                            "--rect", "0,0,20,30", "--ambient", "0"});
+    DemoResult r = runDemo({"store", svg, "--alpha-s", "0.5", "--shadow-dir", "0,1", "--rect",
+                            "0,0,20,30", "--ambient", "0"});
     ASSERT_EQ(r.status, 0) << r.err;
     r = runDemo({"store", svg, "--print"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -257,8 +268,8 @@ TEST(CliStore, StoresTheLightThatRenderThenUses) {
     // render without light options uses the stored light: the right half is dark (the
     // rectangle covers the left half), and explicit options override it.
     const std::string png = (dir / "out.exr").string();
-    r = runDemo({"render", svg, "-o", (dir / "e.png").string(), "--irradiance", png,
-                 "--quality", "draft"});
+    r = runDemo(
+        {"render", svg, "-o", (dir / "e.png").string(), "--irradiance", png, "--quality", "draft"});
     ASSERT_EQ(r.status, 0) << r.err;
     auto in = OIIO::ImageInput::open(png);
     ASSERT_TRUE(in);
@@ -274,8 +285,8 @@ TEST(CliStore, StoresTheLightThatRenderThenUses) {
 }
 
 TEST(CliStore, HostileStoredLightIsOneLineAndLeavesTheFile) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("dlls-store-bad-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("dlls-store-bad-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string svg = (dir / "scene.svg").string();
     const std::string text =

@@ -57,7 +57,8 @@ struct Child {
     }
     // The next stdout line, or "" after timeoutMs.
     std::string line(int timeoutMs) {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
         while (true) {
             const size_t nl = buffer.find('\n');
             if (nl != std::string::npos) {
@@ -79,7 +80,8 @@ struct Child {
     }
     // Lines until one with event `event` (and converged, for frames); null on timeout.
     json waitFor(const std::string &event, bool converged, int timeoutMs = 60000) {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
         while (std::chrono::steady_clock::now() < deadline) {
             const std::string l = line(1000);
             if (l.empty()) continue;
@@ -151,8 +153,9 @@ class EditorUnderXvfb : public ::testing::Test {
     }
     Shot screenshot(const std::string &name) const {
         const std::string path = (dir_ / name).string();
-        EXPECT_EQ(std::system(("DISPLAY=" + display_ + " import -window root " + quote(path)).c_str()),
-                  0);
+        EXPECT_EQ(
+            std::system(("DISPLAY=" + display_ + " import -window root " + quote(path)).c_str()),
+            0);
         Shot s;
         auto in = OIIO::ImageInput::open(path);
         if (!in) return s;
@@ -199,9 +202,9 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     ASSERT_FALSE(frame.is_null()) << "the editor showed no converged frame";
     std::string window;
     {
-        FILE *p = popen(("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'")
-                            .c_str(),
-                        "r");
+        FILE *p = popen(
+            ("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'").c_str(),
+            "r");
         ASSERT_TRUE(p);
         char id[64] = {0};
         ASSERT_TRUE(fgets(id, sizeof id, p));
@@ -233,7 +236,8 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     ASSERT_FALSE(frame.is_null());
     // Drag the blur a handle 30 px further out along its axis.
     const double bx = frame["handles"]["blur_a"][0], by = frame["handles"]["blur_a"][1];
-    const double ux = (bx - cx) / std::hypot(bx - cx, by - cy), uy = (by - cy) / std::hypot(bx - cx, by - cy);
+    const double ux = (bx - cx) / std::hypot(bx - cx, by - cy),
+                 uy = (by - cy) / std::hypot(bx - cx, by - cy);
     dragOnWindow(window, bx, by, bx + 30 * ux, by + 30 * uy);
     ASSERT_FALSE(editor_.waitFor("drag-end", false, 10000).is_null());
     ASSERT_FALSE(editor_.waitFor("frame", true).is_null());
@@ -277,8 +281,8 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     const double belowAfter = after.mean(sx(160), sy(174), sx(200), sy(200));
     EXPECT_GT(rightAfter, rightBefore + 0.2) << rightBefore << " -> " << rightAfter;
     EXPECT_LT(belowAfter, belowBefore - 0.2) << belowBefore << " -> " << belowAfter;
-    EXPECT_NEAR(after.mean(sx(10), sy(10), sx(60), sy(60)), before.mean(sx(10), sy(10), sx(60), sy(60)),
-                0.01);
+    EXPECT_NEAR(after.mean(sx(10), sy(10), sx(60), sy(60)),
+                before.mean(sx(10), sy(10), sx(60), sy(60)), 0.01);
 }
 
 }  // namespace

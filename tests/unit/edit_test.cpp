@@ -278,8 +278,7 @@ TEST(LightJson, RejectsMalformedAndHostileInputNamingTheField) {
     EXPECT_NE(message(head + R"("alpha_s":"0.5"})").find("alpha_s"), std::string::npos);
     EXPECT_NE(message(head + R"("alpha_s":0})").find("alpha_s"), std::string::npos);
     EXPECT_NE(message(head + R"("alpha_s":1e999})").find("1e999"), std::string::npos);
-    EXPECT_NE(message(head + R"("texture_rect":[1,2,3]})").find("texture_rect"),
-              std::string::npos);
+    EXPECT_NE(message(head + R"("texture_rect":[1,2,3]})").find("texture_rect"), std::string::npos);
     EXPECT_NE(message(head + R"("texture_rect":[0,0,-5,5]})").find("width"), std::string::npos);
     EXPECT_NE(message(head + R"("colour":1})").find("colour"), std::string::npos);
     EXPECT_NE(message(head + R"("alpha_e":0.1,"alpha_e":0.2})").find("twice"), std::string::npos);
@@ -316,8 +315,9 @@ TEST(SvgLight, StoresReadsReplacesAndRemovesLeavingTheRestUntouched) {
 }
 
 TEST(SvgLight, RejectsMalformedOrHostileMetadata) {
-    const std::string open = "<svg xmlns='http://www.w3.org/2000/svg' "
-                             "xmlns:d='urn:dlls:light:1'><metadata>";
+    const std::string open =
+        "<svg xmlns='http://www.w3.org/2000/svg' "
+        "xmlns:d='urn:dlls:light:1'><metadata>";
     auto code = [&](const std::string &svg) {
         try {
             readSvgLight(bytes(svg));

@@ -10,8 +10,8 @@
 
 #include "render/gel_filter.h"
 #include "render/irradiance.h"
-#include "render/render_state.h"
 #include "render/radial_sweep.h"
+#include "render/render_state.h"
 #include "render/shadow_sweep.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
@@ -192,8 +192,10 @@ TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
     const OccluderMask &mask = *set.occluders()[0].mask;
     int disagree = 0, total = 0, farDisagree = 0;
     // Emitter feet outside the shape (one face or two), inside it, and far away.
-    for (const auto &[c, a] : {std::pair{Point2{140, 60}, 0.02}, {Point2{-20, -30}, 0.05},
-                               {Point2{60, 50}, 0.03}, {Point2{5000, 900}, 0.001}}) {
+    for (const auto &[c, a] : {std::pair{Point2{140, 60}, 0.02},
+                               {Point2{-20, -30}, 0.05},
+                               {Point2{60, 50}, 0.03},
+                               {Point2{5000, 900}, 0.001}}) {
         const RadialSweep sweep(mask, c, a);
         for (double y = 0.25; y < 120; y += 1.1)
             for (double x = 0.25; x < 160; x += 1.3) {

@@ -34,8 +34,8 @@ void deliver(const std::string &bytes, void *buffer, size_t capacity, size_t *le
     *length = bytes.size();
     const size_t need = bytes.size() + (terminate ? 1 : 0);
     if (capacity < need || !buffer)
-        throw Error(ErrorCode::Limit, "the buffer holds " + std::to_string(capacity) +
-                                          " bytes; " + std::to_string(need) + " are needed");
+        throw Error(ErrorCode::Limit, "the buffer holds " + std::to_string(capacity) + " bytes; " +
+                                          std::to_string(need) + " are needed");
     std::memcpy(buffer, bytes.data(), bytes.size());
     if (terminate) static_cast<char *>(buffer)[bytes.size()] = '\0';
 }

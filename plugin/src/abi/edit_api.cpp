@@ -80,9 +80,8 @@ dlls_result DLLS_ABI overlay(dlls_instance inst, const dlls_light_params *params
     return guarded(inst, [&](dlls_instance_t &) {
         checkVersionedOutput(out, "out");
         const Affine screen = affineFromC(view);
-        const Overlay o =
-            layoutOverlay(paramsFromC(params), optionsFromC(readVersionedInput(options, "options")),
-                          screen);
+        const Overlay o = layoutOverlay(
+            paramsFromC(params), optionsFromC(readVersionedInput(options, "options")), screen);
         dlls_overlay c{};
         c.struct_size = sizeof c;
         for (int h = 1; h < kHandleCount; ++h) {
@@ -119,8 +118,7 @@ dlls_result DLLS_ABI hitTestC(dlls_instance inst, const dlls_light_params *param
         requirePointer(handle, "handle");
         *handle = uint32_t(hitTest(paramsFromC(params),
                                    optionsFromC(readVersionedInput(options, "options")),
-                                   affineFromC(view), pointFromC(pointer, "pointer"),
-                                   tolerancePx));
+                                   affineFromC(view), pointFromC(pointer, "pointer"), tolerancePx));
     });
 }
 
@@ -160,8 +158,8 @@ dlls_result DLLS_ABI dragUpdate(dlls_instance inst, const dlls_drag *drag, const
         start.options = optionsFromC(readVersionedInput(&d.options, "drag->options"));
         start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
         start.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
-        writeVersionedOutput(out, lightParamsToC(dragTo(start, pointFromC(pointer, "pointer"),
-                                                        modifiers)));
+        writeVersionedOutput(
+            out, lightParamsToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
     });
 }
 

@@ -42,7 +42,9 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
 
 }  // namespace
 
-bool moduleInitialized() { return gInitCount.load() > 0; }
+bool moduleInitialized() {
+    return gInitCount.load() > 0;
+}
 
 dlls_result fail(dlls_instance inst, dlls_result code, std::string message) {
     if (dlls_instance_t *instance = liveInstance(inst))
@@ -55,7 +57,8 @@ dlls_result fail(dlls_instance inst, dlls_result code, std::string message) {
 }  // namespace dlls::abi
 
 extern "C" {
-const dlls_plugin_entry dlls_entry = {  // exported by its declaration in dlls_entry.h
+const dlls_plugin_entry dlls_entry = {
+    // exported by its declaration in dlls_entry.h
     {DLLS_ABI_VERSION_MAJOR, DLLS_ABI_VERSION_MINOR, DLLS_ABI_VERSION_PATCH},
     "org.dlls.reference",
     DLLS_PLUGIN_VERSION,

@@ -9,7 +9,9 @@ namespace {
 
 constexpr double kDegrees = 180 / M_PI;
 
-double snapDegrees(double degrees, double step) { return std::round(degrees / step) * step; }
+double snapDegrees(double degrees, double step) {
+    return std::round(degrees / step) * step;
+}
 
 // A rectangle from an anchor and a dragged corner, each side at least `least` (keeping the
 // side the corner was on when it collapses onto the anchor).
@@ -32,8 +34,8 @@ Rect dragCorner(const Rect &r0, Handle h, Vector2 delta, uint32_t mods, double l
     const Point2 corner0{right ? r0.x + r0.width : r0.x, bottom ? r0.y + r0.height : r0.y};
     const Vector2 side{right ? 1.0 : -1.0, bottom ? 1.0 : -1.0};  // from the anchor
     const bool aboutCenter = mods & kModifierAlt;
-    const Point2 anchor = aboutCenter ? r0.center() : corner0 - Vector2{side.x * r0.width,
-                                                                        side.y * r0.height};
+    const Point2 anchor =
+        aboutCenter ? r0.center() : corner0 - Vector2{side.x * r0.width, side.y * r0.height};
     Point2 corner = corner0 + delta;
     if (mods & kModifierShift) {
         // Keep the aspect: the larger relative stretch sets both sides, in the quadrant
@@ -42,8 +44,8 @@ Rect dragCorner(const Rect &r0, Handle h, Vector2 delta, uint32_t mods, double l
         const double s = std::max(std::abs(d.x / d0.x), std::abs(d.y / d0.y));
         const double sx = d.x != 0 ? (d.x > 0 ? 1 : -1) : (d0.x > 0 ? 1 : -1);
         const double sy = d.y != 0 ? (d.y > 0 ? 1 : -1) : (d0.y > 0 ? 1 : -1);
-        const double k = std::max(s, least / std::min(std::abs(d0.x), std::abs(d0.y)) *
-                                         (aboutCenter ? 2 : 1));
+        const double k =
+            std::max(s, least / std::min(std::abs(d0.x), std::abs(d0.y)) * (aboutCenter ? 2 : 1));
         corner = anchor + Vector2{sx * std::abs(d0.x) * k, sy * std::abs(d0.y) * k};
     }
     if (!aboutCenter) return spanRect(anchor, corner, side, least);
@@ -85,7 +87,8 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
         throwInvalid("drag pointer_start must be finite");
     const Overlay overlay = layoutOverlay(drag.start, drag.options, drag.screenFromCanvas);
     const Affine canvasFromScreen = drag.screenFromCanvas.inverse();
-    const Vector2 delta = canvasFromScreen.apply(pointer) - canvasFromScreen.apply(drag.pointerStart);
+    const Vector2 delta =
+        canvasFromScreen.apply(pointer) - canvasFromScreen.apply(drag.pointerStart);
     const EditOptions &o = drag.options;
     const double least = o.minRectSizePx / drag.screenFromCanvas.scale();
     const Point2 c = overlay.center;
@@ -137,8 +140,8 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
             p.blurAngleDeg = angle;
             p.blurA = std::max(0.0, drag.start.blurA + (l - shown));
             if (mods & kModifierAlt)
-                p.blurB = drag.start.blurA > 0 ? drag.start.blurB * p.blurA / drag.start.blurA
-                                               : p.blurA;
+                p.blurB =
+                    drag.start.blurA > 0 ? drag.start.blurB * p.blurA / drag.start.blurA : p.blurA;
             break;
         }
         case Handle::BlurB: {
@@ -155,8 +158,8 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
             break;
         }
         case Handle::GelHeight: {
-            const double z = dot(handle - c, screenUpOnCanvas(drag.screenFromCanvas)) /
-                             o.gelHeightStemScale;
+            const double z =
+                dot(handle - c, screenUpOnCanvas(drag.screenFromCanvas)) / o.gelHeightStemScale;
             // Strictly above min_gel_height (the tallest object top), and never zero, which
             // would mean "automatic".
             const double floor = std::max(o.minGelHeight * (1 + 1e-6), 1e-6);

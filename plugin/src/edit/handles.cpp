@@ -57,9 +57,7 @@ Overlay layoutOverlay(const LightParams &p, const EditOptions &o, const Affine &
     const Affine canvasFromScreen = screenFromCanvas.inverse();
     const double pixels = screenFromCanvas.scale();  // screen pixels per canvas unit
     Overlay overlay;
-    auto set = [&](Handle h, Point2 at) {
-        overlay.handles[size_t(h)] = {true, at};
-    };
+    auto set = [&](Handle h, Point2 at) { overlay.handles[size_t(h)] = {true, at}; };
     const Rect &r = p.textureRect;
     const Point2 c = r.center();
     overlay.center = c;
@@ -128,7 +126,8 @@ Handle hitTest(const LightParams &p, const EditOptions &o, const Affine &screenF
     // Edges along their length.
     const Handle edges[4] = {Handle::Top, Handle::Right, Handle::Bottom, Handle::Left};
     std::array<Point2, 4> screen;
-    for (int k = 0; k < 4; ++k) screen[size_t(k)] = screenFromCanvas.apply(overlay.corners[size_t(k)]);
+    for (int k = 0; k < 4; ++k)
+        screen[size_t(k)] = screenFromCanvas.apply(overlay.corners[size_t(k)]);
     for (int k = 0; k < 4; ++k) {
         const double d = distanceToSegment(pointer, screen[size_t(k)], screen[size_t((k + 1) % 4)]);
         if (d <= bestDistance) {
@@ -140,8 +139,8 @@ Handle hitTest(const LightParams &p, const EditOptions &o, const Affine &screenF
     // Inside the (possibly sheared or rotated on screen) rectangle: same side of every edge.
     int positive = 0, negative = 0;
     for (int k = 0; k < 4; ++k) {
-        const double side = cross(screen[size_t((k + 1) % 4)] - screen[size_t(k)],
-                                  pointer - screen[size_t(k)]);
+        const double side =
+            cross(screen[size_t((k + 1) % 4)] - screen[size_t(k)], pointer - screen[size_t(k)]);
         positive += side > 0;
         negative += side < 0;
     }

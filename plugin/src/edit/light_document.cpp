@@ -34,8 +34,8 @@ std::array<double, N> numbers(const Json &v, const std::string &key) {
 
 void checkGelPath(const std::string &gel) {
     if (gel.size() > kMaxGelPathBytes)
-        throw Error(ErrorCode::Limit, "light gel path is longer than " +
-                                          std::to_string(kMaxGelPathBytes) + " bytes");
+        throw Error(ErrorCode::Limit,
+                    "light gel path is longer than " + std::to_string(kMaxGelPathBytes) + " bytes");
     if (gel.find('\0') != std::string::npos) throwInvalid("light gel path contains a NUL byte");
 }
 
@@ -47,8 +47,8 @@ bool StoredLight::operator==(const StoredLight &o) const {
            a.textureRect.y == b.textureRect.y && a.textureRect.width == b.textureRect.width &&
            a.textureRect.height == b.textureRect.height && a.shadowDir == b.shadowDir &&
            a.alphaS == b.alphaS && a.blurA == b.blurA && a.blurB == b.blurB &&
-           a.blurAngleDeg == b.blurAngleDeg && a.alphaE == b.alphaE &&
-           a.gelHeight == b.gelHeight && a.intensity == b.intensity && a.ambient == b.ambient &&
+           a.blurAngleDeg == b.blurAngleDeg && a.alphaE == b.alphaE && a.gelHeight == b.gelHeight &&
+           a.intensity == b.intensity && a.ambient == b.ambient &&
            a.normalization == b.normalization;
 }
 
@@ -60,7 +60,8 @@ std::string lightToJson(const StoredLight &light) {
     j["format"] = kFormat;
     j["version"] = kVersion;
     if (!light.gel.empty()) j["gel"] = light.gel;
-    j["texture_rect"] = {p.textureRect.x, p.textureRect.y, p.textureRect.width, p.textureRect.height};
+    j["texture_rect"] = {p.textureRect.x, p.textureRect.y, p.textureRect.width,
+                         p.textureRect.height};
     j["shadow_dir"] = {p.shadowDir.x, p.shadowDir.y};
     j["alpha_s"] = p.alphaS;
     j["blur"] = {p.blurA, p.blurB, p.blurAngleDeg};
@@ -79,8 +80,8 @@ std::string lightToJson(const StoredLight &light) {
 
 StoredLight lightFromJson(std::string_view text) {
     if (text.size() > kMaxLightJsonBytes)
-        throw Error(ErrorCode::Limit, "light JSON is larger than " +
-                                          std::to_string(kMaxLightJsonBytes) + " bytes");
+        throw Error(ErrorCode::Limit,
+                    "light JSON is larger than " + std::to_string(kMaxLightJsonBytes) + " bytes");
     // Repeated keys are an error (the DOM would keep one silently); nesting is bounded.
     std::set<std::string> seen;
     bool duplicate = false;
@@ -108,9 +109,9 @@ StoredLight lightFromJson(std::string_view text) {
     if (!j.contains("version") || !j["version"].is_number_integer())
         throw Error(ErrorCode::Parse, "light JSON: \"version\" must be an integer");
     if (j["version"].get<int64_t>() != kVersion)
-        throw Error(ErrorCode::Unsupported,
-                    "light JSON version " + j["version"].dump() + " is not supported (this "
-                    "plugin reads version 1)");
+        throw Error(ErrorCode::Unsupported, "light JSON version " + j["version"].dump() +
+                                                " is not supported (this "
+                                                "plugin reads version 1)");
     StoredLight light;
     LightParams &p = light.params;
     for (const auto &[key, v] : j.items()) {
@@ -141,9 +142,12 @@ StoredLight lightFromJson(std::string_view text) {
         } else if (key == "ambient") {
             p.ambient = number(v, key);
         } else if (key == "normalize") {
-            if (v == "exact") p.normalization = Normalization::Exact;
-            else if (v == "paper") p.normalization = Normalization::Paper;
-            else badField(key, "must be \"exact\" or \"paper\"");
+            if (v == "exact")
+                p.normalization = Normalization::Exact;
+            else if (v == "paper")
+                p.normalization = Normalization::Paper;
+            else
+                badField(key, "must be \"exact\" or \"paper\"");
         } else {
             badField(key, "is not a light field");
         }

@@ -29,10 +29,14 @@ std::string escapeText(std::string_view s) {
     std::string out;
     out.reserve(s.size());
     for (char ch : s) {
-        if (ch == '&') out += "&amp;";
-        else if (ch == '<') out += "&lt;";
-        else if (ch == '>') out += "&gt;";
-        else out += ch;
+        if (ch == '&')
+            out += "&amp;";
+        else if (ch == '<')
+            out += "&lt;";
+        else if (ch == '>')
+            out += "&gt;";
+        else
+            out += ch;
     }
     return out;
 }
@@ -58,9 +62,12 @@ size_t rootStartTagEnd(std::string_view s, bool &selfClosing) {
         } else if (s.compare(i, 2, "<!") == 0) {  // DOCTYPE, maybe with an internal subset
             int depth = 0;
             for (++i; i < s.size(); ++i) {
-                if (s[i] == '[') ++depth;
-                else if (s[i] == ']') --depth;
-                else if (s[i] == '>' && depth <= 0) break;
+                if (s[i] == '[')
+                    ++depth;
+                else if (s[i] == ']')
+                    --depth;
+                else if (s[i] == '>' && depth <= 0)
+                    break;
             }
             if (i >= s.size()) fail();
             ++i;
@@ -126,10 +133,9 @@ std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light
                     "the SVG stores a DLLS light outside <metadata id=\"dlls-light\">; remove "
                     "it by hand before storing a new one");
     if (light) {
-        const std::string block = "\n  " + std::string(kBlockOpen) +
-                                  "<dlls:light xmlns:dlls=\"" + kLightNamespace + "\">" +
-                                  escapeText(lightToJson(*light)) + "</dlls:light>" +
-                                  std::string(kBlockClose);
+        const std::string block = "\n  " + std::string(kBlockOpen) + "<dlls:light xmlns:dlls=\"" +
+                                  kLightNamespace + "\">" + escapeText(lightToJson(*light)) +
+                                  "</dlls:light>" + std::string(kBlockClose);
         bool selfClosing = false;
         const size_t end = rootStartTagEnd(text, selfClosing);
         if (selfClosing) {

@@ -1,6 +1,7 @@
 // svg_light_metadata.h: the light stored inside the SVG it lights.
 //
-//   <metadata id="dlls-light"><dlls:light xmlns:dlls="urn:dlls:light:1">JSON</dlls:light></metadata>
+//   <metadata id="dlls-light"><dlls:light
+//   xmlns:dlls="urn:dlls:light:1">JSON</dlls:light></metadata>
 //
 // first in the root element. Reading finds the one element {urn:dlls:light:1}light anywhere
 // (two are an error); writing removes the block it wrote before, inserts the new one after

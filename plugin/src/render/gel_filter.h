@@ -69,8 +69,9 @@ class FilteredGel {
   public:
     // Immediate: filtered at output resolution (or coarser for a wide kernel) before the
     // constructor returns. Preview: twice coarser when the blur's minor semi-axis spans at
-    // least kPreviewMinPixels (4x cheaper: draft, and the first progressive pass). Deferred: like Immediate, but the convolution runs later, band
-    // by band, through refine() (progressive passes stay bounded).
+    // least kPreviewMinPixels (4x cheaper: draft, and the first progressive pass). Deferred: like
+    // Immediate, but the convolution runs later, band by band, through refine() (progressive passes
+    // stay bounded).
     enum class Mode { Immediate, Preview, Deferred };
 
     // Filters over `window` (usually the footprint's pixels). gel may be null (white).
@@ -113,8 +114,8 @@ class FilteredGel {
   private:
     // Averages the gel per pixel and, without blur, is done; with blur, sets up the bands.
     // lessSupersampling: half the gel sub-samples per pixel side (the preview's coarse grid).
-    void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window,
-                 int threads, bool lessSupersampling);
+    void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window, int threads,
+                 bool lessSupersampling);
     // Averages the gel over padded rows [averagedRows_, rows).
     void averageRows(int rows, int threads);
     static int naturalFactor(const Light &light, const PixelGrid &grid);

@@ -54,7 +54,7 @@ namespace {
 
 struct PassObject {
     const Occluder *occluder;
-    TileWindow pixels;                   // the object's shadow box for this pass
+    TileWindow pixels;                    // the object's shadow box for this pass
     std::unique_ptr<ShadowSweep> sweep;   // parallel rays (or a fan too narrow to matter)
     std::unique_ptr<RadialSweep> radial;  // rays fanning out from an emitter point
 };

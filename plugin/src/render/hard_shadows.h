@@ -5,8 +5,8 @@
 // Pass n tests, for every pixel, the ray from one sub-pixel position toward one emitter point.
 // With a distant emitter (alpha_e = 0) all rays of a pass are parallel and each object's
 // shadow comes from one ShadowSweep (O(1) per pixel); with a finite emitter the rays fan out
-// from the emitter point and each object's shadow comes from one RadialSweep (also O(1)). Work is confined
-// to each object's shadow bounding box for that pass; pixels outside every box stay lit
+// from the emitter point and each object's shadow comes from one RadialSweep (also O(1)). Work is
+// confined to each object's shadow bounding box for that pass; pixels outside every box stay lit
 // without being touched. Passes extend: adding passes continues the same sequence, so the
 // estimate after K passes never depends on how the passes were grouped.
 #pragma once

@@ -59,8 +59,10 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
                             const OccluderMask &mask) {
     // The box in face coordinates, clipped to the face's cone |n| <= m.
     std::vector<Vertex> poly;
-    for (const auto &[x, y] : {std::pair{box.x, box.y}, {box.x + box.width, box.y},
-                               {box.x + box.width, box.y + box.height}, {box.x, box.y + box.height}}) {
+    for (const auto &[x, y] : {std::pair{box.x, box.y},
+                               {box.x + box.width, box.y},
+                               {box.x + box.width, box.y + box.height},
+                               {box.x, box.y + box.height}}) {
         const double rx = x - center_.x, ry = y - center_.y;
         poly.push_back(xMajor ? Vertex{sign * rx, ry} : Vertex{sign * ry, rx});
     }

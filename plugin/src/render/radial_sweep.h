@@ -58,8 +58,7 @@ class RadialSweep {
             if (face.rows == 0) continue;
             const double row = (minor / m - face.s0) * face.invDs;
             if (!(row >= 0 && row < face.rows)) continue;
-            const double lo = (m * f0 - face.t0) * face.invDt,
-                         hi = (m * f1 - face.t0) * face.invDt;
+            const double lo = (m * f0 - face.t0) * face.invDt, hi = (m * f1 - face.t0) * face.invDt;
             if (!(hi > -0.5 && lo < face.cols - 0.5)) continue;
             // Cells whose centres lie in [lo, hi]; a run shorter than a cell takes the
             // nearest one.
@@ -88,8 +87,7 @@ class RadialSweep {
         double t0 = 0, invDt = 0;  // column c spans t in t0 + [c, c + 1) / invDt
         std::vector<uint16_t> prefix;
     };
-    void buildFace(Face &face, bool xMajor, double sign, const Rect &box,
-                   const OccluderMask &mask);
+    void buildFace(Face &face, bool xMajor, double sign, const Rect &box, const OccluderMask &mask);
 
     Point2 center_;
     double a_ = 0;

@@ -382,10 +382,24 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
 const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
     const Light &l = in.light;
     const TileWindow &fp = gel_->window();
-    const GeometryKey key{l.centerSlope.x, l.centerSlope.y, l.textureCenter.x, l.textureCenter.y,
-                          l.alphaE, l.gelHeight, l.onePlusTan2, l.kernelAxisA.x, l.kernelAxisA.y,
-                          l.kernelAxisB.x, l.kernelAxisB.y, in.grid.origin.x, in.grid.origin.y,
-                          in.grid.scale, fp.x0, fp.y0, fp.x1, fp.y1};
+    const GeometryKey key{l.centerSlope.x,
+                          l.centerSlope.y,
+                          l.textureCenter.x,
+                          l.textureCenter.y,
+                          l.alphaE,
+                          l.gelHeight,
+                          l.onePlusTan2,
+                          l.kernelAxisA.x,
+                          l.kernelAxisA.y,
+                          l.kernelAxisB.x,
+                          l.kernelAxisB.y,
+                          in.grid.origin.x,
+                          in.grid.origin.y,
+                          in.grid.scale,
+                          fp.x0,
+                          fp.y0,
+                          fp.x1,
+                          fp.y1};
     if (!geometry_ || !(*geometryKey_ == key)) {
         geometry_ = std::make_unique<GeometryField>(l, in.grid, fp);
         ++geometryBuilds_;
@@ -568,8 +582,8 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         unshadowedFor(in);
         bool first = wasStored || !unshadowed_.materialised();
         auto fits = [&](double unitMicros) {
-            const bool ok = first || Clock::now() + std::chrono::microseconds(int64_t(
-                                                        unitMicros)) <= deadline;
+            const bool ok =
+                first || Clock::now() + std::chrono::microseconds(int64_t(unitMicros)) <= deadline;
             first = false;
             return ok;
         };

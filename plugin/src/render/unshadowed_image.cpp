@@ -66,8 +66,10 @@ void UnshadowedImage::materialise(int threads) {
 
 void UnshadowedImage::row(int j, float *out) const {
     const size_t w = size_t(window_.x1 - window_.x0);
-    if (stored_) std::copy_n(&rgb_[size_t(j - window_.y0) * w * 3], w * 3, out);
-    else composeRow(j, out);
+    if (stored_)
+        std::copy_n(&rgb_[size_t(j - window_.y0) * w * 3], w * 3, out);
+    else
+        composeRow(j, out);
 }
 
 void UnshadowedImage::composeRow(int j, float *px) const {

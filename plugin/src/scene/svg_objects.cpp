@@ -17,7 +17,6 @@
 namespace dlls {
 namespace {
 
-
 std::string attribute(xmlNode *node, const char *name) {
     xmlChar *value = xmlGetProp(node, reinterpret_cast<const xmlChar *>(name));
     if (!value) return {};
@@ -28,7 +27,9 @@ std::string attribute(xmlNode *node, const char *name) {
 bool hasAttribute(xmlNode *node, const char *name) {
     return xmlHasProp(node, reinterpret_cast<const xmlChar *>(name)) != nullptr;
 }
-std::string name(xmlNode *node) { return reinterpret_cast<const char *>(node->name); }
+std::string name(xmlNode *node) {
+    return reinterpret_cast<const char *>(node->name);
+}
 
 std::string trim(const std::string &s) {
     const size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
@@ -79,13 +80,13 @@ double opacityProperty(xmlNode *node, const char *prop) {
 // Elements whose subtree is not rendered where it stands.
 bool isNonRendering(const std::string &n) {
     static const std::set<std::string> names{
-        "defs", "clipPath", "mask", "pattern", "symbol", "marker", "linearGradient",
-        "radialGradient", "filter", "style", "metadata", "title", "desc", "script"};
+        "defs",           "clipPath", "mask",  "pattern",  "symbol", "marker", "linearGradient",
+        "radialGradient", "filter",   "style", "metadata", "title",  "desc",   "script"};
     return names.count(n) > 0;
 }
 
 class Walker {
-public:
+  public:
     Walker(const std::vector<HeightOverride> &overrides) {
         for (const auto &o : overrides) overrides_[o.id] = o;
     }
@@ -94,13 +95,13 @@ public:
         for (xmlNode *n = node; n; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
             if (++elements_ > kMaxSvgElements)
-                throw Error(ErrorCode::Limit, "SVG has more than " +
-                                                  std::to_string(kMaxSvgElements) + " elements");
+                throw Error(ErrorCode::Limit,
+                            "SVG has more than " + std::to_string(kMaxSvgElements) + " elements");
             const std::string nm = name(n);
             if (nm == "include" && n->ns && n->ns->href &&
                 std::strstr(reinterpret_cast<const char *>(n->ns->href), "XInclude"))
-                throw Error(ErrorCode::Parse, "SVG uses XInclude " + describe(n) +
-                                                  ", which is not accepted");
+                throw Error(ErrorCode::Parse,
+                            "SVG uses XInclude " + describe(n) + ", which is not accepted");
             if (nm == "feTurbulence") {
                 double octaves = 1;
                 const std::string s = attribute(n, "numOctaves");
@@ -111,9 +112,9 @@ public:
             if (nm == "image") {
                 std::string href = attribute(n, "href");
                 if (href.empty()) {
-                    xmlChar *x = xmlGetNsProp(n, reinterpret_cast<const xmlChar *>("href"),
-                                              reinterpret_cast<const xmlChar *>(
-                                                  "http://www.w3.org/1999/xlink"));
+                    xmlChar *x = xmlGetNsProp(
+                        n, reinterpret_cast<const xmlChar *>("href"),
+                        reinterpret_cast<const xmlChar *>("http://www.w3.org/1999/xlink"));
                     if (x) {
                         href = reinterpret_cast<const char *>(x);
                         xmlFree(x);
@@ -196,7 +197,7 @@ public:
     std::vector<SvgObject> objects;
     std::vector<xmlNode *> nodes;
 
-private:
+  private:
     std::map<std::string, HeightOverride> overrides_;
     std::set<std::string> overridesUsed_;
     std::set<std::string> ids_;
@@ -209,8 +210,8 @@ void forceOpaque(xmlNode *n, bool subtree) {
     for (; n; n = subtree ? n->next : nullptr) {
         if (n->type == XML_ELEMENT_NODE) {
             const std::string style = attribute(n, "style");
-            const std::string forced = style + (style.empty() ? "" : ";") +
-                                       "opacity:1;fill-opacity:1;stroke-opacity:1";
+            const std::string forced =
+                style + (style.empty() ? "" : ";") + "opacity:1;fill-opacity:1;stroke-opacity:1";
             xmlSetProp(n, reinterpret_cast<const xmlChar *>("style"),
                        reinterpret_cast<const xmlChar *>(forced.c_str()));
             if (n->children) forceOpaque(n->children, true);
@@ -231,7 +232,8 @@ std::string serialize(xmlDoc *doc) {
 
 }  // namespace
 
-SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides) {
+SvgDocuments prepareSvg(std::span<const uint8_t> svg,
+                        const std::vector<HeightOverride> &overrides) {
     for (const auto &o : overrides) {
         if (o.id.empty()) throwInvalid("height override with an empty id");
         if (!std::isfinite(o.height) || o.height < 0)

@@ -23,8 +23,8 @@ std::string trim(const std::string &s) {
 XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
     if (svg.empty()) throw Error(ErrorCode::Parse, "the SVG is empty");
     if (svg.size() > kMaxSvgBytes)
-        throw Error(ErrorCode::Limit, "the SVG is larger than " +
-                                          std::to_string(kMaxSvgBytes >> 20) + " MiB");
+        throw Error(ErrorCode::Limit,
+                    "the SVG is larger than " + std::to_string(kMaxSvgBytes >> 20) + " MiB");
     xmlInitParser();  // idempotent; xmlCleanupParser is never called (it belongs to the host)
     std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
     if (!ctxt) throw Error(ErrorCode::OutOfMemory, "cannot create an XML parser");
@@ -35,8 +35,8 @@ XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
     if (!doc) {
         const xmlError *e = xmlCtxtGetLastError(ctxt.get());
         std::string message = e && e->message ? trim(e->message) : "unknown error";
-        throw Error(ErrorCode::Parse, "malformed SVG (line " + std::to_string(e ? e->line : 0) +
-                                          "): " + message);
+        throw Error(ErrorCode::Parse,
+                    "malformed SVG (line " + std::to_string(e ? e->line : 0) + "): " + message);
     }
     if (doc->intSubset && (doc->intSubset->entities || doc->intSubset->pentities))
         throw Error(ErrorCode::Parse, "SVG declares XML entities, which are not accepted");

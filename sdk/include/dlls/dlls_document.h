@@ -5,9 +5,10 @@
  * (numbers are written with the shortest representation that reads back to the same double).
  *
  * Inside an SVG the light lives in one element of its own namespace,
- *   <metadata id="dlls-light"><dlls:light xmlns:dlls="urn:dlls:light:1">JSON</dlls:light></metadata>
- * placed first in the root <svg>, so the lit design travels as one file. Writing replaces an
- * earlier one and leaves every other byte of the document as it was.
+ *   <metadata id="dlls-light"><dlls:light
+ * xmlns:dlls="urn:dlls:light:1">JSON</dlls:light></metadata> placed first in the root <svg>, so the
+ * lit design travels as one file. Writing replaces an earlier one and leaves every other byte of
+ * the document as it was.
  */
 #ifndef DLLS_DOCUMENT_H
 #define DLLS_DOCUMENT_H
@@ -26,8 +27,8 @@ DLLS_EXTERN_C_BEGIN
 
 /* A light as a document stores it: the gestures and the gel it lands. */
 typedef struct dlls_stored_light {
-    uint32_t struct_size; /* sizeof(dlls_stored_light) */
-    uint32_t reserved;    /* 0 */
+    uint32_t struct_size;     /* sizeof(dlls_stored_light) */
+    uint32_t reserved;        /* 0 */
     dlls_light_params params; /* params.struct_size must be set too */
     /* The gel file, UTF-8, as written in the document (usually relative to the SVG's folder);
      * empty for a white gel. NUL-terminated. */

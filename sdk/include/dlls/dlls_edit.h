@@ -24,19 +24,19 @@ DLLS_EXTERN_C_BEGIN
 /* The handles of a light. Values are stable. */
 enum {
     DLLS_HANDLE_NONE = 0,
-    DLLS_HANDLE_RECT_MOVE = 1,        /* inside the texture rectangle: moves it */
-    DLLS_HANDLE_RECT_TOP_LEFT = 2,    /* corners */
+    DLLS_HANDLE_RECT_MOVE = 1,     /* inside the texture rectangle: moves it */
+    DLLS_HANDLE_RECT_TOP_LEFT = 2, /* corners */
     DLLS_HANDLE_RECT_TOP_RIGHT = 3,
     DLLS_HANDLE_RECT_BOTTOM_RIGHT = 4,
     DLLS_HANDLE_RECT_BOTTOM_LEFT = 5,
-    DLLS_HANDLE_RECT_TOP = 6,         /* edges */
+    DLLS_HANDLE_RECT_TOP = 6, /* edges */
     DLLS_HANDLE_RECT_RIGHT = 7,
     DLLS_HANDLE_RECT_BOTTOM = 8,
     DLLS_HANDLE_RECT_LEFT = 9,
-    DLLS_HANDLE_SHADOW = 10,  /* end of the shadow an object of reference_height casts */
-    DLLS_HANDLE_BLUR_A = 11,  /* end of the blur ellipse's a axis: k_a and the angle */
-    DLLS_HANDLE_BLUR_B = 12,  /* end of its b axis: k_b */
-    DLLS_HANDLE_ALPHA_E = 13, /* slider under the rectangle: the emitter ratio */
+    DLLS_HANDLE_SHADOW = 10,     /* end of the shadow an object of reference_height casts */
+    DLLS_HANDLE_BLUR_A = 11,     /* end of the blur ellipse's a axis: k_a and the angle */
+    DLLS_HANDLE_BLUR_B = 12,     /* end of its b axis: k_b */
+    DLLS_HANDLE_ALPHA_E = 13,    /* slider under the rectangle: the emitter ratio */
     DLLS_HANDLE_GEL_HEIGHT = 14, /* top of the gel-height stem above the texture centre */
     DLLS_HANDLE_COUNT = 15
 };
@@ -98,15 +98,15 @@ typedef struct dlls_overlay {
     double blur_center[2];
     double blur_semi_axes[2];
     double blur_angle_deg;
-    double slider_screen[2][2];  /* the alpha_e slider's track, 0 at [0], max_alpha_e at [1] */
-    double stem_screen[2][2];    /* gel-height stem, from the centre to the handle */
-    double gel_height;           /* the gel height the stem shows */
+    double slider_screen[2][2]; /* the alpha_e slider's track, 0 at [0], max_alpha_e at [1] */
+    double stem_screen[2][2];   /* gel-height stem, from the centre to the handle */
+    double gel_height;          /* the gel height the stem shows */
 } dlls_overlay;
 
 /* The state of one drag: plain data the host keeps between begin and end. */
 typedef struct dlls_drag {
-    uint32_t struct_size; /* sizeof(dlls_drag) */
-    uint32_t handle;      /* DLLS_HANDLE_* being dragged */
+    uint32_t struct_size;    /* sizeof(dlls_drag) */
+    uint32_t handle;         /* DLLS_HANDLE_* being dragged */
     dlls_light_params start; /* parameters when the drag began (the host's undo point) */
     dlls_edit_options options;
     dlls_affine screen_from_canvas;
@@ -129,9 +129,8 @@ typedef struct dlls_edit_v1 {
      * point handle wins, then rectangle edges, then the inside); DLLS_HANDLE_NONE if none. */
     dlls_result(DLLS_ABI *hit_test)(dlls_instance inst, const dlls_light_params *params,
                                     const dlls_edit_options *options,
-                                    const dlls_affine *screen_from_canvas,
-                                    const double pointer[2], double tolerance_px,
-                                    uint32_t *handle);
+                                    const dlls_affine *screen_from_canvas, const double pointer[2],
+                                    double tolerance_px, uint32_t *handle);
 
     /* [any-thread] Starts dragging `handle` at screen point `pointer`: fills *drag. */
     dlls_result(DLLS_ABI *drag_begin)(dlls_instance inst, const dlls_light_params *params,

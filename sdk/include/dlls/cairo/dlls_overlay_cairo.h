@@ -111,8 +111,10 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
             cairo_restore(cr);
         }
         cairo_set_line_width(cr, w);
-        if (k == 0) cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
-        else cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
+        if (k == 0)
+            cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+        else
+            cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
         cairo_stroke(cr);
     }
     /* The shadow guide's meaning: the reference height and the length of its shadow. */

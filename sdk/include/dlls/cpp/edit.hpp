@@ -12,7 +12,7 @@ namespace dlls {
 
 // On-canvas handles: overlay, hit-testing and drags. Every call is pure.
 class EditApi {
-public:
+  public:
     explicit EditApi(const Instance &instance)
         : instance_(instance), table_(instance.plugin().require<dlls_edit_v1>(DLLS_EDIT_ID)) {}
 
@@ -58,28 +58,30 @@ public:
         return drag;
     }
     dlls_light_params update(const dlls_drag &drag, double x, double y, uint32_t modifiers) const {
-        const double p[2] = {x, y};
-        dlls_light_params out{};
-        out.struct_size = sizeof out;
-        instance_.check(table_.drag_update(instance_.get(), &drag, p, modifiers, &out));
-        return out;
+        return call(table_.drag_update, drag, x, y, modifiers);
     }
     dlls_light_params end(const dlls_drag &drag, double x, double y, uint32_t modifiers) const {
+        return call(table_.drag_end, drag, x, y, modifiers);
+    }
+
+  private:
+    template <class Fn>
+    dlls_light_params call(Fn fn, const dlls_drag &drag, double x, double y,
+                           uint32_t modifiers) const {
         const double p[2] = {x, y};
         dlls_light_params out{};
         out.struct_size = sizeof out;
-        instance_.check(table_.drag_end(instance_.get(), &drag, p, modifiers, &out));
+        instance_.check(fn(instance_.get(), &drag, p, modifiers, &out));
         return out;
     }
 
-private:
     const Instance &instance_;
     const dlls_edit_v1 &table_;
 };
 
 // The light as JSON and stored in an SVG.
 class DocumentApi {
-public:
+  public:
     explicit DocumentApi(const Instance &instance)
         : instance_(instance),
           table_(instance.plugin().require<dlls_document_v1>(DLLS_DOCUMENT_ID)) {}
@@ -89,8 +91,8 @@ public:
         s.struct_size = sizeof s;
         s.params = params;
         if (gel.size() >= sizeof s.gel)
-            throw Failure(DLLS_ERR_LIMIT, "gel path longer than " +
-                                              std::to_string(sizeof s.gel - 1) + " bytes");
+            throw Failure(DLLS_ERR_LIMIT,
+                          "gel path longer than " + std::to_string(sizeof s.gel - 1) + " bytes");
         gel.copy(s.gel, gel.size());
         return s;
     }
@@ -120,8 +122,7 @@ public:
         return out;
     }
     // The SVG with `light` stored (nullptr: removed).
-    std::vector<char> writeSvg(const std::vector<char> &svg,
-                               const dlls_stored_light *light) const {
+    std::vector<char> writeSvg(const std::vector<char> &svg, const dlls_stored_light *light) const {
         const auto *bytes = reinterpret_cast<const uint8_t *>(svg.data());
         size_t size = 0;
         const dlls_result r =
@@ -129,12 +130,12 @@ public:
         if (r != DLLS_ERR_LIMIT) instance_.check(r);
         std::vector<char> out(size);
         instance_.check(table_.svg_write_light(instance_.get(), bytes, svg.size(), light,
-                                               reinterpret_cast<uint8_t *>(out.data()),
-                                               out.size(), &size));
+                                               reinterpret_cast<uint8_t *>(out.data()), out.size(),
+                                               &size));
         return out;
     }
 
-private:
+  private:
     const Instance &instance_;
     const dlls_document_v1 &table_;
 };
