@@ -34,7 +34,6 @@ class Editor {
         : options_(o),
           plugin_(findPlugin(o.pluginPath)),
           instance_(plugin_),
-          light_(instance_),
           api_(instance_),
           edit_(instance_),
           documents_(instance_) {
@@ -467,7 +466,6 @@ class Editor {
     EditorOptions options_;
     dlls::Plugin plugin_;
     dlls::Instance instance_;
-    dlls::LightApi light_;
     dlls::RenderApi api_;
     dlls::EditApi edit_;
     dlls::DocumentApi documents_;

@@ -153,36 +153,47 @@ TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
     EXPECT_GT(line.totalWeight, 0);
 }
 
+// A fast "does the segment from p hit" against the exact one over a grid of receiver points:
+// fewer than 2 % differ, and every difference is near an edge, where nearEdge(p, exact) finds
+// a nearby segment whose exact answer differs.
+template <class Fast, class Exact, class NearEdge>
+void expectAgreementAwayFromEdges(Fast fast, Exact exact, NearEdge nearEdge) {
+    int disagree = 0, total = 0, farDisagree = 0;
+    for (double y = 0.25; y < 120; y += 1.1)
+        for (double x = 0.25; x < 160; x += 1.3) {
+            const Point2 p{x, y};
+            const bool e = exact(p);
+            ++total;
+            if (fast(p) == e) continue;
+            ++disagree;
+            farDisagree += !nearEdge(p, e);
+        }
+    EXPECT_LT(double(disagree) / total, 0.02);
+    EXPECT_EQ(farDisagree, 0);
+}
+
+// Whether moving p by `step` along either axis changes the exact answer.
+template <class Exact>
+bool shiftChanges(Exact exact, Point2 p, double step, bool answer) {
+    for (const Vector2 d : {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}})
+        if (exact(p + d * step) != answer) return true;
+    return false;
+}
+
 TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
     const auto scene =
         sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
     const OccluderSet set(*scene, 1.5);
     const OccluderMask &mask = *set.occluders()[0].mask;
-    int disagree = 0, total = 0, farDisagree = 0;
     for (const Vector2 slope :
          {Vector2{1.2, 0.4}, Vector2{-0.3, 2.0}, Vector2{0.0, 0.0}, Vector2{-3, -3}}) {
         const ShadowSweep sweep(mask, slope);
-        for (double y = 0.25; y < 120; y += 1.1)
-            for (double x = 0.25; x < 160; x += 1.3) {
-                const Point2 p{x, y};
-                const bool fast = sweep.hits(p, 0, 10);
-                const bool exact = mask.segmentHits(p, p + slope * 10);
-                ++total;
-                if (fast == exact) continue;
-                ++disagree;
-                // Disagreements lie within a cell of the boundary: shifting the exact segment
-                // by a cell either way changes its answer.
-                bool nearEdge = false;
-                for (const Vector2 d :
-                     {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
-                    const Point2 q = p + d * (1.5 / 1.5);
-                    nearEdge |= mask.segmentHits(q, q + slope * 10) != exact;
-                }
-                farDisagree += !nearEdge;
-            }
+        auto exact = [&](Point2 q) { return mask.segmentHits(q, q + slope * 10); };
+        // Within a cell of the boundary: shifting the segment by a cell changes its answer.
+        expectAgreementAwayFromEdges(
+            [&](Point2 p) { return sweep.hits(p, 0, 10); }, exact,
+            [&](Point2 p, bool e) { return shiftChanges(exact, p, 1, e); });
     }
-    EXPECT_LT(double(disagree) / total, 0.02);
-    EXPECT_EQ(farDisagree, 0);
 }
 
 TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
@@ -190,38 +201,25 @@ TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
         sceneFrom("<path id='s' d='M30 20 L90 30 L70 90 L40 70 Z' data-height='10'/>");
     const OccluderSet set(*scene, 1.5);
     const OccluderMask &mask = *set.occluders()[0].mask;
-    int disagree = 0, total = 0, farDisagree = 0;
     // Emitter feet outside the shape (one face or two), inside it, and far away.
     for (const auto &[c, a] : {std::pair{Point2{140, 60}, 0.02},
                                {Point2{-20, -30}, 0.05},
                                {Point2{60, 50}, 0.03},
                                {Point2{5000, 900}, 0.001}}) {
         const RadialSweep sweep(mask, c, a);
-        for (double y = 0.25; y < 120; y += 1.1)
-            for (double x = 0.25; x < 160; x += 1.3) {
-                const Point2 p{x, y};
-                auto end = [&](Point2 q, double z) { return c + (q - c) * (1 - z * a); };
-                const bool fast = sweep.hits(p, 2, 10);
-                const bool exact = mask.segmentHits(end(p, 2), end(p, 10));
-                ++total;
-                if (fast == exact) continue;
-                ++disagree;
-                bool nearEdge = false;
-                for (const Vector2 d :
-                     {Vector2{1, 0}, Vector2{-1, 0}, Vector2{0, 1}, Vector2{0, -1}}) {
-                    const Point2 q = p + d * 1.5;
-                    nearEdge |= mask.segmentHits(end(q, 2), end(q, 10)) != exact;
-                }
-                // Or near a run's end: two cells more or less at either end change the answer
-                // (nearest-cell resampling and run rounding each move an end by half a cell).
+        auto end = [&](Point2 q, double z) { return c + (q - c) * (1 - z * a); };
+        auto exact = [&](Point2 q) { return mask.segmentHits(end(q, 2), end(q, 10)); };
+        expectAgreementAwayFromEdges(
+            [&](Point2 p) { return sweep.hits(p, 2, 10); }, exact,
+            [&](Point2 p, bool e) {
+                // Within two cells of the boundary, or of a run's end (nearest-cell resampling
+                // and run rounding each move an end by half a cell).
                 const double dz = 2 / (mask.scale() * a * std::hypot(p.x - c.x, p.y - c.y));
-                nearEdge |= mask.segmentHits(end(p, 2 - dz), end(p, 10 + dz)) != exact;
-                nearEdge |= mask.segmentHits(end(p, 2 + dz), end(p, 10 - dz)) != exact;
-                farDisagree += !nearEdge;
-            }
+                return shiftChanges(exact, p, 1.5, e) ||
+                       mask.segmentHits(end(p, 2 - dz), end(p, 10 + dz)) != e ||
+                       mask.segmentHits(end(p, 2 + dz), end(p, 10 - dz)) != e;
+            });
     }
-    EXPECT_LT(double(disagree) / total, 0.02);
-    EXPECT_EQ(farDisagree, 0);
 }
 
 class FastPaths : public ::testing::Test {
