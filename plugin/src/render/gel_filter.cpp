@@ -108,14 +108,24 @@ bool FilteredGel::previewDiffers(const Light &light, const PixelGrid &grid) {
     return light.hasBlur() && naturalFactor(light, grid) == 1 && minorPixels >= kPreviewMinPixels;
 }
 
+bool FilteredGel::firstLookDiffers(const Light &light, const PixelGrid &grid) {
+    return naturalFactor(light, grid) < kFirstLookFactor;
+}
+
 FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, const PixelGrid &grid,
                          const TileWindow &window, int threads, Mode mode)
     : window_(window), gel_(std::move(gel)) {
     factor_ = naturalFactor(light, grid);
-    const bool preview = mode == Mode::Preview && previewDiffers(light, grid);
-    if (preview) factor_ = 2;
+    int thinning = 1;  // fewer gel sub-samples per pixel side on a stand-in's coarser grid
+    if (mode == Mode::Preview && previewDiffers(light, grid)) {
+        factor_ = 2;
+        thinning = 2;
+    } else if (mode == Mode::FirstLook && firstLookDiffers(light, grid)) {
+        factor_ = kFirstLookFactor;
+        thinning = kFirstLookFactor;
+    }
     if (factor_ == 1) {
-        prepare(light, grid, window, threads, false);
+        prepare(light, grid, window, threads, 1);
         if (mode != Mode::Deferred) refine(bandCount_, threads);
         return;
     }
@@ -124,7 +134,7 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
     prepare(light, coarse,
             {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
              down(window.y1 - 1) + 2},
-            threads, preview);
+            threads, thinning);
     refine(bandCount_, threads);  // a coarse grid is cheap: never deferred
 }
 
@@ -148,7 +158,7 @@ void FilteredGel::sample(int i, int j, float out[9]) const {
 }
 
 void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileWindow &window,
-                          int threads, bool lessSupersampling) {
+                          int threads, int thinning) {
     planeWindow_ = window;
     width_ = window.x1 - window.x0;
     const int height = window.y1 - window.y0;
@@ -177,19 +187,14 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
         sub_ = std::clamp(int(std::ceil(std::max(gel_->width() / (rect_.width * s),
                                                  gel_->height() / (rect_.height * s)))),
                           1, 4);
-    if (lessSupersampling) sub_ = std::max(1, sub_ / 2);
+    sub_ = std::max(1, sub_ / thinning);
     averaged_.resize(size_t(paddedHeight_) * 3 * paddedWidth_);
     averagedRows_ = 0;
-    if (!blur) {  // the averaged gel is the answer
-        averageRows(paddedHeight_, threads);
-        planes_ = std::move(averaged_);
-        averaged_ = {};
-        return;
-    }
-    planes_.resize(size_t(height) * 9 * width_);  // every value is written by its band
-    planeCount_ = 9;
     nextBand_ = 0;
     bandCount_ = (height + kBand - 1) / kBand;
+    if (!blur) return;                            // the averaged gel is the answer, band by band
+    planes_.resize(size_t(height) * 9 * width_);  // every value is written by its band
+    planeCount_ = 9;
 }
 
 void FilteredGel::averageRows(int rows, int threads) {
@@ -243,6 +248,15 @@ void FilteredGel::refine(int bands, int threads) {
     if (first >= last) return;
     // The padded source rows these bands read.
     averageRows(std::min(height_, last * kBand) + 2 * padY_, threads);
+    if (planeCount_ == 3) {  // no blur: the averaged rows are the planes
+        nextBand_ = last;
+        if (complete()) {
+            planes_ = std::move(averaged_);
+            averaged_ = {};
+            gel_.reset();
+        }
+        return;
+    }
     const EllipseKernel &kernel = kernel_;
     const FloatPlanes &averaged = averaged_;
     const int padX = padX_, padY = padY_, pw = paddedWidth_, height = height_;

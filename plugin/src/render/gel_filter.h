@@ -69,10 +69,12 @@ class FilteredGel {
   public:
     // Immediate: filtered at output resolution (or coarser for a wide kernel) before the
     // constructor returns. Preview: twice coarser when the blur's minor semi-axis spans at
-    // least kPreviewMinPixels (4x cheaper: draft, and the first progressive pass). Deferred: like
-    // Immediate, but the convolution runs later, band by band, through refine() (progressive passes
-    // stay bounded).
-    enum class Mode { Immediate, Preview, Deferred };
+    // least kPreviewMinPixels (4x cheaper: draft). FirstLook: kFirstLookFactor times coarser,
+    // whatever the blur (a progressive pass's first image, replaced a few passes later).
+    // Deferred: like Immediate, but the averaging and convolution run later, band by band,
+    // through refine() (progressive passes stay bounded).
+    enum class Mode { Immediate, Preview, FirstLook, Deferred };
+    static constexpr int kFirstLookFactor = 4;
 
     // Filters over `window` (usually the footprint's pixels). gel may be null (white).
     // (The gel is kept while bands remain.)
@@ -84,6 +86,8 @@ class FilteredGel {
     bool complete() const { return nextBand_ >= bandCount_; }
     // True when Preview would filter differently from Immediate (a blur at full resolution).
     static bool previewDiffers(const Light &light, const PixelGrid &grid);
+    // True when FirstLook would filter differently from Immediate.
+    static bool firstLookDiffers(const Light &light, const PixelGrid &grid);
 
     const TileWindow &window() const { return window_; }
     // Plane c of row j (absolute pixel row), indexed by absolute column i, when filtered at
@@ -113,9 +117,9 @@ class FilteredGel {
 
   private:
     // Averages the gel per pixel and, without blur, is done; with blur, sets up the bands.
-    // lessSupersampling: half the gel sub-samples per pixel side (the preview's coarse grid).
+    // thinning: divides the gel sub-samples per pixel side (a stand-in's coarser grid).
     void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window, int threads,
-                 bool lessSupersampling);
+                 int thinning);
     // Averages the gel over padded rows [averagedRows_, rows).
     void averageRows(int rows, int threads);
     static int naturalFactor(const Light &light, const PixelGrid &grid);

@@ -55,7 +55,7 @@ int floorDiv(int a, int b) {
 
 }  // namespace
 
-void RenderState::sync(const RenderInputs &in, WorkCounters &work, bool fullGel) {
+void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart) {
     const Light &l = in.light;
     const LightParams &p = l.params;
     const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
@@ -67,10 +67,13 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, bool fullGel)
                         footprint.y0,     footprint.x1,      footprint.y1};
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
-        gelIsPreview_ = !fullGel && FilteredGel::previewDiffers(l, in.grid);
-        gel_ = std::make_unique<FilteredGel>(
-            l, in.gel, in.grid, footprint, in.threads,
-            gelIsPreview_ ? FilteredGel::Mode::Preview : FilteredGel::Mode::Immediate);
+        FilteredGel::Mode mode = FilteredGel::Mode::Immediate;
+        if (gelStart == GelStart::Preview && FilteredGel::previewDiffers(l, in.grid))
+            mode = FilteredGel::Mode::Preview;
+        if (gelStart == GelStart::FirstLook && FilteredGel::firstLookDiffers(l, in.grid))
+            mode = FilteredGel::Mode::FirstLook;
+        gelIsPreview_ = mode != FilteredGel::Mode::Immediate;
+        gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode);
         fullGel_.reset();
         ++gelBuilds_;
         if (!emptyWindow(footprint)) {
@@ -81,7 +84,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, bool fullGel)
         resetSamples = true;
         checkpoint(in, 0.1);
     }
-    while (fullGel && gelIsPreview_) refineGel(in, work);
+    while (gelStart == GelStart::Full && gelIsPreview_) refineGel(in, work);
 
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
@@ -179,18 +182,17 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
     if (!gelIsPreview_) return;
-    if (!fullGel_) {
-        // Set up only: the averaging and the convolution run band by band below.
+    // Set up (cheap) and the first bands in one unit, so the unit's time is representative.
+    if (!fullGel_)
         fullGel_ = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, gel_->window(),
                                                  in.threads, FilteredGel::Mode::Deferred);
-    }
-    fullGel_->refine(4, in.threads);
+    fullGel_->refine(2, in.threads);  // 64 rows: one band per thread on 2 cores
     if (!fullGel_->complete()) return;
     gel_ = std::move(fullGel_);
     gelIsPreview_ = false;
     ++gelBuilds_;
     ++work.gelFilterings;
-    ++work.blurFilterings;  // only a blur has a preview stand-in
+    if (in.light.hasBlur()) ++work.blurFilterings;
 }
 
 void RenderState::classify(const RenderInputs &in) {
@@ -408,14 +410,14 @@ const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
     return *geometry_;
 }
 
-const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in) {
+const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool store) {
     const GeometryField &geometry = geometryFor(in);
     const UnshadowedKey key{gelBuilds_, geometryBuilds_,
                             in.light.params.intensity * in.light.normalizationFactor};
     if (!unshadowedKey_ || !(*unshadowedKey_ == key)) {
         unshadowed_.prepare(*gel_, geometry, float(key.scale), in.threads);
         unshadowedKey_ = key;
-    } else {
+    } else if (store) {
         unshadowed_.materialise(in.threads);  // asked again: worth storing
     }
     return unshadowed_;
@@ -535,7 +537,7 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
                                     int64_t rowFloats, WorkCounters &work) {
     // Draft may use the coarser gel stand-in; preview and final filter at full resolution
     // (the stand-in misses sharp gel detail by up to ~10/255 in lit regions).
-    sync(in, work, level != Quality::Draft);
+    sync(in, work, level == Quality::Draft ? GelStart::Preview : GelStart::Full);
     const bool blur = in.light.hasBlur();
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
@@ -555,7 +557,7 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
             break;
     }
     pass_ = std::max(pass_, 1);
-    write(in, unshadowedFor(in), out, rowFloats);
+    write(in, unshadowedFor(in, true), out, rowFloats);
     return report();
 }
 
@@ -569,7 +571,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     const Clock::time_point start = Clock::now();
     const Clock::time_point deadline =
         start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeMicros_));
-    sync(in, work, false);
+    sync(in, work, GelStart::FirstLook);
     if (!converged_) {
         ++pass_;
         const OccluderSet *coarseSet =
@@ -579,7 +581,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         // at most the misjudgement of one unit, not by a whole unit.
         // Storing E0 (the second pass over one light) counts as this pass's first unit.
         const bool wasStored = unshadowed_.materialised();
-        unshadowedFor(in);
+        unshadowedFor(in, true);
         bool first = wasStored || !unshadowed_.materialised();
         auto fits = [&](double unitMicros) {
             const bool ok =
@@ -593,7 +595,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         };
         // 1. The whole preview first (what a drag shows): partial sets of hard passes are not
-        // monotone in error (one central pass can beat three), so it is one unit.
+        // monotone in error (one central pass can beat three, or even eight), so it is one unit.
         if (fine_.shadows && (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses)) {
             first = false;
             addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
@@ -626,7 +628,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                 });
         }
     }
-    const UnshadowedImage &e0 = unshadowedFor(in);
+    const UnshadowedImage &e0 = unshadowedFor(in, false);
     const Clock::time_point writeStart = Clock::now();
     write(in, e0, out, rowFloats);
     writeMicros_ = std::chrono::duration<double, std::micro>(Clock::now() - writeStart).count();

@@ -115,9 +115,11 @@ class RenderState {
         bool active() const { return shadows && !stale && shadows->passes() > 0; }
     };
 
-    // fullGel: filter the gel at full resolution now (else a preview filter may stand in
-    // until refineGel() completes the full one).
-    void sync(const RenderInputs &in, WorkCounters &work, bool fullGel);
+    // How a changed gel filter starts: at full resolution now, or with a coarser stand-in
+    // (twice coarser for draft, four times for a progressive pass's first image) until
+    // refineGel() completes the full one.
+    enum class GelStart { Full, Preview, FirstLook };
+    void sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart);
     // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
     // few bands of the convolution); swaps it in when complete.
     void refineGel(const RenderInputs &in, WorkCounters &work);
@@ -132,7 +134,9 @@ class RenderState {
     // pass runs many penumbra batches against the same light).
     const GeometryField &geometryFor(const RenderInputs &in);
     // E0 for the current gel filter, geometry and intensity (recomposed only when they change).
-    const UnshadowedImage &unshadowedFor(const RenderInputs &in);
+    // store: keep E0 when it is the same as in the previous call with store (a later pass over
+    // one light); write-time calls only bring it up to date.
+    const UnshadowedImage &unshadowedFor(const RenderInputs &in, bool store);
     void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
     PassReport report() const;
