@@ -135,7 +135,7 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
             {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
              down(window.y1 - 1) + 2},
             threads, thinning);
-    refine(bandCount_, threads);  // a coarse grid is cheap: never deferred
+    if (mode != Mode::Deferred) refine(bandCount_, threads);
 }
 
 void FilteredGel::sample(int i, int j, float out[9]) const {

@@ -174,7 +174,8 @@ class RenderState {
     bool converged_ = false;
     size_t cursor_ = 0;  // round-robin start among active penumbra tiles
     // Wall time of the last progressive unit of each kind (to keep passes within budget).
-    double hardPassMicros_ = 0, batchMicros_ = 0, writeMicros_ = 0, gelUnitMicros_ = 0;
+    // (A kind not yet timed is assumed to take 10 ms.)
+    double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4;
 };
 
 }  // namespace dlls
