@@ -93,6 +93,9 @@ TEST_F(EditAbi, BadInputFailsWithACodeAndAMessage) {
     EXPECT_NE(instance_.lastError().find("handle 99"), std::string::npos);
     EXPECT_EQ(table_.drag_begin(nullptr, &params_, &options_, &view_, 1, p, &drag),
               DLLS_ERR_INVALID_HANDLE);
+    EXPECT_EQ(table_.drag_begin(instance_.get(), &params_, &options_, nullptr, 1, p, &drag),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("screen_from_canvas"), std::string::npos);
     dlls_light_params bad = params_;
     bad.texture_rect.width = -1;
     EXPECT_EQ(table_.drag_begin(instance_.get(), &bad, &options_, &view_, 1, p, &drag),

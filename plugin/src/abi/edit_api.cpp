@@ -136,8 +136,8 @@ dlls_result DLLS_ABI dragBegin(dlls_instance inst, const dlls_light_params *para
         d.handle = handle;
         d.start = lightParamsToC(start);
         d.options = optionsToC(o);
+        affineFromC(view);  // checks it (NULL, singular, non-finite) before it is copied
         d.screen_from_canvas = *view;
-        affineFromC(view);
         const Point2 p = pointFromC(pointer, "pointer");
         d.pointer_start[0] = p.x;
         d.pointer_start[1] = p.y;
