@@ -10,9 +10,8 @@
 // answers "does the run meet the shape" with two loads, for any length. Rows are spaced so
 // that neighbouring lines stay within one mask cell of each other at the far end of the
 // face and samples half a cell apart along each line; nearest-cell resampling adds half a
-// cell, so the answer is within about two cells of
-// the exact test (the sheared sweep: one), and the
-// final and progressive levels re-test penumbra and edge pixels exactly.
+// cell, so the answer is within about two cells of the exact test (the sheared sweep: one),
+// and the final and progressive levels re-test penumbra and edge pixels exactly.
 #pragma once
 
 #include <array>

@@ -72,7 +72,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
             mode = FilteredGel::Mode::Preview;
         if (gelStart == GelStart::FirstLook && FilteredGel::firstLookDiffers(l, in.grid))
             mode = FilteredGel::Mode::FirstLook;
-        gelIsPreview_ = mode != FilteredGel::Mode::Immediate;
+        gelIsStandIn_ = mode != FilteredGel::Mode::Immediate;
         gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode);
         fullGel_.reset();
         ++gelBuilds_;
@@ -84,7 +84,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         resetSamples = true;
         checkpoint(in, 0.1);
     }
-    while (gelStart == GelStart::Full && gelIsPreview_) refineGel(in, work);
+    while (gelStart == GelStart::Full && gelIsStandIn_) refineGel(in, work);
 
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
@@ -181,7 +181,7 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
 }
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
-    if (!gelIsPreview_) return;
+    if (!gelIsStandIn_) return;
     // Set up (cheap) and the first bands in one unit, so the unit's time is representative.
     if (!fullGel_)
         fullGel_ = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, gel_->window(),
@@ -189,7 +189,7 @@ void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
     fullGel_->refine(2, in.threads);  // 64 rows: one band per thread on 2 cores
     if (!fullGel_->complete()) return;
     gel_ = std::move(fullGel_);
-    gelIsPreview_ = false;
+    gelIsStandIn_ = false;
     ++gelBuilds_;
     ++work.gelFilterings;
     if (in.light.hasBlur()) ++work.blurFilterings;
@@ -602,10 +602,10 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         }
         // 2. The full-resolution gel filter, band by band, in place of the preview's coarser
         // one (before any penumbra sample, whose weights it gives).
-        while (gelIsPreview_ && fits(gelUnitMicros_))
+        while (gelIsStandIn_ && fits(gelUnitMicros_))
             timed(gelUnitMicros_, [&] { refineGel(in, work); });
-        if (!gelIsPreview_ && !fine_.shadows) converged_ = true;  // E0 is the whole answer
-        if (!gelIsPreview_ && fine_.shadows) {
+        if (!gelIsStandIn_ && !fine_.shadows) converged_ = true;  // E0 is the whole answer
+        if (!gelIsStandIn_ && fine_.shadows) {
             // 3. Full-resolution passes to classify penumbrae (shown once all are in).
             // Classifying scans the same pixels as a hard pass: it is a unit of that size.
             while (!classified_ && fits(hardPassMicros_)) {

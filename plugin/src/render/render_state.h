@@ -146,7 +146,7 @@ class RenderState {
 
     std::optional<GelKey> gelKey_;
     std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
-    bool gelIsPreview_ = false;             // gel_ is the coarser stand-in
+    bool gelIsStandIn_ = false;             // gel_ is a coarser stand-in (draft, first look)
     std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
     ShadowLayer fine_, coarse_;
     struct GeometryKey {
