@@ -10,6 +10,7 @@ add_executable(dlls_unit_tests
     unit/normalization_test.cpp
     unit/quadrature_test.cpp
     unit/render_test.cpp
+    unit/sampler_test.cpp
     unit/scene_test.cpp
 )
 target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO)

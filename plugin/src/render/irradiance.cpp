@@ -14,11 +14,12 @@ IrradianceEstimator::IrradianceEstimator(const Light &light, const Gel *gel,
       scale_(light.params.intensity * light.normalizationFactor) {}
 
 bool IrradianceEstimator::sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
-                                 int64_t j, int n, double receiverHeight, Rgb &fg, double &v) const {
-    const Point2 q = grid.canvasFromPixel(double(i) + sampler.get(n, 0), double(j) + sampler.get(n, 1));
-    const Vector2 kappa = light_.hasBlur()
-                              ? light_.kappaFromDisk(concentricDisk(sampler.get(n, 2), sampler.get(n, 3)))
-                              : Vector2{0, 0};
+                                 int64_t j, int n, double receiverHeight, Rgb &fg,
+                                 double &v) const {
+    const std::array<double, 4> s = sampler.get(n);
+    const Point2 q = grid.canvasFromPixel(double(i) + s[0], double(j) + s[1]);
+    const Vector2 kappa =
+        light_.hasBlur() ? light_.kappaFromDisk(concentricDisk(s[2], s[3])) : Vector2{0, 0};
     const Point2 u = light_.gelCoordAt(q, receiverHeight, kappa);
     if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) return false;  // beside the gel
     const Vector2 sigma = light_.slopeAt(q, receiverHeight, kappa);

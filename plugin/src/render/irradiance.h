@@ -34,7 +34,7 @@ public:
     bool sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n,
                 double receiverHeight, Rgb &fg, double &v) const;
     PixelSampler samplerFor(int64_t i, int64_t j) const {
-        return PixelSampler(i, j, seed_, 4);  // 4-D even without blur: continuous as k -> 0
+        return PixelSampler(i, j, seed_);  // 4-D even without blur: continuous as k -> 0
     }
     double scale() const { return scale_; }
 
