@@ -49,6 +49,89 @@ RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, cons
     buildFace(faces_[3], false, -1, box, mask);
 }
 
+namespace {
+
+// First q in [lo, hi) with predicate(q) true, for a predicate false-then-true in q (hi if none).
+template <class Predicate>
+int firstTrue(int lo, int hi, Predicate &&predicate) {
+    while (lo < hi) {
+        const int mid = lo + (hi - lo) / 2;
+        if (predicate(mid))
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+}  // namespace
+
+void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, double z1,
+                         float transmittance, float *v) const {
+    const double f0 = 1 - z1 * a_, f1 = 1 - z0 * a_;  // 0 < f0 <= f1 <= 1
+    const double ry = y - center_.y, ary = std::abs(ry);
+    auto rxAt = [&](int q) { return x0 + q * dx - center_.x; };
+    // The cells [c0, c1] a run [lo, hi] (in columns) covers: those whose centres it contains,
+    // or the nearest one when it is shorter than a cell. False when it misses the table.
+    auto cellRange = [](const Face &face, double lo, double hi, int &c0, int &c1) {
+        if (!(hi > -0.5 && lo < face.cols - 0.5)) return false;
+        const double l = std::max(lo, -1.0), h = std::min(hi, face.cols + 1.0);
+        c0 = -floorInt(0.5 - l);
+        c1 = floorInt(h - 0.5);
+        if (c0 > c1) c0 = c1 = floorInt(0.5 * (l + h));
+        c0 = std::max(c0, 0);
+        c1 = std::min(c1, face.cols - 1);
+        return c0 <= c1;
+    };
+    // x faces: major = |rx| varies along the run, minor = ry is fixed.
+    auto xRun = [&](const Face &face, int q0, int q1, double sign) {
+        if (face.rows == 0) return;
+        const double scaledDt = face.invDt;
+        for (int q = q0; q < q1; ++q) {
+            if (v[q] == 0) continue;
+            const double m = sign * rxAt(q);
+            const double row = (ry / m - face.s0) * face.invDs;
+            if (!(row >= 0 && row < face.rows)) continue;
+            int c0, c1;
+            if (!cellRange(face, (m * f0 - face.t0) * scaledDt, (m * f1 - face.t0) * scaledDt, c0,
+                           c1))
+                continue;
+            const uint16_t *r = &face.prefix[size_t(int(row)) * (face.cols + 1)];
+            if (r[c1 + 1] != r[c0]) v[q] *= transmittance;
+        }
+    };
+    // y faces: major = |ry| is fixed, so the cells are too; minor = rx moves the table row.
+    auto yRun = [&](const Face &face, int q0, int q1) {
+        if (face.rows == 0 || q0 >= q1) return;
+        int c0, c1;
+        if (!cellRange(face, (ary * f0 - face.t0) * face.invDt, (ary * f1 - face.t0) * face.invDt,
+                       c0, c1))
+            return;
+        const double invM = 1 / ary;
+        const size_t stride = size_t(face.cols) + 1;
+        const uint16_t *first = face.prefix.data() + c0, *last = face.prefix.data() + c1 + 1;
+        for (int q = q0; q < q1; ++q) {
+            const double row = (rxAt(q) * invM - face.s0) * face.invDs;
+            if (!(row >= 0 && row < face.rows)) continue;
+            const size_t k = size_t(int(row)) * stride;
+            if (last[k] != first[k]) v[q] *= transmittance;
+        }
+    };
+    // rx <= -|ry|: the -x face; |rx| < |ry|: a y face; rx >= |ry|: the +x face.
+    const int qA = firstTrue(0, n, [&](int q) { return rxAt(q) > -ary; });
+    const int qB = firstTrue(0, n, [&](int q) { return rxAt(q) >= ary; });
+    if (ary > 0) {
+        xRun(faces_[1], 0, qA, -1);
+        yRun(faces_[ry > 0 ? 2 : 3], qA, qB);
+        xRun(faces_[0], qB, n, 1);
+    } else {  // on the horizontal through c: rx = 0 is c itself, seen at every height
+        xRun(faces_[1], 0, qB, -1);
+        if (centerInside_)
+            for (int q = qB; q < qA; ++q) v[q] *= transmittance;
+        xRun(faces_[0], qA, n, 1);
+    }
+}
+
 size_t RadialSweep::cells() const {
     size_t n = 0;
     for (const Face &f : faces_) n += size_t(f.rows) * f.cols;
@@ -97,6 +180,8 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
     // Along a row the sample point moves linearly in mask cells: q = c + t (e_major + s e_minor).
     const Rect &b = mask.bounds();
     const double scale = mask.scale();
+    const uint8_t *cells = mask.cellData();
+    const size_t width = size_t(mask.width());
     for (int k = 0; k < face.rows; ++k) {
         const double s = face.s0 + (k + 0.5) * ds;
         const double ux = xMajor ? sign : s, uy = xMajor ? s : sign;  // canvas step per unit t
@@ -113,16 +198,25 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
             tIn = std::max(tIn, std::min(e0, e1));
             tOut = std::min(tOut, std::max(e0, e1));
         }
-        const int cIn = std::clamp(int(std::floor((tIn - face.t0) / dt)) - 1, 0, face.cols);
-        const int cOut = std::clamp(int(std::ceil((tOut - face.t0) / dt)) + 1, cIn, face.cols);
+        int cIn = std::clamp(int(std::floor((tIn - face.t0) / dt)) - 1, 0, face.cols);
+        int cOut = std::clamp(int(std::ceil((tOut - face.t0) / dt)) + 1, cIn, face.cols);
+        // Sample c's position in mask cells (linear in c).
+        const double ox = (center_.x - b.x) * scale, oy = (center_.y - b.y) * scale;
+        const double sx = ux * scale, sy = uy * scale;
+        auto inBounds = [&](int c) {
+            const double t = face.t0 + (c + 0.5) * dt;
+            const double x = ox + t * sx, y = oy + t * sy;
+            return x >= 0 && y >= 0 && x < mask.width() && y < mask.height();
+        };
+        // The samples inside the mask are an interval of columns: trim the ends so the loop
+        // needs no bounds tests (outside samples count as empty either way).
+        while (cIn < cOut && !inBounds(cIn)) ++cIn;
+        while (cOut > cIn && !inBounds(cOut - 1)) --cOut;
         uint16_t count = 0;
         for (int c = cIn; c < cOut; ++c) {
             const double t = face.t0 + (c + 0.5) * dt;
-            const double mx = (center_.x + t * ux - b.x) * scale,
-                         my = (center_.y + t * uy - b.y) * scale;
-            if (mx >= 0 && my >= 0 && mx < mask.width() && my < mask.height() &&
-                mask.cellAt(int(mx), int(my)))
-                ++count;
+            const size_t x = size_t(ox + t * sx), y = size_t(oy + t * sy);
+            count = uint16_t(count + cells[y * width + x]);
             row[c + 1] = count;
         }
         std::fill(row + cOut + 1, row + face.cols + 1, count);  // zeros before cIn stay

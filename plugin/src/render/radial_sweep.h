@@ -37,40 +37,12 @@ class RadialSweep {
         return v == 0;
     }
 
-    // Row form of hits() for p_q = (x0 + q dx, y), q = 0..n-1: multiplies v[q] by
-    // `transmittance` where the segment hits.
+    // Row form of hits() for p_q = (x0 + q dx, y), q = 0..n-1, dx >= 0: multiplies v[q] by
+    // `transmittance` where the segment hits. The row splits into at most three runs of one
+    // face each (rx = x - c.x is monotone in q): on the y faces a segment's cells are the same
+    // for the whole run and only the table row moves; on the x faces the row is minor / major.
     void hitRow(double x0, double dx, double y, int n, double z0, double z1, float transmittance,
-                float *v) const {
-        const double f0 = 1 - z1 * a_, f1 = 1 - z0 * a_;  // 0 < f0 <= f1 <= 1
-        const double ry = y - center_.y;
-        for (int q = 0; q < n; ++q) {
-            if (v[q] == 0) continue;
-            const double rx = x0 + q * dx - center_.x;
-            const bool xMajor = std::abs(rx) >= std::abs(ry);
-            const double major = xMajor ? rx : ry, minor = xMajor ? ry : rx;
-            const double m = std::abs(major);
-            if (m == 0) {  // p = c: every height sees the point under the emitter
-                if (centerInside_) v[q] *= transmittance;
-                continue;
-            }
-            const Face &face = faces_[size_t(xMajor ? 0 : 2) + (major < 0)];
-            if (face.rows == 0) continue;
-            const double row = (minor / m - face.s0) * face.invDs;
-            if (!(row >= 0 && row < face.rows)) continue;
-            const double lo = (m * f0 - face.t0) * face.invDt, hi = (m * f1 - face.t0) * face.invDt;
-            if (!(hi > -0.5 && lo < face.cols - 0.5)) continue;
-            // Cells whose centres lie in [lo, hi]; a run shorter than a cell takes the
-            // nearest one.
-            const double l = std::max(lo, -1.0), h = std::min(hi, face.cols + 1.0);
-            int c0 = -floorInt(0.5 - l), c1 = floorInt(h - 0.5);
-            if (c0 > c1) c0 = c1 = floorInt(0.5 * (l + h));
-            c0 = std::max(c0, 0);
-            c1 = std::min(c1, face.cols - 1);
-            if (c0 > c1) continue;
-            const uint16_t *r = &face.prefix[size_t(int(row)) * (face.cols + 1)];
-            if (r[c1 + 1] != r[c0]) v[q] *= transmittance;
-        }
-    }
+                float *v) const;
 
     // Cells in the resampled tables (the build cost).
     size_t cells() const;

@@ -49,6 +49,16 @@ std::function<bool(double)> stage(const RenderInputs &in, double lo, double hi) 
     return [&in, lo, hi](double f) { return in.progress(lo + (hi - lo) * f); };
 }
 
+// How far classification grows the pixels where K passes disagree: over the fringe of a
+// penumbra that no pass's emitter point reached (edges move at most w = penumbraWidthPixels
+// over the emitter, K points leave gaps of about w / K along it; what no point saw hides less
+// than about 1/K of the emitter), plus one pixel for the sweeps' digital lines. Measured on the
+// poster: growing by w K^(-2/3) instead (24 % more penumbra pixels) changed no error digit.
+int classifyRadius(const Light &light, const OccluderSet &occluders, double scale, int passes) {
+    const double w = HardShadows::penumbraWidthPixels(light, occluders, scale);
+    return 1 + int(std::ceil(w / std::max(1, passes)));
+}
+
 int floorDiv(int a, int b) {
     return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
@@ -89,9 +99,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
         // depends on where the window was cut.
-        const int halo =
-            2 + int(std::ceil(HardShadows::penumbraWidthPixels(l, *in.occluders, in.grid.scale) /
-                              kClassifyPasses));
+        const int halo = 1 + classifyRadius(l, *in.occluders, in.grid.scale, kClassifyPasses);
         if (syncLayer(fine_, in, *in.occluders, 1, halo)) {
             classified_ = false;
             tiles_.clear();
@@ -208,9 +216,7 @@ void RenderState::classify(const RenderInputs &in) {
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
     // neighbouring emitter points (and one pixel for the sweep's digital lines).
-    const int radius =
-        1 + int(std::ceil(HardShadows::penumbraWidthPixels(in.light, *in.occluders, in.grid.scale) /
-                          std::max(1, fine.passes())));
+    const int radius = classifyRadius(in.light, *in.occluders, in.grid.scale, fine.passes());
     const int x0 = std::max(r.x0, t.x0 - radius), x1 = std::min(r.x1, t.x1 + radius);
     const int y0 = std::max(r.y0, t.y0 - radius), y1 = std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;

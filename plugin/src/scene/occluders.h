@@ -29,6 +29,7 @@ public:
     const Rect &bounds() const { return bounds_; }
     double scale() const { return scale_; }  // mask cells per canvas unit
     bool cellAt(int i, int j) const { return cell(i, j); }
+    const uint8_t *cellData() const { return cells_.data(); }  // row-major, 1 = inside
     int width() const { return width_; }
     int height() const { return height_; }
 
