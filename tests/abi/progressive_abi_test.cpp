@@ -182,7 +182,7 @@ TEST_F(ProgressiveAbi, PassesRefineMonotonicallyAndConverge) {
     EXPECT_GT(pass, 3u);
     EXPECT_LT(previous, 0.005);
     EXPECT_GT(s.penumbra_samples, 64u);
-    EXPECT_GE(s.hard_passes, 8u);  // the classification passes
+    EXPECT_GE(s.hard_passes, 16u);  // the classification passes
 }
 
 TEST_F(ProgressiveAbi, BadHandlesAndOldStats) {

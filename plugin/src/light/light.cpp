@@ -23,6 +23,14 @@ Light Light::derive(const LightParams &params, double autoGelHeight) {
 
     light.textureCenter = params.textureRect.center();
     light.textureSize = params.textureRect.size();
+    light.invGelHeight = 1 / light.gelHeight;
+    light.invTextureSize = {1 / light.textureSize.x, 1 / light.textureSize.y};
+    // Subnormal sizes have no finite reciprocal: no renderer could use them.
+    if (!std::isfinite(light.invGelHeight))
+        throwInvalid("gel_height is too small, got " + formatNumber(light.gelHeight));
+    if (!std::isfinite(light.invTextureSize.x) || !std::isfinite(light.invTextureSize.y))
+        throwInvalid("texture_rect is too small, got " + formatNumber(light.textureSize.x) + " x " +
+                     formatNumber(light.textureSize.y));
 
     // Shadow direction and length. With alpha_s = 1 the direction is irrelevant (may be zero).
     const double dirLength = length(params.shadowDir);

@@ -28,12 +28,12 @@ public:
 
     // sigma(p, kappa) = -s tau + [(c_t - p) alpha_e + kappa (1 - alpha_e)] / z_g
     Vector2 slope(Point2 p, Vector2 kappa) const {
-        return centerSlope + ((textureCenter - p) * alphaE + kappa * oneMinusAlphaE) / gelHeight;
+        return centerSlope + ((textureCenter - p) * alphaE + kappa * oneMinusAlphaE) * invGelHeight;
     }
     // u = (p - c_t + kappa) / (w_t, h_t) + 1/2; (0,0) is the top-left corner of the texture.
     Point2 gelCoord(Point2 p, Vector2 kappa) const {
-        const Vector2 u = divide((p - textureCenter) + kappa, textureSize);
-        return {u.x + 0.5, u.y + 0.5};
+        const Vector2 d = (p - textureCenter) + kappa;
+        return {d.x * invTextureSize.x + 0.5, d.y * invTextureSize.y + 0.5};
     }
     // G / G_c = (cos(theta) / alpha_s)^4 = ((1 + tau^2) / (1 + |sigma|^2))^2.
     double geometryRatio(Vector2 sigma) const {
@@ -52,8 +52,8 @@ public:
     Point2 gelCoordAt(Point2 p, double h, Vector2 kappa) const {
         const Vector2 d = (p - textureCenter) + shadowDir * (tanTheta * h) +
                           kappa * (1 - h / gelHeight);
-        const Vector2 u = divide(d, textureSize) / receiverScale(h);
-        return {u.x + 0.5, u.y + 0.5};
+        const double inv = 1 / receiverScale(h);
+        return {d.x * invTextureSize.x * inv + 0.5, d.y * invTextureSize.y * inv + 0.5};
     }
     double geometryRatioAt(Vector2 sigmaH, double h) const {
         const double d = receiverScale(h);
@@ -70,6 +70,9 @@ public:
     // Light Public Members (immutable after derive)
     LightParams params;
     double gelHeight = 0;  // z_g actually used
+    // 1 / z_g and 1 / (w_t, h_t): the per-sample forms multiply (divisions dominated them).
+    double invGelHeight = 0;
+    Vector2 invTextureSize;
     Point2 textureCenter;
     Vector2 textureSize;
     Vector2 shadowDir;     // normalized s

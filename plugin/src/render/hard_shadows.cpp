@@ -31,14 +31,27 @@ void HardShadows::reset(const TileWindow &region) {
 
 void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk) {
     // R_4 (Roberts) from the centre: pass 0 is the pixel centre and the emitter centre. The
-    // same 4-D points with or without blur, so the passes are continuous as k -> 0.
+    // same 4-D points with or without blur, so the passes are continuous as k -> 0. Passes
+    // 8-15 put the emitter point on the rim instead (at the R_4 sub-pixel offsets): interior
+    // points can leave a penumbra's outer fringe unseen (measured: up to 18 % of the emitter
+    // hidden where 8 R_4 points all saw light, on the overhead spot's bottle), while a pixel no
+    // rim point sees shadowed has less than 1.2 % of the emitter hidden (a chord missing eight
+    // points 45 degrees apart). From pass 16 on, R_4 continues where it stopped.
     static constexpr double g4 = 1.16730397826141868425;
     auto frac = [](double v) { return v - std::floor(v); };
     ox = frac(0.5 + n / g4);
     oy = frac(0.5 + n / (g4 * g4));
-    disk = light.hasBlur()
-               ? concentricDisk(frac(0.5 + n / (g4 * g4 * g4)), frac(0.5 + n / (g4 * g4 * g4 * g4)))
-               : Vector2{0, 0};
+    if (!light.hasBlur()) {
+        disk = {0, 0};
+        return;
+    }
+    if (n >= kRimPassesFrom && n < kRimPassesFrom + kRimPasses) {
+        const double angle = 2 * M_PI * (n - kRimPassesFrom + 0.5) / kRimPasses;
+        disk = {std::cos(angle), std::sin(angle)};
+        return;
+    }
+    const int m = n < kRimPassesFrom ? n : n - kRimPasses;
+    disk = concentricDisk(frac(0.5 + m / (g4 * g4 * g4)), frac(0.5 + m / (g4 * g4 * g4 * g4)));
 }
 
 double HardShadows::penumbraWidthPixels(const Light &light, const OccluderSet &occluders,

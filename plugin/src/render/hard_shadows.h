@@ -59,7 +59,9 @@ class HardShadows {
     // Largest displacement of a shadow edge, in pixels, between two emitter points.
     static double penumbraWidthPixels(const Light &light, const OccluderSet &occluders,
                                       double scale);
-    // The n-th point of the pass sequence: sub-pixel offset and unit-disk emitter point.
+    // The n-th point of the pass sequence: sub-pixel offset and unit-disk emitter point
+    // (passes [kRimPassesFrom, kRimPassesFrom + kRimPasses) lie on the emitter's rim).
+    static constexpr int kRimPassesFrom = 8, kRimPasses = 8;
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
   private:

@@ -9,11 +9,11 @@
 //              grid, interpolated
 //   preview    R = mean of 8 hard-shadow passes over pixel area x emitter,
 //              on the half-resolution grid, interpolated
-//   final      8 full-resolution passes classify pixels; where they disagree (penumbrae,
-//              edges; dilated) R = sum f G V / sum f G over per-pixel samples with exact
+//   final      16 full-resolution passes (8 interior emitter points, 8 on its rim) classify
+//              pixels; where they disagree (penumbrae, edges; dilated) R = sum f G V / sum f G over per-pixel samples with exact
 //              segment tests, the reference estimator's own samples; elsewhere R is the
 //              (unanimous) passes' value
-//   progressive  pass 1 = preview, then 8 full-resolution passes + classification, then
+//   progressive  pass 1 = preview, then 16 full-resolution passes + classification, then
 //              bounded batches of penumbra samples per 32 x 32 tile until, from 64 samples on, each tile's error
 //              estimate (the change of its estimate since half as many samples, scaled by the
 //              N^-3/4 convergence of QMC on an edge) is below 1/4 of an 8-bit level
@@ -71,7 +71,7 @@ struct PassReport {
     bool converged = false;
 };
 
-inline constexpr int kPreviewPasses = 8, kClassifyPasses = 8;
+inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 // Draft and preview take their hard-shadow passes on a grid this many times coarser and
 // interpolate the visibility bilinearly (shadow edges soften by about one output pixel).
 inline constexpr int kCoarseFactor = 2;

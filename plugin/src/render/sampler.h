@@ -133,20 +133,41 @@ class PixelSampler {
     std::array<uint32_t, 5> seeds_;  // the index shuffle, then one scramble per dimension
 };
 
+// cos and sin of x for |x| <= pi/4 by their Taylor series to x^16 and x^17 (within 2e-16 of
+// libm, whose sincos was a tenth of a penumbra sample's cost).
+inline void cosSinQuarter(double x, double &c, double &s) {
+    const double x2 = x * x;
+    c = 1 +
+        x2 * (-1.0 / 2 +
+              x2 * (1.0 / 24 +
+                    x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
+                                             x2 * (-1.0 / 3628800 +
+                                                   x2 * (1.0 / 479001600 +
+                                                         x2 * (-1.0 / 87178291200.0 +
+                                                               x2 * (1.0 / 20922789888000.0))))))));
+    s = x * (1 + x2 * (-1.0 / 6 +
+                       x2 * (1.0 / 120 +
+                             x2 * (-1.0 / 5040 +
+                                   x2 * (1.0 / 362880 +
+                                         x2 * (-1.0 / 39916800 +
+                                               x2 * (1.0 / 6227020800.0 +
+                                                     x2 * (-1.0 / 1307674368000.0 +
+                                                           x2 * (1.0 / 355687428096000.0)))))))));
+}
+
 // Shirley-Chiu concentric map: uniform on the square -> uniform on the unit disk, area
 // preserving and low-distortion (keeps the stratification of the sequence).
 inline Vector2 concentricDisk(double u, double v) {
     const double a = 2 * u - 1, b = 2 * v - 1;
     if (a == 0 && b == 0) return {0, 0};
-    double r, phi;
-    if (std::abs(a) > std::abs(b)) {
-        r = a;
-        phi = (M_PI / 4) * (b / a);
-    } else {
-        r = b;
-        phi = (M_PI / 2) - (M_PI / 4) * (a / b);
+    double c, s;
+    if (std::abs(a) > std::abs(b)) {  // phi = pi/4 (b / a)
+        cosSinQuarter((M_PI / 4) * (b / a), c, s);
+        return {a * c, a * s};
     }
-    return {r * std::cos(phi), r * std::sin(phi)};
+    // phi = pi/2 - pi/4 (a / b): cos phi = sin(pi/4 (a / b)), sin phi = cos(...)
+    cosSinQuarter((M_PI / 4) * (a / b), c, s);
+    return {b * s, b * c};
 }
 
 }  // namespace dlls
