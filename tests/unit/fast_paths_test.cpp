@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/gel_filter.h"
+#include "render/hard_shadows.h"
 #include "render/irradiance.h"
 #include "render/radial_sweep.h"
 #include "render/render_state.h"
@@ -194,6 +195,64 @@ TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
             [&](Point2 p) { return sweep.hits(p, 0, 10); }, exact,
             [&](Point2 p, bool e) { return shiftChanges(exact, p, 1, e); });
     }
+}
+
+// The classification passes see every penumbra's outer fringe: wherever the exact test hides
+// 3 % of the emitter or more, some pass within the classification radius (the fringe gap,
+// plus a pixel for the sweeps' digital lines) disagreed with the others. Interior emitter
+// points alone leave such pixels unseen; the rim passes find them.
+TEST(HardShadows, RimPassesFindEveryPenumbraFringe) {
+    const auto scene = sceneFrom(
+        "<rect id='post' x='70' y='40' width='12' height='12' "
+        "data-height='30' data-elevation='5'/>");
+    const OccluderSet set(*scene, 1);
+    int missedByInteriorOnly = 0;
+    for (const double alphaE : {0.0, 0.4}) {
+        LightParams p = softLight();
+        p.blurA = 14;
+        p.blurB = 9;
+        p.alphaE = alphaE;
+        const Light light = Light::derive(p);
+        const PixelGrid grid{{0, 0}, 1};
+        const TileWindow window{0, 0, 160, 120};
+        HardShadows interior(window), all(window);
+        WorkCounters work;
+        ASSERT_TRUE(interior.addPasses(light, set, grid, HardShadows::kRimPassesFrom, 1, work));
+        ASSERT_TRUE(all.addPasses(light, set, grid, kClassifyPasses, 1, work));
+        EXPECT_EQ(all.meanPasses(), HardShadows::kRimPassesFrom);  // the rim is not averaged
+        const double width = HardShadows::penumbraWidthPixels(light, set, grid.scale);
+        auto mixedNear = [](const HardShadows &h, int i, int j, int radius) {
+            for (int y = std::max(0, j - radius); y <= std::min(119, j + radius); ++y)
+                for (int x = std::max(0, i - radius); x <= std::min(159, i + radius); ++x)
+                    if (h.mixed(x, y)) return true;
+            return false;
+        };
+        const int radius = 1 + int(std::ceil(width / kClassifyPasses));
+        int fringe = 0, missedByInterior = 0;  // (8 interior points miss some at alpha_e 0.4)
+        for (int j = 0; j < 120; j += 2)
+            for (int i = 0; i < 160; i += 2) {
+                // The hidden fraction of the emitter at the pixel centre, on a polar grid.
+                const Point2 q = grid.canvasFromPixel(i + 0.5, j + 0.5);
+                int hidden = 0, total = 0;
+                for (int r = 0; r < 12; ++r)
+                    for (int a = 0; a < 48; ++a, ++total) {
+                        const double rho = std::sqrt((r + 0.5) / 12), angle = 2 * M_PI * a / 48;
+                        const Vector2 kappa =
+                            light.kappaFromDisk({rho * std::cos(angle), rho * std::sin(angle)});
+                        hidden += set.transmittance(q, light.slope(q, kappa), 0) < 1;
+                    }
+                const double fraction = double(hidden) / total;
+                if (fraction < 0.03 || fraction > 0.97) continue;
+                ++fringe;
+                EXPECT_TRUE(mixedNear(all, i, j, radius))
+                    << "alpha_e " << alphaE << " at " << i << ", " << j << ": " << fraction
+                    << " hidden";
+                missedByInterior += !mixedNear(interior, i, j, radius);
+            }
+        EXPECT_GT(fringe, 100);
+        missedByInteriorOnly += missedByInterior;
+    }
+    EXPECT_GT(missedByInteriorOnly, 0);
 }
 
 TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {

@@ -20,6 +20,7 @@ void HardShadows::reset(const TileWindow &region) {
     region_ = region;
     touched_ = {region.x0, region.y0, region.x0, region.y0};
     passes_ = 0;
+    meanPasses_ = 0;
     const size_t n =
         size_t(std::max(0, region.x1 - region.x0)) * std::max(0, region.y1 - region.y0);
     occlusion_.assign(n, 0.0f);
@@ -73,6 +74,7 @@ struct PassObject {
 };
 
 struct Pass {
+    bool inMean = true;
     double ox = 0.5, oy = 0.5;
     Vector2 kappa;
     std::vector<PassObject> objects;
@@ -119,6 +121,9 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
         Pass &pass = passes[k];
         Vector2 disk;
         passPoint(light, first + k, pass.ox, pass.oy, disk);
+        const int n = first + k;
+        pass.inMean = !light.hasBlur() || n < kRimPassesFrom || n >= kRimPassesFrom + kRimPasses;
+        meanPasses_ += pass.inMean;
         pass.kappa = light.kappaFromDisk(disk);
         // slope(p) = w - a p
         const Vector2 w = light.centerSlope + ((light.textureCenter - Point2{0, 0}) * light.alphaE +
@@ -231,7 +236,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                     for (int q = lo - span.x0; q < hi - span.x0; ++q) {
                         const float vi = v[size_t(q)];
                         if (vi == 1) continue;
-                        occlusion_[base + q] += 1 - vi;
+                        if (pass.inMean) occlusion_[base + q] += 1 - vi;
                         const uint8_t level = uint8_t(vi * 255 + 0.5f);
                         low_[base + q] = std::min(low_[base + q], level);
                         high_[base + q] = std::max(high_[base + q], level);

@@ -38,10 +38,13 @@ class HardShadows {
                    const std::function<bool(double)> &progress = nullptr);
 
     int passes() const { return passes_; }
+    // Passes in the mean visibility: all but the rim passes of a blurred light (those find
+    // fringes; they would weight the emitter's edge eight times too much).
+    int meanPasses() const { return meanPasses_; }
     const TileWindow &region() const { return region_; }
     // Mean visibility over the passes (1 where no pass found a shadow).
     float visibility(int i, int j) const {
-        return passes_ ? 1 - occlusion_[index(i, j)] / float(passes_) : 1.0f;
+        return meanPasses_ ? 1 - occlusion_[index(i, j)] / float(meanPasses_) : 1.0f;
     }
     // True when the passes disagree at (i, j): the pixel is in a penumbra or on an edge.
     bool mixed(int i, int j) const {
@@ -70,9 +73,9 @@ class HardShadows {
     }
     TileWindow region_;
     TileWindow touched_;
-    int passes_ = 0;
+    int passes_ = 0, meanPasses_ = 0;
     int tileSize_;
-    std::vector<float> occlusion_;     // sum over passes of 1 - V
+    std::vector<float> occlusion_;     // sum over the mean's passes of 1 - V
     std::vector<uint8_t> low_, high_;  // min and max of V over shadowed passes (1/255 units)
     std::vector<uint16_t> shadowed_;   // passes with V < 1
     std::vector<uint8_t> shadowTiles_;

@@ -484,7 +484,7 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                             // estimate is the sampled ratio alone (unbiased).
                             const double *s = &sums_[size_t(slot) * kSlot];
                             const double taken = slotSamples_[size_t(slot)];
-                            const double passes = fine->passes();
+                            const double passes = fine->meanPasses();
                             // Fewer than 8 samples are noisier than the passes: not used yet.
                             const double prior =
                                 taken < 8 ? 1e30 : passes * std::max(0.0, 1 - taken / (2 * passes));
