@@ -17,6 +17,10 @@ constexpr int kTile = 32;                        // adaptive-sampling tiles, on 
 constexpr int64_t kBatchSampleBudget = 1 << 15;  // penumbra samples per batch within a pass
 constexpr double kTileErrorTarget = 0.25 / 255;  // per-tile RMS error estimate to stop at
 constexpr int kMinSamplesToStop = 64;
+// Fewest samples a tile takes per visit: setting up a pixel (its sampler, sums, slot) costs
+// about a sample, so 2 per visit spent a third of a batch on set-up (8: 15 % more samples per
+// pass on the poster).
+constexpr int64_t kSamplesPerVisit = 8;
 constexpr int kSlot =
     15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
 // QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
@@ -296,14 +300,16 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         }
     if (active.empty()) return;
     if (adaptive) {
-        // A bounded batch: when the budget cannot give every active tile 2 samples, the tiles
-        // take turns (round robin), so a wide penumbra does not make one batch unbounded.
+        // A bounded batch: when the budget cannot give every active tile kSamplesPerVisit
+        // samples, the tiles take turns (round robin), so a wide penumbra does not make one
+        // batch unbounded.
         std::rotate(active.begin(), active.begin() + long(cursor_ % active.size()), active.end());
         size_t taken = 0;
         int64_t pixelsTaken = 0;
         while (
             taken < active.size() &&
-            (taken == 0 || (pixelsTaken + int64_t(active[taken]->pixels.size())) * 2 <= budget)) {
+            (taken == 0 ||
+             (pixelsTaken + int64_t(active[taken]->pixels.size())) * kSamplesPerVisit <= budget)) {
             pixelsTaken += int64_t(active[taken]->pixels.size());
             ++taken;
         }
@@ -323,8 +329,8 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 PenumbraTile &tile = *active[size_t(a)];
                 int batch = cap - tile.samples;
                 if (adaptive) {
-                    const int64_t share =
-                        std::max<int64_t>(2, budget / std::max<int64_t>(1, activePixels));
+                    const int64_t share = std::max<int64_t>(
+                        kSamplesPerVisit, budget / std::max<int64_t>(1, activePixels));
                     batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
                     // Land on the next power of two, where the error is estimated.
                     int next = 16;
@@ -575,8 +581,12 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     // samples in order, stopping decisions at powers of two), so the converged image does not.
     using Clock = std::chrono::steady_clock;
     const Clock::time_point start = Clock::now();
+    // Until a write is timed, assume 2.5 ns per window pixel (measured: 4.7-5 ms at 1080p).
+    const double windowPixels =
+        double(in.window.x1 - in.window.x0) * double(in.window.y1 - in.window.y0);
+    const double writeEstimate = writeMicros_ > 0 ? writeMicros_ : 0.0025 * windowPixels;
     const Clock::time_point deadline =
-        start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeMicros_));
+        start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeEstimate));
     sync(in, work, GelStart::FirstLook);
     if (!converged_) {
         ++pass_;
