@@ -457,6 +457,26 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
     } else {
         coarse = nullptr;
     }
+    // Per output column: its left coarse cell and bilinear weight (the same on every row); per
+    // coarse row: whether it is lit throughout (two such rows make a row of output lit).
+    std::vector<int> columnCell;
+    std::vector<float> columnWeight;
+    std::vector<uint8_t> rowLit;
+    int ci0 = 0, ci1 = 0;
+    if (coarse) {
+        const int f = coarse_.factor;
+        ci0 = std::max(fp.x0, cv.x0 * f + f / 2);
+        ci1 = std::max(ci0, std::min(fp.x1, (cv.x1 - 1) * f + f / 2));
+        for (int i = ci0; i < ci1; ++i) {
+            const double x = (i + 0.5) / f - 0.5;
+            columnCell.push_back(int(std::floor(x)) - cv.x0);
+            columnWeight.push_back(float(x - std::floor(x)));
+        }
+        for (int b = cv.y0; b < cv.y1; ++b) {
+            const float *row = &coarseRows[size_t(b - cv.y0) * cw];
+            rowLit.push_back(std::all_of(row, row + cw, [](float v) { return v == 1; }));
+        }
+    }
     parallelTiles(
         {0, win.y0, 1, win.y1}, 8, in.threads,
         [&](const TileWindow &t) {
@@ -511,13 +531,11 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                     const int b = int(std::floor(y));
                     if (b < cv.y0 || b + 1 >= cv.y1) continue;
                     const float fy = float(y - b);
+                    if (rowLit[size_t(b - cv.y0)] && rowLit[size_t(b + 1 - cv.y0)]) continue;
                     const float *r0 = &coarseRows[size_t(b - cv.y0) * cw], *r1 = r0 + cw;
-                    const int i0 = std::max(fp.x0, cv.x0 * f + f / 2),
-                              i1 = std::min(fp.x1, (cv.x1 - 1) * f + f / 2);
-                    for (int i = i0; i < i1; ++i) {
-                        const double x = (i + 0.5) / f - 0.5;
-                        const int a = int(std::floor(x)) - cv.x0;
-                        const float fx = float(x - std::floor(x));
+                    for (int i = ci0; i < ci1; ++i) {
+                        const int a = columnCell[size_t(i - ci0)];
+                        const float fx = columnWeight[size_t(i - ci0)];
                         const float top = r0[a] + (r0[a + 1] - r0[a]) * fx;
                         const float v = top + (r1[a] + (r1[a + 1] - r1[a]) * fx - top) * fy;
                         if (v == 1) continue;
