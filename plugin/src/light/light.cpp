@@ -8,7 +8,9 @@
 namespace dlls {
 namespace {
 
-bool isFinite(Point3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool isFinite(Point3 p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 }  // namespace
 
@@ -76,15 +78,15 @@ Light Light::derive(const LightParams &params, double autoGelHeight) {
     // Normalization. Under the paper's L_e, the centre irradiance relative to I_c is the mean
     // of the geometry ratio over the kernel, seen through slopes: kappa (1 - alpha_e) / z_g.
     const double slopeScale = light.oneMinusAlphaE / zG;
-    light.centerIrradiancePaper = light.hasBlur()
-        ? meanGeometryRatioOverEllipse(light.centerSlope, light.kernelAxisA * slopeScale,
-                                       light.kernelAxisB * slopeScale, light.onePlusTan2)
-        : 1.0;
+    light.centerIrradiancePaper =
+        light.hasBlur()
+            ? meanGeometryRatioOverEllipse(light.centerSlope, light.kernelAxisA * slopeScale,
+                                           light.kernelAxisB * slopeScale, light.onePlusTan2)
+            : 1.0;
     if (!(std::isfinite(light.centerIrradiancePaper) && light.centerIrradiancePaper > 0))
         throw Error(ErrorCode::Internal, "exact normalization failed to converge");
-    light.normalizationFactor = params.normalization == Normalization::Exact
-        ? 1.0 / light.centerIrradiancePaper
-        : 1.0;
+    light.normalizationFactor =
+        params.normalization == Normalization::Exact ? 1.0 / light.centerIrradiancePaper : 1.0;
 
     if (light.emitterHasArea()) {
         const double a2 = alphaS * alphaS;

@@ -19,7 +19,7 @@
 namespace dlls {
 
 class Light {
-public:
+  public:
     // Validates `params` and derives the light. autoGelHeight is used when params.gelHeight is
     // 0 (the scene's 1.5 x tallest object top, or kDefaultGelHeight).
     static Light derive(const LightParams &params, double autoGelHeight = kDefaultGelHeight);
@@ -50,8 +50,8 @@ public:
         return slope(p, kappa) / receiverScale(h);
     }
     Point2 gelCoordAt(Point2 p, double h, Vector2 kappa) const {
-        const Vector2 d = (p - textureCenter) + shadowDir * (tanTheta * h) +
-                          kappa * (1 - h / gelHeight);
+        const Vector2 d =
+            (p - textureCenter) + shadowDir * (tanTheta * h) + kappa * (1 - h / gelHeight);
         const double inv = 1 / receiverScale(h);
         return {d.x * invTextureSize.x * inv + 0.5, d.y * invTextureSize.y * inv + 0.5};
     }
@@ -75,10 +75,10 @@ public:
     Vector2 invTextureSize;
     Point2 textureCenter;
     Vector2 textureSize;
-    Vector2 shadowDir;     // normalized s
+    Vector2 shadowDir;  // normalized s
     double sinTheta = 0, tanTheta = 0, onePlusTan2 = 1;
     double alphaE = 0, oneMinusAlphaE = 1;
-    Vector2 centerSlope;   // -s tau, the slope of the central ray
+    Vector2 centerSlope;  // -s tau, the slope of the central ray
     Vector2 kernelAxisA, kernelAxisB;
     Vector3 omegaL;
     Point3 gelCenter;
@@ -88,7 +88,7 @@ public:
     double zE = 0;
     Point3 emitterCenter;
     Vector2 emitterSemiAxes;
-    double lePaper = 0, leExact = 0;  // 0 without emitter area; may be +inf
+    double lePaper = 0, leExact = 0;   // 0 without emitter area; may be +inf
     double centerIrradiancePaper = 1;  // exact centre irradiance under lePaper, / intensity
     double normalizationFactor = 1;    // N of DESIGN.md section 3
 };

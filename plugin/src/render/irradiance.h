@@ -20,7 +20,7 @@
 namespace dlls {
 
 class IrradianceEstimator {
-public:
+  public:
     // gel and occluders may be null (white gel; nothing raised).
     IrradianceEstimator(const Light &light, const Gel *gel, const OccluderSet *occluders,
                         int samples, uint64_t seed);
@@ -38,8 +38,7 @@ public:
     }
     double scale() const { return scale_; }
 
-
-private:
+  private:
     const Light &light_;
     const Gel *gel_;
     const OccluderSet *occluders_;
@@ -50,8 +49,8 @@ private:
 
 // Renders the window of `grid` into out (channels 3 or 4; alpha set to 1), row r of the window
 // at out + r * rowFloats. Returns false when progress() asked to cancel.
-bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid,
-                      int x0, int y0, int x1, int y1, float *out, int64_t rowFloats,
-                      int channels, int threads, const std::function<bool(double)> &progress);
+bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid, int x0, int y0,
+                      int x1, int y1, float *out, int64_t rowFloats, int channels, int threads,
+                      const std::function<bool(double)> &progress);
 
 }  // namespace dlls

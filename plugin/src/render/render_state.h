@@ -10,13 +10,14 @@
 //   preview    R = mean of 8 hard-shadow passes over pixel area x emitter,
 //              on the half-resolution grid, interpolated
 //   final      16 full-resolution passes (8 interior emitter points, 8 on its rim) classify
-//              pixels; where they disagree (penumbrae, edges; dilated) R = sum f G V / sum f G over per-pixel samples with exact
-//              segment tests, the reference estimator's own samples; elsewhere R is the
-//              (unanimous) passes' value
+//              pixels; where they disagree (penumbrae, edges; dilated) R = sum f G V / sum f G
+//              over per-pixel samples with exact segment tests, the reference estimator's own
+//              samples; elsewhere R is the (unanimous) passes' value
 //   progressive  pass 1 = preview, then 16 full-resolution passes + classification, then
-//              bounded batches of penumbra samples per 32 x 32 tile until, from 64 samples on, each tile's error
-//              estimate (the change of its estimate since half as many samples, scaled by the
-//              N^-3/4 convergence of QMC on an edge) is below 1/4 of an 8-bit level
+//              bounded batches of penumbra samples per 32 x 32 tile until, from 64 samples on,
+//              each tile's error estimate (the change of its estimate since half as many
+//              samples, scaled by the N^-3/4 convergence of QMC on an edge) is below 1/4 of an
+//              8-bit level
 //
 // Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
 // direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,

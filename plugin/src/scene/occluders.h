@@ -18,7 +18,7 @@
 namespace dlls {
 
 class OccluderMask {
-public:
+  public:
     // Rasterizes object `index` of `scene` at `maskScale` pixels per canvas unit.
     OccluderMask(const Scene &scene, size_t index, double maskScale);
 
@@ -33,15 +33,15 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     enum Block : uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
     static constexpr int kBlock = 8;
 
     bool cell(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
     bool traverseCells(double ax, double ay, double bx, double by, int bi, int bj) const;
 
-    Rect bounds_;        // canvas-space rectangle the mask covers
-    double scale_ = 1;   // mask pixels per canvas unit
+    Rect bounds_;       // canvas-space rectangle the mask covers
+    double scale_ = 1;  // mask pixels per canvas unit
     int width_ = 0, height_ = 0, blocksX_ = 0, blocksY_ = 0;
     std::vector<uint8_t> cells_;   // 1 = inside
     std::vector<uint8_t> blocks_;  // Block per 8x8 block
@@ -54,7 +54,7 @@ struct Occluder {
 };
 
 class OccluderSet {
-public:
+  public:
     OccluderSet(const Scene &scene, double maskScale);
 
     // Fraction of light passing all objects along the ray from (p, receiverHeight) with slope
@@ -65,7 +65,7 @@ public:
     const std::vector<Occluder> &occluders() const { return occluders_; }
     double maskScale() const { return maskScale_; }
 
-private:
+  private:
     std::vector<Occluder> occluders_;
     double maskScale_;
 };
