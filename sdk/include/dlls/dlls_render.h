@@ -19,7 +19,7 @@ DLLS_EXTERN_C_BEGIN
 
 /* Quality levels (README "Quality levels" has the algorithms, costs and measured errors):
  *   draft      analytic unshadowed light x 1 hard-shadow pass
- *   preview    analytic unshadowed light x the mean of 8 hard-shadow passes (4 without blur)
+ *   preview    analytic unshadowed light x the mean of 8 hard-shadow passes (half resolution)
  *   final      16 full-resolution hard-shadow passes (8 with the emitter point on its rim), plus
  *              per-pixel samples (64 / 16 without blur) of the exact shadow ratio wherever the
  *              passes disagree (penumbrae, edges)
