@@ -45,19 +45,20 @@ class Light {
     //   sigma_h = sigma(p, kappa) / D
     //   u_h     = [(p - c_t) + s tau h + kappa (1 - h / z_g)] / (w_t, h_t) / D + 1/2
     //   G / G_c = ((1 + tau^2) / (1 + |sigma_h|^2))^2 / D^2
-    double receiverScale(double h) const { return 1 - alphaE * h / gelHeight; }
-    Vector2 slopeAt(Point2 p, double h, Vector2 kappa) const {
-        return slope(p, kappa) / receiverScale(h);
-    }
-    Point2 gelCoordAt(Point2 p, double h, Vector2 kappa) const {
+    // One reciprocal serves all three; at h = 0 (D = 1) they equal the plain forms bit for bit.
+    struct ReceiverForms {
+        Point2 gelCoord;
+        Vector2 slope;
+        double geometryRatio;
+    };
+    ReceiverForms receiverFormsAt(Point2 p, double h, Vector2 kappa) const {
+        const double invD = 1 / (1 - alphaE * h * invGelHeight);
         const Vector2 d =
-            (p - textureCenter) + shadowDir * (tanTheta * h) + kappa * (1 - h / gelHeight);
-        const double inv = 1 / receiverScale(h);
-        return {d.x * invTextureSize.x * inv + 0.5, d.y * invTextureSize.y * inv + 0.5};
-    }
-    double geometryRatioAt(Vector2 sigmaH, double h) const {
-        const double d = receiverScale(h);
-        return geometryRatio(sigmaH) / (d * d);
+            (p - textureCenter) + shadowDir * (tanTheta * h) + kappa * (1 - h * invGelHeight);
+        const Vector2 sigma = slope(p, kappa) * invD;
+        return {{d.x * invTextureSize.x * invD + 0.5, d.y * invTextureSize.y * invD + 0.5},
+                sigma,
+                geometryRatio(sigma) * invD * invD};
     }
 
     // Maps a point v of the unit disk to kappa on the blur ellipse.

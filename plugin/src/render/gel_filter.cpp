@@ -125,7 +125,7 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
         thinning = kFirstLookFactor;
     }
     if (factor_ == 1) {
-        prepare(light, grid, window, threads, 1);
+        prepare(light, grid, window, 1);
         if (mode != Mode::Deferred) refine(bandCount_, threads);
         return;
     }
@@ -134,7 +134,7 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
     prepare(light, coarse,
             {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
              down(window.y1 - 1) + 2},
-            threads, thinning);
+            thinning);
     if (mode != Mode::Deferred) refine(bandCount_, threads);
 }
 
@@ -158,7 +158,7 @@ void FilteredGel::sample(int i, int j, float out[9]) const {
 }
 
 void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileWindow &window,
-                          int threads, int thinning) {
+                          int thinning) {
     planeWindow_ = window;
     width_ = window.x1 - window.x0;
     const int height = window.y1 - window.y0;

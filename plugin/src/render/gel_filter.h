@@ -118,8 +118,7 @@ class FilteredGel {
   private:
     // Averages the gel per pixel and, without blur, is done; with blur, sets up the bands.
     // thinning: divides the gel sub-samples per pixel side (a stand-in's coarser grid).
-    void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window, int threads,
-                 int thinning);
+    void prepare(const Light &light, const PixelGrid &grid, const TileWindow &window, int thinning);
     // Averages the gel over padded rows [averagedRows_, rows).
     void averageRows(int rows, int threads);
     static int naturalFactor(const Light &light, const PixelGrid &grid);

@@ -46,7 +46,7 @@ void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, V
         disk = {0, 0};
         return;
     }
-    if (n >= kRimPassesFrom && n < kRimPassesFrom + kRimPasses) {
+    if (isRimPass(light, n)) {
         const double angle = 2 * M_PI * (n - kRimPassesFrom + 0.5) / kRimPasses;
         disk = {std::cos(angle), std::sin(angle)};
         return;
@@ -121,14 +121,11 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
         Pass &pass = passes[k];
         Vector2 disk;
         passPoint(light, first + k, pass.ox, pass.oy, disk);
-        const int n = first + k;
-        pass.inMean = !light.hasBlur() || n < kRimPassesFrom || n >= kRimPassesFrom + kRimPasses;
+        pass.inMean = !isRimPass(light, first + k);
         meanPasses_ += pass.inMean;
         pass.kappa = light.kappaFromDisk(disk);
         // slope(p) = w - a p
-        const Vector2 w = light.centerSlope + ((light.textureCenter - Point2{0, 0}) * light.alphaE +
-                                               pass.kappa * light.oneMinusAlphaE) /
-                                                  light.gelHeight;
+        const Vector2 w = light.slope({0, 0}, pass.kappa);
         pass.objects.reserve(occluders.occluders().size());
         for (const Occluder &o : occluders.occluders()) {
             const TileWindow box =

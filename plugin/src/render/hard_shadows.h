@@ -65,6 +65,9 @@ class HardShadows {
     // The n-th point of the pass sequence: sub-pixel offset and unit-disk emitter point
     // (passes [kRimPassesFrom, kRimPassesFrom + kRimPasses) lie on the emitter's rim).
     static constexpr int kRimPassesFrom = 8, kRimPasses = 8;
+    static bool isRimPass(const Light &light, int n) {
+        return light.hasBlur() && n >= kRimPassesFrom && n < kRimPassesFrom + kRimPasses;
+    }
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
   private:

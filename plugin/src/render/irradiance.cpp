@@ -20,15 +20,11 @@ bool IrradianceEstimator::sample(const PixelGrid &grid, const PixelSampler &samp
     const Point2 q = grid.canvasFromPixel(double(i) + s[0], double(j) + s[1]);
     const Vector2 kappa =
         light_.hasBlur() ? light_.kappaFromDisk(concentricDisk(s[2], s[3])) : Vector2{0, 0};
-    // On the canvas (h = 0, D = 1) the receiver forms reduce to the plain ones, bit for bit.
-    const bool canvas = receiverHeight == 0;
-    const Point2 u =
-        canvas ? light_.gelCoord(q, kappa) : light_.gelCoordAt(q, receiverHeight, kappa);
+    const Light::ReceiverForms at = light_.receiverFormsAt(q, receiverHeight, kappa);
+    const Point2 u = at.gelCoord;
     if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) return false;  // beside the gel
-    const Vector2 sigma =
-        canvas ? light_.slope(q, kappa) : light_.slopeAt(q, receiverHeight, kappa);
-    const double weight =
-        canvas ? light_.geometryRatio(sigma) : light_.geometryRatioAt(sigma, receiverHeight);
+    const Vector2 sigma = at.slope;
+    const double weight = at.geometryRatio;
     v = occluders_ ? occluders_->transmittance(q, sigma, receiverHeight) : 1.0;
     if (gel_) {
         fg = gel_->sample(u);

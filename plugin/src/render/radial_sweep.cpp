@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 
 namespace dlls {
 
@@ -49,23 +50,6 @@ RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, cons
     buildFace(faces_[3], false, -1, box, mask);
 }
 
-namespace {
-
-// First q in [lo, hi) with predicate(q) true, for a predicate false-then-true in q (hi if none).
-template <class Predicate>
-int firstTrue(int lo, int hi, Predicate &&predicate) {
-    while (lo < hi) {
-        const int mid = lo + (hi - lo) / 2;
-        if (predicate(mid))
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    return lo;
-}
-
-}  // namespace
-
 void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, double z1,
                          float transmittance, float *v) const {
     const double f0 = 1 - z1 * a_, f1 = 1 - z0 * a_;  // 0 < f0 <= f1 <= 1
@@ -86,15 +70,14 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     // x faces: major = |rx| varies along the run, minor = ry is fixed.
     auto xRun = [&](const Face &face, int q0, int q1, double sign) {
         if (face.rows == 0) return;
-        const double scaledDt = face.invDt;
         for (int q = q0; q < q1; ++q) {
             if (v[q] == 0) continue;
             const double m = sign * rxAt(q);
             const double row = (ry / m - face.s0) * face.invDs;
             if (!(row >= 0 && row < face.rows)) continue;
             int c0, c1;
-            if (!cellRange(face, (m * f0 - face.t0) * scaledDt, (m * f1 - face.t0) * scaledDt, c0,
-                           c1))
+            if (!cellRange(face, (m * f0 - face.t0) * face.invDt, (m * f1 - face.t0) * face.invDt,
+                           c0, c1))
                 continue;
             const uint16_t *r = &face.prefix[size_t(int(row)) * (face.cols + 1)];
             if (r[c1 + 1] != r[c0]) v[q] *= transmittance;
@@ -117,9 +100,15 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
             if (last[k] != first[k]) v[q] *= transmittance;
         }
     };
-    // rx <= -|ry|: the -x face; |rx| < |ry|: a y face; rx >= |ry|: the +x face.
-    const int qA = firstTrue(0, n, [&](int q) { return rxAt(q) > -ary; });
-    const int qB = firstTrue(0, n, [&](int q) { return rxAt(q) >= ary; });
+    // rx <= -|ry|: the -x face; |rx| < |ry|: a y face; rx >= |ry|: the +x face. rx is monotone
+    // in q, so each boundary is a partition point.
+    const auto columns = std::views::iota(0, n);
+    auto firstWith = [&](auto &&predicate) {
+        return int(std::ranges::partition_point(columns, [&](int q) { return !predicate(q); }) -
+                   columns.begin());
+    };
+    const int qA = firstWith([&](int q) { return rxAt(q) > -ary; });
+    const int qB = firstWith([&](int q) { return rxAt(q) >= ary; });
     if (ary > 0) {
         xRun(faces_[1], 0, qA, -1);
         yRun(faces_[ry > 0 ? 2 : 3], qA, qB);

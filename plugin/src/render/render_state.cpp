@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/coarse_taps.h"
 #include "render/footprint.h"
 #include "render/geometry_field.h"
 #include "render/irradiance.h"
@@ -56,8 +57,9 @@ std::function<bool(double)> stage(const RenderInputs &in, double lo, double hi) 
 // How far classification grows the pixels where K passes disagree: over the fringe of a
 // penumbra that no pass's emitter point reached (edges move at most w = penumbraWidthPixels
 // over the emitter, K points leave gaps of about w / K along it; what no point saw hides less
-// than about 1/K of the emitter), plus one pixel for the sweeps' digital lines. Measured on the
-// poster: growing by w K^(-2/3) instead (24 % more penumbra pixels) changed no error digit.
+// than about 1/K of the emitter; the rim passes bound it to a sliver), plus one pixel for the
+// sweeps' digital lines. Measured on the poster with 8 interior passes: growing by w K^(-2/3)
+// instead (24 % more penumbra pixels) changed no error digit.
 int classifyRadius(const Light &light, const OccluderSet &occluders, double scale, int passes) {
     const double w = HardShadows::penumbraWidthPixels(light, occluders, scale);
     return 1 + int(std::ceil(w / std::max(1, passes)));
@@ -457,21 +459,16 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
     } else {
         coarse = nullptr;
     }
-    // Per output column: its left coarse cell and bilinear weight (the same on every row); per
-    // coarse row: whether it is lit throughout (two such rows make a row of output lit).
-    std::vector<int> columnCell;
-    std::vector<float> columnWeight;
+    // Per output column: its coarse taps (the same on every row); per coarse row: whether it is
+    // lit throughout (two such rows make a row of output lit).
+    CoarseTaps taps;
     std::vector<uint8_t> rowLit;
     int ci0 = 0, ci1 = 0;
     if (coarse) {
         const int f = coarse_.factor;
         ci0 = std::max(fp.x0, cv.x0 * f + f / 2);
         ci1 = std::max(ci0, std::min(fp.x1, (cv.x1 - 1) * f + f / 2));
-        for (int i = ci0; i < ci1; ++i) {
-            const double x = (i + 0.5) / f - 0.5;
-            columnCell.push_back(int(std::floor(x)) - cv.x0);
-            columnWeight.push_back(float(x - std::floor(x)));
-        }
+        taps = coarseTaps(ci0, ci1, f, cv.x0, cv.x1);
         for (int b = cv.y0; b < cv.y1; ++b) {
             const float *row = &coarseRows[size_t(b - cv.y0) * cw];
             rowLit.push_back(std::all_of(row, row + cw, [](float v) { return v == 1; }));
@@ -534,8 +531,8 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                     if (rowLit[size_t(b - cv.y0)] && rowLit[size_t(b + 1 - cv.y0)]) continue;
                     const float *r0 = &coarseRows[size_t(b - cv.y0) * cw], *r1 = r0 + cw;
                     for (int i = ci0; i < ci1; ++i) {
-                        const int a = columnCell[size_t(i - ci0)];
-                        const float fx = columnWeight[size_t(i - ci0)];
+                        const int a = taps.cell[size_t(i - ci0)];
+                        const float fx = taps.weight[size_t(i - ci0)];
                         const float top = r0[a] + (r0[a + 1] - r0[a]) * fx;
                         const float v = top + (r1[a] + (r1[a + 1] - r1[a]) * fx - top) * fy;
                         if (v == 1) continue;

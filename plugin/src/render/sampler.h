@@ -27,10 +27,6 @@ inline uint64_t splitMix64(uint64_t x) {
     return x ^ (x >> 31);
 }
 
-inline double unitFromBits(uint64_t bits) {
-    return double(bits >> 11) * 0x1.0p-53;
-}
-
 namespace sobol {
 
 inline uint32_t reverseBits(uint32_t x) {

@@ -40,15 +40,7 @@ void UnshadowedImage::prepare(const FilteredGel &gel, const GeometryField &geome
             }
         },
         nullptr);
-    const int w = window_.x1 - window_.x0;
-    column_.resize(size_t(w));
-    weight_.resize(size_t(w));
-    for (int q = 0; q < w; ++q) {
-        const double x = (window_.x0 + q + 0.5) / f - 0.5;
-        const int a = std::clamp(int(std::floor(x)), pw.x0, pw.x1 - 2);
-        column_[size_t(q)] = (a - pw.x0) * 3;
-        weight_[size_t(q)] = float(std::clamp(x - a, 0.0, 1.0));
-    }
+    taps_ = coarseTaps(window_.x0, window_.x1, f, pw.x0, pw.x1);
 }
 
 void UnshadowedImage::materialise(int threads) {
@@ -89,8 +81,8 @@ void UnshadowedImage::composeRow(int j, float *px) const {
         blend.resize(size_t(cw) * 3);
         for (size_t k = 0; k < blend.size(); ++k) blend[k] = r0[k] + (r1[k] - r0[k]) * fy;
         for (int q = 0; q < w; ++q) {
-            const float *c0 = &blend[size_t(column_[size_t(q)])];
-            const float fx = weight_[size_t(q)];
+            const float *c0 = &blend[size_t(taps_.cell[size_t(q)]) * 3];
+            const float fx = taps_.weight[size_t(q)];
             for (int c = 0; c < 3; ++c) px[q * 3 + c] = c0[c] + (c0[3 + c] - c0[c]) * fx;
         }
         return;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "render/coarse_taps.h"
 #include "render/footprint.h"
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
@@ -36,10 +37,9 @@ class UnshadowedImage {
     const GeometryField *geometry_ = nullptr;
     float scale_ = 1;
     TileWindow window_{0, 0, 0, 0};
-    // Coarse filters: E0 at the plane cells, and each output column's cell and weight.
+    // Coarse filters: E0 at the plane cells, and each output column's taps.
     std::vector<float> cells_;
-    std::vector<int> column_;
-    std::vector<float> weight_;
+    CoarseTaps taps_;
     bool stored_ = false;
     std::vector<float> rgb_;
 };
