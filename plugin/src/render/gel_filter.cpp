@@ -120,9 +120,11 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
     if (mode == Mode::Preview && previewDiffers(light, grid)) {
         factor_ = 2;
         thinning = 2;
+        standIn_ = true;
     } else if (mode == Mode::FirstLook && firstLookDiffers(light, grid)) {
         factor_ = kFirstLookFactor;
         thinning = kFirstLookFactor;
+        standIn_ = true;
     }
     if (factor_ == 1) {
         prepare(light, grid, window, 1);

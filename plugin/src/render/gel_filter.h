@@ -84,10 +84,8 @@ class FilteredGel {
     // Deferred filters: convolves the next `bands` bands of rows; complete() once all are.
     void refine(int bands, int threads);
     bool complete() const { return nextBand_ >= bandCount_; }
-    // True when Preview would filter differently from Immediate (a blur at full resolution).
-    static bool previewDiffers(const Light &light, const PixelGrid &grid);
-    // True when FirstLook would filter differently from Immediate.
-    static bool firstLookDiffers(const Light &light, const PixelGrid &grid);
+    // True when Preview or FirstLook made this a coarser stand-in for the Immediate filter.
+    bool standIn() const { return standIn_; }
 
     const TileWindow &window() const { return window_; }
     // Plane c of row j (absolute pixel row), indexed by absolute column i, when filtered at
@@ -122,10 +120,14 @@ class FilteredGel {
     // Averages the gel over padded rows [averagedRows_, rows).
     void averageRows(int rows, int threads);
     static int naturalFactor(const Light &light, const PixelGrid &grid);
+    // Whether Preview / FirstLook filter differently from Immediate.
+    static bool previewDiffers(const Light &light, const PixelGrid &grid);
+    static bool firstLookDiffers(const Light &light, const PixelGrid &grid);
 
     TileWindow window_;       // the output pixels covered
     TileWindow planeWindow_;  // the pixels of the grid the planes are on
     int factor_ = 1;
+    bool standIn_ = false;
     int width_ = 0;
     int planeCount_ = 3;
     FloatPlanes planes_;  // rows x planes x width

@@ -83,12 +83,10 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
                         footprint.y0,     footprint.x1,      footprint.y1};
     bool resetSamples = false;
     if (!gelKey_ || !(*gelKey_ == gelKey)) {
-        FilteredGel::Mode mode = FilteredGel::Mode::Immediate;
-        if (gelStart == GelStart::Preview && FilteredGel::previewDiffers(l, in.grid))
-            mode = FilteredGel::Mode::Preview;
-        if (gelStart == GelStart::FirstLook && FilteredGel::firstLookDiffers(l, in.grid))
-            mode = FilteredGel::Mode::FirstLook;
-        gelIsStandIn_ = mode != FilteredGel::Mode::Immediate;
+        const FilteredGel::Mode mode = gelStart == GelStart::Preview ? FilteredGel::Mode::Preview
+                                       : gelStart == GelStart::FirstLook
+                                           ? FilteredGel::Mode::FirstLook
+                                           : FilteredGel::Mode::Immediate;
         gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode);
         fullGel_.reset();
         ++gelBuilds_;
@@ -100,7 +98,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         resetSamples = true;
         checkpoint(in, 0.1);
     }
-    while (gelStart == GelStart::Full && gelIsStandIn_) refineGel(in, work);
+    while (gelStart == GelStart::Full && gelIsStandIn()) refineGel(in, work);
 
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
@@ -195,7 +193,7 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
 }
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
-    if (!gelIsStandIn_) return;
+    if (!gelIsStandIn()) return;
     // Set up (cheap) and the first bands in one unit, so the unit's time is representative.
     if (!fullGel_)
         fullGel_ = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, gel_->window(),
@@ -203,7 +201,6 @@ void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
     fullGel_->refine(2, in.threads);  // 64 rows: one band per thread on 2 cores
     if (!fullGel_->complete()) return;
     gel_ = std::move(fullGel_);
-    gelIsStandIn_ = false;
     ++gelBuilds_;
     ++work.gelFilterings;
     if (in.light.hasBlur()) ++work.blurFilterings;
@@ -633,10 +630,10 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         }
         // 2. The full-resolution gel filter, band by band, in place of the preview's coarser
         // one (before any penumbra sample, whose weights it gives).
-        while (gelIsStandIn_ && fits(gelUnitMicros_))
+        while (gelIsStandIn() && fits(gelUnitMicros_))
             timed(gelUnitMicros_, [&] { refineGel(in, work); });
-        if (!gelIsStandIn_ && !fine_.shadows) converged_ = true;  // E0 is the whole answer
-        if (!gelIsStandIn_ && fine_.shadows) {
+        if (!gelIsStandIn() && !fine_.shadows) converged_ = true;  // E0 is the whole answer
+        if (!gelIsStandIn() && fine_.shadows) {
             // 3. Full-resolution passes to classify penumbrae (shown once all are in).
             // Classifying scans the same pixels as a hard pass: it is a unit of that size.
             while (!classified_ && fits(hardPassMicros_)) {

@@ -142,13 +142,14 @@ class RenderState {
     void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
     PassReport report() const;
+    // gel_ is a coarser stand-in (draft, first look) for the full-resolution filter.
+    bool gelIsStandIn() const { return gel_ && gel_->standIn(); }
     bool hasOccluders(const RenderInputs &in) const {
         return in.occluders && !in.occluders->empty();
     }
 
     std::optional<GelKey> gelKey_;
     std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
-    bool gelIsStandIn_ = false;             // gel_ is a coarser stand-in (draft, first look)
     std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
     ShadowLayer fine_, coarse_;
     struct GeometryKey {
