@@ -9,6 +9,7 @@ add_executable(dlls_unit_tests
     unit/light_params_test.cpp
     unit/normalization_test.cpp
     unit/quadrature_test.cpp
+    unit/ray_batch_test.cpp
     unit/render_test.cpp
     unit/sampler_test.cpp
     unit/scene_test.cpp

@@ -16,15 +16,12 @@
 #include "render/shadow_sweep.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
+#include "test_scene.h"
 
 namespace dlls {
 namespace {
 
-std::shared_ptr<const Scene> sceneFrom(const std::string &body, int w = 160, int h = 120) {
-    const std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " +
-                            std::to_string(w) + " " + std::to_string(h) + "'>" + body + "</svg>";
-    return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, "", {});
-}
+using testing::sceneFrom;
 
 // A smooth two-colour gel (converges fast under the reference, still coloured and varying).
 std::shared_ptr<const Gel> gradientGel() {

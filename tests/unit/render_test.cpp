@@ -10,27 +10,22 @@
 #include "render/irradiance.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
+#include "test_scene.h"
 
 namespace dlls {
 namespace {
 
-std::shared_ptr<const Scene> sceneFrom(const std::string &svg) {
-    return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, "", {});
-}
-
-std::string canvasSvg(double w, double h, const std::string &body) {
-    return "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " + std::to_string(w) + " " +
-           std::to_string(h) + "'>" + body + "</svg>";
-}
+using testing::sceneFrom;
 
 // Irradiance of a row or area rendered by the estimator.
 std::vector<Rgb> renderRegion(const IrradianceEstimator &e, const PixelGrid &g, int x0, int y0,
                               int x1, int y1) {
     std::vector<float> buffer(size_t(x1 - x0) * (y1 - y0) * 3);
-    EXPECT_TRUE(renderIrradiance(e, g, x0, y0, x1, y1, buffer.data(), int64_t(x1 - x0) * 3, 3, 2,
-                                 nullptr));
+    EXPECT_TRUE(
+        renderIrradiance(e, g, x0, y0, x1, y1, buffer.data(), int64_t(x1 - x0) * 3, 3, 2, nullptr));
     std::vector<Rgb> out;
-    for (size_t i = 0; i < buffer.size(); i += 3) out.push_back({buffer[i], buffer[i + 1], buffer[i + 2]});
+    for (size_t i = 0; i < buffer.size(); i += 3)
+        out.push_back({buffer[i], buffer[i + 1], buffer[i + 2]});
     return out;
 }
 
@@ -53,9 +48,10 @@ TEST(Render, WhiteGelWithoutObjectsIsTheExactUnshadowedIrradiance) {
         // Exact: I N mean over the kernel of the geometry ratio, at the pixel centre (the pixel
         // is far smaller than the variation of E).
         const Vector2 sigma0 = light.slope(q, {0, 0});
-        const double exact = p.intensity * light.normalizationFactor *
-                             meanGeometryRatioOverEllipse(sigma0, light.kernelAxisA * scale,
-                                                          light.kernelAxisB * scale, light.onePlusTan2);
+        const double exact =
+            p.intensity * light.normalizationFactor *
+            meanGeometryRatioOverEllipse(sigma0, light.kernelAxisA * scale,
+                                         light.kernelAxisB * scale, light.onePlusTan2);
         const Rgb e = estimator.pixel(grid, int64_t(q.x - 0.5), int64_t(q.y - 0.5));
         EXPECT_NEAR(e[0] / exact, 1, 2e-3) << q.x << "," << q.y;
         EXPECT_EQ(e[0], e[1]);
@@ -110,8 +106,8 @@ TEST(Render, FluxThroughTheGelEqualsTheCanvasIntegral) {
 
 TEST(Render, StraightWallPenumbraIsTheVisibleFractionOfTheEllipse) {
     // A wall x in [100, 104], height 40, light from -x (shadows fall toward +x), circular blur.
-    const auto scene = sceneFrom(canvasSvg(400, 300,
-        "<rect x='100' y='-50' width='4' height='400' fill='black' data-height='40'/>"));
+    const auto scene = sceneFrom(
+        "<rect x='100' y='-50' width='4' height='400' fill='black' data-height='40'/>", 400, 300);
     LightParams p;
     p.textureRect = {0, 0, 400, 300};
     p.alphaS = 0.9;
@@ -150,8 +146,9 @@ TEST(Render, StraightWallPenumbraIsTheVisibleFractionOfTheEllipse) {
 }
 
 TEST(Render, FloatingSlabShadowDetachesByElevationTimesTau) {
-    const auto scene = sceneFrom(canvasSvg(300, 200,
-        "<rect x='100' y='80' width='40' height='40' data-height='10' data-elevation='60'/>"));
+    const auto scene = sceneFrom(
+        "<rect x='100' y='80' width='40' height='40' data-height='10' data-elevation='60'/>", 300,
+        200);
     LightParams p;
     p.textureRect = {0, 0, 300, 200};
     p.alphaS = std::sqrt(0.5);  // tau = 1
@@ -168,9 +165,10 @@ TEST(Render, FloatingSlabShadowDetachesByElevationTimesTau) {
 }
 
 TEST(Render, PartialOccludersTransmitOneMinusOpacity) {
-    const auto scene = sceneFrom(canvasSvg(300, 200,
+    const auto scene = sceneFrom(
         "<rect x='100' y='50' width='40' height='100' data-height='20' opacity='0.5'/>"
-        "<rect x='100' y='100' width='40' height='100' data-height='20' fill-opacity='0.5'/>"));
+        "<rect x='100' y='100' width='40' height='100' data-height='20' fill-opacity='0.5'/>",
+        300, 200);
     ASSERT_EQ(scene->objects().size(), 2u);
     EXPECT_DOUBLE_EQ(scene->objects()[0].opacity, 0.5);
     LightParams p;
@@ -181,14 +179,14 @@ TEST(Render, PartialOccludersTransmitOneMinusOpacity) {
     const OccluderSet occluders(*scene, 1.0);
     const IrradianceEstimator e(light, nullptr, &occluders, 4, 0);
     const PixelGrid grid{{0, 0}, 1};
-    EXPECT_NEAR(e.pixel(grid, 120, 70)[0], 0.5, 1e-6);   // one layer
-    EXPECT_NEAR(e.pixel(grid, 120, 120)[0], 0.25, 1e-6); // both
+    EXPECT_NEAR(e.pixel(grid, 120, 70)[0], 0.5, 1e-6);    // one layer
+    EXPECT_NEAR(e.pixel(grid, 120, 120)[0], 0.25, 1e-6);  // both
     EXPECT_NEAR(e.pixel(grid, 120, 180)[0], 0.5, 1e-6);
     EXPECT_NEAR(e.pixel(grid, 60, 120)[0], 1.0, 1e-6);
 }
 
 TEST(Render, GrazingLightStaysFiniteAndBounded) {
-    const auto scene = sceneFrom(canvasSvg(200, 200, "<circle cx='50' cy='100' r='10' data-height='5'/>"));
+    const auto scene = sceneFrom("<circle cx='50' cy='100' r='10' data-height='5'/>", 200, 200);
     LightParams p;
     p.textureRect = {0, 0, 200, 200};
     p.alphaS = 1e-4;

@@ -1,6 +1,10 @@
 #include "render/irradiance.h"
 
+#include <algorithm>
+#include <type_traits>
+
 #include "core/parallel.h"
+#include "core/vector_clones.h"
 
 namespace dlls {
 
@@ -13,37 +17,91 @@ IrradianceEstimator::IrradianceEstimator(const Light &light, const Gel *gel,
       seed_(seed),
       scale_(light.params.intensity * light.normalizationFactor) {}
 
-bool IrradianceEstimator::sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
-                                 int64_t j, int n, double receiverHeight, Rgb &fg,
-                                 double &v) const {
-    const std::array<double, 4> s = sampler.get(n);
-    const Point2 q = grid.canvasFromPixel(double(i) + s[0], double(j) + s[1]);
-    const Vector2 kappa =
-        light_.hasBlur() ? light_.kappaFromDisk(concentricDisk(s[2], s[3])) : Vector2{0, 0};
-    const Light::ReceiverForms at = light_.receiverFormsAt(q, receiverHeight, kappa);
-    const Point2 u = at.gelCoord;
-    if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) return false;  // beside the gel
-    const Vector2 sigma = at.slope;
-    const double weight = at.geometryRatio;
-    v = occluders_ ? occluders_->transmittance(q, sigma, receiverHeight) : 1.0;
-    if (gel_) {
-        fg = gel_->sample(u);
-        for (float &c : fg) c = float(c * weight);
-    } else {
-        fg = {float(weight), float(weight), float(weight)};
+namespace {
+
+// The rays of a batch: pixel-area point, emitter point, slope, gel coordinate, geometry ratio.
+// Compiled twice, for AVX2 and the baseline, chosen at load time (the arithmetic is the same
+// IEEE operations in both: no FMA, so the results agree bit for bit).
+DLLS_VECTOR_CLONES void prepareRays(const Light &light, const PixelGrid &grid,
+                                    const PixelSampler &sampler, int64_t i, int64_t j, int n0,
+                                    double receiverHeight, SampleBatch &batch) {
+    double u[4][SampleBatch::kSize];
+    sampler.get(n0, batch.count, u);
+    // One loop per case, without branches inside, so that it vectorizes.
+    auto rays = [&](auto blur) {
+        for (int k = 0; k < batch.count; ++k) {
+            const Point2 q = grid.canvasFromPixel(double(i) + u[0][k], double(j) + u[1][k]);
+            const Vector2 kappa =
+                blur ? light.kappaFromDisk(concentricDisk(u[2][k], u[3][k])) : Vector2{0, 0};
+            const Light::ReceiverForms at = light.receiverFormsAt(q, receiverHeight, kappa);
+            batch.qx[k] = q.x;
+            batch.qy[k] = q.y;
+            batch.slopeX[k] = at.slope.x;
+            batch.slopeY[k] = at.slope.y;
+            batch.gelU[k] = at.gelCoord.x;
+            batch.gelV[k] = at.gelCoord.y;
+            batch.geometry[k] = at.geometryRatio;
+        }
+    };
+    if (light.hasBlur())
+        rays(std::true_type{});
+    else
+        rays(std::false_type{});
+}
+
+}  // namespace
+
+void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
+                                  int64_t j, int n0, int count, double receiverHeight,
+                                  SampleBatch &batch) const {
+    batch.count = std::clamp(count, 0, SampleBatch::kSize);
+    if (batch.count == 0) return;
+    prepareRays(light_, grid, sampler, i, j, n0, receiverHeight, batch);
+    for (int k = 0; k < batch.count; ++k) {
+        const double u = batch.gelU[k], v = batch.gelV[k];
+        batch.onGel[k] = u >= 0 && u <= 1 && v >= 0 && v <= 1;  // else beside the gel
+        batch.v[k] = 1;
     }
-    return true;
+    if (occluders_) {
+        // The objects any of these rays can reach, then the rays against those.
+        Point2 pMin{batch.qx[0], batch.qy[0]}, pMax = pMin;
+        Vector2 sMin{batch.slopeX[0], batch.slopeY[0]}, sMax = sMin;
+        for (int k = 1; k < batch.count; ++k) {
+            pMin = {std::min(pMin.x, batch.qx[k]), std::min(pMin.y, batch.qy[k])};
+            pMax = {std::max(pMax.x, batch.qx[k]), std::max(pMax.y, batch.qy[k])};
+            sMin = {std::min(sMin.x, batch.slopeX[k]), std::min(sMin.y, batch.slopeY[k])};
+            sMax = {std::max(sMax.x, batch.slopeX[k]), std::max(sMax.y, batch.slopeY[k])};
+        }
+        const OccluderCandidates reach =
+            occluders_->candidates(pMin, pMax, sMin, sMax, receiverHeight);
+        occluders_->transmittance(batch.count,
+                                  {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
+                                  receiverHeight, reach, batch.v);
+    }
+    for (int k = 0; k < batch.count; ++k) {
+        if (!batch.onGel[k]) continue;
+        const double weight = batch.geometry[k];
+        Rgb &fg = batch.fg[k];
+        if (gel_) {
+            fg = gel_->sample({batch.gelU[k], batch.gelV[k]});
+            for (float &c : fg) c = float(c * weight);
+        } else {
+            fg = {float(weight), float(weight), float(weight)};
+        }
+    }
 }
 
 Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
                                double receiverHeight) const {
     const PixelSampler sampler = samplerFor(i, j);
     double sum[3] = {0, 0, 0};
-    Rgb fg;
-    double v;
-    for (int n = 0; n < samples_; ++n) {
-        if (!sample(grid, sampler, i, j, n, receiverHeight, fg, v) || v == 0) continue;
-        for (int c = 0; c < 3; ++c) sum[c] += double(fg[c]) * v;
+    SampleBatch batch;
+    for (int n0 = 0; n0 < samples_; n0 += SampleBatch::kSize) {
+        samples(grid, sampler, i, j, n0, samples_ - n0, receiverHeight, batch);
+        for (int k = 0; k < batch.count; ++k) {
+            if (!batch.onGel[k] || batch.v[k] == 0) continue;
+            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[k];
+        }
     }
     const double k = scale_ / samples_;
     return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};

@@ -19,6 +19,21 @@
 
 namespace dlls {
 
+// Consecutive samples of one pixel as columns: the arithmetic of all of them is one loop that
+// vectorizes, then come the gel lookups and the segment tests.
+struct SampleBatch {
+    static constexpr int kSize = 16;
+    int count = 0;
+    bool onGel[kSize];  // false: the ray passes beside the gel (no light; fg and v unset)
+    Rgb fg[kSize];      // gel transmission times G / G_c
+    double v[kSize];    // visibility
+    // The rays.
+    double qx[kSize], qy[kSize];  // canvas point
+    double slopeX[kSize], slopeY[kSize];
+    double gelU[kSize], gelV[kSize];
+    double geometry[kSize];  // G / G_c
+};
+
 class IrradianceEstimator {
   public:
     // gel and occluders may be null (white gel; nothing raised).
@@ -28,11 +43,12 @@ class IrradianceEstimator {
     // Irradiance of pixel (i, j) of `grid` for a receiver at height `receiverHeight`.
     Rgb pixel(const PixelGrid &grid, int64_t i, int64_t j, double receiverHeight = 0) const;
 
-    // Sample n of pixel (i, j) (receiver on the canvas): the gel transmission times the
-    // geometry ratio in fg and the ray's visibility in v. False when the ray misses the gel.
-    // The per-pixel sequence is the one pixel() uses, so sums over n agree with it.
-    bool sample(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n,
-                double receiverHeight, Rgb &fg, double &v) const;
+    // Samples n0 .. n0 + count - 1 (count <= SampleBatch::kSize) of pixel (i, j) for a
+    // receiver at height receiverHeight: per sample, the gel transmission times the geometry
+    // ratio in fg and the ray's visibility in v, unless the ray misses the gel. The per-pixel
+    // sequence does not depend on how it is cut into batches.
+    void samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n0,
+                 int count, double receiverHeight, SampleBatch &batch) const;
     PixelSampler samplerFor(int64_t i, int64_t j) const {
         return PixelSampler(i, j, seed_);  // 4-D even without blur: continuous as k -> 0
     }

@@ -22,6 +22,8 @@ constexpr int kMinSamplesToStop = 64;
 // about a sample, so 2 per visit spent a third of a batch on set-up (8: 15 % more samples per
 // pass on the poster).
 constexpr int64_t kSamplesPerVisit = 8;
+// Pixels per unit of parallel work within a batch.
+constexpr uint32_t kChunkPixels = 128;
 constexpr int kSlot =
     15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
 // QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
@@ -320,40 +322,59 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     const GeometryField &geometry = geometryFor(in);
     const TileWindow &r = fine_.shadows->region();
     const int rw = r.x1 - r.x0;
-    std::atomic<uint64_t> samples{0}, pixels{0};
+    // Each tile's samples this batch, then the work in chunks of a tile's pixels (so that the
+    // threads share a batch of few, unequal tiles evenly).
+    struct Chunk {
+        size_t tile;
+        uint32_t begin, end;
+        double errorSquares = 0;
+        int errorCount = 0;
+    };
+    std::vector<int> batchOf(active.size(), 0);
+    std::vector<Chunk> chunks;
+    for (size_t a = 0; a < active.size(); ++a) {
+        const PenumbraTile &tile = *active[a];
+        int batch = cap - tile.samples;
+        if (adaptive) {
+            const int64_t share =
+                std::max<int64_t>(kSamplesPerVisit, budget / std::max<int64_t>(1, activePixels));
+            batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
+            // Land on the next power of two, where the error is estimated.
+            int next = 16;
+            while (next <= tile.samples) next *= 2;
+            batch = std::min(batch, next - tile.samples);
+        }
+        batchOf[a] = std::max(0, batch);
+        if (batch <= 0) continue;
+        const uint32_t n = uint32_t(tile.pixels.size());
+        for (uint32_t begin = 0; begin < n; begin += kChunkPixels)
+            chunks.push_back({a, begin, std::min(n, begin + kChunkPixels)});
+    }
     parallelTiles(
-        {0, 0, 1, int(active.size())}, 1, in.threads,
+        {0, 0, 1, int(chunks.size())}, 1, in.threads,
         [&](const TileWindow &range) {
-            for (int a = range.y0; a < range.y1; ++a) {
-                PenumbraTile &tile = *active[size_t(a)];
-                int batch = cap - tile.samples;
-                if (adaptive) {
-                    const int64_t share = std::max<int64_t>(
-                        kSamplesPerVisit, budget / std::max<int64_t>(1, activePixels));
-                    batch = int(std::min<int64_t>(batch, share & ~int64_t(1)));
-                    // Land on the next power of two, where the error is estimated.
-                    int next = 16;
-                    while (next <= tile.samples) next *= 2;
-                    batch = std::min(batch, next - tile.samples);
-                }
-                if (batch <= 0) continue;
+            for (int c = range.y0; c < range.y1; ++c) {
+                Chunk &chunk = chunks[size_t(c)];
+                const PenumbraTile &tile = *active[chunk.tile];
+                const int batch = batchOf[chunk.tile];
                 const int reached = tile.samples + batch;
                 const bool doubling = reached >= 32 && (reached & (reached - 1)) == 0;
-                double errorSquares = 0;
-                int errorCount = 0;
-                for (uint32_t index : tile.pixels) {
+                for (uint32_t p = chunk.begin; p < chunk.end; ++p) {
+                    const uint32_t index = tile.pixels[p];
                     const int i = r.x0 + int(index % uint32_t(rw)),
                               j = r.y0 + int(index / uint32_t(rw));
                     double *s = &sums_[size_t(slot_[index]) * kSlot];
                     const PixelSampler sampler = estimator.samplerFor(i, j);
-                    Rgb fg;
-                    double v;
-                    for (int n = tile.samples; n < tile.samples + batch; ++n) {
-                        if (!estimator.sample(in.grid, sampler, i, j, n, 0, fg, v)) continue;
-                        double *half = s + (n & 1) * 6;
-                        for (int c = 0; c < 3; ++c) {
-                            half[c] += fg[c] * v;
-                            half[3 + c] += fg[c];
+                    SampleBatch samples;
+                    for (int n0 = tile.samples; n0 < reached; n0 += SampleBatch::kSize) {
+                        estimator.samples(in.grid, sampler, i, j, n0, reached - n0, 0, samples);
+                        for (int k = 0; k < samples.count; ++k) {
+                            if (!samples.onGel[k]) continue;
+                            double *half = s + ((n0 + k) & 1) * 6;
+                            for (int ch = 0; ch < 3; ++ch) {
+                                half[ch] += samples.fg[k][ch] * samples.v[k];
+                                half[3 + ch] += samples.fg[k][ch];
+                            }
                         }
                     }
                     // At each power of two: the change of the ratio since the last one.
@@ -362,34 +383,47 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
                     gel_->sample(i, j, f0);
                     double worst = 0;
-                    for (int c = 0; c < 3; ++c) {
-                        const double den = s[3 + c] + s[9 + c];
+                    for (int ch = 0; ch < 3; ++ch) {
+                        const double den = s[3 + ch] + s[9 + ch];
                         if (den <= 0) continue;
-                        const double ratio = (s[c] + s[6 + c]) / den;
+                        const double ratio = (s[ch] + s[6 + ch]) / den;
                         if (doubling)
-                            worst = std::max(
-                                worst, kHalvingToError * std::abs(ratio - s[12 + c]) * e0 * f0[c]);
-                        if (doubling || reached == 16) s[12 + c] = ratio;
+                            worst = std::max(worst, kHalvingToError * std::abs(ratio - s[12 + ch]) *
+                                                        e0 * f0[ch]);
+                        if (doubling || reached == 16) s[12 + ch] = ratio;
                     }
-                    errorSquares += worst * worst;
-                    ++errorCount;
+                    chunk.errorSquares += worst * worst;
+                    ++chunk.errorCount;
                 }
-                tile.samples += batch;
-                for (uint32_t index : tile.pixels)
-                    slotSamples_[size_t(slot_[index])] = tile.samples;
-                if (doubling) tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
-                tile.converged = tile.samples >= cap ||
-                                 (adaptive && doubling && tile.samples >= kMinSamplesToStop &&
-                                  tile.error < kTileErrorTarget);
-                samples += uint64_t(batch) * tile.pixels.size();
-                pixels += tile.pixels.size();
             }
         },
         stage(in, 0.5, 0.95));
     checkpoint(in, 0.95);
-    work.penumbraSamples += samples.load();
-    work.penumbraPixels += pixels.load();
-    work.shadowRays += samples.load();
+    // Per tile, its chunks in order (the sums do not depend on the threads).
+    uint64_t samples = 0, pixels = 0;
+    for (size_t a = 0, c = 0; a < active.size(); ++a) {
+        PenumbraTile &tile = *active[a];
+        const int batch = batchOf[a];
+        if (batch <= 0) continue;
+        double errorSquares = 0;
+        int errorCount = 0;
+        for (; c < chunks.size() && chunks[c].tile == a; ++c) {
+            errorSquares += chunks[c].errorSquares;
+            errorCount += chunks[c].errorCount;
+        }
+        tile.samples += batch;
+        const bool doubling = tile.samples >= 32 && (tile.samples & (tile.samples - 1)) == 0;
+        for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
+        if (doubling) tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
+        tile.converged =
+            tile.samples >= cap || (adaptive && doubling && tile.samples >= kMinSamplesToStop &&
+                                    tile.error < kTileErrorTarget);
+        samples += uint64_t(batch) * tile.pixels.size();
+        pixels += tile.pixels.size();
+    }
+    work.penumbraSamples += samples;
+    work.penumbraPixels += pixels;
+    work.shadowRays += samples;
 }
 
 const GeometryField &RenderState::geometryFor(const RenderInputs &in) {

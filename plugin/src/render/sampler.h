@@ -125,6 +125,15 @@ class PixelSampler {
         return s;
     }
 
+    // Samples n0 .. n0 + count - 1 as columns: u[d][k] is dimension d of sample n0 + k.
+    template <int kSize>
+    void get(int n0, int count, double (&u)[4][kSize]) const {
+        for (int k = 0; k < count; ++k) {
+            const std::array<double, 4> s = get(n0 + k);
+            for (int d = 0; d < 4; ++d) u[d][k] = s[size_t(d)];
+        }
+    }
+
   private:
     std::array<uint32_t, 5> seeds_;  // the index shuffle, then one scramble per dimension
 };
@@ -152,18 +161,18 @@ inline void cosSinQuarter(double x, double &c, double &s) {
 }
 
 // Shirley-Chiu concentric map: uniform on the square -> uniform on the unit disk, area
-// preserving and low-distortion (keeps the stratification of the sequence).
+// preserving and low-distortion (keeps the stratification of the sequence). Written without
+// branches, so a loop over samples vectorizes: with m the coordinate of larger magnitude and
+// r = (other / m), the point is m (cos phi, sin phi) or m (sin phi, cos phi) for phi = pi/4 r.
 inline Vector2 concentricDisk(double u, double v) {
     const double a = 2 * u - 1, b = 2 * v - 1;
-    if (a == 0 && b == 0) return {0, 0};
+    const bool aMajor = std::abs(a) > std::abs(b);
+    const double major = aMajor ? a : b, minor = aMajor ? b : a;
+    const double ratio = minor / (major + double(major == 0));  // the centre maps to itself
     double c, s;
-    if (std::abs(a) > std::abs(b)) {  // phi = pi/4 (b / a)
-        cosSinQuarter((M_PI / 4) * (b / a), c, s);
-        return {a * c, a * s};
-    }
-    // phi = pi/2 - pi/4 (a / b): cos phi = sin(pi/4 (a / b)), sin phi = cos(...)
-    cosSinQuarter((M_PI / 4) * (a / b), c, s);
-    return {b * s, b * c};
+    cosSinQuarter((M_PI / 4) * ratio, c, s);
+    const double along = major * c, across = major * s;
+    return {aMajor ? along : across, aMajor ? across : along};
 }
 
 }  // namespace dlls

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -51,7 +52,9 @@ OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale) :
                     count += cell(i, j);
                     ++total;
                 }
-            blocks_[size_t(bj) * blocksX_ + bi] = count == 0 ? kEmpty : count == total ? kFull : kMixed;
+            blocks_[size_t(bj) * blocksX_ + bi] = count == 0       ? kEmpty
+                                                  : count == total ? kFull
+                                                                   : kMixed;
         }
     }
 }
@@ -64,87 +67,96 @@ bool OccluderMask::inside(Point2 p) const {
 
 namespace {
 
-// Clips the segment a + t (b - a), t in [0, 1], to [0, w] x [0, h] (Liang-Barsky).
-bool clipSegment(double &ax, double &ay, double &bx, double &by, double w, double h) {
-    double t0 = 0, t1 = 1;
-    const double dx = bx - ax, dy = by - ay;
-    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax, w - ax, ay, h - ay};
-    for (int k = 0; k < 4; ++k) {
-        if (p[k] == 0) {
-            if (q[k] < 0) return false;
-        } else {
-            const double t = q[k] / p[k];
-            if (p[k] < 0) t0 = std::max(t0, t);
-            else t1 = std::min(t1, t);
+// One axis of a grid walk along x(t) = a + t d: the parameter at which x next crosses a
+// multiple of `step`, and the parameter between crossings. inv = 1 / d (+-inf when d = 0, and
+// then the axis never crosses).
+struct AxisWalk {
+    double tNext, tDelta;
+    int dir;
+    AxisWalk(double a, double d, double inv, int cell, double step) {
+        if (d == 0) {
+            tNext = tDelta = std::numeric_limits<double>::infinity();
+            dir = 0;
+            return;
         }
+        dir = d > 0 ? 1 : -1;
+        tNext = ((cell + (d > 0)) * step - a) * inv;
+        tDelta = step * std::abs(inv);
     }
-    if (t0 > t1) return false;
-    const double nax = ax + t0 * dx, nay = ay + t0 * dy;
-    bx = ax + t1 * dx;
-    by = ay + t1 * dy;
-    ax = nax;
-    ay = nay;
-    return true;
-}
-
-// Visits the cells of a unit grid crossed by the segment (Amanatides-Woo), calling
-// visit(i, j, tEnter, tExit) until it returns true.
-template <class Visit>
-bool traverseGrid(double ax, double ay, double bx, double by, int w, int h, Visit &&visit) {
-    int i = std::clamp(int(std::floor(ax)), 0, w - 1), j = std::clamp(int(std::floor(ay)), 0, h - 1);
-    const int iEnd = std::clamp(int(std::floor(bx)), 0, w - 1);
-    const int jEnd = std::clamp(int(std::floor(by)), 0, h - 1);
-    const double dx = bx - ax, dy = by - ay;
-    const int stepI = dx > 0 ? 1 : -1, stepJ = dy > 0 ? 1 : -1;
-    const double inf = std::numeric_limits<double>::infinity();
-    const double deltaT_I = dx != 0 ? std::abs(1 / dx) : inf;
-    const double deltaT_J = dy != 0 ? std::abs(1 / dy) : inf;
-    double tMaxI = dx != 0 ? ((stepI > 0 ? i + 1 - ax : ax - i) * deltaT_I) : inf;
-    double tMaxJ = dy != 0 ? ((stepJ > 0 ? j + 1 - ay : ay - j) * deltaT_J) : inf;
-    double t = 0;
-    // The number of cells is bounded by the Manhattan length; guard against rounding loops.
-    for (int guard = std::abs(iEnd - i) + std::abs(jEnd - j) + 2; guard >= 0; --guard) {
-        const double tNext = std::min({tMaxI, tMaxJ, 1.0});
-        if (visit(i, j, t, tNext)) return true;
-        if (i == iEnd && j == jEnd) return false;
-        if (tMaxI < tMaxJ) {
-            i += stepI;
-            t = tMaxI;
-            tMaxI += deltaT_I;
-        } else {
-            j += stepJ;
-            t = tMaxJ;
-            tMaxJ += deltaT_J;
-        }
-        if (i < 0 || j < 0 || i >= w || j >= h || t > 1) return false;
-    }
-    return false;
-}
+};
 
 }  // namespace
 
-bool OccluderMask::traverseCells(double ax, double ay, double bx, double by, int bi, int bj) const {
-    // Cell coordinates of the sub-segment within block (bi, bj).
-    const int i0 = bi * kBlock, j0 = bj * kBlock;
-    const int w = std::min(kBlock, width_ - i0), h = std::min(kBlock, height_ - j0);
-    return traverseGrid(ax - i0, ay - j0, bx - i0, by - j0, w, h,
-                        [&](int i, int j, double, double) { return cell(i0 + i, j0 + j); });
-}
-
 bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
-    double ax = (a.x - bounds_.x) * scale_, ay = (a.y - bounds_.y) * scale_;
-    double bx = (b.x - bounds_.x) * scale_, by = (b.y - bounds_.y) * scale_;
-    if (!clipSegment(ax, ay, bx, by, width_, height_)) return false;
-    const double k = 1.0 / kBlock;
-    const double dx = bx - ax, dy = by - ay;
-    return traverseGrid(ax * k, ay * k, bx * k, by * k, blocksX_, blocksY_,
-                        [&](int bi, int bj, double t0, double t1) {
-                            const uint8_t state = blocks_[size_t(bj) * blocksX_ + bi];
-                            if (state == kEmpty) return false;
-                            if (state == kFull) return true;
-                            return traverseCells(ax + t0 * dx, ay + t0 * dy, ax + t1 * dx,
-                                                 ay + t1 * dy, bi, bj);
-                        });
+    // In cell units. Two reciprocals serve the clip and both levels of the walk, which all
+    // share the parameter t of the segment a + t (b - a).
+    const double ax = (a.x - bounds_.x) * scale_, ay = (a.y - bounds_.y) * scale_;
+    const double dx = (b.x - a.x) * scale_, dy = (b.y - a.y) * scale_;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double invDx = dx != 0 ? 1 / dx : inf, invDy = dy != 0 ? 1 / dy : inf;
+    // Liang-Barsky clip to [0, w] x [0, h].
+    double t0 = 0, t1 = 1;
+    auto clip = [&](double origin, double d, double inv, double size) {
+        if (d == 0) return origin >= 0 && origin <= size;
+        const double tA = -origin * inv, tB = (size - origin) * inv;
+        t0 = std::max(t0, std::min(tA, tB));
+        t1 = std::min(t1, std::max(tA, tB));
+        return t0 <= t1;
+    };
+    if (!clip(ax, dx, invDx, width_) || !clip(ay, dy, invDy, height_)) return false;
+
+    // The cell holding the point at t, nudged into the grid (the clip may land on its far edge).
+    auto cellAtT = [&](double t, double origin, double d, int size) {
+        return std::clamp(int(origin + t * d), 0, size - 1);
+    };
+    // Most segments that hit end inside the shape (a ray into a tall object's side): test the
+    // last cell before walking.
+    if (cells_[size_t(cellAtT(t1, ay, dy, height_)) * width_ + cellAtT(t1, ax, dx, width_)])
+        return true;
+    int ci = cellAtT(t0, ax, dx, width_), cj = cellAtT(t0, ay, dy, height_);
+    int bi = ci / kBlock, bj = cj / kBlock;
+    AxisWalk blockX(ax, dx, invDx, bi, kBlock), blockY(ay, dy, invDy, bj, kBlock);
+    double t = t0;
+    // Manhattan length in blocks bounds the walk (a guard against rounding loops).
+    for (int guard = (width_ + height_) / kBlock + 4; guard > 0; --guard) {
+        const double tExit = std::min({blockX.tNext, blockY.tNext, t1});
+        const uint8_t state = blocks_[size_t(bj) * blocksX_ + bi];
+        if (state == kFull) return true;
+        if (state == kMixed) {
+            // The cells of this block the segment crosses in [t, tExit].
+            const int i0 = bi * kBlock, j0 = bj * kBlock;
+            const int i1 = std::min(width_, i0 + kBlock) - 1,
+                      j1 = std::min(height_, j0 + kBlock) - 1;
+            ci = std::clamp(cellAtT(t, ax, dx, width_), i0, i1);
+            cj = std::clamp(cellAtT(t, ay, dy, height_), j0, j1);
+            AxisWalk cellX(ax, dx, invDx, ci, 1), cellY(ay, dy, invDy, cj, 1);
+            for (int steps = 2 * kBlock + 2; steps > 0; --steps) {
+                if (cells_[size_t(cj) * width_ + ci]) return true;
+                if (cellX.tNext < cellY.tNext) {
+                    if (cellX.tNext > tExit) break;
+                    ci += cellX.dir;
+                    cellX.tNext += cellX.tDelta;
+                } else {
+                    if (cellY.tNext > tExit) break;
+                    cj += cellY.dir;
+                    cellY.tNext += cellY.tDelta;
+                }
+                if (ci < i0 || ci > i1 || cj < j0 || cj > j1) break;
+            }
+        }
+        if (tExit >= t1) return false;
+        if (blockX.tNext < blockY.tNext) {
+            bi += blockX.dir;
+            t = blockX.tNext;
+            blockX.tNext += blockX.tDelta;
+        } else {
+            bj += blockY.dir;
+            t = blockY.tNext;
+            blockY.tNext += blockY.tDelta;
+        }
+        if (bi < 0 || bj < 0 || bi >= blocksX_ || bj >= blocksY_) return false;
+    }
+    return false;
 }
 
 OccluderSet::OccluderSet(const Scene &scene, double maskScale) : maskScale_(maskScale) {
@@ -159,17 +171,34 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale) : maskScale_(mask
     }
 }
 
+namespace {
+
+// The segment of the ray through object o, or nothing when o is below the receiver.
+bool segmentThrough(const Occluder &o, Point2 p, Vector2 sigma, double receiverHeight, Point2 &a,
+                    Point2 &b) {
+    if (o.top <= receiverHeight) return false;
+    const double z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
+    const double z1 = o.top - receiverHeight;
+    a = p + sigma * z0;
+    b = p + sigma * z1;
+    return true;
+}
+
+// Whether the box [x0, x1] x [y0, y1] lies beside r.
+bool besideRect(const Rect &r, double x0, double x1, double y0, double y1) {
+    return x1 < r.x || x0 > r.x + r.width || y1 < r.y || y0 > r.y + r.height;
+}
+
+}  // namespace
+
 double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight) const {
     double v = 1;
     for (const Occluder &o : occluders_) {
-        if (o.top <= receiverHeight) continue;
-        const double z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
-        const double z1 = o.top - receiverHeight;
-        const Point2 a = p + sigma * z0, b = p + sigma * z1;
+        Point2 a, b;
+        if (!segmentThrough(o, p, sigma, receiverHeight, a, b)) continue;
         // Cheap rejection against the mask bounds before any traversal.
-        const Rect &r = o.mask->bounds();
-        if (std::max(a.x, b.x) < r.x || std::min(a.x, b.x) > r.x + r.width ||
-            std::max(a.y, b.y) < r.y || std::min(a.y, b.y) > r.y + r.height)
+        if (besideRect(o.mask->bounds(), std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y),
+                       std::max(a.y, b.y)))
             continue;
         if (o.mask->segmentHits(a, b)) {
             v *= o.transmittance;
@@ -177,6 +206,65 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
         }
     }
     return v;
+}
+
+void OccluderSet::transmittance(int count, const RayColumns &rays, double receiverHeight,
+                                const OccluderCandidates &candidates, double *v) const {
+    // Object by object (the scene order of the single-ray form, so the products agree): the
+    // segments and the bounds test for all rays in one loop, then the walks.
+    constexpr int kMax = 64;
+    double ax[kMax], ay[kMax], bx[kMax], by[kMax];
+    bool near[kMax];
+    for (int k0 = 0; k0 < count; k0 += kMax) {
+        const int n = std::min(kMax, count - k0);
+        const double *x = rays.x + k0, *y = rays.y + k0;
+        const double *sx = rays.slopeX + k0, *sy = rays.slopeY + k0;
+        const bool *active = rays.active + k0;
+        double *out = v + k0;
+        for (int k = 0; k < n; ++k)
+            if (active[k]) out[k] = 1;
+        const bool all = candidates.all;
+        const size_t objects = all ? occluders_.size() : candidates.count;
+        for (size_t m = 0; m < objects; ++m) {
+            const Occluder &o = occluders_[all ? m : candidates.index[m]];
+            if (o.top <= receiverHeight) continue;
+            const double z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
+            const double z1 = o.top - receiverHeight;
+            const Rect &r = o.mask->bounds();
+            for (int k = 0; k < n; ++k) {
+                ax[k] = x[k] + sx[k] * z0;
+                ay[k] = y[k] + sy[k] * z0;
+                bx[k] = x[k] + sx[k] * z1;
+                by[k] = y[k] + sy[k] * z1;
+                near[k] = !besideRect(r, std::min(ax[k], bx[k]), std::max(ax[k], bx[k]),
+                                      std::min(ay[k], by[k]), std::max(ay[k], by[k]));
+            }
+            for (int k = 0; k < n; ++k)
+                if (near[k] && active[k] && out[k] != 0 &&
+                    o.mask->segmentHits({ax[k], ay[k]}, {bx[k], by[k]}))
+                    out[k] *= o.transmittance;
+        }
+    }
+}
+
+OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin,
+                                           Vector2 sigmaMax, double receiverHeight) const {
+    OccluderCandidates c;
+    if (occluders_.size() > c.index.size()) return c;  // too many to list: test all
+    c.all = false;
+    for (size_t k = 0; k < occluders_.size(); ++k) {
+        // Every ray's segment lies in the box of these two: rounding is monotone in each
+        // operand, and the rays' segments are computed the same way (z >= 0).
+        Point2 lowA, lowB, highA, highB;
+        if (!segmentThrough(occluders_[k], pMin, sigmaMin, receiverHeight, lowA, lowB)) continue;
+        segmentThrough(occluders_[k], pMax, sigmaMax, receiverHeight, highA, highB);
+        if (besideRect(occluders_[k].mask->bounds(), std::min(lowA.x, lowB.x),
+                       std::max(highA.x, highB.x), std::min(lowA.y, lowB.y),
+                       std::max(highA.y, highB.y)))
+            continue;
+        c.index[c.count++] = uint16_t(k);
+    }
+    return c;
 }
 
 double maskScaleFor(const Scene &scene, double outputScale) {

@@ -4,10 +4,12 @@
 // An object occupying z in [b, b + h] with shape S blocks the ray from receiver point p (at
 // height hr) with slope sigma iff the segment {p + (z - hr) sigma : z in [max(b, hr), b + h]}
 // meets S. The segment is clipped to the object's bounds, so the cost stays bounded however
-// long shadows grow (alpha_s -> 0), and traversed on an 8x8-block grid that skips empty
-// blocks and stops at full ones.
+// long shadows grow (alpha_s -> 0), its last cell is tested first (most blocked rays end
+// inside the shape), and it is walked on an 8x8-block grid that skips empty blocks and stops
+// at full ones, with two reciprocals for the clip and both levels of the walk.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -38,7 +40,6 @@ class OccluderMask {
     static constexpr int kBlock = 8;
 
     bool cell(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
-    bool traverseCells(double ax, double ay, double bx, double by, int bi, int bj) const;
 
     Rect bounds_;       // canvas-space rectangle the mask covers
     double scale_ = 1;  // mask pixels per canvas unit
@@ -53,6 +54,19 @@ struct Occluder {
     std::shared_ptr<const OccluderMask> mask;
 };
 
+// The objects that a bundle of rays can reach (by their masks' bounds), in scene order.
+struct OccluderCandidates {
+    bool all = true;  // more objects than fit: test every one
+    uint32_t count = 0;
+    std::array<uint16_t, 32> index{};
+};
+
+// Rays as columns: from (x[k], y[k]) on the receiver with slope (slopeX[k], slopeY[k]).
+struct RayColumns {
+    const double *x, *y, *slopeX, *slopeY;
+    const bool *active;  // rays to trace
+};
+
 class OccluderSet {
   public:
     OccluderSet(const Scene &scene, double maskScale);
@@ -60,6 +74,14 @@ class OccluderSet {
     // Fraction of light passing all objects along the ray from (p, receiverHeight) with slope
     // sigma. Objects entirely below the receiver do not count.
     double transmittance(Point2 p, Vector2 sigma, double receiverHeight = 0) const;
+    // The same for `count` rays, testing only `candidates` (from candidates(): the result is
+    // the single-ray one bit for bit); v[k] is set for the active rays.
+    void transmittance(int count, const RayColumns &rays, double receiverHeight,
+                       const OccluderCandidates &candidates, double *v) const;
+    // The objects rays from points in [pMin, pMax] with slopes in [sigmaMin, sigmaMax] (per
+    // axis) can reach.
+    OccluderCandidates candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
+                                  double receiverHeight) const;
 
     bool empty() const { return occluders_.empty(); }
     const std::vector<Occluder> &occluders() const { return occluders_; }

@@ -1,0 +1,184 @@
+// The batched sample path against the single-ray forms: the two-level segment walk against a
+// cell-by-cell reference, batched transmittance and occluder culling against single rays, and
+// sample batches that do not depend on how a pixel's sequence is cut.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <random>
+#include <vector>
+
+#include "render/irradiance.h"
+#include "scene/occluders.h"
+#include "test_scene.h"
+
+namespace dlls {
+namespace {
+
+using testing::sceneFrom;
+
+// Whether the segment a -> b (mask cell units) meets the closed unit square at (i, j).
+bool segmentMeetsSquare(double ax, double ay, double bx, double by, int i, int j) {
+    double t0 = 0, t1 = 1;
+    const double d[2] = {bx - ax, by - ay}, o[2] = {ax, ay}, lo[2] = {double(i), double(j)};
+    for (int k = 0; k < 2; ++k) {
+        if (d[k] == 0) {
+            if (o[k] < lo[k] || o[k] > lo[k] + 1) return false;
+            continue;
+        }
+        double tA = (lo[k] - o[k]) / d[k], tB = (lo[k] + 1 - o[k]) / d[k];
+        if (tA > tB) std::swap(tA, tB);
+        t0 = std::max(t0, tA);
+        t1 = std::min(t1, tB);
+    }
+    return t0 <= t1;
+}
+
+// Every inside cell against the segment, one by one.
+bool referenceHits(const OccluderMask &mask, Point2 a, Point2 b) {
+    const Rect &r = mask.bounds();
+    const double s = mask.scale();
+    const double ax = (a.x - r.x) * s, ay = (a.y - r.y) * s, bx = (b.x - r.x) * s,
+                 by = (b.y - r.y) * s;
+    for (int j = 0; j < mask.height(); ++j)
+        for (int i = 0; i < mask.width(); ++i)
+            if (mask.cellAt(i, j) && segmentMeetsSquare(ax, ay, bx, by, i, j)) return true;
+    return false;
+}
+
+TEST(RayBatch, SegmentWalkMatchesEveryCellTested) {
+    // A shape with holes, spikes and blocks of every kind (empty, mixed, full).
+    const auto scene = sceneFrom(
+        "<path data-height='10' fill-rule='evenodd' d='M20 15 L140 25 L120 100 L60 80 L30 105 Z "
+        "M60 40 L90 45 L80 60 Z'/>");
+    const OccluderSet set(*scene, 0.7);
+    const OccluderMask &mask = *set.occluders()[0].mask;
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> x(-20, 180), y(-20, 140), shortStep(-6, 6);
+    int hits = 0, cases = 0;
+    for (int n = 0; n < 4000; ++n) {
+        Point2 a{x(random), y(random)}, b;
+        switch (n % 4) {
+            case 0:
+                b = {x(random), y(random)};
+                break;  // long
+            case 1:
+                b = a + Vector2{shortStep(random), shortStep(random)};
+                break;  // short
+            case 2:
+                b = {a.x, y(random)};
+                break;  // vertical
+            default:
+                b = a;
+                break;  // a point
+        }
+        const bool expected = referenceHits(mask, a, b);
+        EXPECT_EQ(mask.segmentHits(a, b), expected)
+            << a.x << "," << a.y << " -> " << b.x << "," << b.y;
+        hits += expected;
+        ++cases;
+    }
+    // Both outcomes are well represented.
+    EXPECT_GT(hits, cases / 5);
+    EXPECT_LT(hits, cases * 4 / 5);
+}
+
+TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {
+    // Opaque, translucent and floating objects, one beyond the rays' reach.
+    const auto scene = sceneFrom(
+        "<rect x='30' y='30' width='30' height='40' data-height='12'/>"
+        "<circle cx='100' cy='60' r='18' data-height='20' opacity='0.6'/>"
+        "<rect x='70' y='20' width='20' height='20' data-height='6' data-elevation='8' "
+        "opacity='0.5'/>"
+        "<rect x='150' y='110' width='6' height='6' data-height='2'/>");
+    const OccluderSet set(*scene, 1.3);
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> px(20, 120), py(10, 100), slope(-2.5, 2.5), unit(0, 1);
+    for (const double receiverHeight : {0.0, 7.0}) {
+        for (int round = 0; round < 40; ++round) {
+            // 100 rays from a small neighbourhood (a pixel's samples) or from anywhere.
+            const bool local = round % 2 == 0;
+            const Point2 centre{px(random), py(random)};
+            std::vector<double> x(100), y(100), sx(100), sy(100), v(100, -1);
+            std::array<bool, 100> active{};
+            for (int k = 0; k < 100; ++k) {
+                x[size_t(k)] = local ? centre.x + unit(random) : px(random);
+                y[size_t(k)] = local ? centre.y + unit(random) : py(random);
+                sx[size_t(k)] = slope(random);
+                sy[size_t(k)] = slope(random);
+                active[size_t(k)] = k % 7 != 3;
+            }
+            const auto [xMin, xMax] = std::minmax_element(x.begin(), x.end());
+            const auto [yMin, yMax] = std::minmax_element(y.begin(), y.end());
+            const auto [sxMin, sxMax] = std::minmax_element(sx.begin(), sx.end());
+            const auto [syMin, syMax] = std::minmax_element(sy.begin(), sy.end());
+            const OccluderCandidates reach = set.candidates(
+                {*xMin, *yMin}, {*xMax, *yMax}, {*sxMin, *syMin}, {*sxMax, *syMax}, receiverHeight);
+            EXPECT_FALSE(reach.all);
+            if (local) EXPECT_LT(reach.count, 4u);  // the far rect is never a candidate
+            const RayColumns rays{x.data(), y.data(), sx.data(), sy.data(), active.data()};
+            for (const OccluderCandidates &candidates : {reach, OccluderCandidates{}}) {
+                std::fill(v.begin(), v.end(), -1.0);
+                set.transmittance(100, rays, receiverHeight, candidates, v.data());
+                for (size_t k = 0; k < 100; ++k) {
+                    if (!active[k]) {
+                        EXPECT_EQ(v[k], -1.0);  // inactive rays are left alone
+                        continue;
+                    }
+                    EXPECT_EQ(v[k],
+                              set.transmittance({x[k], y[k]}, {sx[k], sy[k]}, receiverHeight));
+                }
+            }
+        }
+    }
+}
+
+TEST(RayBatch, SamplesDoNotDependOnHowThePixelSequenceIsCut) {
+    const auto scene = sceneFrom("<rect x='40' y='40' width='30' height='30' data-height='15'/>");
+    const OccluderSet set(*scene, 1);
+    LightParams p;
+    p.textureRect = {20, 20, 100, 80};
+    p.blurA = 12;
+    p.blurB = 5;
+    p.blurAngleDeg = 20;
+    p.alphaE = 0.3;
+    p.gelHeight = 60;
+    const Light light = Light::derive(p);
+    const std::vector<float> texels{1, 0.5f, 0.2f, 0.1f, 0.9f, 0.4f, 0.3f, 0.3f, 1, 0.8f, 0.8f, 0};
+    const Gel gel(2, 2, texels);
+    const IrradianceEstimator estimator(light, &gel, &set, 37, 9);
+    const PixelGrid grid{{0, 0}, 1};
+    int shadowed = 0;
+    for (const auto &[i, j] : {std::pair{75, 55}, {72, 72}, {30, 30}, {118, 98}}) {
+        const PixelSampler sampler = estimator.samplerFor(i, j);
+        // 37 samples in one cut (16 + 16 + 5) and in another (5 + 16 + 16).
+        SampleBatch whole[3], cut[3];
+        estimator.samples(grid, sampler, i, j, 0, 16, 0, whole[0]);
+        estimator.samples(grid, sampler, i, j, 16, 16, 0, whole[1]);
+        estimator.samples(grid, sampler, i, j, 32, 5, 0, whole[2]);
+        estimator.samples(grid, sampler, i, j, 0, 5, 0, cut[0]);
+        estimator.samples(grid, sampler, i, j, 5, 16, 0, cut[1]);
+        estimator.samples(grid, sampler, i, j, 21, 99, 0, cut[2]);  // clamped to 16
+        EXPECT_EQ(cut[2].count, 16);
+        double sum[3] = {0, 0, 0};
+        for (int n = 0; n < 37; ++n) {
+            const SampleBatch &a = whole[n / 16];
+            const int ka = n % 16;
+            const SampleBatch &b = n < 5 ? cut[0] : n < 21 ? cut[1] : cut[2];
+            const int kb = n < 5 ? n : n < 21 ? n - 5 : n - 21;
+            ASSERT_EQ(a.onGel[ka], b.onGel[kb]);
+            if (!a.onGel[ka]) continue;
+            EXPECT_EQ(a.v[ka], b.v[kb]);
+            EXPECT_EQ(a.fg[ka], b.fg[kb]);
+            shadowed += a.v[ka] < 1;
+            for (int c = 0; c < 3; ++c) sum[c] += double(a.fg[ka][c]) * a.v[ka];
+        }
+        // pixel() is the same sum, scaled.
+        const Rgb e = estimator.pixel(grid, i, j);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(e[c], float(sum[c] * (estimator.scale() / 37)));
+    }
+    EXPECT_GT(shadowed, 0);  // some samples are in the shadow
+}
+
+}  // namespace
+}  // namespace dlls
