@@ -154,6 +154,9 @@ TEST_F(ProgressiveAbi, GesturesInvalidateOnlyWhatTheyChange) {
 }
 
 TEST_F(ProgressiveAbi, PassesRefineMonotonicallyAndConverge) {
+    // A wide blur: penumbrae large enough to take several passes.
+    params_.blur_a = 10;
+    params_.blur_b = 6;
     std::vector<float> reference, out;
     dlls_image_view refView, view;
     dlls_render_request rr = request(DLLS_QUALITY_REFERENCE, reference, refView);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "render/coarse_taps.h"
@@ -18,10 +19,10 @@ constexpr int kTile = 32;                        // adaptive-sampling tiles, on 
 constexpr int64_t kBatchSampleBudget = 1 << 15;  // penumbra samples per batch within a pass
 constexpr double kTileErrorTarget = 0.25 / 255;  // per-tile RMS error estimate to stop at
 constexpr int kMinSamplesToStop = 64;
-// Fewest samples a tile takes per visit: setting up a pixel (its sampler, sums, slot) costs
-// about a sample, so 2 per visit spent a third of a batch on set-up (8: 15 % more samples per
-// pass on the poster).
-constexpr int64_t kSamplesPerVisit = 8;
+// Fewest samples a tile takes per visit: setting up a pixel (its sampler, sums, slot, the
+// objects its rays can reach) is paid per visit, and the rays are computed 16 at a time
+// (overhead spot: 8 per visit gave 20.5 M samples in the first second, 32 gave 23.4 M).
+constexpr int64_t kSamplesPerVisit = 32;
 // Pixels per unit of parallel work within a batch.
 constexpr uint32_t kChunkPixels = 128;
 constexpr int kSlot =
@@ -122,7 +123,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         resetSamples = true;
     }
     if (resetSamples) {
-        for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, false};
+        for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, 0, false};
         std::fill(sums_.begin(), sums_.end(), 0.0);
         std::fill(slotSamples_.begin(), slotSamples_.end(), 0);
         pass_ = 0;
@@ -302,9 +303,26 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     if (active.empty()) return;
     if (adaptive) {
         // A bounded batch: when the budget cannot give every active tile kSamplesPerVisit
-        // samples, the tiles take turns (round robin), so a wide penumbra does not make one
-        // batch unbounded.
+        // samples, the tiles take turns, so a wide penumbra does not make one batch unbounded.
+        // Tiles without an error estimate yet go first (round robin); then the tiles whose
+        // next samples remove the most squared error: for e ~ N^-3/4, d(e^2)/dN ~ e^2 / N,
+        // with e the last estimate carried to the tile's current count (an estimate below the
+        // target counts as the target, so no tile starves before it may stop). Measured at
+        // equal sample counts against plain round robin: overhead spot penumbra 1.03 -> 0.88 %,
+        // poster 0.99 -> 0.86 %.
         std::rotate(active.begin(), active.begin() + long(cursor_ % active.size()), active.end());
+        auto priority = [](const PenumbraTile &t) {
+            if (t.errorSamples == 0) return std::numeric_limits<double>::infinity();
+            const double e = std::max(t.error, kTileErrorTarget) *
+                             std::pow(double(t.errorSamples) / t.samples, 0.75);
+            return e * e / t.samples;
+        };
+        std::vector<std::pair<double, PenumbraTile *>> ranked;
+        ranked.reserve(active.size());
+        for (PenumbraTile *t : active) ranked.emplace_back(priority(*t), t);
+        std::stable_sort(ranked.begin(), ranked.end(),
+                         [](const auto &a, const auto &b) { return a.first > b.first; });
+        for (size_t k = 0; k < ranked.size(); ++k) active[k] = ranked[k].second;
         size_t taken = 0;
         int64_t pixelsTaken = 0;
         while (
@@ -414,7 +432,10 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         tile.samples += batch;
         const bool doubling = tile.samples >= 32 && (tile.samples & (tile.samples - 1)) == 0;
         for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
-        if (doubling) tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
+        if (doubling) {
+            tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
+            tile.errorSamples = tile.samples;
+        }
         tile.converged =
             tile.samples >= cap || (adaptive && doubling && tile.samples >= kMinSamplesToStop &&
                                     tile.error < kTileErrorTarget);
@@ -526,29 +547,40 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                     if (j < touched.y0 || j >= touched.y1) continue;
                     // Only where some pass found a shadow does the ratio differ from 1.
                     const int i0 = std::max(fp.x0, touched.x0), i1 = std::min(fp.x1, touched.x1);
+                    const double passes = fine->meanPasses();
+                    const int32_t *slots =
+                        classified_ ? &slot_[size_t(j - r.y0) * (r.x1 - r.x0) - r.x0] : nullptr;
                     for (int i = i0; i < i1; ++i) {
-                        const size_t index = size_t(j - r.y0) * (r.x1 - r.x0) + (i - r.x0);
                         float *p = px + int64_t(i - fp.x0) * 3;
-                        const int32_t slot = classified_ ? slot_[index] : -1;
-                        const float hard = fine->visibility(i, j);
-                        if (slot >= 0) {
-                            // The sampled ratio, with the K hard passes as a prior worth K
-                            // samples fading to none at 2K samples: the first samples cannot
-                            // make the estimate worse than the passes, and from 2K on the
-                            // estimate is the sampled ratio alone (unbiased).
-                            const double *s = &sums_[size_t(slot) * kSlot];
-                            const double taken = slotSamples_[size_t(slot)];
-                            const double passes = fine->meanPasses();
-                            // Fewer than 8 samples are noisier than the passes: not used yet.
-                            const double prior =
-                                taken < 8 ? 1e30 : passes * std::max(0.0, 1 - taken / (2 * passes));
+                        const int32_t slot = slots ? slots[i] : -1;
+                        if (slot < 0) {
+                            const float hard = fine->visibility(i, j);
+                            if (hard != 1)
+                                for (int c = 0; c < 3; ++c) p[c] *= hard;
+                            continue;
+                        }
+                        // The sampled ratio, with the K hard passes as a prior worth K samples
+                        // fading to none at 2K samples: the first samples cannot make the
+                        // estimate worse than the passes, and from 2K on the estimate is the
+                        // sampled ratio alone (unbiased).
+                        const double *s = &sums_[size_t(slot) * kSlot];
+                        const double taken = slotSamples_[size_t(slot)];
+                        if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s[3 + c] + s[9 + c];
-                                const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
-                                p[c] *= float((prior * hard + taken * mc) / (prior + taken));
+                                p[c] *= float(den > 0 ? (s[c] + s[6 + c]) / den
+                                                      : fine->visibility(i, j));
                             }
-                        } else if (hard != 1) {
-                            for (int c = 0; c < 3; ++c) p[c] *= hard;
+                            continue;
+                        }
+                        const double hard = fine->visibility(i, j);
+                        // Fewer than 8 samples are noisier than the passes: not used yet.
+                        const double prior = taken < 8 ? 1e30 : passes - taken / 2;
+                        const double norm = 1 / (prior + taken);
+                        for (int c = 0; c < 3; ++c) {
+                            const double den = s[3 + c] + s[9 + c];
+                            const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
+                            p[c] *= float((prior * hard + taken * mc) * norm);
                         }
                     }
                 } else if (coarse) {

@@ -17,7 +17,8 @@
 //              bounded batches of penumbra samples per 32 x 32 tile until, from 64 samples on,
 //              each tile's error estimate (the change of its estimate since half as many
 //              samples, scaled by the N^-3/4 convergence of QMC on an edge) is below 1/4 of an
-//              8-bit level
+//              8-bit level; once every tile has an estimate, batches go to the tiles whose
+//              samples remove the most squared error
 //
 // Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
 // direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
@@ -102,7 +103,8 @@ class RenderState {
     struct PenumbraTile {
         std::vector<uint32_t> pixels;  // indices into the hard-shadow region
         int samples = 0;
-        double error = 0;
+        double error = 0;  // RMS error estimate at errorSamples samples
+        int errorSamples = 0;
         bool converged = false;
     };
 
