@@ -42,7 +42,7 @@ class ProgressiveAbi : public ::testing::Test {
         dlls_render_request r{};
         r.struct_size = sizeof r;
         r.quality = quality;
-        r.scale = 2;
+        r.scale = scale_;
         r.window = {0, 0, w_, h_};
         r.seed = 3;
         r.irradiance = &view;
@@ -54,7 +54,8 @@ class ProgressiveAbi : public ::testing::Test {
         return r;
     }
 
-    const int w_ = 400, h_ = 300;
+    int w_ = 400, h_ = 300;  // the canvas at scale_ output pixels per unit
+    double scale_ = 2;
     dlls::Plugin plugin_;
     dlls::Instance instance_;
     dlls::LightApi light_;
@@ -154,9 +155,13 @@ TEST_F(ProgressiveAbi, GesturesInvalidateOnlyWhatTheyChange) {
 }
 
 TEST_F(ProgressiveAbi, PassesRefineMonotonicallyAndConverge) {
-    // A wide blur: penumbrae large enough to take several passes.
+    // A wide blur at twice the usual resolution: penumbrae large enough to take several passes
+    // however fast the machine.
     params_.blur_a = 10;
     params_.blur_b = 6;
+    w_ = 800;
+    h_ = 600;
+    scale_ = 4;
     std::vector<float> reference, out;
     dlls_image_view refView, view;
     dlls_render_request rr = request(DLLS_QUALITY_REFERENCE, reference, refView);
