@@ -452,6 +452,36 @@ TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
     EXPECT_EQ(work.hardPasses, 0u);
 }
 
+TEST_F(FastPathsNoReference, APreviewThatWouldOverrunItsPassShowsTheDraftFirst) {
+    RenderState state;
+    RenderInputs in = in_;
+    Images img{std::vector<float>(size_t(320) * 240 * 3), 320, 240};
+    auto pass = [&] {
+        WorkCounters work;
+        return state.advance(in, img.e.data(), int64_t(img.w) * 3, work);
+    };
+    // Nothing timed yet: the first pass shows the whole preview (and, one unit per pass, only
+    // that).
+    in.passBudgetMicros = 1;
+    EXPECT_EQ(pass().hardPasses, kPreviewPasses);
+    // A shadow drag under a budget no preview fits: the draft's central pass, then the rest.
+    LightParams p = softLight();
+    p.shadowDir = {0.6, 0.9};
+    in.light = Light::derive(p);
+    EXPECT_EQ(pass().hardPasses, 1);
+    // Then the rest in one unit (after storing E0, itself a unit), never 2-7 passes.
+    int shown = 1;
+    for (int k = 0; k < 3 && shown == 1; ++k) shown = pass().hardPasses;
+    EXPECT_EQ(shown, kPreviewPasses);
+    // Under a budget it fits: whole again.
+    p.shadowDir = {1, -0.2};
+    in.light = Light::derive(p);
+    in.passBudgetMicros = 1000000;
+    const PassReport whole = pass();
+    EXPECT_EQ(whole.pass, 1);
+    EXPECT_GE(whole.hardPasses, kPreviewPasses);
+}
+
 TEST_F(FastPathsNoReference, ExtremeLightsStayFinite) {
     for (const auto &[alphaS, alphaE, blur] : {std::tuple{1e-4, 0.0, 3.0},
                                                {1.0, 0.0, 0.0},

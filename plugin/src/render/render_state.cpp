@@ -688,38 +688,63 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             unit();
             unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         };
-        // 1. The whole preview first (what a drag shows): partial sets of hard passes are not
-        // monotone in error (one central pass can beat three, or even eight), so it is one unit.
-        if (fine_.shadows && (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses)) {
-            first = false;
-            addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-        }
-        // 2. The full-resolution gel filter, band by band, in place of the preview's coarser
-        // one (before any penumbra sample, whose weights it gives).
-        while (gelIsStandIn() && fits(gelUnitMicros_))
-            timed(gelUnitMicros_, [&] { refineGel(in, work); });
-        if (!gelIsStandIn() && !fine_.shadows) converged_ = true;  // E0 is the whole answer
-        if (!gelIsStandIn() && fine_.shadows) {
-            // 3. Full-resolution passes to classify penumbrae (shown once all are in).
-            // Classifying scans the same pixels as a hard pass: it is a unit of that size.
-            while (!classified_ && fits(hardPassMicros_)) {
-                if (fine_.active() && fine_.shadows->passes() >= kClassifyPasses) {
-                    classify(in);
-                    converged_ = tiles_.empty();
-                    continue;
-                }
-                timed(hardPassMicros_, [&] {
-                    addHardPasses(fine_, in, *in.occluders,
-                                  fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
-                });
+        // 1. The preview first (what a drag shows). Partial sets of hard passes are not
+        // monotone in error (one central pass can beat three), so a pass shows 1 or all 8.
+        // When the 8 would not end within the budget (at the last preview's cost per pass),
+        // this pass shows the central one (the draft's) and the next completes the preview.
+        // (A pass that has already stored E0 completes the preview only if it fits.)
+        auto previewPending = [&] {
+            return fine_.shadows &&
+                   (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses);
+        };
+        if (previewPending()) {
+            const int have = coarse_.active() ? coarse_.shadows->passes() : 0;
+            const double rest = coarsePassMicros_ * (kPreviewPasses - have);
+            const bool overruns =
+                coarsePassMicros_ > 0 &&
+                Clock::now() + std::chrono::microseconds(int64_t(rest)) > deadline;
+            const int target = have == 0 && overruns ? 1 : kPreviewPasses;
+            if (have == 0 || fits(rest)) {
+                double micros = 0;
+                timed(micros, [&] { addHardPasses(coarse_, in, *coarseSet, target, work); });
+                coarsePassMicros_ = micros / (target - have);
             }
-            // 4. Penumbra samples in small batches.
-            while (classified_ && !converged_ && fits(batchMicros_))
-                timed(batchMicros_, [&] {
-                    samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
-                    converged_ = std::all_of(tiles_.begin(), tiles_.end(),
-                                             [](const PenumbraTile &t) { return t.converged; });
-                });
+            first = false;
+        }
+        // The rest waits for the whole preview (the passes show it until they classify).
+        if (!previewPending()) {
+            // 2. The full-resolution gel filter, band by band, in place of the preview's coarser
+            // one (before any penumbra sample, whose weights it gives).
+            while (gelIsStandIn() && fits(gelUnitMicros_))
+                timed(gelUnitMicros_, [&] { refineGel(in, work); });
+            if (!gelIsStandIn() && !fine_.shadows) converged_ = true;  // E0 is the whole answer
+            if (!gelIsStandIn() && fine_.shadows) {
+                // 3. Full-resolution passes to classify penumbrae (shown once all are in).
+                // Classifying scans the same pixels as a hard pass: it is a unit of that size.
+                while (!classified_ && fits(hardPassMicros_)) {
+                    if (fine_.active() && fine_.shadows->passes() >= kClassifyPasses) {
+                        classify(in);
+                        converged_ = tiles_.empty();
+                        continue;
+                    }
+                    // Passes differ in cost (their emitter points move the shadows): the
+                    // estimate is the costliest of this set so far.
+                    const bool firstOfSet = !fine_.active();
+                    double micros = 0;
+                    timed(micros, [&] {
+                        addHardPasses(fine_, in, *in.occluders,
+                                      fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
+                    });
+                    hardPassMicros_ = firstOfSet ? micros : std::max(hardPassMicros_, micros);
+                }
+                // 4. Penumbra samples in small batches.
+                while (classified_ && !converged_ && fits(batchMicros_))
+                    timed(batchMicros_, [&] {
+                        samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
+                        converged_ = std::all_of(tiles_.begin(), tiles_.end(),
+                                                 [](const PenumbraTile &t) { return t.converged; });
+                    });
+            }
         }
     }
     const UnshadowedImage &e0 = unshadowedFor(in, false);

@@ -13,7 +13,8 @@
 //              pixels; where they disagree (penumbrae, edges; dilated) R = sum f G V / sum f G
 //              over per-pixel samples with exact segment tests, the reference estimator's own
 //              samples; elsewhere R is the (unanimous) passes' value
-//   progressive  pass 1 = preview, then 16 full-resolution passes + classification, then
+//   progressive  pass 1 = preview (or, when it would overrun the pass, the draft's one pass and
+//              the rest of the preview next), then 16 full-resolution passes + classification, then
 //              bounded batches of penumbra samples per 32 x 32 tile until, from 64 samples on,
 //              each tile's error estimate (the change of its estimate since half as many
 //              samples, scaled by the N^-3/4 convergence of QMC on an edge) is below 1/4 of an
@@ -181,6 +182,7 @@ class RenderState {
     // Wall time of the last progressive unit of each kind (to keep passes within budget).
     // (A kind not yet timed is assumed to take 10 ms.)
     double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4;
+    double coarsePassMicros_ = 0;  // per preview pass (0 until timed: the first preview is whole)
 };
 
 }  // namespace dlls
