@@ -124,7 +124,6 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
     }
     if (resetSamples) {
         for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, 0, false};
-        std::fill(sums_.begin(), sums_.end(), 0.0);
         std::fill(slotSamples_.begin(), slotSamples_.end(), 0);
         pass_ = 0;
         converged_ = false;
@@ -214,7 +213,7 @@ void RenderState::classify(const RenderInputs &in) {
     const HardShadows &fine = *fine_.shadows;
     classified_ = true;
     tiles_.clear();
-    sums_.clear();
+    sums_.reset();
     const TileWindow &r = fine.region();
     const int w = r.x1 - r.x0, h = r.y1 - r.y0;
     slot_.assign(size_t(std::max(0, w)) * std::max(0, h), -1);
@@ -286,7 +285,9 @@ void RenderState::classify(const RenderInputs &in) {
         }
     for (PenumbraTile &tile : tiles)
         if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
-    sums_.assign(size_t(slots) * kSlot, 0.0);
+    // Uninitialized: each tile zeroes its slots on its first visit (in the parallel batches;
+    // zeroing 15 doubles per penumbra pixel here took most of the classification's time).
+    sums_.reset(new double[size_t(slots) * kSlot]);
     slotSamples_.assign(size_t(slots), 0);
 }
 
@@ -382,6 +383,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     const int i = r.x0 + int(index % uint32_t(rw)),
                               j = r.y0 + int(index / uint32_t(rw));
                     double *s = &sums_[size_t(slot_[index]) * kSlot];
+                    if (tile.samples == 0) std::fill(s, s + kSlot, 0.0);
                     const PixelSampler sampler = estimator.samplerFor(i, j);
                     SampleBatch samples;
                     for (int n0 = tile.samples; n0 < reached; n0 += SampleBatch::kSize) {
@@ -562,9 +564,17 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                         // The sampled ratio, with the K hard passes as a prior worth K samples
                         // fading to none at 2K samples: the first samples cannot make the
                         // estimate worse than the passes, and from 2K on the estimate is the
-                        // sampled ratio alone (unbiased).
-                        const double *s = &sums_[size_t(slot) * kSlot];
+                        // sampled ratio alone (unbiased). Fewer than 8 samples are noisier than
+                        // the passes: not used yet (nor read: a slot's sums start at its first
+                        // visit).
                         const double taken = slotSamples_[size_t(slot)];
+                        if (taken < 8) {
+                            const float hard = fine->visibility(i, j);
+                            if (hard != 1)
+                                for (int c = 0; c < 3; ++c) p[c] *= hard;
+                            continue;
+                        }
+                        const double *s = &sums_[size_t(slot) * kSlot];
                         if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s[3 + c] + s[9 + c];
@@ -574,8 +584,7 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                             continue;
                         }
                         const double hard = fine->visibility(i, j);
-                        // Fewer than 8 samples are noisier than the passes: not used yet.
-                        const double prior = taken < 8 ? 1e30 : passes - taken / 2;
+                        const double prior = passes - taken / 2;
                         const double norm = 1 / (prior + taken);
                         for (int c = 0; c < 3; ++c) {
                             const double den = s[3 + c] + s[9 + c];
@@ -719,11 +728,14 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                 timed(gelUnitMicros_, [&] { refineGel(in, work); });
             if (!gelIsStandIn() && !fine_.shadows) converged_ = true;  // E0 is the whole answer
             if (!gelIsStandIn() && fine_.shadows) {
-                // 3. Full-resolution passes to classify penumbrae (shown once all are in).
-                // Classifying scans the same pixels as a hard pass: it is a unit of that size.
-                while (!classified_ && fits(hardPassMicros_)) {
-                    if (fine_.active() && fine_.shadows->passes() >= kClassifyPasses) {
-                        classify(in);
+                // 3. Full-resolution passes to classify penumbrae (shown once all are in), then
+                // the classification, a unit of its own (it dilates and indexes the region).
+                auto classifyReady = [&] {
+                    return fine_.active() && fine_.shadows->passes() >= kClassifyPasses;
+                };
+                while (!classified_ && fits(classifyReady() ? classifyMicros_ : hardPassMicros_)) {
+                    if (classifyReady()) {
+                        timed(classifyMicros_, [&] { classify(in); });
                         converged_ = tiles_.empty();
                         continue;
                     }

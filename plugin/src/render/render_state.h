@@ -173,7 +173,8 @@ class RenderState {
     UnshadowedImage unshadowed_;
     bool classified_ = false;
     std::vector<PenumbraTile> tiles_;
-    std::vector<double> sums_;          // per penumbra pixel: fgv/fg even, odd, ratio at N/2
+    // Per penumbra pixel (kSlot doubles): fgv, fg of even samples, of odd ones, ratio at N/2.
+    std::unique_ptr<double[]> sums_;
     std::vector<int32_t> slot_;         // region pixel -> sums_ slot, -1 outside penumbrae
     std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;
@@ -181,7 +182,8 @@ class RenderState {
     size_t cursor_ = 0;  // round-robin start among active penumbra tiles
     // Wall time of the last progressive unit of each kind (to keep passes within budget).
     // (A kind not yet timed is assumed to take 10 ms.)
-    double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4;
+    double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4,
+           classifyMicros_ = 1e4;
     double coarsePassMicros_ = 0;  // per preview pass (0 until timed: the first preview is whole)
 };
 
