@@ -171,6 +171,7 @@ class SceneBench {
             referenceSpp.points.push_back({ms, r.error.relRmse});
         }
         runProgressive(rows, progressive, reference, add);
+        runGestures(add);
 
         const double art = bench::timeLibrsvgArt(s_, view_, options_.runs);
         add("librsvg-art", "-", 0, art, nullptr);
@@ -236,6 +237,58 @@ class SceneBench {
             const auto row = add("dlls-progressive", "pass-" + std::to_string(p + 1), samples[p],
                                  total, &images[p], ms);
             curve.points.push_back({total, row.error.relRmse});
+        }
+    }
+
+    // Progressive passes after each kind of gesture: one accumulator, a few passes into the
+    // scene's light, then each gesture (applied and undone in turn, so the light stays near
+    // the scene's) followed by passes. Reports the longest pass after each kind, the median
+    // over repeats (no error: the reference is for the unchanged light).
+    template <class Add>
+    void runGestures(Add &&add) {
+        struct Gesture {
+            const char *name;
+            void (*apply)(dlls_light_params &, double sign);
+        };
+        const Gesture gestures[] = {
+            {"rect-move", [](dlls_light_params &l,
+                             double k) { l.texture_rect.x += k * 0.02 * l.texture_rect.width; }},
+            {"rect-grow",
+             [](dlls_light_params &l, double k) { l.texture_rect.width *= std::pow(1.05, k); }},
+            {"blur", [](dlls_light_params &l, double k) { l.blur_a *= std::pow(1.2, k); }},
+            {"shadow",
+             [](dlls_light_params &l, double k) {
+                 const double t = k * 2 * M_PI / 180, x = l.shadow_dir[0], y = l.shadow_dir[1];
+                 l.shadow_dir[0] = std::cos(t) * x - std::sin(t) * y;
+                 l.shadow_dir[1] = std::sin(t) * x + std::cos(t) * y;
+             }},
+            {"alpha-s",
+             [](dlls_light_params &l, double k) {
+                 l.alpha_s = std::clamp(l.alpha_s * std::pow(0.97, k), 0.05, 1.0);
+             }},
+        };
+        const int repeats = options_.quick ? 1 : 3, passes = options_.quick ? 3 : 10;
+        std::vector<std::vector<double>> worst(std::size(gestures));
+        std::vector<float> image;
+        dlls_image_view view;
+        const dlls_render_request r = request(DLLS_QUALITY_REFERENCE, 0, image, view);
+        dlls::Accumulator acc(instance_);
+        dlls_light_params light = s_.light;
+        for (int pass = 0; pass < passes; ++pass) acc.renderPass(scene_, light, gel(), r);
+        for (int rep = 0; rep < repeats; ++rep)
+            for (size_t g = 0; g < std::size(gestures); ++g) {
+                gestures[g].apply(light, rep % 2 ? -1 : 1);
+                double longest = 0;
+                for (int pass = 0; pass < passes; ++pass)
+                    longest = std::max(longest, bench::medianMilliseconds(1, [&] {
+                                           acc.renderPass(scene_, light, gel(), r);
+                                       }));
+                worst[g].push_back(longest);
+            }
+        for (size_t g = 0; g < std::size(gestures); ++g) {
+            std::vector<double> &v = worst[g];
+            std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+            add("dlls-gesture", gestures[g].name, 0, v[v.size() / 2], nullptr, v[v.size() / 2]);
         }
     }
 

@@ -59,6 +59,16 @@ def main():
                      pct(r["rel_rmse"]), num(r["p99_err"]), pct(reg.get("penumbra_rel_rmse", "")),
                      num(reg.get("p99_err_lit", "")), num(reg.get("p99_err_umbra", ""))]
             print("| " + " | ".join(cells) + " |")
+    gestures = [r for r in rows if r["method"] == "dlls-gesture"]
+    if gestures:
+        kinds = list(dict.fromkeys(r["quality"] for r in gestures))
+        print()
+        print("| scene | " + " | ".join(kinds) + " |")
+        print("|---|" + "---|" * len(kinds))
+        for scene in scenes:
+            cells = [next((fmt_ms(r["ms_median"]) for r in gestures
+                           if r["scene"] == scene and r["quality"] == k), "—") for k in kinds]
+            print(f"| {scene} | " + " | ".join(cells) + " |")
     if len(sys.argv) > 3:
         print()
         print("| view | Mpx | preview ms | preview ns/px | final ms | final ns/px |")

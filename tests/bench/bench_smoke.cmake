@@ -1,5 +1,5 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
-# for every level, the progressive curve and both peers, and a PNG plot.
+# for every level, the progressive curve, the passes after gestures and both peers, and a PNG plot.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
@@ -17,7 +17,8 @@ endif()
 foreach(needle "still-life,dlls,draft," "still-life,dlls,preview," "still-life,dlls,final,"
                "still-life,dlls-drag,preview," "still-life,dlls-progressive,pass-3,"
                "still-life,dlls-reference-spp,reference," "still-life,librsvg-art,"
-               "still-life,librsvg-fespotlight,")
+               "still-life,librsvg-fespotlight," "still-life,dlls-gesture,rect-move,"
+               "still-life,dlls-gesture,blur," "still-life,dlls-gesture,shadow,")
     string(FIND "${lines}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the CSV")
