@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/vector_clones.h"
 #include "image/color.h"
 
 namespace dlls {
@@ -40,6 +41,39 @@ Rgb Gel::sample(Point2 u) const {
         out[c] = top + (bottom - top) * fy;
     }
     return out;
+}
+
+DLLS_VECTOR_CLONES void Gel::sample(int count, const double *x, const double *y, const bool *active, Rgb *out) const {
+    count = std::min(count, kColumns);
+    int32_t t00[kColumns], dx[kColumns], dy[kColumns];
+    float fx[kColumns], fy[kColumns];
+    const double w = width_, h = height_;
+    for (int k = 0; k < count; ++k) {
+        // As sample(): texel centres, clamped to the edge texels (points beside the gel, NaN
+        // included, index texel 0 and are not read).
+        const double ux = x[k] >= 0 && x[k] <= 1 ? x[k] : 0, uy = y[k] >= 0 && y[k] <= 1 ? y[k] : 0;
+        const double px = std::clamp(ux * w - 0.5, 0.0, w - 1);
+        const double py = std::clamp(uy * h - 0.5, 0.0, h - 1);
+        const int i0 = std::min(int(px), width_ - 1), j0 = std::min(int(py), height_ - 1);
+        fx[k] = float(px - i0);
+        fy[k] = float(py - j0);
+        t00[k] = (j0 * width_ + i0) * 3;
+        dx[k] = i0 + 1 < width_ ? 3 : 0;
+        dy[k] = j0 + 1 < height_ ? width_ * 3 : 0;
+    }
+    for (int k = 0; k < count; ++k) {
+        if (!active[k]) continue;
+        if (!(x[k] >= 0 && x[k] <= 1 && y[k] >= 0 && y[k] <= 1)) {
+            out[k] = {0, 0, 0};
+            continue;
+        }
+        const float *a = &rgb_[size_t(t00[k])], *b = a + dx[k], *c = a + dy[k], *d = c + dx[k];
+        for (int ch = 0; ch < 3; ++ch) {
+            const float top = a[ch] + (b[ch] - a[ch]) * fx[k];
+            const float bottom = c[ch] + (d[ch] - c[ch]) * fx[k];
+            out[k][size_t(ch)] = top + (bottom - top) * fy[k];
+        }
+    }
 }
 
 Rgb Gel::mean() const {
@@ -79,7 +113,8 @@ std::shared_ptr<const Gel> loadSvgGel(const std::string &path, int resolution) {
         throw Error(ErrorCode::Parse, "gel " + path + " has an empty size");
     }
     const double s = resolution / std::max(w, h);
-    const int width = std::max(1, int(std::lround(w * s))), height = std::max(1, int(std::lround(h * s)));
+    const int width = std::max(1, int(std::lround(w * s))),
+              height = std::max(1, int(std::lround(h * s)));
     std::vector<float> rgba;
     try {
         rgba = rasterizeLinearRgba(width, height, [&](cairo_t *cr) {
@@ -128,10 +163,11 @@ std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution)
                     "gel " + path + " has " + std::to_string(spec.nchannels) + " channels");
     // 8- and 16-bit integer files carry sRGB-encoded colour; float files are linear.
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
-    const bool isSrgb = colorSpace == "sRGB" ||
-                        (colorSpace.empty() && !spec.format.is_floating_point());
+    const bool isSrgb =
+        colorSpace == "sRGB" || (colorSpace.empty() && !spec.format.is_floating_point());
     const int nc = spec.nchannels;
-    const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc == 4 ? nc - 1 : -1);
+    const int alpha =
+        spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc == 4 ? nc - 1 : -1);
     std::vector<float> pixels(size_t(spec.width) * spec.height * nc);
     if (!input->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
         const std::string why = input->geterror();

@@ -19,7 +19,7 @@ namespace dlls {
 using Rgb = std::array<float, 3>;
 
 class Gel {
-public:
+  public:
     // width x height texels of linear RGB transmission (alpha multiplied in).
     Gel(int width, int height, std::vector<float> rgb);
 
@@ -28,12 +28,17 @@ public:
     static std::shared_ptr<const Gel> load(const std::string &path, int svgResolution = 1024);
 
     Rgb sample(Point2 u) const;
+    // sample() at count points (x[k], y[k]) with active[k] set (count <= kColumns): the index
+    // arithmetic of all of them in one loop (it vectorizes), then the texel reads. Bit for bit
+    // the same as sample().
+    static constexpr int kColumns = 16;
+    void sample(int count, const double *x, const double *y, const bool *active, Rgb *out) const;
     int width() const { return width_; }
     int height() const { return height_; }
     const std::vector<float> &texels() const { return rgb_; }
     Rgb mean() const;
 
-private:
+  private:
     int width_, height_;
     std::vector<float> rgb_;
 };

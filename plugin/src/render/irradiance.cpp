@@ -19,6 +19,8 @@ IrradianceEstimator::IrradianceEstimator(const Light &light, const Gel *gel,
 
 namespace {
 
+static_assert(SampleBatch::kSize <= Gel::kColumns);
+
 // The rays of a batch: pixel-area point, emitter point, slope, gel coordinate, geometry ratio.
 // Compiled twice, for AVX2 and the baseline, chosen at load time (the arithmetic is the same
 // IEEE operations in both: no FMA, so the results agree bit for bit).
@@ -78,16 +80,15 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
                                   {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
                                   receiverHeight, reach, batch.v);
     }
+    if (gel_) gel_->sample(batch.count, batch.gelU, batch.gelV, batch.onGel, batch.fg);
     for (int k = 0; k < batch.count; ++k) {
         if (!batch.onGel[k]) continue;
         const double weight = batch.geometry[k];
         Rgb &fg = batch.fg[k];
-        if (gel_) {
-            fg = gel_->sample({batch.gelU[k], batch.gelV[k]});
+        if (gel_)
             for (float &c : fg) c = float(c * weight);
-        } else {
+        else
             fg = {float(weight), float(weight), float(weight)};
-        }
     }
 }
 
