@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <vector>
 
+#include "image/gel.h"
 #include "render/irradiance.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
@@ -129,6 +131,37 @@ TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {
                               set.transmittance({x[k], y[k]}, {sx[k], sy[k]}, receiverHeight));
                 }
             }
+        }
+    }
+}
+
+TEST(RayBatch, GelColumnsAreTheSingleLookupBitForBit) {
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<float> texel(0, 1);
+    std::vector<float> rgb(size_t(5) * 3 * 3);
+    for (float &t : rgb) t = texel(random);
+    const Gel gel(5, 3, rgb);
+    std::uniform_real_distribution<double> inside(0, 1), around(-0.3, 1.3);
+    const double nan = std::nan("");
+    for (int round = 0; round < 50; ++round) {
+        double x[Gel::kColumns], y[Gel::kColumns];
+        bool active[Gel::kColumns];
+        Rgb out[Gel::kColumns];
+        for (int k = 0; k < Gel::kColumns; ++k) {
+            x[k] = round % 2 ? inside(random) : around(random);
+            y[k] = round % 3 ? inside(random) : around(random);
+            active[k] = k % 5 != 1;
+            out[k] = {-1, -1, -1};
+        }
+        // Edges, corners and NaN.
+        x[0] = 0, y[0] = 1, x[2] = 1, y[2] = 1, x[3] = nan, y[4] = nan, x[5] = 1.0000001;
+        gel.sample(Gel::kColumns, x, y, active, out);
+        for (int k = 0; k < Gel::kColumns; ++k) {
+            if (!active[k]) {
+                EXPECT_EQ(out[k], (Rgb{-1, -1, -1}));
+                continue;
+            }
+            EXPECT_EQ(out[k], gel.sample(Point2{x[k], y[k]})) << x[k] << ", " << y[k];
         }
     }
 }
