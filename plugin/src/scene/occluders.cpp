@@ -173,12 +173,19 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale) : maskScale_(mask
 
 namespace {
 
+// The heights above the receiver that object o spans, or nothing when o is below it.
+bool spanAbove(const Occluder &o, double receiverHeight, double &z0, double &z1) {
+    if (o.top <= receiverHeight) return false;
+    z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
+    z1 = o.top - receiverHeight;
+    return true;
+}
+
 // The segment of the ray through object o, or nothing when o is below the receiver.
 bool segmentThrough(const Occluder &o, Point2 p, Vector2 sigma, double receiverHeight, Point2 &a,
                     Point2 &b) {
-    if (o.top <= receiverHeight) return false;
-    const double z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
-    const double z1 = o.top - receiverHeight;
+    double z0, z1;
+    if (!spanAbove(o, receiverHeight, z0, z1)) return false;
     a = p + sigma * z0;
     b = p + sigma * z1;
     return true;
@@ -227,9 +234,8 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
         const size_t objects = all ? occluders_.size() : candidates.count;
         for (size_t m = 0; m < objects; ++m) {
             const Occluder &o = occluders_[all ? m : candidates.index[m]];
-            if (o.top <= receiverHeight) continue;
-            const double z0 = std::max(o.bottom, receiverHeight) - receiverHeight;
-            const double z1 = o.top - receiverHeight;
+            double z0, z1;
+            if (!spanAbove(o, receiverHeight, z0, z1)) continue;
             const Rect &r = o.mask->bounds();
             for (int k = 0; k < n; ++k) {
                 ax[k] = x[k] + sx[k] * z0;
