@@ -1,7 +1,6 @@
 #include "render/render_state.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
