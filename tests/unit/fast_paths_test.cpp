@@ -452,6 +452,30 @@ TEST_F(FastPaths, ProgressiveErrorFallsMonotonicallyToTheReference) {
     EXPECT_EQ(work.hardPasses, 0u);
 }
 
+TEST_F(FastPathsNoReference, ProgressiveConvergesToOneImageWhateverTheThreadsAndPasses) {
+    // One unit per pass on one thread against full passes on three: the batches (which tiles,
+    // how many samples, their error sums) depend on the state alone, so the converged images
+    // agree bit for bit.
+    auto converge = [&](int threads, int budgetMicros) {
+        RenderState state;
+        RenderInputs in = in_;
+        in.threads = threads;
+        in.passBudgetMicros = budgetMicros;
+        in.sampleCap = 128;
+        Images img{std::vector<float>(size_t(320) * 240 * 3), 320, 240};
+        PassReport report;
+        for (int pass = 0; pass < 5000 && !report.converged; ++pass) {
+            WorkCounters work;
+            report = state.advance(in, img.e.data(), int64_t(img.w) * 3, work);
+        }
+        EXPECT_TRUE(report.converged);
+        EXPECT_GT(report.penumbraSamples, 64);
+        return img;
+    };
+    const Images a = converge(1, 1), b = converge(3, 30000);
+    EXPECT_EQ(std::memcmp(a.e.data(), b.e.data(), a.e.size() * 4), 0);
+}
+
 TEST_F(FastPathsNoReference, APreviewThatWouldOverrunItsPassShowsTheDraftFirst) {
     RenderState state;
     RenderInputs in = in_;
