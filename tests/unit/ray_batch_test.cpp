@@ -117,7 +117,9 @@ TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {
             const OccluderCandidates reach = set.candidates(
                 {*xMin, *yMin}, {*xMax, *yMax}, {*sxMin, *syMin}, {*sxMax, *syMax}, receiverHeight);
             EXPECT_FALSE(reach.all);
-            if (local) EXPECT_LT(reach.count, 4u);  // the far rect is never a candidate
+            if (local) {
+                EXPECT_LT(reach.count, 4u);  // the far rect is never a candidate
+            }
             const RayColumns rays{x.data(), y.data(), sx.data(), sy.data(), active.data()};
             for (const OccluderCandidates &candidates : {reach, OccluderCandidates{}}) {
                 std::fill(v.begin(), v.end(), -1.0);
