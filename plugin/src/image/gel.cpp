@@ -23,57 +23,77 @@ Gel::Gel(int width, int height, std::vector<float> rgb)
         if (!std::isfinite(v) || v < 0) v = 0;  // a transmission is finite and non-negative
 }
 
-Rgb Gel::sample(Point2 u) const {
-    if (!(u.x >= 0 && u.x <= 1 && u.y >= 0 && u.y <= 1)) return {0, 0, 0};
-    const double x = std::clamp(u.x * width_ - 0.5, 0.0, double(width_ - 1));
-    const double y = std::clamp(u.y * height_ - 0.5, 0.0, double(height_ - 1));
-    const int i0 = std::min(int(x), width_ - 1), j0 = std::min(int(y), height_ - 1);
-    const int i1 = std::min(i0 + 1, width_ - 1), j1 = std::min(j0 + 1, height_ - 1);
-    const float fx = float(x - i0), fy = float(y - j0);
-    const float *t00 = &rgb_[(size_t(j0) * width_ + i0) * 3];
-    const float *t10 = &rgb_[(size_t(j0) * width_ + i1) * 3];
-    const float *t01 = &rgb_[(size_t(j1) * width_ + i0) * 3];
-    const float *t11 = &rgb_[(size_t(j1) * width_ + i1) * 3];
+namespace {
+
+// Where a point of the unit square reads: its first texel (a float offset), the steps to the
+// texels right of and below it (0 at the last column or row: edge clamp) and the bilinear
+// weights, for texel centres at (i + 1/2) / W.
+struct Taps {
+    int32_t first, right, down;
+    float fx, fy;
+};
+
+inline Taps tapsAt(double ux, double uy, int width, int height) {
+    const double w = width, h = height;
+    // (min/max by value rather than std::clamp's references, which keep the loops from
+    // vectorizing.)
+    const double x = std::max(0.0, std::min(ux * w - 0.5, w - 1));
+    const double y = std::max(0.0, std::min(uy * h - 0.5, h - 1));
+    const int i0 = std::min(int(x), width - 1), j0 = std::min(int(y), height - 1);
+    Taps t;
+    t.fx = float(x - i0);
+    t.fy = float(y - j0);
+    t.first = (j0 * width + i0) * 3;
+    t.right = i0 + 1 < width ? 3 : 0;
+    t.down = j0 + 1 < height ? width * 3 : 0;
+    return t;
+}
+
+inline Rgb blend(const float *rgb, const Taps &t) {
+    const float *a = rgb + t.first, *b = a + t.right, *c = a + t.down, *d = c + t.right;
     Rgb out;
-    for (int c = 0; c < 3; ++c) {
-        const float top = t00[c] + (t10[c] - t00[c]) * fx;
-        const float bottom = t01[c] + (t11[c] - t01[c]) * fx;
-        out[c] = top + (bottom - top) * fy;
+    for (int ch = 0; ch < 3; ++ch) {
+        const float top = a[ch] + (b[ch] - a[ch]) * t.fx;
+        const float bottom = c[ch] + (d[ch] - c[ch]) * t.fx;
+        out[size_t(ch)] = top + (bottom - top) * t.fy;
     }
     return out;
 }
 
-DLLS_VECTOR_CLONES void Gel::sample(int count, const double *x, const double *y, const bool *active, Rgb *out) const {
+// (Non-short-circuit, so the loops that use it stay branch free.)
+inline bool onGel(double x, double y) {
+    return (x >= 0) & (x <= 1) & (y >= 0) & (y <= 1);
+}
+
+}  // namespace
+
+Rgb Gel::sample(Point2 u) const {
+    if (!onGel(u.x, u.y)) return {0, 0, 0};
+    return blend(rgb_.data(), tapsAt(u.x, u.y, width_, height_));
+}
+
+DLLS_VECTOR_CLONES void Gel::sample(int count, const double *x, const double *y, const bool *active,
+                                    Rgb *out) const {
     count = std::min(count, kColumns);
-    int32_t t00[kColumns], dx[kColumns], dy[kColumns];
+    // The index arithmetic of all points first, as columns so that it vectorizes (points
+    // beside the gel, NaN included, index texel 0 and are not read).
+    int32_t first[kColumns], right[kColumns], down[kColumns];
     float fx[kColumns], fy[kColumns];
-    const double w = width_, h = height_;
+    const int width = width_, height = height_;
     for (int k = 0; k < count; ++k) {
-        // As sample(): texel centres, clamped to the edge texels (points beside the gel, NaN
-        // included, index texel 0 and are not read).
-        const double ux = x[k] >= 0 && x[k] <= 1 ? x[k] : 0, uy = y[k] >= 0 && y[k] <= 1 ? y[k] : 0;
-        const double px = std::clamp(ux * w - 0.5, 0.0, w - 1);
-        const double py = std::clamp(uy * h - 0.5, 0.0, h - 1);
-        const int i0 = std::min(int(px), width_ - 1), j0 = std::min(int(py), height_ - 1);
-        fx[k] = float(px - i0);
-        fy[k] = float(py - j0);
-        t00[k] = (j0 * width_ + i0) * 3;
-        dx[k] = i0 + 1 < width_ ? 3 : 0;
-        dy[k] = j0 + 1 < height_ ? width_ * 3 : 0;
+        const bool inside = onGel(x[k], y[k]);
+        const Taps t = tapsAt(inside ? x[k] : 0, inside ? y[k] : 0, width, height);
+        first[k] = t.first;
+        right[k] = t.right;
+        down[k] = t.down;
+        fx[k] = t.fx;
+        fy[k] = t.fy;
     }
-    for (int k = 0; k < count; ++k) {
-        if (!active[k]) continue;
-        if (!(x[k] >= 0 && x[k] <= 1 && y[k] >= 0 && y[k] <= 1)) {
-            out[k] = {0, 0, 0};
-            continue;
-        }
-        const float *a = &rgb_[size_t(t00[k])], *b = a + dx[k], *c = a + dy[k], *d = c + dx[k];
-        for (int ch = 0; ch < 3; ++ch) {
-            const float top = a[ch] + (b[ch] - a[ch]) * fx[k];
-            const float bottom = c[ch] + (d[ch] - c[ch]) * fx[k];
-            out[k][size_t(ch)] = top + (bottom - top) * fy[k];
-        }
-    }
+    for (int k = 0; k < count; ++k)
+        if (active[k])
+            out[k] = onGel(x[k], y[k])
+                         ? blend(rgb_.data(), {first[k], right[k], down[k], fx[k], fy[k]})
+                         : Rgb{0, 0, 0};
 }
 
 Rgb Gel::mean() const {

@@ -30,6 +30,11 @@ constexpr int kSlot =
 // N^-0.75 rate of a discontinuous integrand.
 constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
 
+// Whether a tile estimates its error on reaching n samples (each doubling from 32 on).
+bool estimatesAt(int n) {
+    return n >= 32 && (n & (n - 1)) == 0;
+}
+
 int progressiveCap(const RenderInputs &in) {
     if (in.sampleCap > 0) return in.sampleCap;
     return in.light.hasBlur() ? 1024 : 256;
@@ -376,7 +381,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 const PenumbraTile &tile = *active[chunk.tile];
                 const int batch = batchOf[chunk.tile];
                 const int reached = tile.samples + batch;
-                const bool doubling = reached >= 32 && (reached & (reached - 1)) == 0;
+                const bool doubling = estimatesAt(reached);
                 for (uint32_t p = chunk.begin; p < chunk.end; ++p) {
                     const uint32_t index = tile.pixels[p];
                     const int i = r.x0 + int(index % uint32_t(rw)),
@@ -431,7 +436,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
             errorCount += chunks[c].errorCount;
         }
         tile.samples += batch;
-        const bool doubling = tile.samples >= 32 && (tile.samples & (tile.samples - 1)) == 0;
+        const bool doubling = estimatesAt(tile.samples);
         for (uint32_t index : tile.pixels) slotSamples_[size_t(slot_[index])] = tile.samples;
         if (doubling) {
             tile.error = errorCount ? std::sqrt(errorSquares / errorCount) : 0;
@@ -553,8 +558,12 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                         classified_ ? &slot_[size_t(j - r.y0) * (r.x1 - r.x0) - r.x0] : nullptr;
                     for (int i = i0; i < i1; ++i) {
                         float *p = px + int64_t(i - fp.x0) * 3;
+                        // Outside penumbrae, and in penumbra pixels with fewer than 8 samples
+                        // (noisier than the passes; their sums start at their first visit),
+                        // the passes' visibility.
                         const int32_t slot = slots ? slots[i] : -1;
-                        if (slot < 0) {
+                        const double taken = slot >= 0 ? slotSamples_[size_t(slot)] : 0;
+                        if (taken < 8) {
                             const float hard = fine->visibility(i, j);
                             if (hard != 1)
                                 for (int c = 0; c < 3; ++c) p[c] *= hard;
@@ -563,16 +572,7 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                         // The sampled ratio, with the K hard passes as a prior worth K samples
                         // fading to none at 2K samples: the first samples cannot make the
                         // estimate worse than the passes, and from 2K on the estimate is the
-                        // sampled ratio alone (unbiased). Fewer than 8 samples are noisier than
-                        // the passes: not used yet (nor read: a slot's sums start at its first
-                        // visit).
-                        const double taken = slotSamples_[size_t(slot)];
-                        if (taken < 8) {
-                            const float hard = fine->visibility(i, j);
-                            if (hard != 1)
-                                for (int c = 0; c < 3; ++c) p[c] *= hard;
-                            continue;
-                        }
+                        // sampled ratio alone (unbiased).
                         const double *s = &sums_[size_t(slot) * kSlot];
                         if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
