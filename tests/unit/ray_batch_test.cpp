@@ -19,32 +19,12 @@ namespace {
 
 using testing::sceneFrom;
 
-// Whether the segment a -> b (mask cell units) meets the closed unit square at (i, j).
-bool segmentMeetsSquare(double ax, double ay, double bx, double by, int i, int j) {
-    double t0 = 0, t1 = 1;
-    const double d[2] = {bx - ax, by - ay}, o[2] = {ax, ay}, lo[2] = {double(i), double(j)};
-    for (int k = 0; k < 2; ++k) {
-        if (d[k] == 0) {
-            if (o[k] < lo[k] || o[k] > lo[k] + 1) return false;
-            continue;
-        }
-        double tA = (lo[k] - o[k]) / d[k], tB = (lo[k] + 1 - o[k]) / d[k];
-        if (tA > tB) std::swap(tA, tB);
-        t0 = std::max(t0, tA);
-        t1 = std::min(t1, tB);
-    }
-    return t0 <= t1;
-}
-
-// Every inside cell against the segment, one by one.
+// Every cell against the segment, one by one (each cell's own test: empty, full, or its
+// outline's sub-cells).
 bool referenceHits(const OccluderMask &mask, Point2 a, Point2 b) {
-    const Rect &r = mask.bounds();
-    const double s = mask.scale();
-    const double ax = (a.x - r.x) * s, ay = (a.y - r.y) * s, bx = (b.x - r.x) * s,
-                 by = (b.y - r.y) * s;
     for (int j = 0; j < mask.height(); ++j)
         for (int i = 0; i < mask.width(); ++i)
-            if (mask.cellAt(i, j) && segmentMeetsSquare(ax, ay, bx, by, i, j)) return true;
+            if (mask.cellMeetsSegment(i, j, a, b)) return true;
     return false;
 }
 

@@ -3,66 +3,164 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "core/error.h"
 
 namespace dlls {
 
 OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale) : scale_(maskScale) {
-    const Rect &b = scene.objects().at(index).bounds;
-    const double x0 = std::floor(b.x * maskScale), y0 = std::floor(b.y * maskScale);
-    const double x1 = std::ceil((b.x + b.width) * maskScale);
-    const double y1 = std::ceil((b.y + b.height) * maskScale);
-    width_ = std::max(1, int(x1 - x0));
-    height_ = std::max(1, int(y1 - y0));
-    bounds_ = {x0 / maskScale, y0 / maskScale, width_ / maskScale, height_ / maskScale};
+    build(scene.objects().at(index).bounds, [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
+        scene.drawObjectShape(index, cr, grid, x0, y0);
+    });
+}
 
-    cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_A8, width_, height_);
-    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(surface);
-        throw Error(ErrorCode::OutOfMemory, "cannot allocate an occluder mask");
-    }
-    cairo_t *cr = cairo_create(surface);
-    const PixelGrid grid{{0, 0}, maskScale};
-    try {
-        scene.drawObjectShape(index, cr, grid, int(x0), int(y0));
-    } catch (...) {
-        cairo_destroy(cr);
-        cairo_surface_destroy(surface);
-        throw;
-    }
-    cairo_destroy(cr);
-    cairo_surface_flush(surface);
-    const unsigned char *data = cairo_image_surface_get_data(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    cells_.resize(size_t(width_) * height_);
-    for (int j = 0; j < height_; ++j)
-        for (int i = 0; i < width_; ++i)
-            cells_[size_t(j) * width_ + i] = data[j * stride + i] >= 128 ? 1 : 0;  // 0.5 contour
-    cairo_surface_destroy(surface);
+OccluderMask::OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw)
+    : scale_(maskScale) {
+    build(inkBounds, draw);
+}
 
-    blocksX_ = (width_ + kBlock - 1) / kBlock;
-    blocksY_ = (height_ + kBlock - 1) / kBlock;
-    blocks_.assign(size_t(blocksX_) * blocksY_, kEmpty);
-    for (int bj = 0; bj < blocksY_; ++bj) {
-        for (int bi = 0; bi < blocksX_; ++bi) {
-            int count = 0, total = 0;
-            for (int j = bj * kBlock; j < std::min(height_, (bj + 1) * kBlock); ++j)
-                for (int i = bi * kBlock; i < std::min(width_, (bi + 1) * kBlock); ++i) {
-                    count += cell(i, j);
-                    ++total;
-                }
-            blocks_[size_t(bj) * blocksX_ + bi] = count == 0       ? kEmpty
-                                                  : count == total ? kFull
-                                                                   : kMixed;
+namespace {
+
+// Cell rows rasterized per band (a whole number of blocks): bounds the transient raster.
+constexpr int kBandRows = 64;
+
+struct A8Surface {
+    cairo_surface_t *surface;
+    A8Surface(int width, int height)
+        : surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height)) {
+        if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+            cairo_surface_destroy(surface);
+            throw Error(ErrorCode::OutOfMemory, "cannot allocate an occluder mask");
         }
     }
+    ~A8Surface() { cairo_surface_destroy(surface); }
+    A8Surface(const A8Surface &) = delete;
+    A8Surface &operator=(const A8Surface &) = delete;
+};
+
+}  // namespace
+
+void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
+    const double s = scale_;
+    // One empty cell of margin: the outline never meets the raster's border.
+    const double x0 = std::floor(inkBounds.x * s) - 1, y0 = std::floor(inkBounds.y * s) - 1;
+    const double x1 = std::ceil((inkBounds.x + inkBounds.width) * s) + 1;
+    const double y1 = std::ceil((inkBounds.y + inkBounds.height) * s) + 1;
+    width_ = std::max(1, int(x1 - x0));
+    height_ = std::max(1, int(y1 - y0));
+    bounds_ = {x0 / s, y0 / s, width_ / s, height_ / s};
+    blocksX_ = (width_ + kBlock - 1) / kBlock;
+    blocksY_ = (height_ + kBlock - 1) / kBlock;
+    cells_.assign(size_t(width_) * height_, 0);
+    blocks_.assign(size_t(blocksX_) * blocksY_, kEmpty);
+    edgeBits_.assign(blocks_.size(), 0);
+    edgeBase_.assign(blocks_.size(), 0);
+
+    constexpr int k = kSubcells;
+    const int rasterWidth = width_ * k;
+    const PixelGrid fine{{0, 0}, s * k};
+    for (int band = 0; band < height_; band += kBandRows) {
+        const int rows = std::min(kBandRows, height_ - band);
+        // The band's sub-cell rows and one more above and below (the gradients look there).
+        A8Surface a8(rasterWidth, rows * k + 2);
+        cairo_t *cr = cairo_create(a8.surface);
+        cairo_font_options_t *font = cairo_font_options_create();
+        cairo_font_options_set_hint_style(font, CAIRO_HINT_STYLE_NONE);  // true outlines
+        cairo_font_options_set_hint_metrics(font, CAIRO_HINT_METRICS_OFF);
+        cairo_font_options_set_antialias(font, CAIRO_ANTIALIAS_GRAY);
+        cairo_set_font_options(cr, font);
+        cairo_font_options_destroy(font);
+        try {
+            draw(cr, fine, int(x0) * k, (int(y0) + band) * k - 1);
+        } catch (...) {
+            cairo_destroy(cr);
+            throw;
+        }
+        cairo_destroy(cr);
+        cairo_surface_flush(a8.surface);
+        const CoverageRaster raster{cairo_image_surface_get_data(a8.surface), rasterWidth,
+                                    rows * k + 2, cairo_image_surface_get_stride(a8.surface)};
+        for (int bj = band / kBlock; bj < (band + rows + kBlock - 1) / kBlock; ++bj)
+            for (int bi = 0; bi < blocksX_; ++bi) {
+                const size_t b = size_t(bj) * blocksX_ + bi;
+                edgeBase_[b] = uint32_t(edges_.size());
+                int full = 0, empty = 0, total = 0;
+                for (int j = bj * kBlock; j < std::min(height_, (bj + 1) * kBlock); ++j)
+                    for (int i = bi * kBlock; i < std::min(width_, (bi + 1) * kBlock); ++i) {
+                        const int ry = (j - band) * k + 1;  // the raster row of sub-row 0
+                        int sum = 0, opaque = 0, clear = 0;
+                        for (int v = 0; v < k; ++v)
+                            for (int u = 0; u < k; ++u) {
+                                const uint8_t a = raster.data[size_t(ry + v) * raster.stride +
+                                                              size_t(i * k + u)];
+                                sum += a;
+                                opaque += a == 255;
+                                clear += a == 0;
+                            }
+                        cells_[size_t(j) * width_ + i] = 2 * sum >= 255 * k * k;
+                        ++total;
+                        if (opaque == k * k) {
+                            ++full;
+                        } else if (clear == k * k) {
+                            ++empty;
+                        } else {
+                            EdgeCell cell;
+                            for (int v = 0; v < k; ++v)
+                                for (int u = 0; u < k; ++u)
+                                    cell[size_t(v) * k + u] = raster.fit(i * k + u, ry + v);
+                            edges_.push_back(cell);
+                            edgeBits_[b] |= uint64_t(1) << ((j % kBlock) * kBlock + i % kBlock);
+                        }
+                    }
+                blocks_[b] = empty == total ? kEmpty : full == total ? kFull : kMixed;
+            }
+    }
+}
+
+bool OccluderMask::insideCell(int i, int j, double x, double y) const {
+    if (const EdgeCell *e = edgeCell(i, j)) {
+        constexpr int k = kSubcells;
+        const double u = std::clamp((x - i) * k, 0.0, double(k)), v = std::clamp((y - j) * k, 0.0, double(k));
+        const int si = std::min(int(u), k - 1), sj = std::min(int(v), k - 1);
+        return (*e)[size_t(sj) * k + si].contains(u - si, v - sj);
+    }
+    return cellAt(i, j);
+}
+
+bool OccluderMask::cellMeets(int i, int j, double ax, double ay, double dx, double dy, double ta,
+                             double tb) const {
+    if (const EdgeCell *e = edgeCell(i, j)) {
+        constexpr double k = kSubcells;
+        auto sub = [&](double origin, double d, double t, int cell) {
+            return std::clamp((origin + t * d - cell) * k, 0.0, k);
+        };
+        return segmentMeetsEdgeCell(*e, sub(ax, dx, ta, i), sub(ay, dy, ta, j), sub(ax, dx, tb, i),
+                                    sub(ay, dy, tb, j));
+    }
+    return cellAt(i, j);
+}
+
+bool OccluderMask::cellMeetsSegment(int i, int j, Point2 a, Point2 b) const {
+    const double ax = (a.x - bounds_.x) * scale_, ay = (a.y - bounds_.y) * scale_;
+    const double dx = (b.x - a.x) * scale_, dy = (b.y - a.y) * scale_;
+    double t0 = 0, t1 = 1;
+    for (const auto [o, d, lo] : {std::tuple{ax, dx, double(i)}, {ay, dy, double(j)}}) {
+        if (d == 0) {
+            if (o < lo || o > lo + 1) return false;
+            continue;
+        }
+        const double tA = (lo - o) / d, tB = (lo + 1 - o) / d;
+        t0 = std::max(t0, std::min(tA, tB));
+        t1 = std::min(t1, std::max(tA, tB));
+    }
+    return t0 <= t1 && cellMeets(i, j, ax, ay, dx, dy, t0, t1);
 }
 
 bool OccluderMask::inside(Point2 p) const {
     const double x = (p.x - bounds_.x) * scale_, y = (p.y - bounds_.y) * scale_;
     if (!(x >= 0 && y >= 0 && x < width_ && y < height_)) return false;
-    return cell(int(x), int(y));
+    return insideCell(int(x), int(y), x, y);
 }
 
 namespace {
@@ -110,8 +208,9 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
         return std::clamp(int(origin + t * d), 0, size - 1);
     };
     // Most segments that hit end inside the shape (a ray into a tall object's side): test the
-    // last cell before walking.
-    if (cells_[size_t(cellAtT(t1, ay, dy, height_)) * width_ + cellAtT(t1, ax, dx, width_)])
+    // end point before walking.
+    if (insideCell(cellAtT(t1, ax, dx, width_), cellAtT(t1, ay, dy, height_), ax + t1 * dx,
+                   ay + t1 * dy))
         return true;
     int ci = cellAtT(t0, ax, dx, width_), cj = cellAtT(t0, ay, dy, height_);
     int bi = ci / kBlock, bj = cj / kBlock;
@@ -123,21 +222,26 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
         const uint8_t state = blocks_[size_t(bj) * blocksX_ + bi];
         if (state == kFull) return true;
         if (state == kMixed) {
-            // The cells of this block the segment crosses in [t, tExit].
+            // The cells of this block the segment crosses in [t, tExit], each with the piece
+            // of the segment inside it.
             const int i0 = bi * kBlock, j0 = bj * kBlock;
             const int i1 = std::min(width_, i0 + kBlock) - 1,
                       j1 = std::min(height_, j0 + kBlock) - 1;
             ci = std::clamp(cellAtT(t, ax, dx, width_), i0, i1);
             cj = std::clamp(cellAtT(t, ay, dy, height_), j0, j1);
             AxisWalk cellX(ax, dx, invDx, ci, 1), cellY(ay, dy, invDy, cj, 1);
+            double tCell = t;
             for (int steps = 2 * kBlock + 2; steps > 0; --steps) {
-                if (cells_[size_t(cj) * width_ + ci]) return true;
+                const double tOut = std::min({cellX.tNext, cellY.tNext, tExit});
+                if (cellMeets(ci, cj, ax, ay, dx, dy, tCell, tOut)) return true;
                 if (cellX.tNext < cellY.tNext) {
                     if (cellX.tNext > tExit) break;
+                    tCell = cellX.tNext;
                     ci += cellX.dir;
                     cellX.tNext += cellX.tDelta;
                 } else {
                     if (cellY.tNext > tExit) break;
+                    tCell = cellY.tNext;
                     cj += cellY.dir;
                     cellY.tNext += cellY.tDelta;
                 }

@@ -1,51 +1,89 @@
-// occluders.h: the raised objects as binary masks (the 0.5 contour of their coverage,
-// rasterized at mask resolution) and the exact shadow-segment test against them.
+// occluders.h: the raised objects as masks that keep their outlines to a sub-pixel, and the
+// exact shadow-segment test against them.
+//
+// A mask has cells at mask resolution: empty, full, or crossed by the outline, and then
+// split into sub-cells holding half-planes fitted to Cairo's anti-aliased coverage
+// (scene/edge_cells.h), so the outline is kept to a few hundredths of a cell rather than
+// rounded to whole cells (a union of cells swept along a ray sticks out of the true outline
+// by up to half a cell). A binary view (the 0.5 contour of each cell's coverage) serves the
+// sweeps of the hard-shadow passes, which sample cell centres and so carry no outward bias.
 //
 // An object occupying z in [b, b + h] with shape S blocks the ray from receiver point p (at
 // height hr) with slope sigma iff the segment {p + (z - hr) sigma : z in [max(b, hr), b + h]}
 // meets S. The segment is clipped to the object's bounds, so the cost stays bounded however
-// long shadows grow (alpha_s -> 0), its last cell is tested first (most blocked rays end
+// long shadows grow (alpha_s -> 0), its end point is tested first (most blocked rays end
 // inside the shape), and it is walked on an 8x8-block grid that skips empty blocks and stops
 // at full ones, with two reciprocals for the clip and both levels of the walk.
+
 #pragma once
+
+#include <cairo.h>
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "core/geometry.h"
+#include "scene/edge_cells.h"
 #include "scene/scene.h"
 
 namespace dlls {
 
 class OccluderMask {
   public:
-    // Rasterizes object `index` of `scene` at `maskScale` pixels per canvas unit.
-    OccluderMask(const Scene &scene, size_t index, double maskScale);
+    // Draws the shape's coverage into `cr` for a grid of `grid.scale` pixels per canvas unit,
+    // pixel (x0, y0) at the surface origin.
+    using DrawShape = std::function<void(cairo_t *cr, const PixelGrid &grid, int x0, int y0)>;
 
-    // True when the canvas-space segment a -> b touches an inside cell.
+    // Rasterizes object `index` of `scene` at `maskScale` cells per canvas unit.
+    OccluderMask(const Scene &scene, size_t index, double maskScale);
+    // The shape `draw` draws, which lies inside `inkBounds`.
+    OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw);
+
+    // True when the canvas-space segment a -> b meets the shape.
     bool segmentHits(Point2 a, Point2 b) const;
     bool inside(Point2 p) const;
+    // Whether the piece of a -> b inside cell (i, j) meets the shape (a test's brute force).
+    bool cellMeetsSegment(int i, int j, Point2 a, Point2 b) const;
 
     const Rect &bounds() const { return bounds_; }
     double scale() const { return scale_; }  // mask cells per canvas unit
-    bool cellAt(int i, int j) const { return cell(i, j); }
+    // The binary view: the 0.5 contour of each cell's coverage.
+    bool cellAt(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
     const uint8_t *cellData() const { return cells_.data(); }  // row-major, 1 = inside
     int width() const { return width_; }
     int height() const { return height_; }
+    size_t edgeCells() const { return edges_.size(); }
 
   private:
     enum Block : uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
     static constexpr int kBlock = 8;
 
-    bool cell(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
+    // The outline's sub-cells of cell (i, j), or null when the cell is empty or full.
+    const EdgeCell *edgeCell(int i, int j) const {
+        const size_t b = size_t(j / kBlock) * blocksX_ + size_t(i / kBlock);
+        const uint64_t bits = edgeBits_[b];
+        const int bit = (j % kBlock) * kBlock + i % kBlock;
+        if (!((bits >> bit) & 1)) return nullptr;
+        const uint64_t below = bit ? bits & (~uint64_t(0) >> (64 - bit)) : 0;
+        return &edges_[edgeBase_[b] + size_t(__builtin_popcountll(below))];
+    }
+    // Whether the segment's piece t in [ta, tb] (a + t d, in cell units) meets cell (i, j).
+    bool cellMeets(int i, int j, double ax, double ay, double dx, double dy, double ta,
+                   double tb) const;
+    bool insideCell(int i, int j, double x, double y) const;  // (x, y) in cell units
+    void build(const Rect &inkBounds, const DrawShape &draw);
 
     Rect bounds_;       // canvas-space rectangle the mask covers
-    double scale_ = 1;  // mask pixels per canvas unit
+    double scale_ = 1;  // mask cells per canvas unit
     int width_ = 0, height_ = 0, blocksX_ = 0, blocksY_ = 0;
-    std::vector<uint8_t> cells_;   // 1 = inside
-    std::vector<uint8_t> blocks_;  // Block per 8x8 block
+    std::vector<uint8_t> cells_;   // 1 = coverage >= 1/2
+    std::vector<uint8_t> blocks_;  // Block per 8x8 block (exact states)
+    std::vector<uint64_t> edgeBits_;  // per block: which of its cells the outline crosses
+    std::vector<uint32_t> edgeBase_;  // per block: its first cell in edges_
+    std::vector<EdgeCell> edges_;     // block by block, cells row-major within a block
 };
 
 struct Occluder {
@@ -94,7 +132,7 @@ class OccluderSet {
 
 // The mask resolution for a render at `outputScale`: at least the output resolution, capped so
 // that no mask exceeds kMaxMaskSide pixels per side.
-inline constexpr int kMaxMaskSide = 8192;
+inline constexpr int kMaxMaskSide = 8000;  // x kSubcells fits a Cairo surface
 double maskScaleFor(const Scene &scene, double outputScale);
 
 }  // namespace dlls

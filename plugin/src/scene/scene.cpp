@@ -68,24 +68,35 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
     scene->shapes_ = loadHandle(docs.shapes, baseDir);
     scene->canvas_ = canvasOf(scene->full_);
 
-    const RsvgRectangle viewport{scene->canvas_.x, scene->canvas_.y, scene->canvas_.width,
-                                 scene->canvas_.height};
-    for (const SvgObject &o : docs.objects) {
+    for (size_t i = 0; i < docs.objects.size(); ++i) {
+        const SvgObject &o = docs.objects[i];
         SceneObject object{o.id, o.elevation, o.height, o.opacity, {}};
-        RsvgRectangle ink{}, logical{};
-        GError *error = nullptr;
-        const std::string ref = "#" + o.id;
-        if (!rsvg_handle_get_geometry_for_layer(scene->shapes_, ref.c_str(), &viewport, &ink,
-                                                &logical, &error)) {
-            const std::string message = error ? error->message : "unknown error";
-            if (error) g_error_free(error);
-            throw Error(ErrorCode::Parse, "cannot measure object \"" + o.id + "\": " + message);
-        }
-        object.bounds = {ink.x, ink.y, ink.width, ink.height};
-        if (!(ink.width > 0 && ink.height > 0)) continue;  // draws nothing: casts nothing
+        object.bounds = scene->inkBounds(o.id);
+        if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);
     }
     return scene;
+}
+
+Rect Scene::inkBounds(const std::string &id) const {
+    // What the object draws, recorded (not rasterized) at one device unit per canvas unit
+    // through the same viewport as every render: its extents are where its ink is, whatever
+    // the document's width, height and viewBox (librsvg's layer geometry is not: it misplaces
+    // objects of documents whose width differs from the viewBox's).
+    cairo_surface_t *recording = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
+    cairo_t *cr = cairo_create(recording);
+    try {
+        draw(shapes_, ("#" + id).c_str(), cr, PixelGrid{{0, 0}, 1}, 0, 0);
+    } catch (...) {
+        cairo_destroy(cr);
+        cairo_surface_destroy(recording);
+        throw;
+    }
+    cairo_destroy(cr);
+    double x = 0, y = 0, w = 0, h = 0;
+    cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
+    cairo_surface_destroy(recording);
+    return {x, y, w, h};
 }
 
 Scene::~Scene() {

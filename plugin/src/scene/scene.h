@@ -59,6 +59,7 @@ public:
 
 private:
     Scene() = default;
+    Rect inkBounds(const std::string &id) const;
     void draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
               int y0) const;
 

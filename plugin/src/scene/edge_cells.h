@@ -1,0 +1,48 @@
+// edge_cells.h: a shape's outline inside a mask cell, recovered from anti-aliased coverage.
+//
+// A cell the outline crosses is split into kSubcells x kSubcells sub-cells; each holds the
+// half-plane {n . x <= d} (sub-cell coordinates in [0, 1]^2) whose area in the sub-cell is the
+// coverage Cairo rasterized there, with its normal from the coverage gradient around it
+// (isotropic Sobel). A straight edge is recovered exactly up to the gradient's angle error
+// (a fraction of a degree: a few thousandths of a sub-cell), a curve up to its sagitta over a
+// sub-cell, a corner up to about a fifth of a sub-cell. Segment tests against it are exact:
+// the half-plane test is linear along a segment, so its ends within each sub-cell decide.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace dlls {
+
+inline constexpr int kSubcells = 4;  // sub-cells per cell side
+
+struct HalfPlane {
+    float nx = 0, ny = 0, d = -1;  // inside: nx x + ny y <= d; (0, 0, +-1): full, empty
+    bool contains(double x, double y) const { return nx * x + ny * y <= d; }
+};
+inline constexpr HalfPlane kFullSubcell{0, 0, 1}, kEmptySubcell{0, 0, -1};
+
+using EdgeCell = std::array<HalfPlane, kSubcells * kSubcells>;  // row-major sub-cells
+
+// The half-plane of a sub-cell with coverage `alpha` in (0, 1) whose coverage grows along
+// (gx, gy) (need not be unit; zero: the nearer of full and empty).
+HalfPlane halfPlaneFromCoverage(double alpha, double gx, double gy);
+
+// Coverage as 8-bit alpha, row-major with `stride` bytes per row; (x, y) outside
+// [0, width) x [0, height) reads as empty. fit() gives sub-cell (x, y)'s half-plane.
+struct CoverageRaster {
+    const uint8_t *data;
+    int width, height, stride;
+    double at(int x, int y) const {
+        if (x < 0 || y < 0 || x >= width || y >= height) return 0;
+        return data[size_t(y) * stride + x] * (1.0 / 255);
+    }
+    HalfPlane fit(int x, int y) const;
+};
+
+// True when the segment (x0, y0) -> (x1, y1), in the cell's sub-cell units ([0, kSubcells]^2,
+// both ends inside the cell), meets the inside of `cell`.
+bool segmentMeetsEdgeCell(const EdgeCell &cell, double x0, double y0, double x1, double y1);
+
+}  // namespace dlls
