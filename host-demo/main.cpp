@@ -1,6 +1,6 @@
 // dlls-demo: the demo host. Its command line is a contract (DESIGN.md section 5):
 //
-//   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S]
+//   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S | --dpi D]
 //   dlls-demo light [light] --json       prints the derived 3-D light as JSON
 //   dlls-demo store SCENE.svg [light] [-o OUT.svg] [--remove] [--print]
 //                                        the light stored in the SVG's metadata

@@ -86,7 +86,12 @@ void RenderOptions::addTo(CLI::App &command) {
     command.add_option("--samples", samples, "samples per pixel (default: per quality)")
         ->group("Quality");
     command.add_option("--seed", seed, "sampling seed (default 0)")->group("Quality");
-    command.add_option("--scale", scale, "pixels per canvas unit (default 1)");
+    command.add_option("--scale", scale,
+                       "pixels per canvas unit, i.e. per SVG user unit (default 1)");
+    command.add_option("--dpi", dpi,
+                       "dots per inch for documents with a physical width/height (mm, cm, in, pt, "
+                       "pc, px at 96 per inch; without them a user unit is one CSS pixel); "
+                       "instead of --scale");
     command.add_option("--threads", threads, "worker threads (default: one per core)");
     command.add_flag("--light-art", lightArt, "light raised objects at their own height");
     light.addTo(command);
@@ -119,9 +124,13 @@ struct TiledProgress {
 
 int RenderOptions::run(const std::string &pluginPath) const {
     // Everything that can be checked before the render is checked first.
-    const double s = parseNumber(scale, "--scale");
-    if (!(std::isfinite(s) && s > 0))
-        throw std::invalid_argument("--scale must be a finite number > 0, got '" + scale + "'");
+    if (!scale.empty() && !dpi.empty())
+        throw std::invalid_argument("--scale and --dpi are alternatives: give one");
+    const double given = scale.empty() && dpi.empty() ? 1 : parseNumber(dpi.empty() ? scale : dpi, dpi.empty() ? "--scale" : "--dpi");
+    if (!(std::isfinite(given) && given > 0))
+        throw std::invalid_argument(std::string(dpi.empty() ? "--scale" : "--dpi") +
+                                    " must be a finite number > 0, got '" +
+                                    (dpi.empty() ? scale : dpi) + "'");
     int tileSize = 0;
     if (!tile.empty()) {
         tileSize = int(parseCount(tile, "--tile", 4096));
@@ -145,6 +154,11 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const std::string baseDir = std::filesystem::absolute(scene).parent_path().string();
     const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), baseDir.c_str());
     const dlls_scene_info info = api.info(sceneHandle);
+    // Pixels per canvas unit: given, or from the DPI and the document's physical size.
+    const double pxPerUnit = info.px_per_unit > 0 ? info.px_per_unit : 1;
+    const double s = dpi.empty() ? given : given / 96 * pxPerUnit;
+    if (!(std::isfinite(s) && s > 0))
+        throw std::invalid_argument("--dpi " + dpi + " gives no usable scale");
 
     dlls_rect_d area = info.canvas;
     if (!region.empty()) {

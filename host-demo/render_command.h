@@ -13,7 +13,7 @@ namespace demo {
 
 struct RenderOptions {
     std::string scene, output, irradiance;
-    std::string quality = "final", samples, seed, scale = "1", threads, tile, region;
+    std::string quality = "final", samples, seed, scale, dpi, threads, tile, region;
     bool lightArt = false, report = false;
     LightOptions light;
     const CLI::App *command_ = nullptr;  // to tell whether any light option was given

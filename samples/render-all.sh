@@ -6,6 +6,7 @@
 #   poster         stained glass on a poster with floating cards; a lamp at finite distance
 #   low-sun        a low sun: long, warm shadows
 #   overhead-spot  a soft overhead spot: a large anisotropic emitter close behind the gel
+#   business-card  a document in millimetres (Inkscape's form), rendered at 150 dpi
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -16,4 +17,6 @@ docs="$(cd "$docs" && pwd)"
 for name in still-life poster low-sun overhead-spot; do
     "$build/bin/dlls-demo" render "$here/$name/scene.svg" -o "$docs/$name.png" --quality "$quality"
 done
-echo "wrote $docs/{still-life,poster,low-sun,overhead-spot}.png"
+"$build/bin/dlls-demo" render "$here/business-card/scene.svg" -o "$docs/business-card.png" \
+    --quality "$quality" --dpi 150
+echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,business-card}.png"

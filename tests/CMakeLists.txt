@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # Unit tests of the C++ core (linked statically, no ABI involved).
 add_executable(dlls_unit_tests
+    unit/document_units_test.cpp
     unit/edit_test.cpp
     unit/exact_shadow_test.cpp
     unit/fast_paths_test.cpp

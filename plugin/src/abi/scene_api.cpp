@@ -1,5 +1,6 @@
 // scene_api.cpp: "dlls.scene/1" and "dlls.gel/1".
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "abi/guard.h"
@@ -79,13 +80,14 @@ void DLLS_ABI sceneDestroy(dlls_scene handle) { destroyHandle(handle, HandleKind
 dlls_result DLLS_ABI sceneGetInfo(dlls_instance inst, dlls_scene handle, dlls_scene_info *out) {
     return guarded(inst, [&](dlls_instance_t &) {
         const Scene &scene = *requireScene(handle).scene;
-        checkVersionedOutput(out, "out");
+        checkVersionedOutput(out, "out", offsetof(dlls_scene_info, px_per_unit));
         dlls_scene_info info{};
         info.struct_size = sizeof info;
         info.object_count = uint32_t(scene.objects().size());
         info.canvas = {scene.canvas().x, scene.canvas().y, scene.canvas().width, scene.canvas().height};
         info.tallest_top = scene.tallestTop();
         info.auto_gel_height = info.tallest_top > 0 ? 1.5 * info.tallest_top : kDefaultGelHeight;
+        info.px_per_unit = scene.pxPerUnit();
         writeVersionedOutput(out, info);
     });
 }

@@ -57,6 +57,41 @@ Rect canvasOf(RsvgHandle *handle) {
     return canvas;
 }
 
+// A length in CSS pixels, or 0 when it is relative (%, em, ex) or not positive.
+double cssPixels(const RsvgLength &length) {
+    double perUnit = 0;
+    switch (length.unit) {
+        case RSVG_UNIT_PX: perUnit = 1; break;
+        case RSVG_UNIT_IN: perUnit = 96; break;
+        case RSVG_UNIT_CM: perUnit = 96 / 2.54; break;
+        case RSVG_UNIT_MM: perUnit = 96 / 25.4; break;
+        case RSVG_UNIT_PT: perUnit = 96.0 / 72; break;
+        case RSVG_UNIT_PC: perUnit = 16; break;
+        default: return 0;
+    }
+    const double px = length.length * perUnit;
+    return std::isfinite(px) && px > 0 ? px : 0;
+}
+
+double pxPerUnitOf(RsvgHandle *handle, const Rect &canvas, const std::string &aspect) {
+    gboolean hasWidth, hasHeight, hasViewBox;
+    RsvgLength width, height;
+    RsvgRectangle viewBox;
+    rsvg_handle_get_intrinsic_dimensions(handle, &hasWidth, &width, &hasHeight, &height,
+                                         &hasViewBox, &viewBox);
+    if (!hasViewBox) return 1;  // the canvas is in CSS pixels already
+    const double w = hasWidth ? cssPixels(width) : 0, h = hasHeight ? cssPixels(height) : 0;
+    const double sx = w / canvas.width, sy = h / canvas.height;
+    double s = 0;
+    if (w > 0 && h > 0)
+        s = aspect.rfind("none", 0) == 0                ? sx
+            : aspect.find("slice") != std::string::npos ? std::max(sx, sy)
+                                                        : std::min(sx, sy);
+    else
+        s = w > 0 ? sx : h > 0 ? sy : 1;  // the other side follows the viewBox's aspect
+    return std::isfinite(s) && s > 0 ? s : 1;
+}
+
 }  // namespace
 
 std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std::string &baseDir,
@@ -67,6 +102,7 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
     scene->flat_ = loadHandle(docs.flat, baseDir);
     scene->shapes_ = loadHandle(docs.shapes, baseDir);
     scene->canvas_ = canvasOf(scene->full_);
+    scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
     for (size_t i = 0; i < docs.objects.size(); ++i) {
         const SvgObject &o = docs.objects[i];

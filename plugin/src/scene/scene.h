@@ -48,6 +48,11 @@ public:
     Scene &operator=(const Scene &) = delete;
 
     const Rect &canvas() const { return canvas_; }
+    // CSS pixels (1/96 inch) per canvas unit, from the root's width and height (mm, cm, in,
+    // pt, pc, px) against its viewBox, as preserveAspectRatio fits one into the other (meet:
+    // the smaller ratio, slice: the larger, none: the horizontal one); 1 when the document
+    // gives no absolute width and height (its user units are then CSS pixels).
+    double pxPerUnit() const { return pxPerUnit_; }
     const std::vector<SceneObject> &objects() const { return objects_; }
     double tallestTop() const;
 
@@ -64,6 +69,7 @@ private:
               int y0) const;
 
     Rect canvas_;
+    double pxPerUnit_ = 1;
     std::vector<SceneObject> objects_;
     RsvgHandle *full_ = nullptr, *flat_ = nullptr, *shapes_ = nullptr;
     mutable std::mutex rsvgMutex_;

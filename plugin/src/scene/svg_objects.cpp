@@ -255,6 +255,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg,
 
     SvgDocuments out;
     out.objects = walker.objects;
+    out.preserveAspectRatio = trim(attribute(root, "preserveAspectRatio"));
     out.full = serialize(doc.get());
     for (xmlNode *n : walker.nodes) {
         forceOpaque(n, false);

@@ -31,6 +31,7 @@ struct SvgDocuments {
     std::string flat;  // raised objects removed
     std::string shapes;  // raised objects and their ancestors at full opacity (occluder masks)
     std::vector<SvgObject> objects;  // in document order
+    std::string preserveAspectRatio;  // the root's (empty when absent)
 };
 
 // Limits for untrusted input (documented in the README).

@@ -43,6 +43,11 @@ typedef struct dlls_scene_info {
     dlls_rect_d canvas;    /* the viewBox (or 0, 0, width, height) in canvas units */
     double tallest_top;    /* highest elevation + height; 0 without raised objects */
     double auto_gel_height; /* the gel height used when a light's gel_height is 0 */
+    /* ABI 1.3: CSS pixels (1/96 inch) per canvas unit, from the root's absolute width and
+     * height against its viewBox (preserveAspectRatio meet: the smaller ratio, slice: the
+     * larger, none: the horizontal one); 1 without them. A render at D dots per inch uses
+     * scale = px_per_unit * D / 96. 0 from plugins before 1.3. */
+    double px_per_unit;
 } dlls_scene_info;
 
 #define DLLS_ID_CAPACITY 256

@@ -18,6 +18,8 @@
  *          draft, preview and final become the analytic/hard-shadow split paths.
  *   1.2.0  dlls.edit/1 (on-canvas handles, hit-testing, drag gestures) and dlls.document/1
  *          (light JSON, the light stored in the SVG's metadata).
+ *   1.3.0  dlls_scene_info gains px_per_unit (trailing field: physical document sizes, for
+ *          renders at a DPI); occluder outlines kept to a sub-pixel at every level.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -25,7 +27,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 2u
+#define DLLS_ABI_VERSION_MINOR 3u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {
