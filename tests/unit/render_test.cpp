@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "composite/composite.h"
 #include "light/normalization.h"
 #include "render/irradiance.h"
 #include "scene/occluders.h"
@@ -201,6 +202,46 @@ TEST(Render, GrazingLightStaysFiniteAndBounded) {
         const Rgb v = e.pixel(grid, x, 100);
         EXPECT_TRUE(std::isfinite(v[0]));
         EXPECT_GE(v[0], 0);
+    }
+}
+
+}  // namespace
+}  // namespace dlls
+
+namespace dlls {
+namespace {
+
+// A pixel half covered by an opaque object resting on the canvas, on its lit side: the art
+// covers half, the canvas beside it is lit on the other half (E there is the pixel mean,
+// half of it zero under the object), in both composite modes.
+TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
+    const auto scene = sceneFrom(
+        "<rect width='160' height='120' fill='#fff'/>"
+        "<rect id='box' x='40.5' y='30' width='40' height='40' fill='#000' data-height='5'/>");
+    LightParams p;
+    p.textureRect = {0, 0, 160, 120};
+    p.shadowDir = {1, 0};  // the box's left edge faces the light
+    p.alphaS = 0.8;
+    p.ambient = 0.2;
+    const Light light = Light::derive(p, 50);
+    const OccluderSet occluders(*scene, 1);
+    const IrradianceEstimator estimator(light, nullptr, &occluders, 64, 0);
+    const PixelGrid grid{{0, 0}, 1};
+    std::vector<float> e(size_t(160) * 120 * 3);
+    ASSERT_TRUE(renderIrradiance(estimator, grid, 0, 0, 160, 120, e.data(), 160 * 3, 3, 2, nullptr));
+    const size_t edge = size_t(50) * 160 + 40;
+    EXPECT_NEAR(e[edge * 3], 0.5, 0.02);  // the pixel mean: half under the box
+    const ArtLayers layers = rasterizeArtLayers(*scene, grid, 0, 0, 160, 120, {1, 1, 1});
+    std::vector<float> under(size_t(160) * 120 * 4), lit(under.size());
+    compositeUnderArt(layers, e.data(), 160 * 3, p.ambient, under.data(), 2);
+    CompositeOptions options;
+    options.ambient = p.ambient;
+    options.lightArt = true;
+    compositeWindow(*scene, grid, 0, 0, 160, 120, e.data(), estimator, options, lit.data(), 2);
+    // Half black art, half white canvas under full light.
+    for (const auto *out : {&under, &lit}) {
+        EXPECT_NEAR((*out)[edge * 4], 0.5, 0.02);
+        EXPECT_NEAR((*out)[(edge - 2) * 4], 1.0, 1e-3);  // open canvas
     }
 }
 

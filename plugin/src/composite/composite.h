@@ -4,6 +4,11 @@
 //   lit      = backdrop * (ambient + (1 - ambient) E)
 //   raised objects painted over it in document order, unlit, or (lightArt) each multiplied by
 //   the irradiance at its own top, shadowed by taller objects.
+//
+// A pixel's E is the mean over its area, and an opaque object resting on the canvas makes E
+// zero where it covers the pixel (coverage c): E = (1 - c) E_visible. The visible canvas
+// then weighs (1 - a) E_visible = (1 - a) / (1 - c) E, so an edge pixel is lit on its
+// uncovered part instead of being darkened by the coverage twice.
 #pragma once
 
 #include <functional>
@@ -26,6 +31,7 @@ struct CompositeOptions {
 struct ArtLayers {
     int width = 0, height = 0;
     std::vector<float> backdrop, raised;
+    std::vector<float> resting;  // coverage of opaque objects resting on the canvas
 };
 ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
                              int y1, const Rgb &background);
