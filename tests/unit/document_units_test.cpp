@@ -58,8 +58,10 @@ const char *kCard =
 
 TEST(DocumentUnits, MillimetreDocumentsCastTheShadowsOfTheirPixelTwins) {
     const std::string body = std::string(kCard) + "</svg>";
-    const auto px = load("<svg xmlns='http://www.w3.org/2000/svg' width='210' height='297' "
-                         "viewBox='0 0 210 297'>" + body);
+    const auto px = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='210' height='297' "
+        "viewBox='0 0 210 297'>" +
+        body);
     // Inkscape's default document: A4 in mm, a layer group, namedview.
     const auto mm = load(
         "<svg xmlns='http://www.w3.org/2000/svg' "
@@ -67,9 +69,12 @@ TEST(DocumentUnits, MillimetreDocumentsCastTheShadowsOfTheirPixelTwins) {
         "xmlns:sodipodi='http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd' width='210mm' "
         "height='297mm' viewBox='0 0 210 297' version='1.1'><sodipodi:namedview id='namedview1' "
         "inkscape:document-units='mm'/><defs id='defs1'/><g inkscape:label='Layer 1' "
-        "inkscape:groupmode='layer' id='layer1'>" + std::string(kCard) + "</g></svg>");
-    const auto wide = load("<svg xmlns='http://www.w3.org/2000/svg' width='420' height='594' "
-                           "viewBox='0 0 210 297'>" + body);
+        "inkscape:groupmode='layer' id='layer1'>" +
+        std::string(kCard) + "</g></svg>");
+    const auto wide = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='420' height='594' "
+        "viewBox='0 0 210 297'>" +
+        body);
     const auto none = load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 210 297'>" + body);
     ASSERT_EQ(mm->objects().size(), 1u);
     EXPECT_NEAR(mm->pxPerUnit(), 96 / 25.4, 1e-12);
@@ -89,15 +94,21 @@ TEST(DocumentUnits, MillimetreDocumentsCastTheShadowsOfTheirPixelTwins) {
 
 TEST(DocumentUnits, ViewBoxOriginAndPreserveAspectRatio) {
     // The same card in a viewBox that starts at (-50, 30), in a page of another aspect.
-    const std::string card =
-        "<rect x='20' y='80' width='40' height='30' data-height='10'/></svg>";
-    const auto plain = load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='-50 30 200 150'>" + card);
-    const auto meet = load("<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
-                           "viewBox='-50 30 200 150' preserveAspectRatio='xMaxYMid meet'>" + card);
-    const auto slice = load("<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
-                            "viewBox='-50 30 200 150' preserveAspectRatio='xMinYMin slice'>" + card);
-    const auto stretch = load("<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
-                              "viewBox='-50 30 200 150' preserveAspectRatio='none'>" + card);
+    const std::string card = "<rect x='20' y='80' width='40' height='30' data-height='10'/></svg>";
+    const auto plain =
+        load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='-50 30 200 150'>" + card);
+    const auto meet = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
+        "viewBox='-50 30 200 150' preserveAspectRatio='xMaxYMid meet'>" +
+        card);
+    const auto slice = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
+        "viewBox='-50 30 200 150' preserveAspectRatio='xMinYMin slice'>" +
+        card);
+    const auto stretch = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='4in' height='2in' "
+        "viewBox='-50 30 200 150' preserveAspectRatio='none'>" +
+        card);
     EXPECT_EQ(meet->canvas().x, -50);
     EXPECT_EQ(meet->canvas().y, 30);
     EXPECT_NEAR(meet->pxPerUnit(), 192.0 / 150, 1e-12);   // height limits
@@ -137,7 +148,8 @@ TEST(DocumentUnits, TransformsMoveTheOccluderExactly) {
             baked += std::to_string(t.a * p[0] + t.c * p[1] + t.e) + "," +
                      std::to_string(t.b * p[0] + t.d * p[1] + t.f) + " ";
         std::string original;
-        for (const auto &p : pts) original += std::to_string(p[0]) + "," + std::to_string(p[1]) + " ";
+        for (const auto &p : pts)
+            original += std::to_string(p[0]) + "," + std::to_string(p[1]) + " ";
         const bool nested = t.svg.find("<g") != std::string::npos;
         const auto transformed =
             load(head + "<g transform='" + t.svg + "'><polygon points='" + original +

@@ -17,10 +17,18 @@ namespace dlls::exact {
 struct Vec {
     double x = 0, y = 0;
 };
-inline Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec operator*(Vec a, double s) { return {a.x * s, a.y * s}; }
-inline double crossZ(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
+inline Vec operator+(Vec a, Vec b) {
+    return {a.x + b.x, a.y + b.y};
+}
+inline Vec operator-(Vec a, Vec b) {
+    return {a.x - b.x, a.y - b.y};
+}
+inline Vec operator*(Vec a, double s) {
+    return {a.x * s, a.y * s};
+}
+inline double crossZ(Vec a, Vec b) {
+    return a.x * b.y - a.y * b.x;
+}
 using Polygon = std::vector<Vec>;  // convex, counter-clockwise (in x right, y down: clockwise)
 
 inline double area(const Polygon &p) {
@@ -72,7 +80,8 @@ inline Polygon pixelSquare(int i, int j) {
 inline Polygon rotatedRect(double cx, double cy, double w, double h, double degrees) {
     const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
     Polygon p;
-    for (const Vec v : {Vec{-w / 2, -h / 2}, Vec{w / 2, -h / 2}, Vec{w / 2, h / 2}, Vec{-w / 2, h / 2}})
+    for (const Vec v :
+         {Vec{-w / 2, -h / 2}, Vec{w / 2, -h / 2}, Vec{w / 2, h / 2}, Vec{-w / 2, h / 2}})
         p.push_back({cx + c * v.x - s * v.y, cy + s * v.x + c * v.y});
     return p;
 }
@@ -116,7 +125,8 @@ inline void rowFractions(const Polygon &poly, int j, int width, double *out) {
         if (v.y > j && v.y < j + 1) outerL = std::min(outerL, v.x), outerR = std::max(outerR, v.x);
     if (!(outerL < outerR)) return;
     const double innerL = std::max(l0, l1), innerR = std::min(r0, r1);
-    const int i0 = std::max(0, int(std::floor(outerL))), i1 = std::min(width, int(std::ceil(outerR)));
+    const int i0 = std::max(0, int(std::floor(outerL))),
+              i1 = std::min(width, int(std::ceil(outerR)));
     for (int i = i0; i < i1; ++i) {
         if (i >= innerL && i + 1 <= innerR && l0 <= r0 && l1 <= r1)
             out[i] = 1;
@@ -147,7 +157,8 @@ inline std::vector<double> exactIrradiance(const ExactLight &l, const std::vecto
     const double tau = std::sqrt((1 - l.alphaS) * (1 + l.alphaS)) / l.alphaS;
     const bool blur = l.blurA > 0 || l.blurB > 0;
     const int nr = blur ? radii : 1, na = blur ? angles : 1;
-    const double cphi = std::cos(l.blurDegrees * M_PI / 180), sphi = std::sin(l.blurDegrees * M_PI / 180);
+    const double cphi = std::cos(l.blurDegrees * M_PI / 180),
+                 sphi = std::sin(l.blurDegrees * M_PI / 180);
     const double a = l.alphaE / l.gelHeight;
     auto geometry = [&](Vec sigma) {
         const double r = (1 + tau * tau) / (1 + sigma.x * sigma.x + sigma.y * sigma.y);
@@ -158,12 +169,13 @@ inline std::vector<double> exactIrradiance(const ExactLight &l, const std::vecto
     std::vector<double> shadowed(e.size());
     for (int ri = 0; ri < nr; ++ri)
         for (int ai = 0; ai < na; ++ai) {
-            const double rho = blur ? std::sqrt((ri + 0.5) / nr) : 0, t = 2 * M_PI * (ai + 0.5) / na;
+            const double rho = blur ? std::sqrt((ri + 0.5) / nr) : 0,
+                         t = 2 * M_PI * (ai + 0.5) / na;
             const Vec local{l.blurA * rho * std::cos(t), l.blurB * rho * std::sin(t)};
             const Vec kappa{cphi * local.x - sphi * local.y, sphi * local.x + cphi * local.y};
             // sigma(p) = w - a p
-            const Vec w = s * (-tau) + (l.textureCenter * l.alphaE + kappa * (1 - l.alphaE)) *
-                                           (1 / l.gelHeight);
+            const Vec w = s * (-tau) +
+                          (l.textureCenter * l.alphaE + kappa * (1 - l.alphaE)) * (1 / l.gelHeight);
             centreSum += geometry(w - l.textureCenter * a);
             std::fill(shadowed.begin(), shadowed.end(), 0.0);
             for (const Prism &prism : prisms) {
@@ -177,13 +189,15 @@ inline std::vector<double> exactIrradiance(const ExactLight &l, const std::vecto
                 for (const Polygon &piece : prism.pieces) {
                     Polygon points;
                     for (const Vec v : piece)
-                        for (const double z : {prism.bottom, prism.top}) points.push_back(image(v, z));
+                        for (const double z : {prism.bottom, prism.top})
+                            points.push_back(image(v, z));
                     shadows.push_back(convexHull(points));
                 }
                 double y0 = 1e300, y1 = -1e300;
                 for (const Polygon &sh : shadows)
                     for (const Vec v : sh) y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-                const int j0 = std::max(0, int(std::floor(y0))), j1 = std::min(height, int(std::ceil(y1)));
+                const int j0 = std::max(0, int(std::floor(y0))),
+                          j1 = std::min(height, int(std::ceil(y1)));
                 std::vector<double> f0(width), f1(width);
                 for (int j = j0; j < j1; ++j) {
                     rowFractions(shadows[0], j, width, f0.data());
@@ -192,10 +206,13 @@ inline std::vector<double> exactIrradiance(const ExactLight &l, const std::vecto
                         // Inclusion-exclusion over the (at most two) pieces.
                         double f = f0[i];
                         if (shadows.size() == 2 && f1[i] > 0) {
-                            const double both = f0[i] == 0   ? 0
-                                                : f0[i] == 1 ? f1[i]
-                                                : f1[i] == 1 ? f0[i]
-                                                             : area(clipConvex(clipConvex(pixelSquare(i, j), shadows[0]), shadows[1]));
+                            const double both =
+                                f0[i] == 0   ? 0
+                                : f0[i] == 1 ? f1[i]
+                                : f1[i] == 1
+                                    ? f0[i]
+                                    : area(clipConvex(clipConvex(pixelSquare(i, j), shadows[0]),
+                                                      shadows[1]));
                             f += f1[i] - both;
                         }
                         double &v = shadowed[size_t(j) * width + i];

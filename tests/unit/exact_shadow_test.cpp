@@ -34,7 +34,8 @@ std::vector<Case> cases() {
                  "<rect x='120' y='90' width='70' height='40' transform='rotate(25 155 110)' "
                  "data-height='20'/>",
                  {{rotatedRect(155, 110, 70, 40, 25)}, 0, 20}});
-    c.push_back({"circle, sun", "<circle cx='140' cy='110' r='30' data-height='40'/>",
+    c.push_back({"circle, sun",
+                 "<circle cx='140' cy='110' r='30' data-height='40'/>",
                  {{ellipse(140, 110, 30, 30, 0)}, 0, 40}});
     c.back().dir = {1, -0.3};
     c.push_back({"ellipse, blurred sun",
@@ -42,20 +43,23 @@ std::vector<Case> cases() {
                  "data-height='15'/>",
                  {{ellipse(150, 120, 40, 18, 30)}, 0, 15}});
     c.back().blurA = 4, c.back().blurB = 2, c.back().blurDeg = 30;
-    c.push_back({"triangle, lamp", "<polygon points='120,70 200,95 140,160' data-height='30'/>",
+    c.push_back({"triangle, lamp",
+                 "<polygon points='120,70 200,95 140,160' data-height='30'/>",
                  {{{{120, 70}, {140, 160}, {200, 95}}}, 0, 30}});
     c.back().alphaE = 0.5, c.back().dir = {-0.6, 1};
     // A chevron: the union of two triangles meeting along the notch's axis.
-    c.push_back({"concave polygon, blurred sun",
-                 "<polygon points='100,60 200,100 100,140 130,100' data-height='20'/>",
-                 {{{{100, 60}, {130, 100}, {200, 100}}, {{130, 100}, {100, 140}, {200, 100}}}, 0, 20}});
+    c.push_back(
+        {"concave polygon, blurred sun",
+         "<polygon points='100,60 200,100 100,140 130,100' data-height='20'/>",
+         {{{{100, 60}, {130, 100}, {200, 100}}, {{130, 100}, {100, 140}, {200, 100}}}, 0, 20}});
     c.back().blurA = 3, c.back().blurB = 3, c.back().dir = {1, 0.2};
     c.push_back({"floating slab, blurred lamp",
                  "<rect x='110' y='80' width='90' height='50' transform='rotate(-15 155 105)' "
                  "data-height='8' data-elevation='20'/>",
                  {{rotatedRect(155, 105, 90, 50, -15)}, 20, 28}});
     c.back().alphaE = 0.3, c.back().blurA = 5, c.back().blurB = 3, c.back().blurDeg = 60;
-    c.push_back({"tall circle, blurred lamp", "<circle cx='150' cy='110' r='22' data-height='80'/>",
+    c.push_back({"tall circle, blurred lamp",
+                 "<circle cx='150' cy='110' r='22' data-height='80'/>",
                  {{ellipse(150, 110, 22, 22, 0)}, 0, 80}});
     c.back().alphaE = 0.5, c.back().blurA = 3, c.back().blurB = 3, c.back().alphaS = 0.85;
     return c;
@@ -63,7 +67,7 @@ std::vector<Case> cases() {
 
 LightParams paramsOf(const Case &c) {
     LightParams p;
-    p.textureRect = {-100, -100, 520, 440};  // holds every ray: the gel never clips
+    p.textureRect = {-400, -400, 1120, 1040};  // holds every ray of every view: never clips
     p.shadowDir = c.dir;
     p.alphaS = c.alphaS;
     p.blurA = c.blurA;
@@ -74,34 +78,50 @@ LightParams paramsOf(const Case &c) {
     return p;
 }
 
-std::vector<double> exactOf(const Case &c) {
+// The rendered window: kW x kH pixels of `scale` pixels per unit from canvas point `origin`.
+struct View {
+    exact::Vec origin{0, 0};
+    double scale = 1;
+};
+
+// The exact irradiance of the view's pixels: the scene mapped to one unit per pixel (the
+// physics is scale-invariant: lengths and heights scale together, slopes stay).
+std::vector<double> exactOf(const Case &c, const View &view = {}) {
+    const double k = view.scale;
+    auto map = [&](exact::Vec v) { return (v - view.origin) * k; };
+    exact::Prism prism = c.prism;
+    for (exact::Polygon &piece : prism.pieces)
+        for (exact::Vec &v : piece) v = map(v);
+    prism.bottom *= k;
+    prism.top *= k;
     exact::ExactLight l;
     l.shadowDir = {c.dir.x, c.dir.y};
     l.alphaS = c.alphaS;
-    l.blurA = c.blurA;
-    l.blurB = c.blurB;
+    l.blurA = c.blurA * k;
+    l.blurB = c.blurB * k;
     l.blurDegrees = c.blurDeg;
     l.alphaE = c.alphaE;
-    l.gelHeight = c.gelHeight;
-    l.textureCenter = {160, 120};
-    return exact::exactIrradiance(l, {c.prism}, kW, kH);
+    l.gelHeight = c.gelHeight * k;
+    l.textureCenter = map({160, 120});
+    return exact::exactIrradiance(l, {prism}, kW, kH);
 }
 
-std::vector<double> render(const Case &c, Quality q) {
+std::vector<double> render(const Case &c, Quality q, const View &view = {}) {
     const auto scene = testing::sceneFrom(c.svg, kW, kH);
     RenderInputs in;
     in.light = Light::derive(paramsOf(c));
-    in.occluders = std::make_shared<OccluderSet>(*scene, maskScaleFor(*scene, 1));
-    in.coarseOccluders = std::make_shared<OccluderSet>(*scene, maskScaleFor(*scene, 0.5));
-    in.grid = {{0, 0}, 1};
+    in.occluders = std::make_shared<OccluderSet>(*scene, maskScaleFor(*scene, view.scale));
+    in.coarseOccluders =
+        std::make_shared<OccluderSet>(*scene, maskScaleFor(*scene, view.scale / kCoarseFactor));
+    in.grid = {{view.origin.x, view.origin.y}, view.scale};
     in.window = {0, 0, kW, kH};
     in.threads = 2;
     std::vector<float> rgb(size_t(kW) * kH * 3);
     if (q == Quality::Reference) {
         const IrradianceEstimator estimator(in.light, nullptr, in.occluders.get(),
                                             defaultSamples(q, in.light.hasBlur()), 0);
-        EXPECT_TRUE(renderIrradiance(estimator, in.grid, 0, 0, kW, kH, rgb.data(), kW * 3, 3, 2,
-                                     nullptr));
+        EXPECT_TRUE(
+            renderIrradiance(estimator, in.grid, 0, 0, kW, kH, rgb.data(), kW * 3, 3, 2, nullptr));
     } else {
         RenderState state;
         WorkCounters work;
@@ -169,6 +189,29 @@ TEST(ExactShadows, EveryLevelWithinItsBoundOfTheExactShadows) {
             }
         }
     }
+}
+
+// The outline stays within 0.05 px at other render scales: magnified (the mask follows the
+// output resolution) and reduced (the mask keeps one cell per unit, two per pixel).
+TEST(ExactShadows, EdgeOffsetAtOtherScales) {
+    const std::vector<Case> all = cases();
+    for (const Case &c : {all[0], all[1], all[3]})
+        for (const View view : {View{{75, 55}, 2.0}, View{{60, 50}, 3.5}, View{{0, 0}, 0.5}}) {
+            const std::vector<double> truth = exactOf(c, view);
+            Case flat = c;
+            flat.prism.pieces.clear();
+            const std::vector<double> unshadowed = exactOf(flat, view);
+            for (const Quality q : {Quality::Reference, Quality::Final}) {
+                const std::vector<double> e = render(c, q, view);
+                const double offset = edgeOffset(e, truth, unshadowed);
+                std::printf(
+                    "[exact] %-28s scale %.1f %-9s rel. RMSE %.3f %%, edge offset %+.4f px\n",
+                    c.name.c_str(), view.scale, q == Quality::Final ? "final" : "reference",
+                    100 * relRmse(e, truth), offset);
+                EXPECT_LT(std::abs(offset), 0.05) << c.name << " at scale " << view.scale;
+                EXPECT_LT(relRmse(e, truth), q == Quality::Final ? 0.01 : 0.005) << c.name;
+            }
+        }
 }
 
 // The exact shadows are themselves right: with no prism they are the unshadowed light, whose

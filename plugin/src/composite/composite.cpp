@@ -14,8 +14,8 @@ namespace {
 
 // The coverage of the window by the opaque objects that rest on the canvas (whose E is zero
 // under them), one float per pixel.
-std::vector<float> restingCoverage(const Scene &scene, const PixelGrid &grid, int x0, int y0,
-                                   int w, int h) {
+std::vector<float> restingCoverage(const Scene &scene, const PixelGrid &grid, int x0, int y0, int w,
+                                   int h) {
     bool any = false;
     for (const SceneObject &o : scene.objects()) any |= o.elevation <= 0 && o.opacity >= 1;
     if (!any) return std::vector<float>(size_t(w) * h, 0.0f);
@@ -68,7 +68,8 @@ void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t
                 const float *e = irradiance + int64_t(j) * rowFloats;
                 for (size_t i = 0, p = size_t(j) * w; i < size_t(w); ++i, ++p) {
                     const float *r = &layers.raised[p * 4];
-                    const float visible = (1 - r[3]), weight = visibleWeight(r[3], layers.resting[p]);
+                    const float visible = (1 - r[3]),
+                                weight = visibleWeight(r[3], layers.resting[p]);
                     for (int c = 0; c < 3; ++c)
                         out[p * 4 + c] = r[c] + layers.backdrop[p * 3 + c] *
                                                     (visible * a + weight * b * e[i * 3 + c]);
@@ -103,14 +104,22 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
     for (size_t index = 0; index < scene.objects().size(); ++index) {
         const SceneObject &object = scene.objects()[index];
         // The object's pixels within the window.
-        const int bx0 = std::max(x0, int(std::floor((object.bounds.x - grid.origin.x) * grid.scale)) - 1);
-        const int by0 = std::max(y0, int(std::floor((object.bounds.y - grid.origin.y) * grid.scale)) - 1);
-        const int bx1 = std::min(x1, int(std::ceil((object.bounds.x + object.bounds.width - grid.origin.x) * grid.scale)) + 1);
-        const int by1 = std::min(y1, int(std::ceil((object.bounds.y + object.bounds.height - grid.origin.y) * grid.scale)) + 1);
+        const int bx0 =
+            std::max(x0, int(std::floor((object.bounds.x - grid.origin.x) * grid.scale)) - 1);
+        const int by0 =
+            std::max(y0, int(std::floor((object.bounds.y - grid.origin.y) * grid.scale)) - 1);
+        const int bx1 = std::min(
+            x1,
+            int(std::ceil((object.bounds.x + object.bounds.width - grid.origin.x) * grid.scale)) +
+                1);
+        const int by1 = std::min(
+            y1,
+            int(std::ceil((object.bounds.y + object.bounds.height - grid.origin.y) * grid.scale)) +
+                1);
         if (bx0 >= bx1 || by0 >= by1) continue;
         const int bw = bx1 - bx0, bh = by1 - by0;
-        const std::vector<float> art =
-            rasterizeLinearRgba(bw, bh, [&](cairo_t *cr) { scene.drawObject(index, cr, grid, bx0, by0); });
+        const std::vector<float> art = rasterizeLinearRgba(
+            bw, bh, [&](cairo_t *cr) { scene.drawObject(index, cr, grid, bx0, by0); });
         parallelTiles(
             {bx0, by0, bx1, by1}, 32, threads,
             [&](const TileWindow &t) {
@@ -121,7 +130,8 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
                         Rgb m{1, 1, 1};
                         if (options.lightArt) {
                             const Rgb e = estimator.pixel(grid, i, j, object.top());
-                            for (int c = 0; c < 3; ++c) m[c] = float(ambient + (1 - ambient) * e[c]);
+                            for (int c = 0; c < 3; ++c)
+                                m[c] = float(ambient + (1 - ambient) * e[c]);
                         }
                         float *o = &out[(size_t(j - y0) * w + (i - x0)) * 4];
                         for (int c = 0; c < 3; ++c) o[c] = a[c] * m[c] + (1 - a[3]) * o[c];

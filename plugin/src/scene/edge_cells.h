@@ -5,8 +5,11 @@
 // coverage Cairo rasterized there, with its normal from the coverage gradient around it
 // (isotropic Sobel). A straight edge is recovered exactly up to the gradient's angle error
 // (a fraction of a degree: a few thousandths of a sub-cell), a curve up to its sagitta over a
-// sub-cell, a corner up to about a fifth of a sub-cell. Segment tests against it are exact:
-// the half-plane test is linear along a segment, so its ends within each sub-cell decide.
+// sub-cell. Where one half-plane does not explain the coverage around a sub-cell (a corner:
+// it would cut the corner off by up to a third of a sub-cell), the sub-cell is the
+// intersection or union of two lines carried over from clean sub-cells along the two edges,
+// whichever reproduces the 3 x 3 coverage around it best. Segment tests against these shapes
+// are exact: each half-plane test is linear along a segment.
 #pragma once
 
 #include <array>
@@ -23,7 +26,24 @@ struct HalfPlane {
 };
 inline constexpr HalfPlane kFullSubcell{0, 0, 1}, kEmptySubcell{0, 0, -1};
 
-using EdgeCell = std::array<HalfPlane, kSubcells * kSubcells>;  // row-major sub-cells
+// One sub-cell's inside: a, a and b, or a or b.
+struct SubcellShape {
+    enum Mode : uint8_t { kOne = 0, kBoth = 1, kEither = 2 };
+    HalfPlane a, b;
+    Mode mode = kOne;
+    bool contains(double x, double y) const {
+        switch (mode) {
+            case kBoth:
+                return a.contains(x, y) && b.contains(x, y);
+            case kEither:
+                return a.contains(x, y) || b.contains(x, y);
+            default:
+                return a.contains(x, y);
+        }
+    }
+};
+
+using EdgeCell = std::array<SubcellShape, kSubcells * kSubcells>;  // row-major sub-cells
 
 // The half-plane of a sub-cell with coverage `alpha` in (0, 1) whose coverage grows along
 // (gx, gy) (need not be unit; zero: the nearer of full and empty).
@@ -38,8 +58,17 @@ struct CoverageRaster {
         if (x < 0 || y < 0 || x >= width || y >= height) return 0;
         return data[size_t(y) * stride + x] * (1.0 / 255);
     }
-    HalfPlane fit(int x, int y) const;
+    SubcellShape fit(int x, int y) const;
+
+  private:
+    HalfPlane line(int x, int y) const;  // the single half-plane of sub-cell (x, y)
+    // Squared coverage error of `shape` (in sub-cell (x, y)'s coordinates) over the 3 x 3
+    // sub-cells around (x, y).
+    double residual(const SubcellShape &shape, int x, int y) const;
 };
+
+// The area of `shape` inside the unit square at (dx, dy) of its sub-cell's coordinates.
+double areaInSquare(const SubcellShape &shape, double dx, double dy);
 
 // True when the segment (x0, y0) -> (x1, y1), in the cell's sub-cell units ([0, kSubcells]^2,
 // both ends inside the cell), meets the inside of `cell`.

@@ -10,9 +10,10 @@
 namespace dlls {
 
 OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale) : scale_(maskScale) {
-    build(scene.objects().at(index).bounds, [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
-        scene.drawObjectShape(index, cr, grid, x0, y0);
-    });
+    build(scene.objects().at(index).bounds,
+          [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
+              scene.drawObjectShape(index, cr, grid, x0, y0);
+          });
 }
 
 OccluderMask::OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw)
@@ -92,8 +93,8 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
                         int sum = 0, opaque = 0, clear = 0;
                         for (int v = 0; v < k; ++v)
                             for (int u = 0; u < k; ++u) {
-                                const uint8_t a = raster.data[size_t(ry + v) * raster.stride +
-                                                              size_t(i * k + u)];
+                                const uint8_t a =
+                                    raster.data[size_t(ry + v) * raster.stride + size_t(i * k + u)];
                                 sum += a;
                                 opaque += a == 255;
                                 clear += a == 0;
@@ -121,7 +122,8 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
 bool OccluderMask::insideCell(int i, int j, double x, double y) const {
     if (const EdgeCell *e = edgeCell(i, j)) {
         constexpr int k = kSubcells;
-        const double u = std::clamp((x - i) * k, 0.0, double(k)), v = std::clamp((y - j) * k, 0.0, double(k));
+        const double u = std::clamp((x - i) * k, 0.0, double(k)),
+                     v = std::clamp((y - j) * k, 0.0, double(k));
         const int si = std::min(int(u), k - 1), sj = std::min(int(v), k - 1);
         return (*e)[size_t(sj) * k + si].contains(u - si, v - sj);
     }

@@ -79,8 +79,8 @@ class OccluderMask {
     Rect bounds_;       // canvas-space rectangle the mask covers
     double scale_ = 1;  // mask cells per canvas unit
     int width_ = 0, height_ = 0, blocksX_ = 0, blocksY_ = 0;
-    std::vector<uint8_t> cells_;   // 1 = coverage >= 1/2
-    std::vector<uint8_t> blocks_;  // Block per 8x8 block (exact states)
+    std::vector<uint8_t> cells_;      // 1 = coverage >= 1/2
+    std::vector<uint8_t> blocks_;     // Block per 8x8 block (exact states)
     std::vector<uint64_t> edgeBits_;  // per block: which of its cells the outline crosses
     std::vector<uint32_t> edgeBase_;  // per block: its first cell in edges_
     std::vector<EdgeCell> edges_;     // block by block, cells row-major within a block

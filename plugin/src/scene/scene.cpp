@@ -61,13 +61,26 @@ Rect canvasOf(RsvgHandle *handle) {
 double cssPixels(const RsvgLength &length) {
     double perUnit = 0;
     switch (length.unit) {
-        case RSVG_UNIT_PX: perUnit = 1; break;
-        case RSVG_UNIT_IN: perUnit = 96; break;
-        case RSVG_UNIT_CM: perUnit = 96 / 2.54; break;
-        case RSVG_UNIT_MM: perUnit = 96 / 25.4; break;
-        case RSVG_UNIT_PT: perUnit = 96.0 / 72; break;
-        case RSVG_UNIT_PC: perUnit = 16; break;
-        default: return 0;
+        case RSVG_UNIT_PX:
+            perUnit = 1;
+            break;
+        case RSVG_UNIT_IN:
+            perUnit = 96;
+            break;
+        case RSVG_UNIT_CM:
+            perUnit = 96 / 2.54;
+            break;
+        case RSVG_UNIT_MM:
+            perUnit = 96 / 25.4;
+            break;
+        case RSVG_UNIT_PT:
+            perUnit = 96.0 / 72;
+            break;
+        case RSVG_UNIT_PC:
+            perUnit = 16;
+            break;
+        default:
+            return 0;
     }
     const double px = length.length * perUnit;
     return std::isfinite(px) && px > 0 ? px : 0;
