@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <utility>
 
 #include "abi/handles.h"
 #include "composite/composite.h"
@@ -16,23 +17,25 @@
 struct dlls_scene_t {
     std::shared_ptr<const dlls::Scene> scene;
 
-    // Occluder masks per mask scale, built on first use and shared by later renders (a light
-    // gesture never re-rasterizes the SVG). Counts a rasterization per object built.
-    std::shared_ptr<const dlls::OccluderSet> occluders(double maskScale,
+    // Occluder masks per mask scale (with or without sub-pixel outlines), built on first use and
+    // shared by later renders (a light gesture never re-rasterizes the SVG). Counts a rasterization
+    // per object built.
+    std::shared_ptr<const dlls::OccluderSet> occluders(double maskScale, bool outlines,
                                                        dlls::WorkCounters &work) const;
     // The art layers of the most recently composited views (a few), for the same reason.
     std::shared_ptr<const dlls::ArtLayers> artLayers(const dlls::PixelGrid &grid, int x0, int y0,
                                                      int x1, int y1,
                                                      dlls::WorkCounters &work) const;
 
-private:
+  private:
     struct ArtKey {
         double ox, oy, scale;
         int x0, y0, x1, y1;
         bool operator==(const ArtKey &) const = default;
     };
     mutable std::mutex mutex_;
-    mutable std::map<double, std::shared_ptr<const dlls::OccluderSet>> occluders_;
+    // By mask scale and whether the masks keep sub-pixel outlines.
+    mutable std::map<std::pair<double, bool>, std::shared_ptr<const dlls::OccluderSet>> occluders_;
     mutable std::list<std::pair<ArtKey, std::shared_ptr<const dlls::ArtLayers>>> art_;
 };
 

@@ -95,10 +95,11 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
     in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
     in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
     if (!p.scene->objects().empty()) {
-        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), p.work);
+        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), true, p.work);
         // Draft and preview work on a coarser grid; reference and final never ask for these.
         if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
-            in.coarseOccluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale / kCoarseFactor), p.work);
+            in.coarseOccluders =
+                sceneObject.occluders(maskScaleFor(*p.scene, r.scale / kCoarseFactor), false, p.work);
     }
     if (gel) in.gel = gel->gel;
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();

@@ -1,12 +1,15 @@
 // scene_caches.cpp: what a scene handle keeps between renders (occluder masks, art layers).
 #include "abi/objects.h"
 
-std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScale,
+std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScale, bool outlines,
                                                                  dlls::WorkCounters &work) const {
     std::lock_guard lock(mutex_);
-    auto &slot = occluders_[maskScale];
+    // Masks with outlines serve a caller that needs only the binary view too.
+    if (const auto it = occluders_.find({maskScale, true}); it != occluders_.end())
+        return it->second;
+    auto &slot = occluders_[{maskScale, outlines}];
     if (!slot) {
-        slot = std::make_shared<dlls::OccluderSet>(*scene, maskScale);
+        slot = std::make_shared<dlls::OccluderSet>(*scene, maskScale, outlines);
         work.rasterizations += scene->objects().size();
     }
     return slot;

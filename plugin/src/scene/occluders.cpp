@@ -9,16 +9,20 @@
 
 namespace dlls {
 
-OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale) : scale_(maskScale) {
-    build(scene.objects().at(index).bounds,
-          [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
-              scene.drawObjectShape(index, cr, grid, x0, y0);
-          });
+OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale, bool outlines)
+    : scale_(maskScale) {
+    build(
+        scene.objects().at(index).bounds,
+        [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
+            scene.drawObjectShape(index, cr, grid, x0, y0);
+        },
+        outlines);
 }
 
-OccluderMask::OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw)
+OccluderMask::OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw,
+                           bool outlines)
     : scale_(maskScale) {
-    build(inkBounds, draw);
+    build(inkBounds, draw, outlines);
 }
 
 namespace {
@@ -42,7 +46,7 @@ struct A8Surface {
 
 }  // namespace
 
-void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
+void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outlines) {
     const double s = scale_;
     // One empty cell of margin: the outline never meets the raster's border.
     const double x0 = std::floor(inkBounds.x * s) - 1, y0 = std::floor(inkBounds.y * s) - 1;
@@ -58,7 +62,7 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
     edgeBits_.assign(blocks_.size(), 0);
     edgeBase_.assign(blocks_.size(), 0);
 
-    constexpr int k = kSubcells;
+    const int k = outlines ? kSubcells : 1;
     const int rasterWidth = width_ * k;
     const PixelGrid fine{{0, 0}, s * k};
     for (int band = 0; band < height_; band += kBandRows) {
@@ -99,9 +103,13 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw) {
                                 opaque += a == 255;
                                 clear += a == 0;
                             }
-                        cells_[size_t(j) * width_ + i] = 2 * sum >= 255 * k * k;
+                        const bool half = 2 * sum >= 255 * k * k;
+                        cells_[size_t(j) * width_ + i] = half;
                         ++total;
-                        if (opaque == k * k) {
+                        if (!outlines) {  // the binary view alone: whole cells
+                            full += half;
+                            empty += !half;
+                        } else if (opaque == k * k) {
                             ++full;
                         } else if (clear == k * k) {
                             ++empty;
@@ -265,14 +273,15 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
     return false;
 }
 
-OccluderSet::OccluderSet(const Scene &scene, double maskScale) : maskScale_(maskScale) {
+OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
+    : maskScale_(maskScale), outlines_(outlines) {
     for (size_t i = 0; i < scene.objects().size(); ++i) {
         const SceneObject &o = scene.objects()[i];
         Occluder occluder;
         occluder.bottom = o.elevation;
         occluder.top = o.top();
         occluder.transmittance = 1 - o.opacity;
-        occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale);
+        occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
         occluders_.push_back(std::move(occluder));
     }
 }

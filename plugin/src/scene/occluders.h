@@ -37,10 +37,13 @@ class OccluderMask {
     // pixel (x0, y0) at the surface origin.
     using DrawShape = std::function<void(cairo_t *cr, const PixelGrid &grid, int x0, int y0)>;
 
-    // Rasterizes object `index` of `scene` at `maskScale` cells per canvas unit.
-    OccluderMask(const Scene &scene, size_t index, double maskScale);
+    // Rasterizes object `index` of `scene` at `maskScale` cells per canvas unit. Without
+    // `outlines` only the binary view is built (all the sweeps read; the exact tests then see
+    // whole cells).
+    OccluderMask(const Scene &scene, size_t index, double maskScale, bool outlines = true);
     // The shape `draw` draws, which lies inside `inkBounds`.
-    OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw);
+    OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw,
+                 bool outlines = true);
 
     // True when the canvas-space segment a -> b meets the shape.
     bool segmentHits(Point2 a, Point2 b) const;
@@ -74,7 +77,7 @@ class OccluderMask {
     bool cellMeets(int i, int j, double ax, double ay, double dx, double dy, double ta,
                    double tb) const;
     bool insideCell(int i, int j, double x, double y) const;  // (x, y) in cell units
-    void build(const Rect &inkBounds, const DrawShape &draw);
+    void build(const Rect &inkBounds, const DrawShape &draw, bool outlines);
 
     Rect bounds_;       // canvas-space rectangle the mask covers
     double scale_ = 1;  // mask cells per canvas unit
@@ -107,7 +110,9 @@ struct RayColumns {
 
 class OccluderSet {
   public:
-    OccluderSet(const Scene &scene, double maskScale);
+    // outlines: masks with sub-pixel outlines (exact tests); without, the sweeps' binary view
+    // alone (draft and preview).
+    OccluderSet(const Scene &scene, double maskScale, bool outlines = true);
 
     // Fraction of light passing all objects along the ray from (p, receiverHeight) with slope
     // sigma. Objects entirely below the receiver do not count.
@@ -124,10 +129,12 @@ class OccluderSet {
     bool empty() const { return occluders_.empty(); }
     const std::vector<Occluder> &occluders() const { return occluders_; }
     double maskScale() const { return maskScale_; }
+    bool outlines() const { return outlines_; }
 
   private:
     std::vector<Occluder> occluders_;
     double maskScale_;
+    bool outlines_;
 };
 
 // The mask resolution for a render at `outputScale`: at least the output resolution, capped so
