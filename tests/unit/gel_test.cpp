@@ -77,3 +77,45 @@ TEST(Gel, SvgGelsAndBadFiles) {
 
 }  // namespace
 }  // namespace dlls
+
+namespace dlls {
+namespace {
+
+// A DDS volume texture (16 x 16 x 8, uncompressed RGBA): refused from its header, never read
+// into a buffer sized for one slice (OpenImageIO writes every slice).
+TEST(Gel, VolumesAreRefusedBeforeAnyPixelIsRead) {
+    std::vector<uint32_t> header(32, 0);  // "DDS " + the 124-byte header
+    header[0] = 0x20534444;               // "DDS "
+    header[1] = 124;
+    header[2] = 0x1 | 0x2 | 0x4 | 0x1000 | 0x800000;  // caps, height, width, pixel format, depth
+    header[3] = 16;                                    // height
+    header[4] = 16;                                    // width
+    header[5] = 64;                                    // pitch
+    header[6] = 8;                                     // depth
+    header[19] = 32;                                   // pixel format size
+    header[20] = 0x40 | 0x1;                           // RGB with alpha
+    header[22] = 32;                                   // bits per pixel
+    header[23] = 0x00ff0000;
+    header[24] = 0x0000ff00;
+    header[25] = 0x000000ff;
+    header[26] = 0xff000000;
+    header[27] = 0x1000 | 0x8;  // texture, complex
+    header[28] = 0x200000;      // volume
+    const std::string path = tempPath("volume.dds");
+    {
+        std::ofstream out(path, std::ios::binary);
+        out.write(reinterpret_cast<const char *>(header.data()), 128);
+        const std::vector<char> texels(16 * 16 * 8 * 4, char(0x7f));
+        out.write(texels.data(), std::streamsize(texels.size()));
+    }
+    try {
+        Gel::load(path);
+        ADD_FAILURE() << "a volume was accepted as a gel";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("volume"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace dlls

@@ -178,6 +178,11 @@ std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution)
         throw Error(ErrorCode::Limit, "gel " + path + " is " + std::to_string(spec.width) + " x " +
                                           std::to_string(spec.height) +
                                           " pixels; the limit is 64 Mpx and 32768 per side");
+    // A volume (depth > 1, e.g. a DDS 3-D texture) would be read depth times over the buffer.
+    if (spec.depth != 1)
+        throw Error(ErrorCode::Unsupported, "gel " + path + " is a volume (depth " +
+                                                std::to_string(spec.depth) +
+                                                "); a gel is a 2-D image");
     if (spec.nchannels < 1 || spec.nchannels > 4)
         throw Error(ErrorCode::Unsupported,
                     "gel " + path + " has " + std::to_string(spec.nchannels) + " channels");

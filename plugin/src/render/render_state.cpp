@@ -639,20 +639,23 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
     const bool blur = in.light.hasBlur();
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
-    switch (level) {
-        case Quality::Draft:
-            addHardPasses(coarse_, in, *coarseSet, 1, work);
-            break;
-        case Quality::Preview:
-            addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-            break;
-        default:
-            addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
-            classify(in);
-            samplePenumbra(in,
-                           in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur),
-                           0, false, work);
-            break;
+    // Without raised objects there are no passes to take (and no set to pass).
+    if (hasOccluders(in)) {
+        switch (level) {
+            case Quality::Draft:
+                addHardPasses(coarse_, in, *coarseSet, 1, work);
+                break;
+            case Quality::Preview:
+                addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
+                break;
+            default:
+                addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
+                classify(in);
+                samplePenumbra(
+                    in, in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur), 0,
+                    false, work);
+                break;
+        }
     }
     pass_ = std::max(pass_, 1);
     write(in, unshadowedFor(in, true), out, rowFloats);
