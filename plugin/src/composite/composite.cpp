@@ -103,19 +103,18 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
 
     for (size_t index = 0; index < scene.objects().size(); ++index) {
         const SceneObject &object = scene.objects()[index];
-        // The object's pixels within the window.
-        const int bx0 =
-            std::max(x0, int(std::floor((object.bounds.x - grid.origin.x) * grid.scale)) - 1);
-        const int by0 =
-            std::max(y0, int(std::floor((object.bounds.y - grid.origin.y) * grid.scale)) - 1);
-        const int bx1 = std::min(
-            x1,
-            int(std::ceil((object.bounds.x + object.bounds.width - grid.origin.x) * grid.scale)) +
-                1);
-        const int by1 = std::min(
-            y1,
-            int(std::ceil((object.bounds.y + object.bounds.height - grid.origin.y) * grid.scale)) +
-                1);
+        // The object's pixels within the window, clamped in floating point first (an origin or
+        // scale far from the object would overflow the conversion).
+        auto pixel = [&](double canvas, double origin, int lo, int hi, double round) {
+            const double v = round < 0 ? std::floor((canvas - origin) * grid.scale) - 1
+                                       : std::ceil((canvas - origin) * grid.scale) + 1;
+            return std::isnan(v) ? lo : int(std::clamp(v, double(lo), double(hi)));
+        };
+        const Rect &ob = object.bounds;
+        const int bx0 = pixel(ob.x, grid.origin.x, x0, x1, -1);
+        const int by0 = pixel(ob.y, grid.origin.y, y0, y1, -1);
+        const int bx1 = pixel(ob.x + ob.width, grid.origin.x, x0, x1, 1);
+        const int by1 = pixel(ob.y + ob.height, grid.origin.y, y0, y1, 1);
         if (bx0 >= bx1 || by0 >= by1) continue;
         const int bw = bx1 - bx0, bh = by1 - by0;
         const std::vector<float> art = rasterizeLinearRgba(
