@@ -126,11 +126,13 @@ int RenderOptions::run(const std::string &pluginPath) const {
     // Everything that can be checked before the render is checked first.
     if (!scale.empty() && !dpi.empty())
         throw std::invalid_argument("--scale and --dpi are alternatives: give one");
-    const double given = scale.empty() && dpi.empty() ? 1 : parseNumber(dpi.empty() ? scale : dpi, dpi.empty() ? "--scale" : "--dpi");
+    // --scale (pixels per user unit) or --dpi, resolved against the document below.
+    const bool byDpi = !dpi.empty();
+    const std::string &sizeText = byDpi ? dpi : scale, sizeOption = byDpi ? "--dpi" : "--scale";
+    const double given = sizeText.empty() ? 1 : parseNumber(sizeText, sizeOption);
     if (!(std::isfinite(given) && given > 0))
-        throw std::invalid_argument(std::string(dpi.empty() ? "--scale" : "--dpi") +
-                                    " must be a finite number > 0, got '" +
-                                    (dpi.empty() ? scale : dpi) + "'");
+        throw std::invalid_argument(sizeOption + " must be a finite number > 0, got '" + sizeText +
+                                    "'");
     int tileSize = 0;
     if (!tile.empty()) {
         tileSize = int(parseCount(tile, "--tile", 4096));
@@ -156,7 +158,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls_scene_info info = api.info(sceneHandle);
     // Pixels per canvas unit: given, or from the DPI and the document's physical size.
     const double pxPerUnit = info.px_per_unit > 0 ? info.px_per_unit : 1;
-    const double s = dpi.empty() ? given : given / 96 * pxPerUnit;
+    const double s = byDpi ? given / 96 * pxPerUnit : given;
     if (!(std::isfinite(s) && s > 0))
         throw std::invalid_argument("--dpi " + dpi + " gives no usable scale");
 

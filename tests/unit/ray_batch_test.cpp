@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "image/gel.h"
@@ -63,6 +64,30 @@ TEST(RayBatch, SegmentWalkMatchesEveryCellTested) {
     // Both outcomes are well represented.
     EXPECT_GT(hits, cases / 5);
     EXPECT_LT(hits, cases * 4 / 5);
+}
+
+// A shape that is all outline (a fine hatch: every cell crossed) exceeds the outline budget
+// (eight box perimeters of cells) and keeps whole cells throughout; its walk still agrees with
+// every cell tested one by one. A plain shape keeps its outline.
+TEST(RayBatch, OutlineBudgetFallsBackToWholeCells) {
+    std::string hatch = "<g data-height='10'>";
+    for (int x = 20; x < 140; ++x)
+        hatch += "<rect x='" + std::to_string(x) + ".25' y='10' width='0.5' height='100'/>";
+    const auto scene = sceneFrom(hatch + "</g><circle cx='80' cy='60' r='20' data-height='5'/>");
+    const OccluderSet set(*scene, 1);
+    const OccluderMask &fine = *set.occluders()[0].mask, &circle = *set.occluders()[1].mask;
+    EXPECT_EQ(fine.edgeCells(), 0u);
+    EXPECT_GT(circle.edgeCells(), 100u);
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> x(0, 160), y(0, 120), step(-4, 4);
+    int hits = 0;
+    for (int n = 0; n < 500; ++n) {
+        const Point2 a{x(random), y(random)}, b = a + Vector2{step(random), step(random)};
+        const bool expected = referenceHits(fine, a, b);
+        EXPECT_EQ(fine.segmentHits(a, b), expected);
+        hits += expected;
+    }
+    EXPECT_GT(hits, 50);
 }
 
 TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {

@@ -16,24 +16,19 @@ namespace {
 // under them), one float per pixel.
 std::vector<float> restingCoverage(const Scene &scene, const PixelGrid &grid, int x0, int y0, int w,
                                    int h) {
-    bool any = false;
-    for (const SceneObject &o : scene.objects()) any |= o.elevation <= 0 && o.opacity >= 1;
-    if (!any) return std::vector<float>(size_t(w) * h, 0.0f);
-    const std::vector<float> shapes = rasterizeLinearRgba(w, h, [&](cairo_t *cr) {
-        for (size_t index = 0; index < scene.objects().size(); ++index) {
-            const SceneObject &o = scene.objects()[index];
-            if (o.elevation <= 0 && o.opacity >= 1) scene.drawObjectShape(index, cr, grid, x0, y0);
-        }
+    auto rests = [](const SceneObject &o) { return o.elevation <= 0 && o.opacity >= 1; };
+    if (std::none_of(scene.objects().begin(), scene.objects().end(), rests))
+        return std::vector<float>(size_t(w) * h, 0.0f);
+    return rasterizeCoverage(w, h, [&](cairo_t *cr) {
+        for (size_t index = 0; index < scene.objects().size(); ++index)
+            if (rests(scene.objects()[index])) scene.drawObjectShape(index, cr, grid, x0, y0);
     });
-    std::vector<float> c(size_t(w) * h);
-    for (size_t p = 0; p < c.size(); ++p) c[p] = shapes[p * 4 + 3];
-    return c;
 }
 
-// The weight of E on the visible canvas of a pixel with art alpha a and resting coverage c.
-float visibleWeight(float a, float c) {
-    if (c >= 1 - 1e-4f) return 0;
-    return std::clamp((1 - a) / (1 - c), 0.0f, 1.0f);
+// What E is multiplied by to light the visible part of a pixel whose resting coverage is c:
+// 1 / (1 - c), or 0 where the pixel is all but covered (its canvas then weighs nothing).
+float visibleFactor(float c) {
+    return c >= 1 - 1e-2f ? 0 : 1 / (1 - c);
 }
 
 }  // namespace
@@ -68,8 +63,9 @@ void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t
                 const float *e = irradiance + int64_t(j) * rowFloats;
                 for (size_t i = 0, p = size_t(j) * w; i < size_t(w); ++i, ++p) {
                     const float *r = &layers.raised[p * 4];
-                    const float visible = (1 - r[3]),
-                                weight = visibleWeight(r[3], layers.resting[p]);
+                    // (1 - a) of the canvas shows, lit by E / (1 - c) (at most E / (1 - a)).
+                    const float visible = 1 - r[3],
+                                weight = std::min(1.0f, visible * visibleFactor(layers.resting[p]));
                     for (int c = 0; c < 3; ++c)
                         out[p * 4 + c] = r[c] + layers.backdrop[p * 3 + c] *
                                                     (visible * a + weight * b * e[i * 3 + c]);
@@ -92,7 +88,7 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
     const std::vector<float> resting = restingCoverage(scene, grid, x0, y0, w, h);
     for (size_t p = 0; p < size_t(w) * h; ++p) {
         const float a = flat[p * 4 + 3];
-        const float unhidden = resting[p] >= 1 - 1e-2f ? 0 : 1 / (1 - resting[p]);
+        const float unhidden = visibleFactor(resting[p]);
         for (int c = 0; c < 3; ++c) {
             const float backdrop = flat[p * 4 + c] + (1 - a) * options.background[c];
             const float m = float(ambient + (1 - ambient) * irradiance[p * 3 + c] * unhidden);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "image/cairo_image.h"
 
 namespace dlls {
 
@@ -23,24 +24,21 @@ std::vector<float> linearRgbaFromCairo(cairo_surface_t *surface);
 // RGBA. Throws Error(OutOfMemory) when Cairo cannot allocate the surface.
 template <class Draw>
 std::vector<float> rasterizeLinearRgba(int w, int h, Draw &&draw) {
-    cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(surface);
-        throw Error(ErrorCode::OutOfMemory, "cannot allocate a " + std::to_string(w) + " x " +
-                                                std::to_string(h) + " raster");
-    }
-    cairo_t *cr = cairo_create(surface);
-    try {
-        draw(cr);
-    } catch (...) {
-        cairo_destroy(cr);
-        cairo_surface_destroy(surface);
-        throw;
-    }
-    cairo_destroy(cr);
-    std::vector<float> rgba = linearRgbaFromCairo(surface);
-    cairo_surface_destroy(surface);
-    return rgba;
+    CairoImage image(CAIRO_FORMAT_ARGB32, w, h);
+    image.draw(draw);
+    return linearRgbaFromCairo(image.surface());
+}
+
+// Rasterizes with draw(cairo_t *) into a w x h A8 surface; returns its coverage in [0, 1].
+template <class Draw>
+std::vector<float> rasterizeCoverage(int w, int h, Draw &&draw) {
+    CairoImage image(CAIRO_FORMAT_A8, w, h);
+    image.draw(draw);
+    std::vector<float> coverage(size_t(w) * h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            coverage[size_t(j) * w + i] = image.data()[size_t(j) * image.stride() + i] / 255.0f;
+    return coverage;
 }
 
 }  // namespace dlls

@@ -77,7 +77,7 @@ double areaOfBoth(const HalfPlane &a, const HalfPlane *b, double dx, double dy) 
 
 // h, given in the coordinates of the sub-cell at offset (i, j), in those of the sub-cell at 0.
 HalfPlane shifted(const HalfPlane &h, int i, int j) {
-    return {h.nx, h.ny, float(h.d + h.nx * i + h.ny * j)};
+    return {h.nx, h.ny, h.d + h.nx * float(i) + h.ny * float(j)};
 }
 
 }  // namespace
@@ -168,18 +168,13 @@ bool insideInterval(const HalfPlane &h, double px, double py, double qx, double 
 
 // Whether the segment (px, py) -> (qx, qy), inside one sub-cell, meets `shape`.
 bool pieceMeets(const SubcellShape &shape, double px, double py, double qx, double qy) {
-    switch (shape.mode) {
-        case SubcellShape::kBoth: {
-            double lo = 0, hi = 1;
-            return insideInterval(shape.a, px, py, qx, qy, lo, hi) &&
-                   insideInterval(shape.b, px, py, qx, qy, lo, hi);
-        }
-        case SubcellShape::kEither:
-            return shape.a.contains(px, py) || shape.a.contains(qx, qy) ||
-                   shape.b.contains(px, py) || shape.b.contains(qx, qy);
-        default:
-            return shape.a.contains(px, py) || shape.a.contains(qx, qy);
+    auto meets = [&](const HalfPlane &h) { return h.contains(px, py) || h.contains(qx, qy); };
+    if (shape.mode == SubcellShape::kBoth) {
+        double lo = 0, hi = 1;
+        return insideInterval(shape.a, px, py, qx, qy, lo, hi) &&
+               insideInterval(shape.b, px, py, qx, qy, lo, hi);
     }
+    return meets(shape.a) || (shape.mode == SubcellShape::kEither && meets(shape.b));
 }
 
 }  // namespace

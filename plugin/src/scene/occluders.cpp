@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "image/cairo_image.h"
 
 namespace dlls {
 
@@ -30,20 +31,6 @@ namespace {
 // Cell rows rasterized per band (a whole number of blocks): bounds the transient raster.
 constexpr int kBandRows = 64;
 
-struct A8Surface {
-    cairo_surface_t *surface;
-    A8Surface(int width, int height)
-        : surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height)) {
-        if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-            cairo_surface_destroy(surface);
-            throw Error(ErrorCode::OutOfMemory, "cannot allocate an occluder mask");
-        }
-    }
-    ~A8Surface() { cairo_surface_destroy(surface); }
-    A8Surface(const A8Surface &) = delete;
-    A8Surface &operator=(const A8Surface &) = delete;
-};
-
 }  // namespace
 
 void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outlines) {
@@ -63,29 +50,27 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
     edgeBase_.assign(blocks_.size(), 0);
 
     const int k = outlines ? kSubcells : 1;
+    // Outline cells kept at most: eight times the bounding box's perimeter (a convex outline
+    // crosses about one perimeter's worth), so memory follows the outline, not the area of a
+    // shape that is all detail (a fine hatch); beyond it the mask keeps whole cells.
+    const size_t maxEdges = std::max<size_t>(4096, 16 * size_t(width_ + height_));
+    bool overflow = false;
     const int rasterWidth = width_ * k;
     const PixelGrid fine{{0, 0}, s * k};
     for (int band = 0; band < height_; band += kBandRows) {
         const int rows = std::min(kBandRows, height_ - band);
         // The band's sub-cell rows and one more above and below (the gradients look there).
-        A8Surface a8(rasterWidth, rows * k + 2);
-        cairo_t *cr = cairo_create(a8.surface);
-        cairo_font_options_t *font = cairo_font_options_create();
-        cairo_font_options_set_hint_style(font, CAIRO_HINT_STYLE_NONE);  // true outlines
-        cairo_font_options_set_hint_metrics(font, CAIRO_HINT_METRICS_OFF);
-        cairo_font_options_set_antialias(font, CAIRO_ANTIALIAS_GRAY);
-        cairo_set_font_options(cr, font);
-        cairo_font_options_destroy(font);
-        try {
+        CairoImage a8(CAIRO_FORMAT_A8, rasterWidth, rows * k + 2);
+        a8.draw([&](cairo_t *cr) {
+            cairo_font_options_t *font = cairo_font_options_create();
+            cairo_font_options_set_hint_style(font, CAIRO_HINT_STYLE_NONE);  // true outlines
+            cairo_font_options_set_hint_metrics(font, CAIRO_HINT_METRICS_OFF);
+            cairo_font_options_set_antialias(font, CAIRO_ANTIALIAS_GRAY);
+            cairo_set_font_options(cr, font);
+            cairo_font_options_destroy(font);
             draw(cr, fine, int(x0) * k, (int(y0) + band) * k - 1);
-        } catch (...) {
-            cairo_destroy(cr);
-            throw;
-        }
-        cairo_destroy(cr);
-        cairo_surface_flush(a8.surface);
-        const CoverageRaster raster{cairo_image_surface_get_data(a8.surface), rasterWidth,
-                                    rows * k + 2, cairo_image_surface_get_stride(a8.surface)};
+        });
+        const CoverageRaster raster{a8.data(), rasterWidth, rows * k + 2, a8.stride()};
         for (int bj = band / kBlock; bj < (band + rows + kBlock - 1) / kBlock; ++bj)
             for (int bi = 0; bi < blocksX_; ++bi) {
                 const size_t b = size_t(bj) * blocksX_ + bi;
@@ -113,6 +98,8 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
                             ++full;
                         } else if (clear == k * k) {
                             ++empty;
+                        } else if (edges_.size() >= maxEdges) {
+                            overflow = true;  // settled below: the binary view alone
                         } else {
                             EdgeCell cell;
                             for (int v = 0; v < k; ++v)
@@ -125,6 +112,23 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
                 blocks_[b] = empty == total ? kEmpty : full == total ? kFull : kMixed;
             }
     }
+    if (!overflow) return;
+    // More outline than the budget: whole cells throughout (as without outlines), so the
+    // shape is one consistent view.
+    edges_ = {};
+    std::fill(edgeBits_.begin(), edgeBits_.end(), 0);
+    for (int bj = 0; bj < blocksY_; ++bj)
+        for (int bi = 0; bi < blocksX_; ++bi) {
+            int inside = 0, total = 0;
+            for (int j = bj * kBlock; j < std::min(height_, (bj + 1) * kBlock); ++j)
+                for (int i = bi * kBlock; i < std::min(width_, (bi + 1) * kBlock); ++i) {
+                    inside += cellAt(i, j);
+                    ++total;
+                }
+            blocks_[size_t(bj) * blocksX_ + bi] = inside == 0       ? kEmpty
+                                                  : inside == total ? kFull
+                                                                    : kMixed;
+        }
 }
 
 bool OccluderMask::insideCell(int i, int j, double x, double y) const {
@@ -155,7 +159,7 @@ bool OccluderMask::cellMeetsSegment(int i, int j, Point2 a, Point2 b) const {
     const double ax = (a.x - bounds_.x) * scale_, ay = (a.y - bounds_.y) * scale_;
     const double dx = (b.x - a.x) * scale_, dy = (b.y - a.y) * scale_;
     double t0 = 0, t1 = 1;
-    for (const auto [o, d, lo] : {std::tuple{ax, dx, double(i)}, {ay, dy, double(j)}}) {
+    for (const auto &[o, d, lo] : {std::tuple{ax, dx, double(i)}, {ay, dy, double(j)}}) {
         if (d == 0) {
             if (o < lo || o > lo + 1) return false;
             continue;
@@ -274,7 +278,7 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
 }
 
 OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
-    : maskScale_(maskScale), outlines_(outlines) {
+    : maskScale_(maskScale) {
     for (size_t i = 0; i < scene.objects().size(); ++i) {
         const SceneObject &o = scene.objects()[i];
         Occluder occluder;

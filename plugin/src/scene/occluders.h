@@ -58,7 +58,7 @@ class OccluderMask {
     const uint8_t *cellData() const { return cells_.data(); }  // row-major, 1 = inside
     int width() const { return width_; }
     int height() const { return height_; }
-    size_t edgeCells() const { return edges_.size(); }
+    size_t edgeCells() const { return edges_.size(); }  // cells kept with their outline
 
   private:
     enum Block : uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
@@ -129,12 +129,10 @@ class OccluderSet {
     bool empty() const { return occluders_.empty(); }
     const std::vector<Occluder> &occluders() const { return occluders_; }
     double maskScale() const { return maskScale_; }
-    bool outlines() const { return outlines_; }
 
   private:
     std::vector<Occluder> occluders_;
     double maskScale_;
-    bool outlines_;
 };
 
 // The mask resolution for a render at `outputScale`: at least the output resolution, capped so

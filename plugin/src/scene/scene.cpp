@@ -117,8 +117,7 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
     scene->canvas_ = canvasOf(scene->full_);
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
-    for (size_t i = 0; i < docs.objects.size(); ++i) {
-        const SvgObject &o = docs.objects[i];
+    for (const SvgObject &o : docs.objects) {
         SceneObject object{o.id, o.elevation, o.height, o.opacity, {}};
         object.bounds = scene->inkBounds(o.id);
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing

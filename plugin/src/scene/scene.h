@@ -37,7 +37,7 @@ struct PixelGrid {
 };
 
 class Scene {
-public:
+  public:
     // svg: the document bytes; baseDir: where relative references may resolve (empty: only
     // data: URLs); overrides: per-id heights that replace data-height.
     static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg,
@@ -62,7 +62,7 @@ public:
     void drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
     void drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
 
-private:
+  private:
     Scene() = default;
     Rect inkBounds(const std::string &id) const;
     void draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,

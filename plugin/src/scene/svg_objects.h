@@ -16,7 +16,7 @@ namespace dlls {
 
 struct HeightOverride {
     std::string id;
-    double height = 0;     // 0 makes the element flat
+    double height = 0;  // 0 makes the element flat
     double elevation = 0;
 };
 
@@ -27,10 +27,10 @@ struct SvgObject {
 };
 
 struct SvgDocuments {
-    std::string full;  // every element, raised objects carrying ids
-    std::string flat;  // raised objects removed
+    std::string full;    // every element, raised objects carrying ids
+    std::string flat;    // raised objects removed
     std::string shapes;  // raised objects and their ancestors at full opacity (occluder masks)
-    std::vector<SvgObject> objects;  // in document order
+    std::vector<SvgObject> objects;   // in document order
     std::string preserveAspectRatio;  // the root's (empty when absent)
 };
 
