@@ -48,7 +48,12 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
         for (size_t index = 0; index < scene.objects().size(); ++index)
             scene.drawObject(index, cr, grid, x0, y0);
     });
-    layers.resting = restingCoverage(scene, grid, x0, y0, layers.width, layers.height);
+    const std::vector<float> resting =
+        restingCoverage(scene, grid, x0, y0, layers.width, layers.height);
+    layers.irradianceWeight.resize(resting.size());
+    for (size_t p = 0; p < resting.size(); ++p)
+        layers.irradianceWeight[p] =
+            std::min(1.0f, (1 - layers.raised[p * 4 + 3]) * visibleFactor(resting[p]));
     return layers;
 }
 
@@ -63,9 +68,8 @@ void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t
                 const float *e = irradiance + int64_t(j) * rowFloats;
                 for (size_t i = 0, p = size_t(j) * w; i < size_t(w); ++i, ++p) {
                     const float *r = &layers.raised[p * 4];
-                    // (1 - a) of the canvas shows, lit by E / (1 - c) (at most E / (1 - a)).
-                    const float visible = 1 - r[3],
-                                weight = std::min(1.0f, visible * visibleFactor(layers.resting[p]));
+                    // (1 - a) of the canvas shows, lit by E / (1 - c).
+                    const float visible = 1 - r[3], weight = layers.irradianceWeight[p];
                     for (int c = 0; c < 3; ++c)
                         out[p * 4 + c] = r[c] + layers.backdrop[p * 3 + c] *
                                                     (visible * a + weight * b * e[i * 3 + c]);

@@ -31,7 +31,9 @@ struct CompositeOptions {
 struct ArtLayers {
     int width = 0, height = 0;
     std::vector<float> backdrop, raised;
-    std::vector<float> resting;  // coverage of opaque objects resting on the canvas
+    // Per pixel, the weight of E in the lit canvas: (1 - alpha) / (1 - c), c the coverage of
+    // opaque objects resting on the canvas (at most 1).
+    std::vector<float> irradianceWeight;
 };
 ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
                              int y1, const Rgb &background);

@@ -179,24 +179,26 @@ bool pieceMeets(const SubcellShape &shape, double px, double py, double qx, doub
 
 }  // namespace
 
-bool segmentMeetsEdgeCell(const EdgeCell &cell, double x0, double y0, double x1, double y1) {
+bool segmentMeetsEdgeCell(const EdgeCell &cell, const CellRay &ray, int i, int j, double ta,
+                          double tb) {
     constexpr int k = kSubcells;
-    const double dx = x1 - x0, dy = y1 - y0;
-    int si = std::clamp(int(std::floor(x0)), 0, k - 1),
-        sj = std::clamp(int(std::floor(y0)), 0, k - 1);
+    // In sub-cell units: x(t) = ox + t dx.
+    const double ox = (ray.ax - i) * k, oy = (ray.ay - j) * k, dx = ray.dx * k, dy = ray.dy * k;
+    int si = std::clamp(int(std::floor(ox + ta * dx)), 0, k - 1);
+    int sj = std::clamp(int(std::floor(oy + ta * dy)), 0, k - 1);
     const double inf = std::numeric_limits<double>::infinity();
     const int stepX = dx > 0 ? 1 : -1, stepY = dy > 0 ? 1 : -1;
-    double nextX = dx != 0 ? (si + (dx > 0) - x0) / dx : inf;
-    double nextY = dy != 0 ? (sj + (dy > 0) - y0) / dy : inf;
-    const double deltaX = dx != 0 ? std::abs(1 / dx) : inf,
-                 deltaY = dy != 0 ? std::abs(1 / dy) : inf;
-    double t = 0;
+    const double invX = ray.invDx * (1.0 / k), invY = ray.invDy * (1.0 / k);
+    double nextX = dx != 0 ? (si + (dx > 0) - ox) * invX : inf;
+    double nextY = dy != 0 ? (sj + (dy > 0) - oy) * invY : inf;
+    const double deltaX = dx != 0 ? std::abs(invX) : inf, deltaY = dy != 0 ? std::abs(invY) : inf;
+    double t = ta;
     for (int steps = 2 * k + 2; steps > 0; --steps) {
-        const double tOut = std::min({nextX, nextY, 1.0});
-        if (pieceMeets(cell[size_t(sj) * k + si], x0 + t * dx - si, y0 + t * dy - sj,
-                       x0 + tOut * dx - si, y0 + tOut * dy - sj))
+        const double tOut = std::min({nextX, nextY, tb});
+        if (pieceMeets(cell[size_t(sj) * k + si], ox + t * dx - si, oy + t * dy - sj,
+                       ox + tOut * dx - si, oy + tOut * dy - sj))
             return true;
-        if (tOut >= 1) return false;
+        if (tOut >= tb) return false;
         if (nextX < nextY) {
             si += stepX;
             t = nextX;

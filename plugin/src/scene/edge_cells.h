@@ -70,8 +70,14 @@ struct CoverageRaster {
 // The area of `shape` inside the unit square at (dx, dy) of its sub-cell's coordinates.
 double areaInSquare(const SubcellShape &shape, double dx, double dy);
 
-// True when the segment (x0, y0) -> (x1, y1), in the cell's sub-cell units ([0, kSubcells]^2,
-// both ends inside the cell), meets the inside of `cell`.
-bool segmentMeetsEdgeCell(const EdgeCell &cell, double x0, double y0, double x1, double y1);
+// A segment a + t d, t in [0, 1], in mask cell units, with the reciprocals of d (+-inf where
+// a component is 0): the walk's own parameter, so a cell's piece needs no division.
+struct CellRay {
+    double ax, ay, dx, dy, invDx, invDy;
+};
+
+// True when the piece t in [ta, tb] of `ray`, inside cell (i, j), meets the inside of `cell`.
+bool segmentMeetsEdgeCell(const EdgeCell &cell, const CellRay &ray, int i, int j, double ta,
+                          double tb);
 
 }  // namespace dlls

@@ -142,16 +142,8 @@ bool OccluderMask::insideCell(int i, int j, double x, double y) const {
     return cellAt(i, j);
 }
 
-bool OccluderMask::cellMeets(int i, int j, double ax, double ay, double dx, double dy, double ta,
-                             double tb) const {
-    if (const EdgeCell *e = edgeCell(i, j)) {
-        constexpr double k = kSubcells;
-        auto sub = [&](double origin, double d, double t, int cell) {
-            return std::clamp((origin + t * d - cell) * k, 0.0, k);
-        };
-        return segmentMeetsEdgeCell(*e, sub(ax, dx, ta, i), sub(ay, dy, ta, j), sub(ax, dx, tb, i),
-                                    sub(ay, dy, tb, j));
-    }
+bool OccluderMask::cellMeets(int i, int j, const CellRay &ray, double ta, double tb) const {
+    if (const EdgeCell *e = edgeCell(i, j)) return segmentMeetsEdgeCell(*e, ray, i, j, ta, tb);
     return cellAt(i, j);
 }
 
@@ -168,7 +160,9 @@ bool OccluderMask::cellMeetsSegment(int i, int j, Point2 a, Point2 b) const {
         t0 = std::max(t0, std::min(tA, tB));
         t1 = std::min(t1, std::max(tA, tB));
     }
-    return t0 <= t1 && cellMeets(i, j, ax, ay, dx, dy, t0, t1);
+    const double inf = std::numeric_limits<double>::infinity();
+    const CellRay ray{ax, ay, dx, dy, dx != 0 ? 1 / dx : inf, dy != 0 ? 1 / dy : inf};
+    return t0 <= t1 && cellMeets(i, j, ray, t0, t1);
 }
 
 bool OccluderMask::inside(Point2 p) const {
@@ -206,6 +200,7 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
     const double dx = (b.x - a.x) * scale_, dy = (b.y - a.y) * scale_;
     const double inf = std::numeric_limits<double>::infinity();
     const double invDx = dx != 0 ? 1 / dx : inf, invDy = dy != 0 ? 1 / dy : inf;
+    const CellRay ray{ax, ay, dx, dy, invDx, invDy};
     // Liang-Barsky clip to [0, w] x [0, h].
     double t0 = 0, t1 = 1;
     auto clip = [&](double origin, double d, double inv, double size) {
@@ -247,7 +242,7 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
             double tCell = t;
             for (int steps = 2 * kBlock + 2; steps > 0; --steps) {
                 const double tOut = std::min({cellX.tNext, cellY.tNext, tExit});
-                if (cellMeets(ci, cj, ax, ay, dx, dy, tCell, tOut)) return true;
+                if (cellMeets(ci, cj, ray, tCell, tOut)) return true;
                 if (cellX.tNext < cellY.tNext) {
                     if (cellX.tNext > tExit) break;
                     tCell = cellX.tNext;

@@ -73,9 +73,8 @@ class OccluderMask {
         const uint64_t below = bit ? bits & (~uint64_t(0) >> (64 - bit)) : 0;
         return &edges_[edgeBase_[b] + size_t(__builtin_popcountll(below))];
     }
-    // Whether the segment's piece t in [ta, tb] (a + t d, in cell units) meets cell (i, j).
-    bool cellMeets(int i, int j, double ax, double ay, double dx, double dy, double ta,
-                   double tb) const;
+    // Whether the piece t in [ta, tb] of `ray` meets cell (i, j).
+    bool cellMeets(int i, int j, const CellRay &ray, double ta, double tb) const;
     bool insideCell(int i, int j, double x, double y) const;  // (x, y) in cell units
     void build(const Rect &inkBounds, const DrawShape &draw, bool outlines);
 
