@@ -95,7 +95,11 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
     in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
     in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
     if (!p.scene->objects().empty()) {
-        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), true, p.work);
+        // Outlines only where exact segment tests run: final, reference, progressive
+        // refinement and the art's own tops; draft and preview read the sweeps' binary view.
+        const bool exact = r.quality >= DLLS_QUALITY_FINAL || progressive ||
+                           r.composite_mode == DLLS_COMPOSITE_LIGHT_ART;
+        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), exact, p.work);
         // Draft and preview work on a coarser grid; reference and final never ask for these.
         if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
             in.coarseOccluders =
