@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "run_demo.h"
 
@@ -129,13 +129,11 @@ TEST(CliRender, WritesThePngAndTheIrradianceExr) {
     EXPECT_EQ(static_cast<unsigned char>(exr[0]), 0x76);  // OpenEXR magic
 }
 
-// PNG width and height from the IHDR chunk.
-std::pair<uint32_t, uint32_t> pngSize(const std::string &png) {
-    auto be = [&](size_t at) {
-        return uint32_t(uint8_t(png[at])) << 24 | uint32_t(uint8_t(png[at + 1])) << 16 |
-               uint32_t(uint8_t(png[at + 2])) << 8 | uint32_t(uint8_t(png[at + 3]));
-    };
-    return png.size() >= 24 ? std::pair{be(16), be(20)} : std::pair{0u, 0u};
+// An image file's width and height (0, 0 when it cannot be read).
+std::pair<uint32_t, uint32_t> imageSize(const std::string &path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return {0u, 0u};
+    return {uint32_t(in->spec().width), uint32_t(in->spec().height)};
 }
 
 TEST(CliRender, DpiRendersPhysicalDocumentsAtTheirSize) {
@@ -143,16 +141,16 @@ TEST(CliRender, DpiRendersPhysicalDocumentsAtTheirSize) {
     const std::string card = std::string(DLLS_SOURCE_DIR) + "/samples/business-card/scene.svg";
     // 85 x 55 mm at 96 dpi: 321.3 x 207.9 px; at 48 dpi half that.
     for (const auto &[dpi, w, h] : {std::tuple{"96", 322u, 208u}, {"48", 161u, 104u}}) {
-        const DemoResult r = runDemo({"render", card, "-o", dir / "card.png", "--quality",
-                                      "draft", "--dpi", dpi});
+        const DemoResult r =
+            runDemo({"render", card, "-o", dir / "card.png", "--quality", "draft", "--dpi", dpi});
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_EQ(pngSize(readFile(dir / "card.png")), std::pair(w, h)) << dpi;
+        EXPECT_EQ(imageSize(dir / "card.png"), std::pair(w, h)) << dpi;
     }
     // A document in px (800 wide, viewBox as wide): 96 dpi is one pixel per unit.
     const DemoResult r = runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "s.png",
                                   "--quality", "draft", "--dpi", "24"});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(pngSize(readFile(dir / "s.png")).first, 200u);  // 800 units at a quarter
+    EXPECT_EQ(imageSize(dir / "s.png").first, 200u);  // 800 units at a quarter
     expectOneLineError({"render", card, "-o", dir / "x.png", "--dpi", "96", "--scale", "2"},
                        "--scale and --dpi are alternatives");
     expectOneLineError({"render", card, "-o", dir / "x.png", "--dpi", "-3"},

@@ -187,13 +187,15 @@ TEST(ShadowSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
          {Vector2{1.2, 0.4}, Vector2{-0.3, 2.0}, Vector2{0.0, 0.0}, Vector2{-3, -3}}) {
         const ShadowSweep sweep(mask, slope);
         auto exact = [&](Point2 q) { return mask.segmentHits(q, q + slope * 10); };
-        // Near the boundary: shifting the segment by 1.5 cells along an axis (a cell or more
-        // across any edge) changes its answer. (The sweep's cells are the 0.5 contour, half a
-        // cell from the true outline at most, and its digital line wanders half a cell.)
-        expectAgreementAwayFromEdges(
-            [&](Point2 p) { return sweep.hits(p, 0, 10); }, exact,
-            [&](Point2 p, bool e) { return shiftChanges(exact, p, 1, e) ||
-                                           shiftChanges(exact, p, 1.5, e); });
+        // Near the boundary: shifting the segment by 1 or 1.5 units along an axis (1.5 or 2.25
+        // cells here, a cell or more across any edge) changes its answer. (The sweep's cells
+        // are the 0.5 contour, up to half a cell from the true outline, and its digital line
+        // wanders half a cell.)
+        expectAgreementAwayFromEdges([&](Point2 p) { return sweep.hits(p, 0, 10); }, exact,
+                                     [&](Point2 p, bool e) {
+                                         return shiftChanges(exact, p, 1, e) ||
+                                                shiftChanges(exact, p, 1.5, e);
+                                     });
     }
 }
 
