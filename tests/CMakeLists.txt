@@ -24,6 +24,7 @@ gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(dlls_abi_tests
     abi/abi_test.cpp
     abi/edit_abi_test.cpp
+    abi/extremes_abi_test.cpp
     abi/image_stream_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp

@@ -423,10 +423,12 @@ TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) 
                     std::memcpy(&stitched.e[(size_t(ys[j] + y) * a.w + xs[i]) * 3],
                                 &piece.e[size_t(y) * piece.w * 3], size_t(piece.w) * 12);
             }
+        // Float rounding of the blur filter's prefix sums at most (dlls_render.h).
         double worst = 0;
         for (size_t k = 0; k < a.e.size(); ++k)
-            worst = std::max(worst, double(std::abs(a.e[k] - stitched.e[k])));
-        EXPECT_LT(worst, 1e-4) << int(q);
+            worst = std::max(worst,
+                             double(std::abs(a.e[k] - stitched.e[k])) / (1e-2 + std::abs(a.e[k])));
+        EXPECT_LT(worst, 1e-5) << int(q);
     }
 }
 

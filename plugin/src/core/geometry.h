@@ -5,6 +5,16 @@
 
 namespace dlls {
 
+// floor(v) as an int, saturated to +-1e9 (NaN gives -1e9): table lookups far off any table,
+// e.g. at a tiny scale or a far origin, stay defined and miss. Branch free, so loops using it
+// still vectorize.
+inline int floorToInt(double v) {
+    v = v < 1e9 ? v : 1e9;
+    v = v > -1e9 ? v : -1e9;
+    const int i = int(v);
+    return i - (double(i) > v);
+}
+
 struct Vector2 {
     double x = 0, y = 0;
     constexpr Vector2() = default;
@@ -16,13 +26,25 @@ struct Vector2 {
     constexpr Vector2 operator/(double s) const { return {x / s, y / s}; }
     constexpr bool operator==(const Vector2 &) const = default;
 };
-constexpr Vector2 operator*(double s, Vector2 v) { return v * s; }
-constexpr double dot(Vector2 a, Vector2 b) { return a.x * b.x + a.y * b.y; }
-constexpr double cross(Vector2 a, Vector2 b) { return a.x * b.y - a.y * b.x; }
-constexpr double lengthSquared(Vector2 v) { return dot(v, v); }
-inline double length(Vector2 v) { return std::hypot(v.x, v.y); }
+constexpr Vector2 operator*(double s, Vector2 v) {
+    return v * s;
+}
+constexpr double dot(Vector2 a, Vector2 b) {
+    return a.x * b.x + a.y * b.y;
+}
+constexpr double cross(Vector2 a, Vector2 b) {
+    return a.x * b.y - a.y * b.x;
+}
+constexpr double lengthSquared(Vector2 v) {
+    return dot(v, v);
+}
+inline double length(Vector2 v) {
+    return std::hypot(v.x, v.y);
+}
 // Component-wise division (the ⊘ of DESIGN.md).
-constexpr Vector2 divide(Vector2 a, Vector2 b) { return {a.x / b.x, a.y / b.y}; }
+constexpr Vector2 divide(Vector2 a, Vector2 b) {
+    return {a.x / b.x, a.y / b.y};
+}
 
 struct Point2 {
     double x = 0, y = 0;

@@ -60,8 +60,7 @@ GeometryTerms fitGeometry(const Light &light, Point2 p, const std::vector<Vector
 
 }  // namespace
 
-GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window)
-    : window_(window) {
+GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window) {
     std::vector<Vector2> kappas;
     std::vector<double> weights;
     if (light.hasBlur()) {
@@ -80,14 +79,26 @@ GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const Ti
     }
     constant_ = false;
     const double pixelsPerScale = light.gelHeight * grid.scale / light.alphaE;
-    spacing_ = std::clamp(int(0.01 * pixelsPerScale), 1, 16);
-    columns_ = std::max(2, (window.x1 - window.x0 + spacing_ - 1) / spacing_ + 2);
-    rows_ = std::max(2, (window.y1 - window.y0 + spacing_ - 1) / spacing_ + 2);
+    const double spacing =
+        std::clamp(0.01 * pixelsPerScale, 1.0, 16.0);  // (in double: it may be huge)
+    spacing_ = 1;
+    while (2 * spacing_ <= spacing) spacing_ *= 2;
+    auto down = [&](int v) {
+        return v >= 0 ? v / spacing_ * spacing_ : -((-v + spacing_ - 1) / spacing_) * spacing_;
+    };
+    // A margin for the coarse stand-ins' cells, whose centres lie up to 1.5 cells (of up to 4
+    // pixels) beyond the window: reads there must not clamp, or they would depend on where the
+    // window ends.
+    constexpr int kMargin = 8;
+    originX_ = down(window.x0 - kMargin);
+    originY_ = down(window.y0 - kMargin);
+    columns_ = std::max(2, (window.x1 + kMargin - originX_ + spacing_ - 1) / spacing_ + 2);
+    rows_ = std::max(2, (window.y1 + kMargin - originY_ + spacing_ - 1) / spacing_ + 2);
     nodes_.resize(size_t(columns_) * rows_);
     for (int b = 0; b < rows_; ++b)
         for (int a = 0; a < columns_; ++a) {
-            const Point2 p = grid.canvasFromPixel(window.x0 + a * spacing_ + 0.5,
-                                                  window.y0 + b * spacing_ + 0.5);
+            const Point2 p =
+                grid.canvasFromPixel(originX_ + a * spacing_ + 0.5, originY_ + b * spacing_ + 0.5);
             nodes_[size_t(b) * columns_ + a] = fitGeometry(light, p, kappas, weights, grid.scale);
         }
 }

@@ -34,10 +34,12 @@ class GeometryField {
     // At the centre of pixel (i, j).
     GeometryTerms value(int i, int j) const { return at(i, j); }
     // At a point in pixel-index units (pixel i's centre is x = i), clamped to the window.
+    // Nodes sit at multiples of a power-of-two spacing in absolute pixel indices, so a point
+    // reads the same nodes and weights, bit for bit, whatever window the field was built for.
     GeometryTerms at(double px, double py) const {
         if (constant_) return nodes_[0];
-        const double x = std::clamp((px - window_.x0) / spacing_, 0.0, columns_ - 1.0);
-        const double y = std::clamp((py - window_.y0) / spacing_, 0.0, rows_ - 1.0);
+        const double x = std::clamp((px - originX_) / spacing_, 0.0, columns_ - 1.0);
+        const double y = std::clamp((py - originY_) / spacing_, 0.0, rows_ - 1.0);
         const int a = std::min(int(x), columns_ - 2), b = std::min(int(y), rows_ - 2);
         const float fx = float(x - a), fy = float(y - b);
         const GeometryTerms *n0 = &nodes_[size_t(b) * columns_ + a], *n1 = n0 + columns_;
@@ -51,7 +53,7 @@ class GeometryField {
     bool constant() const { return constant_; }
 
   private:
-    TileWindow window_;
+    int originX_ = 0, originY_ = 0;  // the pixel of node (0, 0)
     bool constant_ = true;
     int spacing_ = 1, columns_ = 1, rows_ = 1;
     std::vector<GeometryTerms> nodes_;

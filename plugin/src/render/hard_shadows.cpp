@@ -68,7 +68,8 @@ namespace {
 
 struct PassObject {
     const Occluder *occluder;
-    TileWindow pixels;                    // the object's shadow box for this pass
+    Rect shadow;                          // the object's shadow box for this pass (canvas)
+    TileWindow pixels;                    // its pixels in the region
     std::unique_ptr<ShadowSweep> sweep;   // parallel rays (or a fan too narrow to matter)
     std::unique_ptr<RadialSweep> radial;  // rays fanning out from an emitter point
 };
@@ -128,10 +129,10 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
         const Vector2 w = light.slope({0, 0}, pass.kappa);
         pass.objects.reserve(occluders.occluders().size());
         for (const Occluder &o : occluders.occluders()) {
-            const TileWindow box =
-                pixelsCovering(shadowBox(o.mask->bounds(), w, a, o.bottom, o.top), grid, region_);
+            const Rect shadow = shadowBox(o.mask->bounds(), w, a, o.bottom, o.top);
+            const TileWindow box = pixelsCovering(shadow, grid, region_);
             if (emptyWindow(box)) continue;
-            pass.objects.push_back({&o, box, nullptr, nullptr});
+            pass.objects.push_back({&o, shadow, box, nullptr, nullptr});
             span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0), std::max(span.x1, box.x1),
                     std::max(span.y1, box.y1)};
             for (int ty = (box.y0 - region_.y0) / tileSize_;
@@ -160,11 +161,14 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                                   (po.pixels.x1 - po.pixels.x0) / grid.scale,
                                   (po.pixels.y1 - po.pixels.y0) / grid.scale};
                 const Vector2 w = builds[b].slope;
-                // A fan whose rays over this box stay within a twentieth of a mask cell of
-                // parallel is swept as parallel (also keeps alpha_e -> 0 continuous).
-                const double diagonal = std::hypot(pixels.width, pixels.height);
+                // A fan whose rays over the whole shadow box stay within a twentieth of a mask
+                // cell of parallel is swept as parallel (also keeps alpha_e -> 0 continuous).
+                // The test and the slope use the whole box, not the region's part of it, so
+                // any window split gives the same answer.
+                const Rect &shadow = po.shadow;
+                const double diagonal = std::hypot(shadow.width, shadow.height);
                 if (parallelRays || o.top * a * diagonal * o.mask->scale() < 0.05) {
-                    const Point2 mid{pixels.x + pixels.width / 2, pixels.y + pixels.height / 2};
+                    const Point2 mid{shadow.x + shadow.width / 2, shadow.y + shadow.height / 2};
                     const Vector2 v = w - (mid - Point2{0, 0}) * a;
                     // The canvas cells this pass's segments from the object's pixels reach.
                     const double z0 = o.bottom, z1 = o.top;

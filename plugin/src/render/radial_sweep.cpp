@@ -35,7 +35,8 @@ std::vector<Vertex> clipToCone(const std::vector<Vertex> &poly, double side) {
 
 RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant)
     : center_(center), a_(a) {
-    Rect box = mask.bounds();
+    const Rect whole = mask.bounds();
+    Rect box = whole;
     if (relevant) {
         const double x0 = std::max(box.x, relevant->x), y0 = std::max(box.y, relevant->y);
         const double x1 = std::min(box.x + box.width, relevant->x + relevant->width);
@@ -44,10 +45,10 @@ RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, cons
         box = {x0, y0, x1 - x0, y1 - y0};
     }
     centerInside_ = mask.inside(center);
-    buildFace(faces_[0], true, 1, box, mask);
-    buildFace(faces_[1], true, -1, box, mask);
-    buildFace(faces_[2], false, 1, box, mask);
-    buildFace(faces_[3], false, -1, box, mask);
+    buildFace(faces_[0], true, 1, box, whole, mask);
+    buildFace(faces_[1], true, -1, box, whole, mask);
+    buildFace(faces_[2], false, 1, box, whole, mask);
+    buildFace(faces_[3], false, -1, box, whole, mask);
 }
 
 void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, double z1,
@@ -55,17 +56,20 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     const double f0 = 1 - z1 * a_, f1 = 1 - z0 * a_;  // 0 < f0 <= f1 <= 1
     const double ry = y - center_.y, ary = std::abs(ry);
     auto rxAt = [&](int q) { return x0 + q * dx - center_.x; };
-    // The cells [c0, c1] a run [lo, hi] (in columns) covers: those whose centres it contains,
-    // or the nearest one when it is shorter than a cell. False when it misses the table.
+    // The table cells [c0, c1] a run [lo, hi] (in lattice columns: column n spans [n, n + 1))
+    // covers: those whose centres it contains, or the nearest one when it is shorter than a
+    // cell. False when it misses the table.
     auto cellRange = [](const Face &face, double lo, double hi, int &c0, int &c1) {
-        if (!(hi > -0.5 && lo < face.cols - 0.5)) return false;
-        const double l = std::max(lo, -1.0), h = std::min(hi, face.cols + 1.0);
-        c0 = -floorInt(0.5 - l);
-        c1 = floorInt(h - 0.5);
-        if (c0 > c1) c0 = c1 = floorInt(0.5 * (l + h));
-        c0 = std::max(c0, 0);
-        c1 = std::min(c1, face.cols - 1);
+        c0 = -floorToInt(0.5 - lo);
+        c1 = floorToInt(hi - 0.5);
+        if (c0 > c1) c0 = c1 = floorToInt(0.5 * (lo + hi));
+        c0 = std::max(c0 - face.colLo, 0);
+        c1 = std::min(c1 - face.colLo, face.cols - 1);
         return c0 <= c1;
+    };
+    auto column = [](const Face &face, double t) { return (t - face.t0) * face.invDt + 0.5; };
+    auto tableRow = [](const Face &face, double s) {
+        return floorToInt((s - face.s0) * face.invDs + 0.5) - face.rowLo;
     };
     // x faces: major = |rx| varies along the run, minor = ry is fixed.
     auto xRun = [&](const Face &face, int q0, int q1, double sign) {
@@ -73,13 +77,11 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
         for (int q = q0; q < q1; ++q) {
             if (v[q] == 0) continue;
             const double m = sign * rxAt(q);
-            const double row = (ry / m - face.s0) * face.invDs;
-            if (!(row >= 0 && row < face.rows)) continue;
+            const int row = tableRow(face, ry / m);
+            if (unsigned(row) >= unsigned(face.rows)) continue;
             int c0, c1;
-            if (!cellRange(face, (m * f0 - face.t0) * face.invDt, (m * f1 - face.t0) * face.invDt,
-                           c0, c1))
-                continue;
-            const uint16_t *r = &face.prefix[size_t(int(row)) * (face.cols + 1)];
+            if (!cellRange(face, column(face, m * f0), column(face, m * f1), c0, c1)) continue;
+            const uint16_t *r = &face.prefix[size_t(row) * (face.cols + 1)];
             if (r[c1 + 1] != r[c0]) v[q] *= transmittance;
         }
     };
@@ -87,16 +89,14 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     auto yRun = [&](const Face &face, int q0, int q1) {
         if (face.rows == 0 || q0 >= q1) return;
         int c0, c1;
-        if (!cellRange(face, (ary * f0 - face.t0) * face.invDt, (ary * f1 - face.t0) * face.invDt,
-                       c0, c1))
-            return;
+        if (!cellRange(face, column(face, ary * f0), column(face, ary * f1), c0, c1)) return;
         const double invM = 1 / ary;
         const size_t stride = size_t(face.cols) + 1;
         const uint16_t *first = face.prefix.data() + c0, *last = face.prefix.data() + c1 + 1;
         for (int q = q0; q < q1; ++q) {
-            const double row = (rxAt(q) * invM - face.s0) * face.invDs;
-            if (!(row >= 0 && row < face.rows)) continue;
-            const size_t k = size_t(int(row)) * stride;
+            const int row = tableRow(face, rxAt(q) * invM);
+            if (unsigned(row) >= unsigned(face.rows)) continue;
+            const size_t k = size_t(row) * stride;
             if (last[k] != first[k]) v[q] *= transmittance;
         }
     };
@@ -127,20 +127,23 @@ size_t RadialSweep::cells() const {
     return n;
 }
 
-void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &box,
-                            const OccluderMask &mask) {
-    // The box in face coordinates, clipped to the face's cone |n| <= m.
+namespace {
+
+// The extent of a box in a face's coordinates: t (major) in [t0, t1], s = minor / major in
+// [s0, s1]; false when the box misses the face's cone |minor| <= major.
+bool faceExtent(const Rect &box, Point2 center, bool xMajor, double sign, double &t0, double &t1,
+                double &s0, double &s1) {
     std::vector<Vertex> poly;
     for (const auto &[x, y] : {std::pair{box.x, box.y},
                                {box.x + box.width, box.y},
                                {box.x + box.width, box.y + box.height},
                                {box.x, box.y + box.height}}) {
-        const double rx = x - center_.x, ry = y - center_.y;
+        const double rx = x - center.x, ry = y - center.y;
         poly.push_back(xMajor ? Vertex{sign * rx, ry} : Vertex{sign * ry, rx});
     }
     poly = clipToCone(clipToCone(poly, 1), -1);
-    if (poly.size() < 3) return;
-    double t0 = 1e300, t1 = 0, s0 = 1, s1 = -1;
+    if (poly.size() < 3) return false;
+    t0 = 1e300, t1 = 0, s0 = 1, s1 = -1;
     for (const Vertex &v : poly) {
         t0 = std::min(t0, v.m);
         t1 = std::max(t1, v.m);
@@ -150,33 +153,51 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
         }
     }
     t0 = std::max(0.0, t0);
-    if (!(t1 > t0) || !(s1 >= s0)) return;
-    // Lines one cell apart at the far end; half-cell steps along them (the run ends are where
-    // nearest-cell resampling costs most).
+    return t1 > t0 && s1 >= s0;
+}
+
+}  // namespace
+
+void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &box,
+                            const Rect &whole, const OccluderMask &mask) {
+    // The lattice, from the whole mask: lines one cell apart at the far end; half-cell steps
+    // along them (the run ends are where nearest-cell resampling costs most).
+    double T0, T1, S0, S1;
+    if (!faceExtent(whole, center_, xMajor, sign, T0, T1, S0, S1)) return;
     const double cell = 1 / mask.scale();
-    double ds = cell / t1, dt = 0.5 * cell;
-    const double rows = std::ceil((s1 - s0) / ds) + 1, cols = std::ceil((t1 - t0) / dt) + 1;
-    const double coarsen = std::max(1.0, std::sqrt(rows * cols / kMaxFaceCells));
+    double ds = cell / T1, dt = 0.5 * cell;
+    const double wholeRows = std::ceil((S1 - S0) / ds) + 1,
+                 wholeCols = std::ceil((T1 - T0) / dt) + 1;
+    const double coarsen = std::max(1.0, std::sqrt(wholeRows * wholeCols / kMaxFaceCells));
     ds *= coarsen;
-    dt = std::max(dt * coarsen, (t1 - t0) / 65000);  // prefix counts are 16-bit
-    face.rows = int(std::ceil((s1 - s0) / ds)) + 1;
-    face.cols = int(std::ceil((t1 - t0) / dt)) + 1;
-    face.s0 = s0 - 0.5 * ds;
-    face.t0 = t0 - 0.5 * dt;
+    dt = std::max(dt * coarsen, (T1 - T0) / 65000);  // prefix counts are 16-bit
+    // The table: the lattice rows and columns around the part of the box that matters.
+    double t0, t1, s0, s1;
+    if (!faceExtent(box, center_, xMajor, sign, t0, t1, s0, s1)) return;
+    face.s0 = S0;
+    face.t0 = T0;
     face.invDs = 1 / ds;
     face.invDt = 1 / dt;
+    face.rowLo = std::max(0, int(std::floor((s0 - S0) / ds)) - 1);
+    face.colLo = std::max(0, int(std::floor((t0 - T0) / dt)) - 1);
+    const int rowHi = std::min(int(std::ceil((S1 - S0) / ds)), int(std::ceil((s1 - S0) / ds)) + 1);
+    const int colHi = std::min(int(std::ceil((T1 - T0) / dt)), int(std::ceil((t1 - T0) / dt)) + 1);
+    if (rowHi < face.rowLo || colHi < face.colLo) return;
+    face.rows = rowHi - face.rowLo + 1;
+    face.cols = colHi - face.colLo + 1;
     face.prefix.assign(size_t(face.rows) * (face.cols + 1), 0);
     // Along a row the sample point moves linearly in mask cells: q = c + t (e_major + s e_minor).
     const Rect &b = mask.bounds();
     const double scale = mask.scale();
     const uint8_t *cells = mask.cellData();
     const size_t width = size_t(mask.width());
+    auto tAt = [&](int c) { return T0 + double(face.colLo + c) * dt; };
     for (int k = 0; k < face.rows; ++k) {
-        const double s = face.s0 + (k + 0.5) * ds;
+        const double s = S0 + double(face.rowLo + k) * ds;
         const double ux = xMajor ? sign : s, uy = xMajor ? s : sign;  // canvas step per unit t
         uint16_t *row = &face.prefix[size_t(k) * (face.cols + 1)];
         // Only the columns where this row's line crosses the mask are sampled.
-        double tIn = face.t0, tOut = face.t0 + face.cols * dt;
+        double tIn = tAt(0) - 0.5 * dt, tOut = tAt(face.cols) - 0.5 * dt;
         for (const auto &[o, u, lo, hi] : {std::tuple{center_.x, ux, b.x, b.x + b.width},
                                            {center_.y, uy, b.y, b.y + b.height}}) {
             if (u == 0) {
@@ -187,13 +208,14 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
             tIn = std::max(tIn, std::min(e0, e1));
             tOut = std::min(tOut, std::max(e0, e1));
         }
-        int cIn = std::clamp(int(std::floor((tIn - face.t0) / dt)) - 1, 0, face.cols);
-        int cOut = std::clamp(int(std::ceil((tOut - face.t0) / dt)) + 1, cIn, face.cols);
-        // Sample c's position in mask cells (linear in c).
+        const double first = tAt(0) - 0.5 * dt;
+        int cIn = std::clamp(int(std::floor((tIn - first) / dt)) - 1, 0, face.cols);
+        int cOut = std::clamp(int(std::ceil((tOut - first) / dt)) + 1, cIn, face.cols);
+        // Sample c's position in mask cells.
         const double ox = (center_.x - b.x) * scale, oy = (center_.y - b.y) * scale;
         const double sx = ux * scale, sy = uy * scale;
         auto inBounds = [&](int c) {
-            const double t = face.t0 + (c + 0.5) * dt;
+            const double t = tAt(c);
             const double x = ox + t * sx, y = oy + t * sy;
             return x >= 0 && y >= 0 && x < mask.width() && y < mask.height();
         };
@@ -203,7 +225,7 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
         while (cOut > cIn && !inBounds(cOut - 1)) --cOut;
         uint16_t count = 0;
         for (int c = cIn; c < cOut; ++c) {
-            const double t = face.t0 + (c + 0.5) * dt;
+            const double t = tAt(c);
             const size_t x = size_t(ox + t * sx), y = size_t(oy + t * sy);
             count = uint16_t(count + cells[y * width + x]);
             row[c + 1] = count;

@@ -48,17 +48,19 @@ class RadialSweep {
     size_t cells() const;
 
   private:
-    static int floorInt(double v) {
-        const int i = int(v);
-        return i - (double(i) > v);
-    }
+    // A face's table is a window of a lattice fixed by the whole mask and c alone (row g is
+    // centred at s0 + g ds, column n at t0 + n dt), so a table built for part of the mask
+    // (`relevant`) reads exactly what the whole table would: results do not depend on the
+    // render window.
     struct Face {
         int rows = 0, cols = 0;
-        double s0 = 0, invDs = 0;  // row k spans s in s0 + [k, k + 1) / invDs
-        double t0 = 0, invDt = 0;  // column c spans t in t0 + [c, c + 1) / invDt
+        int rowLo = 0, colLo = 0;  // lattice indices of table row 0 and column 0
+        double s0 = 0, invDs = 0;
+        double t0 = 0, invDt = 0;
         std::vector<uint16_t> prefix;
     };
-    void buildFace(Face &face, bool xMajor, double sign, const Rect &box, const OccluderMask &mask);
+    void buildFace(Face &face, bool xMajor, double sign, const Rect &box, const Rect &whole,
+                   const OccluderMask &mask);
 
     Point2 center_;
     double a_ = 0;

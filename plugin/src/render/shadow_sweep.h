@@ -64,11 +64,11 @@ class ShadowSweep {
         for (int q = first; q < last; ++q) {
             if (v[q] == 0) continue;
             const double line = line0 + q * dLine;
-            const int k = floorInt(line) - kMin_;
+            const int k = floorToInt(line) - kMin_;
             if (unsigned(k) >= unsigned(lines_)) continue;
             const double lo = a0 + q * dqx, hi = b0 + q * dqx;
-            int c0 = -floorInt(0.5 - lo), c1 = floorInt(hi - 0.5);
-            if (c0 > c1) c0 = c1 = floorInt(0.5 * (lo + hi));
+            int c0 = -floorToInt(0.5 - lo), c1 = floorToInt(hi - 0.5);
+            if (c0 > c1) c0 = c1 = floorToInt(0.5 * (lo + hi));
             c0 = std::max(c0 - columnOffset_, 0);
             c1 = std::min(c1 - columnOffset_, columns_ - 1);
             if (c0 > c1) continue;
@@ -79,10 +79,6 @@ class ShadowSweep {
 
   private:
     // floor() for |v| < 2^31 without a libm call (the baseline x86-64 has no roundsd).
-    static int floorInt(double v) {
-        const int i = int(v);
-        return i - (double(i) > v);
-    }
     Point2 origin_;
     double scale_ = 1;
     bool transposed_ = false;  // lines run mostly along y: columns are mask rows

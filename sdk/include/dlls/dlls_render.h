@@ -4,7 +4,9 @@
  * Pixel grid: pixel (i, j) covers the canvas square [origin + i/scale, origin + (i+1)/scale]
  * (x and y alike, row 0 at the top). A request renders the half-open window of that grid;
  * every buffer is window-sized. For a given seed and sample count the result is bit-identical
- * whatever the window split, tile size or thread count.
+ * whatever the thread count, and the same whatever the window split or tile size up to the
+ * float rounding of the blur filter's running sums (relative 1e-5; the reference level and
+ * renders without blur: bit-identical).
  */
 #ifndef DLLS_RENDER_H
 #define DLLS_RENDER_H
@@ -50,8 +52,8 @@ typedef struct dlls_render_request {
     uint32_t samples;     /* samples per pixel; 0 = the quality's default */
     uint32_t threads;     /* 0 = one per core */
     uint64_t seed;
-    uint32_t composite_mode; /* DLLS_COMPOSITE_* */
-    uint32_t reserved;       /* must be 0 */
+    uint32_t composite_mode;   /* DLLS_COMPOSITE_* */
+    uint32_t reserved;         /* must be 0 */
     dlls_progress_fn progress; /* [optional] called on the calling thread, per tile */
     void *progress_user;
     /* [optional] E(p): DLLS_PIXEL_RGB_F32 or RGBA_F32, linear; Î_c = 1 means E = 1 at an
@@ -152,9 +154,8 @@ typedef struct dlls_image_stream_t *dlls_image_stream;
 typedef struct dlls_image_stream_v1 {
     /* [any-thread] tile_size: 16..4096, a multiple of 16. format: the DLLS_PIXEL_* of every
      * tile to come. *out is [transfer: release with close]. */
-    dlls_result(DLLS_ABI *open)(dlls_instance inst, const char *path, int32_t width,
-                                int32_t height, int32_t tile_size, uint32_t format,
-                                dlls_image_stream *out);
+    dlls_result(DLLS_ABI *open)(dlls_instance inst, const char *path, int32_t width, int32_t height,
+                                int32_t tile_size, uint32_t format, dlls_image_stream *out);
     /* [one thread per stream at a time] The tile with top-left pixel (x, y), both multiples
      * of tile_size; the view is tile_size square, clipped at the right and bottom edges. Any
      * order, each tile once. */

@@ -1,0 +1,149 @@
+// Extreme but accepted inputs through the ABI: every level gives finite values or a clear error,
+// never NaN or a crash (these are the cases the sanitizer build found undefined behaviour in).
+#include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kScene =
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 64 48'>"
+    "<rect width='64' height='48' fill='#d0c8b0'/>"
+    "<rect x='20' y='14' width='16' height='14' fill='#405070' data-height='8'/>"
+    "</svg>";
+
+const uint32_t kLevels[] = {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL,
+                            DLLS_QUALITY_REFERENCE};
+
+class Extremes : public ::testing::Test {
+  protected:
+    Extremes() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), light_(instance_), api_(instance_) {
+        scene_ = api_.loadScene(kScene.data(), kScene.size());
+        params_ = light_.defaults();
+        params_.texture_rect = {0, 0, 64, 48};
+        params_.shadow_dir[0] = 0.6;
+        params_.shadow_dir[1] = 0.3;
+        params_.alpha_e = 0.2;
+    }
+
+    // Renders the window at `level`; returns the result code and checks every value is finite.
+    dlls_result render(uint32_t level, double scale, double ox, double oy, dlls_rect_i window,
+                       std::vector<float> &out, uint32_t threads = 0) {
+        const int w = window.x1 - window.x0, h = window.y1 - window.y0;
+        out.assign(size_t(w) * h * 3, -1.0f);
+        dlls_image_view view{out.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.quality = level;
+        r.origin[0] = ox;
+        r.origin[1] = oy;
+        r.scale = scale;
+        r.window = window;
+        r.samples = level == DLLS_QUALITY_REFERENCE ? 8 : 0;
+        r.seed = 3;
+        r.threads = threads;
+        r.irradiance = &view;
+        dlls_render_stats stats{};
+        stats.struct_size = sizeof stats;
+        const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
+        const dlls_result result =
+            table.render(instance_.get(), scene_.get(), &params_, nullptr, &r, &stats);
+        if (result == DLLS_OK) {
+            for (float v : out) EXPECT_TRUE(std::isfinite(v) && v >= 0) << v;
+        }
+        return result;
+    }
+
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::LightApi light_;
+    dlls::RenderApi api_;
+    dlls::Scene scene_;
+    dlls_light_params params_{};
+};
+
+TEST_F(Extremes, TinyAlphaEIsFiniteAndMatchesAParallelSunAtEveryLevel) {
+    std::vector<float> sun, tiny;
+    for (uint32_t level : kLevels) {
+        params_.alpha_e = 0;
+        ASSERT_EQ(render(level, 1, 0, 0, {0, 0, 64, 48}, sun), DLLS_OK);
+        params_.alpha_e = 1e-300;
+        ASSERT_EQ(render(level, 1, 0, 0, {0, 0, 64, 48}, tiny), DLLS_OK) << level;
+        double worst = 0;
+        for (size_t k = 0; k < sun.size(); ++k)
+            worst = std::max(worst, double(std::abs(sun[k] - tiny[k])));
+        EXPECT_LT(worst, level == DLLS_QUALITY_REFERENCE ? 0.2 : 1e-3) << "level " << level;
+    }
+}
+
+TEST_F(Extremes, TinyScalesAndFarOriginsAreFiniteOrRefused) {
+    std::vector<float> out;
+    for (uint32_t level : kLevels) {
+        for (double scale : {1e-300, 1e-12, 1e-3})
+            EXPECT_EQ(render(level, scale, 0, 0, {0, 0, 4, 3}, out), DLLS_OK) << scale;
+        for (double origin : {1e300, -1e300, 1e18, -1e18}) {
+            EXPECT_EQ(render(level, 1, origin, origin, {0, 0, 8, 6}, out), DLLS_OK) << origin;
+            for (float v : out) EXPECT_EQ(v, 0.0f) << "far from the light, nothing is lit";
+        }
+    }
+}
+
+TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThreads) {
+    // Suns and lamps, hard and blurred; each image rendered whole and as random 3 x 3 splits
+    // (their rows and columns cross shadows, penumbrae and the light's edge; windows far from
+    // the grid origin), on 1-3 threads. Thread counts change nothing; a split changes at most
+    // the float rounding of the blur filter's prefix sums (dlls_render.h).
+    std::mt19937 random(7);
+    const int w = 128, h = 96;
+    for (double alphaE : {0.0, 0.2})
+        for (double blur : {0.0, 3.0})
+            for (uint32_t level : kLevels) {
+                params_.alpha_e = alphaE;
+                params_.blur_a = blur;
+                params_.blur_b = blur / 2;
+                std::vector<float> whole, serial, part;
+                ASSERT_EQ(render(level, 2, 0, 0, {0, 0, w, h}, whole, 2), DLLS_OK);
+                ASSERT_EQ(render(level, 2, 0, 0, {0, 0, w, h}, serial, 1), DLLS_OK);
+                EXPECT_EQ(std::memcmp(whole.data(), serial.data(), whole.size() * 4), 0)
+                    << "level " << level << ": 1 and 2 threads differ";
+                for (int split = 0; split < 2; ++split) {
+                    std::vector<float> tiled(size_t(w) * h * 3, -1.0f);
+                    std::uniform_int_distribution<int> cutX(1, w - 1), cutY(1, h - 1),
+                        threads(1, 3);
+                    int xs[4] = {0, cutX(random), cutX(random), w},
+                        ys[4] = {0, cutY(random), cutY(random), h};
+                    std::sort(xs, xs + 4);
+                    std::sort(ys, ys + 4);
+                    for (int a = 0; a < 3; ++a)
+                        for (int b = 0; b < 3; ++b) {
+                            const dlls_rect_i window{xs[a], ys[b], xs[a + 1], ys[b + 1]};
+                            if (window.x0 == window.x1 || window.y0 == window.y1) continue;
+                            ASSERT_EQ(
+                                render(level, 2, 0, 0, window, part, uint32_t(threads(random))),
+                                DLLS_OK);
+                            const int pw = window.x1 - window.x0;
+                            for (int j = window.y0; j < window.y1; ++j)
+                                std::memcpy(&tiled[(size_t(j) * w + window.x0) * 3],
+                                            &part[size_t(j - window.y0) * pw * 3], size_t(pw) * 12);
+                        }
+                    // Without blur, and at the reference, bit for bit.
+                    const bool exact = blur == 0 || level == DLLS_QUALITY_REFERENCE;
+                    size_t differing = 0;
+                    for (size_t k = 0; k < whole.size(); ++k)
+                        differing +=
+                            exact ? whole[k] != tiled[k]
+                                  : !(std::abs(whole[k] - tiled[k]) <= 1e-5f * whole[k] + 1e-7f);
+                    EXPECT_EQ(differing, 0u)
+                        << "level " << level << ", alpha_e " << alphaE << ", blur " << blur
+                        << ", split x " << xs[1] << "," << xs[2] << " y " << ys[1] << "," << ys[2];
+                }
+            }
+}
+
+}  // namespace
