@@ -2,40 +2,67 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace demo {
 
-std::vector<char> readFile(const std::string &path) {
+std::vector<char> readFile(const std::string &path, size_t maxBytes) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw std::runtime_error("cannot read " + path + ": no such file");
+    // The size first: a huge file is refused before a byte of it is read.
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw std::runtime_error("cannot read " + path + ": " + ec.message());
+    if (size > maxBytes)
+        throw std::runtime_error(path + " is " + std::to_string(size >> 20) +
+                                 " MiB; the limit is " + std::to_string(maxBytes >> 20) + " MiB");
     std::ifstream in(path, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw std::runtime_error("cannot read " + path);
+    std::vector<char> bytes(size_t(size) + 1);
+    in.read(bytes.data(), std::streamsize(bytes.size()));
+    if (in.bad() || size_t(in.gcount()) > size)
+        throw std::runtime_error("cannot read " + path + (in.bad() ? "" : ": it grew while read"));
+    bytes.resize(size_t(in.gcount()));
     return bytes;
 }
 
 void writeFileAtomically(const std::string &path, const std::vector<char> &bytes) {
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.flush();
-        if (!out) {
-            std::remove(temporary.c_str());
-            throw std::runtime_error("cannot write " + path);
-        }
-    }
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::remove(temporary.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    if (!fs::is_directory(folder, ec))
+        throw std::runtime_error("cannot write " + path + ": no such folder " + folder.string());
+    // Read-only: no write permission bit (even for root, who may write anyway), or no access.
+    const fs::file_status status = fs::status(target, ec);
+    if (fs::exists(status) &&
+        ((status.permissions() & (fs::perms::owner_write | fs::perms::group_write |
+                                  fs::perms::others_write)) == fs::perms::none ||
+         ::access(path.c_str(), W_OK) != 0))
+        throw std::runtime_error("cannot write " + path + ": it is read-only (not replaced)");
+    // Created exclusively under a random name: a link planted beside the target is never
+    // followed.
+    std::string name = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        done += size_t(n);
+    }
+    const bool ok = done == bytes.size() && ::fsync(fd) == 0;
+    ::close(fd);
+    if (ok) fs::rename(name, target, ec);
+    if (!ok || ec) {
+        std::remove(name.c_str());
+        throw std::runtime_error("cannot write " + path + ": " +
+                                 (ok ? ec.message() : std::string(std::strerror(errno))));
     }
 }
 

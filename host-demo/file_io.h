@@ -2,13 +2,15 @@
 // it), so a failed save never leaves a partial or clobbered document.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace demo {
 
-// Throws std::runtime_error naming the file.
-std::vector<char> readFile(const std::string &path);
+// Throws std::runtime_error naming the file; files above maxBytes are refused unread.
+std::vector<char> readFile(const std::string &path, size_t maxBytes = 64u << 20);
+// A temporary created exclusively beside path, renamed over it; a read-only path is refused.
 void writeFileAtomically(const std::string &path, const std::vector<char> &bytes);
 
 }  // namespace demo

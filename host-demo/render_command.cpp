@@ -202,9 +202,8 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light,
                                                     command_ && light.anyGiven(*command_));
     const dlls_light_params params = sceneLight.params;
-    dlls::Gel gel;
-    if (!sceneLight.gelPath.empty()) gel = api.loadGel(sceneLight.gelPath);
-    const dlls::Gel *gelPointer = sceneLight.gelPath.empty() ? nullptr : &gel;
+    const dlls::Gel gel = loadSceneGel(api, sceneLight, baseDir);
+    const dlls::Gel *gelPointer = gel.get() ? &gel : nullptr;
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
     request.origin[0] = area.x;

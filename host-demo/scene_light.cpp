@@ -1,6 +1,7 @@
 #include "scene_light.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 namespace demo {
 
@@ -11,7 +12,16 @@ std::string gelPathForDocument(const std::string &gel, const std::string &svgDir
     const fs::path absolute = fs::absolute(gel).lexically_normal();
     const fs::path relative = absolute.lexically_relative(fs::absolute(svgDir).lexically_normal());
     if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
-    return absolute.generic_string();
+    throw std::runtime_error(
+        "the gel " + gel + " is outside " + svgDir +
+        ": a document names gels inside its own folder (move or copy it there)");
+}
+
+dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
+                       const std::string &svgDir) {
+    if (light.fromDocument)
+        return light.storedGel.empty() ? dlls::Gel() : api.loadStoredGel(svgDir, light.storedGel);
+    return light.gelPath.empty() ? dlls::Gel() : api.loadGel(light.gelPath);
 }
 
 SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
@@ -26,10 +36,7 @@ SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<c
         if (const auto stored = documents.readSvg(svg)) {
             out.params = stored->params;
             out.storedGel = stored->gel;
-            if (!out.storedGel.empty()) {
-                const fs::path gel(out.storedGel);
-                out.gelPath = (gel.is_absolute() ? gel : fs::path(svgDir) / gel).string();
-            }
+            if (!out.storedGel.empty()) out.gelPath = (fs::path(svgDir) / out.storedGel).string();
             out.fromDocument = true;
             lightApi.validate(out.params);
             return out;
@@ -38,7 +45,6 @@ SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<c
     options.apply(out.params);
     lightApi.validate(out.params);
     out.gelPath = options.gel;
-    out.storedGel = gelPathForDocument(options.gel, svgDir);
     return out;
 }
 

@@ -13,16 +13,21 @@ namespace demo {
 
 struct SceneLight {
     dlls_light_params params;
-    std::string gelPath;    // as opened (absolute when it came from the SVG); empty = white
-    std::string storedGel;  // as the document stores it (relative to the SVG when possible)
+    std::string gelPath;    // the gel file; empty = white
+    std::string storedGel;  // as the document stores it (relative to the SVG's folder)
     bool fromDocument = false;
 };
+
+// The light's gel (null when white): a document's gel is read only inside svgDir.
+dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
+                       const std::string &svgDir);
 
 SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
                              const std::string &svgDir, const dlls_rect_d &canvas,
                              const LightOptions &options, bool optionsGiven);
 
-// The path of `gel` as an SVG in svgDir should store it: relative when inside svgDir's tree.
+// The path of `gel` as an SVG in svgDir should store it: relative to svgDir. A gel outside
+// svgDir's tree is refused (std::runtime_error): documents name gels only inside their folder.
 std::string gelPathForDocument(const std::string &gel, const std::string &svgDir);
 
 }  // namespace demo

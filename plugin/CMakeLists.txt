@@ -2,6 +2,7 @@
 # ABI.
 add_library(dlls_core STATIC
     src/composite/composite.cpp
+    src/core/deep_stack.cpp
     src/core/error.cpp
     src/core/parallel.cpp
     src/edit/gestures.cpp
@@ -10,6 +11,9 @@ add_library(dlls_core STATIC
     src/edit/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp
+    src/image/image_header.cpp
+    src/io/confined_file.cpp
+    src/io/temporary_file.cpp
     src/light/light.cpp
     src/light/light_params.cpp
     src/light/normalization.cpp
@@ -25,6 +29,7 @@ add_library(dlls_core STATIC
     src/scene/occluders.cpp
     src/scene/scene.cpp
     src/scene/svg_objects.cpp
+    src/scene/svg_safety.cpp
     src/scene/svg_xml.cpp
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

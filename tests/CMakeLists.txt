@@ -15,6 +15,7 @@ add_executable(dlls_unit_tests
     unit/render_test.cpp
     unit/sampler_test.cpp
     unit/scene_test.cpp
+    unit/svg_safety_test.cpp
 )
 target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO)
 target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})

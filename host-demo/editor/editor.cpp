@@ -44,7 +44,7 @@ class Editor {
         const SceneLight sl = resolveSceneLight(instance_, svg_, svgDir_, info_.canvas, {}, false);
         params_ = sl.params;
         storedGel_ = sl.storedGel;
-        if (!sl.gelPath.empty()) gel_ = api_.loadGel(sl.gelPath);
+        gel_ = loadSceneGel(api_, sl, svgDir_);
         editOptions_ = edit_.defaultsFor(info_);
         accumulator_ = std::make_unique<dlls::Accumulator>(instance_);
     }

@@ -331,4 +331,84 @@ TEST(CliStore, HostileStoredLightIsOneLineAndLeavesTheFile) {
     std::filesystem::remove_all(dir);
 }
 
+// A stored light's gel is read only inside the document's folder; store refuses to name one
+// outside it (the document would not render anywhere else).
+TEST(CliStore, StoredGelsStayInsideTheDocumentsFolder) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dlls-store-gel-" + std::to_string(::getpid()));
+    fs::create_directories(dir / "doc");
+    fs::create_directories(dir / "elsewhere");
+    const std::string gelSvg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
+                               "<rect width='2' height='2' fill='#f00'/></svg>";
+    std::ofstream(dir / "doc" / "gel.svg") << gelSvg;
+    std::ofstream(dir / "elsewhere" / "gel.svg") << gelSvg;
+    const std::string svg = (dir / "doc" / "scene.svg").string();
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                          "<rect width='40' height='30' fill='#fff'/></svg>";
+    const std::string original = readFile(svg);
+    expectOneLineError({"store", svg, "--gel", (dir / "elsewhere" / "gel.svg").string()},
+                       "outside");
+    EXPECT_EQ(readFile(svg), original);
+    DemoResult r = runDemo({"store", svg, "--gel", (dir / "doc" / "gel.svg").string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runDemo({"store", svg, "--print"});
+    EXPECT_EQ(json::parse(r.out)["gel"], "gel.svg");
+    r = runDemo({"render", svg, "-o", (dir / "ok.png").string(), "--quality", "draft"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    // Metadata written by hand (or by an attacker) naming files outside: refused, unread.
+    for (const std::string &gel : {std::string("../elsewhere/gel.svg"), std::string("/etc/passwd"),
+                                   (dir / "elsewhere" / "gel.svg").string()}) {
+        const std::string hostile =
+            "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><metadata>"
+            "<x:light xmlns:x='urn:dlls:light:1'>{\"format\":\"dlls.light\",\"version\":1,"
+            "\"gel\":\"" + gel + "\"}</x:light></metadata></svg>";
+        std::ofstream(svg) << hostile;
+        expectOneLineError({"render", svg, "-o", (dir / "bad.png").string(), "--quality", "draft"},
+                           "outside the document's folder");
+        EXPECT_FALSE(fs::exists(dir / "bad.png"));
+    }
+    fs::remove_all(dir);
+}
+
+// Outputs: a read-only target is refused and kept; a missing folder is named; no temporary
+// is left behind; the temporary's name is random (a link planted beside the target is never
+// followed, checked by planting links under every name the old scheme would have used).
+TEST(CliStore, OutputsAreNeverWrittenThroughLinksOrOverReadOnlyFiles) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dlls-out-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string svg = (dir / "scene.svg").string();
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                          "<rect width='40' height='30' fill='#fff'/></svg>";
+    const std::string locked = (dir / "locked.svg").string(), lockedPng = (dir / "locked.png").string();
+    std::ofstream(locked) << "keep me";
+    std::ofstream(lockedPng) << "keep me";
+    fs::permissions(locked, fs::perms::owner_read);
+    fs::permissions(lockedPng, fs::perms::owner_read);
+    expectOneLineError({"store", svg, "--alpha-s", "0.5", "-o", locked}, "read-only");
+    expectOneLineError({"render", svg, "-o", lockedPng, "--quality", "draft"}, "read-only");
+    EXPECT_EQ(readFile(locked), "keep me");
+    EXPECT_EQ(readFile(lockedPng), "keep me");
+    expectOneLineError({"store", svg, "--alpha-s", "0.5", "-o", (dir / "nodir" / "x.svg").string()},
+                       "no such folder");
+    expectOneLineError({"render", svg, "-o", (dir / "nodir" / "x.png").string(), "--quality", "draft"},
+                       "no such folder");
+    // Links where a predictable temporary would be: the victim stays untouched.
+    const std::string victim = (dir / "victim").string();
+    std::ofstream(victim) << "victim";
+    for (int pid = 0; pid < 64; ++pid)
+        fs::create_symlink(victim, dir / ("out.svg.tmp-" + std::to_string(pid)));
+    DemoResult r = runDemo({"store", svg, "--alpha-s", "0.5", "-o", (dir / "out.svg").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readFile(victim), "victim");
+    size_t temporaries = 0;
+    for (const auto &entry : fs::directory_iterator(dir))
+        temporaries += entry.path().filename().string().find(".tmp-") != std::string::npos &&
+                       !fs::is_symlink(entry.symlink_status());
+    EXPECT_EQ(temporaries, 0u);
+    fs::permissions(locked, fs::perms::owner_all);
+    fs::permissions(lockedPng, fs::perms::owner_all);
+    fs::remove_all(dir);
+}
+
 }  // namespace

@@ -15,7 +15,9 @@ namespace dlls {
 namespace {
 
 std::string tempPath(const std::string &name) {
-    return (std::filesystem::temp_directory_path() / ("dlls-gel-" + std::to_string(::getpid()) + name)).string();
+    return (std::filesystem::temp_directory_path() /
+            ("dlls-gel-" + std::to_string(::getpid()) + name))
+        .string();
 }
 
 template <class T>
@@ -33,7 +35,8 @@ void writeImage(const std::string &path, int w, int h, int channels, OIIO::TypeD
 TEST(Gel, PngIsSrgbDecodedAndAlphaMultipliesTransmission) {
     const std::string path = tempPath("a.png");
     // 2 x 1: opaque sRGB 128 grey; half-transparent white.
-    writeImage<uint8_t>(path, 2, 1, 4, OIIO::TypeDesc::UINT8, {128, 128, 128, 255, 255, 255, 255, 128});
+    writeImage<uint8_t>(path, 2, 1, 4, OIIO::TypeDesc::UINT8,
+                        {128, 128, 128, 255, 255, 255, 255, 128});
     const auto gel = Gel::load(path);
     std::filesystem::remove(path);
     ASSERT_EQ(gel->width(), 2);
@@ -51,10 +54,10 @@ TEST(Gel, ExrIsLinearAndTheLookupFollowsTheConvention) {
     EXPECT_FLOAT_EQ(gel->sample({0.25, 0.25})[0], 0.1f);  // texel centres
     EXPECT_FLOAT_EQ(gel->sample({0.75, 0.25})[0], 0.2f);
     EXPECT_FLOAT_EQ(gel->sample({0.25, 0.75})[0], 0.3f);
-    EXPECT_FLOAT_EQ(gel->sample({0.5, 0.5})[0], 0.25f);   // bilinear between centres
-    EXPECT_FLOAT_EQ(gel->sample({0.0, 0.0})[0], 0.1f);    // clamped to the edge texels inside
+    EXPECT_FLOAT_EQ(gel->sample({0.5, 0.5})[0], 0.25f);  // bilinear between centres
+    EXPECT_FLOAT_EQ(gel->sample({0.0, 0.0})[0], 0.1f);   // clamped to the edge texels inside
     EXPECT_FLOAT_EQ(gel->sample({1.0, 1.0})[0], 0.4f);
-    EXPECT_EQ(gel->sample({-1e-9, 0.5})[0], 0.0f);        // exactly 0 beside the gel
+    EXPECT_EQ(gel->sample({-1e-9, 0.5})[0], 0.0f);  // exactly 0 beside the gel
     EXPECT_EQ(gel->sample({0.5, 1.0 + 1e-9})[0], 0.0f);
 }
 
@@ -81,40 +84,136 @@ TEST(Gel, SvgGelsAndBadFiles) {
 namespace dlls {
 namespace {
 
-// A DDS volume texture (16 x 16 x 8, uncompressed RGBA): refused from its header, never read
-// into a buffer sized for one slice (OpenImageIO writes every slice).
-TEST(Gel, VolumesAreRefusedBeforeAnyPixelIsRead) {
+// A DDS volume texture (16 x 16 x 8, uncompressed RGBA): OpenImageIO would write every slice
+// into a buffer sized for one. Gels are sniffed, never trusted by name: DDS, TIFF and BMP are
+// refused, whatever the file is called.
+TEST(Gel, OnlyPngJpegExrAndSvgAreDecodedWhateverTheName) {
     std::vector<uint32_t> header(32, 0);  // "DDS " + the 124-byte header
     header[0] = 0x20534444;               // "DDS "
     header[1] = 124;
     header[2] = 0x1 | 0x2 | 0x4 | 0x1000 | 0x800000;  // caps, height, width, pixel format, depth
-    header[3] = 16;                                    // height
-    header[4] = 16;                                    // width
-    header[5] = 64;                                    // pitch
-    header[6] = 8;                                     // depth
-    header[19] = 32;                                   // pixel format size
-    header[20] = 0x40 | 0x1;                           // RGB with alpha
-    header[22] = 32;                                   // bits per pixel
+    header[3] = 16;                                   // height
+    header[4] = 16;                                   // width
+    header[5] = 64;                                   // pitch
+    header[6] = 8;                                    // depth
+    header[19] = 32;                                  // pixel format size
+    header[20] = 0x40 | 0x1;                          // RGB with alpha
+    header[22] = 32;                                  // bits per pixel
     header[23] = 0x00ff0000;
     header[24] = 0x0000ff00;
     header[25] = 0x000000ff;
     header[26] = 0xff000000;
     header[27] = 0x1000 | 0x8;  // texture, complex
     header[28] = 0x200000;      // volume
-    const std::string path = tempPath("volume.dds");
-    {
-        std::ofstream out(path, std::ios::binary);
-        out.write(reinterpret_cast<const char *>(header.data()), 128);
-        const std::vector<char> texels(16 * 16 * 8 * 4, char(0x7f));
-        out.write(texels.data(), std::streamsize(texels.size()));
+    std::string dds(reinterpret_cast<const char *>(header.data()), 128);
+    dds += std::string(16 * 16 * 8 * 4, char(0x7f));
+    const std::string tiff("II*\0\x08\0\0\0\0\0", 10), bmp("BM\0\0\0\0", 6);
+    for (const auto &[name, bytes] : {std::pair{"volume.png", dds}, std::pair{"volume.dds", dds},
+                                      std::pair{"a.tif", tiff}, std::pair{"b.png", bmp}}) {
+        const std::string path = tempPath(name);
+        std::ofstream(path, std::ios::binary) << bytes;
+        try {
+            Gel::load(path);
+            ADD_FAILURE() << name << " was accepted as a gel";
+        } catch (const Error &e) {
+            EXPECT_NE(std::string(e.what()).find("gels are PNG, JPEG, EXR or SVG"),
+                      std::string::npos)
+                << e.what();
+        }
+        std::filesystem::remove(path);
     }
+}
+
+void expectGelRefused(const std::string &name, const std::string &bytes,
+                      const std::string &needle) {
+    const std::string path = tempPath(name);
+    std::ofstream(path, std::ios::binary) << bytes;
     try {
         Gel::load(path);
-        ADD_FAILURE() << "a volume was accepted as a gel";
+        ADD_FAILURE() << name << " was accepted";
     } catch (const Error &e) {
-        EXPECT_NE(std::string(e.what()).find("volume"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
     std::filesystem::remove(path);
+}
+
+// Headers that claim more than the caps are refused from their first bytes, before OpenEXR or
+// libpng allocate for them (a 969-byte EXR claiming 2^30 lines cost 2 GB inside OpenEXR).
+TEST(Gel, OversizedHeadersAreRefusedBeforeDecoding) {
+    auto attribute = [](const std::string &name, const std::string &type,
+                        const std::string &value) {
+        std::string a = name + '\0' + type + '\0';
+        const uint32_t n = uint32_t(value.size());
+        a += std::string(reinterpret_cast<const char *>(&n), 4) + value;
+        return a;
+    };
+    auto box = [](int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+        const int32_t v[4] = {x0, y0, x1, y1};
+        return std::string(reinterpret_cast<const char *>(v), 16);
+    };
+    std::string exr("v/1\x01\x02\0\0\0", 8);
+    exr += attribute("channels", "chlist",
+                     std::string("R\0\x02\0\0\0\0\0\0\0\x01\0\0\0\x01\0\0\0\0", 19));
+    exr += attribute("compression", "compression", std::string(1, '\0'));
+    exr += attribute("dataWindow", "box2i", box(0, 0, 0, (1 << 30) - 1));
+    exr += attribute("displayWindow", "box2i", box(0, 0, 0, (1 << 30) - 1));
+    exr += std::string(1, '\0') + std::string(800, '\0');
+    expectGelRefused("huge.exr", exr, "1 x 1073741824 pixels; the limit is 16 Mpx");
+    std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
+    png += std::string("\0\0\x9c\x40\0\0\x9c\x40\x08\x06\0\0\0", 13) + std::string(4 + 229, '\0');
+    expectGelRefused("huge.png", png, "40000 x 40000 pixels");
+    // Truncated and lying headers are malformed, not read.
+    expectGelRefused("short.png", png.substr(0, 20), "malformed PNG header");
+    expectGelRefused("short.exr", exr.substr(0, 40), "malformed EXR header");
+    // An SVG gel passes the scene's safety pass.
+    expectGelRefused("turbulent.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='9' height='9'><filter id='f'>"
+                     "<feTurbulence numOctaves='99'/></filter><rect width='9' height='9' "
+                     "filter='url(#f)'/></svg>",
+                     "numOctaves");
+    expectGelRefused("outside.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='9' height='9'><image "
+                     "href='/etc/passwd' width='9' height='9'/></svg>",
+                     "outside the document's folder");
+    expectGelRefused(
+        "big.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg'>" + std::string(65u << 20, ' ') + "</svg>",
+        "larger than 64 MiB");
+}
+
+// A stored light names its gel: only files inside the document's folder (after symlinks) load.
+TEST(Gel, StoredGelsLoadOnlyInsideTheDocumentsFolder) {
+    namespace fs = std::filesystem;
+    const fs::path root = tempPath("-stored");
+    fs::create_directories(root / "doc" / "gels");
+    fs::create_directories(root / "outside");
+    writeImage<uint8_t>((root / "doc" / "gels" / "g.png").string(), 1, 1, 3, OIIO::TypeDesc::UINT8,
+                        {255, 0, 0});
+    writeImage<uint8_t>((root / "outside" / "s.png").string(), 1, 1, 3, OIIO::TypeDesc::UINT8,
+                        {0, 0, 255});
+    fs::create_symlink(root / "outside" / "s.png", root / "doc" / "link.png");
+    const Confinement doc{(root / "doc").string(), {}};
+    EXPECT_NEAR(Gel::loadStored("gels/g.png", doc)->texels()[0], 1.0f, 1e-6);
+    EXPECT_NEAR(Gel::loadStored((root / "doc" / "gels" / "g.png").string(), doc)->texels()[0], 1.0f,
+                1e-6);
+    for (const std::string &ref : std::vector<std::string>{
+             "../outside/s.png", "link.png", "/etc/passwd", "gels/../../outside/s.png",
+             (root / "outside" / "s.png").string()}) {
+        try {
+            Gel::loadStored(ref, doc);
+            ADD_FAILURE() << ref << " was read";
+        } catch (const Error &e) {
+            EXPECT_NE(std::string(e.what()).find("outside the document's folder"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    // A folder the host allows is a root too.
+    EXPECT_NEAR(Gel::loadStored((root / "outside" / "s.png").string(),
+                                Confinement{doc.baseDir, {(root / "outside").string()}})
+                    ->texels()[2],
+                1.0f, 1e-6);
+    fs::remove_all(root);
 }
 
 }  // namespace

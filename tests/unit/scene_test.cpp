@@ -68,7 +68,7 @@ TEST(Scene, RefusesMalformedAndHostileDocuments) {
                    "<svg xmlns='http://www.w3.org/2000/svg'><text>&x;</text></svg>", "entities");
     expectRejected(std::string(kHead) + "<xi:include xmlns:xi='http://www.w3.org/2001/XInclude' href='/etc/passwd' parse='text'/></svg>", "XInclude");
     expectRejected(std::string(kHead) + "<filter><feTurbulence numOctaves='100000'/></filter></svg>", "numOctaves");
-    expectRejected(std::string(kHead) + "<image href='data:image/svg+xml;base64,PHN2Zy8+' width='1' height='1'/></svg>", "PNG or JPEG");
+    expectRejected(std::string(kHead) + "<image href='data:image/bmp;base64,Qk0=' width='1' height='1'/></svg>", "PNG, JPEG or SVG");
     expectRejected("<svg xmlns='http://www.w3.org/2000/svg' width='0' height='10'/>", "canvas");
     std::string flood(kHead);
     for (int i = 0; i < 200001; ++i) flood += "<g/>";

@@ -10,7 +10,7 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
-#include "abi/temporary_path.h"
+#include "io/temporary_file.h"
 
 namespace dlls::abi {
 namespace {
@@ -36,31 +36,37 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
 
         // Write beside the target, then rename: the target is never partial or clobbered.
         const std::filesystem::path target(path);
-        const std::filesystem::path temp = temporaryPathBeside(target, ext);
+        const std::filesystem::path temp = createTemporaryBeside(target, ext);
+        struct Discard {  // the temporary, unless renamed into place
+            const std::filesystem::path &path;
+            bool keep = false;
+            ~Discard() {
+                std::error_code ec;
+                if (!keep) std::filesystem::remove(path, ec);
+            }
+        } discard{temp};
         auto out = OIIO::ImageOutput::create(temp.string());
         if (!out) {
             (void)OIIO::geterror();
             throw Error(ErrorCode::Io, std::string("cannot write ") + path);
         }
-        OIIO::ImageSpec spec(w, h, outChannels, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+        OIIO::ImageSpec spec(w, h, outChannels,
+                             exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
         if (png) spec.attribute("oiio:ColorSpace", "sRGB");
         if (exr) spec.attribute("compression", "zip");
-        const bool ok = out->open(temp.string(), spec) &&
-                        out->write_image(exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
-                                         exr ? static_cast<const void *>(floats.data()) : bytes.data()) &&
-                        out->close();
-        if (!ok) {
-            const std::string why = out->geterror();
-            std::error_code ec;
-            std::filesystem::remove(temp, ec);
-            throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
-        }
+        const bool ok =
+            out->open(temp.string(), spec) &&
+            out->write_image(exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
+                             exr ? static_cast<const void *>(floats.data()) : bytes.data()) &&
+            out->close();
+        if (!ok)
+            throw Error(ErrorCode::Io,
+                        std::string("cannot write ") + path + ": " + out->geterror());
         std::error_code ec;
         std::filesystem::rename(temp, target, ec);
-        if (ec) {
-            std::filesystem::remove(temp, ec);
+        if (ec)
             throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + ec.message());
-        }
+        discard.keep = true;
     });
 }
 

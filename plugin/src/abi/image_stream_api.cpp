@@ -13,7 +13,7 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
-#include "abi/temporary_path.h"
+#include "io/temporary_file.h"
 
 struct dlls_image_stream_t {
     std::mutex mutex;
@@ -70,7 +70,7 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
                         "an EXR stream takes float tiles (RGB_F32 or RGBA_F32)");
         auto s = std::make_unique<dlls_image_stream_t>();
         s->target = path;
-        s->temp = temporaryPathBeside(s->target, ext);
+        s->temp = createTemporaryBeside(s->target, ext);
         s->width = width;
         s->height = height;
         s->tile = tileSize;

@@ -8,30 +8,40 @@
 #include "abi/objects.h"
 #include "image/color.h"
 #include "light/light_params.h"
+#include "scene/svg_safety.h"
 
 namespace dlls::abi {
+
+static_assert(DLLS_MAX_SCENE_BYTES == kMaxSvgBytes);
 
 dlls_scene_t &requireScene(dlls_scene handle) {
     dlls_scene_t *scene = liveObject(handle, HandleKind::Scene);
     if (!scene)
-        throw Error(ErrorCode::InvalidArgument, handle ? "the scene handle is not valid (destroyed or foreign)"
-                                                       : "the scene handle is NULL");
+        throw Error(ErrorCode::InvalidArgument,
+                    handle ? "the scene handle is not valid (destroyed or foreign)"
+                           : "the scene handle is NULL");
     return *scene;
 }
 
 dlls_gel_t *optionalGel(dlls_gel handle) {
     if (!handle) return nullptr;
     dlls_gel_t *gel = liveObject(handle, HandleKind::Gel);
-    if (!gel) throw Error(ErrorCode::InvalidArgument, "the gel handle is not valid (destroyed or foreign)");
+    if (!gel)
+        throw Error(ErrorCode::InvalidArgument,
+                    "the gel handle is not valid (destroyed or foreign)");
     return gel;
 }
 
 int bytesPerPixel(uint32_t format) {
     switch (format) {
-        case DLLS_PIXEL_RGB_F32: return 12;
-        case DLLS_PIXEL_RGBA_F32: return 16;
-        case DLLS_PIXEL_RGBA8_SRGB: return 4;
-        default: return 0;
+        case DLLS_PIXEL_RGB_F32:
+            return 12;
+        case DLLS_PIXEL_RGBA_F32:
+            return 16;
+        case DLLS_PIXEL_RGBA8_SRGB:
+            return 4;
+        default:
+            return 0;
     }
 }
 
@@ -41,7 +51,8 @@ void checkView(const dlls_image_view *view, const char *name, int width, int hei
     requirePointer(view->pixels, (std::string(name) + "->pixels").c_str());
     if (std::find(formats.begin(), formats.end(), view->format) == formats.end())
         throw Error(ErrorCode::Unsupported, std::string(name) + ": pixel format " +
-                                                std::to_string(view->format) + " is not accepted here");
+                                                std::to_string(view->format) +
+                                                " is not accepted here");
     if (view->width != width || view->height != height)
         throw Error(ErrorCode::InvalidArgument,
                     std::string(name) + " is " + std::to_string(view->width) + " x " +
@@ -65,17 +76,20 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
         std::vector<HeightOverride> overrides;
         for (uint32_t i = 0; i < d.override_count; ++i) {
             requirePointer(d.overrides[i].id, "desc->overrides[i].id");
-            overrides.push_back({d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
+            overrides.push_back(
+                {d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
         }
         auto scene = std::make_unique<dlls_scene_t>();
-        scene->scene = Scene::load({d.svg_data, size_t(d.svg_size)}, d.base_dir ? d.base_dir : "",
-                                   overrides);
+        scene->scene =
+            Scene::load({d.svg_data, size_t(d.svg_size)}, d.base_dir ? d.base_dir : "", overrides);
         registerHandle(scene.get(), HandleKind::Scene);
         *out = scene.release();
     });
 }
 
-void DLLS_ABI sceneDestroy(dlls_scene handle) { destroyHandle(handle, HandleKind::Scene); }
+void DLLS_ABI sceneDestroy(dlls_scene handle) {
+    destroyHandle(handle, HandleKind::Scene);
+}
 
 dlls_result DLLS_ABI sceneGetInfo(dlls_instance inst, dlls_scene handle, dlls_scene_info *out) {
     return guarded(inst, [&](dlls_instance_t &) {
@@ -84,7 +98,8 @@ dlls_result DLLS_ABI sceneGetInfo(dlls_instance inst, dlls_scene handle, dlls_sc
         dlls_scene_info info{};
         info.struct_size = sizeof info;
         info.object_count = uint32_t(scene.objects().size());
-        info.canvas = {scene.canvas().x, scene.canvas().y, scene.canvas().width, scene.canvas().height};
+        info.canvas = {scene.canvas().x, scene.canvas().y, scene.canvas().width,
+                       scene.canvas().height};
         info.tallest_top = scene.tallestTop();
         info.auto_gel_height = info.tallest_top > 0 ? 1.5 * info.tallest_top : kDefaultGelHeight;
         info.px_per_unit = scene.pxPerUnit();
@@ -140,7 +155,8 @@ dlls_result DLLS_ABI gelCreate(dlls_instance inst, const dlls_image_view *view, 
                   {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
         std::vector<float> rgb(size_t(view->width) * view->height * 3);
         for (int j = 0; j < view->height; ++j) {
-            const auto *row = static_cast<const uint8_t *>(view->pixels) + int64_t(j) * view->row_bytes;
+            const auto *row =
+                static_cast<const uint8_t *>(view->pixels) + int64_t(j) * view->row_bytes;
             for (int i = 0; i < view->width; ++i) {
                 float *dst = &rgb[(size_t(j) * view->width + i) * 3];
                 if (view->format == DLLS_PIXEL_RGBA_F32) {
@@ -159,12 +175,36 @@ dlls_result DLLS_ABI gelCreate(dlls_instance inst, const dlls_image_view *view, 
     });
 }
 
-void DLLS_ABI gelDestroy(dlls_gel handle) { destroyHandle(handle, HandleKind::Gel); }
+dlls_result DLLS_ABI gelLoadStored(dlls_instance inst, const char *documentDir,
+                                   const char *reference, const char *const *allowedDirs,
+                                   uint32_t allowedCount, dlls_gel *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(documentDir, "document_dir");
+        requirePointer(reference, "reference");
+        requirePointer(out, "out");
+        if (allowedCount > 0) requirePointer(allowedDirs, "allowed_dirs");
+        Confinement confinement{documentDir, {}};
+        for (uint32_t k = 0; k < allowedCount; ++k) {
+            requirePointer(allowedDirs[k], "allowed_dirs[k]");
+            confinement.extraRoots.emplace_back(allowedDirs[k]);
+        }
+        registerGel(Gel::loadStored(reference, confinement), out);
+    });
+}
+
+void DLLS_ABI gelDestroy(dlls_gel handle) {
+    destroyHandle(handle, HandleKind::Gel);
+}
 
 }  // namespace
 
 const dlls_scene_v1 &sceneInterfaceV1() {
     static const dlls_scene_v1 table = {sceneCreate, sceneDestroy, sceneGetInfo, sceneGetObject};
+    return table;
+}
+
+const dlls_gel_v2 &gelInterfaceV2() {
+    static const dlls_gel_v2 table = {gelLoadFile, gelCreate, gelDestroy, gelLoadStored};
     return table;
 }
 

@@ -1,5 +1,6 @@
 #include "image/gel.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <gio/gio.h>
 #include <librsvg/rsvg.h>
@@ -7,11 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <span>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 #include "core/vector_clones.h"
 #include "image/color.h"
+#include "image/image_header.h"
+#include "scene/svg_safety.h"
+#include "scene/svg_xml.h"
 
 namespace dlls {
 
@@ -105,118 +110,161 @@ Rgb Gel::mean() const {
 
 namespace {
 
-std::shared_ptr<const Gel> loadSvgGel(const std::string &path, int resolution) {
+struct HandleUnref {
+    void operator()(RsvgHandle *h) const { g_object_unref(h); }
+};
+
+// An SVG gel: the scene's safety pass (its images read inside its own folder and inlined),
+// then librsvg from memory, rasterized at `resolution` texels on the long side.
+std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::string &name,
+                                  const std::string &folder, int resolution) {
+    XmlDocPtr doc = parseSvgXml(bytes);
+    SvgBudget budget;
+    secureSvgDocument(doc.get(), Confinement{folder, {}}, budget);
+    const std::string svg = serializeXml(doc.get());
     GError *error = nullptr;
-    GFile *file = g_file_new_for_path(path.c_str());
-    RsvgHandle *handle =
-        rsvg_handle_new_from_gfile_sync(file, RSVG_HANDLE_FLAGS_NONE, nullptr, &error);
-    g_object_unref(file);
+    std::unique_ptr<RsvgHandle, HandleUnref> handle(rsvg_handle_new_from_data(
+        reinterpret_cast<const guint8 *>(svg.data()), gsize(svg.size()), &error));
     if (!handle) {
         const std::string message = error ? error->message : "unknown error";
         if (error) g_error_free(error);
-        throw Error(ErrorCode::Parse, "cannot read gel " + path + ": " + message);
+        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + message);
     }
     gboolean hw, hh, hv;
     RsvgLength lw, lh;
     RsvgRectangle vb;
-    rsvg_handle_get_intrinsic_dimensions(handle, &hw, &lw, &hh, &lh, &hv, &vb);
+    rsvg_handle_get_intrinsic_dimensions(handle.get(), &hw, &lw, &hh, &lh, &hv, &vb);
     double w = 0, h = 0;
     if (hv) {
         w = vb.width;
         h = vb.height;
-    } else if (!rsvg_handle_get_intrinsic_size_in_pixels(handle, &w, &h)) {
-        g_object_unref(handle);
-        throw Error(ErrorCode::Parse, "gel " + path + " has no size");
+    } else if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &w, &h)) {
+        throw Error(ErrorCode::Parse, "gel " + name + " has no size");
     }
-    if (!(w > 0 && h > 0)) {
-        g_object_unref(handle);
-        throw Error(ErrorCode::Parse, "gel " + path + " has an empty size");
-    }
+    if (!(w > 0 && h > 0 && std::isfinite(w) && std::isfinite(h)))
+        throw Error(ErrorCode::Parse, "gel " + name + " has an empty size");
     const double s = resolution / std::max(w, h);
-    const int width = std::max(1, int(std::lround(w * s))),
-              height = std::max(1, int(std::lround(h * s)));
-    std::vector<float> rgba;
-    try {
-        rgba = rasterizeLinearRgba(width, height, [&](cairo_t *cr) {
-            const RsvgRectangle viewport{0, 0, double(width), double(height)};
-            if (!rsvg_handle_render_document(handle, cr, &viewport, &error)) {
-                const std::string message = error ? error->message : "unknown error";
-                if (error) g_error_free(error);
-                throw Error(ErrorCode::Parse, "cannot render gel " + path + ": " + message);
-            }
-        });
-    } catch (...) {
-        g_object_unref(handle);
-        throw;
-    }
-    g_object_unref(handle);
+    const int width = int(std::clamp(std::round(w * s), 1.0, double(resolution))),
+              height = int(std::clamp(std::round(h * s), 1.0, double(resolution)));
+    const std::vector<float> rgba = rasterizeLinearRgba(width, height, [&](cairo_t *cr) {
+        const RsvgRectangle viewport{0, 0, double(width), double(height)};
+        gboolean ok = false;
+        runOnDeepStack(
+            [&] { ok = rsvg_handle_render_document(handle.get(), cr, &viewport, &error); });
+        if (!ok) {
+            const std::string message = error ? error->message : "unknown error";
+            if (error) g_error_free(error);
+            throw Error(ErrorCode::Parse, "cannot render gel " + name + ": " + message);
+        }
+    });
     std::vector<float> rgb(size_t(width) * height * 3);
     for (size_t p = 0; p < size_t(width) * height; ++p)
         for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = rgba[p * 4 + c];  // premultiplied
     return std::make_shared<Gel>(width, height, std::move(rgb));
 }
 
-}  // namespace
-
-std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw Error(ErrorCode::Io, "cannot read gel " + path + ": no such file");
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext == ".svg") return loadSvgGel(path, svgResolution);
-
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) {
+// A PNG, JPEG or EXR gel, decoded by OpenImageIO's reader for exactly that format from memory,
+// after its header passed our checks; rows are converted band by band (no full-size float
+// copy of the file's channels).
+std::shared_ptr<const Gel> rasterGel(std::span<const uint8_t> bytes, ImageFormat format,
+                                     const std::string &name) {
+    const ImageHeader header = readImageHeader(bytes, format, "gel " + name);
+    checkImageSize(header, kMaxGelSide, kMaxGelPixels, "gel " + name);
+    const char *reader = format == ImageFormat::Png    ? "png"
+                         : format == ImageFormat::Jpeg ? "jpeg"
+                                                       : "openexr";
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    auto input = OIIO::ImageInput::create(reader, false, nullptr, &memory);
+    OIIO::ImageSpec spec;
+    if (!input || !input->open(name, spec)) {
+        const std::string why = input ? input->geterror() : OIIO::geterror();
         (void)OIIO::geterror();
-        throw Error(ErrorCode::Parse, "cannot read gel " + path + ": not a readable image");
+        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " +
+                                          (why.empty() ? "not a readable image" : why));
     }
-    const OIIO::ImageSpec spec = input->spec();
-    // Check the header ourselves: OIIO 2.4's own limits are enforced by its TIFF reader only.
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxGelSide ||
-        spec.height > kMaxGelSide || int64_t(spec.width) * spec.height > kMaxGelPixels)
-        throw Error(ErrorCode::Limit, "gel " + path + " is " + std::to_string(spec.width) + " x " +
-                                          std::to_string(spec.height) +
-                                          " pixels; the limit is 64 Mpx and 32768 per side");
-    // A volume (depth > 1, e.g. a DDS 3-D texture) would be read depth times over the buffer.
+    // What the decoder will write must be what we checked.
+    if (spec.width != header.width || spec.height != header.height)
+        throw Error(ErrorCode::Parse,
+                    "gel " + name + ": the decoder sees " + std::to_string(spec.width) + " x " +
+                        std::to_string(spec.height) + ", the header says " +
+                        std::to_string(header.width) + " x " + std::to_string(header.height));
     if (spec.depth != 1)
-        throw Error(ErrorCode::Unsupported, "gel " + path + " is a volume (depth " +
+        throw Error(ErrorCode::Unsupported, "gel " + name + " is a volume (depth " +
                                                 std::to_string(spec.depth) +
                                                 "); a gel is a 2-D image");
     if (spec.nchannels < 1 || spec.nchannels > 4)
         throw Error(ErrorCode::Unsupported,
-                    "gel " + path + " has " + std::to_string(spec.nchannels) + " channels");
+                    "gel " + name + " has " + std::to_string(spec.nchannels) + " channels");
     // 8- and 16-bit integer files carry sRGB-encoded colour; float files are linear.
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     const bool isSrgb =
         colorSpace == "sRGB" || (colorSpace.empty() && !spec.format.is_floating_point());
-    const int nc = spec.nchannels;
+    const int nc = spec.nchannels, w = spec.width, h = spec.height;
     const int alpha =
         spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc == 4 ? nc - 1 : -1);
-    std::vector<float> pixels(size_t(spec.width) * spec.height * nc);
-    if (!input->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
-        const std::string why = input->geterror();
-        (void)OIIO::geterror();
-        throw Error(ErrorCode::Parse, "cannot read gel " + path + ": " + why);
-    }
-    input->close();
-    std::vector<float> rgb(size_t(spec.width) * spec.height * 3);
-    // OIIO hands back associated (premultiplied) alpha: decode colour unpremultiplied, then
-    // multiply the transmission by alpha.
-    for (size_t p = 0; p < size_t(spec.width) * spec.height; ++p) {
-        const float *px = &pixels[p * nc];
-        const float a = alpha >= 0 ? std::clamp(px[alpha], 0.0f, 1.0f) : 1.0f;
-        for (int c = 0; c < 3; ++c) {
-            const int channel = nc >= 3 ? c : 0;  // grey gels
-            float v = px[channel];
-            if (isSrgb) {
-                const float straight = a > 0 ? v / a : 0.0f;
-                v = srgbToLinear(straight) * a;
+    const bool tiled = spec.tile_width > 0;
+    const int band =
+        tiled ? std::max(1, spec.tile_height) * std::max(1, 64 / std::max(1, spec.tile_height))
+              : 64;
+    std::vector<float> rgb(size_t(w) * h * 3), pixels(size_t(w) * band * nc);
+    for (int y0 = 0; y0 < h; y0 += band) {
+        const int y1 = std::min(h, y0 + band);
+        const bool ok = tiled
+                            ? input->read_tiles(0, 0, spec.x, spec.x + w, spec.y + y0, spec.y + y1,
+                                                0, 1, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())
+                            : input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nc,
+                                                    OIIO::TypeDesc::FLOAT, pixels.data());
+        if (!ok) {
+            const std::string why = input->geterror();
+            (void)OIIO::geterror();
+            throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
+        }
+        // OIIO hands back associated (premultiplied) alpha: decode colour unpremultiplied,
+        // then multiply the transmission by alpha.
+        for (size_t p = 0; p < size_t(w) * (y1 - y0); ++p) {
+            const float *px = &pixels[p * nc];
+            const float a = alpha >= 0 ? std::clamp(px[alpha], 0.0f, 1.0f) : 1.0f;
+            for (int c = 0; c < 3; ++c) {
+                float v = px[nc >= 3 ? c : 0];  // grey gels
+                if (isSrgb) v = srgbToLinear(a > 0 ? v / a : 0.0f) * a;
+                rgb[(size_t(y0) * w + p) * 3 + c] = v;
             }
-            rgb[p * 3 + c] = v;
         }
     }
-    return std::make_shared<Gel>(spec.width, spec.height, std::move(rgb));
+    input->close();
+    return std::make_shared<Gel>(w, h, std::move(rgb));
+}
+
+std::shared_ptr<const Gel> gelFromFile(std::span<const uint8_t> bytes, const std::string &path,
+                                       int svgResolution) {
+    const ImageFormat format = sniffImageFormat(bytes);
+    switch (format) {
+        case ImageFormat::Svg:
+            return svgGel(bytes, path, std::filesystem::path(path).parent_path().string(),
+                          svgResolution);
+        case ImageFormat::Png:
+        case ImageFormat::Jpeg:
+        case ImageFormat::Exr:
+            return rasterGel(bytes, format, path);
+        default:
+            break;
+    }
+    throw Error(format == ImageFormat::Unknown ? ErrorCode::Parse : ErrorCode::Unsupported,
+                "cannot read gel " + path + ": it is " + formatName(format) +
+                    "; gels are PNG, JPEG, EXR or SVG");
+}
+
+}  // namespace
+
+std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution) {
+    const std::vector<uint8_t> bytes = readBounded(path, kMaxGelFileBytes, "gel");
+    return gelFromFile(bytes, path, svgResolution);
+}
+
+std::shared_ptr<const Gel> Gel::loadStored(const std::string &reference,
+                                           const Confinement &confinement, int svgResolution) {
+    const ConfinedFile file = readConfined(reference, confinement, kMaxGelFileBytes, "gel");
+    return gelFromFile(file.bytes, file.path, svgResolution);
 }
 
 }  // namespace dlls

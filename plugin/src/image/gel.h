@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "io/confined_file.h"
 
 namespace dlls {
 
@@ -23,9 +24,15 @@ class Gel {
     // width x height texels of linear RGB transmission (alpha multiplied in).
     Gel(int width, int height, std::vector<float> rgb);
 
-    // Reads PNG, JPEG, TIFF, EXR (OpenImageIO; 8/16-bit files are sRGB-decoded) or SVG
-    // (librsvg, rasterized at svgResolution texels on the long side). Throws Error.
+    // Reads a gel file the host names: PNG, JPEG, EXR (OpenImageIO's reader for the format the
+    // magic bytes say, after image/image_header.h checked the header; 8/16-bit files are
+    // sRGB-decoded) or SVG (the scene's safety pass, then librsvg, rasterized at
+    // svgResolution texels on the long side). Other formats are refused. Throws Error.
     static std::shared_ptr<const Gel> load(const std::string &path, int svgResolution = 1024);
+    // The gel a document names (a stored light's path): read only inside `confinement`.
+    static std::shared_ptr<const Gel> loadStored(const std::string &reference,
+                                                 const Confinement &confinement,
+                                                 int svgResolution = 1024);
 
     Rgb sample(Point2 u) const;
     // sample() at count points (x[k], y[k]) with active[k] set (count <= kColumns): the index
@@ -43,8 +50,9 @@ class Gel {
     std::vector<float> rgb_;
 };
 
-// Limits for untrusted gels.
-inline constexpr int64_t kMaxGelPixels = int64_t(1) << 26;  // 64 Mpx
-inline constexpr int kMaxGelSide = 32768;
+// Limits for untrusted gels (a gel is filtered to the canvas; 16 Mpx is beyond any view).
+inline constexpr int64_t kMaxGelPixels = int64_t(1) << 24;  // 16 Mpx
+inline constexpr int kMaxGelSide = 16384;
+inline constexpr size_t kMaxGelFileBytes = size_t(256) << 20;
 
 }  // namespace dlls

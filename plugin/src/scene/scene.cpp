@@ -6,19 +6,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 
 namespace dlls {
 namespace {
 
-RsvgHandle *loadHandle(const std::string &data, const std::string &baseDir) {
+// The documents are self-contained (scene/svg_safety.h inlined every image they name), so
+// librsvg gets no base file: it cannot open a file or follow a reference out of them.
+RsvgHandle *loadHandle(const std::string &data) {
     RsvgHandle *handle = rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE);  // never UNLIMITED
-    if (!baseDir.empty()) {
-        // librsvg resolves files only inside the base file's directory (and no network).
-        GFile *base = g_file_new_for_path((baseDir + "/scene.svg").c_str());
-        rsvg_handle_set_base_gfile(handle, base);
-        g_object_unref(base);
-    }
     GInputStream *stream =
         g_memory_input_stream_new_from_data(data.data(), static_cast<gssize>(data.size()), nullptr);
     GError *error = nullptr;
@@ -109,11 +106,11 @@ double pxPerUnitOf(RsvgHandle *handle, const Rect &canvas, const std::string &as
 
 std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std::string &baseDir,
                                          const std::vector<HeightOverride> &overrides) {
-    const SvgDocuments docs = prepareSvg(svg, overrides);
+    const SvgDocuments docs = prepareSvg(svg, overrides, Confinement{baseDir, {}});
     std::shared_ptr<Scene> scene(new Scene());
-    scene->full_ = loadHandle(docs.full, baseDir);
-    scene->flat_ = loadHandle(docs.flat, baseDir);
-    scene->shapes_ = loadHandle(docs.shapes, baseDir);
+    scene->full_ = loadHandle(docs.full);
+    scene->flat_ = loadHandle(docs.flat);
+    scene->shapes_ = loadHandle(docs.shapes);
     scene->canvas_ = canvasOf(scene->full_);
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
@@ -165,8 +162,11 @@ void Scene::draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGri
                                  canvas_.width * grid.scale, canvas_.height * grid.scale};
     std::lock_guard lock(rsvgMutex_);
     GError *error = nullptr;
-    const gboolean ok = id ? rsvg_handle_render_layer(handle, cr, id, &viewport, &error)
-                           : rsvg_handle_render_document(handle, cr, &viewport, &error);
+    gboolean ok = false;
+    runOnDeepStack([&] {
+        ok = id ? rsvg_handle_render_layer(handle, cr, id, &viewport, &error)
+                : rsvg_handle_render_document(handle, cr, &viewport, &error);
+    });
     if (!ok) {
         const std::string message = error ? error->message : "unknown error";
         if (error) g_error_free(error);

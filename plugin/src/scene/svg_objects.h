@@ -1,8 +1,6 @@
 // svg_objects.h: the XML pass over an untrusted SVG (libxml2, never hand-written parsing).
 //
-// It refuses what librsvg 2.54 does not protect against (entity declarations, XInclude,
-// unbounded feTurbulence octaves, embedded images that are not PNG/JPEG, element floods),
-// finds the raised objects (data-height / data-elevation, or host overrides by id), gives
+// It refuses what librsvg 2.54 does not protect against (scene/svg_safety.h), finds the raised objects (data-height / data-elevation, or host overrides by id), gives
 // every object an id, and serializes two documents for librsvg: the full one and the flat one
 // (raised objects removed).
 #pragma once
@@ -11,6 +9,8 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include "io/confined_file.h"
 
 namespace dlls {
 
@@ -34,11 +34,10 @@ struct SvgDocuments {
     std::string preserveAspectRatio;  // the root's (empty when absent)
 };
 
-// Limits for untrusted input (documented in the README).
-inline constexpr size_t kMaxSvgBytes = 64u << 20;
-inline constexpr size_t kMaxSvgElements = 200000;
-
-// Throws Error(Parse | Limit | InvalidArgument) naming what was wrong.
-SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides);
+// Runs the safety pass (scene/svg_safety.h; files: where the document's references resolve),
+// then finds the objects. Throws Error(Parse | Limit | InvalidArgument | ...) naming what was
+// wrong.
+SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides,
+                        const Confinement &files);
 
 }  // namespace dlls

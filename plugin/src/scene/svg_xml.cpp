@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "scene/svg_safety.h"
 #include "scene/svg_objects.h"
 
 namespace dlls {
@@ -13,12 +14,41 @@ struct CtxtDeleter {
     void operator()(xmlParserCtxt *ctxt) const { xmlFreeParserCtxt(ctxt); }
 };
 
-std::string trim(const std::string &s) {
+}  // namespace
+
+std::string trimSpace(const std::string &s) {
     const size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
-}  // namespace
+std::string xmlAttribute(xmlNode *node, const char *name) {
+    xmlChar *value = xmlGetProp(node, reinterpret_cast<const xmlChar *>(name));
+    if (!value) return {};
+    std::string s(reinterpret_cast<const char *>(value));
+    xmlFree(value);
+    return s;
+}
+
+std::string xmlName(xmlNode *node) {
+    return reinterpret_cast<const char *>(node->name);
+}
+
+std::string describeElement(xmlNode *node) {
+    std::string id = xmlAttribute(node, "id");
+    if (id.size() > 64) id = id.substr(0, 64) + "...";
+    return "<" + xmlName(node) + (id.empty() ? "" : " id=\"" + id + "\"") + "> (line " +
+           std::to_string(xmlGetLineNo(node)) + ")";
+}
+
+std::string serializeXml(xmlDoc *doc) {
+    xmlChar *buffer = nullptr;
+    int size = 0;
+    xmlDocDumpMemory(doc, &buffer, &size);
+    if (!buffer) throw Error(ErrorCode::OutOfMemory, "cannot serialize the SVG");
+    std::string s(reinterpret_cast<const char *>(buffer), static_cast<size_t>(size));
+    xmlFree(buffer);
+    return s;
+}
 
 XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
     if (svg.empty()) throw Error(ErrorCode::Parse, "the SVG is empty");
@@ -34,7 +64,7 @@ XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
                                     static_cast<int>(svg.size()), "scene.svg", nullptr, options));
     if (!doc) {
         const xmlError *e = xmlCtxtGetLastError(ctxt.get());
-        std::string message = e && e->message ? trim(e->message) : "unknown error";
+        std::string message = e && e->message ? trimSpace(e->message) : "unknown error";
         throw Error(ErrorCode::Parse,
                     "malformed SVG (line " + std::to_string(e ? e->line : 0) + "): " + message);
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 
 namespace dlls {
 
@@ -18,5 +19,15 @@ using XmlDocPtr = std::unique_ptr<xmlDoc, XmlDocDeleter>;
 
 // Throws Error(Parse or Limit) naming the problem; the root element is <svg>.
 XmlDocPtr parseSvgXml(std::span<const uint8_t> svg);
+
+// The document as bytes (throws Error(OutOfMemory)).
+std::string serializeXml(xmlDoc *doc);
+
+// Small helpers over libxml2's C API.
+std::string xmlAttribute(xmlNode *node, const char *name);  // "" when absent
+std::string xmlName(xmlNode *node);
+// "<rect id="a"> (line 12)", for messages.
+std::string describeElement(xmlNode *node);
+std::string trimSpace(const std::string &s);
 
 }  // namespace dlls

@@ -3,10 +3,13 @@
  * A scene is an immutable snapshot of one SVG document: build it once, render it from any
  * number of threads. Raised objects come from data-height / data-elevation attributes (the
  * element's or its nearest ancestor's; a group with data-height is one object) or from
- * overrides by element id. Untrusted input is the norm: entity declarations, XInclude,
- * non-PNG/JPEG embedded images, feTurbulence above 9 octaves, more than 200000 elements or
- * 64 MiB are refused, nothing is fetched from the network, and files are read only inside
- * base_dir (when given).
+ * overrides by element id. Untrusted input is the norm: before librsvg sees a document it is
+ * checked against caps librsvg lacks (README "Limits": size, elements, attributes, text,
+ * nesting with <use> expanded, feTurbulence octaves, embedded image headers and pixels;
+ * entity declarations, XInclude, @import and references to other files refused), and every
+ * image it names is read by the plugin, only inside base_dir after symlinks (no base_dir: only
+ * data: URLs), checked the same way and inlined; librsvg itself never opens a file and
+ * nothing is fetched from the network.
  */
 #ifndef DLLS_SCENE_H
 #define DLLS_SCENE_H
@@ -18,9 +21,13 @@ DLLS_EXTERN_C_BEGIN
 
 #define DLLS_SCENE_ID "dlls.scene/1"
 #define DLLS_GEL_ID "dlls.gel/1"
+#define DLLS_GEL_V2_ID "dlls.gel/2" /* since ABI 1.4 */
 
 typedef struct dlls_scene_t *dlls_scene;
 typedef struct dlls_gel_t *dlls_gel;
+
+/* The largest SVG document a scene accepts (hosts can refuse larger files before reading). */
+#define DLLS_MAX_SCENE_BYTES (64u << 20)
 
 typedef struct dlls_height_override {
     const char *id;   /* element id, UTF-8 */
@@ -75,8 +82,11 @@ typedef struct dlls_scene_v1 {
 } dlls_scene_v1;
 
 typedef struct dlls_gel_v1 {
-    /* [any-thread] Reads a gel: PNG, JPEG, TIFF (8/16-bit: sRGB, linearized), EXR (linear), or
-     * SVG (rasterized with librsvg). Alpha multiplies the transmission. At most 64 Mpx. */
+    /* [any-thread] Reads a gel file the host names: PNG, JPEG (8/16-bit: sRGB, linearized),
+     * EXR (linear), or SVG (the scene's checks, then librsvg). The format comes from the
+     * file's first bytes, never its name; other formats (TIFF, DDS, BMP...) fail with
+     * DLLS_ERR_UNSUPPORTED. Headers are checked before decoding: at most 16 Mpx and 16384 per
+     * side (DLLS_ERR_LIMIT), 256 MiB per file. Alpha multiplies the transmission. */
     dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
     /* [any-thread] A gel from host pixels: DLLS_PIXEL_RGBA_F32 (linear, straight alpha) or
      * DLLS_PIXEL_RGBA8_SRGB. The pixels are copied. */
@@ -84,6 +94,22 @@ typedef struct dlls_gel_v1 {
                                   dlls_gel *out);
     void(DLLS_ABI *destroy)(dlls_gel gel);
 } dlls_gel_v1;
+
+/* "dlls.gel/2": dlls.gel/1 plus the gel a document names. */
+typedef struct dlls_gel_v2 {
+    dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
+                                  dlls_gel *out);
+    void(DLLS_ABI *destroy)(dlls_gel gel);
+    /* [any-thread] The gel a document names (a stored light's gel): reference is a path
+     * relative to document_dir, an absolute path or a file: URL (percent escapes decoded). It
+     * must resolve, after every symlink, inside document_dir or one of allowed_dirs (count
+     * entries; [optional] when count is 0): otherwise DLLS_ERR_IO, naming where it led, and
+     * nothing is read. Then as load_file. */
+    dlls_result(DLLS_ABI *load_stored)(dlls_instance inst, const char *document_dir,
+                                       const char *reference, const char *const *allowed_dirs,
+                                       uint32_t allowed_count, dlls_gel *out);
+} dlls_gel_v2;
 
 DLLS_EXTERN_C_END
 

@@ -27,7 +27,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 3u
+#define DLLS_ABI_VERSION_MINOR 4u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

@@ -120,6 +120,7 @@ public:
         : instance_(instance),
           scene_(instance.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID)),
           gel_(instance.plugin().require<dlls_gel_v1>(DLLS_GEL_ID)),
+          gel2_(instance.plugin().interface<dlls_gel_v2>(DLLS_GEL_V2_ID)),
           render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)) {}
 
@@ -147,6 +148,14 @@ public:
         instance_.check(gel_.load_file(instance_.get(), path.c_str(), &gel));
         return Gel(&gel_, gel);
     }
+    // The gel a document in documentDir names (dlls.gel/2: confined to that folder).
+    Gel loadStoredGel(const std::string &documentDir, const std::string &reference) const {
+        if (!gel2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_GEL_V2_ID);
+        dlls_gel gel = nullptr;
+        instance_.check(gel2_->load_stored(instance_.get(), documentDir.c_str(), reference.c_str(),
+                                           nullptr, 0, &gel));
+        return Gel(&gel_, gel);
+    }
     dlls_render_stats render(const Scene &scene, const dlls_light_params &light, const Gel *gel,
                              const dlls_render_request &request) const {
         dlls_render_stats stats{};
@@ -163,6 +172,7 @@ private:
     const Instance &instance_;
     const dlls_scene_v1 &scene_;
     const dlls_gel_v1 &gel_;
+    const dlls_gel_v2 *gel2_;
     const dlls_render_v1 &render_;
     const dlls_image_io_v1 &io_;
 };

@@ -1,0 +1,222 @@
+// The safety pass over untrusted SVG: caps librsvg 2.54 lacks, confinement of the files a
+// document names, and the images it inlines so that librsvg never opens a file itself.
+#include <cairo.h>
+#include <glib.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene.h"
+
+namespace dlls {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kHead =
+    "<svg xmlns='http://www.w3.org/2000/svg' "
+    "xmlns:xlink='http://www.w3.org/1999/xlink' viewBox='0 0 40 30'>";
+
+std::shared_ptr<const Scene> load(const std::string &svg, const std::string &baseDir = "") {
+    return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, baseDir, {});
+}
+
+void expectRejected(const std::string &svg, const std::string &needle,
+                    const std::string &baseDir = "") {
+    try {
+        load(svg, baseDir);
+        ADD_FAILURE() << "accepted; expected '" << needle << "'";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+}
+
+std::string base64(const std::string &bytes) {
+    gchar *s = g_base64_encode(reinterpret_cast<const guchar *>(bytes.data()), bytes.size());
+    std::string out(s);
+    g_free(s);
+    return out;
+}
+
+void writeFile(const fs::path &path, const std::string &bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// A solid w x h PNG of one colour (Cairo writes it).
+void writePng(const fs::path &path, int w, int h, double r, double g, double b) {
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    cairo_t *cr = cairo_create(s);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_paint(cr);
+    cairo_destroy(cr);
+    cairo_surface_write_to_png(s, path.c_str());
+    cairo_surface_destroy(s);
+}
+
+// The flat layer's pixel at (x, y), 1 px per unit: 0xAARRGGBB.
+uint32_t flatPixel(const Scene &scene, int x, int y) {
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 40, 30);
+    cairo_t *cr = cairo_create(s);
+    scene.drawFlat(cr, PixelGrid{{0, 0}, 1}, 0, 0);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    const uint32_t v = reinterpret_cast<const uint32_t *>(cairo_image_surface_get_data(s) +
+                                                          y * cairo_image_surface_get_stride(s))[x];
+    cairo_surface_destroy(s);
+    return v;
+}
+
+class SvgSafety : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        root_ = fs::temp_directory_path() / ("dlls-svg-safety-" + std::to_string(::getpid()));
+        fs::remove_all(root_);
+        fs::create_directories(root_ / "doc" / "sub");
+        fs::create_directories(root_ / "outside");
+        doc_ = (root_ / "doc").string();
+    }
+    void TearDown() override { fs::remove_all(root_); }
+    fs::path root_;
+    std::string doc_;
+};
+
+TEST_F(SvgSafety, UseChainsCyclesAndFanOutAreBoundedBeforeLibrsvgRecurses) {
+    // 2000 chained <use> overflowed librsvg's stack.
+    std::string chain = kHead + "<defs><rect id='u0' width='1' height='1'/>";
+    for (int i = 1; i < 2000; ++i)
+        chain += "<use id='u" + std::to_string(i) + "' href='#u" + std::to_string(i - 1) + "'/>";
+    expectRejected(chain + "</defs><use href='#u1999'/></svg>", "nests deeper than 128");
+    expectRejected(
+        kHead + "<g id='a'><use href='#b'/></g><g id='b'><use xlink:href='#a'/></g></svg>",
+        "circular");
+    // Ten levels of ten references: 10^10 elements once expanded.
+    std::string fan = kHead + "<defs><rect id='l0' width='1' height='1'/>";
+    for (int l = 1; l <= 10; ++l) {
+        fan += "<g id='l" + std::to_string(l) + "'>";
+        for (int k = 0; k < 10; ++k) fan += "<use href='#l" + std::to_string(l - 1) + "'/>";
+        fan += "</g>";
+    }
+    expectRejected(fan + "</defs><use href='#l10'/></svg>", "expands to more than");
+    // Patterns chained through fill="url(#...)" count the same way.
+    std::string patterns =
+        kHead +
+        "<defs><pattern id='p0' width='1' height='1'><rect width='1' height='1'/></pattern>";
+    for (int i = 1; i < 300; ++i)
+        patterns += "<pattern id='p" + std::to_string(i) +
+                    "' width='1' height='1'><rect width='1' height='1' fill='url(#p" +
+                    std::to_string(i - 1) + ")'/></pattern>";
+    expectRejected(patterns + "</defs><rect width='9' height='9' fill='url(#p299)'/></svg>",
+                   "nests deeper");
+    // A chain within the cap renders.
+    std::string fine = kHead + "<defs><rect id='u0' width='40' height='30' fill='#ff0000'/>";
+    for (int i = 1; i < 60; ++i)
+        fine += "<use id='u" + std::to_string(i) + "' href='#u" + std::to_string(i - 1) + "'/>";
+    const auto scene = load(fine + "</defs><use href='#u59'/></svg>");
+    EXPECT_EQ(flatPixel(*scene, 20, 15), 0xFFFF0000u);
+}
+
+TEST_F(SvgSafety, EmbeddedImagesOfAnyCaseAndKindPassTheSameChecks) {
+    const std::string turbulence =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><filter id='f'>"
+        "<feTurbulence numOctaves='100000'/></filter><rect width='10' height='10' "
+        "filter='url(#f)'/></svg>";
+    expectRejected(kHead + "<image href='DATA:IMAGE/SVG+XML;BASE64," + base64(turbulence) +
+                       "' width='9' height='9'/></svg>",
+                   "numOctaves");
+    expectRejected(kHead + "<filter id='f'><feImage xlink:href='data:image/svg+xml;base64," +
+                       base64(turbulence) +
+                       "'/></filter><rect width='9' height='9' filter='url(#f)'/></svg>",
+                   "numOctaves");
+    expectRejected(
+        kHead +
+            "<image href='data:image/gif;base64,R0lGODlhAQABAAAAACw=' width='1' height='1'/></svg>",
+        "PNG, JPEG or SVG");
+    // A 262-byte PNG header claiming 40000 x 40000 pixels is refused before any decoder runs.
+    std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
+    png += std::string("\0\0\x9c\x40\0\0\x9c\x40\x08\x06\0\0\0", 13) + std::string(4 + 229, '\0');
+    expectRejected(kHead + "<image href='data:image/png;base64," + base64(png) +
+                       "' width='1' height='1'/></svg>",
+                   "40000 x 40000");
+    // A type that lies: bytes are what count.
+    expectRejected(kHead + "<image href='data:image/png;base64," + base64(turbulence) +
+                       "' width='1' height='1'/></svg>",
+                   "numOctaves");
+}
+
+TEST_F(SvgSafety, FilesAreReadOnlyInsideTheDocumentsFolderAndInlined) {
+    writePng(root_ / "doc" / "sub" / "green.png", 4, 4, 0, 1, 0);
+    writePng(root_ / "outside" / "secret.png", 4, 4, 1, 0, 1);
+    fs::create_symlink(root_ / "outside" / "secret.png", root_ / "doc" / "link.png");
+    const std::string image =
+        "' x='0' y='0' width='40' height='30' preserveAspectRatio='none'/></svg>";
+    // Inside: read by us and inlined; librsvg, given no base file, draws it.
+    const auto scene = load(kHead + "<image href='sub/green.png" + image, doc_);
+    EXPECT_EQ(flatPixel(*scene, 20, 15), 0xFF00FF00u);
+    const auto escaped = load(kHead + "<image href='sub/gr%65en.png" + image, doc_);
+    EXPECT_EQ(flatPixel(*escaped, 20, 15), 0xFF00FF00u);
+    // Outside, by "..", by absolute path, by file: URL, through a symlink: refused.
+    expectRejected(kHead + "<image href='../outside/secret.png" + image,
+                   "outside the document's folder", doc_);
+    expectRejected(kHead + "<image href='" + (root_ / "outside" / "secret.png").string() + image,
+                   "outside the document's folder", doc_);
+    expectRejected(
+        kHead + "<image href='file://" + (root_ / "outside" / "secret.png").string() + image,
+        "outside the document's folder", doc_);
+    expectRejected(kHead + "<image href='link.png" + image, "outside the document's folder", doc_);
+    expectRejected(kHead + "<image href='/etc/passwd" + image, "outside the document's folder",
+                   doc_);
+    expectRejected(kHead + "<image href='http://example.com/a.png" + image, "no http: URLs", doc_);
+    // Without a folder, nothing relative is read.
+    expectRejected(kHead + "<image href='sub/green.png" + image, "needs the document's folder");
+}
+
+TEST_F(SvgSafety, SvgFilesAnImageNamesAreCheckedToo) {
+    writeFile(root_ / "doc" / "inner.svg",
+              "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><filter id='f'>"
+              "<feTurbulence numOctaves='64'/></filter><rect width='10' height='10' "
+              "filter='url(#f)'/></svg>");
+    expectRejected(kHead + "<image href='inner.svg' width='9' height='9'/></svg>", "numOctaves",
+                   doc_);
+    writeFile(root_ / "doc" / "self.svg",
+              "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><image "
+              "href='self.svg' width='9' height='9'/></svg>");
+    expectRejected(kHead + "<image href='self.svg' width='9' height='9'/></svg>", "includes itself",
+                   doc_);
+    writeFile(root_ / "doc" / "blue.svg",
+              "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><rect width='10' "
+              "height='10' fill='#0000ff'/></svg>");
+    const auto scene = load(
+        kHead + "<image href='blue.svg' width='40' height='30' preserveAspectRatio='none'/></svg>",
+        doc_);
+    EXPECT_EQ(flatPixel(*scene, 20, 15), 0xFF0000FFu);
+}
+
+TEST_F(SvgSafety, OtherWaysOutOfTheDocumentAreRefused) {
+    writeFile(root_ / "doc" / "other.svg",
+              "<svg xmlns='http://www.w3.org/2000/svg'><rect id='a' width='1' height='1'/></svg>");
+    expectRejected(kHead + "<use href='other.svg#a'/></svg>", "refers to another file", doc_);
+    expectRejected(kHead + "<rect width='9' height='9' fill='url(other.svg#g)'/></svg>",
+                   "refers outside", doc_);
+    expectRejected(
+        kHead + "<rect width='9' height='9' style='fill: URL( \"other.svg#g\" )'/></svg>",
+        "refers outside", doc_);
+    expectRejected(kHead + "<style>@import url(other.css);</style></svg>", "@import", doc_);
+    expectRejected(kHead + "<style>rect { fill: url(other.svg#g) }</style></svg>", "refers outside",
+                   doc_);
+}
+
+TEST_F(SvgSafety, AttributeTextAndElementFloodsAreCapped) {
+    std::string attributes = kHead + "<rect";
+    for (int i = 0; i < 2000; ++i) attributes += " data-a" + std::to_string(i) + "='1'";
+    expectRejected(attributes + "/></svg>", "attributes; the limit is 1024");
+    expectRejected(kHead + "<text>" + std::string(70000, 'x') + "</text></svg>",
+                   "more than 65536 characters of text");
+    expectRejected(kHead + "<desc>" + std::string(9u << 20, 'x') + "</desc></svg>", "MiB of text");
+}
+
+}  // namespace
+}  // namespace dlls
