@@ -7,7 +7,7 @@
 namespace demo {
 
 void LightOptions::addTo(CLI::App &app) {
-    app.add_option("--gel", gel, "gel image (PNG, JPEG, EXR, TIFF); default: white")
+    app.add_option("--gel", gel, "gel image (PNG, JPEG, EXR or SVG); default: white")
         ->group("Light");
     app.add_option("--rect", rect, "texture rectangle X,Y,W,H (default: the whole canvas)")
         ->group("Light");

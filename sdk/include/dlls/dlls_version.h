@@ -20,6 +20,9 @@
  *          (light JSON, the light stored in the SVG's metadata).
  *   1.3.0  dlls_scene_info gains px_per_unit (trailing field: physical document sizes, for
  *          renders at a DPI); occluder outlines kept to a sub-pixel at every level.
+ *   1.4.0  dlls.gel/2 (load_stored: a document's gel, confined to its folder); gels are PNG,
+ *          JPEG, EXR or SVG by their bytes (TIFF gels no longer read); scenes never let
+ *          librsvg open a file (README "Limits and confinement").
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
