@@ -94,6 +94,29 @@ TEST_F(Extremes, TinyScalesAndFarOriginsAreFiniteOrRefused) {
     }
 }
 
+TEST_F(Extremes, TheLengthDomainsCornersRenderFiniteAtEveryLevelAndBounded) {
+    // Blur 1e12 (once 64 s and 9.3 GB at blur 1e5 for this 64 x 48 draft), gel height 1e-12
+    // and 1e12, intensity 1e30 at grazing light: every value finite (saturating, never inf).
+    std::vector<float> out;
+    struct Case {
+        double blurA, blurB, alphaS, alphaE, gelHeight, intensity;
+    };
+    for (const Case &c : {Case{1e12, 1e12, 0.8, 0.2, 0, 1}, Case{1e12, 0, 0.8, 0.2, 0, 1},
+                          Case{1e5, 1e5, 0.5, 0.0, 0, 1}, Case{60, 0, 0.8, 0.2, 1e12, 1},
+                          Case{3, 1, 1e-9, 0.5, 0, 1e30}, Case{0, 0, 1e-9, 0.0, 0, 1e30}})
+        for (uint32_t level : kLevels) {
+            params_.blur_a = c.blurA;
+            params_.blur_b = c.blurB;
+            params_.blur_angle_deg = 30;
+            params_.alpha_s = c.alphaS;
+            params_.alpha_e = c.alphaE;
+            params_.gel_height = c.gelHeight;
+            params_.intensity = c.intensity;
+            EXPECT_EQ(render(level, 1, 0, 0, {0, 0, 64, 48}, out), DLLS_OK)
+                << "blur " << c.blurA << " x " << c.blurB << " level " << level;
+        }
+}
+
 TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThreads) {
     // Suns and lamps, hard and blurred; each image rendered whole and as random 3 x 3 splits
     // (their rows and columns cross shadows, penumbrae and the light's edge; windows far from

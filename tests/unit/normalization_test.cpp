@@ -77,8 +77,9 @@ TEST(Normalization, OffsetDiskMatchesTheLateralFormFactor) {
         for (double k : {5.0, 30.0, 67.0, 250.0}) {
             const Light l = lightWith(alphaS, k, k, 0, 0.0, 100, {0.6, -0.8});
             const double r = k / 100, a = l.tanTheta;
-            const double f = 0.5 * (1 - (a * a + 1 - r * r) /
-                                            std::sqrt(std::pow(a * a + 1 + r * r, 2) - 4 * r * r * a * a));
+            const double f =
+                0.5 * (1 - (a * a + 1 - r * r) /
+                               std::sqrt(std::pow(a * a + 1 + r * r, 2) - 4 * r * r * a * a));
             const double expected = f / (r * r) * l.onePlusTan2 * l.onePlusTan2;
             EXPECT_NEAR(l.centerIrradiancePaper / expected, 1, 1e-9) << alphaS << " " << k;
         }
@@ -89,9 +90,9 @@ TEST(Normalization, AgreesWithBruteForceAndContourQuadrature) {
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> u(0, 1);
     for (int i = 0; i < 20; ++i) {
-        const Light l = lightWith(0.2 + 0.8 * u(rng), 1 + 60 * u(rng), 1 + 60 * u(rng),
-                                  360 * u(rng), 0.9 * u(rng), 50 + 100 * u(rng),
-                                  {u(rng) - 0.5, u(rng) - 0.5});
+        const Light l =
+            lightWith(0.2 + 0.8 * u(rng), 1 + 60 * u(rng), 1 + 60 * u(rng), 360 * u(rng),
+                      0.9 * u(rng), 50 + 100 * u(rng), {u(rng) - 0.5, u(rng) - 0.5});
         EXPECT_NEAR(l.centerIrradiancePaper / contourMean(l, 4096), 1, 1e-10);
         EXPECT_NEAR(l.centerIrradiancePaper / bruteForceMean(l, 1500), 1, 2e-6);
     }
@@ -150,4 +151,32 @@ TEST(Normalization, ExactModeKeepsTheCentreAtIntensity) {
 }
 
 }  // namespace
+// The three forms (disk coordinates; polar about the ratio's peak for large ellipses; the
+// segment for a vanishing axis) agree where one hands over to the next, and the extremes of
+// the length domain (blur 1e12, gel height 1e-12, alpha_s 1e-9) come out finite, positive and
+// quickly (each form's cost is bounded; these took seconds to minutes before).
+TEST(Normalization, FormsAgreeAtTheirHandoversAndExtremesAreBounded) {
+    // Slope-space axes are k (1 - alpha_e) / z_g: z_g = 1, alpha_e = 0 makes them k.
+    for (const auto &[ka, kb] : {std::pair{29.999999, 29.999999}, std::pair{30.000001, 30.000001},
+                                 std::pair{9999.99, 3.0}, std::pair{10000.01, 3.0}}) {
+        const Light l = lightWith(0.7, ka, kb, 25, 0.0, 1);
+        EXPECT_NEAR(l.centerIrradiancePaper / contourMean(l, 1 << 20), 1, 1e-7)
+            << ka << " x " << kb;
+    }
+    for (double ka : {0.01, 1.0, 1e6}) {
+        const Light below = lightWith(0.7, ka, 0.999e-4, 25, 0.0, 1);
+        const Light above = lightWith(0.7, ka, 1.001e-4, 25, 0.0, 1);
+        EXPECT_NEAR(below.centerIrradiancePaper / above.centerIrradiancePaper, 1, 1e-7) << ka;
+    }
+    for (double alphaS : {0.8, 1e-4, 1e-9})
+        for (const auto &[ka, kb] :
+             {std::pair{1e12, 0.0}, std::pair{1e12, 1e-8}, std::pair{1e12, 1.0},
+              std::pair{1e12, 1e12}, std::pair{60.0, 0.0}})
+            for (double zg : {1e-12, 1.0, 1e12}) {
+                const Light l = lightWith(alphaS, ka, kb, 25, 0.2, zg);
+                EXPECT_TRUE(std::isfinite(l.centerIrradiancePaper) && l.centerIrradiancePaper > 0)
+                    << alphaS << " " << ka << " " << kb << " " << zg;
+            }
+}
+
 }  // namespace dlls

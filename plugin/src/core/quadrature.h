@@ -49,23 +49,25 @@ struct GaussKronrod15 {
 };
 
 // Integrates f over [a, b], bisecting until every panel's Kronrod and Gauss estimates agree to
-// relTol (relative to the panel) or absTol. maxDepth bounds the work on pathological input.
+// relTol (relative to the panel) or absTol. maxDepth and maxPanels bound the work on
+// pathological input (panels beyond the budget keep their estimate).
 template <class F>
 double integrateAdaptive(F &&f, double a, double b, double relTol, double absTol = 0.0,
-                         int maxDepth = 40) {
+                         int maxDepth = 40, int maxPanels = 1 << 16) {
     struct Panel {
         double a, b;
         int depth;
     };
     std::vector<Panel> stack{{a, b, 0}};
     double total = 0.0;
+    int panels = 0;
     while (!stack.empty()) {
         const Panel panel = stack.back();
         stack.pop_back();
         const auto est = GaussKronrod15::apply(f, panel.a, panel.b);
         const double error = std::abs(est.kronrod - est.gauss);
-        if (error <= std::max(relTol * std::abs(est.kronrod), absTol) ||
-            panel.depth >= maxDepth) {
+        if (error <= std::max(relTol * std::abs(est.kronrod), absTol) || panel.depth >= maxDepth ||
+            ++panels > maxPanels) {
             total += est.kronrod;
             continue;
         }
@@ -80,8 +82,7 @@ double integrateAdaptive(F &&f, double a, double b, double relTol, double absTol
 // [a, b]): break points at peak +- width * 4^j keep every panel within a few peak widths of
 // its distance to the peak.
 template <class F>
-double integrateAroundPeak(F &&f, double a, double b, double peak, double width,
-                           double relTol) {
+double integrateAroundPeak(F &&f, double a, double b, double peak, double width, double relTol) {
     std::vector<double> breaks{a, b};
     if (width > 0 && width < (b - a)) {
         if (peak > a && peak < b) breaks.push_back(peak);
@@ -93,7 +94,8 @@ double integrateAroundPeak(F &&f, double a, double b, double peak, double width,
     }
     double total = 0.0;
     for (size_t i = 0; i + 1 < breaks.size(); ++i)
-        if (breaks[i + 1] > breaks[i]) total += integrateAdaptive(f, breaks[i], breaks[i + 1], relTol);
+        if (breaks[i + 1] > breaks[i])
+            total += integrateAdaptive(f, breaks[i], breaks[i + 1], relTol);
     return total;
 }
 

@@ -19,8 +19,9 @@ Light Light::derive(const LightParams &params, double autoGelHeight) {
     Light light;
     light.params = params;
     light.gelHeight = params.gelHeight > 0 ? params.gelHeight : autoGelHeight;
-    if (!(std::isfinite(light.gelHeight) && light.gelHeight > 0))
-        throwInvalid("gel_height must be > 0, got " + formatNumber(light.gelHeight));
+    if (!(light.gelHeight >= kMinLength && light.gelHeight <= kMaxLength))
+        throwInvalid("the automatic gel height must be in [1e-12, 1e12], got " +
+                     formatNumber(light.gelHeight));
     const double zG = light.gelHeight;
 
     light.textureCenter = params.textureRect.center();

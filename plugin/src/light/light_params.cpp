@@ -1,6 +1,7 @@
 #include "light/light_params.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "core/error.h"
@@ -24,15 +25,28 @@ void requireNonNegative(const char *name, double value) {
         throwInvalid(std::string(name) + " must be >= 0, got " + formatNumber(value));
 }
 
+void requireAtMost(const char *name, double value, double most) {
+    if (!(std::abs(value) <= most))
+        throwInvalid(std::string(name) + " must be at most " + formatNumber(most) +
+                     " in magnitude, got " + formatNumber(value));
+}
+
+void requireLength(const char *name, double value) {
+    requirePositive(name, value);
+    if (!(value >= kMinLength && value <= kMaxLength))
+        throwInvalid(std::string(name) + " must be in [" + formatNumber(kMinLength) + ", " +
+                     formatNumber(kMaxLength) + "], got " + formatNumber(value));
+}
+
 }  // namespace
 
 void validateLightParams(const LightParams &p) {
     requireFinite("texture_rect.x", p.textureRect.x);
     requireFinite("texture_rect.y", p.textureRect.y);
-    requirePositive("texture_rect.width", p.textureRect.width);
-    requirePositive("texture_rect.height", p.textureRect.height);
-    if (!std::isfinite(p.textureRect.center().x) || !std::isfinite(p.textureRect.center().y))
-        throwInvalid("texture_rect is too large: its centre overflows double precision");
+    requireAtMost("texture_rect.x", p.textureRect.x, kMaxCoordinate);
+    requireAtMost("texture_rect.y", p.textureRect.y, kMaxCoordinate);
+    requireLength("texture_rect.width", p.textureRect.width);
+    requireLength("texture_rect.height", p.textureRect.height);
 
     requireFinite("alpha_s", p.alphaS);
     if (!(p.alphaS > 0 && p.alphaS <= 1))
@@ -50,6 +64,8 @@ void validateLightParams(const LightParams &p) {
 
     requireNonNegative("blur_a", p.blurA);
     requireNonNegative("blur_b", p.blurB);
+    requireAtMost("blur_a", p.blurA, kMaxLength);
+    requireAtMost("blur_b", p.blurB, kMaxLength);
     requireFinite("blur_angle_deg", p.blurAngleDeg);
 
     requireFinite("alpha_e", p.alphaE);
@@ -57,7 +73,9 @@ void validateLightParams(const LightParams &p) {
         throwInvalid("alpha_e must be in [0, 1), got " + formatNumber(p.alphaE));
 
     requireNonNegative("gel_height", p.gelHeight);
+    if (p.gelHeight != 0) requireLength("gel_height", p.gelHeight);
     requirePositive("intensity", p.intensity);
+    requireAtMost("intensity", p.intensity, kMaxIntensity);
     requireFinite("ambient", p.ambient);
     if (!(p.ambient >= 0 && p.ambient <= 1))
         throwInvalid("ambient must be in [0, 1], got " + formatNumber(p.ambient));

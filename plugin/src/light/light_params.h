@@ -12,16 +12,19 @@ struct LightParams {
     Vector2 shadowDir{1, 1};  // any non-zero length; normalized on derivation
     double alphaS = 0.8;      // cos of the light's angle from the canvas normal, (0, 1]
     double blurA = 0, blurB = 0, blurAngleDeg = 0;  // blur ellipse on the canvas
-    double alphaE = 0;        // z_g / z_e, [0, 1)
-    double gelHeight = 0;     // z_g; 0 = automatic (resolved by deriveLight)
-    double intensity = 1;     // irradiance at the texture centre, white gel, unshadowed
-    double ambient = 0.2;     // fraction of the art's colour kept in full shadow
+    double alphaE = 0;                              // z_g / z_e, [0, 1)
+    double gelHeight = 0;                           // z_g; 0 = automatic (resolved by deriveLight)
+    double intensity = 1;  // irradiance at the texture centre, white gel, unshadowed
+    double ambient = 0.2;  // fraction of the art's colour kept in full shadow
     Normalization normalization = Normalization::Exact;
 };
 
 // The smallest alpha_s accepted: tan(theta) stays below 1e9, so slopes and their squares stay
 // far from overflow.
 inline constexpr double kMinAlphaS = 1e-9;
+// The length domain (dlls_light.h DLLS_MIN_LENGTH ...): every derived quantity stays finite.
+inline constexpr double kMinLength = 1e-12, kMaxLength = 1e12, kMaxCoordinate = 1e15;
+inline constexpr double kMaxIntensity = 1e30;
 inline constexpr double kDefaultGelHeight = 100.0;
 
 // Throws Error(InvalidArgument) with a message naming the first value out of its domain.

@@ -25,10 +25,21 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
     const int tw = 2 * k.radiusX + 1, th = 2 * k.radiusY + 1;
     std::vector<double> w(size_t(tw) * th, 0.0);
     const double h = std::max({std::min(0.125, std::min(a, b) / 8), std::sqrt(a * b) / 400, 1e-4});
-    const int nx = int(std::ceil(ex / h)), ny = int(std::ceil(ey / h));
-    for (int gy = -ny; gy <= ny; ++gy)
-        for (int gx = -nx; gx <= nx; ++gx) {
-            const double x = gx * h, y = gy * h;
+    // Only the fine points inside the ellipse, row by row (its chord is analytic): the cost is
+    // the ellipse's area, not its bounding box's (a long thin rotated ellipse).
+    const int ny = int(std::ceil(ey / h));
+    // x^2 (Pxx) + 2 x y (Pxy) + y^2 (Pyy) <= 1 is the ellipse.
+    const double pxx = u.x * u.x / (a * a) + v.x * v.x / (b * b);
+    const double pxy = u.x * u.y / (a * a) + v.x * v.y / (b * b);
+    const double pyy = u.y * u.y / (a * a) + v.y * v.y / (b * b);
+    for (int gy = -ny; gy <= ny; ++gy) {
+        const double y = gy * h;
+        const double disc = pxy * pxy * y * y - pxx * (pyy * y * y - 1);
+        if (disc < 0) continue;
+        const double mid = -pxy * y / pxx, half = std::sqrt(disc) / pxx;
+        const int gx0 = int(std::ceil((mid - half) / h)), gx1 = int(std::floor((mid + half) / h));
+        for (int gx = gx0; gx <= gx1; ++gx) {
+            const double x = gx * h;
             if (!inside(x, y)) continue;
             const int ix = int(std::floor(x)), iy = int(std::floor(y));
             const double fx = x - ix, fy = y - iy;  // tent weights of the 4 nearest taps
@@ -38,6 +49,7 @@ EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
                     w[size_t(iy + dy + k.radiusY) * tw + (ix + dx + k.radiusX)] +=
                         wx[dx] * wy[dy] * h * h;
         }
+    }
     double peak = 0;  // taps below 1e-4 of the largest are dropped (relative: a vanishing
     for (double value : w) peak = std::max(peak, value);  // ellipse keeps its single tap)
     double total = 0;
@@ -97,8 +109,14 @@ int FilteredGel::naturalFactor(const Light &light, const PixelGrid &grid) {
     // A wide kernel leaves no detail finer than a fraction of its minor axis: filter on a grid
     // `factor_` times coarser (per-pixel cost stays O(1) in the output resolution) and
     // interpolate bilinearly.
+    // The major axis bounds it too (a long thin kernel costs its length in rows and taps per
+    // cell): a kernel spans at most kMaxKernelCells cells, whatever the blur.
+    if (!light.hasBlur()) return 1;
     const double minorPixels = std::min(light.params.blurA, light.params.blurB) * grid.scale;
-    return light.hasBlur() ? std::clamp(int(minorPixels / kPixelsPerCoarseCell), 1, 16) : 1;
+    const double majorPixels = std::max(light.params.blurA, light.params.blurB) * grid.scale;
+    const double factor =
+        std::max(minorPixels / kPixelsPerCoarseCell, majorPixels / kMaxKernelCells);
+    return int(std::clamp(factor, 1.0, double(kMaxFactor)));
 }
 
 bool FilteredGel::previewDiffers(const Light &light, const PixelGrid &grid) {
@@ -169,21 +187,52 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
 
     const double s = grid.scale;
     const bool blur = light.hasBlur();
-    kernel_ = blur ? EllipseKernel::build(light.params.blurA * s, light.params.blurB * s,
-                                          light.params.blurAngleDeg)
-                   : EllipseKernel{};
-    // The pixel-averaged gel on the window grown by the kernel radius (zero beside the
-    // rectangle), planar, so the convolution's inner loop has no bounds checks.
+    // At the coarsest grid a kernel may still exceed kMaxKernelCells (blur x scale beyond
+    // ~1e12 pixels): its axes are then held there and its weight scaled by the area ratio,
+    // which is exact wherever the window is inside or outside the whole ellipse and places the
+    // rim within 2^40 pixels of the rectangle.
+    double a = light.params.blurA * s, b = light.params.blurB * s;
+    areaScale_ = 1;
+    if (blur && std::max(a, b) > kMaxKernelCells) {
+        const double shrink = kMaxKernelCells / std::max(a, b);
+        const double a1 = std::max(a * shrink, EllipseKernel::kMinAxis),
+                     b1 = std::max(b * shrink, EllipseKernel::kMinAxis);
+        areaScale_ = (a1 * b1) /
+                     (std::max(a, EllipseKernel::kMinAxis) * std::max(b, EllipseKernel::kMinAxis));
+        a = a1;
+        b = b1;
+    }
+    kernel_ = blur ? EllipseKernel::build(a, b, light.params.blurAngleDeg) : EllipseKernel{};
+    // The pixel-averaged gel on the window grown by the kernel radius, planar, so that the
+    // convolution's inner loop has no bounds checks. With blur, only where the rectangle is:
+    // beside it the gel is zero, so a kernel far wider than the rectangle (or the window)
+    // costs the rectangle's cells, not the kernel's.
     padX_ = blur ? kernel_.radiusX + 1 : 0;
     padY_ = blur ? kernel_.radiusY : 0;
-    paddedWidth_ = width_ + 2 * padX_;
-    paddedHeight_ = height + 2 * padY_;
-    height_ = height;
-    light_ = light;
-    grid_ = grid;
     rect_ = {light.textureCenter.x - 0.5 * light.textureSize.x,
              light.textureCenter.y - 0.5 * light.textureSize.y, light.textureSize.x,
              light.textureSize.y};
+    const Rect &rect = rect_;
+    auto cell = [&](double canvas, double origin) {
+        return std::clamp(std::floor((canvas - origin) * s), -2e9, 2e9);
+    };
+    const int64_t x0 = int64_t(window.x0) - padX_, x1 = int64_t(window.x1) + padX_;
+    const int64_t y0 = int64_t(window.y0) - padY_, y1 = int64_t(window.y1) + padY_;
+    int64_t sx0 = x0, sx1 = x1, sy0 = y0, sy1 = y1;
+    if (blur) {
+        sx0 = std::max<int64_t>(x0, int64_t(cell(rect.x, grid.origin.x)) - 1);
+        sx1 = std::min<int64_t>(x1, int64_t(cell(rect.x + rect.width, grid.origin.x)) + 2);
+        sy0 = std::max<int64_t>(y0, int64_t(cell(rect.y, grid.origin.y)) - 1);
+        sy1 = std::min<int64_t>(y1, int64_t(cell(rect.y + rect.height, grid.origin.y)) + 2);
+        if (sx0 >= sx1 || sy0 >= sy1) sx0 = sx1 = sy0 = sy1 = 0;  // no gel within reach
+    }
+    srcX0_ = int(sx0);
+    srcY0_ = int(sy0);
+    paddedWidth_ = int(sx1 - sx0);
+    paddedHeight_ = int(sy1 - sy0);
+    height_ = height;
+    light_ = light;
+    grid_ = grid;
     sub_ = 1;  // sub-samples per pixel side where gel texels are smaller than pixels
     if (gel_)
         sub_ = std::clamp(int(std::ceil(std::max(gel_->width() / (rect_.width * s),
@@ -203,7 +252,7 @@ void FilteredGel::averageRows(int rows, int threads) {
     rows = std::min(rows, paddedHeight_);
     if (rows <= averagedRows_) return;
     const double s = grid_.scale;
-    const int px0 = planeWindow_.x0 - padX_, py0 = planeWindow_.y0 - padY_, pw = paddedWidth_;
+    const int px0 = srcX0_, py0 = srcY0_, pw = paddedWidth_;
     const Rect &rect = rect_;
     const Gel *gel = gel_.get();
     const int sub = sub_;
@@ -248,8 +297,10 @@ void FilteredGel::averageRows(int rows, int threads) {
 void FilteredGel::refine(int bands, int threads) {
     const int first = nextBand_, last = std::min(bandCount_, nextBand_ + std::max(0, bands));
     if (first >= last) return;
-    // The padded source rows these bands read.
-    averageRows(std::min(height_, last * kBand) + 2 * padY_, threads);
+    // The source rows these bands read (source row sr is plane row srcY0_ + sr).
+    const int offY = planeWindow_.y0 - srcY0_, offX = planeWindow_.x0 - srcX0_;
+    averageRows(std::clamp(std::min(height_, last * kBand) + offY + padY_, 0, paddedHeight_),
+                threads);
     if (planeCount_ == 3) {  // no blur: the averaged rows are the planes
         nextBand_ = last;
         if (complete()) {
@@ -261,14 +312,15 @@ void FilteredGel::refine(int bands, int threads) {
     }
     const EllipseKernel &kernel = kernel_;
     const FloatPlanes &averaged = averaged_;
-    const int padX = padX_, padY = padY_, pw = paddedWidth_, height = height_;
+    const int padY = padY_, pw = paddedWidth_, ph = paddedHeight_, height = height_;
     // Per band of output rows, double prefix tables of the band's source rows: A(q) = sum of P
     // before q and B(q) = sum of q' P(q') before q. A kernel row's run [lo, hi] at output q is
     // then S0 = A(x+hi+1) - A(x+lo), S1 = sum d P(x+d) = B(x+hi+1) - B(x+lo) - x S0 (x the
-    // output's column in the padded row): two loads each, no dependency chain, vectorizable.
-    // Plus the fractional end taps. The moments let E0 carry the first-order covariance of
-    // gel and geometry across the kernel (render/geometry_field.h).
-    const float normF = float(1 / kernel.totalWeight);
+    // output's column in the source row): two loads each, no dependency chain, vectorizable.
+    // Runs reaching past the source (where the gel is zero) read its ends: A and B are
+    // constant there. Plus the fractional end taps. The moments let E0 carry the first-order
+    // covariance of gel and geometry across the kernel (render/geometry_field.h).
+    const float normF = float(areaScale_ / kernel.totalWeight);
     parallelTiles(
         {0, first, 1, last}, 1, threads,
         [&](const TileWindow &t) {
@@ -278,7 +330,9 @@ void FilteredGel::refine(int bands, int threads) {
             std::vector<double> prefixA, prefixB;
             for (int band = t.y0; band < t.y1; ++band) {
                 const int r0 = band * kBand, r1 = std::min(height, r0 + kBand);
-                const int s0 = r0, s1 = r1 + 2 * padY;  // padded source rows the band reads
+                // The source rows the band reads.
+                const int s0 = std::clamp(r0 + offY - padY, 0, ph);
+                const int s1 = std::clamp(r1 + offY + padY, s0, ph);
                 prefixA.assign(size_t(s1 - s0) * 3 * stride, 0.0);
                 prefixB.assign(prefixA.size(), 0.0);
                 for (int sr = s0; sr < s1; ++sr)
@@ -298,24 +352,44 @@ void FilteredGel::refine(int bands, int threads) {
                         std::fill(mx.begin(), mx.end(), 0.0f);
                         std::fill(my.begin(), my.end(), 0.0f);
                         for (const EllipseKernel::Row &row : kernel.rows) {
-                            const int sr = r + padY + row.dy;  // padded source row
+                            const int sr = r + offY + row.dy;   // source row
+                            if (sr < s0 || sr >= s1) continue;  // the gel is zero there
                             // This kernel row's share of F0 (its My contribution is dy times it).
                             std::fill(rowSum.begin(), rowSum.end(), 0.0f);
                             if (row.fullHi >= row.fullLo) {
                                 const double *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
                                 const double *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
-                                const int lo = padX + row.fullLo, hi = padX + row.fullHi + 1;
-                                for (int q = 0; q < width_; ++q) {
+                                const int lo = offX + row.fullLo, hi = offX + row.fullHi + 1;
+                                // Outputs whose run lies inside the source, then the rest.
+                                const int qa = std::clamp(-lo, 0, width_);
+                                const int qb = std::clamp(pw - hi + 1, qa, width_);
+                                for (int q = qa; q < qb; ++q) {
                                     const double sum = pa[q + hi] - pa[q + lo];
                                     rowSum[size_t(q)] = float(sum);
                                     mx[size_t(q)] +=
-                                        float((pb[q + hi] - pb[q + lo]) - double(q + padX) * sum);
+                                        float((pb[q + hi] - pb[q + lo]) - double(q + offX) * sum);
                                 }
+                                auto clamped = [&](int q) {
+                                    const int l = std::clamp(q + lo, 0, pw),
+                                              h = std::clamp(q + hi, 0, pw);
+                                    const double sum = pa[h] - pa[l];
+                                    rowSum[size_t(q)] = float(sum);
+                                    mx[size_t(q)] +=
+                                        float((pb[h] - pb[l]) - double(q + offX) * sum);
+                                };
+                                for (int q = 0; q < qa; ++q) clamped(q);
+                                for (int q = qb; q < width_; ++q) clamped(q);
                             }
-                            const float *val = &averaged[(size_t(sr) * 3 + c) * pw] + padX;
-                            for (const EllipseKernel::Tap &tap : row.partial)
-                                accumulateTap(val + tap.dx, tap.weight, float(tap.dx), width_,
-                                              rowSum.data(), mx.data());
+                            const float *val = &averaged[(size_t(sr) * 3 + c) * pw];
+                            for (const EllipseKernel::Tap &tap : row.partial) {
+                                // Output q reads source column q + offX + dx: inside for these q.
+                                const int shift = offX + tap.dx;
+                                const int qa = std::clamp(-shift, 0, width_);
+                                const int qb = std::clamp(pw - shift, qa, width_);
+                                if (qb > qa)
+                                    accumulateTap(val + shift + qa, tap.weight, float(tap.dx),
+                                                  qb - qa, rowSum.data() + qa, mx.data() + qa);
+                            }
                             addRow(rowSum.data(), float(row.dy), width_, f0.data(), my.data());
                         }
                         float *o0 = &planes_[(size_t(r) * 9 + c) * width_];

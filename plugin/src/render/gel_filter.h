@@ -108,8 +108,11 @@ class FilteredGel {
     }
 
     // A kernel whose minor semi-axis spans this many output pixels per coarse cell or more
-    // is filtered on the coarser grid.
+    // is filtered on the coarser grid; so is one whose major semi-axis spans more than
+    // kMaxKernelCells output pixels (then to at most that many cells).
     static constexpr double kPixelsPerCoarseCell = 6;
+    static constexpr double kMaxKernelCells = 1024;
+    static constexpr int kMaxFactor = 1 << 30;
     // The least minor semi-axis (output pixels) the Preview mode filters twice coarser.
     static constexpr double kPreviewMinPixels = 2;
 
@@ -135,7 +138,12 @@ class FilteredGel {
     static constexpr int kBand = 32;
     FloatPlanes averaged_;  // padded rows x 3 x padded width (each row written when averaged)
     EllipseKernel kernel_;
-    int padX_ = 0, padY_ = 0, paddedWidth_ = 0, paddedHeight_ = 0, height_ = 0;
+    double areaScale_ = 1;  // the true ellipse's area / the filtered one's (1 but at extremes)
+    // The source (the averaged gel): plane cells [srcX0_, +paddedWidth_) x [srcY0_,
+    // +paddedHeight_), the planes' window grown by the kernel radius (padX_, padY_) and, with
+    // blur, cut to the rectangle's cells.
+    int padX_ = 0, padY_ = 0, srcX0_ = 0, srcY0_ = 0, paddedWidth_ = 0, paddedHeight_ = 0;
+    int height_ = 0;
     int averagedRows_ = 0, sub_ = 1;
     std::shared_ptr<const Gel> gel_;
     Light light_;

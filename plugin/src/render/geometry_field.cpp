@@ -60,9 +60,16 @@ GeometryTerms fitGeometry(const Light &light, Point2 p, const std::vector<Vector
 
 }  // namespace
 
-GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window) {
-    std::vector<Vector2> kappas;
-    std::vector<double> weights;
+GeometryTerms GeometryField::exactAt(double px, double py) const {
+    if (constant_) return nodes_[0];
+    return fitGeometry(light_, grid_.canvasFromPixel(px + 0.5, py + 0.5), kappas_, weights_,
+                       grid_.scale);
+}
+
+GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window)
+    : light_(light), grid_(grid) {
+    std::vector<Vector2> &kappas = kappas_;
+    std::vector<double> &weights = weights_;
     if (light.hasBlur()) {
         for (const KernelPoint &k : diskRule()) {
             kappas.push_back(light.kappaFromDisk(k.disk));
@@ -86,10 +93,10 @@ GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const Ti
     auto down = [&](int v) {
         return v >= 0 ? v / spacing_ * spacing_ : -((-v + spacing_ - 1) / spacing_) * spacing_;
     };
-    // A margin for the coarse stand-ins' cells, whose centres lie up to 1.5 cells (of up to 4
-    // pixels) beyond the window: reads there must not clamp, or they would depend on where the
-    // window ends.
-    constexpr int kMargin = 8;
+    // A margin for coarse filter cells, whose centres lie up to 1.5 cells (of up to
+    // kLatticeMarginFactor pixels) beyond the window: reads there must not clamp, or they would
+    // depend on where the window ends (coarser cells use exactAt).
+    constexpr int kMargin = 2 * kLatticeMarginFactor + 8;
     originX_ = down(window.x0 - kMargin);
     originY_ = down(window.y0 - kMargin);
     columns_ = std::max(2, (window.x1 + kMargin - originX_ + spacing_ - 1) / spacing_ + 2);

@@ -51,8 +51,17 @@ class GeometryField {
         return {lerp(&GeometryTerms::mean), lerp(&GeometryTerms::gx), lerp(&GeometryTerms::gy)};
     }
     bool constant() const { return constant_; }
+    // At any point (pixel-index units), evaluated rather than interpolated: for the cells of a
+    // filter grid coarser than kLatticeMarginFactor, whose centres lie beyond the lattice.
+    GeometryTerms exactAt(double px, double py) const;
+    // The lattice reaches this many coarse cells of up to this factor beyond the window.
+    static constexpr int kLatticeMarginFactor = 16;
 
   private:
+    Light light_;
+    PixelGrid grid_;
+    std::vector<Vector2> kappas_;
+    std::vector<double> weights_;
     int originX_ = 0, originY_ = 0;  // the pixel of node (0, 0)
     bool constant_ = true;
     int spacing_ = 1, columns_ = 1, rows_ = 1;

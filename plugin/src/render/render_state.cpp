@@ -67,9 +67,16 @@ std::function<bool(double)> stage(const RenderInputs &in, double lo, double hi) 
 // than about 1/K of the emitter; the rim passes bound it to a sliver), plus one pixel for the
 // sweeps' digital lines. Measured on the poster with 8 interior passes: growing by w K^(-2/3)
 // instead (24 % more penumbra pixels) changed no error digit.
+// Beyond this, the gap between neighbouring passes' shadows is so wide that the passes say
+// little: every pixel is sampled instead (bounded by the window, and window independent).
+constexpr int kMaxClassifyRadius = 64;
+
+// The classification's dilation radius, or kSampleEverywhere.
+constexpr int kSampleEverywhere = -1;
 int classifyRadius(const Light &light, const OccluderSet &occluders, double scale, int passes) {
     const double w = HardShadows::penumbraWidthPixels(light, occluders, scale);
-    return 1 + int(std::ceil(w / std::max(1, passes)));
+    const double radius = 1 + std::ceil(w / std::max(1, passes));
+    return radius <= kMaxClassifyRadius ? int(radius) : kSampleEverywhere;
 }
 
 int floorDiv(int a, int b) {
@@ -110,7 +117,8 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
     if (hasOccluders(in)) {
         // The classification looks at neighbours: keep a halo so a pixel's level never
         // depends on where the window was cut.
-        const int halo = 1 + classifyRadius(l, *in.occluders, in.grid.scale, kClassifyPasses);
+        const int radius = classifyRadius(l, *in.occluders, in.grid.scale, kClassifyPasses);
+        const int halo = 1 + (radius == kSampleEverywhere ? 0 : radius);
         if (syncLayer(fine_, in, *in.occluders, 1, halo)) {
             classified_ = false;
             tiles_.clear();
@@ -225,50 +233,57 @@ void RenderState::classify(const RenderInputs &in) {
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
     // neighbouring emitter points (and one pixel for the sweep's digital lines).
-    const int radius = classifyRadius(in.light, *in.occluders, in.grid.scale, fine.passes());
-    const int x0 = std::max(r.x0, t.x0 - radius), x1 = std::min(r.x1, t.x1 + radius);
-    const int y0 = std::max(r.y0, t.y0 - radius), y1 = std::min(r.y1, t.y1 + radius);
+    const int classified = classifyRadius(in.light, *in.occluders, in.grid.scale, fine.passes());
+    const bool everywhere = classified == kSampleEverywhere;
+    const int radius = everywhere ? 0 : classified;
+    const int x0 = everywhere ? r.x0 : std::max(r.x0, t.x0 - radius);
+    const int x1 = everywhere ? r.x1 : std::min(r.x1, t.x1 + radius);
+    const int y0 = everywhere ? r.y0 : std::max(r.y0, t.y0 - radius);
+    const int y1 = everywhere ? r.y1 : std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;
-    std::vector<uint8_t> grown(size_t(bw) * bh, 0);
-    std::vector<int> count(size_t(bw) * bh, 0);
-    // Separable square dilation by running counts: rows in parallel, then column strips.
-    parallelTiles(
-        {0, 0, 1, bh}, 16, in.threads,
-        [&](const TileWindow &tile) {
-            std::vector<uint8_t> mixed(static_cast<size_t>(bw));
-            for (int j = tile.y0; j < tile.y1; ++j) {
-                std::fill(mixed.begin(), mixed.end(), uint8_t(0));
-                if (j + y0 >= t.y0 && j + y0 < t.y1)
-                    for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
-                        mixed[size_t(i - x0)] = fine.mixed(i, j + y0);
-                int run = 0;
-                for (int i = -radius; i < bw; ++i) {
-                    if (i + radius < bw) run += mixed[size_t(i + radius)];
-                    if (i - radius - 1 >= 0) run -= mixed[size_t(i - radius - 1)];
-                    if (i >= 0) count[size_t(j) * bw + i] = run;
+    std::vector<uint8_t> grown(size_t(bw) * bh, everywhere ? 1 : 0);
+    if (!everywhere) {
+        std::vector<int> count(size_t(bw) * bh, 0);
+        // Separable square dilation by running counts: rows in parallel, then column strips.
+        parallelTiles(
+            {0, 0, 1, bh}, 16, in.threads,
+            [&](const TileWindow &tile) {
+                std::vector<uint8_t> mixed(static_cast<size_t>(bw));
+                for (int j = tile.y0; j < tile.y1; ++j) {
+                    std::fill(mixed.begin(), mixed.end(), uint8_t(0));
+                    if (j + y0 >= t.y0 && j + y0 < t.y1)
+                        for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
+                            mixed[size_t(i - x0)] = fine.mixed(i, j + y0);
+                    int run = 0;
+                    for (int i = -radius; i < bw; ++i) {
+                        if (i + radius < bw) run += mixed[size_t(i + radius)];
+                        if (i - radius - 1 >= 0) run -= mixed[size_t(i - radius - 1)];
+                        if (i >= 0) count[size_t(j) * bw + i] = run;
+                    }
                 }
-            }
-        },
-        nullptr);
-    parallelTiles(
-        {0, 0, bw, 1}, 256, in.threads,
-        [&](const TileWindow &strip) {
-            const int i0 = strip.x0, n = strip.x1 - strip.x0;
-            std::vector<int> run(static_cast<size_t>(n), 0);
-            for (int j = -radius; j < bh; ++j) {
-                if (j + radius < bh) {
-                    const int *add = &count[size_t(j + radius) * bw + i0];
-                    for (int i = 0; i < n; ++i) run[size_t(i)] += add[i] > 0;
+            },
+            nullptr);
+        parallelTiles(
+            {0, 0, bw, 1}, 256, in.threads,
+            [&](const TileWindow &strip) {
+                const int i0 = strip.x0, n = strip.x1 - strip.x0;
+                std::vector<int> run(static_cast<size_t>(n), 0);
+                for (int j = -radius; j < bh; ++j) {
+                    if (j + radius < bh) {
+                        const int *add = &count[size_t(j + radius) * bw + i0];
+                        for (int i = 0; i < n; ++i) run[size_t(i)] += add[i] > 0;
+                    }
+                    if (j - radius - 1 >= 0) {
+                        const int *drop = &count[size_t(j - radius - 1) * bw + i0];
+                        for (int i = 0; i < n; ++i) run[size_t(i)] -= drop[i] > 0;
+                    }
+                    if (j >= 0)
+                        for (int i = 0; i < n; ++i)
+                            grown[size_t(j) * bw + i0 + i] = run[size_t(i)] > 0;
                 }
-                if (j - radius - 1 >= 0) {
-                    const int *drop = &count[size_t(j - radius - 1) * bw + i0];
-                    for (int i = 0; i < n; ++i) run[size_t(i)] -= drop[i] > 0;
-                }
-                if (j >= 0)
-                    for (int i = 0; i < n; ++i) grown[size_t(j) * bw + i0 + i] = run[size_t(i)] > 0;
-            }
-        },
-        nullptr);
+            },
+            nullptr);
+    }
     // Tiles on the global 32-pixel grid, so adaptivity does not depend on the window origin.
     const TileWindow &win = in.window;
     const int cx0 = std::max(x0, win.x0), cx1 = std::min(x1, win.x1);

@@ -28,7 +28,10 @@ void UnshadowedImage::prepare(const FilteredGel &gel, const GeometryField &geome
                 float *out = &cells_[size_t(b - pw.y0) * cw * 3];
                 const double py = (b + 0.5) * f - 0.5;
                 for (int a = 0; a < cw; ++a) {
-                    const GeometryTerms g = geometry.at((pw.x0 + a + 0.5) * f - 0.5, py);
+                    const double px = (pw.x0 + a + 0.5) * f - 0.5;
+                    const GeometryTerms g = f <= GeometryField::kLatticeMarginFactor
+                                                ? geometry.at(px, py)
+                                                : geometry.exactAt(px, py);
                     for (int c = 0; c < 3; ++c) {
                         float v = g.mean * p[c][a];
                         // Moments are in plane cells of offset; g is per output pixel.

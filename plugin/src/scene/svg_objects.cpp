@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "light/light_params.h"
 #include "scene/svg_safety.h"
 #include "scene/svg_xml.h"
 
@@ -96,14 +97,16 @@ class Walker {
                 raised = height > 0;
                 overridesUsed_.insert(id);
             } else if (hasAttribute(n, "data-height")) {
-                if (!parseDouble(xmlAttribute(n, "data-height"), height) || height < 0)
+                if (!parseDouble(xmlAttribute(n, "data-height"), height) || height < 0 ||
+                    height > kMaxLength)
                     throw Error(ErrorCode::Parse, "data-height of " + describeElement(n) +
-                                                      " must be a number >= 0, got '" +
+                                                      " must be a number in [0, 1e12], got '" +
                                                       xmlAttribute(n, "data-height") + "'");
                 if (hasAttribute(n, "data-elevation") &&
-                    (!parseDouble(xmlAttribute(n, "data-elevation"), elevation) || elevation < 0))
+                    (!parseDouble(xmlAttribute(n, "data-elevation"), elevation) || elevation < 0 ||
+                     elevation > kMaxLength))
                     throw Error(ErrorCode::Parse, "data-elevation of " + describeElement(n) +
-                                                      " must be a number >= 0, got '" +
+                                                      " must be a number in [0, 1e12], got '" +
                                                       xmlAttribute(n, "data-elevation") + "'");
                 raised = height > 0;
             }
@@ -166,12 +169,12 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
                         const Confinement &files) {
     for (const auto &o : overrides) {
         if (o.id.empty()) throwInvalid("height override with an empty id");
-        if (!std::isfinite(o.height) || o.height < 0)
-            throwInvalid("height override for \"" + o.id + "\": height must be >= 0, got " +
+        if (!(o.height >= 0 && o.height <= kMaxLength))
+            throwInvalid("height override for \"" + o.id + "\": height must be in [0, 1e12], got " +
                          formatNumber(o.height));
-        if (!std::isfinite(o.elevation) || o.elevation < 0)
-            throwInvalid("height override for \"" + o.id + "\": elevation must be >= 0, got " +
-                         formatNumber(o.elevation));
+        if (!(o.elevation >= 0 && o.elevation <= kMaxLength))
+            throwInvalid("height override for \"" + o.id +
+                         "\": elevation must be in [0, 1e12], got " + formatNumber(o.elevation));
     }
 
     XmlDocPtr doc = parseSvgXml(svg);

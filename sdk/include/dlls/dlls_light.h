@@ -46,6 +46,15 @@ typedef struct dlls_light_params {
 #define DLLS_DEFAULT_GEL_HEIGHT 100.0
 /* The smallest alpha_s accepted: shadows up to 1e9 times an object's height. */
 #define DLLS_MIN_ALPHA_S 1e-9
+/* The domain of lengths (canvas units), so that every derived quantity stays finite:
+ * texture_rect width and height and a non-zero gel_height in [DLLS_MIN_LENGTH,
+ * DLLS_MAX_LENGTH]; blur_a, blur_b in [0, DLLS_MAX_LENGTH]; |texture_rect.x|, |.y| at most
+ * DLLS_MAX_COORDINATE; intensity in (0, DLLS_MAX_INTENSITY] (irradiance stays a finite float).
+ * validate and derive accept exactly the same lights. */
+#define DLLS_MIN_LENGTH 1e-12
+#define DLLS_MAX_LENGTH 1e12
+#define DLLS_MAX_COORDINATE 1e15
+#define DLLS_MAX_INTENSITY 1e30
 
 enum {
     DLLS_EMITTER_AT_INFINITY = 1u << 0, /* alpha_e == 0: parallel light, no emitter position */
