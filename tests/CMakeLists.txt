@@ -30,6 +30,7 @@ add_executable(dlls_abi_tests
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp
     abi/render_abi_test.cpp
+    abi/result_codes_test.cpp
 )
 target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
 target_compile_definitions(dlls_abi_tests PRIVATE
@@ -53,29 +54,62 @@ target_compile_options(dlls_c_host_test PRIVATE -std=c99 -pedantic -Wall -Wextra
 add_dependencies(dlls_c_host_test dlls)
 add_test(NAME abi.c_host COMMAND dlls_c_host_test $<TARGET_FILE:dlls>)
 
-# Every public header compiles alone as C99 -pedantic -Werror and as C++20.
-file(GLOB DLLS_PUBLIC_HEADERS ${PROJECT_SOURCE_DIR}/sdk/include/dlls/*.h)
-foreach(header ${DLLS_PUBLIC_HEADERS})
-    get_filename_component(name ${header} NAME_WE)
-    foreach(lang c cpp)
-        set(src ${CMAKE_CURRENT_BINARY_DIR}/header_${name}.${lang})
-        file(WRITE ${src} "#include <dlls/${name}.h>\nint dlls_header_${name}_compiles;\n")
-        list(APPEND DLLS_HEADER_SOURCES ${src})
+# Every public header compiles alone, -pedantic -Werror: the C headers (and the Cairo helper)
+# as C99, C11, C17, C++17 and C++20; the C++ wrappers as C++17 and C++20.
+file(GLOB DLLS_C_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/sdk/include
+     ${PROJECT_SOURCE_DIR}/sdk/include/dlls/*.h ${PROJECT_SOURCE_DIR}/sdk/include/dlls/cairo/*.h)
+file(GLOB DLLS_CPP_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/sdk/include
+     ${PROJECT_SOURCE_DIR}/sdk/include/dlls/cpp/*.hpp)
+set(DLLS_HEADER_TARGETS "")
+foreach(standard c99 c11 c17 cxx17 cxx20)
+    string(REGEX MATCH "[0-9]+" number ${standard})
+    set(lang c)
+    set(headers ${DLLS_C_HEADERS})
+    if(standard MATCHES "^cxx")
+        set(lang cpp)
+        list(APPEND headers ${DLLS_CPP_HEADERS})
+    endif()
+    set(sources "")
+    foreach(header ${headers})
+        string(MAKE_C_IDENTIFIER ${header} id)
+        set(src ${CMAKE_CURRENT_BINARY_DIR}/headers_${standard}/${id}.${lang})
+        file(WRITE ${src} "#include <${header}>\nint ${id}_compiles;\n")
+        list(APPEND sources ${src})
     endforeach()
+    # Not part of `all`: the ctest below is what compiles them, so a broken header fails a
+    # named test.
+    add_library(dlls_headers_${standard} OBJECT EXCLUDE_FROM_ALL ${sources})
+    target_link_libraries(dlls_headers_${standard} PRIVATE dlls::sdk PkgConfig::CAIRO)
+    if(lang STREQUAL "c")
+        set_target_properties(dlls_headers_${standard} PROPERTIES C_STANDARD ${number}
+                              C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    else()
+        set_target_properties(dlls_headers_${standard} PROPERTIES CXX_STANDARD ${number}
+                              CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    endif()
+    target_compile_options(dlls_headers_${standard} PRIVATE -pedantic -Wall -Wextra -Werror)
+    list(APPEND DLLS_HEADER_TARGETS dlls_headers_${standard})
 endforeach()
-# Not part of `all`: the ctest below is what compiles it, so a broken header fails a named test.
-add_library(dlls_header_compile OBJECT EXCLUDE_FROM_ALL ${DLLS_HEADER_SOURCES})
-target_link_libraries(dlls_header_compile PRIVATE dlls::sdk)
-target_compile_options(dlls_header_compile PRIVATE
-    $<$<COMPILE_LANGUAGE:C>:-std=c99 -pedantic -Wall -Wextra -Werror>
-    $<$<COMPILE_LANGUAGE:CXX>:-pedantic -Wall -Wextra -Werror>)
-add_test(NAME abi.headers_compile_as_c99_and_cpp
+add_custom_target(dlls_header_compile DEPENDS ${DLLS_HEADER_TARGETS})
+add_test(NAME abi.headers_compile_as_c99_c11_c17_cxx17_cxx20
     COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dlls_header_compile)
+
+# The public structs' sizes and offsets, frozen (_Static_assert, C11).
+add_executable(dlls_struct_layout abi/struct_layout.c)
+target_link_libraries(dlls_struct_layout PRIVATE dlls::sdk)
+set_target_properties(dlls_struct_layout PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(dlls_struct_layout PRIVATE -pedantic -Wall -Wextra -Werror)
+add_test(NAME abi.struct_layout COMMAND dlls_struct_layout)
 
 # Hidden visibility: the module exports exactly one symbol, dlls_entry.
 add_test(NAME abi.exported_symbols
     COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:dlls> -DNM=${CMAKE_NM}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.cmake)
+
+# Every interface function carries a thread-safety tag from dlls_platform.h's vocabulary.
+add_test(NAME abi.thread_safety_tags
+         COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/sdk/include/dlls
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_thread_tags.cmake)
 
 # The command-line contract of dlls-demo.
 add_executable(dlls_cli_tests cli/cli_test.cpp)

@@ -78,7 +78,7 @@ TEST_F(Abi, WrongStructSizesAreRefusedAndOutputIsUntouched) {
     params.struct_size = 0;
     derived.struct_size = sizeof derived;
     EXPECT_EQ(light().derive(inst.get(), &params, &derived), DLLS_ERR_STRUCT_SIZE);
-    EXPECT_EQ(light().validate(inst.get(), nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(light().validate(inst.get(), nullptr), DLLS_ERR_NULL_POINTER);
 
     // A host with newer headers: a larger struct with a zero tail is fine, a non-zero tail is
     // a field this plugin does not know.
@@ -202,7 +202,7 @@ TEST_F(Abi, ShadowHandleThroughTheAbi) {
     EXPECT_EQ(light().alpha_s_from_shadow_length(inst.get(), -1, 40, &out),
               DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_EQ(light().alpha_s_from_shadow_length(inst.get(), 1, 40, nullptr),
-              DLLS_ERR_INVALID_ARGUMENT);
+              DLLS_ERR_NULL_POINTER);
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST_F(EditAbi, BadInputFailsWithACodeAndAMessage) {
     EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &options_, &view_, nan, 4, &handle),
               DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &options_, &view_, p, 4, nullptr),
-              DLLS_ERR_INVALID_ARGUMENT);
+              DLLS_ERR_NULL_POINTER);
     dlls_edit_options small = options_;
     small.struct_size = 8;
     EXPECT_EQ(table_.hit_test(instance_.get(), &params_, &small, &view_, p, 4, &handle),
@@ -94,7 +94,7 @@ TEST_F(EditAbi, BadInputFailsWithACodeAndAMessage) {
     EXPECT_EQ(table_.drag_begin(nullptr, &params_, &options_, &view_, 1, p, &drag),
               DLLS_ERR_INVALID_HANDLE);
     EXPECT_EQ(table_.drag_begin(instance_.get(), &params_, &options_, nullptr, 1, p, &drag),
-              DLLS_ERR_INVALID_ARGUMENT);
+              DLLS_ERR_NULL_POINTER);
     EXPECT_NE(instance_.lastError().find("screen_from_canvas"), std::string::npos);
     dlls_light_params bad = params_;
     bad.texture_rect.width = -1;

@@ -69,7 +69,7 @@ TEST_F(ImageStream, MissingRepeatedOrMisplacedTilesSaveNothing) {
     EXPECT_NE(instance_.lastError().find("never written"), std::string::npos);
     EXPECT_EQ(files(), 0u);
     // The stream is gone after close, whatever its result.
-    EXPECT_EQ(write(s, 16, 0, 16, 16), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(write(s, 16, 0, 16, 16), DLLS_ERR_INVALID_HANDLE);
 
     dlls_image_stream d = open("c.exr", 16, 16, 16, DLLS_PIXEL_RGB_F32);
     ASSERT_EQ(write(d, 0, 0, 16, 16), DLLS_OK);
@@ -93,9 +93,9 @@ TEST_F(ImageStream, BadParametersAreRefused) {
         table_.open(instance_.get(), "/nonexistent-dir/x.exr", 10, 10, 16, DLLS_PIXEL_RGB_F32, &s),
         DLLS_ERR_IO);
     EXPECT_EQ(table_.open(instance_.get(), nullptr, 10, 10, 16, DLLS_PIXEL_RGB_F32, &s),
-              DLLS_ERR_INVALID_ARGUMENT);
+              DLLS_ERR_NULL_POINTER);
     EXPECT_EQ(s, nullptr);
-    EXPECT_EQ(table_.close(instance_.get(), nullptr, DLLS_TRUE), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table_.close(instance_.get(), nullptr, DLLS_TRUE), DLLS_ERR_INVALID_HANDLE);
     EXPECT_EQ(files(), 0u);
 }
 

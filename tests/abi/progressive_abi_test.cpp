@@ -200,14 +200,14 @@ TEST_F(ProgressiveAbi, BadHandlesAndOldStats) {
     const dlls_render_request r = request(DLLS_QUALITY_PREVIEW, out, view);
     EXPECT_EQ(
         table.render_pass(instance_.get(), nullptr, scene_.get(), &params_, nullptr, &r, nullptr),
-        DLLS_ERR_INVALID_ARGUMENT);
+        DLLS_ERR_INVALID_HANDLE);
     dlls_accumulator acc = nullptr;
     ASSERT_EQ(table.accumulator_create(instance_.get(), &acc), DLLS_OK);
     table.accumulator_destroy(acc);
     EXPECT_EQ(table.render_pass(instance_.get(), acc, scene_.get(), &params_, nullptr, &r, nullptr),
-              DLLS_ERR_INVALID_ARGUMENT);
+              DLLS_ERR_INVALID_HANDLE);
     table.accumulator_destroy(nullptr);  // ignored
-    EXPECT_EQ(table.accumulator_create(instance_.get(), nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.accumulator_create(instance_.get(), nullptr), DLLS_ERR_NULL_POINTER);
 
     // A host built against 1.0 passes the 1.0 stats layout: accepted, prefix written.
     struct StatsV10 {

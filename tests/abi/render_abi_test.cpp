@@ -1,6 +1,6 @@
 // Rendering through the ABI: tile, thread and scale invariance, cancel, buffers, errors.
-#include <dlls/cpp/dlls.hpp>
 #include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -13,12 +13,14 @@ const std::string kScene =
     "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 160 120'>"
     "<rect width='160' height='120' fill='#d0c8b0'/>"
     "<rect id='card' x='40' y='30' width='30' height='40' fill='#405070' data-height='15'/>"
-    "<circle id='float' cx='110' cy='70' r='14' fill='#a03020' data-height='5' data-elevation='10' opacity='0.6'/>"
+    "<circle id='float' cx='110' cy='70' r='14' fill='#a03020' data-height='5' data-elevation='10' "
+    "opacity='0.6'/>"
     "</svg>";
 
 class RenderAbi : public ::testing::Test {
-protected:
-    RenderAbi() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), light_(instance_), api_(instance_) {
+  protected:
+    RenderAbi()
+        : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), light_(instance_), api_(instance_) {
         scene_ = api_.loadScene(kScene.data(), kScene.size());
         params_ = light_.defaults();
         params_.texture_rect = {0, 0, 160, 120};
@@ -35,8 +37,12 @@ protected:
     void render(std::vector<float> &out, int stride, int x0, int y0, int x1, int y1, double scale,
                 uint32_t threads, uint32_t samples = 16,
                 uint32_t quality = DLLS_QUALITY_REFERENCE) {
-        dlls_image_view view{&out[(size_t(y0) * stride + x0) * 3], int64_t(stride) * 12,
-                             x1 - x0, y1 - y0, DLLS_PIXEL_RGB_F32, 0};
+        dlls_image_view view{&out[(size_t(y0) * stride + x0) * 3],
+                             int64_t(stride) * 12,
+                             x1 - x0,
+                             y1 - y0,
+                             DLLS_PIXEL_RGB_F32,
+                             0};
         dlls_render_request r{};
         r.struct_size = sizeof r;
         r.scale = scale;
@@ -89,7 +95,8 @@ TEST_F(RenderAbi, ScaleInvariance) {
             for (int c = 0; c < 3; ++c) {
                 double down = 0;
                 for (int dj = 0; dj < 2; ++dj)
-                    for (int di = 0; di < 2; ++di) down += two[((2 * j + dj) * 320 + 2 * i + di) * 3 + c] / 4.0;
+                    for (int di = 0; di < 2; ++di)
+                        down += two[((2 * j + dj) * 320 + 2 * i + di) * 3 + c] / 4.0;
                 const double v = one[(j * 160 + i) * 3 + c];
                 err += (down - v) * (down - v);
                 ref += v * v;
@@ -126,6 +133,53 @@ TEST_F(RenderAbi, CancelAndProgress) {
     EXPECT_LT(counter.last, 1.0);
 }
 
+// Any non-zero answer cancels, deterministically: at the last report (fraction 1), and at
+// any report while other threads finish the remaining tiles (once lost in 40 runs).
+TEST_F(RenderAbi, EveryNonZeroProgressAnswerCancelsAtEveryLevel) {
+    std::vector<float> out(160 * 120 * 3);
+    dlls_image_view view{out.data(), 160 * 12, 160, 120, DLLS_PIXEL_RGB_F32, 0};
+    std::vector<float> rgba(160 * 120 * 4);
+    dlls_image_view composite{rgba.data(), 160 * 16, 160, 120, DLLS_PIXEL_RGBA_F32, 0};
+    struct Policy {
+        int calls = 0, cancelAt = 0;  // cancel at this report (0: only at fraction 1)
+    };
+    auto answer = [](void *user, double f) -> uint32_t {
+        auto *p = static_cast<Policy *>(user);
+        ++p->calls;
+        return (p->cancelAt == 0 ? f >= 1.0 : p->calls == p->cancelAt) ? 1u : 0u;
+    };
+    const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
+    for (uint32_t quality :
+         {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL, DLLS_QUALITY_REFERENCE})
+        for (bool withComposite : {false, true})
+            for (int cancelAt : {0, 1, 2, 5}) {
+                for (int run = 0; run < (cancelAt == 2 ? 10 : 1); ++run) {
+                    dlls_render_request r{};
+                    r.struct_size = sizeof r;
+                    r.quality = quality;
+                    r.scale = 1;
+                    r.window = {0, 0, 160, 120};
+                    r.samples = quality == DLLS_QUALITY_REFERENCE ? 4 : 0;
+                    r.threads = 3;
+                    r.irradiance = &view;
+                    r.composite = withComposite ? &composite : nullptr;
+                    Policy policy;
+                    policy.cancelAt = cancelAt;
+                    r.progress = answer;
+                    r.progress_user = &policy;
+                    const dlls_result result =
+                        table.render(instance_.get(), scene_.get(), &params_, nullptr, &r, nullptr);
+                    // A render may report fewer times than cancelAt asks: then it completes.
+                    if (cancelAt == 0 || policy.calls >= cancelAt)
+                        EXPECT_EQ(result, DLLS_ERR_CANCELLED)
+                            << "quality " << quality << " cancel at " << cancelAt << " of "
+                            << policy.calls;
+                    else
+                        EXPECT_EQ(result, DLLS_OK);
+                }
+            }
+}
+
 TEST_F(RenderAbi, CompositeAndErrors) {
     const int w = 160, h = 120;
     std::vector<uint8_t> rgba(size_t(w) * h * 4);
@@ -137,8 +191,8 @@ TEST_F(RenderAbi, CompositeAndErrors) {
     r.quality = DLLS_QUALITY_FINAL;
     r.composite = &view;
     const dlls_render_stats stats = api_.render(scene_, params_, nullptr, r);
-    EXPECT_EQ(stats.samples, 64u);                      // final, area emitter
-    EXPECT_DOUBLE_EQ(stats.gel_height, 1.5 * 15);        // automatic: 1.5 x tallest top
+    EXPECT_EQ(stats.samples, 64u);                 // final, area emitter
+    EXPECT_DOUBLE_EQ(stats.gel_height, 1.5 * 15);  // automatic: 1.5 x tallest top
     // The card is painted unlit over the lit backdrop: its colour is the art's own.
     const uint8_t *card = &rgba[(50 * w + 55) * 4];
     EXPECT_NEAR(card[0], 0x40, 1);
@@ -162,23 +216,29 @@ TEST_F(RenderAbi, CompositeAndErrors) {
     const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
     dlls_render_request bad = r;
     bad.window = {0, 0, 20000, 10};
-    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr), DLLS_ERR_LIMIT);
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_LIMIT);
     bad = r;
     bad.scale = std::nan("");
-    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_NE(instance_.lastError().find("scale"), std::string::npos);
     bad = r;
     bad.composite = nullptr;
-    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
     dlls_image_view small{rgba.data(), w * 4, w - 1, h, DLLS_PIXEL_RGBA8_SRGB, 0};
     bad = r;
     bad.composite = &small;
-    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr), DLLS_ERR_INVALID_ARGUMENT);
-    EXPECT_EQ(table.render(instance_.get(), nullptr, &params_, nullptr, &r, nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.render(instance_.get(), nullptr, &params_, nullptr, &r, nullptr),
+              DLLS_ERR_INVALID_HANDLE);
     // A gel below the tallest object is an error naming it.
     dlls_light_params low = params_;
     low.gel_height = 10;
-    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &low, nullptr, &r, nullptr), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &low, nullptr, &r, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_NE(instance_.lastError().find("\"card\""), std::string::npos) << instance_.lastError();
 }
 

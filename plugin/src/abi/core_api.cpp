@@ -17,6 +17,10 @@ dlls_result DLLS_ABI instanceCreate(const dlls_host *host, dlls_instance *out) {
         return fail(nullptr, DLLS_ERR_STRUCT_SIZE,
                     "instance_create: host->struct_size is " + std::to_string(host->struct_size) +
                         ", expected at least " + std::to_string(sizeof(dlls_host)));
+    if (host && host->reserved != 0)
+        return fail(
+            nullptr, DLLS_ERR_INVALID_ARGUMENT,
+            "instance_create: host->reserved must be 0, got " + std::to_string(host->reserved));
     try {
         auto instance = std::make_unique<dlls_instance_t>();
         instance->host = host;
@@ -28,7 +32,9 @@ dlls_result DLLS_ABI instanceCreate(const dlls_host *host, dlls_instance *out) {
     }
 }
 
-void DLLS_ABI instanceDestroy(dlls_instance inst) { destroyHandle(inst, HandleKind::Instance); }
+void DLLS_ABI instanceDestroy(dlls_instance inst) {
+    destroyHandle(inst, HandleKind::Instance);
+}
 
 uint64_t DLLS_ABI lastError(dlls_instance inst, char *buffer, uint64_t capacity) {
     try {
@@ -48,22 +54,38 @@ uint64_t DLLS_ABI lastError(dlls_instance inst, char *buffer, uint64_t capacity)
 
 const char *DLLS_ABI resultName(dlls_result result) {
     switch (result) {
-        case DLLS_OK: return "DLLS_OK";
-        case DLLS_ERR_INVALID_ARGUMENT: return "DLLS_ERR_INVALID_ARGUMENT";
-        case DLLS_ERR_NULL_POINTER: return "DLLS_ERR_NULL_POINTER";
-        case DLLS_ERR_INVALID_HANDLE: return "DLLS_ERR_INVALID_HANDLE";
-        case DLLS_ERR_STRUCT_SIZE: return "DLLS_ERR_STRUCT_SIZE";
-        case DLLS_ERR_VERSION_MISMATCH: return "DLLS_ERR_VERSION_MISMATCH";
-        case DLLS_ERR_NOT_INITIALIZED: return "DLLS_ERR_NOT_INITIALIZED";
-        case DLLS_ERR_INVALID_STATE: return "DLLS_ERR_INVALID_STATE";
-        case DLLS_ERR_OUT_OF_MEMORY: return "DLLS_ERR_OUT_OF_MEMORY";
-        case DLLS_ERR_IO: return "DLLS_ERR_IO";
-        case DLLS_ERR_PARSE: return "DLLS_ERR_PARSE";
-        case DLLS_ERR_LIMIT: return "DLLS_ERR_LIMIT";
-        case DLLS_ERR_CANCELLED: return "DLLS_ERR_CANCELLED";
-        case DLLS_ERR_UNSUPPORTED: return "DLLS_ERR_UNSUPPORTED";
-        case DLLS_ERR_INTERNAL: return "DLLS_ERR_INTERNAL";
-        default: return "DLLS_ERR_UNKNOWN";
+        case DLLS_OK:
+            return "DLLS_OK";
+        case DLLS_ERR_INVALID_ARGUMENT:
+            return "DLLS_ERR_INVALID_ARGUMENT";
+        case DLLS_ERR_NULL_POINTER:
+            return "DLLS_ERR_NULL_POINTER";
+        case DLLS_ERR_INVALID_HANDLE:
+            return "DLLS_ERR_INVALID_HANDLE";
+        case DLLS_ERR_STRUCT_SIZE:
+            return "DLLS_ERR_STRUCT_SIZE";
+        case DLLS_ERR_VERSION_MISMATCH:
+            return "DLLS_ERR_VERSION_MISMATCH";
+        case DLLS_ERR_NOT_INITIALIZED:
+            return "DLLS_ERR_NOT_INITIALIZED";
+        case DLLS_ERR_INVALID_STATE:
+            return "DLLS_ERR_INVALID_STATE";
+        case DLLS_ERR_OUT_OF_MEMORY:
+            return "DLLS_ERR_OUT_OF_MEMORY";
+        case DLLS_ERR_IO:
+            return "DLLS_ERR_IO";
+        case DLLS_ERR_PARSE:
+            return "DLLS_ERR_PARSE";
+        case DLLS_ERR_LIMIT:
+            return "DLLS_ERR_LIMIT";
+        case DLLS_ERR_CANCELLED:
+            return "DLLS_ERR_CANCELLED";
+        case DLLS_ERR_UNSUPPORTED:
+            return "DLLS_ERR_UNSUPPORTED";
+        case DLLS_ERR_INTERNAL:
+            return "DLLS_ERR_INTERNAL";
+        default:
+            return "DLLS_ERR_UNKNOWN";
     }
 }
 

@@ -11,6 +11,7 @@ namespace {
 
 StoredLight storedFromC(const dlls_stored_light *c) {
     const dlls_stored_light s = readVersionedInput(c, "light");
+    requireReserved(s.reserved, "light->reserved");
     StoredLight light;
     light.params = lightParamsFromC(readVersionedInput(&s.params, "light->params"));
     const void *nul = std::memchr(s.gel, '\0', sizeof s.gel);

@@ -10,6 +10,7 @@ namespace dlls::abi {
 namespace {
 
 EditOptions optionsFromC(const dlls_edit_options &c) {
+    requireReserved(c.reserved, "options->reserved");
     EditOptions o;
     o.referenceHeight = c.reference_height;
     o.automaticGelHeight = c.automatic_gel_height;

@@ -47,9 +47,16 @@ dlls_result guarded(dlls_instance inst, Body &&body) noexcept {
     }
 }
 
-// Throws Error(InvalidArgument) naming the NULL pointer argument.
+// Throws Error(NullPointer) naming the NULL pointer argument.
 inline void requirePointer(const void *pointer, const char *name) {
-    if (!pointer) throw Error(ErrorCode::InvalidArgument, std::string(name) + " is NULL");
+    if (!pointer) throw Error(ErrorCode::NullPointer, std::string(name) + " is NULL");
+}
+
+// Throws Error(InvalidArgument) unless a reserved field is 0.
+inline void requireReserved(uint32_t value, const char *name) {
+    if (value != 0)
+        throw Error(ErrorCode::InvalidArgument,
+                    std::string(name) + " is reserved and must be 0, got " + std::to_string(value));
 }
 
 // Reads a struct_size-versioned input struct: the known prefix is copied, a larger struct is

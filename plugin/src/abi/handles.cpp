@@ -38,8 +38,12 @@ dlls_instance_t *liveInstance(dlls_instance handle) {
     return isLiveHandle(handle, HandleKind::Instance) ? handle : nullptr;
 }
 
-void setOrphanError(std::string message) { tOrphanError = std::move(message); }
-std::string orphanError() { return tOrphanError; }
+void setOrphanError(std::string message) {
+    tOrphanError = std::move(message);
+}
+std::string orphanError() {
+    return tOrphanError;
+}
 
 }  // namespace dlls::abi
 

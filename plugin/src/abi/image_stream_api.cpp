@@ -38,7 +38,7 @@ namespace {
 dlls_image_stream_t &requireStream(dlls_image_stream handle) {
     dlls_image_stream_t *s = liveObject(handle, HandleKind::ImageStream);
     if (!s)
-        throw Error(ErrorCode::InvalidArgument,
+        throw Error(ErrorCode::InvalidHandle,
                     handle ? "the image stream handle is not valid (closed or foreign)"
                            : "the image stream handle is NULL");
     return *s;

@@ -87,8 +87,12 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
     p.request = r;
     p.width = r.window.x1 - r.window.x0;
     p.height = r.window.y1 - r.window.y0;
-    if (r.irradiance) checkView(r.irradiance, "request->irradiance", p.width, p.height, {DLLS_PIXEL_RGB_F32, DLLS_PIXEL_RGBA_F32});
-    if (r.composite) checkView(r.composite, "request->composite", p.width, p.height, {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
+    if (r.irradiance)
+        checkView(r.irradiance, "request->irradiance", p.width, p.height,
+                  {DLLS_PIXEL_RGB_F32, DLLS_PIXEL_RGBA_F32});
+    if (r.composite)
+        checkView(r.composite, "request->composite", p.width, p.height,
+                  {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
 
     RenderInputs &in = p.inputs;
     in.light = deriveForScene(lightParams, *p.scene);
@@ -102,8 +106,8 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
         in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), exact, p.work);
         // Draft and preview work on a coarser grid; reference and final never ask for these.
         if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
-            in.coarseOccluders =
-                sceneObject.occluders(maskScaleFor(*p.scene, r.scale / kCoarseFactor), false, p.work);
+            in.coarseOccluders = sceneObject.occluders(
+                maskScaleFor(*p.scene, r.scale / kCoarseFactor), false, p.work);
     }
     if (gel) in.gel = gel->gel;
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
@@ -132,7 +136,8 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
     if (r.irradiance && !p.direct) {
         const dlls_image_view &v = *r.irradiance;
         for (int j = 0; j < h; ++j) {
-            auto *row = reinterpret_cast<float *>(static_cast<uint8_t *>(v.pixels) + int64_t(j) * v.row_bytes);
+            auto *row = reinterpret_cast<float *>(static_cast<uint8_t *>(v.pixels) +
+                                                  int64_t(j) * v.row_bytes);
             const float *src = p.target + int64_t(j) * p.targetRowFloats;
             if (v.format == DLLS_PIXEL_RGB_F32) {
                 std::memcpy(row, src, size_t(w) * 12);
@@ -152,13 +157,14 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             options.ambient = light.params.ambient;
             options.lightArt = true;
             // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
-            const int artSamples = std::max(light.hasBlur() ? 4 : 1,
-                                            defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)),
-                                                           light.hasBlur()));
+            const int artSamples =
+                std::max(light.hasBlur() ? 4 : 1,
+                         defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)),
+                                        light.hasBlur()));
             const IrradianceEstimator estimator(light, p.inputs.gel.get(), p.inputs.occluders.get(),
                                                 artSamples, r.seed);
-            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target,
-                            estimator, options, rgba.data(), p.inputs.threads);
+            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target, estimator,
+                            options, rgba.data(), p.inputs.threads);
             work.rasterizations += 1 + p.scene->objects().size();
         } else {
             const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
@@ -177,7 +183,9 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             }
         });
     }
-    if (r.progress) r.progress(r.progress_user, 1.0);
+    // A non-zero answer to the last report cancels too (the buffers are then unspecified).
+    if (r.progress && r.progress(r.progress_user, 1.0) != 0)
+        throw Error(ErrorCode::Cancelled, "the render was cancelled");
     if (stats) {
         dlls_render_stats s{};
         s.struct_size = sizeof s;
@@ -189,8 +197,8 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
         s.penumbra_samples = uint32_t(report.penumbraSamples);
         s.converged = report.converged ? DLLS_TRUE : DLLS_FALSE;
         s.estimated_error = report.estimatedError;
-        s.work = {work.tilesShaded,    work.tilesSkipped,  work.shadowTiles,
-                  work.hardPasses,     work.shadowSweeps,  work.shadowRays,
+        s.work = {work.tilesShaded,    work.tilesSkipped,    work.shadowTiles,
+                  work.hardPasses,     work.shadowSweeps,    work.shadowRays,
                   work.penumbraPixels, work.penumbraSamples, work.rasterizations,
                   work.gelFilterings,  work.blurFilterings};
         writeVersionedOutput(stats, s);
@@ -207,8 +215,10 @@ dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
         PassReport report;
         int samples = 0;
         if (r.quality == DLLS_QUALITY_REFERENCE) {
-            samples = in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Reference, in.light.hasBlur());
-            const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples, in.seed);
+            samples = in.sampleCap > 0 ? in.sampleCap
+                                       : defaultSamples(Quality::Reference, in.light.hasBlur());
+            const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples,
+                                                in.seed);
             const double share = r.composite ? 0.8 : 1.0;
             auto progress = [&](double f) {
                 return r.progress && r.progress(r.progress_user, f * share) != 0;
@@ -225,7 +235,8 @@ dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
             p.inputs.progress = [&](double f) {
                 return r.progress && r.progress(r.progress_user, f * share) != 0;
             };
-            report = state.renderLevel(p.inputs, Quality(r.quality), p.target, p.targetRowFloats, p.work);
+            report = state.renderLevel(p.inputs, Quality(r.quality), p.target, p.targetRowFloats,
+                                       p.work);
             samples = report.penumbraSamples;
             report.converged = true;
         }
@@ -236,8 +247,9 @@ dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
 dlls_accumulator_t &requireAccumulator(dlls_accumulator handle) {
     dlls_accumulator_t *a = liveObject(handle, HandleKind::Accumulator);
     if (!a)
-        throw Error(ErrorCode::InvalidArgument, handle ? "the accumulator handle is not valid (destroyed or foreign)"
-                                                       : "the accumulator handle is NULL");
+        throw Error(ErrorCode::InvalidHandle,
+                    handle ? "the accumulator handle is not valid (destroyed or foreign)"
+                           : "the accumulator handle is NULL");
     return *a;
 }
 
@@ -267,7 +279,8 @@ dlls_result DLLS_ABI renderPass(dlls_instance inst, dlls_accumulator accumulator
         std::lock_guard lock(acc.mutex);
         PassReport report;
         if (q <= DLLS_QUALITY_PREVIEW) {
-            report = acc.state.renderLevel(p.inputs, Quality(q), p.target, p.targetRowFloats, p.work);
+            report =
+                acc.state.renderLevel(p.inputs, Quality(q), p.target, p.targetRowFloats, p.work);
             report.converged = true;
         } else {
             report = acc.state.advance(p.inputs, p.target, p.targetRowFloats, p.work);

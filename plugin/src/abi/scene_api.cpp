@@ -17,7 +17,7 @@ static_assert(DLLS_MAX_SCENE_BYTES == kMaxSvgBytes);
 dlls_scene_t &requireScene(dlls_scene handle) {
     dlls_scene_t *scene = liveObject(handle, HandleKind::Scene);
     if (!scene)
-        throw Error(ErrorCode::InvalidArgument,
+        throw Error(ErrorCode::InvalidHandle,
                     handle ? "the scene handle is not valid (destroyed or foreign)"
                            : "the scene handle is NULL");
     return *scene;
@@ -27,8 +27,7 @@ dlls_gel_t *optionalGel(dlls_gel handle) {
     if (!handle) return nullptr;
     dlls_gel_t *gel = liveObject(handle, HandleKind::Gel);
     if (!gel)
-        throw Error(ErrorCode::InvalidArgument,
-                    "the gel handle is not valid (destroyed or foreign)");
+        throw Error(ErrorCode::InvalidHandle, "the gel handle is not valid (destroyed or foreign)");
     return gel;
 }
 
@@ -49,6 +48,7 @@ void checkView(const dlls_image_view *view, const char *name, int width, int hei
                std::initializer_list<uint32_t> formats) {
     requirePointer(view, name);
     requirePointer(view->pixels, (std::string(name) + "->pixels").c_str());
+    requireReserved(view->reserved, (std::string(name) + "->reserved").c_str());
     if (std::find(formats.begin(), formats.end(), view->format) == formats.end())
         throw Error(ErrorCode::Unsupported, std::string(name) + ": pixel format " +
                                                 std::to_string(view->format) +

@@ -9,6 +9,8 @@ namespace dlls {
 
 enum class ErrorCode : int {
     InvalidArgument = 1,
+    NullPointer = 2,
+    InvalidHandle = 3,
     StructSize = 4,
     InvalidState = 7,
     OutOfMemory = 8,

@@ -9,7 +9,9 @@
 
 namespace dlls {
 
-int defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
+int defaultThreadCount() {
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 bool parallelTiles(const TileWindow &window, int tileSize, int threads,
                    const std::function<void(const TileWindow &)> &body,
@@ -19,7 +21,7 @@ bool parallelTiles(const TileWindow &window, int tileSize, int threads,
     const int count = std::max(0, tilesX) * std::max(0, tilesY);
     if (count == 0) return true;
     std::atomic<int> next{0}, done{0};
-    std::atomic<bool> stop{false};
+    std::atomic<bool> stop{false}, cancelled{false};
     std::exception_ptr failure;
     std::mutex failureMutex;
 
@@ -39,7 +41,7 @@ bool parallelTiles(const TileWindow &window, int tileSize, int threads,
                 stop = true;
             }
             const int finished = done.fetch_add(1) + 1;
-            if (reports && progress && progress(double(finished) / count)) stop = true;
+            if (reports && progress && progress(double(finished) / count)) cancelled = stop = true;
         }
     };
 
@@ -50,9 +52,10 @@ bool parallelTiles(const TileWindow &window, int tileSize, int threads,
     work(true);
     for (auto &t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
-    if (stop && done.load() < count) return false;
-    if (progress) progress(1.0);
-    return true;
+    // A cancel is a cancel even when other threads finished the remaining tiles meanwhile,
+    // and so is a non-zero answer to the last report.
+    if (cancelled) return false;
+    return !(progress && progress(1.0));
 }
 
 }  // namespace dlls

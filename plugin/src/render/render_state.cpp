@@ -388,7 +388,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         for (uint32_t begin = 0; begin < n; begin += kChunkPixels)
             chunks.push_back({a, begin, std::min(n, begin + kChunkPixels)});
     }
-    parallelTiles(
+    const bool sampled = parallelTiles(
         {0, 0, 1, int(chunks.size())}, 1, in.threads,
         [&](const TileWindow &range) {
             for (int c = range.y0; c < range.y1; ++c) {
@@ -437,6 +437,12 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
             }
         },
         stage(in, 0.5, 0.95));
+    if (!sampled) {
+        // Some tiles' sums took part of this batch: classify and sample afresh next time.
+        classified_ = false;
+        tiles_.clear();
+        throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    }
     checkpoint(in, 0.95);
     // Per tile, its chunks in order (the sums do not depend on the threads).
     uint64_t samples = 0, pixels = 0;

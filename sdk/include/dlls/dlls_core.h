@@ -20,7 +20,7 @@ typedef struct dlls_core_v1 {
      * instance]. *out is [transfer: release with instance_destroy]. */
     dlls_result(DLLS_ABI *instance_create)(const dlls_host *host, dlls_instance *out);
 
-    /* [any-thread, not concurrently with other calls on inst] NULL is ignored; a handle that was
+    /* [object-serial] (not concurrently with other calls on inst) NULL is ignored; a handle that was
      * already destroyed is detected and ignored. */
     void(DLLS_ABI *instance_destroy)(dlls_instance inst);
 

@@ -3,10 +3,16 @@
  * Units: canvas units are SVG user units (x right, y down); z is height above the canvas.
  * Angles are degrees, measured from +x toward +y (clockwise on screen), like SVG rotate().
  *
- * Every struct starts with struct_size. For inputs the plugin reads the prefix it knows; a
- * larger struct (from newer headers) is accepted only if the bytes it does not know are zero.
- * For outputs the plugin writes min(struct_size, its own size) bytes. A struct_size smaller
- * than the 1.0 layout fails with DLLS_ERR_STRUCT_SIZE.
+ * One struct-size rule for every struct that starts with struct_size (tested for each):
+ *   - struct_size smaller than the 1.0 layout fails with DLLS_ERR_STRUCT_SIZE;
+ *   - inputs: the plugin reads the prefix it knows; a larger struct (from newer headers) is
+ *     accepted only if the bytes it does not know are zero (else DLLS_ERR_UNSUPPORTED);
+ *   - outputs: the plugin writes min(struct_size, its own size) bytes and zeroes the rest of
+ *     the caller's struct_size (newer fields read as "not provided"); struct_size is kept.
+ * Every field documented "must be 0" / "reserved" in an input is checked
+ * (DLLS_ERR_INVALID_ARGUMENT). dlls_light_params is frozen: it is embedded by value in
+ * dlls_stored_light and dlls_drag, so its layout never changes; new light fields will come
+ * with a new struct and interface version.
  */
 #ifndef DLLS_LIGHT_H
 #define DLLS_LIGHT_H

@@ -39,6 +39,8 @@ typedef uint32_t dlls_bool;
  *                     each other; different instances are independent.
  *   [reentrant]       may be called concurrently from several threads, also on one object
  *                     (the object is an immutable snapshot).
+ *   [object-serial]   may be called concurrently on different objects; calls on one object
+ *                     (the handle argument) must not overlap.
  * Ownership vocabulary: [in], [out], [optional] (may be NULL), [borrowed: valid until X],
  * [transfer: release with Y]. Memory the plugin allocates is only released by plugin functions. */
 

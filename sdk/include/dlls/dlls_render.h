@@ -124,7 +124,7 @@ typedef struct dlls_progressive_v1 {
     dlls_result(DLLS_ABI *accumulator_create)(dlls_instance inst, dlls_accumulator *out);
     /* [any-thread] NULL and already-destroyed handles are ignored. */
     void(DLLS_ABI *accumulator_destroy)(dlls_accumulator accumulator);
-    /* [reentrant across accumulators; calls on one accumulator are serialized] One pass, as
+    /* [object-serial] (per accumulator) One pass, as
      * render() otherwise (same buffers, same errors). stats->pass, converged and
      * estimated_error describe the refinement. */
     dlls_result(DLLS_ABI *render_pass)(dlls_instance inst, dlls_accumulator accumulator,
@@ -156,7 +156,7 @@ typedef struct dlls_image_stream_v1 {
      * tile to come. *out is [transfer: release with close]. */
     dlls_result(DLLS_ABI *open)(dlls_instance inst, const char *path, int32_t width, int32_t height,
                                 int32_t tile_size, uint32_t format, dlls_image_stream *out);
-    /* [one thread per stream at a time] The tile with top-left pixel (x, y), both multiples
+    /* [object-serial] (one thread per stream at a time) The tile with top-left pixel (x, y), both multiples
      * of tile_size; the view is tile_size square, clipped at the right and bottom edges. Any
      * order, each tile once. */
     dlls_result(DLLS_ABI *write_tile)(dlls_instance inst, dlls_image_stream stream, int32_t x,

@@ -71,7 +71,7 @@ typedef struct dlls_scene_v1 {
     /* [any-thread] Parses and measures the scene. *out is [transfer: release with destroy]. */
     dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_scene_desc *desc,
                                   dlls_scene *out);
-    /* [any-thread, not concurrently with renders of this scene] NULL and destroyed handles are
+    /* [object-serial] (not concurrently with renders of this scene) NULL and destroyed handles are
      * ignored. */
     void(DLLS_ABI *destroy)(dlls_scene scene);
     /* [reentrant] */
@@ -92,14 +92,19 @@ typedef struct dlls_gel_v1 {
      * DLLS_PIXEL_RGBA8_SRGB. The pixels are copied. */
     dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
                                   dlls_gel *out);
+    /* [object-serial] (not concurrently with renders using this gel) NULL and destroyed
+     * handles are ignored. */
     void(DLLS_ABI *destroy)(dlls_gel gel);
 } dlls_gel_v1;
 
 /* "dlls.gel/2": dlls.gel/1 plus the gel a document names. */
 typedef struct dlls_gel_v2 {
+    /* [any-thread] As dlls.gel/1's. */
     dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
+    /* [any-thread] As dlls.gel/1's. */
     dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
                                   dlls_gel *out);
+    /* [object-serial] As dlls.gel/1's. */
     void(DLLS_ABI *destroy)(dlls_gel gel);
     /* [any-thread] The gel a document names (a stored light's gel): reference is a path
      * relative to document_dir, an absolute path or a file: URL (percent escapes decoded). It
