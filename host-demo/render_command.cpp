@@ -172,10 +172,16 @@ int RenderOptions::run(const std::string &pluginPath) const {
     }
     const double widthPx = std::ceil(area.width * s - 1e-9);
     const double heightPx = std::ceil(area.height * s - 1e-9);
-    if (!(widthPx <= 1 << 20 && heightPx <= 1 << 20))
-        throw std::invalid_argument("a " + std::to_string(int64_t(widthPx)) + " x " +
-                                    std::to_string(int64_t(heightPx)) +
-                                    " render is too large (at most 1048576 pixels per side)");
+    // Bounded before anything is allocated or written: a tiled render streams to disk, but its
+    // time and file still grow with its pixels.
+    constexpr double kMaxSide = 1 << 20, kMaxPixels = double(int64_t(1) << 32);
+    if (!(widthPx <= kMaxSide && heightPx <= kMaxSide && widthPx * heightPx <= kMaxPixels)) {
+        char size[64];
+        std::snprintf(size, sizeof size, "%.6g x %.6g", widthPx, heightPx);
+        throw std::invalid_argument(std::string("a ") + size +
+                                    " render is too large (at most 1048576 pixels per side and "
+                                    "4 Gpx in all, tiled)");
+    }
     const bool overBudget = !(widthPx <= DLLS_MAX_RENDER_SIDE && heightPx <= DLLS_MAX_RENDER_SIDE &&
                               widthPx * heightPx <= double(DLLS_MAX_RENDER_PIXELS));
     const bool tiled = tileSize > 0 || overBudget;

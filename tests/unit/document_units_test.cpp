@@ -174,10 +174,12 @@ namespace {
 // rectangle it paints, a square clipped to a circle that of the circle, text a shadow.
 TEST(DocumentUnits, StrokesClipPathsAndTextCastWhatTheyDraw) {
     const std::string head = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 320 240'>";
-    auto shadowOf = [&](const std::string &body) { return irradiance(*load(head + body + "</svg>")); };
-    const std::vector<float> stroke =
-        shadowOf("<line x1='100' y1='80' x2='200' y2='80' stroke='#000' stroke-width='12' "
-                 "data-height='15'/>");
+    auto shadowOf = [&](const std::string &body) {
+        return irradiance(*load(head + body + "</svg>"));
+    };
+    const std::vector<float> stroke = shadowOf(
+        "<line x1='100' y1='80' x2='200' y2='80' stroke='#000' stroke-width='12' "
+        "data-height='15'/>");
     const std::vector<float> rect =
         shadowOf("<rect x='100' y='74' width='100' height='12' data-height='15'/>");
     EXPECT_GT(shadowedArea(rect), 1000);
@@ -185,11 +187,13 @@ TEST(DocumentUnits, StrokesClipPathsAndTextCastWhatTheyDraw) {
     const std::vector<float> clipped = shadowOf(
         "<defs><clipPath id='c'><circle cx='150' cy='120' r='30'/></clipPath></defs>"
         "<rect x='100' y='70' width='100' height='100' clip-path='url(#c)' data-height='20'/>");
-    const std::vector<float> circle = shadowOf("<circle cx='150' cy='120' r='30' data-height='20'/>");
+    const std::vector<float> circle =
+        shadowOf("<circle cx='150' cy='120' r='30' data-height='20'/>");
     EXPECT_GT(shadowedArea(circle), 2000);
     EXPECT_LT(relDifference(clipped, circle), 2e-3);
     const std::vector<float> text = shadowOf(
-        "<text x='40' y='140' font-family='DejaVu Sans' font-size='60' data-height='10'>DLLS</text>");
+        "<text x='40' y='140' font-family='DejaVu Sans' font-size='60' "
+        "data-height='10'>DLLS</text>");
     EXPECT_GT(shadowedArea(text), 1000);
 }
 

@@ -272,6 +272,12 @@ TEST(LightJson, RejectsMalformedAndHostileInputNamingTheField) {
     const std::string head = R"({"format":"dlls.light","version":1,)";
     EXPECT_NE(message("{").find("malformed"), std::string::npos);
     EXPECT_NE(message("[1,2]").find("object"), std::string::npos);
+    // A number beyond double range names its field, in our words.
+    const std::string overflow =
+        message(R"({"format":"dlls.light","version":1,"intensity":1e999})");
+    EXPECT_NE(overflow.find("malformed light JSON in \"intensity\""), std::string::npos)
+        << overflow;
+    EXPECT_EQ(overflow.find("json.exception"), std::string::npos) << overflow;
     EXPECT_NE(message(R"({"format":"other","version":1})").find("format"), std::string::npos);
     EXPECT_NE(message(R"({"format":"dlls.light","version":2})").find("version 2"),
               std::string::npos);
@@ -309,9 +315,26 @@ TEST(SvgLight, StoresReadsReplacesAndRemovesLeavingTheRestUntouched) {
     const std::string replaced = writeSvgLight(bytes(with), &b);
     EXPECT_TRUE(*readSvgLight(bytes(replaced)) == b);
     EXPECT_EQ(writeSvgLight(bytes(replaced), nullptr), svg);
-    // A self-closing root gets a body.
-    const std::string empty = "<svg xmlns='http://www.w3.org/2000/svg'/>";
-    EXPECT_TRUE(*readSvgLight(bytes(writeSvgLight(bytes(empty), &a))) == a);
+    // A self-closing root gets a body, and closes itself again when the light goes; an empty
+    // root that was not self-closing stays as it was.
+    for (const std::string empty : {"<svg xmlns='http://www.w3.org/2000/svg'/>",
+                                    "<svg xmlns='http://www.w3.org/2000/svg' />\n",
+                                    "<svg xmlns='http://www.w3.org/2000/svg'></svg>",
+                                    "<svg xmlns='http://www.w3.org/2000/svg'>\n</svg>"}) {
+        const std::string stored = writeSvgLight(bytes(empty), &a);
+        EXPECT_TRUE(*readSvgLight(bytes(stored)) == a);
+        EXPECT_EQ(writeSvgLight(bytes(writeSvgLight(bytes(stored), &b)), nullptr), empty);
+    }
+    // Someone else's <metadata id="dlls-light"> (RDF, no DLLS light) is kept through store,
+    // replace and remove.
+    const std::string foreign =
+        "<svg xmlns='http://www.w3.org/2000/svg'>\n  <metadata id=\"dlls-light\"><rdf:RDF "
+        "xmlns:rdf='http://www.w3.org/1999/02/22-rdf-syntax-ns#'/></metadata>\n</svg>";
+    EXPECT_FALSE(readSvgLight(bytes(foreign)));
+    const std::string withForeign = writeSvgLight(bytes(foreign), &a);
+    EXPECT_NE(withForeign.find("rdf:RDF"), std::string::npos);
+    EXPECT_EQ(writeSvgLight(bytes(writeSvgLight(bytes(withForeign), &b)), nullptr), foreign);
+    EXPECT_EQ(writeSvgLight(bytes(foreign), nullptr), foreign);
 }
 
 TEST(SvgLight, RejectsMalformedOrHostileMetadata) {

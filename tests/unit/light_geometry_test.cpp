@@ -21,7 +21,8 @@ struct V3 {
 LightParams randomParams(std::mt19937_64 &rng, bool finiteEmitter) {
     std::uniform_real_distribution<double> u(0, 1);
     LightParams p;
-    p.textureRect = {-200 + 400 * u(rng), -200 + 400 * u(rng), 10 + 300 * u(rng), 10 + 300 * u(rng)};
+    p.textureRect = {-200 + 400 * u(rng), -200 + 400 * u(rng), 10 + 300 * u(rng),
+                     10 + 300 * u(rng)};
     const double phi = 2 * M_PI * u(rng);
     p.shadowDir = {std::cos(phi) * (0.1 + 5 * u(rng)), std::sin(phi) * (0.1 + 5 * u(rng))};
     p.alphaS = 0.05 + 0.95 * u(rng);
@@ -59,13 +60,18 @@ TEST(LightGeometry, MatchesThePostersEquations) {
         // (1/a_e - 1) k.
         EXPECT_FALSE(l.emitterAtInfinity());
         EXPECT_NEAR(l.zE, ze, 1e-12 * ze);
-        EXPECT_NEAR(l.emitterCenter.x, cx + ze / p.alphaS * l.omegaL.x, 1e-9 * (1 + std::abs(l.emitterCenter.x)));
-        EXPECT_NEAR(l.emitterCenter.y, cy + ze / p.alphaS * l.omegaL.y, 1e-9 * (1 + std::abs(l.emitterCenter.y)));
-        EXPECT_NEAR(l.emitterSemiAxes.x, (1 / p.alphaE - 1) * p.blurA, 1e-10 * (1 + p.blurA / p.alphaE));
-        EXPECT_NEAR(l.emitterSemiAxes.y, (1 / p.alphaE - 1) * p.blurB, 1e-10 * (1 + p.blurB / p.alphaE));
+        EXPECT_NEAR(l.emitterCenter.x, cx + ze / p.alphaS * l.omegaL.x,
+                    1e-9 * (1 + std::abs(l.emitterCenter.x)));
+        EXPECT_NEAR(l.emitterCenter.y, cy + ze / p.alphaS * l.omegaL.y,
+                    1e-9 * (1 + std::abs(l.emitterCenter.y)));
+        EXPECT_NEAR(l.emitterSemiAxes.x, (1 / p.alphaE - 1) * p.blurA,
+                    1e-10 * (1 + p.blurA / p.alphaE));
+        EXPECT_NEAR(l.emitterSemiAxes.y, (1 / p.alphaE - 1) * p.blurB,
+                    1e-10 * (1 + p.blurB / p.alphaE));
         // L_e = I z_g^2 / (pi (1 - a_e)^2 a_s^4 k_a k_b).
-        const double le = p.intensity * zg * zg /
-                          (M_PI * std::pow(1 - p.alphaE, 2) * std::pow(p.alphaS, 4) * p.blurA * p.blurB);
+        const double le =
+            p.intensity * zg * zg /
+            (M_PI * std::pow(1 - p.alphaE, 2) * std::pow(p.alphaS, 4) * p.blurA * p.blurB);
         EXPECT_NEAR(l.lePaper / le, 1, 1e-12);
         EXPECT_NEAR(l.leExact * l.centerIrradiancePaper / le, 1, 1e-12);
         // The poster's approximation: I ~ L_e A_e a_s^2 / (z_e / a_s)^2.
@@ -140,8 +146,10 @@ TEST(LightGeometry, WhatYouDragIsWhereTheLightLands) {
         }
         // The centre ray has the slope -s tau, and the gel centre lies on it.
         const Vector2 s0 = l.slope(l.textureCenter, {0, 0});
-        EXPECT_NEAR(l.gelCenter.x, l.textureCenter.x + s0.x * l.gelHeight, 1e-9 * (1 + std::abs(l.gelCenter.x)));
-        EXPECT_NEAR(l.gelCenter.y, l.textureCenter.y + s0.y * l.gelHeight, 1e-9 * (1 + std::abs(l.gelCenter.y)));
+        EXPECT_NEAR(l.gelCenter.x, l.textureCenter.x + s0.x * l.gelHeight,
+                    1e-9 * (1 + std::abs(l.gelCenter.x)));
+        EXPECT_NEAR(l.gelCenter.y, l.textureCenter.y + s0.y * l.gelHeight,
+                    1e-9 * (1 + std::abs(l.gelCenter.y)));
         EXPECT_DOUBLE_EQ(l.geometryRatio(s0), 1.0);
     }
 }
@@ -165,7 +173,8 @@ TEST(LightGeometry, TheEmitterCastsTheBlurEllipseThroughEveryGelPoint) {
         const double phi = p.blurAngleDeg * M_PI / 180;
         for (int j = 0; j < 4; ++j) {
             const double t = 2 * M_PI * u(rng);
-            const double ex = l.emitterSemiAxes.x * std::cos(t), ey = l.emitterSemiAxes.y * std::sin(t);
+            const double ex = l.emitterSemiAxes.x * std::cos(t),
+                         ey = l.emitterSemiAxes.y * std::sin(t);
             const V3 xe = ec + V3{std::cos(phi) * ex - std::sin(phi) * ey,
                                   std::sin(phi) * ex + std::cos(phi) * ey, 0};
             const V3 c = landing(xe);
@@ -191,8 +200,9 @@ TEST(LightGeometry, DistantEmitterHasNoPositionButAFixedPattern) {
         p.alphaS = a;
         const Light la = Light::derive(p);
         const Point2 uv0 = la.gelCoord({p.textureRect.x, p.textureRect.y}, {0, 0});
-        const Point2 uv1 = la.gelCoord({p.textureRect.x + p.textureRect.width,
-                                        p.textureRect.y + p.textureRect.height}, {0, 0});
+        const Point2 uv1 = la.gelCoord(
+            {p.textureRect.x + p.textureRect.width, p.textureRect.y + p.textureRect.height},
+            {0, 0});
         EXPECT_EQ(uv0.x, 0);
         EXPECT_EQ(uv0.y, 0);
         EXPECT_EQ(uv1.x, 1);
@@ -213,9 +223,9 @@ TEST(LightGeometry, ExtremesStayFinite) {
                 const Vector2 s = l.slope({3, 4}, l.kappaFromDisk({0.5, -0.5}));
                 const Point2 uv = l.gelCoord({3, 4}, l.kappaFromDisk({0.5, -0.5}));
                 const double g = l.geometryRatio(s);
-                for (double v : {s.x, s.y, uv.x, uv.y, g, l.gelCenter.x, l.gelCenter.y,
-                                 l.gelSize.x, l.centerIrradiancePaper, l.normalizationFactor,
-                                 l.emitterCenter.x, l.zE, l.emitterSemiAxes.x})
+                for (double v : {s.x, s.y, uv.x, uv.y, g, l.gelCenter.x, l.gelCenter.y, l.gelSize.x,
+                                 l.centerIrradiancePaper, l.normalizationFactor, l.emitterCenter.x,
+                                 l.zE, l.emitterSemiAxes.x})
                     EXPECT_TRUE(std::isfinite(v))
                         << "alpha_s " << alphaS << " alpha_e " << alphaE << " k " << k;
                 EXPECT_GT(l.centerIrradiancePaper, 0);
@@ -243,7 +253,8 @@ TEST(LightGeometry, PointEmitterLimitKeepsTheEmitterHeight) {
         EXPECT_NEAR(l.emitterSemiAxes.x, 1.5 * k, 1e-15);
         EXPECT_NEAR(l.centerIrradiancePaper, 1, 10 * k);
         const Vector2 kappa = l.kappaFromDisk({1, 0});
-        EXPECT_NEAR(length(l.slope({10, 20}, kappa) - point.slope({10, 20}, {0, 0})), 0, 1.01 * k * 0.6 / l.gelHeight);
+        EXPECT_NEAR(length(l.slope({10, 20}, kappa) - point.slope({10, 20}, {0, 0})), 0,
+                    1.01 * k * 0.6 / l.gelHeight);
     }
 }
 

@@ -228,7 +228,8 @@ TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
     const IrradianceEstimator estimator(light, nullptr, &occluders, 64, 0);
     const PixelGrid grid{{0, 0}, 1};
     std::vector<float> e(size_t(160) * 120 * 3);
-    ASSERT_TRUE(renderIrradiance(estimator, grid, 0, 0, 160, 120, e.data(), 160 * 3, 3, 2, nullptr));
+    ASSERT_TRUE(
+        renderIrradiance(estimator, grid, 0, 0, 160, 120, e.data(), 160 * 3, 3, 2, nullptr));
     const size_t edge = size_t(50) * 160 + 40;
     EXPECT_NEAR(e[edge * 3], 0.5, 0.02);  // the pixel mean: half under the box
     const ArtLayers layers = rasterizeArtLayers(*scene, grid, 0, 0, 160, 120, {1, 1, 1});

@@ -9,7 +9,8 @@
 namespace dlls {
 namespace {
 
-std::shared_ptr<const Scene> load(const std::string &svg, std::vector<HeightOverride> overrides = {}) {
+std::shared_ptr<const Scene> load(const std::string &svg,
+                                  std::vector<HeightOverride> overrides = {}) {
     return Scene::load({reinterpret_cast<const uint8_t *>(svg.data()), svg.size()}, "", overrides);
 }
 
@@ -25,12 +26,14 @@ void expectRejected(const std::string &svg, const std::string &needle) {
 const char *kHead = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='10 20 300 200'>";
 
 TEST(Scene, HeightsElevationsGroupsAndOverrides) {
-    const auto scene = load(std::string(kHead) +
-        "<rect id='flat' x='0' y='0' width='10' height='10'/>"
-        "<rect id='tall' x='20' y='30' width='10' height='10' data-height='12.5'/>"
-        "<g id='group' data-height='4' data-elevation='3'><rect x='50' y='50' width='5' height='5'/>"
-        "<rect x='70' y='50' width='5' height='5' data-height='99'/></g>"
-        "<circle cx='100' cy='100' r='5' data-height='2'/></svg>");
+    const auto scene =
+        load(std::string(kHead) +
+             "<rect id='flat' x='0' y='0' width='10' height='10'/>"
+             "<rect id='tall' x='20' y='30' width='10' height='10' data-height='12.5'/>"
+             "<g id='group' data-height='4' data-elevation='3'><rect x='50' y='50' width='5' "
+             "height='5'/>"
+             "<rect x='70' y='50' width='5' height='5' data-height='99'/></g>"
+             "<circle cx='100' cy='100' r='5' data-height='2'/></svg>");
     EXPECT_EQ(scene->canvas().x, 10);
     EXPECT_EQ(scene->canvas().width, 300);
     ASSERT_EQ(scene->objects().size(), 3u);
@@ -43,14 +46,27 @@ TEST(Scene, HeightsElevationsGroupsAndOverrides) {
     EXPECT_EQ(scene->objects()[2].id.rfind("dlls-object-", 0), 0u);  // an id was assigned
     EXPECT_EQ(scene->tallestTop(), 12.5);
 
-    const auto overridden = load(std::string(kHead) +
-        "<rect id='a' x='0' y='0' width='10' height='10'/>"
-        "<rect id='b' x='20' y='0' width='10' height='10' data-height='5'/></svg>",
-        {{"a", 7, 1}, {"b", 0, 0}});
+    const auto overridden =
+        load(std::string(kHead) +
+                 "<rect id='a' x='0' y='0' width='10' height='10'/>"
+                 "<rect id='b' x='20' y='0' width='10' height='10' data-height='5'/></svg>",
+             {{"a", 7, 1}, {"b", 0, 0}});
     ASSERT_EQ(overridden->objects().size(), 1u);
     EXPECT_EQ(overridden->objects()[0].id, "a");
     EXPECT_EQ(overridden->objects()[0].top(), 8);
     EXPECT_THROW(load(std::string(kHead) + "</svg>", {{"missing", 1, 0}}), Error);
+}
+
+TEST(Scene, IdsLibrsvgCannotLookUpStillCastShadows) {
+    // An id with a quote, '#' and a space once failed the whole scene.
+    const auto scene =
+        load(std::string(kHead) +
+             "<rect id='a&quot;#b c' x='20' y='30' width='10' height='10' data-height='4'/>"
+             "<rect id='plain' x='60' y='30' width='10' height='10' data-height='4'/></svg>");
+    ASSERT_EQ(scene->objects().size(), 2u);
+    EXPECT_EQ(scene->objects()[0].id, "a\"#b c");  // reported as the document names it
+    EXPECT_NEAR(scene->objects()[0].bounds.x, 20, 1e-9);
+    EXPECT_EQ(scene->objects()[1].layerId, "plain");
 }
 
 TEST(Scene, RefusesMalformedAndHostileDocuments) {
@@ -59,16 +75,28 @@ TEST(Scene, RefusesMalformedAndHostileDocuments) {
     expectRejected("<html/>", "not <svg>");
     expectRejected(std::string(kHead) + "<rect data-height='tall'/></svg>", "data-height");
     expectRejected(std::string(kHead) + "<rect data-height='-3'/></svg>", "data-height");
-    expectRejected(std::string(kHead) + "<rect data-height='1' data-elevation='nan'/></svg>", "data-elevation");
+    expectRejected(std::string(kHead) + "<rect data-height='1' data-elevation='nan'/></svg>",
+                   "data-elevation");
     // Billion laughs: entity declarations are refused before anything expands.
-    expectRejected("<?xml version='1.0'?><!DOCTYPE svg [<!ENTITY a 'aaaaaaaaaa'>"
-                   "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'><!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>]>"
-                   "<svg xmlns='http://www.w3.org/2000/svg'><text>&c;</text></svg>", "entit");
-    expectRejected("<!DOCTYPE svg [<!ENTITY x SYSTEM 'file:///etc/passwd'>]>"
-                   "<svg xmlns='http://www.w3.org/2000/svg'><text>&x;</text></svg>", "entities");
-    expectRejected(std::string(kHead) + "<xi:include xmlns:xi='http://www.w3.org/2001/XInclude' href='/etc/passwd' parse='text'/></svg>", "XInclude");
-    expectRejected(std::string(kHead) + "<filter><feTurbulence numOctaves='100000'/></filter></svg>", "numOctaves");
-    expectRejected(std::string(kHead) + "<image href='data:image/bmp;base64,Qk0=' width='1' height='1'/></svg>", "PNG, JPEG or SVG");
+    expectRejected(
+        "<?xml version='1.0'?><!DOCTYPE svg [<!ENTITY a 'aaaaaaaaaa'>"
+        "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'><!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>]>"
+        "<svg xmlns='http://www.w3.org/2000/svg'><text>&c;</text></svg>",
+        "entit");
+    expectRejected(
+        "<!DOCTYPE svg [<!ENTITY x SYSTEM 'file:///etc/passwd'>]>"
+        "<svg xmlns='http://www.w3.org/2000/svg'><text>&x;</text></svg>",
+        "entities");
+    expectRejected(std::string(kHead) +
+                       "<xi:include xmlns:xi='http://www.w3.org/2001/XInclude' href='/etc/passwd' "
+                       "parse='text'/></svg>",
+                   "XInclude");
+    expectRejected(
+        std::string(kHead) + "<filter><feTurbulence numOctaves='100000'/></filter></svg>",
+        "numOctaves");
+    expectRejected(std::string(kHead) +
+                       "<image href='data:image/bmp;base64,Qk0=' width='1' height='1'/></svg>",
+                   "PNG, JPEG or SVG");
     expectRejected("<svg xmlns='http://www.w3.org/2000/svg' width='0' height='10'/>", "canvas");
     std::string flood(kHead);
     for (int i = 0; i < 200001; ++i) flood += "<g/>";

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "scene/occluders.h"
 #include "scene/scene.h"
 
 namespace dlls {
@@ -216,6 +217,27 @@ TEST_F(SvgSafety, AttributeTextAndElementFloodsAreCapped) {
     expectRejected(kHead + "<text>" + std::string(70000, 'x') + "</text></svg>",
                    "more than 65536 characters of text");
     expectRejected(kHead + "<desc>" + std::string(9u << 20, 'x') + "</desc></svg>", "MiB of text");
+}
+
+// Raised objects are capped, and all occluder masks share one memory budget (64 raised
+// full-canvas rectangles once took 3.5 GB and ran out of memory).
+TEST_F(SvgSafety, RaisedObjectsAreCappedAndMasksShareOneBudget) {
+    std::string many = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4000 3000'>";
+    for (int i = 0; i < 64; ++i)
+        many += "<rect width='4000' height='3000' data-height='5' opacity='0.1'/>";
+    const auto scene = load(many + "</svg>");
+    ASSERT_EQ(scene->objects().size(), 64u);
+    const double scale = maskScaleFor(*scene, 4);
+    const OccluderSet set(*scene, scale, false);
+    int64_t cells = 0;
+    for (const Occluder &o : set.occluders()) cells += int64_t(o.mask->width()) * o.mask->height();
+    EXPECT_LT(scale, 4);
+    EXPECT_LE(cells, kMaxMaskCells + kMaxMaskCells / 50);  // (plus each mask's margin)
+    EXPECT_GT(cells, kMaxMaskCells / 2);                   // and not needlessly coarse
+    std::string flood = kHead;
+    for (size_t i = 0; i <= kMaxRaisedObjects; ++i)
+        flood += "<rect width='1' height='1' data-height='1'/>";
+    expectRejected(flood + "</svg>", "raises more than 4096 objects");
 }
 
 }  // namespace

@@ -85,14 +85,16 @@ StoredLight lightFromJson(std::string_view text) {
     // Repeated keys are an error (the DOM would keep one silently); nesting is bounded.
     std::set<std::string> seen;
     bool duplicate = false;
-    std::string duplicateKey;
+    std::string duplicateKey, lastKey;
     const Json::parser_callback_t callback = [&](int depth, Json::parse_event_t event,
                                                  Json &parsed) {
         if (depth > 3) throw Error(ErrorCode::Parse, "light JSON is nested too deeply");
-        if (event == Json::parse_event_t::key && depth == 1 &&
-            !seen.insert(parsed.get<std::string>()).second) {
-            duplicate = true;
-            duplicateKey = parsed.get<std::string>();
+        if (event == Json::parse_event_t::key && depth == 1) {
+            lastKey = parsed.get<std::string>();
+            if (!seen.insert(lastKey).second) {
+                duplicate = true;
+                duplicateKey = lastKey;
+            }
         }
         return true;
     };
@@ -100,7 +102,13 @@ StoredLight lightFromJson(std::string_view text) {
     try {
         j = Json::parse(text.begin(), text.end(), callback);
     } catch (const Json::exception &e) {
-        throw Error(ErrorCode::Parse, std::string("malformed light JSON: ") + e.what());
+        // Name the field being read, in our words (not the library's exception tag).
+        std::string why = e.what();
+        if (const size_t tag = why.find("] ");
+            why.rfind("[json.exception", 0) == 0 && tag != std::string::npos)
+            why = why.substr(tag + 2);
+        const std::string where = lastKey.empty() ? "" : " in \"" + lastKey + "\"";
+        throw Error(ErrorCode::Parse, "malformed light JSON" + where + ": " + why);
     }
     if (duplicate) badField(duplicateKey, "appears twice");
     if (!j.is_object()) throw Error(ErrorCode::Parse, "light JSON must be an object");

@@ -119,30 +119,49 @@ std::optional<StoredLight> readSvgLight(std::span<const uint8_t> svg) {
 std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light) {
     readSvgLight(svg);  // the input must be well-formed, with at most one light
     std::string text(reinterpret_cast<const char *>(svg.data()), svg.size());
-    // Remove the blocks this writer made (with the line break and indent before them).
-    for (size_t at; (at = text.find(kBlockOpen)) != std::string::npos;) {
-        const size_t close = text.find(kBlockClose, at);
-        if (close == std::string::npos) break;
+    // Remove the blocks this writer made, and only those (a foreign <metadata id="dlls-light">
+    // that holds no DLLS light is someone else's): with the line break and indent before
+    // them; a root this writer opened up from self-closing (the block right after its start
+    // tag with no whitespace, right before its end tag) closes itself again.
+    const std::string lightOpen =
+        "<dlls:light xmlns:dlls=\"" + std::string(kLightNamespace) + "\">";
+    const std::string lightClose = "</dlls:light>" + std::string(kBlockClose);
+    for (size_t search = 0, at; (at = text.find(kBlockOpen, search)) != std::string::npos;) {
+        const size_t inner = at + kBlockOpen.size();
+        const size_t close = text.find(lightClose, inner);
+        if (text.compare(inner, lightOpen.size(), lightOpen) != 0 || close == std::string::npos ||
+            text.find('<', inner + lightOpen.size()) != close) {
+            search = inner;  // not ours
+            continue;
+        }
+        const size_t end = close + lightClose.size();
+        bool selfClosing = false;
+        const size_t rootEnd = rootStartTagEnd(text, selfClosing);
+        const std::string endTag = "</" + rootName(text, rootEnd - 1) + ">";
+        if (at == rootEnd && text.compare(end, endTag.size(), endTag) == 0) {
+            text.replace(rootEnd - 1, end + endTag.size() - (rootEnd - 1), "/>");
+            break;
+        }
         size_t from = at;
         while (from > 0 && (text[from - 1] == ' ' || text[from - 1] == '\t')) --from;
         if (from > 0 && text[from - 1] == '\n') --from;
-        text.erase(from, close + kBlockClose.size() - from);
+        text.erase(from, end - from);
+        search = from;
     }
     if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
         throw Error(ErrorCode::Unsupported,
                     "the SVG stores a DLLS light outside <metadata id=\"dlls-light\">; remove "
                     "it by hand before storing a new one");
     if (light) {
-        const std::string block = "\n  " + std::string(kBlockOpen) + "<dlls:light xmlns:dlls=\"" +
-                                  kLightNamespace + "\">" + escapeText(lightToJson(*light)) +
-                                  "</dlls:light>" + std::string(kBlockClose);
+        const std::string block =
+            std::string(kBlockOpen) + lightOpen + escapeText(lightToJson(*light)) + lightClose;
         bool selfClosing = false;
         const size_t end = rootStartTagEnd(text, selfClosing);
-        if (selfClosing) {
+        if (selfClosing) {  // no whitespace around the block: how removal knows to close it
             const std::string name = rootName(text, end - 1);
-            text.replace(end - 2, 2, ">" + block + "\n</" + name + ">");
+            text.replace(end - 2, 2, ">" + block + "</" + name + ">");
         } else {
-            text.insert(end, block);
+            text.insert(end, "\n  " + block);
         }
     }
     // Read back: exactly the light written (or none).

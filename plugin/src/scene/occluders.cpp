@@ -387,12 +387,17 @@ OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sig
     return c;
 }
 
+static_assert(kMaxRaisedObjects <= 65535, "candidate lists index objects in 16 bits");
+
 double maskScaleFor(const Scene &scene, double outputScale) {
-    double scale = std::max(outputScale, 1.0);
+    double scale = std::max(outputScale, 1.0), area = 0;
     for (const auto &o : scene.objects()) {
         const double side = std::max(o.bounds.width, o.bounds.height);
         scale = std::min(scale, (kMaxMaskSide - 2) / side);
+        area += o.bounds.width * o.bounds.height;
     }
+    // All masks share one budget: many large objects are masked more coarsely, never beyond it.
+    if (area > 0) scale = std::min(scale, std::sqrt(double(kMaxMaskCells) / area));
     return scale;
 }
 

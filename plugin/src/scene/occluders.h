@@ -135,8 +135,9 @@ class OccluderSet {
 };
 
 // The mask resolution for a render at `outputScale`: at least the output resolution, capped so
-// that no mask exceeds kMaxMaskSide pixels per side.
+// that no mask exceeds kMaxMaskSide pixels per side and all masks together kMaxMaskCells.
 inline constexpr int kMaxMaskSide = 8000;  // x kSubcells fits a Cairo surface
+inline constexpr int64_t kMaxMaskCells = int64_t(1) << 27;
 double maskScaleFor(const Scene &scene, double outputScale);
 
 }  // namespace dlls

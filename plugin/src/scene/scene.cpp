@@ -115,8 +115,8 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
     for (const SvgObject &o : docs.objects) {
-        SceneObject object{o.id, o.elevation, o.height, o.opacity, {}};
-        object.bounds = scene->inkBounds(o.id);
+        SceneObject object{o.id, o.layerId, o.elevation, o.height, o.opacity, {}};
+        object.bounds = scene->inkBounds(o.layerId);
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);
     }
@@ -179,12 +179,12 @@ void Scene::drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
 }
 
 void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
-    draw(full_, ("#" + objects_.at(index).id).c_str(), cr, grid, x0, y0);
+    draw(full_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
 }
 
 void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
                             int y0) const {
-    draw(shapes_, ("#" + objects_.at(index).id).c_str(), cr, grid, x0, y0);
+    draw(shapes_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
 }
 
 }  // namespace dlls

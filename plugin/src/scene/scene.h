@@ -19,7 +19,8 @@ typedef struct _RsvgHandle RsvgHandle;
 namespace dlls {
 
 struct SceneObject {
-    std::string id;
+    std::string id;                    // as the document names it
+    std::string layerId;               // what librsvg draws it by
     double elevation = 0, height = 0;  // z in [elevation, elevation + height]
     double opacity = 1;                // transmits 1 - opacity
     Rect bounds;                       // ink bounds in canvas units

@@ -4,6 +4,7 @@
 #include <libxml/tree.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -56,6 +57,16 @@ double opacityProperty(xmlNode *node, const char *prop) {
         return 1;
     }
     return std::clamp(v, 0.0, 1.0);
+}
+
+// An id librsvg can look up as "#id": an XML name of ASCII letters, digits, '_', '-', '.'.
+bool isPlainId(const std::string &id) {
+    if (id.empty() || !(std::isalpha(static_cast<unsigned char>(id[0])) || id[0] == '_'))
+        return false;
+    for (char c : id)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+            return false;
+    return true;
 }
 
 // Elements whose subtree is not rendered where it stands.
@@ -113,16 +124,24 @@ class Walker {
             if (raised && nm != "svg") {
                 SvgObject object;
                 object.id = id;
-                if (object.id.empty()) {
-                    do object.id = "dlls-object-" + std::to_string(nextId_++);
-                    while (ids_.count(object.id));
+                object.layerId = id;
+                // librsvg finds a layer by "#id": an id it cannot name (empty, or with spaces,
+                // quotes, '#'...) gets one it can; the object keeps reporting its own.
+                if (!isPlainId(id)) {
+                    do object.layerId = "dlls-object-" + std::to_string(nextId_++);
+                    while (ids_.count(object.layerId));
                     xmlSetProp(n, reinterpret_cast<const xmlChar *>("id"),
-                               reinterpret_cast<const xmlChar *>(object.id.c_str()));
-                    ids_.insert(object.id);
+                               reinterpret_cast<const xmlChar *>(object.layerId.c_str()));
+                    ids_.insert(object.layerId);
+                    if (object.id.empty()) object.id = object.layerId;
                 }
                 object.height = height;
                 object.elevation = elevation;
                 object.opacity = opacity * opacityProperty(n, "fill-opacity");
+                if (objects.size() >= kMaxRaisedObjects)
+                    throw Error(ErrorCode::Limit, "the SVG raises more than " +
+                                                      std::to_string(kMaxRaisedObjects) +
+                                                      " objects (" + describeElement(n) + ")");
                 objects.push_back(object);
                 nodes.push_back(n);
                 continue;  // a raised group is one object

@@ -1,8 +1,8 @@
 // svg_objects.h: the XML pass over an untrusted SVG (libxml2, never hand-written parsing).
 //
-// It refuses what librsvg 2.54 does not protect against (scene/svg_safety.h), finds the raised objects (data-height / data-elevation, or host overrides by id), gives
-// every object an id, and serializes two documents for librsvg: the full one and the flat one
-// (raised objects removed).
+// It refuses what librsvg 2.54 does not protect against (scene/svg_safety.h), finds the raised
+// objects (data-height / data-elevation, or host overrides by id), gives every object an id, and
+// serializes two documents for librsvg: the full one and the flat one (raised objects removed).
 #pragma once
 
 #include <cstdint>
@@ -21,7 +21,8 @@ struct HeightOverride {
 };
 
 struct SvgObject {
-    std::string id;
+    std::string id;       // as the document names it (or assigned when it has none)
+    std::string layerId;  // what librsvg draws it by (id, unless librsvg cannot look that up)
     double elevation = 0, height = 0;  // occupies z in [elevation, elevation + height]
     double opacity = 1;                // effective opacity: transmits 1 - opacity
 };
@@ -33,6 +34,9 @@ struct SvgDocuments {
     std::vector<SvgObject> objects;   // in document order
     std::string preserveAspectRatio;  // the root's (empty when absent)
 };
+
+// Raised objects are each rasterized and swept: their number is capped (documented).
+inline constexpr size_t kMaxRaisedObjects = 4096;
 
 // Runs the safety pass (scene/svg_safety.h; files: where the document's references resolve),
 // then finds the objects. Throws Error(Parse | Limit | InvalidArgument | ...) naming what was

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "core/error.h"
-#include "scene/svg_safety.h"
 #include "scene/svg_objects.h"
+#include "scene/svg_safety.h"
 
 namespace dlls {
 namespace {

@@ -46,7 +46,8 @@ typedef struct dlls_document_v1 {
 
     /* [any-thread] Reads JSON written by light_to_json (or by hand). Malformed, unknown or
      * out-of-domain content fails with DLLS_ERR_PARSE or DLLS_ERR_INVALID_ARGUMENT and a
-     * message naming the field; *out is then untouched. Absent fields take the defaults. */
+     * message naming the field; a version this plugin does not read (newer than 1) with
+     * DLLS_ERR_UNSUPPORTED; *out is then untouched. Absent fields take the defaults. */
     dlls_result(DLLS_ABI *light_from_json)(dlls_instance inst, const char *json, size_t length,
                                            dlls_stored_light *out);
 
