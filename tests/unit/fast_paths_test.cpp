@@ -263,10 +263,13 @@ TEST(RadialSweep, AgreesWithTheExactSegmentTestAwayFromEdges) {
     const OccluderSet set(*scene, 1.5);
     const OccluderMask &mask = *set.occluders()[0].mask;
     // Emitter feet outside the shape (one face or two), inside it, and far away.
-    for (const auto &[c, a] : {std::pair{Point2{140, 60}, 0.02},
-                               {Point2{-20, -30}, 0.05},
-                               {Point2{60, 50}, 0.03},
-                               {Point2{5000, 900}, 0.001}}) {
+    // (No structured bindings: lambdas below capture them, which clang 14 refuses.)
+    for (const std::pair<Point2, double> &emitter : {std::pair{Point2{140, 60}, 0.02},
+                                                     {Point2{-20, -30}, 0.05},
+                                                     {Point2{60, 50}, 0.03},
+                                                     {Point2{5000, 900}, 0.001}}) {
+        const Point2 c = emitter.first;
+        const double a = emitter.second;
         const RadialSweep sweep(mask, c, a);
         auto end = [&](Point2 q, double z) { return c + (q - c) * (1 - z * a); };
         auto exact = [&](Point2 q) { return mask.segmentHits(end(q, 2), end(q, 10)); };

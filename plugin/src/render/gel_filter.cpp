@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/vector_clones.h"
+
 namespace dlls {
 
 EllipseKernel EllipseKernel::build(double a, double b, double degrees) {
@@ -80,7 +82,7 @@ namespace {
 
 // The convolution's inner loops, cloned for AVX2 where the CPU has it (the baseline x86-64
 // build is SSE2 only); the default clone is the same code.
-__attribute__((target_clones("avx2", "default"))) void accumulateTap(const float *src, float w,
+DLLS_VECTOR_CLONES void accumulateTap(const float *src, float w,
                                                                      float dx, int n, float *sum,
                                                                      float *moment) {
     const float wx = w * dx;
@@ -90,7 +92,7 @@ __attribute__((target_clones("avx2", "default"))) void accumulateTap(const float
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) void addRow(const float *rowSum, float dy, int n,
+DLLS_VECTOR_CLONES void addRow(const float *rowSum, float dy, int n,
                                                               float *f0, float *my) {
     for (int q = 0; q < n; ++q) {
         f0[q] += rowSum[q];

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 
 namespace dlls {
 
@@ -102,10 +101,17 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     };
     // rx <= -|ry|: the -x face; |rx| < |ry|: a y face; rx >= |ry|: the +x face. rx is monotone
     // in q, so each boundary is a partition point.
-    const auto columns = std::views::iota(0, n);
+    // (A plain bisection: clang 14 with libstdc++ 12 cannot partition_point an iota_view.)
     auto firstWith = [&](auto &&predicate) {
-        return int(std::ranges::partition_point(columns, [&](int q) { return !predicate(q); }) -
-                   columns.begin());
+        int lo = 0, hi = n;
+        while (lo < hi) {
+            const int mid = lo + (hi - lo) / 2;
+            if (predicate(mid))
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        return lo;
     };
     const int qA = firstWith([&](int q) { return rxAt(q) > -ary; });
     const int qB = firstWith([&](int q) { return rxAt(q) >= ary; });
