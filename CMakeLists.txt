@@ -9,6 +9,12 @@ project(dlls VERSION 0.1.0 LANGUAGES C CXX)
 
 option(DLLS_BUILD_TESTS "Build the test suite" ON)
 option(DLLS_BUILD_DEMO "Build the dlls-demo host" ON)
+option(DLLS_FUZZ "Build the libFuzzer targets (clang; see fuzz/run.sh)" OFF)
+# Sanitizer builds: ifunc-dispatched AVX2 clones resolve before the runtimes start.
+option(DLLS_NO_VECTOR_CLONES "Build hot loops for the baseline only (sanitizer builds)" OFF)
+if(DLLS_NO_VECTOR_CLONES)
+    add_compile_definitions(DLLS_NO_VECTOR_CLONES)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,4 +53,5 @@ if(DLLS_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
     add_subdirectory(tests)
+    add_subdirectory(fuzz)
 endif()

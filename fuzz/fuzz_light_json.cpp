@@ -1,0 +1,28 @@
+// fuzz_light_json: light JSON read; whatever reads must write and read back to the same light.
+#include <cstring>
+#include <string>
+
+#include "harness.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    auto &m = dlls::fuzz::module();
+    const auto &doc = m.plugin.require<dlls_document_v1>(DLLS_DOCUMENT_ID);
+    dlls_stored_light light{};
+    light.struct_size = sizeof light;
+    light.params.struct_size = sizeof light.params;
+    const dlls_result read =
+        doc.light_from_json(m.instance.get(), reinterpret_cast<const char *>(data), size, &light);
+    dlls::fuzz::expectDocumented(read);
+    if (read != DLLS_OK) return 0;
+    static char buffer[DLLS_MAX_LIGHT_JSON_BYTES * 2];
+    size_t length = 0;
+    if (doc.light_to_json(m.instance.get(), &light, buffer, sizeof buffer, &length) != DLLS_OK)
+        dlls::fuzz::finding("a light that was read cannot be written");
+    dlls_stored_light back{};
+    back.struct_size = sizeof back;
+    back.params.struct_size = sizeof back.params;
+    if (doc.light_from_json(m.instance.get(), buffer, length, &back) != DLLS_OK ||
+        std::memcmp(&back, &light, sizeof light) != 0)
+        dlls::fuzz::finding("light JSON does not round-trip");
+    return 0;
+}
