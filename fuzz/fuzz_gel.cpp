@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     // One file per process, rewritten per input, in a folder of its own (SVG gels resolve
     // their images there: nothing else to find).
     static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() / ("dlls-fuzz-gel-" + std::to_string(::getpid()));
+        auto d = std::filesystem::temp_directory_path() /
+                 ("dlls-fuzz-gel-" + std::to_string(::getpid()));
         std::filesystem::create_directories(d);
         return d;
     }();
@@ -30,8 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const dlls_result loaded = gels.load_file(m.instance.get(), path.c_str(), &gel);
     dlls::fuzz::expectDocumented(loaded);
     if (loaded != DLLS_OK) return 0;
-    static const std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 32 24'>"
-                                   "<rect x='10' y='8' width='6' height='6' data-height='4'/></svg>";
+    static const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 32 24'>"
+        "<rect x='10' y='8' width='6' height='6' data-height='4'/></svg>";
     static dlls_scene scene = [&] {
         dlls_scene_desc desc{};
         desc.struct_size = sizeof desc;
@@ -59,7 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const dlls_result rendered = render.render(m.instance.get(), scene, &params, gel, &r, nullptr);
     dlls::fuzz::expectDocumented(rendered);
     for (float v : e)
-        if (rendered == DLLS_OK && !std::isfinite(v)) dlls::fuzz::finding("a non-finite irradiance");
+        if (rendered == DLLS_OK && !std::isfinite(v))
+            dlls::fuzz::finding("a non-finite irradiance");
     gels.destroy(gel);
     return 0;
 }

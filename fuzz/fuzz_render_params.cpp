@@ -29,10 +29,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const auto &light = m.plugin.require<dlls_light_v1>(DLLS_LIGHT_ID);
     const auto &scenes = m.plugin.require<dlls_scene_v1>(DLLS_SCENE_ID);
     const auto &render = m.plugin.require<dlls_render_v1>(DLLS_RENDER_ID);
-    static const char svg[] = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
-                              "<rect x='12' y='9' width='8' height='8' data-height='5'/>"
-                              "<circle cx='28' cy='18' r='4' data-height='2' data-elevation='3' "
-                              "opacity='0.5'/></svg>";
+    static const char svg[] =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+        "<rect x='12' y='9' width='8' height='8' data-height='5'/>"
+        "<circle cx='28' cy='18' r='4' data-height='2' data-elevation='3' "
+        "opacity='0.5'/></svg>";
     static dlls_scene scene = [&] {
         dlls_scene_desc desc{};
         desc.struct_size = sizeof desc;
@@ -85,6 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     dlls::fuzz::expectDocumented(rendered);
     if (rendered == DLLS_OK)
         for (float v : e)
-            if (!std::isfinite(v) || v < 0) dlls::fuzz::finding("a non-finite or negative irradiance");
+            if (!std::isfinite(v) || v < 0)
+                dlls::fuzz::finding("a non-finite or negative irradiance");
     return 0;
 }

@@ -36,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         back.struct_size = sizeof back;
         back.params.struct_size = sizeof back.params;
         dlls_bool again = 0;
-        if (doc.svg_read_light(m.instance.get(), out.data(), out.size(), &back, &again) != DLLS_OK ||
+        if (doc.svg_read_light(m.instance.get(), out.data(), out.size(), &back, &again) !=
+                DLLS_OK ||
             bool(again) != bool(l))
             dlls::fuzz::finding("a stored light does not read back");
     }

@@ -219,15 +219,18 @@ class Editor {
             cairo_set_source_surface(cr, image_.get(), 0, 0);
             cairo_paint(cr);
         }
-        if (!overlayVisible_) return;
-        try {
-            const dlls_affine v = view();
-            const dlls_overlay o = edit_.overlay(params_, editOptions_, v);
-            const dlls_overlay_style style = dlls_overlay_style_default();
-            dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
-        } catch (const std::exception &) {
-            // An invalid light has no overlay; the status line says why.
+        if (overlayVisible_) {
+            try {
+                const dlls_affine v = view();
+                const dlls_overlay o = edit_.overlay(params_, editOptions_, v);
+                const dlls_overlay_style style = dlls_overlay_style_default();
+                dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
+            } catch (const std::exception &) {
+                // An invalid light has no overlay; the status line says why.
+            }
         }
+        // What is on screen now (a test screenshots after this, not after a guessed delay).
+        if (image_) trace("drawn");
     }
 
     static uint32_t modifiers(guint state) {
@@ -446,6 +449,7 @@ class Editor {
         j["quality"] = kQualityNames[lastQuality_];
         j["converged"] = converged_;
         j["dragging"] = dragging_;
+        j["overlay"] = overlayVisible_;
         j["view"] = {zoom_, origin_[0], origin_[1], width_, height_};
         if (event == std::string("saved")) j["path"] = savePath();
         if (!path.empty()) j["path"] = path;

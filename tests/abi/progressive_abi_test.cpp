@@ -173,7 +173,9 @@ TEST_F(ProgressiveAbi, PassesRefineMonotonicallyAndConverge) {
     double previous = 1e9;
     dlls_render_stats s{};
     uint32_t pass = 0;
-    while (!s.converged && pass < 300) {
+    // Each pass does at least one unit of a fixed sequence: convergence is a matter of
+    // passes, not of time, so a slow machine (or a sanitizer build) only needs more of them.
+    while (!s.converged && pass < 100000) {
         s = acc.renderPass(scene_, params_, nullptr, r);
         EXPECT_EQ(s.pass, ++pass);
         double err = 0, sum = 0;

@@ -91,6 +91,17 @@ struct Child {
         }
         return nullptr;
     }
+    // The next "drawn" event (what the window shows) with the overlay as asked, of a
+    // converged image; null on timeout.
+    json waitForDrawn(bool overlay, int timeoutMs = 60000) {
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+        while (std::chrono::steady_clock::now() < deadline) {
+            const json j = waitFor("drawn", true, 1000);
+            if (!j.is_null() && j["overlay"] == overlay) return j;
+        }
+        return nullptr;
+    }
     void stop() {
         if (pid > 0) {
             kill(pid, SIGTERM);
@@ -219,11 +230,14 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     auto sx = [&](double cx) { return (cx - ox) * zoom; };
     auto sy = [&](double cy) { return (cy - oy) * zoom; };
 
+    // Screenshots once the window has drawn the state they show (the editor reports each
+    // draw), so a slow machine or a sanitizer build waits longer rather than shooting early.
     ASSERT_TRUE(x("key o"));  // overlay off for the screenshot
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_FALSE(editor_.waitForDrawn(false).is_null());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the X server's copy
     const Shot before = screenshot("before.png");
     ASSERT_TRUE(x("key o"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_FALSE(editor_.waitForDrawn(true).is_null());
 
     // Drag the shadow handle from the right of the centre to below it (same length).
     const json shadow = frame["handles"]["shadow"];
@@ -254,7 +268,8 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
         EXPECT_EQ(png->spec().height, 300);
     }
     ASSERT_TRUE(x("key o"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_FALSE(editor_.waitForDrawn(false).is_null());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the X server's copy
     const Shot after = screenshot("after.png");
 
     // The stored light changed as dragged: shadows now fall down (+y) with the same length,
