@@ -63,5 +63,9 @@ set_target_properties(dlls PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_options(dlls PRIVATE
     -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
-    -Wl,--exclude-libs,ALL -Wl,-z,defs)
+    -Wl,--exclude-libs,ALL)
+# No undefined symbols, except in sanitizer builds (the runtime lives in the executable).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_link_options(dlls PRIVATE -Wl,-z,defs)
+endif()
 set_property(TARGET dlls APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
