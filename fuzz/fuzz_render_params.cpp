@@ -16,7 +16,7 @@ struct Reader {
     T next() {
         T v{};
         const size_t n = std::min(sizeof v, size - std::min(size, at));
-        std::memcpy(&v, data + at, n);
+        if (n > 0) std::memcpy(&v, data + at, n);
         at += sizeof v;
         return v;
     }

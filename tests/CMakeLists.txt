@@ -53,6 +53,10 @@ set_target_properties(dlls_c_host_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUI
 target_compile_options(dlls_c_host_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_dependencies(dlls_c_host_test dlls)
 add_test(NAME abi.c_host COMMAND dlls_c_host_test $<TARGET_FILE:dlls>)
+# Under UBSan the module needs the sanitizer's C++ runtime, which only a C++ link brings.
+if(CMAKE_C_FLAGS MATCHES "-fsanitize")
+    set_target_properties(dlls_c_host_test PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 
 # Every public header compiles alone, -pedantic -Werror: the C headers (and the Cairo helper)
 # as C99, C11, C17, C++17 and C++20; the C++ wrappers as C++17 and C++20.

@@ -125,8 +125,8 @@ inline void rowFractions(const Polygon &poly, int j, int width, double *out) {
         if (v.y > j && v.y < j + 1) outerL = std::min(outerL, v.x), outerR = std::max(outerR, v.x);
     if (!(outerL < outerR)) return;
     const double innerL = std::max(l0, l1), innerR = std::min(r0, r1);
-    const int i0 = std::max(0, int(std::floor(outerL))),
-              i1 = std::min(width, int(std::ceil(outerR)));
+    const int i0 = int(std::clamp(std::floor(outerL), 0.0, double(width))),
+              i1 = int(std::clamp(std::ceil(outerR), 0.0, double(width)));
     for (int i = i0; i < i1; ++i) {
         if (i >= innerL && i + 1 <= innerR && l0 <= r0 && l1 <= r1)
             out[i] = 1;
@@ -196,8 +196,9 @@ inline std::vector<double> exactIrradiance(const ExactLight &l, const std::vecto
                 double y0 = 1e300, y1 = -1e300;
                 for (const Polygon &sh : shadows)
                     for (const Vec v : sh) y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-                const int j0 = std::max(0, int(std::floor(y0))),
-                          j1 = std::min(height, int(std::ceil(y1)));
+                // (Clamped in double: with no shadow, y0 and y1 stay +-1e300.)
+                const int j0 = int(std::clamp(std::floor(y0), 0.0, double(height))),
+                          j1 = int(std::clamp(std::ceil(y1), 0.0, double(height)));
                 std::vector<double> f0(width), f1(width);
                 for (int j = j0; j < j1; ++j) {
                     rowFractions(shadows[0], j, width, f0.data());

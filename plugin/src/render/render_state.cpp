@@ -575,14 +575,15 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                     // Only where some pass found a shadow does the ratio differ from 1.
                     const int i0 = std::max(fp.x0, touched.x0), i1 = std::min(fp.x1, touched.x1);
                     const double passes = fine->meanPasses();
+                    // The row's slots, indexed by i - r.x0 (no pointer before the array).
                     const int32_t *slots =
-                        classified_ ? &slot_[size_t(j - r.y0) * (r.x1 - r.x0) - r.x0] : nullptr;
+                        classified_ ? &slot_[size_t(j - r.y0) * (r.x1 - r.x0)] : nullptr;
                     for (int i = i0; i < i1; ++i) {
                         float *p = px + int64_t(i - fp.x0) * 3;
                         // Outside penumbrae, and in penumbra pixels with fewer than 8 samples
                         // (noisier than the passes; their sums start at their first visit),
                         // the passes' visibility.
-                        const int32_t slot = slots ? slots[i] : -1;
+                        const int32_t slot = slots ? slots[i - r.x0] : -1;
                         const double taken = slot >= 0 ? slotSamples_[size_t(slot)] : 0;
                         if (taken < 8) {
                             const float hard = fine->visibility(i, j);
