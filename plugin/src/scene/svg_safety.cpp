@@ -101,8 +101,9 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
     return out;
 }
 
-// Every url(...) target in a property value or style sheet: "" for "#fragment" ones.
-std::string firstExternalUrl(const std::string &value) {
+// The url(...) references in a property value or style sheet: the "#id" targets go to
+// `fragments`; the first reference to anything else is returned as written ("" when none).
+std::string urlReferences(const std::string &value, std::vector<std::string> &fragments) {
     const std::string low = lower(value);
     for (size_t p = low.find("url("); p != std::string::npos; p = low.find("url(", p + 4)) {
         size_t q = p + 4;
@@ -113,25 +114,13 @@ std::string firstExternalUrl(const std::string &value) {
             const size_t end = value.find(')', p);
             return value.substr(p, end == std::string::npos ? std::string::npos : end - p + 1);
         }
-    }
-    return {};
-}
-
-// The "#id" targets of url(...) references in a value.
-void urlTargets(const std::string &value, std::vector<std::string> &out) {
-    const std::string low = lower(value);
-    for (size_t p = low.find("url("); p != std::string::npos; p = low.find("url(", p + 4)) {
-        size_t q = p + 4;
-        while (q < value.size() && (std::isspace(static_cast<unsigned char>(value[q])) ||
-                                    value[q] == '"' || value[q] == '\''))
-            ++q;
-        if (q >= value.size() || value[q] != '#') continue;
         size_t e = q + 1;
         while (e < value.size() && value[e] != ')' && value[e] != '"' && value[e] != '\'' &&
                !std::isspace(static_cast<unsigned char>(value[e])))
             ++e;
-        out.push_back(value.substr(q + 1, e - q - 1));
+        fragments.push_back(value.substr(q + 1, e - q - 1));
     }
+    return {};
 }
 
 class Checker {
@@ -202,12 +191,11 @@ class Checker {
         if (lower(css).find("@import") != std::string::npos)
             throw Error(ErrorCode::Unsupported, "a style sheet " + describeElement(text->parent) +
                                                     " imports another (@import is not read)");
-        const std::string external = firstExternalUrl(css);
+        std::vector<std::string> targets;
+        const std::string external = urlReferences(css, targets);
         if (!external.empty())
             throw Error(ErrorCode::Unsupported, "a style sheet " + describeElement(text->parent) +
                                                     " refers outside the document: " + external);
-        std::vector<std::string> targets;
-        urlTargets(css, targets);
         // A style sheet applies anywhere: its references count from the root.
         for (std::string &t : targets) references_[xmlDocGetRootElement(text->doc)].push_back(t);
     }
@@ -234,12 +222,11 @@ class Checker {
             if (v) xmlFree(v);
             const std::string name = reinterpret_cast<const char *>(a->name);
             if (name == "href") continue;  // below
-            const std::string external = firstExternalUrl(value);
+            const std::string external = urlReferences(value, targets);
             if (!external.empty())
                 throw Error(ErrorCode::Unsupported, describeElement(n) +
                                                         " refers outside the document: " + name +
                                                         "=\"" + external + "\"");
-            urlTargets(value, targets);
         }
         if (nm == "feTurbulence") {
             const std::string s = trimSpace(xmlAttribute(n, "numOctaves"));
