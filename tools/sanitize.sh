@@ -10,7 +10,7 @@ cmake --build --preset "$mode" -j"$(nproc)"
 # Leaks inside GTK, fontconfig and GLib's type system are the libraries' own (one-time caches).
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp"
 dir=build-asan
 filter=()
 if [ "$mode" = tsan ]; then
