@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target for MINUTES minutes each (default 2) under ASan + UBSan, over the
-# committed corpus (grown in place) with the format's dictionary; a crash, leak-free timeout
-# (25 s) or memory blow-up (2 GB) is saved to fuzz/findings/<target>/, where ctest replays it
-# from then on. Usage: fuzz/run.sh [MINUTES] [TARGET...]
+# Runs every libFuzzer target for MINUTES minutes each (default 2) under ASan + UBSan, from the
+# committed seeds with the format's dictionary; the grown corpus stays in build-fuzz/corpus/
+# (merge chosen inputs into fuzz/corpus/ by hand); a crash, timeout (25 s) or memory blow-up
+# (2 GB) is saved to fuzz/findings/<target>/, where ctest replays it from then on.
+# Usage: fuzz/run.sh [MINUTES] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 minutes=${1:-2}
@@ -18,9 +19,9 @@ for t in "${targets[@]}"; do
         scene|svg_metadata) dict=(-dict=fuzz/svg.dict) ;;
         light_json) dict=(-dict=fuzz/json.dict) ;;
     esac
-    mkdir -p "fuzz/findings/$t"
+    mkdir -p "fuzz/findings/$t" "build-fuzz/corpus/$t"
     echo "== $t: $minutes min"
-    build-fuzz/bin/dlls_fuzz_"$t" "fuzz/corpus/$t" "${dict[@]}" \
+    build-fuzz/bin/dlls_fuzz_"$t" "build-fuzz/corpus/$t" "fuzz/corpus/$t" "${dict[@]}" \
         -max_total_time=$((minutes * 60)) -timeout=25 -rss_limit_mb=2048 -max_len=262144 \
         -artifact_prefix="fuzz/findings/$t/" -print_final_stats=1
 done
