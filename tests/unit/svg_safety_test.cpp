@@ -234,6 +234,14 @@ TEST_F(SvgSafety, RaisedObjectsAreCappedAndMasksShareOneBudget) {
     EXPECT_LT(scale, 4);
     EXPECT_LE(cells, kMaxMaskCells + kMaxMaskCells / 50);  // (plus each mask's margin)
     EXPECT_GT(cells, kMaxMaskCells / 2);                   // and not needlessly coarse
+    // The budget follows the output: a 16 x 12 window at a huge zoom (a fuzzer's 36 s timeout)
+    // masks with at most kMinMaskBudget cells, not 8000 a side per object.
+    const double tiny = maskScaleFor(*scene, 1e248, 16 * 12);
+    const OccluderSet small(*scene, tiny, false);
+    int64_t smallCells = 0;
+    for (const Occluder &o : small.occluders())
+        smallCells += int64_t(o.mask->width()) * o.mask->height();
+    EXPECT_LE(smallCells, kMinMaskBudget + kMinMaskBudget / 20);
     std::string flood = kHead;
     for (size_t i = 0; i <= kMaxRaisedObjects; ++i)
         flood += "<rect width='1' height='1' data-height='1'/>";

@@ -103,11 +103,14 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
         // refinement and the art's own tops; draft and preview read the sweeps' binary view.
         const bool exact = r.quality >= DLLS_QUALITY_FINAL || progressive ||
                            r.composite_mode == DLLS_COMPOSITE_LIGHT_ART;
-        in.occluders = sceneObject.occluders(maskScaleFor(*p.scene, r.scale), exact, p.work);
+        const int64_t pixels =
+            int64_t(r.window.x1 - r.window.x0) * int64_t(r.window.y1 - r.window.y0);
+        in.occluders =
+            sceneObject.occluders(maskScaleFor(*p.scene, r.scale, pixels), exact, p.work);
         // Draft and preview work on a coarser grid; reference and final never ask for these.
         if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
             in.coarseOccluders = sceneObject.occluders(
-                maskScaleFor(*p.scene, r.scale / kCoarseFactor), false, p.work);
+                maskScaleFor(*p.scene, r.scale / kCoarseFactor, pixels), false, p.work);
     }
     if (gel) in.gel = gel->gel;
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
