@@ -84,6 +84,19 @@ TEST(Gel, SvgGelsAndBadFiles) {
 namespace dlls {
 namespace {
 
+void expectGelRefused(const std::string &name, const std::string &bytes,
+                      const std::string &needle) {
+    const std::string path = tempPath(name);
+    std::ofstream(path, std::ios::binary) << bytes;
+    try {
+        Gel::load(path);
+        ADD_FAILURE() << name << " was accepted";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+}
+
 // A DDS volume texture (16 x 16 x 8, uncompressed RGBA): OpenImageIO would write every slice
 // into a buffer sized for one. Gels are sniffed, never trusted by name: DDS, TIFF and BMP are
 // refused, whatever the file is called.
@@ -122,19 +135,6 @@ TEST(Gel, OnlyPngJpegExrAndSvgAreDecodedWhateverTheName) {
         }
         std::filesystem::remove(path);
     }
-}
-
-void expectGelRefused(const std::string &name, const std::string &bytes,
-                      const std::string &needle) {
-    const std::string path = tempPath(name);
-    std::ofstream(path, std::ios::binary) << bytes;
-    try {
-        Gel::load(path);
-        ADD_FAILURE() << name << " was accepted";
-    } catch (const Error &e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-    std::filesystem::remove(path);
 }
 
 // Headers that claim more than the caps are refused from their first bytes, before OpenEXR or
