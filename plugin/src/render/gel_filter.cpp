@@ -152,7 +152,7 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
         return;
     }
     const PixelGrid coarse{grid.origin, grid.scale / factor_};
-    auto down = [&](int v) { return v >= 0 ? v / factor_ : -((-v + factor_ - 1) / factor_); };
+    auto down = [&](int v) { return floorDiv(v, factor_); };
     prepare(light, coarse,
             {down(window.x0) - 1, down(window.y0) - 1, down(window.x1 - 1) + 2,
              down(window.y1 - 1) + 2},

@@ -90,9 +90,7 @@ GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const Ti
         std::clamp(0.01 * pixelsPerScale, 1.0, 16.0);  // (in double: it may be huge)
     spacing_ = 1;
     while (2 * spacing_ <= spacing) spacing_ *= 2;
-    auto down = [&](int v) {
-        return v >= 0 ? v / spacing_ * spacing_ : -((-v + spacing_ - 1) / spacing_) * spacing_;
-    };
+    auto down = [&](int v) { return floorDiv(v, spacing_) * spacing_; };
     // A margin for coarse filter cells, whose centres lie up to 1.5 cells (of up to
     // kLatticeMarginFactor pixels) beyond the window: reads there must not clamp, or they would
     // depend on where the window ends (coarser cells use exactAt).

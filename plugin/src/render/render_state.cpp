@@ -79,10 +79,6 @@ int classifyRadius(const Light &light, const OccluderSet &occluders, double scal
     return radius <= kMaxClassifyRadius ? int(radius) : kSampleEverywhere;
 }
 
-int floorDiv(int a, int b) {
-    return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
 }  // namespace
 
 void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart) {
