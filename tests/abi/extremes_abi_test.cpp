@@ -34,7 +34,7 @@ class Extremes : public ::testing::Test {
 
     // Renders the window at `level`; returns the result code and checks every value is finite.
     dlls_result render(uint32_t level, double scale, double ox, double oy, dlls_rect_i window,
-                       std::vector<float> &out, uint32_t threads = 0) {
+                       std::vector<float> &out, uint32_t threads = 0, dlls_gel gel = nullptr) {
         const int w = window.x1 - window.x0, h = window.y1 - window.y0;
         out.assign(size_t(w) * h * 3, -1.0f);
         dlls_image_view view{out.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
@@ -53,7 +53,7 @@ class Extremes : public ::testing::Test {
         stats.struct_size = sizeof stats;
         const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
         const dlls_result result =
-            table.render(instance_.get(), scene_.get(), &params_, nullptr, &r, &stats);
+            table.render(instance_.get(), scene_.get(), &params_, gel, &r, &stats);
         if (result == DLLS_OK) {
             for (float v : out) EXPECT_TRUE(std::isfinite(v) && v >= 0) << v;
         }
@@ -120,19 +120,28 @@ TEST_F(Extremes, TheLengthDomainsCornersRenderFiniteAtEveryLevelAndBounded) {
 TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThreads) {
     // Suns and lamps, hard and blurred; each image rendered whole and as random 3 x 3 splits
     // (their rows and columns cross shadows, penumbrae and the light's edge; windows far from
-    // the grid origin), on 1-3 threads. Thread counts change nothing; a split changes at most
-    // the float rounding of the blur filter's prefix sums (dlls_render.h).
+    // the grid origin), on 1-3 threads. Neither thread counts nor splits change a bit. The gel
+    // is noise on a rectangle off the pixel grid: its filtered sums are not exact in floats.
     std::mt19937 random(7);
-    const int w = 128, h = 96;
+    const int w = 512, h = 384;
+    std::vector<float> noise(size_t(37) * 29 * 4);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (float &v : noise) v = unit(random);
+    const dlls_image_view noiseView{noise.data(), 37 * 16, 37, 29, DLLS_PIXEL_RGBA_F32, 0};
+    const auto &gels = plugin_.require<dlls_gel_v1>(DLLS_GEL_ID);
+    dlls_gel handle = nullptr;
+    ASSERT_EQ(gels.create(instance_.get(), &noiseView, &handle), DLLS_OK);
+    const dlls::Gel gel(&gels, handle);
+    params_.texture_rect = {1.3, 0.7, 61.9, 46.1};
     for (double alphaE : {0.0, 0.2})
-        for (double blur : {0.0, 3.0})
+        for (double blur : {0.0, 3.0, 11.0})
             for (uint32_t level : kLevels) {
                 params_.alpha_e = alphaE;
                 params_.blur_a = blur;
                 params_.blur_b = blur / 2;
                 std::vector<float> whole, serial, part;
-                ASSERT_EQ(render(level, 2, 0, 0, {0, 0, w, h}, whole, 2), DLLS_OK);
-                ASSERT_EQ(render(level, 2, 0, 0, {0, 0, w, h}, serial, 1), DLLS_OK);
+                ASSERT_EQ(render(level, 8, 0, 0, {0, 0, w, h}, whole, 2, handle), DLLS_OK);
+                ASSERT_EQ(render(level, 8, 0, 0, {0, 0, w, h}, serial, 1, handle), DLLS_OK);
                 EXPECT_EQ(std::memcmp(whole.data(), serial.data(), whole.size() * 4), 0)
                     << "level " << level << ": 1 and 2 threads differ";
                 for (int split = 0; split < 2; ++split) {
@@ -148,20 +157,16 @@ TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThre
                             const dlls_rect_i window{xs[a], ys[b], xs[a + 1], ys[b + 1]};
                             if (window.x0 == window.x1 || window.y0 == window.y1) continue;
                             ASSERT_EQ(
-                                render(level, 2, 0, 0, window, part, uint32_t(threads(random))),
+                                render(level, 8, 0, 0, window, part, uint32_t(threads(random)),
+                                       handle),
                                 DLLS_OK);
                             const int pw = window.x1 - window.x0;
                             for (int j = window.y0; j < window.y1; ++j)
                                 std::memcpy(&tiled[(size_t(j) * w + window.x0) * 3],
                                             &part[size_t(j - window.y0) * pw * 3], size_t(pw) * 12);
                         }
-                    // Without blur, and at the reference, bit for bit.
-                    const bool exact = blur == 0 || level == DLLS_QUALITY_REFERENCE;
                     size_t differing = 0;
-                    for (size_t k = 0; k < whole.size(); ++k)
-                        differing +=
-                            exact ? whole[k] != tiled[k]
-                                  : !(std::abs(whole[k] - tiled[k]) <= 1e-5f * whole[k] + 1e-7f);
+                    for (size_t k = 0; k < whole.size(); ++k) differing += whole[k] != tiled[k];
                     EXPECT_EQ(differing, 0u)
                         << "level " << level << ", alpha_e " << alphaE << ", blur " << blur
                         << ", split x " << xs[1] << "," << xs[2] << " y " << ys[1] << "," << ys[2];

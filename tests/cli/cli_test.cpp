@@ -254,9 +254,12 @@ TEST(CliRender, TiledRenderStreamsTheSameImage) {
         double worst = 0;
         for (size_t i = 0; i < pa.size(); ++i)
             worst = std::max(worst, double(std::abs(pa[i] - pb[i])));
-        // Irradiance to float rounding; the composite's art is rasterized per tile by Cairo,
-        // whose anti-aliasing may differ by a fraction of an 8-bit level at tile seams.
-        EXPECT_LT(worst, std::string(b) == "tiled.exr" ? 2e-3 : 1e-4) << b;
+        // Irradiance bit for bit; the composite's art is rasterized per tile by Cairo, whose
+        // anti-aliasing may differ by a fraction of an 8-bit level at tile seams.
+        if (std::string(b) == "tiled.exr")
+            EXPECT_LT(worst, 2e-3) << b;
+        else
+            EXPECT_EQ(worst, 0.0) << b;
     }
 }
 

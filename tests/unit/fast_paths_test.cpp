@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,40 @@ TEST(EllipseKernel, AreaMatchesTheEllipseAndIsSymmetric) {
     // A degenerate (line) blur is widened, never empty.
     const EllipseKernel line = EllipseKernel::build(5, 0, 30);
     EXPECT_GT(line.totalWeight, 0);
+}
+
+// The filter's sums (and so F0 and its moments) do not depend on where the window starts:
+// a long kernel over a wide noisy gel, the image filtered whole and as windows at odd offsets,
+// compared bit for bit where they overlap. Texels span 30 octaves (dark glass beside clear):
+// their float sums are not exact even in double.
+TEST(FilteredGel, AWindowReadsTheSameBitsAsTheWholeImage) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<float> texels(size_t(97) * 61 * 3);
+    for (float &v : texels) v = std::exp2(-30 * unit(random));
+    const auto gel = std::make_shared<const Gel>(97, 61, std::move(texels));
+    LightParams p = softLight();
+    p.textureRect = {3.3, 1.7, 1900.1, 150.9};
+    p.blurA = 320;  // 640 full taps per row, a minor axis below the coarse grid's threshold
+    p.blurB = 2.5;
+    p.blurAngleDeg = 0;
+    const Light light = Light::derive(p);
+    const PixelGrid grid{{0, 0}, 1};
+    const FilteredGel whole(light, gel, grid, {0, 0, 1910, 160}, 2);
+    ASSERT_EQ(whole.factor(), 1);
+    for (const TileWindow window : {TileWindow{777, 13, 1401, 97}, TileWindow{1, 50, 523, 160},
+                                    TileWindow{1333, 0, 1910, 41}}) {
+        const FilteredGel part(light, gel, grid, window, 1);
+        size_t differing = 0;
+        for (int j = window.y0; j < window.y1; ++j)
+            for (int i = window.x0; i < window.x1; ++i) {
+                float a[9], b[9];
+                whole.sample(i, j, a);
+                part.sample(i, j, b);
+                differing += std::memcmp(a, b, sizeof a) != 0;
+            }
+        EXPECT_EQ(differing, 0u) << window.x0 << "," << window.y0;
+    }
 }
 
 // A fast "does the segment from p hit" against the exact one over a grid of receiver points:

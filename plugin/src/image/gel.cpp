@@ -26,6 +26,7 @@ Gel::Gel(int width, int height, std::vector<float> rgb)
         throw Error(ErrorCode::InvalidArgument, "gel: inconsistent image size");
     for (float &v : rgb_)
         if (!std::isfinite(v) || v < 0) v = 0;  // a transmission is finite and non-negative
+    for (float v : rgb_) peak_ = std::max(peak_, v);
 }
 
 namespace {

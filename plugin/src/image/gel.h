@@ -44,10 +44,12 @@ class Gel {
     int height() const { return height_; }
     const std::vector<float> &texels() const { return rgb_; }
     Rgb mean() const;
+    float peak() const { return peak_; }  // the largest texel value (0 for a black gel)
 
   private:
     int width_, height_;
     std::vector<float> rgb_;
+    float peak_ = 0;
 };
 
 // Limits for untrusted gels (a gel is filtered to the canvas; 16 Mpx is beyond any view).

@@ -241,6 +241,13 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
                                                  gel_->height() / (rect_.height * s)))),
                           1, 4);
     sub_ = std::max(1, sub_ / thinning);
+    // The prefix tables' quantum: the largest run sum (kernel width x the largest averaged
+    // value) and moment (times the kernel radius) stay below 2^62, at 2^-40 or so of the peak.
+    if (blur) {
+        const double peak = std::max(gel_ ? double(gel_->peak()) : 1.0, 1e-30) * (1 + 1e-6);
+        const double reach = double(kernel_.radiusX) + 2;
+        fixedScale_ = std::ldexp(1.0, std::ilogb(std::ldexp(1.0, 61) / (peak * 2 * reach * reach)));
+    }
     averaged_.resize(size_t(paddedHeight_) * 3 * paddedWidth_);
     averagedRows_ = 0;
     nextBand_ = 0;
@@ -315,39 +322,51 @@ void FilteredGel::refine(int bands, int threads) {
     const EllipseKernel &kernel = kernel_;
     const FloatPlanes &averaged = averaged_;
     const int padY = padY_, pw = paddedWidth_, ph = paddedHeight_, height = height_;
-    // Per band of output rows, double prefix tables of the band's source rows: A(q) = sum of P
-    // before q and B(q) = sum of q' P(q') before q. A kernel row's run [lo, hi] at output q is
-    // then S0 = A(x+hi+1) - A(x+lo), S1 = sum d P(x+d) = B(x+hi+1) - B(x+lo) - x S0 (x the
-    // output's column in the source row): two loads each, no dependency chain, vectorizable.
-    // Runs reaching past the source (where the gel is zero) read its ends: A and B are
-    // constant there. Plus the fractional end taps. The moments let E0 carry the first-order
-    // covariance of gel and geometry across the kernel (render/geometry_field.h).
+    // Per band of output rows, prefix tables of the band's source rows: A(q) = sum of P before
+    // q and B(q) = sum of q' P(q') before q. A kernel row's run [lo, hi] at output q is then
+    // S0 = A(x+hi+1) - A(x+lo), S1 = sum d P(x+d) = B(x+hi+1) - B(x+lo) - x S0 (x the output's
+    // column in the source row): two loads each, no dependency chain. Runs reaching past the
+    // source (where the gel is zero) read its ends: A and B are constant there. Plus the
+    // fractional end taps. The moments let E0 carry the first-order covariance of gel and
+    // geometry across the kernel (render/geometry_field.h).
+    // The tables hold P on a fixed quantum (fixedScale_) in wrapping 64-bit integers: a run's
+    // difference is then exact whatever the table's first column, so a pixel's value does not
+    // depend on where the window (and so the source row) starts.
     const float normF = float(areaScale_ / kernel.totalWeight);
+    const double toValue = 1 / fixedScale_, fixedScale = fixedScale_;
     parallelTiles(
         {0, first, 1, last}, 1, threads,
         [&](const TileWindow &t) {
             const size_t n = static_cast<size_t>(width_), stride = static_cast<size_t>(pw) + 1;
-            // Single precision per tap (exact to ~1e-7 of the kernel sum), double prefix tables.
             std::vector<float> f0(n), mx(n), my(n), rowSum(n);
-            std::vector<double> prefixA, prefixB;
+            std::vector<uint64_t> prefixA, prefixB;
             for (int band = t.y0; band < t.y1; ++band) {
                 const int r0 = band * kBand, r1 = std::min(height, r0 + kBand);
                 // The source rows the band reads.
                 const int s0 = std::clamp(r0 + offY - padY, 0, ph);
                 const int s1 = std::clamp(r1 + offY + padY, s0, ph);
-                prefixA.assign(size_t(s1 - s0) * 3 * stride, 0.0);
-                prefixB.assign(prefixA.size(), 0.0);
+                prefixA.assign(size_t(s1 - s0) * 3 * stride, 0);
+                prefixB.assign(prefixA.size(), 0);
                 for (int sr = s0; sr < s1; ++sr)
                     for (int c = 0; c < 3; ++c) {
                         const float *src = &averaged[(size_t(sr) * 3 + c) * pw];
-                        double *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
-                        double *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
-                        double accA = 0, accB = 0;
+                        uint64_t *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
+                        uint64_t *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
+                        uint64_t accA = 0, accB = 0;
                         for (int q = 0; q < pw; ++q) {
-                            pa[q + 1] = accA += src[q];
-                            pb[q + 1] = accB += double(q) * src[q];
+                            const uint64_t v = uint64_t(std::llrint(double(src[q]) * fixedScale));
+                            pa[q + 1] = accA += v;
+                            pb[q + 1] = accB += uint64_t(q) * v;
                         }
                     }
+                // A run's sums from the tables at its ends, x its output's source column.
+                auto runSums = [toValue](const uint64_t *pa, const uint64_t *pb, int l, int h,
+                                         int64_t x, float &sum, float &moment) {
+                    const uint64_t s = pa[h] - pa[l];
+                    const uint64_t m = (pb[h] - pb[l]) - uint64_t(x) * s;
+                    sum = float(double(int64_t(s)) * toValue);
+                    moment += float(double(int64_t(m)) * toValue);
+                };
                 for (int r = r0; r < r1; ++r) {
                     for (int c = 0; c < 3; ++c) {
                         std::fill(f0.begin(), f0.end(), 0.0f);
@@ -359,25 +378,19 @@ void FilteredGel::refine(int bands, int threads) {
                             // This kernel row's share of F0 (its My contribution is dy times it).
                             std::fill(rowSum.begin(), rowSum.end(), 0.0f);
                             if (row.fullHi >= row.fullLo) {
-                                const double *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
-                                const double *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
+                                const uint64_t *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
+                                const uint64_t *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
                                 const int lo = offX + row.fullLo, hi = offX + row.fullHi + 1;
                                 // Outputs whose run lies inside the source, then the rest.
                                 const int qa = std::clamp(-lo, 0, width_);
                                 const int qb = std::clamp(pw - hi + 1, qa, width_);
-                                for (int q = qa; q < qb; ++q) {
-                                    const double sum = pa[q + hi] - pa[q + lo];
-                                    rowSum[size_t(q)] = float(sum);
-                                    mx[size_t(q)] +=
-                                        float((pb[q + hi] - pb[q + lo]) - double(q + offX) * sum);
-                                }
+                                for (int q = qa; q < qb; ++q)
+                                    runSums(pa, pb, q + lo, q + hi, q + offX, rowSum[size_t(q)],
+                                            mx[size_t(q)]);
                                 auto clamped = [&](int q) {
-                                    const int l = std::clamp(q + lo, 0, pw),
-                                              h = std::clamp(q + hi, 0, pw);
-                                    const double sum = pa[h] - pa[l];
-                                    rowSum[size_t(q)] = float(sum);
-                                    mx[size_t(q)] +=
-                                        float((pb[h] - pb[l]) - double(q + offX) * sum);
+                                    runSums(pa, pb, std::clamp(q + lo, 0, pw),
+                                            std::clamp(q + hi, 0, pw), q + offX,
+                                            rowSum[size_t(q)], mx[size_t(q)]);
                                 };
                                 for (int q = 0; q < qa; ++q) clamped(q);
                                 for (int q = qb; q < width_; ++q) clamped(q);

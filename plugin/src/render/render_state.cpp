@@ -226,6 +226,7 @@ void RenderState::classify(const RenderInputs &in) {
     const int w = r.x1 - r.x0, h = r.y1 - r.y0;
     slot_.assign(size_t(std::max(0, w)) * std::max(0, h), -1);
     const TileWindow &t = fine.touched();
+    classifiedWindow_ = t;
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
     // neighbouring emitter points (and one pixel for the sweep's digital lines).
@@ -237,6 +238,7 @@ void RenderState::classify(const RenderInputs &in) {
     const int y0 = everywhere ? r.y0 : std::max(r.y0, t.y0 - radius);
     const int y1 = everywhere ? r.y1 : std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;
+    classifiedWindow_ = {x0, y0, x1, y1};
     std::vector<uint8_t> grown(size_t(bw) * bh, everywhere ? 1 : 0);
     if (!everywhere) {
         std::vector<int> count(size_t(bw) * bh, 0);
@@ -566,9 +568,10 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                 e0.row(j, px);
                 if (fine) {
                     const TileWindow &r = fine->region();
-                    const TileWindow &touched = fine->touched();
+                    const TileWindow &touched = classifiedWindow_;
                     if (j < touched.y0 || j >= touched.y1) continue;
-                    // Only where some pass found a shadow does the ratio differ from 1.
+                    // Only where some pass found a shadow, or a penumbra was sampled, does the
+                    // ratio differ from 1.
                     const int i0 = std::max(fp.x0, touched.x0), i1 = std::min(fp.x1, touched.x1);
                     const double passes = fine->meanPasses();
                     // The row's slots, indexed by i - r.x0 (no pointer before the array).

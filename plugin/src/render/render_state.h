@@ -172,6 +172,9 @@ class RenderState {
     std::optional<UnshadowedKey> unshadowedKey_;
     UnshadowedImage unshadowed_;
     bool classified_ = false;
+    // The pixels classify() looked at: the passes' touched window grown by its dilation (a
+    // grown pixel may lie beyond every pass's shadow work, and still be sampled).
+    TileWindow classifiedWindow_{0, 0, 0, 0};
     std::vector<PenumbraTile> tiles_;
     // Per penumbra pixel (kSlot doubles): fgv, fg of even samples, of odd ones, ratio at N/2.
     std::unique_ptr<double[]> sums_;

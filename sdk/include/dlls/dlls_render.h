@@ -4,9 +4,9 @@
  * Pixel grid: pixel (i, j) covers the canvas square [origin + i/scale, origin + (i+1)/scale]
  * (x and y alike, row 0 at the top). A request renders the half-open window of that grid;
  * every buffer is window-sized. For a given seed and sample count the result is bit-identical
- * whatever the thread count, and the same whatever the window split or tile size up to the
- * float rounding of the blur filter's running sums (relative 1e-5; the reference level and
- * renders without blur: bit-identical).
+ * whatever the thread count, window split or tile size, at every level. (One exception: the
+ * raised objects' masks share a budget of max(2^22, 16 x window pixels) cells; where objects
+ * need more than that at the render scale, a smaller window masks them more coarsely.)
  */
 #ifndef DLLS_RENDER_H
 #define DLLS_RENDER_H
