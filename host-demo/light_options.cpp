@@ -29,9 +29,8 @@ void LightOptions::addTo(CLI::App &app) {
 }
 
 bool LightOptions::anyGiven(const CLI::App &app) const {
-    for (const char *name : {"--gel", "--rect", "--shadow-dir", "--alpha-s", "--blur",
-                             "--alpha-e", "--gel-height", "--intensity", "--ambient",
-                             "--normalize"})
+    for (const char *name : {"--gel", "--rect", "--shadow-dir", "--alpha-s", "--blur", "--alpha-e",
+                             "--gel-height", "--intensity", "--ambient", "--normalize"})
         if (app.count(name) > 0) return true;
     return false;
 }

@@ -1,8 +1,8 @@
 // light_options.h: the light options of the command-line contract (DESIGN.md section 5).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <dlls/dlls.h>
+#include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>

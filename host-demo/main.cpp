@@ -1,8 +1,8 @@
 // dlls-demo: the demo host. Its command line is a contract (DESIGN.md section 5):
 //
-//   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S | --dpi D]
-//   dlls-demo light [light] --json       prints the derived 3-D light as JSON
-//   dlls-demo store SCENE.svg [light] [-o OUT.svg] [--remove] [--print]
+//   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S |
+//   --dpi D] dlls-demo light [light] --json       prints the derived 3-D light as JSON dlls-demo
+//   store SCENE.svg [light] [-o OUT.svg] [--remove] [--print]
 //                                        the light stored in the SVG's metadata
 //   dlls-demo edit SCENE.svg             the interactive editor (GTK 3)
 //

@@ -1,6 +1,6 @@
 // The real module through dlopen: handles, struct sizes, errors, thread-local messages.
-#include <dlls/cpp/dlls.hpp>
 #include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -10,7 +10,7 @@
 namespace {
 
 class Abi : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() { plugin = new dlls::Plugin(DLLS_PLUGIN_PATH); }
     static void TearDownTestSuite() {
         delete plugin;

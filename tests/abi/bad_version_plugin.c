@@ -5,12 +5,13 @@
 static dlls_result DLLS_ABI bad_init(void) {
     abort(); /* a host that calls init before checking the version fails the test */
 }
-static void DLLS_ABI bad_deinit(void) { abort(); }
+static void DLLS_ABI bad_deinit(void) {
+    abort();
+}
 static const void *DLLS_ABI bad_get_interface(const char *id) {
     (void)id;
     abort();
 }
 
-const dlls_plugin_entry dlls_entry = {{99u, 0u, 0u},       "org.dlls.test.bad-version", "0",
-                                      bad_init,            bad_deinit,
-                                      bad_get_interface};
+const dlls_plugin_entry dlls_entry = {
+    {99u, 0u, 0u}, "org.dlls.test.bad-version", "0", bad_init, bad_deinit, bad_get_interface};

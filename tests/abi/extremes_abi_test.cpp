@@ -156,10 +156,9 @@ TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThre
                         for (int b = 0; b < 3; ++b) {
                             const dlls_rect_i window{xs[a], ys[b], xs[a + 1], ys[b + 1]};
                             if (window.x0 == window.x1 || window.y0 == window.y1) continue;
-                            ASSERT_EQ(
-                                render(level, 8, 0, 0, window, part, uint32_t(threads(random)),
-                                       handle),
-                                DLLS_OK);
+                            ASSERT_EQ(render(level, 8, 0, 0, window, part,
+                                             uint32_t(threads(random)), handle),
+                                      DLLS_OK);
                             const int pw = window.x1 - window.x0;
                             for (int j = window.y0; j < window.y1; ++j)
                                 std::memcpy(&tiled[(size_t(j) * w + window.x0) * 3],

@@ -1,7 +1,7 @@
 // Loading: version refusal before anything is called, reference-counted init/deinit.
 #include <dlfcn.h>
-#include <dlls/cpp/dlls.hpp>
 #include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
 
 namespace {
 

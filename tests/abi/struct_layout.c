@@ -59,5 +59,9 @@ _Static_assert(sizeof(dlls_edit_v1) == 48, "dlls_edit_v1");
 _Static_assert(sizeof(dlls_document_v1) == 32, "dlls_document_v1");
 #endif
 
-int dlls_struct_layout_frozen(void) { return 0; }
-int main(void) { return dlls_struct_layout_frozen(); }
+int dlls_struct_layout_frozen(void) {
+    return 0;
+}
+int main(void) {
+    return dlls_struct_layout_frozen();
+}

@@ -343,11 +343,13 @@ TEST(CliStore, HostileStoredLightIsOneLineAndLeavesTheFile) {
 // outside it (the document would not render anywhere else).
 TEST(CliStore, StoredGelsStayInsideTheDocumentsFolder) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("dlls-store-gel-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("dlls-store-gel-" + std::to_string(::getpid()));
     fs::create_directories(dir / "doc");
     fs::create_directories(dir / "elsewhere");
-    const std::string gelSvg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
-                               "<rect width='2' height='2' fill='#f00'/></svg>";
+    const std::string gelSvg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
+        "<rect width='2' height='2' fill='#f00'/></svg>";
     std::ofstream(dir / "doc" / "gel.svg") << gelSvg;
     std::ofstream(dir / "elsewhere" / "gel.svg") << gelSvg;
     const std::string svg = (dir / "doc" / "scene.svg").string();
@@ -369,7 +371,8 @@ TEST(CliStore, StoredGelsStayInsideTheDocumentsFolder) {
         const std::string hostile =
             "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><metadata>"
             "<x:light xmlns:x='urn:dlls:light:1'>{\"format\":\"dlls.light\",\"version\":1,"
-            "\"gel\":\"" + gel + "\"}</x:light></metadata></svg>";
+            "\"gel\":\"" +
+            gel + "\"}</x:light></metadata></svg>";
         std::ofstream(svg) << hostile;
         expectOneLineError({"render", svg, "-o", (dir / "bad.png").string(), "--quality", "draft"},
                            "outside the document's folder");
@@ -388,7 +391,8 @@ TEST(CliStore, OutputsAreNeverWrittenThroughLinksOrOverReadOnlyFiles) {
     const std::string svg = (dir / "scene.svg").string();
     std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
                           "<rect width='40' height='30' fill='#fff'/></svg>";
-    const std::string locked = (dir / "locked.svg").string(), lockedPng = (dir / "locked.png").string();
+    const std::string locked = (dir / "locked.svg").string(),
+                      lockedPng = (dir / "locked.png").string();
     std::ofstream(locked) << "keep me";
     std::ofstream(lockedPng) << "keep me";
     fs::permissions(locked, fs::perms::owner_read);
@@ -399,8 +403,9 @@ TEST(CliStore, OutputsAreNeverWrittenThroughLinksOrOverReadOnlyFiles) {
     EXPECT_EQ(readFile(lockedPng), "keep me");
     expectOneLineError({"store", svg, "--alpha-s", "0.5", "-o", (dir / "nodir" / "x.svg").string()},
                        "no such folder");
-    expectOneLineError({"render", svg, "-o", (dir / "nodir" / "x.png").string(), "--quality", "draft"},
-                       "no such folder");
+    expectOneLineError(
+        {"render", svg, "-o", (dir / "nodir" / "x.png").string(), "--quality", "draft"},
+        "no such folder");
     // Links where a predictable temporary would be: the victim stays untouched.
     const std::string victim = (dir / "victim").string();
     std::ofstream(victim) << "victim";

@@ -35,8 +35,8 @@ inline DemoResult runDemo(const std::vector<std::string> &args) {
     std::filesystem::create_directories(dir);
     std::string command = shellQuote(DLLS_DEMO_PATH);
     for (const auto &a : args) command += " " + shellQuote(a);
-    command += " >" + shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string()) +
-               " </dev/null";
+    command += " >" + shellQuote((dir / "out").string()) + " 2>" +
+               shellQuote((dir / "err").string()) + " </dev/null";
     const int raw = std::system(command.c_str());
     DemoResult result;
     result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);

@@ -29,7 +29,7 @@ struct dlls_instance_t {
     void setError(std::string message);
     std::string error() const;
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::unordered_map<std::thread::id, std::string> errors_;
 };

@@ -6,7 +6,9 @@
 namespace dlls {
 
 // floor(a / b) for b > 0 (C++ division truncates toward zero).
-constexpr int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+constexpr int floorDiv(int a, int b) {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 // floor(v) as an int, saturated to +-1e9 (NaN gives -1e9): table lookups far off any table,
 // e.g. at a tiny scale or a far origin, stay defined and miss. Branch free, so loops using it

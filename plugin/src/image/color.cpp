@@ -9,9 +9,13 @@
 
 namespace dlls {
 
-float srgbToLinear(float encoded) { return OIIO::sRGB_to_linear(std::clamp(encoded, 0.0f, 1.0f)); }
+float srgbToLinear(float encoded) {
+    return OIIO::sRGB_to_linear(std::clamp(encoded, 0.0f, 1.0f));
+}
 
-float linearToSrgb(float linear) { return OIIO::linear_to_sRGB(std::clamp(linear, 0.0f, 1.0f)); }
+float linearToSrgb(float linear) {
+    return OIIO::linear_to_sRGB(std::clamp(linear, 0.0f, 1.0f));
+}
 
 uint8_t linearToSrgb8(float linear) {
     return uint8_t(std::lround(linearToSrgb(linear) * 255.0f));
@@ -24,7 +28,8 @@ std::vector<float> linearRgbaFromCairo(cairo_surface_t *surface) {
         return table;
     }();
     cairo_surface_flush(surface);
-    const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
+    const int w = cairo_image_surface_get_width(surface),
+              h = cairo_image_surface_get_height(surface);
     const int stride = cairo_image_surface_get_stride(surface);
     const unsigned char *data = cairo_image_surface_get_data(surface);
     std::vector<float> out(size_t(w) * h * 4);
@@ -39,7 +44,8 @@ std::vector<float> linearRgbaFromCairo(cairo_surface_t *surface) {
                 continue;
             }
             const float alpha = float(a) / 255.0f;
-            const int channels[3] = {int((argb >> 16) & 255), int((argb >> 8) & 255), int(argb & 255)};
+            const int channels[3] = {int((argb >> 16) & 255), int((argb >> 8) & 255),
+                                     int(argb & 255)};
             for (int c = 0; c < 3; ++c) {
                 // Unpremultiply to the nearest 8-bit code, decode, premultiply in linear light.
                 const int straight = std::min(255, int(std::lround(channels[c] * 255.0 / a)));

@@ -78,8 +78,8 @@ Rgb Gel::sample(Point2 u) const {
     return blend(rgb_.data(), tapsAt(u.x, u.y, width_, height_));
 }
 
-DLLS_MEMBER_VECTOR_CLONES void Gel::sample(int count, const double *x, const double *y, const bool *active,
-                                    Rgb *out) const {
+DLLS_MEMBER_VECTOR_CLONES void Gel::sample(int count, const double *x, const double *y,
+                                           const bool *active, Rgb *out) const {
     count = std::min(count, kColumns);
     // The index arithmetic of all points first, as columns so that it vectorizes (points
     // beside the gel, NaN included, index texel 0 and are not read).

@@ -82,9 +82,8 @@ namespace {
 
 // The convolution's inner loops, cloned for AVX2 where the CPU has it (the baseline x86-64
 // build is SSE2 only); the default clone is the same code.
-DLLS_VECTOR_CLONES void accumulateTap(const float *src, float w,
-                                                                     float dx, int n, float *sum,
-                                                                     float *moment) {
+DLLS_VECTOR_CLONES void accumulateTap(const float *src, float w, float dx, int n, float *sum,
+                                      float *moment) {
     const float wx = w * dx;
     for (int q = 0; q < n; ++q) {
         sum[q] += w * src[q];
@@ -92,8 +91,7 @@ DLLS_VECTOR_CLONES void accumulateTap(const float *src, float w,
     }
 }
 
-DLLS_VECTOR_CLONES void addRow(const float *rowSum, float dy, int n,
-                                                              float *f0, float *my) {
+DLLS_VECTOR_CLONES void addRow(const float *rowSum, float dy, int n, float *f0, float *my) {
     for (int q = 0; q < n; ++q) {
         f0[q] += rowSum[q];
         my[q] += dy * rowSum[q];
@@ -389,8 +387,8 @@ void FilteredGel::refine(int bands, int threads) {
                                             mx[size_t(q)]);
                                 auto clamped = [&](int q) {
                                     runSums(pa, pb, std::clamp(q + lo, 0, pw),
-                                            std::clamp(q + hi, 0, pw), q + offX,
-                                            rowSum[size_t(q)], mx[size_t(q)]);
+                                            std::clamp(q + hi, 0, pw), q + offX, rowSum[size_t(q)],
+                                            mx[size_t(q)]);
                                 };
                                 for (int q = 0; q < qa; ++q) clamped(q);
                                 for (int q = qb; q < width_; ++q) clamped(q);

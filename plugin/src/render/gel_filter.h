@@ -138,7 +138,7 @@ class FilteredGel {
     static constexpr int kBand = 32;
     FloatPlanes averaged_;  // padded rows x 3 x padded width (each row written when averaged)
     EllipseKernel kernel_;
-    double areaScale_ = 1;  // the true ellipse's area / the filtered one's (1 but at extremes)
+    double areaScale_ = 1;   // the true ellipse's area / the filtered one's (1 but at extremes)
     double fixedScale_ = 1;  // averaged values in units of 1 / fixedScale_ (the prefix tables)
     // The source (the averaged gel): plane cells [srcX0_, +paddedWidth_) x [srcY0_,
     // +paddedHeight_), the planes' window grown by the kernel radius (padX_, padY_) and, with

@@ -20,8 +20,8 @@ typedef struct dlls_core_v1 {
      * instance]. *out is [transfer: release with instance_destroy]. */
     dlls_result(DLLS_ABI *instance_create)(const dlls_host *host, dlls_instance *out);
 
-    /* [object-serial] (not concurrently with other calls on inst) NULL is ignored; a handle that was
-     * already destroyed is detected and ignored. */
+    /* [object-serial] (not concurrently with other calls on inst) NULL is ignored; a handle that
+     * was already destroyed is detected and ignored. */
     void(DLLS_ABI *instance_destroy)(dlls_instance inst);
 
     /* [any-thread] Copies the message of the last failed call made *on this thread* with inst

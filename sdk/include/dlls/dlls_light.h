@@ -34,18 +34,18 @@ enum {
 
 /* The designer's gestures. Fill with light->params_default, then edit. */
 typedef struct dlls_light_params {
-    uint32_t struct_size;   /* sizeof(dlls_light_params) */
-    uint32_t normalization; /* DLLS_NORMALIZE_* */
+    uint32_t struct_size;     /* sizeof(dlls_light_params) */
+    uint32_t normalization;   /* DLLS_NORMALIZE_* */
     dlls_rect_d texture_rect; /* where the gel lands on the canvas; width, height > 0 */
     double shadow_dir[2];     /* direction shadows fall; any length > 0 (zero only if alpha_s 1) */
-    double alpha_s;         /* shadow length: cos of the light's angle from the normal, (0, 1] */
-    double blur_a;          /* semi-axis of the blur ellipse on the canvas along blur_angle, >= 0 */
-    double blur_b;          /* the other semi-axis, >= 0 */
-    double blur_angle_deg;  /* angle of the blur_a axis */
-    double alpha_e;         /* emitter ratio z_g / z_e in [0, 1); 0 = emitter at infinity */
-    double gel_height;      /* z_g > 0; 0 = automatic (1.5 x the tallest object top, else 100) */
-    double intensity;       /* irradiance at the texture centre, white gel, unshadowed; > 0 */
-    double ambient;         /* light reaching full shadow, as a fraction, [0, 1] */
+    double alpha_s;           /* shadow length: cos of the light's angle from the normal, (0, 1] */
+    double blur_a;         /* semi-axis of the blur ellipse on the canvas along blur_angle, >= 0 */
+    double blur_b;         /* the other semi-axis, >= 0 */
+    double blur_angle_deg; /* angle of the blur_a axis */
+    double alpha_e;        /* emitter ratio z_g / z_e in [0, 1); 0 = emitter at infinity */
+    double gel_height;     /* z_g > 0; 0 = automatic (1.5 x the tallest object top, else 100) */
+    double intensity;      /* irradiance at the texture centre, white gel, unshadowed; > 0 */
+    double ambient;        /* light reaching full shadow, as a fraction, [0, 1] */
 } dlls_light_params;
 
 /* Gel height used when gel_height is 0 and no scene tells the tallest object. */
@@ -64,7 +64,8 @@ typedef struct dlls_light_params {
 
 enum {
     DLLS_EMITTER_AT_INFINITY = 1u << 0, /* alpha_e == 0: parallel light, no emitter position */
-    DLLS_EMITTER_ZERO_AREA = 1u << 1     /* blur_a * blur_b == 0: a point (or segment) emitter, no L_e */
+    DLLS_EMITTER_ZERO_AREA =
+        1u << 1 /* blur_a * blur_b == 0: a point (or segment) emitter, no L_e */
 };
 
 /* The derived 3-D light (DESIGN.md section 2). Fields that do not exist for this light (see
@@ -77,8 +78,8 @@ typedef struct dlls_light_derived {
     double tan_theta;     /* shadow length per unit height, sqrt(1 - a_s^2) / a_s */
     double gel_height;    /* z_g actually used */
     double gel_center[3];
-    double gel_size[2];         /* (1 - alpha_e) * texture size */
-    double emitter_center[3];   /* 0 when DLLS_EMITTER_AT_INFINITY */
+    double gel_size[2];          /* (1 - alpha_e) * texture size */
+    double emitter_center[3];    /* 0 when DLLS_EMITTER_AT_INFINITY */
     double emitter_semi_axes[2]; /* (1/alpha_e - 1) * (blur_a, blur_b); 0 at infinity */
     double emitter_angle_deg;
     double z_e;       /* z_g / alpha_e; 0 when DLLS_EMITTER_AT_INFINITY */
@@ -95,10 +96,10 @@ typedef struct dlls_light_derived {
 /* The slope-form quantities of one ray from canvas point p toward the emitter sample whose
  * image in the canvas blur kernel is kappa (DESIGN.md section 3). */
 typedef struct dlls_ray_eval {
-    uint32_t struct_size; /* sizeof(dlls_ray_eval) */
-    uint32_t inside_gel;  /* 1 when gel_uv is inside [0,1]^2 (light passes the gel) */
-    double slope[2];      /* horizontal displacement per unit height toward the light */
-    double gel_uv[2];     /* gel coordinate; (0,0) = top-left of the texture */
+    uint32_t struct_size;  /* sizeof(dlls_ray_eval) */
+    uint32_t inside_gel;   /* 1 when gel_uv is inside [0,1]^2 (light passes the gel) */
+    double slope[2];       /* horizontal displacement per unit height toward the light */
+    double gel_uv[2];      /* gel coordinate; (0,0) = top-left of the texture */
     double geometry_ratio; /* G / G_c = (cos(theta) / alpha_s)^4 */
 } dlls_ray_eval;
 

@@ -156,9 +156,9 @@ typedef struct dlls_image_stream_v1 {
      * tile to come. *out is [transfer: release with close]. */
     dlls_result(DLLS_ABI *open)(dlls_instance inst, const char *path, int32_t width, int32_t height,
                                 int32_t tile_size, uint32_t format, dlls_image_stream *out);
-    /* [object-serial] (one thread per stream at a time) The tile with top-left pixel (x, y), both multiples
-     * of tile_size; the view is tile_size square, clipped at the right and bottom edges. Any
-     * order, each tile once. */
+    /* [object-serial] (one thread per stream at a time) The tile with top-left pixel (x, y), both
+     * multiples of tile_size; the view is tile_size square, clipped at the right and bottom edges.
+     * Any order, each tile once. */
     dlls_result(DLLS_ABI *write_tile)(dlls_instance inst, dlls_image_stream stream, int32_t x,
                                       int32_t y, const dlls_image_view *tile);
     /* [any-thread] Always releases the stream. commit = DLLS_TRUE renames the finished file

@@ -40,15 +40,15 @@ typedef struct dlls_scene_desc {
     uint32_t override_count; /* entries in overrides */
     const uint8_t *svg_data; /* [borrowed: during the call] the SVG document */
     uint64_t svg_size;
-    const char *base_dir; /* [optional] directory relative references resolve in */
+    const char *base_dir;                  /* [optional] directory relative references resolve in */
     const dlls_height_override *overrides; /* [optional] [borrowed: during the call] */
 } dlls_scene_desc;
 
 typedef struct dlls_scene_info {
-    uint32_t struct_size;  /* sizeof(dlls_scene_info) */
-    uint32_t object_count; /* raised objects */
-    dlls_rect_d canvas;    /* the viewBox (or 0, 0, width, height) in canvas units */
-    double tallest_top;    /* highest elevation + height; 0 without raised objects */
+    uint32_t struct_size;   /* sizeof(dlls_scene_info) */
+    uint32_t object_count;  /* raised objects */
+    dlls_rect_d canvas;     /* the viewBox (or 0, 0, width, height) in canvas units */
+    double tallest_top;     /* highest elevation + height; 0 without raised objects */
     double auto_gel_height; /* the gel height used when a light's gel_height is 0 */
     /* ABI 1.3: CSS pixels (1/96 inch) per canvas unit, from the root's absolute width and
      * height against its viewBox (preserveAspectRatio meet: the smaller ratio, slice: the
@@ -63,14 +63,13 @@ typedef struct dlls_object_info {
     uint32_t reserved;
     char id[DLLS_ID_CAPACITY]; /* NUL-terminated, truncated if longer */
     double height, elevation;
-    double opacity; /* transmits 1 - opacity */
+    double opacity;     /* transmits 1 - opacity */
     dlls_rect_d bounds; /* ink bounds in canvas units */
 } dlls_object_info;
 
 typedef struct dlls_scene_v1 {
     /* [any-thread] Parses and measures the scene. *out is [transfer: release with destroy]. */
-    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_scene_desc *desc,
-                                  dlls_scene *out);
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_scene_desc *desc, dlls_scene *out);
     /* [object-serial] (not concurrently with renders of this scene) NULL and destroyed handles are
      * ignored. */
     void(DLLS_ABI *destroy)(dlls_scene scene);
@@ -90,8 +89,7 @@ typedef struct dlls_gel_v1 {
     dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
     /* [any-thread] A gel from host pixels: DLLS_PIXEL_RGBA_F32 (linear, straight alpha) or
      * DLLS_PIXEL_RGBA8_SRGB. The pixels are copied. */
-    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
-                                  dlls_gel *out);
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels, dlls_gel *out);
     /* [object-serial] (not concurrently with renders using this gel) NULL and destroyed
      * handles are ignored. */
     void(DLLS_ABI *destroy)(dlls_gel gel);
@@ -102,8 +100,7 @@ typedef struct dlls_gel_v2 {
     /* [any-thread] As dlls.gel/1's. */
     dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
     /* [any-thread] As dlls.gel/1's. */
-    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels,
-                                  dlls_gel *out);
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels, dlls_gel *out);
     /* [object-serial] As dlls.gel/1's. */
     void(DLLS_ABI *destroy)(dlls_gel gel);
     /* [any-thread] The gel a document names (a stored light's gel): reference is a path

@@ -22,8 +22,8 @@ typedef struct dlls_rect_i {
 
 /* Pixel formats for host-provided buffers. Values are stable. */
 enum {
-    DLLS_PIXEL_RGB_F32 = 1,  /* 3 x float32, linear light */
-    DLLS_PIXEL_RGBA_F32 = 2, /* 4 x float32, linear light, alpha 1 */
+    DLLS_PIXEL_RGB_F32 = 1,    /* 3 x float32, linear light */
+    DLLS_PIXEL_RGBA_F32 = 2,   /* 4 x float32, linear light, alpha 1 */
     DLLS_PIXEL_RGBA8_SRGB = 3, /* 4 x uint8, sRGB-encoded, straight alpha */
     DLLS_PIXEL_FORCE_32BIT = 0x7FFFFFFF
 };
@@ -35,7 +35,7 @@ typedef struct dlls_image_view {
     int64_t row_bytes;
     int32_t width;
     int32_t height;
-    uint32_t format; /* DLLS_PIXEL_* */
+    uint32_t format;   /* DLLS_PIXEL_* */
     uint32_t reserved; /* must be 0 */
 } dlls_image_view;
 

@@ -10,9 +10,8 @@ namespace dlls {
 
 // A dlls_instance: the plugin's per-host context. Must not outlive its Plugin.
 class Instance {
-public:
-    explicit Instance(const Plugin &plugin, const dlls_host *host = nullptr)
-        : plugin_(&plugin) {
+  public:
+    explicit Instance(const Plugin &plugin, const dlls_host *host = nullptr) : plugin_(&plugin) {
         if (const dlls_result r = plugin.core().instance_create(host, &handle_); r != DLLS_OK)
             throw Failure(r, "instance_create failed: " + lastError());
     }
@@ -35,14 +34,14 @@ public:
         if (r != DLLS_OK) throw Failure(r, lastError());
     }
 
-private:
+  private:
     const Plugin *plugin_;
     dlls_instance handle_ = nullptr;
 };
 
 // "dlls.light/1" with typed, throwing calls.
 class LightApi {
-public:
+  public:
     explicit LightApi(const Instance &instance)
         : instance_(instance), table_(instance.plugin().require<dlls_light_v1>(DLLS_LIGHT_ID)) {}
 
@@ -82,7 +81,7 @@ public:
     }
     const dlls_light_v1 &table() const { return table_; }
 
-private:
+  private:
     const Instance &instance_;
     const dlls_light_v1 &table_;
 };
@@ -90,7 +89,7 @@ private:
 // An owned dlls_scene / dlls_gel (move-only).
 template <class Handle, class Table>
 class Owned {
-public:
+  public:
     Owned() = default;
     Owned(const Table *table, Handle handle) : table_(table), handle_(handle) {}
     Owned(Owned &&o) noexcept : table_(o.table_), handle_(o.handle_) { o.handle_ = nullptr; }
@@ -106,7 +105,7 @@ public:
     }
     Handle get() const { return handle_; }
 
-private:
+  private:
     const Table *table_ = nullptr;
     Handle handle_ = nullptr;
 };
@@ -115,7 +114,7 @@ using Gel = Owned<dlls_gel, dlls_gel_v1>;
 
 // "dlls.scene/1", "dlls.gel/1", "dlls.render/1", "dlls.image-io/1" with typed, throwing calls.
 class RenderApi {
-public:
+  public:
     explicit RenderApi(const Instance &instance)
         : instance_(instance),
           scene_(instance.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID)),
@@ -168,7 +167,7 @@ public:
         instance_.check(io_.write(instance_.get(), path.c_str(), &view));
     }
 
-private:
+  private:
     const Instance &instance_;
     const dlls_scene_v1 &scene_;
     const dlls_gel_v1 &gel_;
@@ -179,7 +178,7 @@ private:
 
 // "dlls.progressive/1": an owned accumulator and its passes.
 class Accumulator {
-public:
+  public:
     explicit Accumulator(const Instance &instance)
         : instance_(instance),
           table_(instance.plugin().require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID)) {
@@ -189,8 +188,8 @@ public:
     Accumulator(const Accumulator &) = delete;
     Accumulator &operator=(const Accumulator &) = delete;
 
-    dlls_render_stats renderPass(const Scene &scene, const dlls_light_params &light,
-                                 const Gel *gel, const dlls_render_request &request) const {
+    dlls_render_stats renderPass(const Scene &scene, const dlls_light_params &light, const Gel *gel,
+                                 const dlls_render_request &request) const {
         dlls_render_stats stats{};
         stats.struct_size = sizeof stats;
         instance_.check(table_.render_pass(instance_.get(), handle_, scene.get(), &light,
@@ -199,7 +198,7 @@ public:
     }
     dlls_accumulator get() const { return handle_; }
 
-private:
+  private:
     const Instance &instance_;
     const dlls_progressive_v1 &table_;
     dlls_accumulator handle_ = nullptr;
@@ -207,12 +206,13 @@ private:
 
 // "dlls.image-stream/1": a tiled image file; discarded unless commit() succeeds.
 class ImageStream {
-public:
+  public:
     ImageStream(const Instance &instance, const std::string &path, int32_t width, int32_t height,
                 int32_t tileSize, uint32_t format)
         : instance_(instance),
           table_(instance.plugin().require<dlls_image_stream_v1>(DLLS_IMAGE_STREAM_ID)) {
-        instance_.check(table_.open(instance_.get(), path.c_str(), width, height, tileSize, format, &handle_));
+        instance_.check(
+            table_.open(instance_.get(), path.c_str(), width, height, tileSize, format, &handle_));
     }
     ~ImageStream() {
         if (handle_) table_.close(instance_.get(), handle_, DLLS_FALSE);
@@ -229,7 +229,7 @@ public:
         instance_.check(table_.close(instance_.get(), h, DLLS_TRUE));
     }
 
-private:
+  private:
     const Instance &instance_;
     const dlls_image_stream_v1 &table_;
     dlls_image_stream handle_ = nullptr;

@@ -14,12 +14,12 @@ namespace dlls {
 // A failed plugin call or load, with the result code and the plugin's message. Thrown only on
 // the host side of the boundary; the plugin itself never throws through the ABI.
 class Failure : public std::runtime_error {
-public:
+  public:
     Failure(dlls_result code, const std::string &message)
         : std::runtime_error(message), code_(code) {}
     dlls_result code() const { return code_; }
 
-private:
+  private:
     dlls_result code_;
 };
 
@@ -29,7 +29,7 @@ inline std::string versionString(dlls_version v) {
 
 // An initialized plugin module. Move-only; deinitializes and unloads on destruction.
 class Plugin {
-public:
+  public:
     // Loads `path` with RTLD_NOW | RTLD_LOCAL (so the plugin's dependencies never leak into the
     // host's symbol namespace) and calls init. Throws Failure.
     explicit Plugin(const std::string &path) {
@@ -48,10 +48,9 @@ public:
         if (!dlls_version_is_compatible(entry_->abi_version)) {
             const dlls_version host{DLLS_ABI_VERSION_MAJOR, DLLS_ABI_VERSION_MINOR,
                                     DLLS_ABI_VERSION_PATCH};
-            const std::string message = "plugin " + path + " has ABI " +
-                                        versionString(entry_->abi_version) +
-                                        ", incompatible with this host's ABI " +
-                                        versionString(host);
+            const std::string message =
+                "plugin " + path + " has ABI " + versionString(entry_->abi_version) +
+                ", incompatible with this host's ABI " + versionString(host);
             close();
             throw Failure(DLLS_ERR_VERSION_MISMATCH, message);
         }
@@ -93,11 +92,11 @@ public:
     template <class Table>
     const Table &require(const char *id) const {
         if (const Table *table = interface<Table>(id)) return *table;
-        throw Failure(DLLS_ERR_UNSUPPORTED, std::string("the plugin lacks the ") + id +
-                                                " interface");
+        throw Failure(DLLS_ERR_UNSUPPORTED,
+                      std::string("the plugin lacks the ") + id + " interface");
     }
 
-private:
+  private:
     void close() noexcept {
         if (initialized_ && entry_) entry_->deinit();
         if (module_) dlclose(module_);
