@@ -7,6 +7,7 @@ target_compile_options(dlls_demo_options PRIVATE ${DLLS_WARNINGS})
 
 add_executable(dlls-demo
     main.cpp
+    document_folders.cpp
     editor/editor.cpp
     file_io.cpp
     light_json.cpp

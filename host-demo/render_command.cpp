@@ -94,6 +94,7 @@ void RenderOptions::addTo(CLI::App &command) {
                        "instead of --scale");
     command.add_option("--threads", threads, "worker threads (default: one per core)");
     command.add_flag("--light-art", lightArt, "light raised objects at their own height");
+    folders.addTo(command);
     light.addTo(command);
 }
 
@@ -153,8 +154,9 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls::Instance instance(plugin);
     const dlls::LightApi lightApi(instance);
     const dlls::RenderApi api(instance);
-    const std::string baseDir = std::filesystem::absolute(scene).parent_path().string();
-    const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), baseDir.c_str());
+    const std::string baseDir = folders.base(scene);
+    const dlls::Scene sceneHandle =
+        api.loadScene(svg.data(), svg.size(), baseDir.c_str(), nullptr, 0, folders.allowed);
     const dlls_scene_info info = api.info(sceneHandle);
     // Pixels per canvas unit: given, or from the DPI and the document's physical size.
     const double pxPerUnit = info.px_per_unit > 0 ? info.px_per_unit : 1;
@@ -208,7 +210,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light,
                                                     command_ && light.anyGiven(*command_));
     const dlls_light_params params = sceneLight.params;
-    const dlls::Gel gel = loadSceneGel(api, sceneLight, baseDir);
+    const dlls::Gel gel = loadSceneGel(api, sceneLight, baseDir, folders.allowed);
     const dlls::Gel *gelPointer = gel.get() ? &gel : nullptr;
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "document_folders.h"
 #include "light_options.h"
 
 namespace demo {
@@ -14,6 +15,7 @@ namespace demo {
 struct RenderOptions {
     std::string scene, output, irradiance;
     std::string quality = "final", samples, seed, scale, dpi, threads, tile, region;
+    DocumentFolders folders;
     bool lightArt = false, report = false;
     LightOptions light;
     const CLI::App *command_ = nullptr;  // to tell whether any light option was given

@@ -18,9 +18,10 @@ std::string gelPathForDocument(const std::string &gel, const std::string &svgDir
 }
 
 dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
-                       const std::string &svgDir) {
+                       const std::string &svgDir, const std::vector<std::string> &allowedDirs) {
     if (light.fromDocument)
-        return light.storedGel.empty() ? dlls::Gel() : api.loadStoredGel(svgDir, light.storedGel);
+        return light.storedGel.empty() ? dlls::Gel()
+                                       : api.loadStoredGel(svgDir, light.storedGel, allowedDirs);
     return light.gelPath.empty() ? dlls::Gel() : api.loadGel(light.gelPath);
 }
 

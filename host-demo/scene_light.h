@@ -18,9 +18,10 @@ struct SceneLight {
     bool fromDocument = false;
 };
 
-// The light's gel (null when white): a document's gel is read only inside svgDir.
+// The light's gel (null when white): a document's gel is read only inside svgDir (or
+// allowedDirs).
 dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
-                       const std::string &svgDir);
+                       const std::string &svgDir, const std::vector<std::string> &allowedDirs = {});
 
 SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
                              const std::string &svgDir, const dlls_rect_d &canvas,

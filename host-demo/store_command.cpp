@@ -15,6 +15,7 @@ void StoreOptions::addTo(CLI::App &command) {
     command.add_option("-o,--output", output, "write here instead of over SCENE");
     command.add_flag("--remove", remove, "remove the stored light instead");
     command.add_flag("--print", print, "print the stored light's JSON instead of writing");
+    folders.addTo(command);
     light.addTo(command);
 }
 
@@ -24,7 +25,7 @@ int StoreOptions::run(const std::string &pluginPath) const {
     const dlls::Instance instance(plugin);
     const dlls::RenderApi api(instance);
     const dlls::DocumentApi documents(instance);
-    const std::string svgDir = std::filesystem::absolute(scene).parent_path().string();
+    const std::string svgDir = folders.base(scene);
     if (print) {
         const auto stored = documents.readSvg(svg);
         if (!stored) throw std::runtime_error(scene + " stores no light");
@@ -35,9 +36,14 @@ int StoreOptions::run(const std::string &pluginPath) const {
     if (remove) {
         result = documents.writeSvg(svg, nullptr);
     } else {
-        const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), svgDir.c_str());
+        const dlls::Scene sceneHandle =
+            api.loadScene(svg.data(), svg.size(), svgDir.c_str(), nullptr, 0, folders.allowed);
+        // Gels are named relative to where the document lives: its --base-dir when given (a
+        // host storing into a temporary copy), else the folder written to.
         const std::string outDir =
-            std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
+            !folders.baseDir.empty()
+                ? svgDir
+                : std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
         const SceneLight sceneLight =
             resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light,
                               command_ && light.anyGiven(*command_));

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "document_folders.h"
 #include "light_options.h"
 
 namespace demo {
@@ -14,6 +15,7 @@ struct StoreOptions {
     std::string scene, output;
     bool remove = false, print = false;
     LightOptions light;
+    DocumentFolders folders;
     const CLI::App *command_ = nullptr;
 
     void addTo(CLI::App &command);

@@ -306,12 +306,41 @@ TEST_F(ResultCodes, ReservedFieldsMustBeZero) {
     size_t n = 0;
     EXPECT_EQ(document_->light_to_json(a_.inst, &stored, a_.buffer, sizeof a_.buffer, &n),
               DLLS_ERR_INVALID_ARGUMENT);
+    dlls_scene_desc desc = a_.desc;
+    desc.reserved = 1;
+    dlls_scene scene = nullptr;
+    EXPECT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_EQ(scene, nullptr);
     dlls_host host{};
     host.struct_size = sizeof host;
     host.reserved = 1;
     dlls_instance other = nullptr;
     EXPECT_EQ(core_->instance_create(&host, &other), DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_EQ(other, nullptr);
+}
+
+// dlls_scene_desc grew in 1.5 (allowed_dirs): a 1.4 host's smaller struct still loads, a
+// count without its array is a NULL pointer, and neither leaves a handle behind.
+TEST_F(ResultCodes, SceneDescriptionsOfEarlierLayoutsAndTheirAllowedFolders) {
+    dlls_scene_desc desc = a_.desc;
+    desc.struct_size = offsetof(dlls_scene_desc, allowed_dirs);
+    dlls_scene scene = nullptr;
+    ASSERT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_OK);
+    scene_->destroy(scene);
+    scene = nullptr;
+    desc.struct_size = offsetof(dlls_scene_desc, base_dir);  // below the 1.0 layout
+    EXPECT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_ERR_STRUCT_SIZE);
+    desc = a_.desc;
+    desc.allowed_count = 1;
+    EXPECT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_ERR_NULL_POINTER);
+    const char *dirs[2] = {a_.dir.c_str(), nullptr};
+    desc.allowed_dirs = dirs;
+    desc.allowed_count = 2;
+    EXPECT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_ERR_NULL_POINTER);
+    EXPECT_EQ(scene, nullptr);
+    desc.allowed_count = 1;
+    ASSERT_EQ(scene_->create(a_.inst, &desc, &scene), DLLS_OK);
+    scene_->destroy(scene);
 }
 
 }  // namespace

@@ -381,6 +381,58 @@ TEST(CliStore, StoredGelsStayInsideTheDocumentsFolder) {
     fs::remove_all(dir);
 }
 
+// A host rendering a temporary copy (as Inkscape passes its effects one) names the original's
+// folder with --base-dir: the stored light's relative gel and the document's images resolve
+// there; --allow-dir adds a shared folder. Neither opens anything else.
+TEST(CliRender, BaseAndAllowedFoldersForADocumentsCopy) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dlls-base-" + std::to_string(::getpid()));
+    fs::create_directories(dir / "doc");
+    fs::create_directories(dir / "copy");
+    fs::create_directories(dir / "library");
+    std::ofstream(dir / "doc" / "gel.svg") << "<svg xmlns='http://www.w3.org/2000/svg' "
+                                              "viewBox='0 0 2 2'><rect width='2' height='2' "
+                                              "fill='#f00'/></svg>";
+    std::ofstream(dir / "library" / "art.svg") << "<svg xmlns='http://www.w3.org/2000/svg' "
+                                                  "viewBox='0 0 4 4'><rect width='4' height='4' "
+                                                  "fill='#00f'/></svg>";
+    const std::string svg = (dir / "doc" / "scene.svg").string();
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                          "<rect width='40' height='30' fill='#fff'/>"
+                          "<image href='../library/art.svg' width='4' height='4'/></svg>";
+    // store measures the scene, so it needs the library too.
+    expectOneLineError({"store", svg, "--gel", (dir / "doc" / "gel.svg").string()}, "outside");
+    const DemoResult stored = runDemo({"store", svg, "--gel", (dir / "doc" / "gel.svg").string(),
+                                       "--allow-dir", (dir / "library").string()});
+    ASSERT_EQ(stored.status, 0) << stored.err;
+    fs::copy_file(svg, dir / "copy" / "scene.svg");
+    const std::string copy = (dir / "copy" / "scene.svg").string();
+    const std::string out = (dir / "out.png").string();
+    // The copy alone: its gel is not beside it; the image is outside every allowed folder.
+    expectOneLineError({"render", copy, "-o", out, "--quality", "draft"}, "outside");
+    expectOneLineError(
+        {"render", copy, "-o", out, "--quality", "draft", "--base-dir", (dir / "doc").string()},
+        "outside the document's folder");
+    EXPECT_FALSE(fs::exists(out));
+    const DemoResult r =
+        runDemo({"render", copy, "-o", out, "--quality", "draft", "--base-dir",
+                 (dir / "doc").string(), "--allow-dir", (dir / "library").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    // Storing into the copy names the gel relative to the original's folder.
+    ASSERT_EQ(
+        runDemo({"store", copy, "--gel", (dir / "doc" / "gel.svg").string(), "--alpha-s", "0.5",
+                 "--base-dir", (dir / "doc").string(), "--allow-dir", (dir / "library").string()})
+            .status,
+        0);
+    EXPECT_EQ(json::parse(runDemo({"store", copy, "--print"}).out)["gel"], "gel.svg");
+    expectOneLineError({"render", copy, "-o", out, "--base-dir", (dir / "nowhere").string()},
+                       "--base-dir");
+    expectOneLineError({"render", copy, "-o", out, "--allow-dir", (dir / "nowhere").string()},
+                       "--allow-dir");
+    fs::remove_all(dir);
+}
+
 // Outputs: a read-only target is refused and kept; a missing folder is named; no temporary
 // is left behind; the temporary's name is random (a link planted beside the target is never
 // followed, checked by planting links under every name the old scheme would have used).

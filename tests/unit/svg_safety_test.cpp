@@ -175,6 +175,38 @@ TEST_F(SvgSafety, FilesAreReadOnlyInsideTheDocumentsFolderAndInlined) {
     expectRejected(kHead + "<image href='sub/green.png" + image, "needs the document's folder");
 }
 
+// A host may allow further folders (a shared asset library): files there are read, after
+// symlinks, like the document's own; a link inside an allowed folder leading out is refused.
+TEST_F(SvgSafety, FoldersTheHostAllowsAreReadLikeTheDocumentsOwn) {
+    fs::create_directories(root_ / "library");
+    writePng(root_ / "library" / "blue.png", 4, 4, 0, 0, 1);
+    writePng(root_ / "outside" / "secret.png", 4, 4, 1, 0, 1);
+    fs::create_symlink(root_ / "outside" / "secret.png", root_ / "library" / "link.png");
+    const std::string image =
+        "' x='0' y='0' width='40' height='30' preserveAspectRatio='none'/></svg>";
+    const std::string svg = kHead + "<image href='../library/blue.png" + image;
+    expectRejected(svg, "outside the document's folder", doc_);
+    const Confinement files{doc_, {(root_ / "library").string()}};
+    auto loadWith = [&](const std::string &document) {
+        return Scene::load({reinterpret_cast<const uint8_t *>(document.data()), document.size()},
+                           files, {});
+    };
+    EXPECT_EQ(flatPixel(*loadWith(svg), 20, 15), 0xFF0000FFu);
+    const std::string absolute = (root_ / "library" / "blue.png").string();
+    EXPECT_EQ(flatPixel(*loadWith(kHead + "<image href='" + absolute + image), 20, 15),
+              0xFF0000FFu);
+    for (const std::string &outside :
+         {std::string("../library/link.png"), std::string("../outside/secret.png")})
+        try {
+            loadWith(kHead + "<image href='" + outside + image);
+            ADD_FAILURE() << outside << " was read";
+        } catch (const Error &e) {
+            EXPECT_NE(std::string(e.what()).find("outside the document's folder"),
+                      std::string::npos)
+                << e.what();
+        }
+}
+
 TEST_F(SvgSafety, SvgFilesAnImageNamesAreCheckedToo) {
     writeFile(root_ / "doc" / "inner.svg",
               "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><filter id='f'>"

@@ -70,8 +70,16 @@ namespace {
 dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc, dlls_scene *out) {
     return guarded(inst, [&](dlls_instance_t &) {
         requirePointer(out, "out");
-        const dlls_scene_desc d = readVersionedInput(desc, "desc");
+        const dlls_scene_desc d =
+            readVersionedInput(desc, "desc", offsetof(dlls_scene_desc, allowed_dirs));
         requirePointer(d.svg_data, "desc->svg_data");
+        requireReserved(d.reserved, "desc->reserved");
+        Confinement files{d.base_dir ? d.base_dir : "", {}};
+        if (d.allowed_count > 0) requirePointer(d.allowed_dirs, "desc->allowed_dirs");
+        for (uint32_t k = 0; k < d.allowed_count; ++k) {
+            requirePointer(d.allowed_dirs[k], "desc->allowed_dirs[k]");
+            files.extraRoots.emplace_back(d.allowed_dirs[k]);
+        }
         if (d.override_count > 0) requirePointer(d.overrides, "desc->overrides");
         std::vector<HeightOverride> overrides;
         for (uint32_t i = 0; i < d.override_count; ++i) {
@@ -80,8 +88,7 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
                 {d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
         }
         auto scene = std::make_unique<dlls_scene_t>();
-        scene->scene =
-            Scene::load({d.svg_data, size_t(d.svg_size)}, d.base_dir ? d.base_dir : "", overrides);
+        scene->scene = Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides);
         registerHandle(scene.get(), HandleKind::Scene);
         *out = scene.release();
     });

@@ -106,7 +106,12 @@ double pxPerUnitOf(RsvgHandle *handle, const Rect &canvas, const std::string &as
 
 std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std::string &baseDir,
                                          const std::vector<HeightOverride> &overrides) {
-    const SvgDocuments docs = prepareSvg(svg, overrides, Confinement{baseDir, {}});
+    return load(svg, Confinement{baseDir, {}}, overrides);
+}
+
+std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Confinement &files,
+                                         const std::vector<HeightOverride> &overrides) {
+    const SvgDocuments docs = prepareSvg(svg, overrides, files);
     std::shared_ptr<Scene> scene(new Scene());
     scene->full_ = loadHandle(docs.full);
     scene->flat_ = loadHandle(docs.flat);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "io/confined_file.h"
 #include "scene/svg_objects.h"
 
 typedef struct _RsvgHandle RsvgHandle;
@@ -43,6 +44,9 @@ class Scene {
     // data: URLs); overrides: per-id heights that replace data-height.
     static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg,
                                              const std::string &baseDir,
+                                             const std::vector<HeightOverride> &overrides);
+    // The same, with references resolving in files.baseDir and into files.extraRoots.
+    static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg, const Confinement &files,
                                              const std::vector<HeightOverride> &overrides);
     ~Scene();
     Scene(const Scene &) = delete;

@@ -11,7 +11,7 @@ enum {
     DLLS_ERR_INVALID_ARGUMENT = 1, /* a value is out of its domain (NaN, negative size, ...) */
     DLLS_ERR_NULL_POINTER = 2,     /* a required pointer argument is NULL */
     DLLS_ERR_INVALID_HANDLE = 3,   /* NULL, destroyed or foreign handle */
-    DLLS_ERR_STRUCT_SIZE = 4,      /* struct_size too small, or an unknown non-zero tail */
+    DLLS_ERR_STRUCT_SIZE = 4,      /* struct_size below the struct's first (1.0) layout */
     DLLS_ERR_VERSION_MISMATCH = 5, /* incompatible ABI version */
     DLLS_ERR_NOT_INITIALIZED = 6,  /* dlls_entry.init was not called (or deinit was) */
     DLLS_ERR_INVALID_STATE = 7,    /* a call made in the wrong order */

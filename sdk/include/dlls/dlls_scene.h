@@ -7,9 +7,9 @@
  * checked against caps librsvg lacks (README "Limits": size, elements, attributes, text,
  * nesting with <use> expanded, feTurbulence octaves, embedded image headers and pixels;
  * entity declarations, XInclude, @import and references to other files refused), and every
- * image it names is read by the plugin, only inside base_dir after symlinks (no base_dir: only
- * data: URLs), checked the same way and inlined; librsvg itself never opens a file and
- * nothing is fetched from the network.
+ * image it names is read by the plugin, only inside base_dir or allowed_dirs after symlinks (no
+ * base_dir: only data: URLs), checked the same way and inlined; librsvg itself never opens a
+ * file and nothing is fetched from the network.
  */
 #ifndef DLLS_SCENE_H
 #define DLLS_SCENE_H
@@ -42,6 +42,12 @@ typedef struct dlls_scene_desc {
     uint64_t svg_size;
     const char *base_dir;                  /* [optional] directory relative references resolve in */
     const dlls_height_override *overrides; /* [optional] [borrowed: during the call] */
+    /* ABI 1.5: further folders the document's files may resolve into, after every symlink
+     * (a shared asset library, say), besides base_dir. [optional] [borrowed: during the call]
+     * allowed_count entries; hosts of 1.4 and before pass a struct_size without them. */
+    const char *const *allowed_dirs;
+    uint32_t allowed_count;
+    uint32_t reserved; /* 0 */
 } dlls_scene_desc;
 
 typedef struct dlls_scene_info {

@@ -23,6 +23,9 @@
  *   1.4.0  dlls.gel/2 (load_stored: a document's gel, confined to its folder); gels are PNG,
  *          JPEG, EXR or SVG by their bytes (TIFF gels no longer read); scenes never let
  *          librsvg open a file (README "Limits and confinement").
+ *   1.5.0  dlls_scene_desc gains allowed_dirs, allowed_count (trailing fields: folders a
+ *          document's files may come from besides base_dir); renders bit-identical under
+ *          window splits with blur too.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -30,7 +33,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 4u
+#define DLLS_ABI_VERSION_MINOR 5u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

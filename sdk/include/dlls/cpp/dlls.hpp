@@ -5,6 +5,7 @@
 #include <dlls/cpp/loader.hpp>
 
 #include <string>
+#include <vector>
 
 namespace dlls {
 
@@ -123,8 +124,11 @@ class RenderApi {
           render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)) {}
 
+    // allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5).
     Scene loadScene(const void *svg, size_t size, const char *baseDir = nullptr,
-                    const dlls_height_override *overrides = nullptr, uint32_t count = 0) const {
+                    const dlls_height_override *overrides = nullptr, uint32_t count = 0,
+                    const std::vector<std::string> &allowedDirs = {}) const {
+        const std::vector<const char *> dirs = cStrings(allowedDirs);
         dlls_scene_desc desc{};
         desc.struct_size = sizeof desc;
         desc.svg_data = static_cast<const uint8_t *>(svg);
@@ -132,6 +136,8 @@ class RenderApi {
         desc.base_dir = baseDir;
         desc.overrides = overrides;
         desc.override_count = count;
+        desc.allowed_dirs = dirs.empty() ? nullptr : dirs.data();
+        desc.allowed_count = uint32_t(dirs.size());
         dlls_scene scene = nullptr;
         instance_.check(scene_.create(instance_.get(), &desc, &scene));
         return Scene(&scene_, scene);
@@ -147,12 +153,16 @@ class RenderApi {
         instance_.check(gel_.load_file(instance_.get(), path.c_str(), &gel));
         return Gel(&gel_, gel);
     }
-    // The gel a document in documentDir names (dlls.gel/2: confined to that folder).
-    Gel loadStoredGel(const std::string &documentDir, const std::string &reference) const {
+    // The gel a document in documentDir names (dlls.gel/2: confined to that folder and
+    // allowedDirs).
+    Gel loadStoredGel(const std::string &documentDir, const std::string &reference,
+                      const std::vector<std::string> &allowedDirs = {}) const {
         if (!gel2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_GEL_V2_ID);
+        const std::vector<const char *> dirs = cStrings(allowedDirs);
         dlls_gel gel = nullptr;
         instance_.check(gel2_->load_stored(instance_.get(), documentDir.c_str(), reference.c_str(),
-                                           nullptr, 0, &gel));
+                                           dirs.empty() ? nullptr : dirs.data(),
+                                           uint32_t(dirs.size()), &gel));
         return Gel(&gel_, gel);
     }
     dlls_render_stats render(const Scene &scene, const dlls_light_params &light, const Gel *gel,
@@ -168,6 +178,11 @@ class RenderApi {
     }
 
   private:
+    static std::vector<const char *> cStrings(const std::vector<std::string> &strings) {
+        std::vector<const char *> out;
+        for (const std::string &s : strings) out.push_back(s.c_str());
+        return out;
+    }
     const Instance &instance_;
     const dlls_scene_v1 &scene_;
     const dlls_gel_v1 &gel_;
