@@ -31,17 +31,25 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 set(DLLS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+include(GNUInstallDirs)
+# Where the plugin module is installed (hosts find it there: sdk/include/dlls/cpp/loader.hpp).
+set(DLLS_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/dlls)
+
+# What the plugin needs.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: its CMake config names /usr/include/opencv4, absent here.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
-pkg_check_modules(GTK3 REQUIRED IMPORTED_TARGET gtk+-3.0)  # dlls-demo edit
+# What only the demo host and the bench need.
+if(DLLS_BUILD_DEMO)
+    find_package(CLI11 REQUIRED)
+    pkg_check_modules(GTK3 REQUIRED IMPORTED_TARGET gtk+-3.0)  # dlls-demo edit
+endif()
 
 add_subdirectory(sdk)
 add_subdirectory(plugin)
@@ -55,3 +63,4 @@ if(DLLS_BUILD_TESTS)
     add_subdirectory(tests)
     add_subdirectory(fuzz)
 endif()
+add_subdirectory(packaging)

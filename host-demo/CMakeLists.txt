@@ -20,3 +20,7 @@ target_link_libraries(dlls-demo PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11
 target_include_directories(dlls-demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dlls-demo PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls-demo dlls)
+# Installed beside the plugin's folder: <prefix>/bin finds <prefix>/lib/dlls/libdlls.so.
+target_compile_definitions(dlls_demo_options PRIVATE
+    DLLS_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/dlls")
+install(TARGETS dlls-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT demo)

@@ -5,7 +5,8 @@
 
 namespace demo {
 
-// --plugin PATH if given, else $DLLS_PLUGIN, else libdlls.so next to the executable.
+// --plugin PATH if given, else the SDK's search (dlls::findPluginModule: $DLLS_PLUGIN,
+// $DLLS_PLUGIN_PATH, the install folder, beside the executable).
 std::string findPlugin(const std::string &explicitPath);
 
 }  // namespace demo

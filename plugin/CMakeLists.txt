@@ -33,9 +33,10 @@ add_library(dlls_core STATIC
     src/scene/svg_xml.cpp
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(dlls_core PUBLIC glm::glm Threads::Threads PkgConfig::OIIO
-    PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::LIBXML2
-    nlohmann_json::nlohmann_json)
+# Public: what the core's own headers include (Cairo, libxml2). The rest is the core's business.
+target_link_libraries(dlls_core
+    PUBLIC Threads::Threads PkgConfig::CAIRO PkgConfig::LIBXML2
+    PRIVATE glm::glm PkgConfig::OIIO PkgConfig::RSVG nlohmann_json::nlohmann_json)
 target_compile_options(dlls_core PRIVATE ${DLLS_WARNINGS})
 set_target_properties(dlls_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
@@ -69,3 +70,5 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     target_link_options(dlls PRIVATE -Wl,-z,defs)
 endif()
 set_property(TARGET dlls APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+
+install(TARGETS dlls LIBRARY DESTINATION ${DLLS_PLUGIN_INSTALL_DIR} COMPONENT plugin)

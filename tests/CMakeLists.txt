@@ -17,7 +17,7 @@ add_executable(dlls_unit_tests
     unit/scene_test.cpp
     unit/svg_safety_test.cpp
 )
-target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO)
+target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO PkgConfig::RSVG glm::glm)
 target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})
 gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -115,19 +115,6 @@ add_test(NAME abi.thread_safety_tags
          COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/sdk/include/dlls
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_thread_tags.cmake)
 
-# The command-line contract of dlls-demo.
-add_executable(dlls_cli_tests cli/cli_test.cpp)
-target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
-target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>" DLLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
-add_dependencies(dlls_cli_tests dlls-demo dlls)
-gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)
-
-# The benchmark tool runs and writes what the README documents (numbers are not asserted).
-add_test(NAME bench.quick_smoke
-    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:dlls-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.cmake)
-
 # The Cairo overlay helper in sdk/ (header-only C): draws what the overlay says.
 add_executable(dlls_overlay_cairo_test abi/overlay_cairo_test.c)
 target_link_libraries(dlls_overlay_cairo_test PRIVATE dlls::sdk PkgConfig::CAIRO m)
@@ -135,11 +122,41 @@ set_target_properties(dlls_overlay_cairo_test PROPERTIES C_STANDARD 99 C_STANDAR
 target_compile_options(dlls_overlay_cairo_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_test(NAME abi.overlay_cairo_helper COMMAND dlls_overlay_cairo_test)
 
-# dlls-demo edit under Xvfb, driven by xdotool (real X events), checked by screenshots.
-add_executable(dlls_editor_tests editor/editor_test.cpp)
-target_link_libraries(dlls_editor_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
-target_compile_definitions(dlls_editor_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>")
-target_compile_options(dlls_editor_tests PRIVATE ${DLLS_WARNINGS})
-add_dependencies(dlls_editor_tests dlls-demo dlls)
-add_test(NAME editor.xvfb_drag_save_screenshot COMMAND dlls_editor_tests)
-set_tests_properties(editor.xvfb_drag_save_screenshot PROPERTIES TIMEOUT 300)
+# The installed SDK from another project: find_package(dlls) and pkg-config, hosts in C and C++.
+add_test(NAME sdk.installed_tree_find_package_and_pkg_config
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+            -DC_HOST=${CMAKE_CURRENT_SOURCE_DIR}/abi/c_host_test.c
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(sdk.installed_tree_find_package_and_pkg_config PROPERTIES TIMEOUT 300)
+
+# What needs the demo host (absent with -DDLLS_BUILD_DEMO=OFF).
+if(TARGET dlls-demo)
+    # The command-line contract of dlls-demo.
+    add_executable(dlls_cli_tests cli/cli_test.cpp)
+    target_link_libraries(dlls_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
+    target_compile_definitions(dlls_cli_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>" DLLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_options(dlls_cli_tests PRIVATE ${DLLS_WARNINGS})
+    add_dependencies(dlls_cli_tests dlls-demo dlls)
+    gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)
+
+    # The benchmark tool runs and writes what the README documents (numbers are not asserted).
+    add_test(NAME bench.quick_smoke
+        COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:dlls-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.cmake)
+
+    # dlls-demo edit under Xvfb, driven by xdotool (real X events), checked by screenshots.
+    add_executable(dlls_editor_tests editor/editor_test.cpp)
+    target_link_libraries(dlls_editor_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
+    target_compile_definitions(dlls_editor_tests PRIVATE DLLS_DEMO_PATH="$<TARGET_FILE:dlls-demo>")
+    target_compile_options(dlls_editor_tests PRIVATE ${DLLS_WARNINGS})
+    add_dependencies(dlls_editor_tests dlls-demo dlls)
+    add_test(NAME editor.xvfb_drag_save_screenshot COMMAND dlls_editor_tests)
+    set_tests_properties(editor.xvfb_drag_save_screenshot PROPERTIES TIMEOUT 300)
+endif()
+
+# The SDK and plugin alone configure (no GTK, CLI11 or GoogleTest asked for): what a packager
+# building only the module does.
+add_test(NAME build.configures_without_demo_and_tests
+    COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/plugin-only
+            -DDLLS_BUILD_DEMO=OFF -DDLLS_BUILD_TESTS=OFF)

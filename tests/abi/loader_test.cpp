@@ -5,6 +5,28 @@
 
 namespace {
 
+// The search order: an explicit path, $DLLS_PLUGIN, then $DLLS_PLUGIN_PATH's folders in
+// order (the first holding libdlls.so), then the executable's folder.
+TEST(Loader, FindsThePluginAlongItsSearchPath) {
+    const std::string module = DLLS_PLUGIN_PATH;
+    const std::string folder = module.substr(0, module.find_last_of('/'));
+    unsetenv("DLLS_PLUGIN");
+    setenv("DLLS_PLUGIN_PATH", ("/nonexistent/a::" + folder + ":/nonexistent/b").c_str(), 1);
+    EXPECT_EQ(dlls::findPluginModule(), folder + "/libdlls.so");
+    EXPECT_EQ(dlls::findPluginModule("/given/libdlls.so"), "/given/libdlls.so");
+    setenv("DLLS_PLUGIN", "/named/libdlls.so", 1);
+    EXPECT_EQ(dlls::findPluginModule(), "/named/libdlls.so");
+    unsetenv("DLLS_PLUGIN");
+    // None of the path's folders has it: beside the executable (the build tree's bin/) does.
+    // (A search that finds nothing is tested on an installed tree: sdk.installed_tree_*.)
+    setenv("DLLS_PLUGIN_PATH", "/nonexistent/a", 1);
+    char self[4096] = {};
+    ASSERT_GT(readlink("/proc/self/exe", self, sizeof self - 1), 0);
+    const std::string exe = self;
+    EXPECT_EQ(dlls::findPluginModule(), exe.substr(0, exe.find_last_of('/')) + "/libdlls.so");
+    unsetenv("DLLS_PLUGIN_PATH");
+}
+
 TEST(Loader, RefusesAnIncompatibleAbiBeforeCallingIt) {
     // The module aborts if init or get_interface is called.
     try {

@@ -4,10 +4,13 @@
 
 #include <dlfcn.h>
 #include <dlls/dlls.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dlls {
 
@@ -25,6 +28,49 @@ class Failure : public std::runtime_error {
 
 inline std::string versionString(dlls_version v) {
     return std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.patch);
+}
+
+// The module file name a plugin folder holds.
+inline constexpr const char *kPluginFileName = "libdlls.so";
+
+// Where a host finds the plugin module, in order: `explicitPath` when given; $DLLS_PLUGIN (a
+// file); each folder of $DLLS_PLUGIN_PATH (colon-separated); DLLS_PLUGIN_DIR when the build
+// defines it (the installed package's plugin folder: find_package(dlls) defines it, pkg-config
+// gives it as `--variable=plugindir`); beside the executable; ../lib/dlls from the
+// executable's folder (an installed tree). The first that exists; else Failure naming every
+// place looked at.
+inline std::string findPluginModule(const std::string &explicitPath = {}) {
+    if (!explicitPath.empty()) return explicitPath;
+    if (const char *file = std::getenv("DLLS_PLUGIN"); file && *file) return file;
+    std::vector<std::string> folders;
+    if (const char *path = std::getenv("DLLS_PLUGIN_PATH"); path && *path) {
+        std::string list = path;
+        for (size_t start = 0; start <= list.size();) {
+            const size_t end = std::min(list.find(':', start), list.size());
+            if (end > start) folders.push_back(list.substr(start, end - start));
+            start = end + 1;
+        }
+    }
+#ifdef DLLS_PLUGIN_DIR
+    folders.push_back(DLLS_PLUGIN_DIR);
+#endif
+    std::string exe(4096, '\0');
+    const ssize_t n = readlink("/proc/self/exe", exe.data(), exe.size() - 1);
+    if (n > 0) {
+        exe.resize(size_t(n));
+        const std::string dir = exe.substr(0, exe.find_last_of('/'));
+        folders.push_back(dir);
+        folders.push_back(dir + "/../lib/dlls");
+    }
+    std::string looked;
+    for (const std::string &folder : folders) {
+        const std::string candidate = folder + "/" + kPluginFileName;
+        if (access(candidate.c_str(), R_OK) == 0) return candidate;
+        looked += (looked.empty() ? "" : ", ") + folder;
+    }
+    throw Failure(DLLS_ERR_IO, std::string("no ") + kPluginFileName + " in " +
+                                   (looked.empty() ? "any folder" : looked) +
+                                   " (set DLLS_PLUGIN_PATH or DLLS_PLUGIN)");
 }
 
 // An initialized plugin module. Move-only; deinitializes and unloads on destruction.

@@ -1,0 +1,65 @@
+# Installs the build tree into a fresh prefix, then builds and runs hosts against that prefix
+# only: with find_package(dlls) (C and C++), with pkg-config (C), and the installed dlls-demo.
+# -DBUILD=<build tree> -DWORK=<scratch folder> -DSOURCE=<this folder> -DC_HOST=<c_host_test.c>
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+function(run)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT status EQUAL 0)
+        message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}\n${err}")
+    endif()
+    message(STATUS "${out}")
+    set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+# Nothing of the build tree may leak in: the hosts see only the prefix.
+set(ENV{DLLS_PLUGIN} "")
+set(ENV{DLLS_PLUGIN_PATH} "")
+run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/cmake-host -DCMAKE_PREFIX_PATH=${prefix}
+    -DDLLS_C_HOST_SOURCE=${C_HOST})
+run(${CMAKE_COMMAND} --build ${WORK}/cmake-host)
+file(READ ${WORK}/cmake-host/plugin.txt plugin)
+if(NOT plugin MATCHES "^${prefix}/")
+    message(FATAL_ERROR "the package's plugin ${plugin} is not in the prefix ${prefix}")
+endif()
+run(${WORK}/cmake-host/downstream_c_host ${plugin})
+run(${WORK}/cmake-host/downstream_cpp_host)
+if(NOT last_output MATCHES "ABI 1\\.")
+    message(FATAL_ERROR "the C++ host did not report the ABI: ${last_output}")
+endif()
+
+# pkg-config: headers, the plugin's path, the version.
+find_program(PKG_CONFIG pkg-config REQUIRED)
+find_program(CC NAMES cc gcc REQUIRED)
+set(ENV{PKG_CONFIG_PATH} ${prefix}/share/pkgconfig)
+run(${PKG_CONFIG} --cflags dlls)
+string(STRIP "${last_output}" cflags)
+run(${PKG_CONFIG} --libs dlls)
+string(STRIP "${last_output}" libs)
+run(${PKG_CONFIG} --variable=plugin dlls)
+string(STRIP "${last_output}" pc_plugin)
+separate_arguments(cflags UNIX_COMMAND "${cflags}")
+separate_arguments(libs UNIX_COMMAND "${libs}")
+run(${CC} -std=c99 ${cflags} ${C_HOST} -o ${WORK}/pc_host ${libs} -lm)
+run(${WORK}/pc_host ${pc_plugin})
+run(${PKG_CONFIG} --modversion dlls)
+if(NOT last_output MATCHES "^1\\.")
+    message(FATAL_ERROR "pkg-config reports version ${last_output}")
+endif()
+
+# The installed dlls-demo finds the installed plugin from its own folder.
+if(EXISTS ${prefix}/bin/dlls-demo)
+    run(${prefix}/bin/dlls-demo light --alpha-s 0.5 --json)
+endif()
+
+# Without the plugin where the package said, the search fails naming every folder it tried.
+file(RENAME ${prefix}/lib/dlls ${prefix}/lib/dlls-moved)
+set(ENV{DLLS_PLUGIN_PATH} ${WORK}/nowhere)
+execute_process(COMMAND ${WORK}/cmake-host/downstream_cpp_host RESULT_VARIABLE status
+                ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "no libdlls.so in ${WORK}/nowhere, ${prefix}/lib/dlls"
+   OR NOT err MATCHES "set DLLS_PLUGIN_PATH")
+    message(FATAL_ERROR "a missing plugin gave status ${status}: ${err}")
+endif()
+message(STATUS "${err}")
