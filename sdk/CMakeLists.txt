@@ -9,3 +9,14 @@ target_link_libraries(dlls_sdk INTERFACE ${CMAKE_DL_LIBS})
 
 install(DIRECTORY include/dlls DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
 install(TARGETS dlls_sdk EXPORT dllsTargets)
+
+# The Python binding, with the plugin folder relative to it (the tree stays relocatable).
+set(DLLS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/dlls/python)
+install(DIRECTORY python/dlls DESTINATION ${DLLS_PYTHON_INSTALL_DIR} COMPONENT python
+        PATTERN __pycache__ EXCLUDE)
+file(RELATIVE_PATH DLLS_PYTHON_TO_PLUGIN ${CMAKE_INSTALL_PREFIX}/${DLLS_PYTHON_INSTALL_DIR}/dlls
+     ${CMAKE_INSTALL_PREFIX}/${DLLS_PLUGIN_INSTALL_DIR})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/_install.py
+     "# Written by cmake --install: the plugin folder, relative to this package.\nPLUGIN_DIR = \"${DLLS_PYTHON_TO_PLUGIN}\"\n")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_install.py
+        DESTINATION ${DLLS_PYTHON_INSTALL_DIR}/dlls COMPONENT python)

@@ -122,11 +122,18 @@ set_target_properties(dlls_overlay_cairo_test PROPERTIES C_STANDARD 99 C_STANDAR
 target_compile_options(dlls_overlay_cairo_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_test(NAME abi.overlay_cairo_helper COMMAND dlls_overlay_cairo_test)
 
+# Debian's python3 (numpy, and inkex for the Inkscape extension, come from Debian packages,
+# not from a pyenv or venv that may shadow it).
+find_program(DLLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DLLS_PYTHON)
+    find_program(DLLS_PYTHON python3 REQUIRED)
+endif()
+
 # The installed SDK from another project: find_package(dlls) and pkg-config, hosts in C and C++.
 add_test(NAME sdk.installed_tree_find_package_and_pkg_config
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
-            -DC_HOST=${CMAKE_CURRENT_SOURCE_DIR}/abi/c_host_test.c
+            -DC_HOST=${CMAKE_CURRENT_SOURCE_DIR}/abi/c_host_test.c -DPYTHON=${DLLS_PYTHON}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(sdk.installed_tree_find_package_and_pkg_config PROPERTIES TIMEOUT 300)
 
@@ -160,3 +167,11 @@ endif()
 add_test(NAME build.configures_without_demo_and_tests
     COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/plugin-only
             -DDLLS_BUILD_DEMO=OFF -DDLLS_BUILD_TESTS=OFF)
+
+# The Python binding (sdk/python).
+add_test(NAME python.struct_layout_matches_the_headers
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_layout.py)
+add_test(NAME python.binding
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_binding.py -v)
+set_tests_properties(python.struct_layout_matches_the_headers python.binding PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/sdk/python;DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SAMPLES=${PROJECT_SOURCE_DIR}/samples;DLLS_SDK_INCLUDE=${PROJECT_SOURCE_DIR}/sdk/include;CC=${CMAKE_C_COMPILER}")

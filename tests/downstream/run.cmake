@@ -1,6 +1,7 @@
 # Installs the build tree into a fresh prefix, then builds and runs hosts against that prefix
 # only: with find_package(dlls) (C and C++), with pkg-config (C), and the installed dlls-demo.
 # -DBUILD=<build tree> -DWORK=<scratch folder> -DSOURCE=<this folder> -DC_HOST=<c_host_test.c>
+# [-DPYTHON=<python3>]
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 function(run)
@@ -51,6 +52,16 @@ endif()
 # The installed dlls-demo finds the installed plugin from its own folder.
 if(EXISTS ${prefix}/bin/dlls-demo)
     run(${prefix}/bin/dlls-demo light --alpha-s 0.5 --json)
+endif()
+
+# The installed Python binding finds the installed plugin (relative to itself).
+if(PYTHON)
+    file(WRITE ${WORK}/binding.py "import sys\nsys.path.insert(0, '${prefix}/share/dlls/python')\n"
+         "import dlls\nprint(dlls.Plugin().path)\n")
+    run(${PYTHON} ${WORK}/binding.py)
+    if(NOT last_output MATCHES "^${prefix}/")
+        message(FATAL_ERROR "the installed binding loaded ${last_output}")
+    endif()
 endif()
 
 # Without the plugin where the package said, the search fails naming every folder it tried.

@@ -1,0 +1,419 @@
+"""dlls: Python binding of the DLLS plugin's C ABI (ctypes; numpy optional).
+
+    import dlls
+    plugin = dlls.Plugin()                        # the search path, as dlls::findPluginModule
+    scene = plugin.load_scene("scene.svg")
+    light = plugin.default_light(texture_rect=scene.canvas, alpha_s=0.6, shadow_dir=(1, 0.3))
+    image = plugin.render(scene, light, scale=2, quality="preview", composite=True)
+    plugin.write_image("lit.png", image)
+
+Failures raise dlls.Error carrying the result code, its name and the plugin's message.
+"""
+import ctypes as C
+import os
+
+from . import abi
+
+__all__ = ["Error", "Plugin", "Scene", "Gel", "Image", "find_plugin"]
+
+PLUGIN_FILE = "libdlls.so"
+
+
+class Error(Exception):
+    """A failed plugin call: code (DLLS_ERR_*), name ("DLLS_ERR_IO") and the plugin's message."""
+
+    def __init__(self, code, name, message):
+        super().__init__(message)
+        self.code, self.name, self.message = code, name, message
+
+
+def _install_plugin_dir():
+    try:
+        from . import _install  # written by `cmake --install`: the plugin folder, relative
+        return os.path.normpath(os.path.join(os.path.dirname(__file__), _install.PLUGIN_DIR))
+    except ImportError:
+        return None
+
+
+def find_plugin(path=None):
+    """The plugin module's path: `path`, else $DLLS_PLUGIN, else each folder of
+    $DLLS_PLUGIN_PATH, else the installed plugin folder, else the source tree's build/bin."""
+    if path:
+        return path
+    if os.environ.get("DLLS_PLUGIN"):
+        return os.environ["DLLS_PLUGIN"]
+    folders = [f for f in os.environ.get("DLLS_PLUGIN_PATH", "").split(":") if f]
+    installed = _install_plugin_dir()
+    if installed:
+        folders.append(installed)
+    here = os.path.dirname(os.path.abspath(__file__))
+    folders.append(os.path.normpath(os.path.join(here, "..", "..", "..", "build", "bin")))
+    for folder in folders:
+        candidate = os.path.join(folder, PLUGIN_FILE)
+        if os.access(candidate, os.R_OK):
+            return candidate
+    raise Error(9, "DLLS_ERR_IO", "no %s in %s (set DLLS_PLUGIN_PATH or DLLS_PLUGIN)"
+                % (PLUGIN_FILE, ", ".join(folders)))
+
+
+def _bytes(text):
+    return text.encode("utf-8") if isinstance(text, str) else text
+
+
+class Image:
+    """Pixels a render wrote: format abi.PIXEL_*, width x height, tightly packed rows."""
+
+    def __init__(self, width, height, pixel_format):
+        self.width, self.height, self.format = width, height, pixel_format
+        self.channels = 3 if pixel_format == abi.PIXEL_RGB_F32 else 4
+        self.item = 1 if pixel_format == abi.PIXEL_RGBA8_SRGB else 4
+        self.row_bytes = width * self.channels * self.item
+        self.buffer = (C.c_uint8 * (self.row_bytes * height))()
+
+    def view(self):
+        return abi.dlls_image_view(C.cast(self.buffer, C.c_void_p), self.row_bytes, self.width,
+                                   self.height, self.format, 0)
+
+    @property
+    def data(self):
+        return bytes(self.buffer)
+
+    def array(self):
+        """A numpy view (height, width, channels): float32, or uint8 for sRGB bytes."""
+        import numpy
+        dtype = numpy.uint8 if self.item == 1 else numpy.float32
+        return numpy.frombuffer(self.buffer, dtype=dtype).reshape(
+            self.height, self.width, self.channels)
+
+
+class _Handle:
+    def __init__(self, plugin, handle, destroy):
+        self._plugin, self._handle, self._destroy = plugin, handle, destroy
+
+    def close(self):
+        if self._handle:
+            self._destroy(self._handle)
+            self._handle = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class Scene(_Handle):
+    """An SVG scene: canvas, px_per_unit, object_count, tallest_top, auto_gel_height."""
+
+    def __init__(self, plugin, handle):
+        super().__init__(plugin, handle, plugin._scene.destroy)
+        info = abi.dlls_scene_info(struct_size=C.sizeof(abi.dlls_scene_info))
+        plugin._check(plugin._scene.get_info(plugin._inst, handle, C.byref(info)))
+        c = info.canvas
+        self.canvas = (c.x, c.y, c.width, c.height)
+        self.px_per_unit = info.px_per_unit or 1.0
+        self.object_count = info.object_count
+        self.tallest_top = info.tallest_top
+        self.auto_gel_height = info.auto_gel_height
+
+    def objects(self):
+        """The raised objects: dicts of id, height, elevation, opacity, bounds."""
+        out = []
+        for k in range(self.object_count):
+            o = abi.dlls_object_info(struct_size=C.sizeof(abi.dlls_object_info))
+            self._plugin._check(self._plugin._scene.get_object(
+                self._plugin._inst, self._handle, k, C.byref(o)))
+            b = o.bounds
+            out.append({"id": o.id.decode("utf-8"), "height": o.height,
+                        "elevation": o.elevation, "opacity": o.opacity,
+                        "bounds": (b.x, b.y, b.width, b.height)})
+        return out
+
+
+class Gel(_Handle):
+    def __init__(self, plugin, handle):
+        super().__init__(plugin, handle, plugin._gel.destroy)
+
+
+class Accumulator(_Handle):
+    """Progressive refinement: each render_pass() improves the same view's estimate."""
+
+    def __init__(self, plugin, handle):
+        super().__init__(plugin, handle, plugin._progressive.accumulator_destroy)
+
+    def render_pass(self, scene, light, gel=None, **request):
+        return self._plugin._render(scene, light, gel, self._handle, **request)
+
+
+def _table(entry, id, struct):
+    pointer = entry.get_interface(id)
+    if not pointer:
+        raise Error(13, "DLLS_ERR_UNSUPPORTED", "the plugin lacks the %s interface" % id.decode())
+    return C.cast(pointer, C.POINTER(struct)).contents
+
+
+class Plugin:
+    """A loaded, initialized plugin module with one instance."""
+
+    def __init__(self, path=None):
+        self.path = find_plugin(path)
+        try:
+            self._module = C.CDLL(self.path, mode=os.RTLD_NOW | os.RTLD_LOCAL)
+        except OSError as e:
+            raise Error(9, "DLLS_ERR_IO", "cannot load plugin %s: %s" % (self.path, e)) from None
+        try:
+            entry = abi.dlls_plugin_entry.in_dll(self._module, abi.ENTRY_SYMBOL)
+        except ValueError:
+            raise Error(13, "DLLS_ERR_UNSUPPORTED",
+                        "%s is not a DLLS plugin (no dlls_entry symbol)" % self.path) from None
+        v = entry.abi_version
+        self.abi_version = (v.major, v.minor, v.patch)
+        if v.major != abi.ABI_MAJOR:
+            raise Error(5, "DLLS_ERR_VERSION_MISMATCH", "plugin %s has ABI %d.%d.%d, this "
+                        "binding speaks %d.x" % (self.path, v.major, v.minor, v.patch,
+                                                 abi.ABI_MAJOR))
+        self._entry = entry
+        self.plugin_id = entry.plugin_id.decode()
+        self.plugin_version = entry.plugin_version.decode()
+        code = entry.init()
+        if code != abi.OK:
+            raise Error(code, "?", "plugin %s failed to initialize" % self.path)
+        self._initialized = True
+        self._core = _table(entry, abi.CORE_ID, abi.dlls_core_v1)
+        self._light = _table(entry, abi.LIGHT_ID, abi.dlls_light_v1)
+        self._scene = _table(entry, abi.SCENE_ID, abi.dlls_scene_v1)
+        self._gel = _table(entry, abi.GEL_V2_ID, abi.dlls_gel_v2)
+        self._renderer = _table(entry, abi.RENDER_ID, abi.dlls_render_v1)
+        self._progressive = _table(entry, abi.PROGRESSIVE_ID, abi.dlls_progressive_v1)
+        self._io = _table(entry, abi.IMAGE_IO_ID, abi.dlls_image_io_v1)
+        self._document = _table(entry, abi.DOCUMENT_ID, abi.dlls_document_v1)
+        inst = abi.instance()
+        self._check(self._core.instance_create(None, C.byref(inst)))
+        self._inst = inst
+
+    def close(self):
+        if getattr(self, "_inst", None):
+            self._core.instance_destroy(self._inst)
+            self._inst = None
+        if getattr(self, "_initialized", False):
+            self._entry.deinit()
+            self._initialized = False
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _check(self, code):
+        if code == abi.OK:
+            return
+        buffer = C.create_string_buffer(4096)
+        self._core.last_error(getattr(self, "_inst", None), buffer, len(buffer))
+        raise Error(code, self._core.result_name(code).decode(),
+                    buffer.value.decode("utf-8", "replace"))
+
+    # The light.
+    def default_light(self, **fields):
+        """The default dlls_light_params, with `fields` set (texture_rect=(x, y, w, h),
+        shadow_dir=(dx, dy), alpha_s=..., ...)."""
+        light = abi.dlls_light_params(struct_size=C.sizeof(abi.dlls_light_params))
+        self._check(self._light.params_default(self._inst, C.byref(light)))
+        for name, value in fields.items():
+            if name not in dict(abi.dlls_light_params._fields_):
+                raise Error(1, "DLLS_ERR_INVALID_ARGUMENT", "no light field " + name)
+            setattr(light, name, value)
+        return light
+
+    def validate(self, light):
+        self._check(self._light.validate(self._inst, C.byref(light)))
+
+    def derive(self, light):
+        """The derived 3-D light as a dict of the dlls_light_derived fields."""
+        d = abi.dlls_light_derived(struct_size=C.sizeof(abi.dlls_light_derived))
+        self._check(self._light.derive(self._inst, C.byref(light), C.byref(d)))
+        return {name: (list(getattr(d, name)) if hasattr(getattr(d, name), "_length_")
+                       else getattr(d, name)) for name, _ in d._fields_ if name != "struct_size"}
+
+    # Scenes and gels.
+    def load_scene(self, path=None, data=None, base_dir=None, allowed_dirs=(), heights=None):
+        """A scene from an SVG file (its folder is base_dir unless given) or bytes. heights:
+        {element id: height or (height, elevation)} overriding data-height."""
+        if data is None:
+            with open(path, "rb") as f:
+                data = f.read()
+            if base_dir is None:
+                base_dir = os.path.dirname(os.path.abspath(path))
+        data = _bytes(data)
+        overrides = list((heights or {}).items())
+        table = (abi.dlls_height_override * max(1, len(overrides)))()
+        for k, (id, h) in enumerate(overrides):
+            height, elevation = (h, 0.0) if isinstance(h, (int, float)) else h
+            table[k] = abi.dlls_height_override(_bytes(id), height, elevation)
+        dirs = (C.c_char_p * max(1, len(allowed_dirs)))(*[_bytes(d) for d in allowed_dirs])
+        desc = abi.dlls_scene_desc(struct_size=C.sizeof(abi.dlls_scene_desc))
+        buffer = C.create_string_buffer(data, len(data))
+        desc.svg_data = C.cast(buffer, C.c_void_p)
+        desc.svg_size = len(data)
+        desc.base_dir = _bytes(base_dir) if base_dir else None
+        desc.override_count = len(overrides)
+        desc.overrides = table if overrides else None
+        desc.allowed_count = len(allowed_dirs)
+        desc.allowed_dirs = dirs if allowed_dirs else None
+        handle = abi.scene()
+        self._check(self._scene.create(self._inst, C.byref(desc), C.byref(handle)))
+        return Scene(self, handle)
+
+    def load_gel(self, path):
+        handle = abi.gel()
+        self._check(self._gel.load_file(self._inst, _bytes(path), C.byref(handle)))
+        return Gel(self, handle)
+
+    def load_stored_gel(self, document_dir, reference, allowed_dirs=()):
+        """The gel a document names, read only inside document_dir or allowed_dirs."""
+        dirs = (C.c_char_p * max(1, len(allowed_dirs)))(*[_bytes(d) for d in allowed_dirs])
+        handle = abi.gel()
+        self._check(self._gel.load_stored(self._inst, _bytes(document_dir), _bytes(reference),
+                                          dirs if allowed_dirs else None, len(allowed_dirs),
+                                          C.byref(handle)))
+        return Gel(self, handle)
+
+    def gel_from_pixels(self, width, height, rgba, srgb8=False):
+        """A gel from straight-alpha RGBA: float32 linear (bytes or numpy) or sRGB bytes."""
+        data = bytes(rgba) if not hasattr(rgba, "tobytes") else rgba.tobytes()
+        fmt, item = (abi.PIXEL_RGBA8_SRGB, 1) if srgb8 else (abi.PIXEL_RGBA_F32, 4)
+        if len(data) != width * height * 4 * item:
+            raise Error(1, "DLLS_ERR_INVALID_ARGUMENT", "gel pixels: %d bytes for %d x %d"
+                        % (len(data), width, height))
+        buffer = C.create_string_buffer(data, len(data))
+        view = abi.dlls_image_view(C.cast(buffer, C.c_void_p), width * 4 * item, width, height,
+                                   fmt, 0)
+        handle = abi.gel()
+        self._check(self._gel.create(self._inst, C.byref(view), C.byref(handle)))
+        return Gel(self, handle)
+
+    # Rendering.
+    def render(self, scene, light, gel=None, **request):
+        """Renders a window of the pixel grid. Keywords: scale (pixels per canvas unit, 1),
+        origin ((x, y), the canvas top-left), size ((w, h) pixels: the canvas at that scale),
+        window ((x0, y0, x1, y1), instead of size), quality ("draft"|"preview"|"final"|
+        "reference"), samples, seed, threads, light_art, irradiance (True), composite
+        (False | "srgb8" | "float"), progress (f(fraction) -> True to cancel).
+        Returns the irradiance Image, the composite, or (irradiance, composite) when both."""
+        return self._render(scene, light, gel, None, **request)
+
+    def accumulator(self):
+        handle = abi.accumulator()
+        self._check(self._progressive.accumulator_create(self._inst, C.byref(handle)))
+        return Accumulator(self, handle)
+
+    def _render(self, scene, light, gel, accumulator, scale=1.0, origin=None, size=None,
+                window=None, quality="final", samples=0, seed=0, threads=0, light_art=False,
+                irradiance=None, composite=False, progress=None, stats=None):
+        canvas = scene.canvas
+        if origin is None:
+            origin = (canvas[0], canvas[1])
+        if window is None:
+            if size is None:
+                size = (max(1, int(-(-canvas[2] * scale // 1))),
+                        max(1, int(-(-canvas[3] * scale // 1))))
+            window = (0, 0, size[0], size[1])
+        w, h = window[2] - window[0], window[3] - window[1]
+        if irradiance is None:
+            irradiance = not composite
+        r = abi.dlls_render_request(struct_size=C.sizeof(abi.dlls_render_request))
+        r.quality = abi.QUALITY[quality] if isinstance(quality, str) else quality
+        r.origin = tuple(origin)
+        r.scale = scale
+        r.window = abi.dlls_rect_i(*window)
+        r.samples, r.seed, r.threads = samples, seed, threads
+        r.composite_mode = abi.COMPOSITE_LIGHT_ART if light_art else abi.COMPOSITE_UNDER_ART
+        keep = []
+        e = c = None
+        if irradiance:
+            e = Image(w, h, abi.PIXEL_RGB_F32)
+            keep.append(e.view())
+            r.irradiance = C.pointer(keep[-1])
+        if composite:
+            c = Image(w, h, abi.PIXEL_RGBA_F32 if composite == "float" else abi.PIXEL_RGBA8_SRGB)
+            keep.append(c.view())
+            r.composite = C.pointer(keep[-1])
+        if progress:
+            callback = abi.progress_fn(lambda user, fraction: 1 if progress(fraction) else 0)
+            r.progress = callback
+        s = abi.dlls_render_stats(struct_size=C.sizeof(abi.dlls_render_stats))
+        gel_handle = gel._handle if gel else None
+        if accumulator is None:
+            code = self._renderer.render(self._inst, scene._handle, C.byref(light), gel_handle,
+                                         C.byref(r), C.byref(s))
+        else:
+            code = self._progressive.render_pass(self._inst, accumulator, scene._handle,
+                                                 C.byref(light), gel_handle, C.byref(r),
+                                                 C.byref(s))
+        self._check(code)
+        if stats is not None:
+            stats.update({"pass": getattr(s, "pass"), "converged": bool(s.converged),
+                          "samples": s.samples, "pixels": s.pixels, "gel_height": s.gel_height,
+                          "estimated_error": s.estimated_error})
+        if e and c:
+            return e, c
+        return e or c
+
+    def write_image(self, path, image):
+        """Writes an Image as .png (8-bit sRGB) or .exr (float), atomically."""
+        view = image.view()
+        self._check(self._io.write(self._inst, _bytes(path), C.byref(view)))
+
+    # Documents: the light as JSON and in an SVG's metadata.
+    def _stored(self, light, gel):
+        stored = abi.dlls_stored_light(struct_size=C.sizeof(abi.dlls_stored_light))
+        stored.params = light
+        stored.params.struct_size = C.sizeof(abi.dlls_light_params)
+        stored.gel = _bytes(gel or "")
+        return stored
+
+    def _two_calls(self, call):
+        n = C.c_size_t(0)
+        code = call(None, 0, C.byref(n))
+        if code not in (abi.OK, abi.ERR_LIMIT):
+            self._check(code)
+        buffer = C.create_string_buffer(n.value + 1)
+        self._check(call(buffer, len(buffer), C.byref(n)))
+        return buffer.raw[:n.value]
+
+    def light_to_json(self, light, gel=""):
+        stored = self._stored(light, gel)
+        return self._two_calls(lambda b, cap, n: self._document.light_to_json(
+            self._inst, C.byref(stored), b, cap, n)).decode("utf-8")
+
+    def light_from_json(self, text):
+        """(light, gel path) from the JSON light_to_json writes."""
+        data = _bytes(text)
+        stored = abi.dlls_stored_light(struct_size=C.sizeof(abi.dlls_stored_light))
+        stored.params.struct_size = C.sizeof(abi.dlls_light_params)
+        self._check(self._document.light_from_json(self._inst, data, len(data),
+                                                   C.byref(stored)))
+        return stored.params, stored.gel.decode("utf-8")
+
+    def svg_read_light(self, svg):
+        """(light, gel path) stored in the SVG, or None."""
+        data = _bytes(svg)
+        stored = abi.dlls_stored_light(struct_size=C.sizeof(abi.dlls_stored_light))
+        stored.params.struct_size = C.sizeof(abi.dlls_light_params)
+        found = abi.bool32(0)
+        self._check(self._document.svg_read_light(self._inst, data, len(data), C.byref(stored),
+                                                  C.byref(found)))
+        return (stored.params, stored.gel.decode("utf-8")) if found.value else None
+
+    def svg_write_light(self, svg, light, gel=""):
+        """The SVG with the light stored in it (light None: with any stored light removed)."""
+        data = _bytes(svg)
+        stored = C.byref(self._stored(light, gel)) if light is not None else None
+        return self._two_calls(lambda b, cap, n: self._document.svg_write_light(
+            self._inst, data, len(data), stored, b, cap, n))

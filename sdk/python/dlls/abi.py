@@ -1,0 +1,213 @@
+"""The C ABI's structs and function tables, declared once for ctypes.
+
+Every Structure here is checked against the C headers, size and every field's offset, by
+tests/python/test_layout.py (it compiles a C program from these declarations). Names match
+the headers: dlls_light_params here is `struct dlls_light_params` there.
+"""
+import ctypes as C
+
+result = C.c_int32
+bool32 = C.c_uint32
+instance = C.c_void_p
+scene = C.c_void_p
+gel = C.c_void_p
+accumulator = C.c_void_p
+
+CORE_ID = b"dlls.core/1"
+LIGHT_ID = b"dlls.light/1"
+SCENE_ID = b"dlls.scene/1"
+GEL_ID = b"dlls.gel/1"
+GEL_V2_ID = b"dlls.gel/2"
+RENDER_ID = b"dlls.render/1"
+IMAGE_IO_ID = b"dlls.image-io/1"
+PROGRESSIVE_ID = b"dlls.progressive/1"
+DOCUMENT_ID = b"dlls.document/1"
+ENTRY_SYMBOL = "dlls_entry"
+ABI_MAJOR = 1
+
+OK = 0
+ERR_LIMIT = 11
+PIXEL_RGB_F32, PIXEL_RGBA_F32, PIXEL_RGBA8_SRGB = 1, 2, 3
+QUALITY = {"draft": 0, "preview": 1, "final": 2, "reference": 3}
+COMPOSITE_UNDER_ART, COMPOSITE_LIGHT_ART = 0, 1
+NORMALIZE_EXACT, NORMALIZE_PAPER = 0, 1
+MAX_GEL_PATH_BYTES = 1024
+
+
+def fn(restype, *argtypes):
+    return C.CFUNCTYPE(restype, *argtypes)
+
+
+class dlls_version(C.Structure):
+    _fields_ = [("major", C.c_uint32), ("minor", C.c_uint32), ("patch", C.c_uint32)]
+
+
+class dlls_plugin_entry(C.Structure):
+    _fields_ = [("abi_version", dlls_version), ("plugin_id", C.c_char_p),
+                ("plugin_version", C.c_char_p), ("init", fn(result)), ("deinit", fn(None)),
+                ("get_interface", fn(C.c_void_p, C.c_char_p))]
+
+
+class dlls_rect_d(C.Structure):
+    _fields_ = [("x", C.c_double), ("y", C.c_double), ("width", C.c_double),
+                ("height", C.c_double)]
+
+
+class dlls_rect_i(C.Structure):
+    _fields_ = [("x0", C.c_int32), ("y0", C.c_int32), ("x1", C.c_int32), ("y1", C.c_int32)]
+
+
+class dlls_image_view(C.Structure):
+    _fields_ = [("pixels", C.c_void_p), ("row_bytes", C.c_int64), ("width", C.c_int32),
+                ("height", C.c_int32), ("format", C.c_uint32), ("reserved", C.c_uint32)]
+
+
+progress_fn = fn(C.c_uint32, C.c_void_p, C.c_double)
+
+
+class dlls_core_v1(C.Structure):
+    _fields_ = [("instance_create", fn(result, C.c_void_p, C.POINTER(instance))),
+                ("instance_destroy", fn(None, instance)),
+                ("last_error", fn(C.c_uint64, instance, C.c_char_p, C.c_uint64)),
+                ("result_name", fn(C.c_char_p, result))]
+
+
+class dlls_light_params(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("normalization", C.c_uint32),
+                ("texture_rect", dlls_rect_d), ("shadow_dir", C.c_double * 2),
+                ("alpha_s", C.c_double), ("blur_a", C.c_double), ("blur_b", C.c_double),
+                ("blur_angle_deg", C.c_double), ("alpha_e", C.c_double),
+                ("gel_height", C.c_double), ("intensity", C.c_double), ("ambient", C.c_double)]
+
+
+class dlls_light_derived(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("flags", C.c_uint32),
+                ("omega_l", C.c_double * 3), ("shadow_dir", C.c_double * 2),
+                ("tan_theta", C.c_double), ("gel_height", C.c_double),
+                ("gel_center", C.c_double * 3), ("gel_size", C.c_double * 2),
+                ("emitter_center", C.c_double * 3), ("emitter_semi_axes", C.c_double * 2),
+                ("emitter_angle_deg", C.c_double), ("z_e", C.c_double),
+                ("L_e_paper", C.c_double), ("L_e_exact", C.c_double),
+                ("center_irradiance_paper", C.c_double), ("normalization_factor", C.c_double)]
+
+
+class dlls_light_v1(C.Structure):
+    _fields_ = [
+        ("params_default", fn(result, instance, C.POINTER(dlls_light_params))),
+        ("validate", fn(result, instance, C.POINTER(dlls_light_params))),
+        ("derive", fn(result, instance, C.POINTER(dlls_light_params),
+                      C.POINTER(dlls_light_derived))),
+        ("alpha_s_from_shadow_length", fn(result, instance, C.c_double, C.c_double,
+                                          C.POINTER(C.c_double))),
+        ("shadow_length_from_alpha_s", fn(result, instance, C.c_double, C.c_double,
+                                          C.POINTER(C.c_double))),
+        ("evaluate_ray", C.c_void_p)]  # not bound here
+
+
+class dlls_height_override(C.Structure):
+    _fields_ = [("id", C.c_char_p), ("height", C.c_double), ("elevation", C.c_double)]
+
+
+class dlls_scene_desc(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("override_count", C.c_uint32),
+                ("svg_data", C.c_void_p), ("svg_size", C.c_uint64), ("base_dir", C.c_char_p),
+                ("overrides", C.POINTER(dlls_height_override)),
+                ("allowed_dirs", C.POINTER(C.c_char_p)), ("allowed_count", C.c_uint32),
+                ("reserved", C.c_uint32)]
+
+
+class dlls_scene_info(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("object_count", C.c_uint32),
+                ("canvas", dlls_rect_d), ("tallest_top", C.c_double),
+                ("auto_gel_height", C.c_double), ("px_per_unit", C.c_double)]
+
+
+class dlls_object_info(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32), ("id", C.c_char * 256),
+                ("height", C.c_double), ("elevation", C.c_double), ("opacity", C.c_double),
+                ("bounds", dlls_rect_d)]
+
+
+class dlls_scene_v1(C.Structure):
+    _fields_ = [("create", fn(result, instance, C.POINTER(dlls_scene_desc), C.POINTER(scene))),
+                ("destroy", fn(None, scene)),
+                ("get_info", fn(result, instance, scene, C.POINTER(dlls_scene_info))),
+                ("get_object", fn(result, instance, scene, C.c_uint32,
+                                  C.POINTER(dlls_object_info)))]
+
+
+class dlls_gel_v2(C.Structure):
+    _fields_ = [("load_file", fn(result, instance, C.c_char_p, C.POINTER(gel))),
+                ("create", fn(result, instance, C.POINTER(dlls_image_view), C.POINTER(gel))),
+                ("destroy", fn(None, gel)),
+                ("load_stored", fn(result, instance, C.c_char_p, C.c_char_p,
+                                   C.POINTER(C.c_char_p), C.c_uint32, C.POINTER(gel)))]
+
+
+class dlls_render_request(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("quality", C.c_uint32),
+                ("origin", C.c_double * 2), ("scale", C.c_double), ("window", dlls_rect_i),
+                ("samples", C.c_uint32), ("threads", C.c_uint32), ("seed", C.c_uint64),
+                ("composite_mode", C.c_uint32), ("reserved", C.c_uint32),
+                ("progress", progress_fn), ("progress_user", C.c_void_p),
+                ("irradiance", C.POINTER(dlls_image_view)),
+                ("composite", C.POINTER(dlls_image_view))]
+
+
+class dlls_work_counters(C.Structure):
+    _fields_ = [(name, C.c_uint64) for name in (
+        "tiles_shaded", "tiles_skipped", "shadow_tiles", "hard_passes", "shadow_sweeps",
+        "shadow_rays", "penumbra_pixels", "penumbra_samples", "rasterizations",
+        "gel_filterings", "blur_filterings")]
+
+
+class dlls_render_stats(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("samples", C.c_uint32), ("pixels", C.c_uint64),
+                ("gel_height", C.c_double), ("pass", C.c_uint32), ("hard_passes", C.c_uint32),
+                ("penumbra_samples", C.c_uint32), ("converged", bool32),
+                ("estimated_error", C.c_double), ("work", dlls_work_counters)]
+
+
+_render_args = (instance, scene, C.POINTER(dlls_light_params), gel,
+                C.POINTER(dlls_render_request), C.POINTER(dlls_render_stats))
+
+
+class dlls_render_v1(C.Structure):
+    _fields_ = [("render", fn(result, *_render_args))]
+
+
+class dlls_progressive_v1(C.Structure):
+    _fields_ = [("accumulator_create", fn(result, instance, C.POINTER(accumulator))),
+                ("accumulator_destroy", fn(None, accumulator)),
+                ("render_pass", fn(result, instance, accumulator, *_render_args[1:]))]
+
+
+class dlls_image_io_v1(C.Structure):
+    _fields_ = [("write", fn(result, instance, C.c_char_p, C.POINTER(dlls_image_view)))]
+
+
+class dlls_stored_light(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
+                ("params", dlls_light_params), ("gel", C.c_char * MAX_GEL_PATH_BYTES)]
+
+
+class dlls_document_v1(C.Structure):
+    _fields_ = [
+        ("light_to_json", fn(result, instance, C.POINTER(dlls_stored_light), C.c_char_p,
+                             C.c_size_t, C.POINTER(C.c_size_t))),
+        ("light_from_json", fn(result, instance, C.c_char_p, C.c_size_t,
+                               C.POINTER(dlls_stored_light))),
+        ("svg_read_light", fn(result, instance, C.c_char_p, C.c_size_t,
+                              C.POINTER(dlls_stored_light), C.POINTER(bool32))),
+        ("svg_write_light", fn(result, instance, C.c_char_p, C.c_size_t,
+                               C.POINTER(dlls_stored_light), C.c_char_p, C.c_size_t,
+                               C.POINTER(C.c_size_t)))]
+
+
+# Every struct the layout test checks against the headers.
+STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image_view,
+           dlls_core_v1, dlls_light_params, dlls_light_derived, dlls_light_v1,
+           dlls_height_override, dlls_scene_desc, dlls_scene_info, dlls_object_info,
+           dlls_scene_v1, dlls_gel_v2, dlls_render_request, dlls_work_counters,
+           dlls_render_stats, dlls_render_v1, dlls_progressive_v1, dlls_image_io_v1,
+           dlls_stored_light, dlls_document_v1]

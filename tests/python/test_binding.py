@@ -1,0 +1,132 @@
+"""The Python binding over the real plugin: scenes from files and bytes, lights, renders into
+numpy and bytes, progressive passes, documents, and errors as exceptions with the code.
+
+Environment: DLLS_PLUGIN (the module), DLLS_SAMPLES (samples/), PYTHONPATH with the binding."""
+import os
+import tempfile
+import unittest
+
+import numpy
+
+import dlls
+
+SAMPLES = os.environ.get("DLLS_SAMPLES", "samples")
+SCENE = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+         "<rect width='40' height='30' fill='#fff'/>"
+         "<rect id='block' x='10' y='10' width='8' height='8' data-height='6'/></svg>")
+
+
+class Binding(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.plugin = dlls.Plugin()
+
+    def test_identity_and_search_path(self):
+        self.assertEqual(self.plugin.abi_version[0], 1)
+        self.assertGreaterEqual(self.plugin.abi_version[1], 5)
+        self.assertEqual(self.plugin.plugin_id, "org.dlls.reference")
+        saved = os.environ.pop("DLLS_PLUGIN")
+        try:
+            os.environ["DLLS_PLUGIN_PATH"] = "/nonexistent:" + os.path.dirname(saved)
+            self.assertEqual(dlls.find_plugin(), os.path.join(os.path.dirname(saved),
+                                                              "libdlls.so"))
+        finally:
+            os.environ["DLLS_PLUGIN"] = saved
+            os.environ.pop("DLLS_PLUGIN_PATH", None)
+        with self.assertRaises(dlls.Error) as e:
+            dlls.Plugin("/nonexistent/libdlls.so")
+        self.assertEqual(e.exception.name, "DLLS_ERR_IO")
+
+    def test_an_overhead_sun_shadows_exactly_the_footprint(self):
+        scene = self.plugin.load_scene(data=SCENE)
+        self.assertEqual(scene.canvas, (0.0, 0.0, 40.0, 30.0))
+        self.assertEqual(scene.object_count, 1)
+        self.assertEqual(scene.objects()[0]["id"], "block")
+        light = self.plugin.default_light(texture_rect=scene.canvas, alpha_s=1.0)
+        e = self.plugin.render(scene, light, quality="draft").array()
+        self.assertEqual(e.shape, (30, 40, 3))
+        self.assertEqual(e.dtype, numpy.float32)
+        self.assertEqual(e[14, 14, 0], 0.0)            # under the block
+        self.assertAlmostEqual(float(e[25, 30, 0]), 1.0, delta=1e-3)  # open canvas
+        # A height override flattens the block: no shadow.
+        flat = self.plugin.load_scene(data=SCENE, heights={"block": 0})
+        self.assertEqual(flat.object_count, 0)
+        e = self.plugin.render(flat, light, quality="draft").array()
+        self.assertAlmostEqual(float(e[14, 14, 0]), 1.0, delta=1e-3)
+
+    def test_the_flagship_sample_with_its_stored_light_and_gel(self):
+        path = os.path.join(SAMPLES, "still-life", "scene.svg")
+        with open(path, "rb") as f:
+            svg = f.read()
+        light, gel_path = self.plugin.svg_read_light(svg)
+        self.assertEqual(gel_path, "blinds.svg")
+        gel = self.plugin.load_stored_gel(os.path.dirname(path), gel_path)
+        scene = self.plugin.load_scene(path)
+        e, c = self.plugin.render(scene, light, gel, scale=0.25, quality="preview",
+                                  irradiance=True, composite=True)
+        self.assertEqual((c.width, c.height), (200, 125))
+        self.assertEqual(len(c.data), 200 * 125 * 4)
+        lit = e.array()[..., 0]
+        self.assertGreater(float(lit.max()), 0.5)       # the blinds' open slats
+        self.assertLess(float(lit.min()), 0.05)         # their slats and the shadows
+        with tempfile.TemporaryDirectory() as work:
+            out = os.path.join(work, "lit.png")
+            self.plugin.write_image(out, c)
+            with open(out, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with self.assertRaises(dlls.Error) as outside:
+            self.plugin.load_stored_gel(os.path.join(SAMPLES, "poster"), "../still-life/blinds.svg")
+        self.assertIn("outside the document's folder", str(outside.exception))
+
+    def test_progressive_passes_converge_to_one_image(self):
+        scene = self.plugin.load_scene(data=SCENE)
+        light = self.plugin.default_light(texture_rect=scene.canvas, alpha_s=0.7,
+                                          shadow_dir=(1, 0.4), blur_a=2, blur_b=1)
+        accumulator = self.plugin.accumulator()
+        stats = {}
+        for _ in range(200):
+            e = accumulator.render_pass(scene, light, stats=stats)
+            if stats["converged"]:
+                break
+        self.assertTrue(stats["converged"])
+        self.assertGreaterEqual(stats["pass"], 1)
+        # Once converged, a further pass changes nothing.
+        again = accumulator.render_pass(scene, light, stats=stats)
+        self.assertTrue(numpy.array_equal(e.array(), again.array()))
+        self.assertEqual(e.array().shape, (30, 40, 3))
+
+    def test_documents_round_trip(self):
+        light = self.plugin.default_light(texture_rect=(1, 2, 30, 20), alpha_s=0.5,
+                                          shadow_dir=(0, 1), blur_a=3)
+        text = self.plugin.light_to_json(light, "gel.png")
+        back, gel = self.plugin.light_from_json(text)
+        self.assertEqual(gel, "gel.png")
+        self.assertEqual((back.alpha_s, back.blur_a, tuple(back.shadow_dir)), (0.5, 3.0, (0, 1)))
+        stored = self.plugin.svg_write_light(SCENE, light, "gel.png")
+        self.assertIn(b"dlls", stored)
+        back, gel = self.plugin.svg_read_light(stored)
+        self.assertEqual((gel, back.texture_rect.width), ("gel.png", 30.0))
+        removed = self.plugin.svg_write_light(stored, None)
+        self.assertIsNone(self.plugin.svg_read_light(removed))
+
+    def test_errors_carry_the_code_name_and_message(self):
+        light = self.plugin.default_light(alpha_s=1.5)
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.validate(light)
+        self.assertEqual((e.exception.code, e.exception.name), (1, "DLLS_ERR_INVALID_ARGUMENT"))
+        self.assertIn("alpha_s", e.exception.message)
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.load_scene(data=b"<svg")
+        self.assertEqual(e.exception.name, "DLLS_ERR_PARSE")
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.light_from_json('{"format":"dlls.light","version":1,"alpha_s":"x"}')
+        self.assertIn("alpha_s", e.exception.message)
+        scene = self.plugin.load_scene(data=SCENE)
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.render(scene, self.plugin.default_light(), quality="draft",
+                               progress=lambda f: True)
+        self.assertEqual(e.exception.name, "DLLS_ERR_CANCELLED")
+
+
+if __name__ == "__main__":
+    unittest.main()
