@@ -20,3 +20,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/_install.py
      "# Written by cmake --install: the plugin folder, relative to this package.\nPLUGIN_DIR = \"${DLLS_PYTHON_TO_PLUGIN}\"\n")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_install.py
         DESTINATION ${DLLS_PYTHON_INSTALL_DIR}/dlls COMPONENT python)
+
+# The Inkscape extension; its install.sh puts it in a user's Inkscape, with the binding above.
+install(FILES ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.inx
+              ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.py
+              ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_height.inx
+              ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_height.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/inkscape COMPONENT inkscape)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/hosts/inkscape/install.sh
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/inkscape COMPONENT inkscape)

@@ -175,3 +175,18 @@ add_test(NAME python.binding
     COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_binding.py -v)
 set_tests_properties(python.struct_layout_matches_the_headers python.binding PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/sdk/python;DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SAMPLES=${PROJECT_SOURCE_DIR}/samples;DLLS_SDK_INCLUDE=${PROJECT_SOURCE_DIR}/sdk/include;CC=${CMAKE_C_COMPILER}")
+
+# The Inkscape extension (hosts/inkscape): headless through Inkscape's own inkex, and inside
+# Inkscape under Xvfb (Debian's inkscape package ships both).
+set(DLLS_INKEX_DIR /usr/share/inkscape/extensions)
+add_test(NAME inkscape.extension_through_inkex
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/test_extension.py -v)
+set_tests_properties(inkscape.extension_through_inkex PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${DLLS_INKEX_DIR};DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+find_program(DLLS_INKSCAPE inkscape)
+if(DLLS_INKSCAPE)
+    add_test(NAME inkscape.inside_inkscape_under_xvfb
+        COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/test_inside_inkscape.py -v)
+    set_tests_properties(inkscape.inside_inkscape_under_xvfb PROPERTIES TIMEOUT 300
+        ENVIRONMENT "DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

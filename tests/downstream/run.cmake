@@ -64,6 +64,14 @@ if(PYTHON)
     endif()
 endif()
 
+# The installed Inkscape extension installs itself with the installed binding and plugin.
+set(ENV{INKSCAPE_EXTENSIONS_DIR} ${WORK}/inkscape-extensions)
+run(bash ${prefix}/share/dlls/inkscape/install.sh)
+file(READ ${WORK}/inkscape-extensions/dlls/python/dlls/_install.py install_py)
+if(NOT install_py MATCHES "PLUGIN_DIR = \"${prefix}/lib/dlls\"")
+    message(FATAL_ERROR "the extension was installed with ${install_py}")
+endif()
+
 # Without the plugin where the package said, the search fails naming every folder it tried.
 file(RENAME ${prefix}/lib/dlls ${prefix}/lib/dlls-moved)
 set(ENV{DLLS_PLUGIN_PATH} ${WORK}/nowhere)

@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""Inkscape effect: lights the document with a DLLS light, rendered through the plugin's C ABI
+(the dlls Python binding), and inserts the result as a locked layer of its own.
+
+The light comes from the document's stored light or from the dialog; the document's own folder
+(DOCUMENT_PATH, not the temporary copy Inkscape hands us) is where its images and stored gel
+resolve. A second run replaces its layer. With "store", the light is written back into the
+document's metadata (a gel is stored relative to the document's folder)."""
+import base64
+import ctypes
+import os
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+for candidate in (os.path.join(HERE, "python"), os.path.join(HERE, "..", "..", "sdk", "python")):
+    if os.path.isdir(os.path.join(candidate, "dlls")):
+        sys.path.insert(0, candidate)
+        break
+
+import inkex  # noqa: E402
+from lxml import etree  # noqa: E402
+
+import dlls  # noqa: E402
+from dlls import abi  # noqa: E402
+
+LAYER_ID = "dlls-light-layer"
+METADATA_ID = "dlls-light"
+LIGHT_NS = "urn:dlls:light:1"
+
+
+def parse_rect(text):
+    values = [float(v) for v in text.replace(" ", ",").split(",") if v]
+    if len(values) != 4 or not (values[2] > 0 and values[3] > 0):
+        raise inkex.AbortExtension("The texture rectangle is x,y,w,h with w, h > 0, got '%s'."
+                                   % text)
+    return tuple(values)
+
+
+class DllsLight(inkex.EffectExtension):
+    def add_arguments(self, pars):
+        pars.add_argument("--tab", default="light")
+        pars.add_argument("--source", default="document", choices=["document", "dialog"])
+        pars.add_argument("--gel", default="")
+        pars.add_argument("--rect", default="")
+        for name, default in (("shadow_dx", 1.0), ("shadow_dy", 1.0), ("alpha_s", 0.8),
+                              ("blur_a", 0.0), ("blur_b", 0.0), ("blur_angle", 0.0),
+                              ("alpha_e", 0.0), ("gel_height", 0.0), ("intensity", 1.0),
+                              ("ambient", 0.2), ("dpi", 96.0)):
+            pars.add_argument("--" + name, type=float, default=default)
+        pars.add_argument("--mode", default="lit", choices=["lit", "lightmap"])
+        pars.add_argument("--quality", default="preview", choices=["draft", "preview", "final"])
+        pars.add_argument("--store", type=inkex.Boolean, default=True)
+
+    def effect(self):
+        svg = self.svg
+        old = svg.getElementById(LAYER_ID)
+        if old is not None:  # our last result is not part of the scene
+            old.getparent().remove(old)
+        path = self.document_path() or ""
+        folder = os.path.dirname(os.path.abspath(path)) if path else None
+        data = svg.tostring()
+        try:
+            plugin = dlls.Plugin()
+            scene = plugin.load_scene(data=data, base_dir=folder)
+            light, gel, reference = self.light(plugin, scene, data, folder)
+            png = self.render(plugin, scene, light, gel)
+            if self.options.store:
+                self.store(plugin, light, reference)
+        except dlls.Error as e:
+            raise inkex.AbortExtension("DLLS: %s" % e.message)
+        self.insert_layer(png, scene.canvas)
+
+    def light(self, plugin, scene, data, folder):
+        """(light params, gel handle or None, the gel reference to store)."""
+        o = self.options
+        stored = plugin.svg_read_light(data) if o.source == "document" else None
+        if stored:
+            light, reference = stored
+            if reference and not folder:
+                raise inkex.AbortExtension("Save the document first: its light's gel %s is "
+                                           "relative to the document's folder." % reference)
+            gel = plugin.load_stored_gel(folder, reference) if reference else None
+            return light, gel, reference
+        light = plugin.default_light(
+            texture_rect=parse_rect(o.rect) if o.rect else scene.canvas,
+            shadow_dir=(o.shadow_dx, o.shadow_dy), alpha_s=o.alpha_s, blur_a=o.blur_a,
+            blur_b=o.blur_b, blur_angle_deg=o.blur_angle, alpha_e=o.alpha_e,
+            gel_height=o.gel_height, intensity=o.intensity, ambient=o.ambient)
+        plugin.validate(light)
+        if not o.gel:
+            return light, None, ""
+        gel_path = os.path.abspath(o.gel)
+        reference = ""
+        if folder and os.path.commonpath([folder, gel_path]) == folder:
+            reference = os.path.relpath(gel_path, folder)
+        elif o.store:
+            inkex.errormsg("The gel %s is outside the document's folder: the stored light names "
+                           "no gel (copy the gel beside the document to keep it)." % o.gel)
+        return light, plugin.load_gel(gel_path), reference
+
+    def render(self, plugin, scene, light, gel):
+        """The layer's PNG bytes: the lit design, or the light map (ambient + (1 - ambient) E,
+        to multiply over the art)."""
+        o = self.options
+        scale = scene.px_per_unit * o.dpi / 96.0
+        if o.mode == "lit":
+            image = plugin.render(scene, light, gel, scale=scale, quality=o.quality,
+                                  composite=True)
+        else:
+            import numpy
+            e = plugin.render(scene, light, gel, scale=scale, quality=o.quality).array()
+            a = light.ambient
+            rgba = numpy.ones((e.shape[0], e.shape[1], 4), numpy.float32)
+            rgba[..., :3] = numpy.clip(a + (1 - a) * e, 0, 1)
+            image = dlls.Image(e.shape[1], e.shape[0], abi.PIXEL_RGBA_F32)
+            ctypes.memmove(image.buffer, rgba.tobytes(), len(image.buffer))
+        with tempfile.TemporaryDirectory() as work:
+            out = os.path.join(work, "light.png")
+            plugin.write_image(out, image)
+            with open(out, "rb") as f:
+                return f.read()
+
+    def store(self, plugin, light, reference):
+        # In the document tree (Inkscape re-serializes it: the namespace moves to the root,
+        # quotes become entities), with the plugin's JSON.
+        text = plugin.light_to_json(light, reference)
+        lights = self.svg.xpath("//*[local-name()='light' and namespace-uri()='%s']" % LIGHT_NS)
+        for extra in lights[1:]:
+            extra.getparent().remove(extra)
+        if lights:
+            lights[0].text = text
+            return
+        metadata = etree.Element("{http://www.w3.org/2000/svg}metadata", id=METADATA_ID)
+        etree.SubElement(metadata, "{%s}light" % LIGHT_NS, nsmap={"dlls": LIGHT_NS}).text = text
+        self.svg.insert(0, metadata)
+
+    def insert_layer(self, png, canvas):
+        layer = inkex.Layer.new("DLLS light")
+        layer.set("id", LAYER_ID)
+        layer.set("sodipodi:insensitive", "true")
+        if self.options.mode == "lightmap":
+            layer.style["mix-blend-mode"] = "multiply"
+        image = inkex.Image()
+        x, y, w, h = canvas
+        image.set("x", "%.10g" % x)
+        image.set("y", "%.10g" % y)
+        image.set("width", "%.10g" % w)
+        image.set("height", "%.10g" % h)
+        image.set("preserveAspectRatio", "none")
+        image.set("xlink:href", "data:image/png;base64," + base64.b64encode(png).decode())
+        layer.append(image)
+        self.svg.append(layer)
+
+
+if __name__ == "__main__":
+    DllsLight().run()

@@ -1,0 +1,146 @@
+"""The Inkscape extension, headless through inkex (Debian's inkscape ships it), as Inkscape
+runs it: the document on stdin or as a temporary copy, DOCUMENT_PATH naming the real one.
+
+Environment: DLLS_PLUGIN, DLLS_SOURCE_DIR, PYTHONPATH with /usr/share/inkscape/extensions."""
+import base64
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from lxml import etree
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_pixels import read_png  # noqa: E402
+
+SOURCE = os.environ.get("DLLS_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+EXTENSION = os.path.join(SOURCE, "hosts", "inkscape")
+SAMPLE = os.path.join(SOURCE, "samples", "still-life", "scene.svg")
+NS = {"svg": "http://www.w3.org/2000/svg", "dlls": "urn:dlls:light:1",
+      "inkscape": "http://www.inkscape.org/namespaces/inkscape",
+      "sodipodi": "http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd",
+      "xlink": "http://www.w3.org/1999/xlink"}
+MM_DOCUMENT = ("<svg xmlns='http://www.w3.org/2000/svg' width='100mm' height='60mm' "
+               "viewBox='0 0 100 60'><rect width='100' height='60' fill='#ffffff'/>"
+               "<g transform='translate(30 20)'><rect id='post' width='10' height='10' "
+               "fill='#3060a0' data-height='8'/></g></svg>")
+
+
+def run(script, document, args=(), document_path=None):
+    """(exit status, output document bytes, stderr) of one extension run on `document`."""
+    with tempfile.TemporaryDirectory() as work:
+        copy = os.path.join(work, "copy.svg")  # Inkscape hands effects a temporary copy
+        with open(copy, "wb") as f:
+            f.write(document)
+        env = dict(os.environ, DOCUMENT_PATH=document_path or copy)
+        p = subprocess.run([sys.executable, os.path.join(EXTENSION, script), *args, copy],
+                           capture_output=True, env=env, timeout=300)
+        return p.returncode, p.stdout, p.stderr.decode("utf-8", "replace")
+
+
+def layers(tree):
+    return tree.xpath("//svg:g[@id='dlls-light-layer']", namespaces=NS)
+
+
+def layer_png(tree):
+    (layer,) = layers(tree)
+    (image,) = layer.xpath("svg:image", namespaces=NS)
+    href = image.get("{http://www.w3.org/1999/xlink}href") or image.get("href")
+    assert href.startswith("data:image/png;base64,")
+    return layer, image, base64.b64decode(href.split(",", 1)[1])
+
+
+class LightEffect(unittest.TestCase):
+    def test_the_stored_light_of_a_copy_resolves_against_the_real_document(self):
+        with open(SAMPLE, "rb") as f:
+            sample = f.read()
+        status, out, err = run("dlls_light.py", sample, ["--quality=draft", "--dpi=24"],
+                               document_path=SAMPLE)
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        layer, image, png = layer_png(tree)
+        self.assertEqual(layer.get("{%s}groupmode" % NS["inkscape"]), "layer")
+        self.assertEqual(layer.get("{%s}insensitive" % NS["sodipodi"]), "true")
+        self.assertEqual([image.get(k) for k in ("x", "y", "width", "height")],
+                         ["0", "0", "800", "500"])
+        width, height, _, _ = read_png(png)
+        self.assertEqual((width, height), (200, 125))  # 800 x 500 px at 24 dpi
+        self.assertEqual(len(tree.xpath("//dlls:light", namespaces=NS)), 1)
+        # A second run replaces its own layer (inkex writes nothing when that leaves the
+        # document as it was).
+        status, again, err = run("dlls_light.py", out, ["--quality=draft", "--dpi=24"],
+                                 document_path=SAMPLE)
+        self.assertEqual(status, 0, err)
+        self.assertEqual(len(layers(etree.fromstring(again or out))), 1)
+        status, again, err = run("dlls_light.py", out, ["--quality=draft", "--dpi=48"],
+                                 document_path=SAMPLE)
+        self.assertEqual(status, 0, err)
+        self.assertEqual(len(layers(etree.fromstring(again))), 1)
+        self.assertEqual(read_png(layer_png(etree.fromstring(again))[2])[:2], (400, 250))
+        # The copy's own folder holds no gel: refused with the plugin's message, no layer.
+        status, out, err = run("dlls_light.py", sample, ["--quality=draft", "--dpi=24"])
+        self.assertNotEqual(status, 0)
+        self.assertIn("DLLS: cannot read gel", err)
+
+    def test_an_mm_document_under_a_dialog_light_as_a_light_map(self):
+        args = ["--source=dialog", "--alpha_s=0.6", "--shadow_dx=1", "--shadow_dy=0",
+                "--ambient=0.25", "--mode=lightmap", "--quality=preview", "--dpi=96"]
+        status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(), args)
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        layer, image, png = layer_png(tree)
+        self.assertIn("mix-blend-mode:multiply", layer.get("style").replace(" ", ""))
+        self.assertEqual([image.get(k) for k in ("width", "height")], ["100", "60"])
+        width, height, channels, rows = read_png(png)
+        self.assertEqual((width, height), (378, 227))  # 100 x 60 mm at 96 dpi
+        px = 96 / 25.4  # pixels per mm
+        def grey(x_mm, y_mm):
+            return rows[int(y_mm * px)][int(x_mm * px) * channels]
+        # Lit canvas: the full light map; the post's shadow (to +x, 8 mm x 4/3 long) down
+        # toward the ambient's level (0.25 -> sRGB 137); the post's own top is raised.
+        self.assertGreater(grey(10, 50), 250)
+        self.assertLess(grey(45, 25), 150)
+        self.assertGreater(grey(45, 25), 120)
+        stored = tree.xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn('"texture_rect":[0.0,0.0,100.0,60.0]', stored)
+        self.assertIn('"alpha_s":0.6', stored)
+
+    def test_a_gel_outside_the_documents_folder_is_used_but_not_stored(self):
+        with tempfile.TemporaryDirectory() as work:
+            gel = os.path.join(work, "gel.svg")
+            with open(gel, "w") as f:
+                f.write("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
+                        "<rect width='2' height='2' fill='#f80'/></svg>")
+            status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(),
+                                   ["--source=dialog", "--gel=" + gel, "--quality=draft"])
+        self.assertEqual(status, 0, err)
+        self.assertIn("outside the document's folder", err)
+        stored = etree.fromstring(out).xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertNotIn('"gel"', stored)
+
+
+class SetHeight(unittest.TestCase):
+    def test_raises_and_flattens_the_selection_only(self):
+        doc = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+               "<rect id='a' width='4' height='4'/><rect id='b' width='4' height='4'/></svg>")
+        status, out, err = run("dlls_height.py", doc.encode(),
+                               ["--id=a", "--height=12", "--elevation=3"])
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        a, b = (tree.xpath("//svg:rect[@id='%s']" % k, namespaces=NS)[0] for k in "ab")
+        self.assertEqual((a.get("data-height"), a.get("data-elevation")), ("12", "3"))
+        self.assertIsNone(b.get("data-height"))
+        status, out, err = run("dlls_height.py", out, ["--id=a", "--height=0"])
+        self.assertEqual(status, 0, err)
+        a = etree.fromstring(out).xpath("//svg:rect[@id='a']", namespaces=NS)[0]
+        self.assertIsNone(a.get("data-height"))
+        self.assertIsNone(a.get("data-elevation"))
+        status, out, err = run("dlls_height.py", doc.encode(), ["--height=5"])
+        self.assertNotEqual(status, 0)
+        self.assertIn("Select the objects", err)
+
+
+if __name__ == "__main__":
+    unittest.main()
