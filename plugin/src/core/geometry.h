@@ -19,6 +19,7 @@ inline int floorToInt(double v) {
     const int i = int(v);
     return i - (double(i) > v);
 }
+inline int ceilToInt(double v) { return -floorToInt(-v); }
 
 struct Vector2 {
     double x = 0, y = 0;

@@ -235,9 +235,9 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
     grid_ = grid;
     sub_ = 1;  // sub-samples per pixel side where gel texels are smaller than pixels
     if (gel_)
-        sub_ = std::clamp(int(std::ceil(std::max(gel_->width() / (rect_.width * s),
-                                                 gel_->height() / (rect_.height * s)))),
-                          1, 4);
+        sub_ = int(std::clamp(std::ceil(std::max(gel_->width() / (rect_.width * s),
+                                                 gel_->height() / (rect_.height * s))),
+                              1.0, 4.0));
     sub_ = std::max(1, sub_ / thinning);
     // The prefix tables' quantum: the largest run sum (kernel width x the largest averaged
     // value) and moment (times the kernel radius) stay below 2^62, at 2^-40 or so of the peak.

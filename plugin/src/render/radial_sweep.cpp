@@ -184,10 +184,10 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
     face.t0 = T0;
     face.invDs = 1 / ds;
     face.invDt = 1 / dt;
-    face.rowLo = std::max(0, int(std::floor((s0 - S0) / ds)) - 1);
-    face.colLo = std::max(0, int(std::floor((t0 - T0) / dt)) - 1);
-    const int rowHi = std::min(int(std::ceil((S1 - S0) / ds)), int(std::ceil((s1 - S0) / ds)) + 1);
-    const int colHi = std::min(int(std::ceil((T1 - T0) / dt)), int(std::ceil((t1 - T0) / dt)) + 1);
+    face.rowLo = std::max(0, floorToInt((s0 - S0) / ds) - 1);
+    face.colLo = std::max(0, floorToInt((t0 - T0) / dt) - 1);
+    const int rowHi = std::min(ceilToInt((S1 - S0) / ds), ceilToInt((s1 - S0) / ds) + 1);
+    const int colHi = std::min(ceilToInt((T1 - T0) / dt), ceilToInt((t1 - T0) / dt) + 1);
     if (rowHi < face.rowLo || colHi < face.colLo) return;
     face.rows = rowHi - face.rowLo + 1;
     face.cols = colHi - face.colLo + 1;
@@ -215,8 +215,8 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
             tOut = std::min(tOut, std::max(e0, e1));
         }
         const double first = tAt(0) - 0.5 * dt;
-        int cIn = std::clamp(int(std::floor((tIn - first) / dt)) - 1, 0, face.cols);
-        int cOut = std::clamp(int(std::ceil((tOut - first) / dt)) + 1, cIn, face.cols);
+        int cIn = std::clamp(floorToInt((tIn - first) / dt) - 1, 0, face.cols);
+        int cOut = std::clamp(ceilToInt((tOut - first) / dt) + 1, cIn, face.cols);
         // Sample c's position in mask cells.
         const double ox = (center_.x - b.x) * scale, oy = (center_.y - b.y) * scale;
         const double sx = ux * scale, sy = uy * scale;
