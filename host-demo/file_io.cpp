@@ -30,6 +30,21 @@ std::vector<char> readFile(const std::string &path, size_t maxBytes) {
     return bytes;
 }
 
+std::vector<char> readFileOrStdin(const std::string &path, size_t maxBytes) {
+    if (path != "-") return readFile(path, maxBytes);
+    std::vector<char> bytes;
+    char chunk[65536];
+    size_t n = 0;
+    while ((n = std::fread(chunk, 1, sizeof chunk, stdin)) > 0) {
+        if (bytes.size() + n > maxBytes)
+            throw std::runtime_error("standard input is over the limit of " +
+                                     std::to_string(maxBytes >> 10) + " KiB");
+        bytes.insert(bytes.end(), chunk, chunk + n);
+    }
+    if (std::ferror(stdin)) throw std::runtime_error("cannot read standard input");
+    return bytes;
+}
+
 void writeFileAtomically(const std::string &path, const std::vector<char> &bytes) {
     namespace fs = std::filesystem;
     const fs::path target(path);

@@ -10,6 +10,8 @@ namespace demo {
 
 // Throws std::runtime_error naming the file; files above maxBytes are refused unread.
 std::vector<char> readFile(const std::string &path, size_t maxBytes = 64u << 20);
+// readFile, or standard input when path is "-" (refused beyond maxBytes too).
+std::vector<char> readFileOrStdin(const std::string &path, size_t maxBytes);
 // A temporary created exclusively beside path, renamed over it; a read-only path is refused.
 void writeFileAtomically(const std::string &path, const std::vector<char> &bytes);
 

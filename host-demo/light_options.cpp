@@ -28,9 +28,21 @@ void LightOptions::addTo(CLI::App &app) {
     app.add_option("--normalize", normalize, "exact|paper (default exact)")->group("Light");
 }
 
+void LightOptions::addSourceTo(CLI::App &app) {
+    app.add_option("--light", lightFile,
+                   "the light to start from: a stored-light JSON file (store --print writes one; "
+                   "- reads stdin), instead of the SVG's stored light. The other light options "
+                   "change only the fields they name.")
+        ->group("Light");
+    app.add_flag("--ignore-stored-light", ignoreStored,
+                 "start from the defaults, not from the light the SVG stores")
+        ->group("Light");
+}
+
 bool LightOptions::anyGiven(const CLI::App &app) const {
     for (const char *name : {"--gel", "--rect", "--shadow-dir", "--alpha-s", "--blur", "--alpha-e",
-                             "--gel-height", "--intensity", "--ambient", "--normalize"})
+                             "--gel-height", "--intensity", "--ambient", "--normalize", "--light",
+                             "--ignore-stored-light"})
         if (app.count(name) > 0) return true;
     return false;
 }
@@ -55,13 +67,16 @@ void LightOptions::apply(dlls_light_params &params) const {
     if (!alphaE.empty()) params.alpha_e = parseNumber(alphaE, "--alpha-e");
     if (!gelHeight.empty()) {
         params.gel_height = parseNumber(gelHeight, "--gel-height");
-        // In the ABI 0 means "automatic"; on the command line a given height must be real.
-        if (!(params.gel_height > 0))
-            throw std::invalid_argument("--gel-height must be > 0, got '" + gelHeight + "'");
+        // 0 is "automatic", as in the ABI and the stored light's JSON.
+        if (!(params.gel_height >= 0))
+            throw std::invalid_argument("--gel-height must be >= 0 (0: automatic), got '" +
+                                        gelHeight + "'");
     }
     if (!intensity.empty()) params.intensity = parseNumber(intensity, "--intensity");
     if (!ambient.empty()) params.ambient = parseNumber(ambient, "--ambient");
-    if (normalize == "exact")
+    if (normalize.empty())
+        ;  // unchanged
+    else if (normalize == "exact")
         params.normalization = DLLS_NORMALIZE_EXACT;
     else if (normalize == "paper")
         params.normalization = DLLS_NORMALIZE_PAPER;

@@ -96,6 +96,7 @@ void RenderOptions::addTo(CLI::App &command) {
     command.add_flag("--light-art", lightArt, "light raised objects at their own height");
     folders.addTo(command);
     light.addTo(command);
+    light.addSourceTo(command);
 }
 
 namespace {
@@ -207,8 +208,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
     }
 
     // The light options, else the light stored in the SVG, else the defaults.
-    const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light,
-                                                    command_ && light.anyGiven(*command_));
+    const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light);
     const dlls_light_params params = sceneLight.params;
     const dlls::Gel gel = loadSceneGel(api, sceneLight, baseDir, folders.allowed);
     const dlls::Gel *gelPointer = gel.get() ? &gel : nullptr;

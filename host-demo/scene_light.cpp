@@ -1,6 +1,9 @@
 #include "scene_light.h"
 
+#include "file_io.h"
+
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace demo {
@@ -27,25 +30,36 @@ dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
 
 SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
                              const std::string &svgDir, const dlls_rect_d &canvas,
-                             const LightOptions &options, bool optionsGiven) {
+                             const LightOptions &options) {
     const dlls::LightApi lightApi(instance);
+    const dlls::DocumentApi documents(instance);
     SceneLight out;
     out.params = lightApi.defaults();
     out.params.texture_rect = canvas;
-    if (!optionsGiven) {
-        const dlls::DocumentApi documents(instance);
-        if (const auto stored = documents.readSvg(svg)) {
-            out.params = stored->params;
-            out.storedGel = stored->gel;
-            if (!out.storedGel.empty()) out.gelPath = (fs::path(svgDir) / out.storedGel).string();
-            out.fromDocument = true;
-            lightApi.validate(out.params);
-            return out;
+    std::optional<dlls_stored_light> base;
+    if (!options.lightFile.empty()) {
+        const std::vector<char> json = readFileOrStdin(options.lightFile, 1u << 20);
+        try {
+            base = documents.fromJson(std::string(json.begin(), json.end()));
+        } catch (const dlls::Failure &e) {
+            throw std::runtime_error("--light " + options.lightFile + ": " + e.what());
         }
+    } else if (!options.ignoreStored) {
+        base = documents.readSvg(svg);
+    }
+    if (base) {
+        out.params = base->params;
+        out.storedGel = base->gel;
+        if (!out.storedGel.empty()) out.gelPath = (fs::path(svgDir) / out.storedGel).string();
+        out.fromDocument = true;
     }
     options.apply(out.params);
+    if (!options.gel.empty()) {  // a gel the user names, not the document
+        out.gelPath = options.gel;
+        out.storedGel.clear();
+        out.fromDocument = false;
+    }
     lightApi.validate(out.params);
-    out.gelPath = options.gel;
     return out;
 }
 

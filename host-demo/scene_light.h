@@ -1,5 +1,4 @@
-// scene_light.h: the light a command uses for a scene: the light options when any is given,
-// else the light stored in the SVG, else the defaults (the rectangle covering the canvas).
+// scene_light.h: the light a command uses for a scene (a stored light, modified by options).
 #pragma once
 
 #include <dlls/cpp/edit.hpp>
@@ -23,9 +22,12 @@ struct SceneLight {
 dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
                        const std::string &svgDir, const std::vector<std::string> &allowedDirs = {});
 
+// The light a command uses: options.lightFile's, else (unless options.ignoreStored) the one
+// the SVG stores, else the defaults with the rectangle on the canvas; then the options given
+// change the fields they name (--gel replaces the gel with a file the user names).
 SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
                              const std::string &svgDir, const dlls_rect_d &canvas,
-                             const LightOptions &options, bool optionsGiven);
+                             const LightOptions &options);
 
 // The path of `gel` as an SVG in svgDir should store it: relative to svgDir. A gel outside
 // svgDir's tree is refused (std::runtime_error): documents name gels only inside their folder.

@@ -17,6 +17,7 @@ void StoreOptions::addTo(CLI::App &command) {
     command.add_flag("--print", print, "print the stored light's JSON instead of writing");
     folders.addTo(command);
     light.addTo(command);
+    light.addSourceTo(command);
 }
 
 int StoreOptions::run(const std::string &pluginPath) const {
@@ -45,8 +46,7 @@ int StoreOptions::run(const std::string &pluginPath) const {
                 ? svgDir
                 : std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
         const SceneLight sceneLight =
-            resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light,
-                              command_ && light.anyGiven(*command_));
+            resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light);
         const std::string gel = sceneLight.gelPath.empty()
                                     ? std::string()
                                     : gelPathForDocument(sceneLight.gelPath, outDir);

@@ -93,7 +93,8 @@ TEST(CliLight, BadInputIsOneLineAndNonZero) {
     expectOneLineError({"light", "--blur", "-1,2", "--json"}, "blur_a must be >= 0");
     expectOneLineError({"light", "--blur", "1,2,3,4", "--json"}, "--blur: expected 2 or 3");
     expectOneLineError({"light", "--shadow-dir", "0,0", "--json"}, "shadow_dir must not be zero");
-    expectOneLineError({"light", "--gel-height", "0", "--json"}, "--gel-height must be > 0");
+    expectOneLineError({"light", "--gel-height", "-1", "--json"},
+                       "--gel-height must be >= 0 (0: automatic), got '-1'");
     expectOneLineError({"light", "--normalize", "fast", "--json"}, "--normalize must be");
     expectOneLineError({"light", "--intensity", "-1", "--json"}, "intensity must be > 0");
     expectOneLineError({"light", "--bogus", "--json"}, "--bogus");
@@ -319,6 +320,49 @@ TEST(CliStore, StoresTheLightThatRenderThenUses) {
     r = runDemo({"store", svg, "--remove"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(readFile(svg).find("dlls-light"), std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+// Light options change only the fields they name, over the stored light (or a --light file,
+// or with --ignore-stored-light the defaults): --ambient alone keeps the stored rectangle.
+TEST(CliStore, OptionsChangeOnlyTheFieldsTheyName) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("dlls-fields-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string svg = (dir / "scene.svg").string();
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                          "<rect width='40' height='30' fill='#fff'/></svg>";
+    ASSERT_EQ(runDemo({"store", svg, "--rect", "0,0,20,30", "--intensity", "2"}).status, 0);
+    const std::string exr = (dir / "e.exr").string();
+    auto irradianceAt = [&](std::vector<std::string> args, int x) {
+        std::vector<std::string> command = {"render", svg, "-o", (dir / "e.png").string(),
+                                            "--irradiance", exr, "--quality", "draft"};
+        command.insert(command.end(), args.begin(), args.end());
+        const DemoResult r = runDemo(command, args.empty() ? "/dev/null" : (dir / "in").string());
+        EXPECT_EQ(r.status, 0) << r.err;
+        int w = 0, h = 0, tile = 0;
+        return readExr(exr, w, h, tile)[size_t(15 * 40 + x) * 3];
+    };
+    std::ofstream(dir / "in") << "";
+    EXPECT_NEAR(irradianceAt({"--ambient", "0.35"}, 5), 2.0, 0.01);  // the stored intensity
+    EXPECT_EQ(irradianceAt({"--ambient", "0.35"}, 35), 0.0f);          // and rectangle
+    EXPECT_NEAR(irradianceAt({"--ignore-stored-light"}, 35), 1.0, 0.01);
+    // --light: a stored light's JSON (as store --print writes it), from a file or stdin.
+    std::ofstream(dir / "light.json")
+        << R"({"format":"dlls.light","version":1,"texture_rect":[20,0,20,30],"gel_height":0})";
+    EXPECT_EQ(irradianceAt({"--light", (dir / "light.json").string()}, 5), 0.0f);
+    EXPECT_NEAR(irradianceAt({"--light", (dir / "light.json").string()}, 35), 1.0, 0.01);
+    std::filesystem::copy_file(dir / "light.json", dir / "in",
+                               std::filesystem::copy_options::overwrite_existing);
+    EXPECT_NEAR(irradianceAt({"--light", "-", "--intensity", "3"}, 35), 3.0, 0.01);
+    expectOneLineError({"render", svg, "-o", (dir / "x.png").string(), "--light",
+                        (dir / "missing.json").string()},
+                       "cannot read");
+    std::ofstream(dir / "bad.json") << R"({"format":"dlls.light","version":1,"alpha_s":"x"})";
+    expectOneLineError({"render", svg, "-o", (dir / "x.png").string(), "--light",
+                        (dir / "bad.json").string()},
+                       "--light " + (dir / "bad.json").string() + ": ");
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
     std::filesystem::remove_all(dir);
 }
 

@@ -28,7 +28,9 @@ inline std::string readFile(const std::filesystem::path &path) {
     return ss.str();
 }
 
-inline DemoResult runDemo(const std::vector<std::string> &args) {
+// stdinFile: what the program reads on standard input (default: nothing).
+inline DemoResult runDemo(const std::vector<std::string> &args,
+                          const std::string &stdinFile = "/dev/null") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path() /
                      ("dlls-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
@@ -36,7 +38,7 @@ inline DemoResult runDemo(const std::vector<std::string> &args) {
     std::string command = shellQuote(DLLS_DEMO_PATH);
     for (const auto &a : args) command += " " + shellQuote(a);
     command += " >" + shellQuote((dir / "out").string()) + " 2>" +
-               shellQuote((dir / "err").string()) + " </dev/null";
+               shellQuote((dir / "err").string()) + " <" + shellQuote(stdinFile);
     const int raw = std::system(command.c_str());
     DemoResult result;
     result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
