@@ -16,13 +16,12 @@ ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *re
     // only reach these), so a tiled render does not rebuild the whole mask per tile.
     int x0 = 0, y0 = 0, x1 = mask.width(), y1 = mask.height();
     if (relevant) {
-        auto cell = [&](double v, double o) {
-            return std::clamp(std::floor((v - o) * scale_), -1.0, 1e9);
-        };
-        x0 = std::max(x0, int(cell(relevant->x, origin_.x)) - 1);
-        y0 = std::max(y0, int(cell(relevant->y, origin_.y)) - 1);
-        x1 = std::min(x1, int(cell(relevant->x + relevant->width, origin_.x)) + 2);
-        y1 = std::min(y1, int(cell(relevant->y + relevant->height, origin_.y)) + 2);
+        // Saturating (a NaN or huge box selects no cells rather than undefined ones).
+        auto cell = [&](double v, double o) { return floorToInt((v - o) * scale_); };
+        x0 = std::max(x0, cell(relevant->x, origin_.x) - 1);
+        y0 = std::max(y0, cell(relevant->y, origin_.y) - 1);
+        x1 = std::min(x1, cell(relevant->x + relevant->width, origin_.x) + 2);
+        y1 = std::min(y1, cell(relevant->y + relevant->height, origin_.y) + 2);
         if (x0 >= x1 || y0 >= y1) x0 = x1 = y0 = y1 = 0;
     }
     const int colLo = transposed_ ? y0 : x0, colHi = transposed_ ? y1 : x1;
@@ -36,7 +35,7 @@ ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *re
     std::vector<int> shift(static_cast<size_t>(columns_));
     int minShift = 0, maxShift = 0;
     for (int c = 0; c < columns_; ++c) {
-        shift[size_t(c)] = int(std::floor((c + colLo + 0.5) * slopeRatio_ + 0.5));
+        shift[size_t(c)] = floorToInt((c + colLo + 0.5) * slopeRatio_ + 0.5);
         minShift = c == 0 ? shift[0] : std::min(minShift, shift[size_t(c)]);
         maxShift = c == 0 ? shift[0] : std::max(maxShift, shift[size_t(c)]);
     }
