@@ -18,6 +18,7 @@ add_executable(dlls-demo
 target_link_libraries(dlls-demo PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11 nlohmann_json::nlohmann_json
     PkgConfig::GTK3)
 target_include_directories(dlls-demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dlls-demo PRIVATE DLLS_DEMO_VERSION="${PROJECT_VERSION}")
 target_compile_options(dlls-demo PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls-demo dlls)
 # Installed beside the plugin's folder: <prefix>/bin finds <prefix>/lib/dlls/libdlls.so.

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <dlls/cpp/dlls.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -47,13 +48,76 @@ int runLight(const std::string &pluginPath, const demo::LightOptions &options, b
     return std::cout.flush() ? 0 : kExitFailure;
 }
 
+size_t editDistance(const std::string &a, const std::string &b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// "unknown option '--qualty' for render (did you mean '--quality'?)" for the first option the
+// command does not have, or "" when every option is known (CLI11's message is used then).
+std::string unknownOption(const CLI::App &app, int argc, char **argv) {
+    const CLI::App *command = &app;
+    for (int i = 1; i < argc; ++i)
+        for (const CLI::App *sub : app.get_subcommands({}))
+            if (sub->get_name() == argv[i]) command = sub;
+    std::vector<std::string> names;
+    for (const CLI::App *scope : {&app, command})
+        for (const CLI::Option *o : scope->get_options())
+            for (const std::string &n : o->get_lnames()) names.push_back("--" + n);
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg.rfind("--", 0) != 0) continue;
+        arg = arg.substr(0, arg.find('='));
+        if (std::find(names.begin(), names.end(), arg) != names.end()) continue;
+        std::string best;
+        size_t distance = 3;  // suggest only near misses (two edits at most)
+        for (const std::string &n : names)
+            if (const size_t d = editDistance(arg, n); d < distance) {
+                distance = d;
+                best = n;
+            }
+        std::string where = command == &app ? "" : " for " + command->get_name();
+        return "unknown option '" + arg + "'" + where +
+               (best.empty() ? "" : " (did you mean '" + best + "'?)");
+    }
+    return "";
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
     CLI::App app{"dlls-demo: renders SVG scenes lit by a Dual-Layer Light Source"};
     app.require_subcommand(1);
     std::string pluginPath;
-    app.add_option("--plugin", pluginPath, "the plugin module (default: libdlls.so beside me)");
+    app.add_option("--plugin", pluginPath,
+                   "the plugin module (default: $DLLS_PLUGIN, $DLLS_PLUGIN_PATH, the install "
+                   "folder, beside me)");
+    app.set_version_flag("--version", [&] {
+        std::string text = "dlls-demo " DLLS_DEMO_VERSION " (ABI headers " +
+                           std::to_string(DLLS_ABI_VERSION_MAJOR) + "." +
+                           std::to_string(DLLS_ABI_VERSION_MINOR) + "." +
+                           std::to_string(DLLS_ABI_VERSION_PATCH) + ")";
+        try {
+            const dlls::Plugin plugin(demo::findPlugin(pluginPath));
+            text += "\nplugin " + std::string(plugin.entry().plugin_id) + " " +
+                    plugin.entry().plugin_version + " (ABI " +
+                    dlls::versionString(plugin.entry().abi_version) + ") at " +
+                    demo::findPlugin(pluginPath);
+        } catch (const dlls::Failure &f) {
+            text += "\nplugin: " + std::string(f.what());
+        }
+        return text;
+    });
 
     CLI::App *renderCommand = app.add_subcommand("render", "render a lit SVG scene to PNG");
     demo::RenderOptions renderOptions;
@@ -106,7 +170,13 @@ int main(int argc, char **argv) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp &e) {
         return app.exit(e);
+    } catch (const CLI::CallForVersion &e) {
+        return app.exit(e);
     } catch (const CLI::ParseError &e) {
+        if (const std::string unknown = unknownOption(app, argc, argv); !unknown.empty()) {
+            std::fprintf(stderr, "dlls-demo: error: %s\n", unknown.c_str());
+            return kExitUsage;
+        }
         std::string message = e.what();
         for (char &c : message)
             if (c == '\n') c = ' ';

@@ -46,24 +46,32 @@ uint64_t parseCount(const std::string &text, const std::string &option, double m
     return uint64_t(v);
 }
 
-// A progress bar on stderr, only when stderr is a terminal.
+// A progress bar on stderr, only when stderr is a terminal; after two seconds it shows the
+// time left at the rate so far.
 struct ProgressBar {
     bool enabled = ::isatty(2) != 0;
     int lastPercent = -1;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     static uint32_t DLLS_ABI callback(void *self, double fraction) {
         auto *bar = static_cast<ProgressBar *>(self);
         const int percent = int(fraction * 100);
         if (bar->enabled && percent != bar->lastPercent) {
             bar->lastPercent = percent;
             const int filled = percent * 40 / 100;
-            std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled,
-                         "########################################", 40 - filled, "", percent);
+            const double elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - bar->start)
+                    .count();
+            char eta[32] = "";
+            if (elapsed > 2 && fraction > 0.01 && fraction < 1)
+                std::snprintf(eta, sizeof eta, "  %.0f s left", elapsed * (1 - fraction) / fraction);
+            std::fprintf(stderr, "\r[%.*s%*s] %3d%%%-14s", filled,
+                         "########################################", 40 - filled, "", percent, eta);
             std::fflush(stderr);
         }
         return 0;
     }
     void finish() const {
-        if (enabled && lastPercent >= 0) std::fprintf(stderr, "\r%*s\r", 48, "");
+        if (enabled && lastPercent >= 0) std::fprintf(stderr, "\r%*s\r", 62, "");
     }
 };
 
@@ -72,8 +80,13 @@ struct ProgressBar {
 void RenderOptions::addTo(CLI::App &command) {
     command_ = &command;
     command.add_option("scene", scene, "the SVG scene")->required();
-    command.add_option("-o,--output", output, "the lit design (PNG or EXR; tiled: EXR or TIFF)")
+    command.add_option("-o,--output", output,
+                       "the lit design (PNG or EXR; tiled: EXR or TIFF; - writes PNG to stdout)")
         ->required();
+    command.add_option("--light-map", lightMap,
+                       "also write the light alone, to multiply over the art: RGB = ambient + "
+                       "(1 - ambient) E, clamped to 1 (PNG, sRGB; or EXR, linear)");
+    command.add_option("--depth", depth, "PNG bits per channel: 8 or 16 (default 8)");
     command.add_option("--irradiance", irradiance,
                        "also write E(p) as linear float EXR (tiled: or TIFF)");
     command.add_option("--tile", tile,
@@ -112,6 +125,41 @@ double peakRssMiB() {
     return double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
 }
 
+std::string formatRect(const dlls_rect_d &r) {
+    char text[128];
+    std::snprintf(text, sizeof text, "%g,%g,%g,%g", r.x, r.y, r.width, r.height);
+    return text;
+}
+
+// The light alone as a layer to multiply over the art: ambient + (1 - ambient) E, at most 1.
+std::vector<float> lightMapOf(const std::vector<float> &irradiance, double ambient) {
+    std::vector<float> map(irradiance.size());
+    const float a = float(ambient);
+    for (size_t k = 0; k < map.size(); ++k)
+        map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
+    return map;
+}
+
+// A PNG on standard output: written (atomically, by the plugin) into a private folder, then
+// copied out.
+void writePngToStdout(const dlls::RenderApi &api, const dlls_image_view &view, uint32_t bits,
+                      double dotsPerInch) {
+    std::string folder = (std::filesystem::temp_directory_path() / "dlls-demo-XXXXXX").string();
+    if (!mkdtemp(folder.data())) throw std::runtime_error("cannot create a temporary folder");
+    struct Remove {
+        std::string path;
+        ~Remove() {
+            std::error_code ec;
+            std::filesystem::remove_all(path, ec);
+        }
+    } remove{folder};
+    const std::string png = folder + "/out.png";
+    api.writeImage(png, view, bits, dotsPerInch);
+    const std::vector<char> bytes = readFile(png, size_t(1) << 31);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout))
+        throw std::runtime_error("cannot write the PNG to standard output");
+}
+
 // Progress over many tiles: the tile's own fraction mapped into the whole.
 struct TiledProgress {
     ProgressBar *bar;
@@ -145,10 +193,18 @@ int RenderOptions::run(const std::string &pluginPath) const {
     dlls_render_request request{};
     request.struct_size = sizeof request;
     request.quality = qualityFromName(quality);
-    if (!samples.empty()) request.samples = uint32_t(parseCount(samples, "--samples", 1 << 20));
+    if (!samples.empty()) {
+        request.samples = uint32_t(parseCount(samples, "--samples", 1 << 20));
+        if (request.samples == 0)
+            throw std::invalid_argument(
+                "--samples must be at least 1 (leave it out for the quality's default)");
+    }
     if (!seed.empty()) request.seed = parseCount(seed, "--seed", 9.007199254740992e15);
     if (!threads.empty()) request.threads = uint32_t(parseCount(threads, "--threads", 256));
     request.composite_mode = lightArt ? DLLS_COMPOSITE_LIGHT_ART : DLLS_COMPOSITE_UNDER_ART;
+    if (depth != "8" && depth != "16")
+        throw std::invalid_argument("--depth must be 8 or 16, got '" + depth + "'");
+    const uint32_t bits = depth == "16" ? 16 : 8;
 
     const std::vector<char> svg = readFile(scene);
     const dlls::Plugin plugin(findPlugin(pluginPath));
@@ -172,6 +228,11 @@ int RenderOptions::run(const std::string &pluginPath) const {
             throw std::invalid_argument("--region needs a width and height > 0, got '" + region +
                                         "'");
         area = {v[0], v[1], v[2], v[3]};
+        const dlls_rect_d &c = info.canvas;
+        if (!(area.x < c.x + c.width && area.x + area.width > c.x && area.y < c.y + c.height &&
+              area.y + area.height > c.y))
+            throw std::invalid_argument("--region " + region + " lies outside the canvas " +
+                                        formatRect(c));
     }
     const double widthPx = std::ceil(area.width * s - 1e-9);
     const double heightPx = std::ceil(area.height * s - 1e-9);
@@ -199,9 +260,17 @@ int RenderOptions::run(const std::string &pluginPath) const {
         if (!irradiance.empty() && !isTiledFormat(irradiance))
             throw std::invalid_argument(
                 "a tiled render writes --irradiance as .exr or .tif, got '" + irradiance + "'");
+        if (!lightMap.empty())
+            throw std::invalid_argument("--light-map is not written by a tiled render");
+        if (output == "-") throw std::invalid_argument("a tiled render cannot write to stdout");
     } else {
-        if (extensionOf(output) != ".png" && extensionOf(output) != ".exr")
-            throw std::invalid_argument("-o must name a .png or .exr file, got '" + output + "'");
+        if (output != "-" && extensionOf(output) != ".png" && extensionOf(output) != ".exr")
+            throw std::invalid_argument(
+                "-o must name a .png or .exr file (.tif and .tiff: with --tile), got '" + output +
+                "'");
+        if (!lightMap.empty() && extensionOf(lightMap) != ".png" && extensionOf(lightMap) != ".exr")
+            throw std::invalid_argument("--light-map must name a .png or .exr file, got '" +
+                                        lightMap + "'");
         if (!irradiance.empty() && extensionOf(irradiance) != ".exr")
             throw std::invalid_argument("--irradiance must name a .exr file, got '" + irradiance +
                                         "'");
@@ -219,9 +288,12 @@ int RenderOptions::run(const std::string &pluginPath) const {
     request.scale = s;
     const auto start = std::chrono::steady_clock::now();
     ProgressBar bar;
-    // Float composites for EXR files, sRGB bytes otherwise.
-    const uint32_t compositeFormat =
-        extensionOf(output) == ".exr" ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
+    // Float composites for EXR files and 16-bit PNGs, sRGB bytes otherwise.
+    const uint32_t compositeFormat = extensionOf(output) == ".exr" || bits == 16
+                                         ? DLLS_PIXEL_RGBA_F32
+                                         : DLLS_PIXEL_RGBA8_SRGB;
+    // The resolution the files record: pixels per inch of the document's physical size.
+    const double dotsPerInch = s / pxPerUnit * 96;
     const int compositeBytes = compositeFormat == DLLS_PIXEL_RGBA_F32 ? 16 : 4;
     int tileCount = 1;
     try {
@@ -233,7 +305,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
             request.composite = &compositeView;
             std::vector<float> irradianceBuffer;
             dlls_image_view irradianceView{};
-            if (!irradiance.empty()) {
+            if (!irradiance.empty() || !lightMap.empty()) {
                 irradianceBuffer.resize(size_t(w) * h * 3);
                 irradianceView = {
                     irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
@@ -242,8 +314,19 @@ int RenderOptions::run(const std::string &pluginPath) const {
             request.progress = &ProgressBar::callback;
             request.progress_user = &bar;
             api.render(sceneHandle, params, gelPointer, request);
-            if (!irradiance.empty()) api.writeImage(irradiance, irradianceView);
-            api.writeImage(output, compositeView);
+            if (!irradiance.empty()) api.writeImage(irradiance, irradianceView, 0, dotsPerInch);
+            if (!lightMap.empty()) {
+                const std::vector<float> map = lightMapOf(irradianceBuffer, params.ambient);
+                const dlls_image_view mapView{const_cast<float *>(map.data()), int64_t(w) * 12, w,
+                                              h, DLLS_PIXEL_RGB_F32, 0};
+                api.writeImage(lightMap, mapView, extensionOf(lightMap) == ".png" ? bits : 0,
+                               dotsPerInch);
+            }
+            if (output == "-")
+                writePngToStdout(api, compositeView, bits, dotsPerInch);
+            else
+                api.writeImage(output, compositeView, extensionOf(output) == ".png" ? bits : 0,
+                               dotsPerInch);
         } else {
             // Tile by tile into the streams; nothing appears at the paths unless all succeed.
             dlls::ImageStream out(instance, output, w, h, tileSize, compositeFormat);

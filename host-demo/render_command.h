@@ -13,7 +13,7 @@
 namespace demo {
 
 struct RenderOptions {
-    std::string scene, output, irradiance;
+    std::string scene, output, irradiance, lightMap, depth = "8";
     std::string quality = "final", samples, seed, scale, dpi, threads, tile, region;
     DocumentFolders folders;
     bool lightArt = false, report = false;

@@ -21,6 +21,11 @@ void StoreOptions::addTo(CLI::App &command) {
 }
 
 int StoreOptions::run(const std::string &pluginPath) const {
+    if (print && remove) throw std::invalid_argument("--print and --remove are alternatives");
+    if ((print || remove) && command_ && light.anyGiven(*command_))
+        throw std::invalid_argument(std::string(print ? "--print" : "--remove") +
+                                    " takes no light options (they would be ignored)");
+    if (print && !output.empty()) throw std::invalid_argument("--print writes no file: drop -o");
     const std::vector<char> svg = readFile(scene);
     const dlls::Plugin plugin(findPlugin(pluginPath));
     const dlls::Instance instance(plugin);

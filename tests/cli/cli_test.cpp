@@ -521,3 +521,85 @@ TEST(CliStore, OutputsAreNeverWrittenThroughLinksOrOverReadOnlyFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+// A PNG chunk's body ("" when absent), from the file's bytes.
+std::string pngChunk(const std::string &png, const std::string &type) {
+    for (size_t at = 8; at + 8 <= png.size();) {
+        const auto *b = reinterpret_cast<const unsigned char *>(png.data() + at);
+        const size_t length = (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
+        if (png.compare(at + 4, 4, type) == 0) return png.substr(at + 8, length);
+        at += 12 + length;
+    }
+    return "";
+}
+
+uint32_t bigEndian(const std::string &s, size_t at) {
+    const auto *b = reinterpret_cast<const unsigned char *>(s.data() + at);
+    return (uint32_t(b[0]) << 24) | (uint32_t(b[1]) << 16) | (uint32_t(b[2]) << 8) | b[3];
+}
+
+// What a host driving the CLI gets: PNG on stdout, a light map, 16-bit PNGs with the DPI
+// recorded, the version, and exact one-line messages for what it got wrong.
+TEST(CliHosts, OutputsAndMessagesForHostsThatDriveIt) {
+    TempDir dir;
+    const std::string scene = kSceneDir + "/scene.svg";
+    const std::string stdoutPng = dir / "stdout.png";
+    DemoResult r = runDemo({"render", scene, "-o", "-", "--quality", "draft", "--scale", "0.1"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.compare(0, 8, "\x89PNG\r\n\x1a\n"), 0);
+    EXPECT_EQ(bigEndian(pngChunk(r.out, "IHDR"), 0), 80u);  // 800 units at 0.1
+    // 16-bit, 300 dpi recorded (11811 px/m), and the light map beside it.
+    r = runDemo({"render", scene, "-o", dir / "d16.png", "--depth", "16", "--dpi", "300",
+                 "--quality", "draft", "--light-map", dir / "map.png"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string png = readFile(dir / "d16.png"), map = readFile(dir / "map.png");
+    EXPECT_EQ(pngChunk(png, "IHDR")[8], 16);  // bit depth
+    const std::string phys = pngChunk(png, "pHYs");
+    ASSERT_EQ(phys.size(), 9u);
+    EXPECT_EQ(bigEndian(phys, 0), 11811u);
+    EXPECT_EQ(phys[8], 1);  // metres
+    EXPECT_EQ(bigEndian(pngChunk(map, "IHDR"), 0), 2500u);
+    // The map is the light alone: ambient (0.25) in the blinds' shadow, 1 where lit.
+    r = runDemo({"render", scene, "-o", dir / "lit.png", "--quality", "draft", "--scale", "0.2",
+                 "--light-map", dir / "map.exr"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    int w = 0, h = 0, tile = 0;
+    const std::vector<float> m = readExr(dir / "map.exr", w, h, tile);
+    ASSERT_EQ(w, 160);
+    float lo = 1, hi = 0;
+    for (float v : m) lo = std::min(lo, v), hi = std::max(hi, v);
+    EXPECT_NEAR(lo, 0.25f, 0.02f);
+    EXPECT_NEAR(hi, 1.0f, 1e-6f);
+    r = runDemo({"--version"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("dlls-demo ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("(ABI 1."), std::string::npos) << r.out;
+
+    const std::string out = dir / "x.png";
+    expectOneLineError({"render", scene, "-o", dir / "nodir/sub/x.png"},
+                       "cannot write " + (dir / "nodir/sub/x.png") + ": no such folder " +
+                           (dir / "nodir/sub"));
+    expectOneLineError({"render", scene, "-o", out, "--qualty", "final"},
+                       "unknown option '--qualty' for render (did you mean '--quality'?)");
+    expectOneLineError({"render", scene, "-o", dir / "x.tif"},
+                       "-o must name a .png or .exr file (.tif and .tiff: with --tile), got '" +
+                           (dir / "x.tif") + "'");
+    expectOneLineError({"render", scene, "-o", out, "--region", "5000,5000,10,10"},
+                       "--region 5000,5000,10,10 lies outside the canvas 0,0,800,500");
+    expectOneLineError({"render", scene, "-o", out, "--samples", "0"},
+                       "--samples must be at least 1 (leave it out for the quality's default)");
+    expectOneLineError({"render", scene, "-o", out, "--depth", "12"},
+                       "--depth must be 8 or 16, got '12'");
+    expectOneLineError({"render", scene, "-o", dir / "t.exr", "--tile", "64", "--light-map",
+                        dir / "m.png"},
+                       "--light-map is not written by a tiled render");
+    expectOneLineError({"store", scene, "--print", "--alpha-s", "0.5"},
+                       "--print takes no light options (they would be ignored)");
+    expectOneLineError({"store", scene, "--print", "--remove"},
+                       "--print and --remove are alternatives");
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace

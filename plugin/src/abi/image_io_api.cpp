@@ -15,8 +15,8 @@
 namespace dlls::abi {
 namespace {
 
-dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls_image_view *view) {
-    return guarded(inst, [&](dlls_instance_t &) {
+void write(const char *path, const dlls_image_view *view, const dlls_image_write_options &o) {
+    {
         requirePointer(path, "path");
         requirePointer(view, "pixels");
         if (view->width <= 0 || view->height <= 0) throwInvalid("the image is empty");
@@ -28,11 +28,23 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
         if (!png && !exr)
             throw Error(ErrorCode::Unsupported, std::string("cannot write ") + path +
                                                     ": the extension must be .png or .exr");
+        const uint32_t bits = o.bits_per_channel ? o.bits_per_channel : (exr ? 32 : 8);
+        if (png ? (bits != 8 && bits != 16) : bits != 32)
+            throwInvalid(std::string("options->bits_per_channel: ") + (png ? "a PNG" : "an EXR") +
+                         " file has " + (png ? "8 or 16" : "32") + " bits per channel, got " +
+                         std::to_string(bits));
+        if (!(o.dots_per_inch >= 0 && o.dots_per_inch <= 1e6))
+            throwInvalid("options->dots_per_inch must be in [0, 1e6], got " +
+                         std::to_string(o.dots_per_inch));
         const int w = view->width, h = view->height;
         const int outChannels = exr ? 3 : (view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4);
-        const PackedPixels packed = packPixels(*view, exr, outChannels);
-        const std::vector<float> &floats = packed.floats;
-        const std::vector<uint8_t> &bytes = packed.bytes;
+        const PackedPixels packed = packPixels(*view, int(bits), outChannels);
+        const OIIO::TypeDesc type = exr          ? OIIO::TypeDesc::FLOAT
+                                    : bits == 16 ? OIIO::TypeDesc::UINT16
+                                                 : OIIO::TypeDesc::UINT8;
+        const void *data = exr          ? static_cast<const void *>(packed.floats.data())
+                           : bits == 16 ? static_cast<const void *>(packed.words.data())
+                                        : static_cast<const void *>(packed.bytes.data());
 
         // Write beside the target, then rename: the target is never partial or clobbered.
         const std::filesystem::path target(path);
@@ -50,15 +62,16 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
             (void)OIIO::geterror();
             throw Error(ErrorCode::Io, std::string("cannot write ") + path);
         }
-        OIIO::ImageSpec spec(w, h, outChannels,
-                             exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+        OIIO::ImageSpec spec(w, h, outChannels, type);
         if (png) spec.attribute("oiio:ColorSpace", "sRGB");
         if (exr) spec.attribute("compression", "zip");
-        const bool ok =
-            out->open(temp.string(), spec) &&
-            out->write_image(exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
-                             exr ? static_cast<const void *>(floats.data()) : bytes.data()) &&
-            out->close();
+        if (o.dots_per_inch > 0) {  // PNG: pHYs
+            spec.attribute("XResolution", float(o.dots_per_inch));
+            spec.attribute("YResolution", float(o.dots_per_inch));
+            spec.attribute("ResolutionUnit", "in");
+        }
+        const bool ok = out->open(temp.string(), spec) && out->write_image(type, data) &&
+                        out->close();
         if (!ok)
             throw Error(ErrorCode::Io,
                         std::string("cannot write ") + path + ": " + out->geterror());
@@ -67,6 +80,25 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
         if (ec)
             throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + ec.message());
         discard.keep = true;
+    }
+}
+
+dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls_image_view *view) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        dlls_image_write_options defaults{};
+        defaults.struct_size = sizeof defaults;
+        write(path, view, defaults);
+    });
+}
+
+dlls_result DLLS_ABI writeImageWith(dlls_instance inst, const char *path,
+                                    const dlls_image_view *view,
+                                    const dlls_image_write_options *options) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        dlls_image_write_options o{};
+        o.struct_size = sizeof o;
+        if (options) o = readVersionedInput(options, "options");
+        write(path, view, o);
     });
 }
 
@@ -74,6 +106,11 @@ dlls_result DLLS_ABI writeImage(dlls_instance inst, const char *path, const dlls
 
 const dlls_image_io_v1 &imageIoInterfaceV1() {
     static const dlls_image_io_v1 table = {writeImage};
+    return table;
+}
+
+const dlls_image_io_v2 &imageIoInterfaceV2() {
+    static const dlls_image_io_v2 table = {writeImage, writeImageWith};
     return table;
 }
 

@@ -118,7 +118,7 @@ dlls_result DLLS_ABI streamWriteTile(dlls_instance inst, dlls_image_stream handl
             throwInvalid("tile (" + std::to_string(x) + ", " + std::to_string(y) +
                          ") was already written");
         // OpenImageIO takes whole tiles: pad the edge tiles.
-        const PackedPixels packed = packPixels(*tile, s.floatFile, s.channels);
+        const PackedPixels packed = packPixels(*tile, s.floatFile ? 32 : 8, s.channels);
         const size_t pixel = size_t(s.channels) * (s.floatFile ? 4 : 1);
         std::vector<uint8_t> full(size_t(s.tile) * s.tile * pixel, 0);
         const auto *src = s.floatFile ? reinterpret_cast<const uint8_t *>(packed.floats.data())

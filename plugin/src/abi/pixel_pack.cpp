@@ -7,9 +7,16 @@
 #include "image/color.h"
 
 namespace dlls::abi {
+namespace {
 
-PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channels) {
+float unit(float v) { return v > 0 ? (v < 1 ? v : 1.0f) : 0.0f; }  // NaN -> 0
+uint16_t word(float v) { return uint16_t(std::lround(unit(v) * 65535.0f)); }
+
+}  // namespace
+
+PackedPixels packPixels(const dlls_image_view &view, int bits, int channels) {
     PackedPixels out;
+    const bool floatFile = bits == 32;  // else 8 or 16
     const int w = view.width, h = view.height;
     const bool inputFloat = view.format != DLLS_PIXEL_RGBA8_SRGB;
     const int inChannels = view.format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
@@ -30,6 +37,10 @@ PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channel
             for (int c = 0; c < channels; ++c) {
                 if (floatFile)
                     out.floats.push_back(px[c]);
+                else if (bits == 16)
+                    out.words.push_back(!inputFloat ? uint16_t(bx[c] * 257)
+                                                    : word(c < 3 ? linearToSrgb(unit(px[c]))
+                                                                 : unit(px[3])));
                 else if (inputFloat)
                     out.bytes.push_back(
                         c < 3 ? linearToSrgb8(px[c])

@@ -8,12 +8,14 @@
 
 namespace dlls::abi {
 
-// Float files keep `channels` (3 or 4) linear floats; 8-bit files sRGB bytes. Float views are
-// sRGB-encoded for 8-bit files, 8-bit views linearized for float files.
+// Float files keep `channels` (3 or 4) linear floats; 8- and 16-bit files sRGB-encoded
+// integers (alpha linear). Float views are encoded for integer files, 8-bit views linearized
+// for float files (and widened, exactly, for 16-bit ones).
 struct PackedPixels {
     std::vector<float> floats;
     std::vector<uint8_t> bytes;
+    std::vector<uint16_t> words;
 };
-PackedPixels packPixels(const dlls_image_view &view, bool floatFile, int channels);
+PackedPixels packPixels(const dlls_image_view &view, int bits, int channels);
 
 }  // namespace dlls::abi

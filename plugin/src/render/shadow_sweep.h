@@ -60,7 +60,9 @@ class ShadowSweep {
         clip(line0, dLine, kMin_, kMin_ + lines_);
         clip(a0, dqx, -1e300, columnOffset_ + columns_ + 0.5);
         clip(b0, dqx, columnOffset_ - 1.5, 1e300);
-        const int first = int(std::max(0.0, qLo)), last = int(std::min(double(n), qHi));
+        // In [0, n] before the cast (a far or degenerate light gives huge or NaN bounds).
+        const int first = int(qLo > 0 ? std::min(qLo, double(n)) : 0.0);
+        const int last = int(qHi < n ? std::max(qHi, 0.0) : double(n));
         for (int q = first; q < last; ++q) {
             if (v[q] == 0) continue;
             const double line = line0 + q * dLine;

@@ -141,6 +141,25 @@ typedef struct dlls_image_io_v1 {
                                  const dlls_image_view *pixels);
 } dlls_image_io_v1;
 
+/* "dlls.image-io/2" (since 1.5): dlls.image-io/1 plus how the file is written. */
+#define DLLS_IMAGE_IO_V2_ID "dlls.image-io/2"
+
+typedef struct dlls_image_write_options {
+    uint32_t struct_size;      /* sizeof(dlls_image_write_options) */
+    uint32_t bits_per_channel; /* PNG: 8 (0: 8) or 16, sRGB-encoded; EXR: 0 or 32 (float) */
+    double dots_per_inch;      /* > 0: the resolution the file records (PNG pHYs, EXR); 0: none */
+} dlls_image_write_options;
+
+typedef struct dlls_image_io_v2 {
+    /* [any-thread] As dlls.image-io/1's. */
+    dlls_result(DLLS_ABI *write)(dlls_instance inst, const char *path,
+                                 const dlls_image_view *pixels);
+    /* [any-thread] As write, with options ([optional]: NULL writes as write does). */
+    dlls_result(DLLS_ABI *write_with)(dlls_instance inst, const char *path,
+                                      const dlls_image_view *pixels,
+                                      const dlls_image_write_options *options);
+} dlls_image_io_v2;
+
 /* "dlls.image-stream/1" (since 1.1): an image written tile by tile, for renders larger than
  * one call's pixel budget, in bounded memory. The file appears at `path` only when close()
  * commits with every tile written; until then (and on any failure) it lives in a temporary

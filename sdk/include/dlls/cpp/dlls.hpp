@@ -122,7 +122,8 @@ class RenderApi {
           gel_(instance.plugin().require<dlls_gel_v1>(DLLS_GEL_ID)),
           gel2_(instance.plugin().interface<dlls_gel_v2>(DLLS_GEL_V2_ID)),
           render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
-          io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)) {}
+          io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)),
+          io2_(instance.plugin().interface<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID)) {}
 
     // allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5).
     Scene loadScene(const void *svg, size_t size, const char *baseDir = nullptr,
@@ -176,6 +177,20 @@ class RenderApi {
     void writeImage(const std::string &path, const dlls_image_view &view) const {
         instance_.check(io_.write(instance_.get(), path.c_str(), &view));
     }
+    // With a bit depth (PNG 8 or 16; 0: the format's) and a recorded resolution (0: none);
+    // needs dlls.image-io/2 (ABI 1.5) unless both are 0.
+    void writeImage(const std::string &path, const dlls_image_view &view, uint32_t bits,
+                    double dotsPerInch) const {
+        if (!io2_) {
+            if (bits == 0 && dotsPerInch == 0) return writeImage(path, view);
+            throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_IMAGE_IO_V2_ID);
+        }
+        dlls_image_write_options options{};
+        options.struct_size = sizeof options;
+        options.bits_per_channel = bits;
+        options.dots_per_inch = dotsPerInch;
+        instance_.check(io2_->write_with(instance_.get(), path.c_str(), &view, &options));
+    }
 
   private:
     static std::vector<const char *> cStrings(const std::vector<std::string> &strings) {
@@ -189,6 +204,7 @@ class RenderApi {
     const dlls_gel_v2 *gel2_;
     const dlls_render_v1 &render_;
     const dlls_image_io_v1 &io_;
+    const dlls_image_io_v2 *io2_;
 };
 
 // "dlls.progressive/1": an owned accumulator and its passes.
