@@ -32,6 +32,14 @@ void writeImage(const std::string &path, int w, int h, int channels, OIIO::TypeD
     out->close();
 }
 
+// Texels are finite, non-negative and at most kMaxGelValue: a corrupt file's garbage (a
+// fuzzed EXR gave FLT_MAX-sized values, nondeterministically) cannot overflow the light.
+TEST(Gel, TexelsAreClampedToATransmissionsRange) {
+    const Gel gel(2, 1, {1e30f, -1.0f, std::nanf(""), 0.5f, 70000.0f, INFINITY});
+    EXPECT_EQ(gel.texels(), (std::vector<float>{kMaxGelValue, 0, 0, 0.5f, kMaxGelValue, 0}));
+    EXPECT_EQ(gel.peak(), kMaxGelValue);
+}
+
 TEST(Gel, PngIsSrgbDecodedAndAlphaMultipliesTransmission) {
     const std::string path = tempPath("a.png");
     // 2 x 1: opaque sRGB 128 grey; half-transparent white.

@@ -24,8 +24,9 @@ Gel::Gel(int width, int height, std::vector<float> rgb)
     : width_(width), height_(height), rgb_(std::move(rgb)) {
     if (width <= 0 || height <= 0 || rgb_.size() != size_t(width) * height * 3)
         throw Error(ErrorCode::InvalidArgument, "gel: inconsistent image size");
-    for (float &v : rgb_)
-        if (!std::isfinite(v) || v < 0) v = 0;  // a transmission is finite and non-negative
+    // A transmission is finite, non-negative and at most kMaxGelValue (an HDR cookie may
+    // exceed 1; a corrupt file's garbage must not overflow the irradiance).
+    for (float &v : rgb_) v = std::isfinite(v) && v > 0 ? std::min(v, kMaxGelValue) : 0.0f;
     for (float v : rgb_) peak_ = std::max(peak_, v);
 }
 

@@ -56,5 +56,7 @@ class Gel {
 inline constexpr int64_t kMaxGelPixels = int64_t(1) << 24;  // 16 Mpx
 inline constexpr int kMaxGelSide = 16384;
 inline constexpr size_t kMaxGelFileBytes = size_t(256) << 20;
+// The largest transmission a texel keeps (half float's largest value); above it is clamped.
+inline constexpr float kMaxGelValue = 65504.0f;
 
 }  // namespace dlls
