@@ -6,7 +6,8 @@
 //                                        the light stored in the SVG's metadata
 //   dlls-demo edit SCENE.svg             the interactive editor (GTK 3)
 //
-// render and edit use the light stored in the SVG when no light option is given.
+// render and store start from the light stored in the SVG (or --light FILE); light options
+// change only the fields they name.
 // Every failure prints one line on stderr and exits non-zero.
 #include <CLI/CLI.hpp>
 #include <dlls/cpp/dlls.hpp>
