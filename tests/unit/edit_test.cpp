@@ -337,6 +337,34 @@ TEST(SvgLight, StoresReadsReplacesAndRemovesLeavingTheRestUntouched) {
     EXPECT_EQ(writeSvgLight(bytes(foreign), nullptr), foreign);
 }
 
+// A document another writer re-serialized (Inkscape: the namespace on the root, the tags
+// broken across lines, quotes as entities): storing replaces its light, removing removes it
+// with the metadata block that held only it.
+TEST(SvgLight, ReplacesALightAnotherWriterReserialized) {
+    const std::string inkscape =
+        "<svg\n   xmlns=\"http://www.w3.org/2000/svg\"\n   xmlns:dlls=\"urn:dlls:light:1\">\n"
+        "  <metadata\n     id=\"dlls-light\">\n    <dlls:light>{&quot;format&quot;:"
+        "&quot;dlls.light&quot;,&quot;version&quot;:1}</dlls:light>\n  </metadata>\n"
+        "  <rect\n     width=\"4\"\n     height=\"4\" />\n</svg>\n";
+    ASSERT_TRUE(readSvgLight(bytes(inkscape)));
+    StoredLight b = storedLight();
+    b.params.alphaS = 0.5;
+    const std::string replaced = writeSvgLight(bytes(inkscape), &b);
+    EXPECT_TRUE(*readSvgLight(bytes(replaced)) == b);
+    const std::string removed = writeSvgLight(bytes(inkscape), nullptr);
+    EXPECT_FALSE(readSvgLight(bytes(removed)));
+    EXPECT_EQ(removed.find("metadata"), std::string::npos) << removed;
+    EXPECT_NE(removed.find("<rect"), std::string::npos);
+    // A metadata block holding something else too keeps it.
+    const std::string shared =
+        "<svg xmlns='http://www.w3.org/2000/svg' xmlns:d='urn:dlls:light:1'><metadata>"
+        "<title>t</title><d:light>{\"format\":\"dlls.light\",\"version\":1}</d:light>"
+        "</metadata></svg>";
+    const std::string kept = writeSvgLight(bytes(shared), nullptr);
+    EXPECT_FALSE(readSvgLight(bytes(kept)));
+    EXPECT_NE(kept.find("<title>t</title>"), std::string::npos) << kept;
+}
+
 TEST(SvgLight, RejectsMalformedOrHostileMetadata) {
     const std::string open =
         "<svg xmlns='http://www.w3.org/2000/svg' "

@@ -100,6 +100,61 @@ std::string rootName(std::string_view s, size_t tagEnd) {
     return std::string(s.substr(open + 1, e - open - 1));
 }
 
+
+// The light element's qualified name as the document spells it ("dlls:light", "light").
+std::string lightQualifiedName(std::span<const uint8_t> svg) {
+    XmlDocPtr doc = parseSvgXml(svg);
+    std::vector<xmlNode *> found;
+    findLights(xmlDocGetRootElement(doc.get()), found);
+    if (found.size() != 1) return "";
+    const xmlNs *ns = found[0]->ns;
+    return ns && ns->prefix ? reinterpret_cast<const char *>(ns->prefix) + std::string(":light")
+                            : std::string("light");
+}
+
+// Removes the one light element (by its qualified name, outside comments and CDATA is not
+// checked: the read-back after writing catches a wrong cut), and its <metadata> parent when
+// that holds nothing else but whitespace.
+void removeForeignLight(std::string &text) {
+    const std::string name =
+        lightQualifiedName({reinterpret_cast<const uint8_t *>(text.data()), text.size()});
+    if (name.empty()) return;
+    size_t start = std::string::npos;
+    for (size_t at = text.find("<" + name); at != std::string::npos;
+         at = text.find("<" + name, at + 1)) {
+        const char next = at + 1 + name.size() < text.size() ? text[at + 1 + name.size()] : 0;
+        if (next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' ||
+            next == '\r') {
+            start = at;
+            break;
+        }
+    }
+    if (start == std::string::npos) return;
+    const size_t tagEnd = text.find('>', start);
+    if (tagEnd == std::string::npos) return;
+    size_t end = tagEnd + 1;
+    if (text[tagEnd - 1] != '/') {
+        const size_t close = text.find("</" + name + ">", tagEnd);
+        if (close == std::string::npos) return;
+        end = close + name.size() + 3;
+    }
+    // The enclosing metadata element, if the light is all it holds.
+    const size_t open = text.rfind("<metadata", start);
+    const size_t openEnd = open == std::string::npos ? open : text.find('>', open);
+    const size_t closeMeta = text.find("</metadata>", end);
+    auto blank = [&](size_t a, size_t b) {
+        return text.find_first_not_of(" \t\r\n", a) >= b;
+    };
+    if (open != std::string::npos && openEnd < start && text[openEnd - 1] != '/' &&
+        closeMeta != std::string::npos && blank(openEnd + 1, start) && blank(end, closeMeta)) {
+        start = open;
+        end = closeMeta + std::string("</metadata>").size();
+    }
+    while (start > 0 && (text[start - 1] == ' ' || text[start - 1] == '\t')) --start;
+    if (start > 0 && text[start - 1] == '\n') --start;
+    text.erase(start, end - start);
+}
+
 }  // namespace
 
 std::optional<StoredLight> readSvgLight(std::span<const uint8_t> svg) {
@@ -148,6 +203,10 @@ std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light
         text.erase(from, end - from);
         search = from;
     }
+    // A light some other writer re-serialized (Inkscape moves the namespace to the root and
+    // breaks the tags across lines): its element, and a metadata block left holding only it.
+    if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
+        removeForeignLight(text);
     if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
         throw Error(ErrorCode::Unsupported,
                     "the SVG stores a DLLS light outside <metadata id=\"dlls-light\">; remove "
