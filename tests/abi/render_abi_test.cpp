@@ -133,6 +133,37 @@ TEST_F(RenderAbi, CancelAndProgress) {
     EXPECT_LT(counter.last, 1.0);
 }
 
+// Progress never goes back, ends at 1, and the composite (the art and compositing, the last
+// fifth) is reported in steps rather than as one jump from 0.8.
+TEST_F(RenderAbi, ProgressRisesToOneWithoutTheCompositesJump) {
+    std::vector<float> rgba(160 * 120 * 4);
+    dlls_image_view composite{rgba.data(), 160 * 16, 160, 120, DLLS_PIXEL_RGBA_F32, 0};
+    for (uint32_t level : {DLLS_QUALITY_DRAFT, DLLS_QUALITY_FINAL}) {
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.scale = 1;
+        r.quality = level;
+        r.window = {0, 0, 160, 120};
+        r.composite = &composite;
+        std::vector<double> reports;
+        r.progress = [](void *user, double f) -> uint32_t {
+            static_cast<std::vector<double> *>(user)->push_back(f);
+            return 0;
+        };
+        r.progress_user = &reports;
+        const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
+        ASSERT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &r, nullptr),
+                  DLLS_OK);
+        ASSERT_FALSE(reports.empty());
+        EXPECT_EQ(reports.back(), 1.0);
+        for (size_t k = 1; k < reports.size(); ++k) EXPECT_GE(reports[k], reports[k - 1]);
+        EXPECT_NE(std::find_if(reports.begin(), reports.end(),
+                               [](double f) { return f > 0.85 && f < 1; }),
+                  reports.end())
+            << "level " << level;
+    }
+}
+
 // Any non-zero answer cancels, deterministically: at the last report (fraction 1), and at
 // any report while other threads finish the remaining tiles (once lost in 40 runs).
 TEST_F(RenderAbi, EveryNonZeroProgressAnswerCancelsAtEveryLevel) {

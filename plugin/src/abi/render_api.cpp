@@ -152,6 +152,11 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             }
         }
     }
+    // The composite's share of the progress (0.8 to 1) in steps: the art, then compositing.
+    auto reportProgress = [&](double fraction) {
+        if (r.progress && r.progress(r.progress_user, fraction) != 0)
+            throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    };
     if (r.composite) {
         const Light &light = p.inputs.light;
         std::vector<float> rgba(size_t(w) * h * 4);
@@ -171,9 +176,11 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             work.rasterizations += 1 + p.scene->objects().size();
         } else {
             const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
+            reportProgress(0.9);
             compositeUnderArt(*layers, p.target, p.targetRowFloats, light.params.ambient,
                               rgba.data(), p.inputs.threads);
         }
+        reportProgress(0.97);
         const bool srgb8 = r.composite->format == DLLS_PIXEL_RGBA8_SRGB;
         writeView(*r.composite, [&](uint8_t *row, int i, int j) {
             const float *px = &rgba[(size_t(j) * w + i) * 4];
@@ -187,8 +194,7 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
         });
     }
     // A non-zero answer to the last report cancels too (the buffers are then unspecified).
-    if (r.progress && r.progress(r.progress_user, 1.0) != 0)
-        throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    reportProgress(1.0);
     if (stats) {
         dlls_render_stats s{};
         s.struct_size = sizeof s;
