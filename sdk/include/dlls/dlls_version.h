@@ -24,8 +24,9 @@
  *          JPEG, EXR or SVG by their bytes (TIFF gels no longer read); scenes never let
  *          librsvg open a file (README "Limits and confinement").
  *   1.5.0  dlls_scene_desc gains allowed_dirs, allowed_count (trailing fields: folders a
- *          document's files may come from besides base_dir); renders bit-identical under
- *          window splits with blur too.
+ *          document's files may come from besides base_dir); dlls.image-io/2 (write_with:
+ *          16-bit PNG, the resolution recorded); renders bit-identical under window splits
+ *          with blur too.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
