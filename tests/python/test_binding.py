@@ -74,6 +74,15 @@ class Binding(unittest.TestCase):
             self.plugin.write_image(out, c)
             with open(out, "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            deep = os.path.join(work, "deep.png")
+            self.plugin.write_image(deep, c, bits=16, dpi=300)
+            with open(deep, "rb") as f:
+                png = f.read()
+            self.assertEqual(png[24], 16)  # IHDR bit depth
+            self.assertIn(b"pHYs\x00\x00\x2e\x23\x00\x00\x2e\x23\x01", png)  # 11811 px/m
+            with self.assertRaises(dlls.Error) as e:
+                self.plugin.write_image(deep, c, bits=12)
+            self.assertIn("bits_per_channel", e.exception.message)
         with self.assertRaises(dlls.Error) as outside:
             self.plugin.load_stored_gel(os.path.join(SAMPLES, "poster"), "../still-life/blinds.svg")
         self.assertIn("outside the document's folder", str(outside.exception))

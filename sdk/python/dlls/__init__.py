@@ -191,7 +191,7 @@ class Plugin:
         self._gel = _table(entry, abi.GEL_V2_ID, abi.dlls_gel_v2)
         self._renderer = _table(entry, abi.RENDER_ID, abi.dlls_render_v1)
         self._progressive = _table(entry, abi.PROGRESSIVE_ID, abi.dlls_progressive_v1)
-        self._io = _table(entry, abi.IMAGE_IO_ID, abi.dlls_image_io_v1)
+        self._io = _table(entry, abi.IMAGE_IO_V2_ID, abi.dlls_image_io_v2)
         self._document = _table(entry, abi.DOCUMENT_ID, abi.dlls_document_v1)
         inst = abi.instance()
         self._check(self._core.instance_create(None, C.byref(inst)))
@@ -365,10 +365,13 @@ class Plugin:
             return e, c
         return e or c
 
-    def write_image(self, path, image):
-        """Writes an Image as .png (8-bit sRGB) or .exr (float), atomically."""
+    def write_image(self, path, image, bits=0, dpi=0.0):
+        """Writes an Image as .png (8- or 16-bit sRGB) or .exr (float), atomically; dpi > 0 is
+        recorded in the file (PNG pHYs)."""
         view = image.view()
-        self._check(self._io.write(self._inst, _bytes(path), C.byref(view)))
+        options = abi.dlls_image_write_options(C.sizeof(abi.dlls_image_write_options), bits, dpi)
+        self._check(self._io.write_with(self._inst, _bytes(path), C.byref(view),
+                                        C.byref(options)))
 
     # Documents: the light as JSON and in an SVG's metadata.
     def _stored(self, light, gel):

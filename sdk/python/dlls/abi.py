@@ -20,6 +20,7 @@ GEL_ID = b"dlls.gel/1"
 GEL_V2_ID = b"dlls.gel/2"
 RENDER_ID = b"dlls.render/1"
 IMAGE_IO_ID = b"dlls.image-io/1"
+IMAGE_IO_V2_ID = b"dlls.image-io/2"
 PROGRESSIVE_ID = b"dlls.progressive/1"
 DOCUMENT_ID = b"dlls.document/1"
 ENTRY_SYMBOL = "dlls_entry"
@@ -186,6 +187,17 @@ class dlls_image_io_v1(C.Structure):
     _fields_ = [("write", fn(result, instance, C.c_char_p, C.POINTER(dlls_image_view)))]
 
 
+class dlls_image_write_options(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("bits_per_channel", C.c_uint32),
+                ("dots_per_inch", C.c_double)]
+
+
+class dlls_image_io_v2(C.Structure):
+    _fields_ = [("write", fn(result, instance, C.c_char_p, C.POINTER(dlls_image_view))),
+                ("write_with", fn(result, instance, C.c_char_p, C.POINTER(dlls_image_view),
+                                  C.POINTER(dlls_image_write_options)))]
+
+
 class dlls_stored_light(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
                 ("params", dlls_light_params), ("gel", C.c_char * MAX_GEL_PATH_BYTES)]
@@ -210,4 +222,4 @@ STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image
            dlls_height_override, dlls_scene_desc, dlls_scene_info, dlls_object_info,
            dlls_scene_v1, dlls_gel_v2, dlls_render_request, dlls_work_counters,
            dlls_render_stats, dlls_render_v1, dlls_progressive_v1, dlls_image_io_v1,
-           dlls_stored_light, dlls_document_v1]
+           dlls_image_write_options, dlls_image_io_v2, dlls_stored_light, dlls_document_v1]
