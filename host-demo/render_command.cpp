@@ -63,7 +63,8 @@ struct ProgressBar {
                     .count();
             char eta[32] = "";
             if (elapsed > 2 && fraction > 0.01 && fraction < 1)
-                std::snprintf(eta, sizeof eta, "  %.0f s left", elapsed * (1 - fraction) / fraction);
+                std::snprintf(eta, sizeof eta, "  %.0f s left",
+                              elapsed * (1 - fraction) / fraction);
             std::fprintf(stderr, "\r[%.*s%*s] %3d%%%-14s", filled,
                          "########################################", 40 - filled, "", percent, eta);
             std::fflush(stderr);
@@ -80,8 +81,9 @@ struct ProgressBar {
 void RenderOptions::addTo(CLI::App &command) {
     command_ = &command;
     command.add_option("scene", scene, "the SVG scene")->required();
-    command.add_option("-o,--output", output,
-                       "the lit design (PNG or EXR; tiled: EXR or TIFF; - writes PNG to stdout)")
+    command
+        .add_option("-o,--output", output,
+                    "the lit design (PNG or EXR; tiled: EXR or TIFF; - writes PNG to stdout)")
         ->required();
     command.add_option("--light-map", lightMap,
                        "also write the light alone, to multiply over the art: RGB = ambient + "
@@ -135,8 +137,7 @@ std::string formatRect(const dlls_rect_d &r) {
 std::vector<float> lightMapOf(const std::vector<float> &irradiance, double ambient) {
     std::vector<float> map(irradiance.size());
     const float a = float(ambient);
-    for (size_t k = 0; k < map.size(); ++k)
-        map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
+    for (size_t k = 0; k < map.size(); ++k) map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
     return map;
 }
 
@@ -279,7 +280,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
     // The light options, else the light stored in the SVG, else the defaults.
     const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light);
     const dlls_light_params params = sceneLight.params;
-    const dlls::Gel gel = loadSceneGel(api, sceneLight, baseDir, folders.allowed);
+    const dlls::Gel gel = loadSceneGel(api, sceneLight, svg, baseDir, folders.allowed);
     const dlls::Gel *gelPointer = gel.get() ? &gel : nullptr;
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
@@ -289,9 +290,8 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar bar;
     // Float composites for EXR files and 16-bit PNGs, sRGB bytes otherwise.
-    const uint32_t compositeFormat = extensionOf(output) == ".exr" || bits == 16
-                                         ? DLLS_PIXEL_RGBA_F32
-                                         : DLLS_PIXEL_RGBA8_SRGB;
+    const uint32_t compositeFormat =
+        extensionOf(output) == ".exr" || bits == 16 ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
     // The resolution the files record: pixels per inch of the document's physical size.
     const double dotsPerInch = s / pxPerUnit * 96;
     const int compositeBytes = compositeFormat == DLLS_PIXEL_RGBA_F32 ? 16 : 4;
@@ -317,8 +317,8 @@ int RenderOptions::run(const std::string &pluginPath) const {
             if (!irradiance.empty()) api.writeImage(irradiance, irradianceView, 0, dotsPerInch);
             if (!lightMap.empty()) {
                 const std::vector<float> map = lightMapOf(irradianceBuffer, params.ambient);
-                const dlls_image_view mapView{const_cast<float *>(map.data()), int64_t(w) * 12, w,
-                                              h, DLLS_PIXEL_RGB_F32, 0};
+                const dlls_image_view mapView{
+                    const_cast<float *>(map.data()), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
                 api.writeImage(lightMap, mapView, extensionOf(lightMap) == ".png" ? bits : 0,
                                dotsPerInch);
             }

@@ -21,10 +21,14 @@ std::string gelPathForDocument(const std::string &gel, const std::string &svgDir
 }
 
 dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
-                       const std::string &svgDir, const std::vector<std::string> &allowedDirs) {
-    if (light.fromDocument)
-        return light.storedGel.empty() ? dlls::Gel()
-                                       : api.loadStoredGel(svgDir, light.storedGel, allowedDirs);
+                       const std::vector<char> &svg, const std::string &svgDir,
+                       const std::vector<std::string> &allowedDirs) {
+    if (light.fromDocument) {
+        if (light.storedGel.empty()) return dlls::Gel();
+        if (light.storedGel[0] == '#')
+            return api.loadEmbeddedGel(svg.data(), svg.size(), light.storedGel.substr(1));
+        return api.loadStoredGel(svgDir, light.storedGel, allowedDirs);
+    }
     return light.gelPath.empty() ? dlls::Gel() : api.loadGel(light.gelPath);
 }
 
@@ -50,7 +54,9 @@ SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<c
     if (base) {
         out.params = base->params;
         out.storedGel = base->gel;
-        if (!out.storedGel.empty()) out.gelPath = (fs::path(svgDir) / out.storedGel).string();
+        if (!out.storedGel.empty())
+            out.gelPath = out.storedGel[0] == '#' ? out.storedGel
+                                                  : (fs::path(svgDir) / out.storedGel).string();
         out.fromDocument = true;
     }
     options.apply(out.params);

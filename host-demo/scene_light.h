@@ -18,9 +18,10 @@ struct SceneLight {
 };
 
 // The light's gel (null when white): a document's gel is read only inside svgDir (or
-// allowedDirs).
+// allowedDirs), or from the document itself when it is embedded ("#id").
 dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
-                       const std::string &svgDir, const std::vector<std::string> &allowedDirs = {});
+                       const std::vector<char> &svg, const std::string &svgDir,
+                       const std::vector<std::string> &allowedDirs = {});
 
 // The light a command uses: options.lightFile's, else (unless options.ignoreStored) the one
 // the SVG stores, else the defaults with the rectangle on the canvas; then the options given

@@ -52,8 +52,10 @@ int StoreOptions::run(const std::string &pluginPath) const {
                 : std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
         const SceneLight sceneLight =
             resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light);
-        const std::string gel = sceneLight.gelPath.empty()
-                                    ? std::string()
+        // An embedded gel ("#id") stays as the document names it.
+        const std::string gel = sceneLight.gelPath.empty() ? std::string()
+                                : sceneLight.gelPath[0] == '#'
+                                    ? sceneLight.gelPath
                                     : gelPathForDocument(sceneLight.gelPath, outDir);
         const dlls_stored_light stored = dlls::DocumentApi::stored(sceneLight.params, gel);
         result = documents.writeSvg(svg, &stored);

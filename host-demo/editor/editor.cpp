@@ -44,7 +44,7 @@ class Editor {
         const SceneLight sl = resolveSceneLight(instance_, svg_, svgDir_, info_.canvas, {});
         params_ = sl.params;
         storedGel_ = sl.storedGel;
-        gel_ = loadSceneGel(api_, sl, svgDir_);
+        gel_ = loadSceneGel(api_, sl, svg_, svgDir_);
         editOptions_ = edit_.defaultsFor(info_);
         accumulator_ = std::make_unique<dlls::Accumulator>(instance_);
     }
@@ -381,10 +381,11 @@ class Editor {
         try {
             const std::string path = savePath();
             const std::string outDir = std::filesystem::absolute(path).parent_path().string();
-            // The gel as the saved document should name it (relative to its folder).
+            // The gel as the saved document should name it (relative to its folder; an
+            // embedded one, "#id", as it was).
             const std::string gel =
-                storedGel_.empty()
-                    ? std::string()
+                storedGel_.empty() || storedGel_[0] == '#'
+                    ? storedGel_
                     : gelPathForDocument((std::filesystem::path(svgDir_) / storedGel_).string(),
                                          outDir);
             const dlls_stored_light stored = dlls::DocumentApi::stored(params_, gel);

@@ -25,6 +25,7 @@ import dlls  # noqa: E402
 from dlls import abi  # noqa: E402
 
 LAYER_ID = "dlls-light-layer"
+GEL_ID = "dlls-gel"
 METADATA_ID = "dlls-light"
 LIGHT_NS = "urn:dlls:light:1"
 
@@ -51,6 +52,7 @@ class DllsLight(inkex.EffectExtension):
         pars.add_argument("--mode", default="lit", choices=["lit", "lightmap"])
         pars.add_argument("--quality", default="preview", choices=["draft", "preview", "final"])
         pars.add_argument("--store", type=inkex.Boolean, default=True)
+        pars.add_argument("--embed_gel", type=inkex.Boolean, default=False)
 
     def effect(self):
         svg = self.svg
@@ -77,6 +79,8 @@ class DllsLight(inkex.EffectExtension):
         stored = plugin.svg_read_light(data) if o.source == "document" else None
         if stored:
             light, reference = stored
+            if reference.startswith("#"):  # embedded in the document itself
+                return light, plugin.load_embedded_gel(data, reference[1:]), reference
             if reference and not folder:
                 raise inkex.AbortExtension("Save the document first: its light's gel %s is "
                                            "relative to the document's folder." % reference)
@@ -92,12 +96,37 @@ class DllsLight(inkex.EffectExtension):
             return light, None, ""
         gel_path = os.path.abspath(o.gel)
         reference = ""
+        if o.embed_gel:
+            return light, plugin.load_gel(gel_path), self.embed(gel_path)
         if folder and os.path.commonpath([folder, gel_path]) == folder:
             reference = os.path.relpath(gel_path, folder)
         elif o.store:
             inkex.errormsg("The gel %s is outside the document's folder: the stored light names "
                            "no gel (copy the gel beside the document to keep it)." % o.gel)
         return light, plugin.load_gel(gel_path), reference
+
+    def embed(self, path):
+        """Puts the gel file into <defs> as a data: URL; returns the stored light's reference."""
+        with open(path, "rb") as f:
+            data = f.read()
+        if data[:8] == b"\x89PNG\r\n\x1a\n":
+            media = "image/png"
+        elif data[:3] == b"\xff\xd8\xff":
+            media = "image/jpeg"
+        elif b"<svg" in data[:4096]:
+            media = "image/svg+xml"
+        else:
+            raise inkex.AbortExtension("Only PNG, JPEG and SVG gels can be embedded (an SVG "
+                                       "document cannot show an EXR); %s is neither." % path)
+        old = self.svg.getElementById(GEL_ID)
+        if old is not None:
+            old.getparent().remove(old)
+        image = etree.SubElement(self.svg.defs, "{http://www.w3.org/2000/svg}image", id=GEL_ID)
+        image.set("width", "1")
+        image.set("height", "1")
+        image.set("{http://www.w3.org/1999/xlink}href",
+                  "data:%s;base64,%s" % (media, base64.b64encode(data).decode()))
+        return "#" + GEL_ID
 
     def render(self, plugin, scene, light, gel):
         """The layer's PNG bytes: the lit design, or the light map (ambient + (1 - ambient) E,

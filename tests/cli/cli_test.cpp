@@ -335,8 +335,9 @@ TEST(CliStore, OptionsChangeOnlyTheFieldsTheyName) {
     ASSERT_EQ(runDemo({"store", svg, "--rect", "0,0,20,30", "--intensity", "2"}).status, 0);
     const std::string exr = (dir / "e.exr").string();
     auto irradianceAt = [&](std::vector<std::string> args, int x) {
-        std::vector<std::string> command = {"render", svg, "-o", (dir / "e.png").string(),
-                                            "--irradiance", exr, "--quality", "draft"};
+        std::vector<std::string> command = {
+            "render",       svg, "-o",        (dir / "e.png").string(),
+            "--irradiance", exr, "--quality", "draft"};
         command.insert(command.end(), args.begin(), args.end());
         const DemoResult r = runDemo(command, args.empty() ? "/dev/null" : (dir / "in").string());
         EXPECT_EQ(r.status, 0) << r.err;
@@ -345,7 +346,7 @@ TEST(CliStore, OptionsChangeOnlyTheFieldsTheyName) {
     };
     std::ofstream(dir / "in") << "";
     EXPECT_NEAR(irradianceAt({"--ambient", "0.35"}, 5), 2.0, 0.01);  // the stored intensity
-    EXPECT_EQ(irradianceAt({"--ambient", "0.35"}, 35), 0.0f);          // and rectangle
+    EXPECT_EQ(irradianceAt({"--ambient", "0.35"}, 35), 0.0f);        // and rectangle
     EXPECT_NEAR(irradianceAt({"--ignore-stored-light"}, 35), 1.0, 0.01);
     // --light: a stored light's JSON (as store --print writes it), from a file or stdin.
     std::ofstream(dir / "light.json")
@@ -355,13 +356,13 @@ TEST(CliStore, OptionsChangeOnlyTheFieldsTheyName) {
     std::filesystem::copy_file(dir / "light.json", dir / "in",
                                std::filesystem::copy_options::overwrite_existing);
     EXPECT_NEAR(irradianceAt({"--light", "-", "--intensity", "3"}, 35), 3.0, 0.01);
-    expectOneLineError({"render", svg, "-o", (dir / "x.png").string(), "--light",
-                        (dir / "missing.json").string()},
-                       "cannot read");
+    expectOneLineError(
+        {"render", svg, "-o", (dir / "x.png").string(), "--light", (dir / "missing.json").string()},
+        "cannot read");
     std::ofstream(dir / "bad.json") << R"({"format":"dlls.light","version":1,"alpha_s":"x"})";
-    expectOneLineError({"render", svg, "-o", (dir / "x.png").string(), "--light",
-                        (dir / "bad.json").string()},
-                       "--light " + (dir / "bad.json").string() + ": ");
+    expectOneLineError(
+        {"render", svg, "-o", (dir / "x.png").string(), "--light", (dir / "bad.json").string()},
+        "--light " + (dir / "bad.json").string() + ": ");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
     std::filesystem::remove_all(dir);
 }
@@ -528,7 +529,8 @@ namespace {
 std::string pngChunk(const std::string &png, const std::string &type) {
     for (size_t at = 8; at + 8 <= png.size();) {
         const auto *b = reinterpret_cast<const unsigned char *>(png.data() + at);
-        const size_t length = (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
+        const size_t length =
+            (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
         if (png.compare(at + 4, 4, type) == 0) return png.substr(at + 8, length);
         at += 12 + length;
     }
@@ -578,9 +580,9 @@ TEST(CliHosts, OutputsAndMessagesForHostsThatDriveIt) {
     EXPECT_NE(r.out.find("(ABI 1."), std::string::npos) << r.out;
 
     const std::string out = dir / "x.png";
-    expectOneLineError({"render", scene, "-o", dir / "nodir/sub/x.png"},
-                       "cannot write " + (dir / "nodir/sub/x.png") + ": no such folder " +
-                           (dir / "nodir/sub"));
+    expectOneLineError(
+        {"render", scene, "-o", dir / "nodir/sub/x.png"},
+        "cannot write " + (dir / "nodir/sub/x.png") + ": no such folder " + (dir / "nodir/sub"));
     expectOneLineError({"render", scene, "-o", out, "--qualty", "final"},
                        "unknown option '--qualty' for render (did you mean '--quality'?)");
     expectOneLineError({"render", scene, "-o", dir / "x.tif"},
@@ -592,14 +594,39 @@ TEST(CliHosts, OutputsAndMessagesForHostsThatDriveIt) {
                        "--samples must be at least 1 (leave it out for the quality's default)");
     expectOneLineError({"render", scene, "-o", out, "--depth", "12"},
                        "--depth must be 8 or 16, got '12'");
-    expectOneLineError({"render", scene, "-o", dir / "t.exr", "--tile", "64", "--light-map",
-                        dir / "m.png"},
-                       "--light-map is not written by a tiled render");
+    expectOneLineError(
+        {"render", scene, "-o", dir / "t.exr", "--tile", "64", "--light-map", dir / "m.png"},
+        "--light-map is not written by a tiled render");
     expectOneLineError({"store", scene, "--print", "--alpha-s", "0.5"},
                        "--print takes no light options (they would be ignored)");
     expectOneLineError({"store", scene, "--print", "--remove"},
                        "--print and --remove are alternatives");
     EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A stored light whose gel is embedded ("#id") renders with no gel file anywhere, and store
+// keeps the reference as it is.
+TEST(CliHosts, AStoredLightsEmbeddedGel) {
+    TempDir dir;
+    const std::string svg = dir / "embedded.svg";
+    std::ofstream(svg)
+        << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><metadata "
+           "id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">{\"format\":"
+           "\"dlls.light\",\"version\":1,\"gel\":\"#g\",\"texture_rect\":[0,0,40,30],"
+           "\"alpha_s\":1}</dlls:light></metadata><defs><image id='g' width='1' height='1' "
+           "href=\"data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1 1'"
+           "%3E%3Crect width='1' height='1' fill='%23ff0000'/%3E%3C/svg%3E\"/></defs>"
+           "<rect width='40' height='30' fill='#fff'/></svg>";
+    DemoResult r = runDemo(
+        {"render", svg, "-o", dir / "e.png", "--irradiance", dir / "e.exr", "--quality", "draft"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    int w = 0, h = 0, tile = 0;
+    const std::vector<float> e = readExr(dir / "e.exr", w, h, tile);
+    ASSERT_EQ(w, 40);
+    EXPECT_NEAR(e[(15 * 40 + 20) * 3], 1.0f, 0.01f);
+    EXPECT_NEAR(e[(15 * 40 + 20) * 3 + 1], 0.0f, 0.01f);
+    ASSERT_EQ(runDemo({"store", svg, "--alpha-s", "0.9"}).status, 0);
+    EXPECT_EQ(json::parse(runDemo({"store", svg, "--print"}).out)["gel"], "#g");
 }
 
 }  // namespace

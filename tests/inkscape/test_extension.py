@@ -121,6 +121,30 @@ class LightEffect(unittest.TestCase):
         self.assertNotIn('"gel"', stored)
 
 
+    def test_an_embedded_gel_travels_with_the_document(self):
+        with tempfile.TemporaryDirectory() as work:
+            gel = os.path.join(work, "gel.svg")
+            with open(gel, "w") as f:
+                f.write("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
+                        "<rect width='2' height='2' fill='#ff0000'/></svg>")
+            status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(),
+                                   ["--source=dialog", "--gel=" + gel, "--embed_gel=true",
+                                    "--alpha_s=1", "--mode=lightmap", "--quality=draft"])
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        stored = tree.xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn('"gel":"#dlls-gel"', stored)
+        (image,) = tree.xpath("//svg:defs/svg:image[@id='dlls-gel']", namespaces=NS)
+        self.assertTrue(image.get("{%s}href" % NS["xlink"]).startswith("data:image/svg+xml;"))
+        # The gel file is gone; the stored light still finds its gel, in the document.
+        status, again, err = run("dlls_light.py", out, ["--mode=lightmap", "--dpi=24"])
+        self.assertEqual(status, 0, err)
+        width, height, channels, rows = read_png(layer_png(etree.fromstring(again))[2])
+        r, g = rows[height // 2][(width // 8) * channels], rows[height // 2][(width // 8) * channels + 1]
+        self.assertGreater(r, 250)  # red light: red passes, green falls to the ambient
+        self.assertLess(g, 150)
+
+
 class SetHeight(unittest.TestCase):
     def test_raises_and_flattens_the_selection_only(self):
         doc = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"

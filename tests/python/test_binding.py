@@ -118,6 +118,21 @@ class Binding(unittest.TestCase):
         removed = self.plugin.svg_write_light(stored, None)
         self.assertIsNone(self.plugin.svg_read_light(removed))
 
+    def test_a_gel_the_document_embeds(self):
+        svg = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 3'><defs><image id='g' "
+               "width='1' height='1' href='data:image/svg+xml,%3Csvg xmlns=%22http://www.w3.org/"
+               "2000/svg%22 viewBox=%220 0 1 1%22%3E%3Crect width=%221%22 height=%221%22 "
+               "fill=%22%2300ff00%22/%3E%3C/svg%3E'/></defs></svg>")
+        gel = self.plugin.load_embedded_gel(svg, "g")
+        scene = self.plugin.load_scene(data=svg)
+        light = self.plugin.default_light(texture_rect=scene.canvas, alpha_s=1.0)
+        e = self.plugin.render(scene, light, gel, quality="draft").array()
+        self.assertLess(float(e[1, 2, 0]), 0.01)
+        self.assertGreater(float(e[1, 2, 1]), 0.99)
+        with self.assertRaises(dlls.Error) as missing:
+            self.plugin.load_embedded_gel(svg, "nothing")
+        self.assertEqual(missing.exception.name, "DLLS_ERR_PARSE")
+
     def test_errors_carry_the_code_name_and_message(self):
         light = self.plugin.default_light(alpha_s=1.5)
         with self.assertRaises(dlls.Error) as e:

@@ -40,6 +40,39 @@ TEST(Gel, TexelsAreClampedToATransmissionsRange) {
     EXPECT_EQ(gel.peak(), kMaxGelValue);
 }
 
+// A gel the document embeds ("#id": an element's data: URL), with a gel file's checks and no
+// file read: an href to a file, a missing id and a refused format are errors.
+TEST(Gel, EmbeddedGelsComeFromTheDocumentsDataUrls) {
+    auto doc = [](const std::string &image) {
+        const std::string svg =
+            "<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink'>"
+            "<defs>" +
+            image + "</defs></svg>";
+        return std::vector<uint8_t>(svg.begin(), svg.end());
+    };
+    const std::string red =
+        "%3Csvg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1 1'%3E"
+        "%3Crect width='1' height='1' fill='%23ff0000'/%3E%3C/svg%3E";
+    for (const std::string attr : {"href", "xlink:href"}) {
+        const auto gel = Gel::loadEmbedded(
+            doc("<image id='g' " + attr + "=\"data:image/svg+xml," + red + "\"/>"), "g", 8);
+        EXPECT_NEAR(gel->texels()[0], 1.0f, 1e-3f);
+        EXPECT_NEAR(gel->texels()[1], 0.0f, 1e-3f);
+    }
+    auto code = [&](const std::string &image, const std::string &id) {
+        try {
+            Gel::loadEmbedded(doc(image), id, 8);
+        } catch (const Error &e) {
+            return e.code();
+        }
+        return ErrorCode::Internal;
+    };
+    EXPECT_EQ(code("<image id='g' href='gel.png'/>", "g"), ErrorCode::Unsupported);
+    EXPECT_EQ(code("<image id='g' href='data:image/svg+xml," + red + "'/>", "h"), ErrorCode::Parse);
+    EXPECT_EQ(code("<image id='g' href='data:image/bmp;base64,Qk0='/>", "g"),
+              ErrorCode::Unsupported);
+}
+
 TEST(Gel, PngIsSrgbDecodedAndAlphaMultipliesTransmission) {
     const std::string path = tempPath("a.png");
     // 2 x 1: opaque sRGB 128 grey; half-transparent white.

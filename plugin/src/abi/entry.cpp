@@ -32,6 +32,7 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (std::strcmp(id, DLLS_SCENE_ID) == 0) return &sceneInterfaceV1();
     if (std::strcmp(id, DLLS_GEL_ID) == 0) return &gelInterfaceV1();
     if (std::strcmp(id, DLLS_GEL_V2_ID) == 0) return &gelInterfaceV2();
+    if (std::strcmp(id, DLLS_GEL_V3_ID) == 0) return &gelInterfaceV3();
     if (std::strcmp(id, DLLS_RENDER_ID) == 0) return &renderInterfaceV1();
     if (std::strcmp(id, DLLS_PROGRESSIVE_ID) == 0) return &progressiveInterfaceV1();
     if (std::strcmp(id, DLLS_IMAGE_IO_ID) == 0) return &imageIoInterfaceV1();

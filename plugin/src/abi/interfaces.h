@@ -10,6 +10,7 @@ const dlls_light_v1 &lightInterfaceV1();
 const dlls_scene_v1 &sceneInterfaceV1();
 const dlls_gel_v1 &gelInterfaceV1();
 const dlls_gel_v2 &gelInterfaceV2();
+const dlls_gel_v3 &gelInterfaceV3();
 const dlls_render_v1 &renderInterfaceV1();
 const dlls_progressive_v1 &progressiveInterfaceV1();
 const dlls_image_io_v1 &imageIoInterfaceV1();

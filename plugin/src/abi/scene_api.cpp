@@ -199,6 +199,19 @@ dlls_result DLLS_ABI gelLoadStored(dlls_instance inst, const char *documentDir,
     });
 }
 
+dlls_result DLLS_ABI gelLoadEmbedded(dlls_instance inst, const uint8_t *svg, uint64_t svgSize,
+                                     const char *id, dlls_gel *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(svg, "svg");
+        requirePointer(id, "id");
+        requirePointer(out, "out");
+        if (svgSize > DLLS_MAX_SCENE_BYTES)
+            throw Error(ErrorCode::Limit,
+                        "the SVG is over " + std::to_string(DLLS_MAX_SCENE_BYTES >> 20) + " MiB");
+        registerGel(Gel::loadEmbedded({svg, size_t(svgSize)}, id), out);
+    });
+}
+
 void DLLS_ABI gelDestroy(dlls_gel handle) {
     destroyHandle(handle, HandleKind::Gel);
 }
@@ -212,6 +225,12 @@ const dlls_scene_v1 &sceneInterfaceV1() {
 
 const dlls_gel_v2 &gelInterfaceV2() {
     static const dlls_gel_v2 table = {gelLoadFile, gelCreate, gelDestroy, gelLoadStored};
+    return table;
+}
+
+const dlls_gel_v3 &gelInterfaceV3() {
+    static const dlls_gel_v3 table = {gelLoadFile, gelCreate, gelDestroy, gelLoadStored,
+                                      gelLoadEmbedded};
     return table;
 }
 

@@ -263,6 +263,38 @@ std::shared_ptr<const Gel> Gel::load(const std::string &path, int svgResolution)
     return gelFromFile(bytes, path, svgResolution);
 }
 
+std::shared_ptr<const Gel> Gel::loadEmbedded(std::span<const uint8_t> svg, const std::string &id,
+                                             int svgResolution) {
+    const std::string name = "#" + id;
+    XmlDocPtr doc = parseSvgXml(svg);
+    // The element with that id (document order), and its href.
+    std::vector<xmlNode *> stack{xmlDocGetRootElement(doc.get())};
+    xmlNode *found = nullptr;
+    while (!stack.empty() && !found) {
+        xmlNode *n = stack.back();
+        stack.pop_back();
+        for (; n && !found; n = n->next) {
+            if (n->type != XML_ELEMENT_NODE) continue;
+            if (xmlChar *value = xmlGetProp(n, BAD_CAST "id")) {
+                found = id == reinterpret_cast<const char *>(value) ? n : nullptr;
+                xmlFree(value);
+            }
+            if (n->children) stack.push_back(n->children);
+        }
+    }
+    if (!found) throw Error(ErrorCode::Parse, "the document has no gel " + name);
+    xmlChar *href = xmlGetNsProp(found, BAD_CAST "href", BAD_CAST "http://www.w3.org/1999/xlink");
+    if (!href) href = xmlGetProp(found, BAD_CAST "href");
+    const std::string url = href ? reinterpret_cast<const char *>(href) : "";
+    xmlFree(href);
+    if (url.size() < 5 || !std::equal(url.begin(), url.begin() + 5,
+                                      "data:", [](char a, char b) { return std::tolower(a) == b; }))
+        throw Error(ErrorCode::Unsupported,
+                    "gel " + name + " is not an embedded image (its href is not a data: URL)");
+    const DataUrl data = decodeDataUrl(url, kMaxGelFileBytes, "gel " + name);
+    return gelFromFile(data.bytes, name, svgResolution);
+}
+
 std::shared_ptr<const Gel> Gel::loadStored(const std::string &reference,
                                            const Confinement &confinement, int svgResolution) {
     const ConfinedFile file = readConfined(reference, confinement, kMaxGelFileBytes, "gel");

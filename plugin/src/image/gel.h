@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ class Gel {
     // sRGB-decoded) or SVG (the scene's safety pass, then librsvg, rasterized at
     // svgResolution texels on the long side). Other formats are refused. Throws Error.
     static std::shared_ptr<const Gel> load(const std::string &path, int svgResolution = 1024);
+    // The gel a document embeds: the data: URL of the element with id `id` in `svg` (a stored
+    // light's gel "#id"), decoded and checked as a gel file. Throws Error.
+    static std::shared_ptr<const Gel> loadEmbedded(std::span<const uint8_t> svg,
+                                                   const std::string &id, int svgResolution = 1024);
     // The gel a document names (a stored light's path): read only inside `confinement`.
     static std::shared_ptr<const Gel> loadStored(const std::string &reference,
                                                  const Confinement &confinement,

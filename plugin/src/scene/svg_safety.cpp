@@ -58,12 +58,8 @@ std::string base64(const std::vector<uint8_t> &bytes) {
     return s;
 }
 
-struct DataUrl {
-    std::string mediaType;  // lower case, without parameters
-    std::vector<uint8_t> bytes;
-};
+}  // namespace
 
-// Parses "data:[type][;params][;base64],payload" (scheme and type in any case).
 DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string &what) {
     const size_t comma = url.find(',');
     if (comma == std::string::npos)
@@ -81,7 +77,7 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
             if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
         if (compact.size() / 4 * 3 > maxBytes)
             throw Error(ErrorCode::Limit, what + ": embedded images exceed " +
-                                              std::to_string(kMaxEmbeddedBytes >> 20) + " MiB");
+                                              std::to_string(maxBytes >> 20) + " MiB");
         gsize length = 0;
         guchar *decoded = g_base64_decode(compact.c_str(), &length);
         out.bytes.assign(decoded, decoded + length);
@@ -89,7 +85,7 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
     } else {
         if (payload.size() > maxBytes)
             throw Error(ErrorCode::Limit, what + ": embedded images exceed " +
-                                              std::to_string(kMaxEmbeddedBytes >> 20) + " MiB");
+                                              std::to_string(maxBytes >> 20) + " MiB");
         GBytes *bytes =
             g_uri_unescape_bytes(payload.c_str(), gssize(payload.size()), nullptr, nullptr);
         if (!bytes) throw Error(ErrorCode::Parse, what + ": a malformed data: URL");
@@ -100,6 +96,8 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
     }
     return out;
 }
+
+namespace {
 
 // The url(...) references in a property value or style sheet: the "#id" targets go to
 // `fragments`; the first reference to anything else is returned as written ("" when none).

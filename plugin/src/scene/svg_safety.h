@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "io/confined_file.h"
 
@@ -49,6 +50,14 @@ struct SvgBudget {
     int nesting = 0;                  // SVG images being checked around this one
     std::set<std::string> openFiles;  // files being checked around this one (cycles)
 };
+
+// A data: URL's payload: "data:[type][;params][;base64],payload" (scheme and type in any
+// case), refused (Error Limit) beyond maxBytes decoded.
+struct DataUrl {
+    std::string mediaType;  // lower case, without parameters
+    std::vector<uint8_t> bytes;
+};
+DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string &what);
 
 // Checks `doc` against the caps and inlines the images it references (a <image> href is
 // rewritten to a data: URL). files: where references resolve (empty baseDir: only data:

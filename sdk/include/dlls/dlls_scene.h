@@ -22,6 +22,7 @@ DLLS_EXTERN_C_BEGIN
 #define DLLS_SCENE_ID "dlls.scene/1"
 #define DLLS_GEL_ID "dlls.gel/1"
 #define DLLS_GEL_V2_ID "dlls.gel/2" /* since ABI 1.4 */
+#define DLLS_GEL_V3_ID "dlls.gel/3" /* since ABI 1.5 */
 
 typedef struct dlls_scene_t *dlls_scene;
 typedef struct dlls_gel_t *dlls_gel;
@@ -118,6 +119,26 @@ typedef struct dlls_gel_v2 {
                                        const char *reference, const char *const *allowed_dirs,
                                        uint32_t allowed_count, dlls_gel *out);
 } dlls_gel_v2;
+
+/* "dlls.gel/3": dlls.gel/2 plus the gel a document embeds. */
+typedef struct dlls_gel_v3 {
+    /* [any-thread] As dlls.gel/1's. */
+    dlls_result(DLLS_ABI *load_file)(dlls_instance inst, const char *path, dlls_gel *out);
+    /* [any-thread] As dlls.gel/1's. */
+    dlls_result(DLLS_ABI *create)(dlls_instance inst, const dlls_image_view *pixels, dlls_gel *out);
+    /* [object-serial] As dlls.gel/1's. */
+    void(DLLS_ABI *destroy)(dlls_gel gel);
+    /* [any-thread] As dlls.gel/2's. */
+    dlls_result(DLLS_ABI *load_stored)(dlls_instance inst, const char *document_dir,
+                                       const char *reference, const char *const *allowed_dirs,
+                                       uint32_t allowed_count, dlls_gel *out);
+    /* [any-thread] The gel a document embeds: a stored light's gel "#id" names the element
+     * with that id (an <image> in <defs>, say) whose href is a data: URL of a PNG, JPEG, EXR or
+     * SVG; decoded with load_file's checks. No file is read. DLLS_ERR_PARSE when no element
+     * has the id, DLLS_ERR_UNSUPPORTED when its href is not a data: URL. id is without '#'. */
+    dlls_result(DLLS_ABI *load_embedded)(dlls_instance inst, const uint8_t *svg, uint64_t svg_size,
+                                         const char *id, dlls_gel *out);
+} dlls_gel_v3;
 
 DLLS_EXTERN_C_END
 

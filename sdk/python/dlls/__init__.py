@@ -188,7 +188,7 @@ class Plugin:
         self._core = _table(entry, abi.CORE_ID, abi.dlls_core_v1)
         self._light = _table(entry, abi.LIGHT_ID, abi.dlls_light_v1)
         self._scene = _table(entry, abi.SCENE_ID, abi.dlls_scene_v1)
-        self._gel = _table(entry, abi.GEL_V2_ID, abi.dlls_gel_v2)
+        self._gel = _table(entry, abi.GEL_V3_ID, abi.dlls_gel_v3)
         self._renderer = _table(entry, abi.RENDER_ID, abi.dlls_render_v1)
         self._progressive = _table(entry, abi.PROGRESSIVE_ID, abi.dlls_progressive_v1)
         self._io = _table(entry, abi.IMAGE_IO_V2_ID, abi.dlls_image_io_v2)
@@ -282,6 +282,14 @@ class Plugin:
         self._check(self._gel.load_stored(self._inst, _bytes(document_dir), _bytes(reference),
                                           dirs if allowed_dirs else None, len(allowed_dirs),
                                           C.byref(handle)))
+        return Gel(self, handle)
+
+    def load_embedded_gel(self, svg, id):
+        """The gel a document embeds: the data: URL of its element `id` (a stored gel "#id")."""
+        data = _bytes(svg)
+        handle = abi.gel()
+        self._check(self._gel.load_embedded(self._inst, data, len(data), _bytes(id),
+                                            C.byref(handle)))
         return Gel(self, handle)
 
     def gel_from_pixels(self, width, height, rgba, srgb8=False):

@@ -18,6 +18,7 @@ LIGHT_ID = b"dlls.light/1"
 SCENE_ID = b"dlls.scene/1"
 GEL_ID = b"dlls.gel/1"
 GEL_V2_ID = b"dlls.gel/2"
+GEL_V3_ID = b"dlls.gel/3"
 RENDER_ID = b"dlls.render/1"
 IMAGE_IO_ID = b"dlls.image-io/1"
 IMAGE_IO_V2_ID = b"dlls.image-io/2"
@@ -145,6 +146,12 @@ class dlls_gel_v2(C.Structure):
                                    C.POINTER(C.c_char_p), C.c_uint32, C.POINTER(gel)))]
 
 
+class dlls_gel_v3(C.Structure):
+    _fields_ = dlls_gel_v2._fields_ + [
+        ("load_embedded", fn(result, instance, C.c_char_p, C.c_uint64, C.c_char_p,
+                             C.POINTER(gel)))]
+
+
 class dlls_render_request(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("quality", C.c_uint32),
                 ("origin", C.c_double * 2), ("scale", C.c_double), ("window", dlls_rect_i),
@@ -220,6 +227,6 @@ class dlls_document_v1(C.Structure):
 STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image_view,
            dlls_core_v1, dlls_light_params, dlls_light_derived, dlls_light_v1,
            dlls_height_override, dlls_scene_desc, dlls_scene_info, dlls_object_info,
-           dlls_scene_v1, dlls_gel_v2, dlls_render_request, dlls_work_counters,
+           dlls_scene_v1, dlls_gel_v2, dlls_gel_v3, dlls_render_request, dlls_work_counters,
            dlls_render_stats, dlls_render_v1, dlls_progressive_v1, dlls_image_io_v1,
            dlls_image_write_options, dlls_image_io_v2, dlls_stored_light, dlls_document_v1]

@@ -121,6 +121,7 @@ class RenderApi {
           scene_(instance.plugin().require<dlls_scene_v1>(DLLS_SCENE_ID)),
           gel_(instance.plugin().require<dlls_gel_v1>(DLLS_GEL_ID)),
           gel2_(instance.plugin().interface<dlls_gel_v2>(DLLS_GEL_V2_ID)),
+          gel3_(instance.plugin().interface<dlls_gel_v3>(DLLS_GEL_V3_ID)),
           render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)),
           io2_(instance.plugin().interface<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID)) {}
@@ -166,6 +167,14 @@ class RenderApi {
                                            uint32_t(dirs.size()), &gel));
         return Gel(&gel_, gel);
     }
+    // The gel a document embeds (a stored light's gel "#id"; dlls.gel/3).
+    Gel loadEmbeddedGel(const void *svg, size_t size, const std::string &id) const {
+        if (!gel3_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_GEL_V3_ID);
+        dlls_gel gel = nullptr;
+        instance_.check(gel3_->load_embedded(instance_.get(), static_cast<const uint8_t *>(svg),
+                                             size, id.c_str(), &gel));
+        return Gel(&gel_, gel);
+    }
     dlls_render_stats render(const Scene &scene, const dlls_light_params &light, const Gel *gel,
                              const dlls_render_request &request) const {
         dlls_render_stats stats{};
@@ -202,6 +211,7 @@ class RenderApi {
     const dlls_scene_v1 &scene_;
     const dlls_gel_v1 &gel_;
     const dlls_gel_v2 *gel2_;
+    const dlls_gel_v3 *gel3_;
     const dlls_render_v1 &render_;
     const dlls_image_io_v1 &io_;
     const dlls_image_io_v2 *io2_;
