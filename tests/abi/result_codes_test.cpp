@@ -69,6 +69,8 @@ class ResultCodes : public ::testing::Test {
         render_ = &plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
         progressive_ = &plugin_.require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID);
         io_ = &plugin_.require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID);
+        io2_ = &plugin_.require<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID);
+        gel3_ = &plugin_.require<dlls_gel_v3>(DLLS_GEL_V3_ID);
         edit_ = &plugin_.require<dlls_edit_v1>(DLLS_EDIT_ID);
         document_ = &plugin_.require<dlls_document_v1>(DLLS_DOCUMENT_ID);
         for (auto *s : {&a_.params.struct_size}) *s = sizeof a_.params;
@@ -170,6 +172,24 @@ class ResultCodes : public ::testing::Test {
         add("image_io.write", 2, [this](Arguments &a, int k) {
             return io_->write(a.inst, orNull(a.png.c_str(), k, 0), orNull(&a.image, k, 1));
         });
+        add("image_io2.write_with", 2, [this](Arguments &a, int k) {
+            dlls_image_write_options options{};
+            options.struct_size = sizeof options;
+            options.bits_per_channel = 16;
+            return io2_->write_with(a.inst, orNull(a.png.c_str(), k, 0), orNull(&a.image, k, 1),
+                                    &options);
+        });
+        add("gel3.load_embedded", 3, [this](Arguments &a, int k) {
+            static const std::string svg =
+                "<svg xmlns='http://www.w3.org/2000/svg'><image id='g' href=\"data:image/svg+xml,"
+                "%3Csvg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 1 1'/%3E\"/></svg>";
+            dlls_gel g = nullptr;
+            const dlls_result r = gel3_->load_embedded(
+                a.inst, orNull(reinterpret_cast<const uint8_t *>(svg.data()), k, 0), svg.size(),
+                orNull("g", k, 1), orNull(&g, k, 2));
+            gel3_->destroy(g);
+            return r;
+        });
         add("edit.options_default", 1, [this](Arguments &a, int k) {
             return edit_->options_default(a.inst, orNull(&a.options, k, 0));
         });
@@ -238,6 +258,8 @@ class ResultCodes : public ::testing::Test {
     const dlls_render_v1 *render_;
     const dlls_progressive_v1 *progressive_;
     const dlls_image_io_v1 *io_;
+    const dlls_image_io_v2 *io2_;
+    const dlls_gel_v3 *gel3_;
     const dlls_edit_v1 *edit_;
     const dlls_document_v1 *document_;
 };

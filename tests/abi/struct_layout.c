@@ -53,6 +53,11 @@ _Static_assert(sizeof(dlls_scene_v1) == 32, "dlls_scene_v1");
 _Static_assert(sizeof(dlls_gel_v1) == 24, "dlls_gel_v1");
 _Static_assert(sizeof(dlls_gel_v2) == 32, "dlls_gel_v2");
 _Static_assert(offsetof(dlls_gel_v2, load_stored) == 24, "dlls_gel_v2.load_stored");
+_Static_assert(offsetof(dlls_gel_v3, load_embedded) == 32, "dlls_gel_v3.load_embedded");
+_Static_assert(sizeof(dlls_image_write_options) == 16, "dlls_image_write_options");
+_Static_assert(offsetof(dlls_image_write_options, dots_per_inch) == 8,
+               "dlls_image_write_options.dots_per_inch");
+_Static_assert(offsetof(dlls_image_io_v2, write_with) == 8, "dlls_image_io_v2.write_with");
 _Static_assert(sizeof(dlls_render_v1) == 8, "dlls_render_v1");
 _Static_assert(sizeof(dlls_progressive_v1) == 24, "dlls_progressive_v1");
 _Static_assert(sizeof(dlls_image_io_v1) == 8, "dlls_image_io_v1");

@@ -25,8 +25,9 @@
  *          librsvg open a file (README "Limits and confinement").
  *   1.5.0  dlls_scene_desc gains allowed_dirs, allowed_count (trailing fields: folders a
  *          document's files may come from besides base_dir); dlls.image-io/2 (write_with:
- *          16-bit PNG, the resolution recorded); renders bit-identical under window splits
- *          with blur too.
+ *          16-bit PNG, the resolution recorded); dlls.gel/3 (load_embedded: a stored light's
+ *          gel "#id" in the document itself); renders bit-identical under window splits with
+ *          blur too.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
