@@ -12,7 +12,9 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_retur
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp"
 dir=build-asan
-filter=()
+# Hosts built outside this sanitized tree (Python, Inkscape, a downstream project) cannot load a
+# sanitized module; the plugin code they drive runs under every other test here.
+filter=(-E '^(python|inkscape|sdk)\.')
 if [ "$mode" = tsan ]; then
     dir=build-tsan
     filter=(-R 'Thread|Tiling|Progressive|RenderAbi|Extremes|FastPaths|replay')
