@@ -601,6 +601,11 @@ TEST(CliHosts, OutputsAndMessagesForHostsThatDriveIt) {
                        "--print takes no light options (they would be ignored)");
     expectOneLineError({"store", scene, "--print", "--remove"},
                        "--print and --remove are alternatives");
+    std::ofstream(dir / "plain.svg")
+        << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 3'/>";
+    expectOneLineError(
+        {"store", dir / "plain.svg", "--alpha-s", "0.5", "-o", dir / "nodir/x.svg"},
+        "cannot write " + (dir / "nodir/x.svg") + ": no such folder " + (dir / "nodir"));
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
