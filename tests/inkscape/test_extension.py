@@ -40,6 +40,15 @@ def run(script, document, args=(), document_path=None):
         return p.returncode, p.stdout, p.stderr.decode("utf-8", "replace")
 
 
+def write_gel(folder, fill):
+    """A one-colour SVG gel in folder; returns its path."""
+    path = os.path.join(folder, "gel.svg")
+    with open(path, "w") as f:
+        f.write("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
+                "<rect width='2' height='2' fill='%s'/></svg>" % fill)
+    return path
+
+
 def layers(tree):
     return tree.xpath("//svg:g[@id='dlls-light-layer']", namespaces=NS)
 
@@ -109,10 +118,7 @@ class LightEffect(unittest.TestCase):
 
     def test_a_gel_outside_the_documents_folder_is_used_but_not_stored(self):
         with tempfile.TemporaryDirectory() as work:
-            gel = os.path.join(work, "gel.svg")
-            with open(gel, "w") as f:
-                f.write("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
-                        "<rect width='2' height='2' fill='#f80'/></svg>")
+            gel = write_gel(work, "#f80")
             status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(),
                                    ["--source=dialog", "--gel=" + gel, "--quality=draft"])
         self.assertEqual(status, 0, err)
@@ -120,13 +126,9 @@ class LightEffect(unittest.TestCase):
         stored = etree.fromstring(out).xpath("//dlls:light", namespaces=NS)[0].text
         self.assertNotIn('"gel"', stored)
 
-
     def test_an_embedded_gel_travels_with_the_document(self):
         with tempfile.TemporaryDirectory() as work:
-            gel = os.path.join(work, "gel.svg")
-            with open(gel, "w") as f:
-                f.write("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 2 2'>"
-                        "<rect width='2' height='2' fill='#ff0000'/></svg>")
+            gel = write_gel(work, "#ff0000")
             status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(),
                                    ["--source=dialog", "--gel=" + gel, "--embed_gel=true",
                                     "--alpha_s=1", "--mode=lightmap", "--quality=draft"])
