@@ -4,7 +4,6 @@ runs it: the document on stdin or as a temporary copy, DOCUMENT_PATH naming the 
 Environment: DLLS_PLUGIN, DLLS_SOURCE_DIR, PYTHONPATH with /usr/share/inkscape/extensions."""
 import base64
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
