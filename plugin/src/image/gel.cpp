@@ -275,18 +275,13 @@ std::shared_ptr<const Gel> Gel::loadEmbedded(std::span<const uint8_t> svg, const
         stack.pop_back();
         for (; n && !found; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
-            if (xmlChar *value = xmlGetProp(n, BAD_CAST "id")) {
-                found = id == reinterpret_cast<const char *>(value) ? n : nullptr;
-                xmlFree(value);
-            }
+            if (xmlAttribute(n, "id") == id) found = n;
             if (n->children) stack.push_back(n->children);
         }
     }
     if (!found) throw Error(ErrorCode::Parse, "the document has no gel " + name);
-    xmlChar *href = xmlGetNsProp(found, BAD_CAST "href", BAD_CAST "http://www.w3.org/1999/xlink");
-    if (!href) href = xmlGetProp(found, BAD_CAST "href");
-    const std::string url = href ? reinterpret_cast<const char *>(href) : "";
-    xmlFree(href);
+    const std::vector<std::string> hrefs = hrefsOf(found);
+    const std::string url = hrefs.empty() ? "" : hrefs.front();
     if (url.size() < 5 || !std::equal(url.begin(), url.begin() + 5,
                                       "data:", [](char a, char b) { return std::tolower(a) == b; }))
         throw Error(ErrorCode::Unsupported,

@@ -28,21 +28,6 @@ bool isXInclude(xmlNode *n) {
            std::strstr(reinterpret_cast<const char *>(n->ns->href), "XInclude");
 }
 
-// The element's hrefs: SVG 2's plain attribute and xlink:href (either may be used).
-std::vector<std::string> hrefsOf(xmlNode *n) {
-    std::vector<std::string> out;
-    for (const xmlChar *ns :
-         {static_cast<const xmlChar *>(nullptr), reinterpret_cast<const xmlChar *>(kXlink)}) {
-        xmlChar *x = ns ? xmlGetNsProp(n, reinterpret_cast<const xmlChar *>("href"), ns)
-                        : xmlGetNoNsProp(n, reinterpret_cast<const xmlChar *>("href"));
-        if (!x) continue;
-        const std::string value = trimSpace(reinterpret_cast<const char *>(x));
-        xmlFree(x);
-        if (!value.empty()) out.push_back(value);
-    }
-    return out;
-}
-
 void setHref(xmlNode *n, const std::string &value) {
     if (xmlAttr *a = xmlHasNsProp(n, reinterpret_cast<const xmlChar *>("href"),
                                   reinterpret_cast<const xmlChar *>(kXlink)))
@@ -93,6 +78,20 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
         const auto *data = static_cast<const uint8_t *>(g_bytes_get_data(bytes, &length));
         out.bytes.assign(data, data + length);
         g_bytes_unref(bytes);
+    }
+    return out;
+}
+
+std::vector<std::string> hrefsOf(xmlNode *n) {
+    std::vector<std::string> out;
+    for (const xmlChar *ns :
+         {static_cast<const xmlChar *>(nullptr), reinterpret_cast<const xmlChar *>(kXlink)}) {
+        xmlChar *x = ns ? xmlGetNsProp(n, reinterpret_cast<const xmlChar *>("href"), ns)
+                        : xmlGetNoNsProp(n, reinterpret_cast<const xmlChar *>("href"));
+        if (!x) continue;
+        const std::string value = trimSpace(reinterpret_cast<const char *>(x));
+        xmlFree(x);
+        if (!value.empty()) out.push_back(value);
     }
     return out;
 }

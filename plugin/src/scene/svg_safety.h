@@ -59,6 +59,9 @@ struct DataUrl {
 };
 DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string &what);
 
+// The element's hrefs, trimmed: SVG 2's plain attribute and xlink:href (either may be used).
+std::vector<std::string> hrefsOf(xmlNode *n);
+
 // Checks `doc` against the caps and inlines the images it references (a <image> href is
 // rewritten to a data: URL). files: where references resolve (empty baseDir: only data:
 // URLs). Throws Error(Parse | Limit | Unsupported | Io) naming the element and line.
