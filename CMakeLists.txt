@@ -45,6 +45,7 @@ find_package(nlohmann_json REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng16)
 # What only the demo host and the bench need.
 if(DLLS_BUILD_DEMO)
     find_package(CLI11 REQUIRED)

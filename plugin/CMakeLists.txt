@@ -11,7 +11,9 @@ add_library(dlls_core STATIC
     src/edit/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp
+    src/image/image_codecs.cpp
     src/image/image_header.cpp
+    src/image/png_file.c
     src/io/confined_file.cpp
     src/io/temporary_file.cpp
     src/light/light.cpp
@@ -34,11 +36,28 @@ add_library(dlls_core STATIC
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public: what the core's own headers include (Cairo, libxml2). The rest is the core's business.
+# No OpenImageIO: image files other than PNG go through the codecs module below, loaded when
+# first needed (image/image_codecs.h).
 target_link_libraries(dlls_core
-    PUBLIC Threads::Threads PkgConfig::CAIRO PkgConfig::LIBXML2
-    PRIVATE glm::glm PkgConfig::OIIO PkgConfig::RSVG nlohmann_json::nlohmann_json)
-target_compile_options(dlls_core PRIVATE ${DLLS_WARNINGS})
+    PUBLIC Threads::Threads PkgConfig::CAIRO PkgConfig::LIBXML2 ${CMAKE_DL_LIBS}
+    PRIVATE glm::glm PkgConfig::PNG PkgConfig::RSVG nlohmann_json::nlohmann_json)
+target_compile_options(dlls_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${DLLS_WARNINGS}>)
 set_target_properties(dlls_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# The image codecs module (JPEG, EXR, TIFF through OpenImageIO), loaded beside the module or
+# executable that holds the core. Whatever links the core needs it built.
+add_library(dlls_codecs MODULE src/codecs/oiio_codecs.cpp)
+target_include_directories(dlls_codecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dlls_codecs PRIVATE PkgConfig::OIIO)
+target_compile_options(dlls_codecs PRIVATE ${DLLS_WARNINGS})
+set_target_properties(dlls_codecs PROPERTIES
+    PREFIX "lib" OUTPUT_NAME "dlls-codecs"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(dlls_codecs PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_link_options(dlls_codecs PRIVATE -Wl,-z,defs)
+endif()
+add_dependencies(dlls_core dlls_codecs)
 
 # The plugin module: the thin ABI layer over the core. One exported symbol: dlls_entry.
 add_library(dlls MODULE
@@ -71,4 +90,4 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 set_property(TARGET dlls APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 
-install(TARGETS dlls LIBRARY DESTINATION ${DLLS_PLUGIN_INSTALL_DIR} COMPONENT plugin)
+install(TARGETS dlls dlls_codecs LIBRARY DESTINATION ${DLLS_PLUGIN_INSTALL_DIR} COMPONENT plugin)

@@ -17,7 +17,7 @@ add_executable(dlls_unit_tests
     unit/scene_test.cpp
     unit/svg_safety_test.cpp
 )
-target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO PkgConfig::RSVG glm::glm)
+target_link_libraries(dlls_unit_tests PRIVATE dlls_core GTest::gtest_main PkgConfig::OIIO PkgConfig::RSVG PkgConfig::PNG glm::glm)
 target_compile_options(dlls_unit_tests PRIVATE ${DLLS_WARNINGS})
 gtest_discover_tests(dlls_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -39,6 +39,14 @@ target_compile_definitions(dlls_abi_tests PRIVATE
 target_compile_options(dlls_abi_tests PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls_abi_tests dlls dlls_bad_version)
 gtest_discover_tests(dlls_abi_tests DISCOVERY_TIMEOUT 60)
+
+# What a buffer render loads (not OpenImageIO): its own executable, linking nothing that would.
+add_executable(dlls_lazy_codecs_tests abi/lazy_codecs_test.cpp)
+target_link_libraries(dlls_lazy_codecs_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
+target_compile_definitions(dlls_lazy_codecs_tests PRIVATE DLLS_PLUGIN_PATH="$<TARGET_FILE:dlls>")
+target_compile_options(dlls_lazy_codecs_tests PRIVATE ${DLLS_WARNINGS})
+add_dependencies(dlls_lazy_codecs_tests dlls dlls_codecs)
+gtest_discover_tests(dlls_lazy_codecs_tests DISCOVERY_TIMEOUT 60)
 
 # A module that claims ABI 99: hosts must refuse it before calling anything.
 add_library(dlls_bad_version MODULE abi/bad_version_plugin.c)

@@ -4,7 +4,9 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <png.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -83,6 +85,76 @@ TEST(Gel, PngIsSrgbDecodedAndAlphaMultipliesTransmission) {
     ASSERT_EQ(gel->width(), 2);
     EXPECT_NEAR(gel->texels()[0], srgbToLinear(128 / 255.0f), 1e-4);  // 0.2158
     EXPECT_NEAR(gel->texels()[3], 128 / 255.0f, 2e-3);                // white x alpha
+}
+
+// PNG gels are decoded by libpng (not OpenImageIO): every layout a PNG can hold reads as the
+// file's values, written here by an independent writer (OpenImageIO) and by libpng interlaced.
+TEST(Gel, PngLayoutsReadAsTheirValues) {
+    const std::string path = tempPath("layouts.png");
+    writeImage<uint16_t>(path, 2, 1, 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535, 1000, 2000, 3000});
+    auto gel = Gel::load(path);
+    EXPECT_FLOAT_EQ(gel->texels()[0], srgbToLinear(32768 / 65535.0f));
+    EXPECT_EQ(gel->texels()[1], 0.0f);
+    EXPECT_FLOAT_EQ(gel->texels()[2], 1.0f);
+    EXPECT_FLOAT_EQ(gel->texels()[5], srgbToLinear(3000 / 65535.0f));
+    writeImage<uint8_t>(path, 2, 1, 1, OIIO::TypeDesc::UINT8, {64, 200});  // grey
+    gel = Gel::load(path);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(gel->texels()[c], srgbToLinear(64 / 255.0f));
+        EXPECT_FLOAT_EQ(gel->texels()[3 + c], srgbToLinear(200 / 255.0f));
+    }
+    // (OpenImageIO's writer takes associated alpha: it stores 8192 / 16384 of full scale.)
+    writeImage<uint16_t>(path, 1, 1, 4, OIIO::TypeDesc::UINT16, {65535, 8192, 0, 16384});
+    gel = Gel::load(path);
+    EXPECT_NEAR(gel->texels()[0], 16384 / 65535.0f, 1e-6);  // white x alpha
+    EXPECT_NEAR(gel->texels()[1], srgbToLinear(0.5f) * (16384 / 65535.0f), 1e-5);
+
+    // Adam7-interlaced 8-bit RGB, 5 x 3: the same texels as the rows it stores.
+    std::vector<uint8_t> rgb(5 * 3 * 3);
+    for (size_t k = 0; k < rgb.size(); ++k) rgb[k] = uint8_t(k * 5);
+    {
+        FILE *file = std::fopen(path.c_str(), "wb");
+        ASSERT_TRUE(file);
+        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+        png_infop info = png_create_info_struct(png);
+        png_init_io(png, file);
+        png_set_IHDR(png, info, 5, 3, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_ADAM7,
+                     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+        png_write_info(png, info);
+        std::vector<png_bytep> rows;
+        for (int y = 0; y < 3; ++y) rows.push_back(&rgb[size_t(y) * 15]);
+        png_write_image(png, rows.data());
+        png_write_end(png, nullptr);
+        png_destroy_write_struct(&png, &info);
+        std::fclose(file);
+    }
+    gel = Gel::load(path);
+    std::filesystem::remove(path);
+    ASSERT_EQ(gel->width(), 5);
+    ASSERT_EQ(gel->height(), 3);
+    for (size_t k = 0; k < rgb.size(); ++k)
+        ASSERT_FLOAT_EQ(gel->texels()[k], srgbToLinear(rgb[k] / 255.0f)) << k;
+}
+
+// A PNG whose data is cut short or corrupt is refused with libpng's reason, after the header
+// passed.
+TEST(Gel, TruncatedPngDataIsRefused) {
+    const std::string path = tempPath("cut.png");
+    std::vector<uint8_t> noise(64 * 64 * 3);
+    for (size_t k = 0; k < noise.size(); ++k) noise[k] = uint8_t((k * 2654435761u) >> 13);
+    writeImage<uint8_t>(path, 64, 64, 3, OIIO::TypeDesc::UINT8, noise);
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    std::ofstream(path, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    try {
+        Gel::load(path);
+        ADD_FAILURE() << "a truncated PNG loaded";
+    } catch (const Error &e) {
+        EXPECT_EQ(e.code(), ErrorCode::Parse);
+        EXPECT_NE(std::string(e.what()).find("cannot read gel"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
 }
 
 TEST(Gel, ExrIsLinearAndTheLookupFollowsTheConvention) {

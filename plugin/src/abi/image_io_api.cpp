@@ -1,5 +1,4 @@
-// image_io_api.cpp: "dlls.image-io/1": PNG and EXR output through OpenImageIO, atomically.
-#include <OpenImageIO/imageio.h>
+// image_io_api.cpp: "dlls.image-io/1": PNG (libpng) and EXR (the image codecs) output, atomically.
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,6 +9,8 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
+#include "image/image_codecs.h"
+#include "image/png_file.h"
 #include "io/temporary_file.h"
 
 namespace dlls::abi {
@@ -39,9 +40,6 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
         const int w = view->width, h = view->height;
         const int outChannels = exr ? 3 : (view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4);
         const PackedPixels packed = packPixels(*view, int(bits), outChannels);
-        const OIIO::TypeDesc type = exr          ? OIIO::TypeDesc::FLOAT
-                                    : bits == 16 ? OIIO::TypeDesc::UINT16
-                                                 : OIIO::TypeDesc::UINT8;
         const void *data = exr          ? static_cast<const void *>(packed.floats.data())
                            : bits == 16 ? static_cast<const void *>(packed.words.data())
                                         : static_cast<const void *>(packed.bytes.data());
@@ -57,24 +55,26 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
                 if (!keep) std::filesystem::remove(path, ec);
             }
         } discard{temp};
-        auto out = OIIO::ImageOutput::create(temp.string());
-        if (!out) {
-            (void)OIIO::geterror();
-            throw Error(ErrorCode::Io, std::string("cannot write ") + path);
+        ImageFileSpec spec;
+        spec.width = w;
+        spec.height = h;
+        spec.channels = outChannels;
+        spec.type = exr ? SampleType::F32 : bits == 16 ? SampleType::U16 : SampleType::U8;
+        spec.srgb = png;
+        spec.zip = exr;
+        spec.dotsPerInch = float(o.dots_per_inch);
+        if (png) {
+            // libpng (loaded with Cairo): writing a PNG loads no codecs module.
+            char why[256] = "";
+            const size_t rowBytes = size_t(w) * outChannels * (bits / 8);
+            if (dlls_png_write(temp.c_str(), w, h, outChannels, int32_t(bits), data, rowBytes, 1,
+                               o.dots_per_inch, why, sizeof why))
+                throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
+        } else {
+            std::string why;
+            if (!imageCodecs().writeImage(temp.string(), spec, data, why))
+                throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
         }
-        OIIO::ImageSpec spec(w, h, outChannels, type);
-        if (png) spec.attribute("oiio:ColorSpace", "sRGB");
-        if (exr) spec.attribute("compression", "zip");
-        if (o.dots_per_inch > 0) {  // PNG: pHYs
-            spec.attribute("XResolution", float(o.dots_per_inch));
-            spec.attribute("YResolution", float(o.dots_per_inch));
-            spec.attribute("ResolutionUnit", "in");
-        }
-        const bool ok = out->open(temp.string(), spec) && out->write_image(type, data) &&
-                        out->close();
-        if (!ok)
-            throw Error(ErrorCode::Io,
-                        std::string("cannot write ") + path + ": " + out->geterror());
         std::error_code ec;
         std::filesystem::rename(temp, target, ec);
         if (ec)

@@ -1,6 +1,5 @@
 // image_stream_api.cpp: "dlls.image-stream/1": tiled EXR / TIFF written tile by tile through
-// OpenImageIO into a temporary file beside the target, renamed into place on commit.
-#include <OpenImageIO/imageio.h>
+// the image codecs into a temporary file beside the target, renamed into place on commit.
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,11 +12,12 @@
 #include "abi/interfaces.h"
 #include "abi/objects.h"
 #include "abi/pixel_pack.h"
+#include "image/image_codecs.h"
 #include "io/temporary_file.h"
 
 struct dlls_image_stream_t {
     std::mutex mutex;
-    std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<dlls::ImageWriter> out;
     std::filesystem::path target, temp;
     int width = 0, height = 0, tile = 0, channels = 3;
     uint32_t format = 0;
@@ -26,7 +26,8 @@ struct dlls_image_stream_t {
     int64_t remaining = 0;
 
     ~dlls_image_stream_t() {
-        if (out) out->close();
+        std::string why;
+        if (out) out->close(why);
         std::error_code ec;
         if (!temp.empty()) std::filesystem::remove(temp, ec);  // not committed: discard
     }
@@ -81,21 +82,17 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
                       tilesY = (height + tileSize - 1) / tileSize;
         s->written.assign(size_t(tilesX * tilesY), 0);
         s->remaining = tilesX * tilesY;
-        s->out = OIIO::ImageOutput::create(s->temp.string());
-        if (!s->out || !s->out->supports("tiles")) {
-            (void)OIIO::geterror();
-            throw Error(ErrorCode::Io, std::string("cannot write tiles to ") + path);
-        }
-        OIIO::ImageSpec spec(width, height, s->channels,
-                             s->floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-        spec.tile_width = spec.tile_height = tileSize;
-        if (exr) spec.attribute("compression", "zip");
-        if (!s->floatFile) spec.attribute("oiio:ColorSpace", "sRGB");
-        if (!s->out->open(s->temp.string(), spec)) {
-            const std::string why = s->out->geterror();
-            s->out.reset();
-            throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
-        }
+        ImageFileSpec spec;
+        spec.width = width;
+        spec.height = height;
+        spec.channels = s->channels;
+        spec.type = s->floatFile ? SampleType::F32 : SampleType::U8;
+        spec.tileSize = tileSize;
+        spec.zip = exr;
+        spec.srgb = !s->floatFile;
+        std::string why;
+        s->out = imageCodecs().createTiled(s->temp.string(), spec, why);
+        if (!s->out) throw Error(ErrorCode::Io, std::string("cannot write tiles to ") + path + ": " + why);
         registerHandle(s.get(), HandleKind::ImageStream);
         *result = s.release();
     });
@@ -126,10 +123,9 @@ dlls_result DLLS_ABI streamWriteTile(dlls_instance inst, dlls_image_stream handl
         for (int j = 0; j < h; ++j)
             std::memcpy(&full[size_t(j) * s.tile * pixel], src + size_t(j) * w * pixel,
                         size_t(w) * pixel);
-        if (!s.out->write_tile(x, y, 0, s.floatFile ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
-                               full.data()))
-            throw Error(ErrorCode::Io,
-                        "cannot write a tile of " + s.target.string() + ": " + s.out->geterror());
+        std::string why;
+        if (!s.out->writeTile(x, y, full.data(), why))
+            throw Error(ErrorCode::Io, "cannot write a tile of " + s.target.string() + ": " + why);
         s.written[index] = 1;
         --s.remaining;
     });
@@ -144,8 +140,8 @@ dlls_result DLLS_ABI streamClose(dlls_instance inst, dlls_image_stream handle, d
         if (s.remaining > 0)
             throwInvalid(std::to_string(s.remaining) + " tiles of " + s.target.string() +
                          " were never written; nothing was saved");
-        const bool closed = s.out->close();
-        const std::string why = closed ? "" : s.out->geterror();
+        std::string why;
+        const bool closed = s.out->close(why);
         s.out.reset();
         if (!closed) throw Error(ErrorCode::Io, "cannot write " + s.target.string() + ": " + why);
         std::error_code ec;

@@ -1,8 +1,5 @@
 #include "image/color.h"
 
-#include <OpenImageIO/color.h>
-#include <OpenImageIO/fmath.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,11 +7,13 @@
 namespace dlls {
 
 float srgbToLinear(float encoded) {
-    return OIIO::sRGB_to_linear(std::clamp(encoded, 0.0f, 1.0f));
+    const float x = std::clamp(encoded, 0.0f, 1.0f);
+    return x <= 0.04045f ? x * (1.0f / 12.92f) : std::pow((x + 0.055f) * (1.0f / 1.055f), 2.4f);
 }
 
 float linearToSrgb(float linear) {
-    return OIIO::linear_to_sRGB(std::clamp(linear, 0.0f, 1.0f));
+    const float x = std::clamp(linear, 0.0f, 1.0f);
+    return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
 uint8_t linearToSrgb8(float linear) {

@@ -1,7 +1,5 @@
 #include "image/gel.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <gio/gio.h>
 #include <librsvg/rsvg.h>
 
@@ -14,7 +12,9 @@
 #include "core/error.h"
 #include "core/vector_clones.h"
 #include "image/color.h"
+#include "image/image_codecs.h"
 #include "image/image_header.h"
+#include "image/png_file.h"
 #include "scene/svg_safety.h"
 #include "scene/svg_xml.h"
 
@@ -165,25 +165,57 @@ std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::str
     return std::make_shared<Gel>(width, height, std::move(rgb));
 }
 
-// A PNG, JPEG or EXR gel, decoded by OpenImageIO's reader for exactly that format from memory,
+// A PNG gel, decoded by libpng (loaded with Cairo: reading one loads no codecs module) after its
+// header passed our checks, a row at a time into the texels.
+std::shared_ptr<const Gel> pngGel(std::span<const uint8_t> bytes, const std::string &name) {
+    const ImageHeader header = readImageHeader(bytes, ImageFormat::Png, "gel " + name);
+    checkImageSize(header, kMaxGelSide, kMaxGelPixels, "gel " + name);
+    char why[256] = "";
+    dlls_png_info info{};
+    if (dlls_png_read_info(bytes.data(), bytes.size(), &info, why, sizeof why))
+        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
+    if (info.width != header.width || info.height != header.height)
+        throw Error(ErrorCode::Parse,
+                    "gel " + name + ": the decoder sees " + std::to_string(info.width) + " x " +
+                        std::to_string(info.height) + ", the header says " +
+                        std::to_string(header.width) + " x " + std::to_string(header.height));
+    struct Rows {
+        dlls_png_info info;
+        std::vector<float> rgb;
+    } rows{info, std::vector<float>(size_t(info.width) * info.height * 3)};
+    // Straight alpha: the colour is sRGB-decoded as stored, then multiplied by alpha.
+    auto store = [](void *user, int32_t y, const uint16_t *samples) {
+        Rows &r = *static_cast<Rows *>(user);
+        const int nc = r.info.channels;
+        const bool hasAlpha = nc == 2 || nc == 4;
+        auto value = [&](uint16_t v) {
+            return r.info.bits == 8 ? float(v / 257) / 255.0f : float(v) / 65535.0f;
+        };
+        float *out = &r.rgb[size_t(y) * r.info.width * 3];
+        for (int32_t i = 0; i < r.info.width; ++i) {
+            const uint16_t *px = samples + size_t(i) * nc;
+            const float a = hasAlpha ? value(px[nc - 1]) : 1.0f;
+            for (int c = 0; c < 3; ++c)
+                out[i * 3 + c] = a > 0 ? srgbToLinear(value(px[nc >= 3 ? c : 0])) * a : 0.0f;
+        }
+    };
+    if (dlls_png_read(bytes.data(), bytes.size(), store, &rows, why, sizeof why))
+        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
+    return std::make_shared<Gel>(info.width, info.height, std::move(rows.rgb));
+}
+
+// A JPEG or EXR gel, decoded by the codecs' reader for exactly that format from memory,
 // after its header passed our checks; rows are converted band by band (no full-size float
 // copy of the file's channels).
 std::shared_ptr<const Gel> rasterGel(std::span<const uint8_t> bytes, ImageFormat format,
                                      const std::string &name) {
     const ImageHeader header = readImageHeader(bytes, format, "gel " + name);
     checkImageSize(header, kMaxGelSide, kMaxGelPixels, "gel " + name);
-    const char *reader = format == ImageFormat::Png    ? "png"
-                         : format == ImageFormat::Jpeg ? "jpeg"
-                                                       : "openexr";
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    auto input = OIIO::ImageInput::create(reader, false, nullptr, &memory);
-    OIIO::ImageSpec spec;
-    if (!input || !input->open(name, spec)) {
-        const std::string why = input ? input->geterror() : OIIO::geterror();
-        (void)OIIO::geterror();
-        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " +
-                                          (why.empty() ? "not a readable image" : why));
-    }
+    const char *reader = format == ImageFormat::Jpeg ? "jpeg" : "openexr";
+    std::string why;
+    const std::unique_ptr<ImageReader> input = imageCodecs().openMemory(reader, bytes, name, why);
+    if (!input) throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
+    const DecodedImageInfo &spec = input->info();
     // What the decoder will write must be what we checked.
     if (spec.width != header.width || spec.height != header.height)
         throw Error(ErrorCode::Parse,
@@ -194,34 +226,23 @@ std::shared_ptr<const Gel> rasterGel(std::span<const uint8_t> bytes, ImageFormat
         throw Error(ErrorCode::Unsupported, "gel " + name + " is a volume (depth " +
                                                 std::to_string(spec.depth) +
                                                 "); a gel is a 2-D image");
-    if (spec.nchannels < 1 || spec.nchannels > 4)
+    if (spec.channels < 1 || spec.channels > 4)
         throw Error(ErrorCode::Unsupported,
-                    "gel " + name + " has " + std::to_string(spec.nchannels) + " channels");
+                    "gel " + name + " has " + std::to_string(spec.channels) + " channels");
     // 8- and 16-bit integer files carry sRGB-encoded colour; float files are linear.
-    const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     const bool isSrgb =
-        colorSpace == "sRGB" || (colorSpace.empty() && !spec.format.is_floating_point());
-    const int nc = spec.nchannels, w = spec.width, h = spec.height;
+        spec.colorSpace == "sRGB" || (spec.colorSpace.empty() && !spec.floatingPoint);
+    const int nc = spec.channels, w = spec.width, h = spec.height;
     const int alpha =
-        spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc == 4 ? nc - 1 : -1);
-    const bool tiled = spec.tile_width > 0;
+        spec.alphaChannel >= 0 ? spec.alphaChannel : (nc == 2 || nc == 4 ? nc - 1 : -1);
     const int band =
-        tiled ? std::max(1, spec.tile_height) * std::max(1, 64 / std::max(1, spec.tile_height))
-              : 64;
+        spec.tileHeight > 0 ? spec.tileHeight * std::max(1, 64 / spec.tileHeight) : 64;
     std::vector<float> rgb(size_t(w) * h * 3), pixels(size_t(w) * band * nc);
     for (int y0 = 0; y0 < h; y0 += band) {
         const int y1 = std::min(h, y0 + band);
-        const bool ok = tiled
-                            ? input->read_tiles(0, 0, spec.x, spec.x + w, spec.y + y0, spec.y + y1,
-                                                0, 1, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())
-                            : input->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nc,
-                                                    OIIO::TypeDesc::FLOAT, pixels.data());
-        if (!ok) {
-            const std::string why = input->geterror();
-            (void)OIIO::geterror();
+        if (!input->readRows(y0, y1, pixels.data(), why))
             throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
-        }
-        // OIIO hands back associated (premultiplied) alpha: decode colour unpremultiplied,
+        // Decoders hand back associated (premultiplied) alpha: decode colour unpremultiplied,
         // then multiply the transmission by alpha.
         for (size_t p = 0; p < size_t(w) * (y1 - y0); ++p) {
             const float *px = &pixels[p * nc];
@@ -233,7 +254,6 @@ std::shared_ptr<const Gel> rasterGel(std::span<const uint8_t> bytes, ImageFormat
             }
         }
     }
-    input->close();
     return std::make_shared<Gel>(w, h, std::move(rgb));
 }
 
@@ -245,6 +265,7 @@ std::shared_ptr<const Gel> gelFromFile(std::span<const uint8_t> bytes, const std
             return svgGel(bytes, path, std::filesystem::path(path).parent_path().string(),
                           svgResolution);
         case ImageFormat::Png:
+            return pngGel(bytes, path);
         case ImageFormat::Jpeg:
         case ImageFormat::Exr:
             return rasterGel(bytes, format, path);

@@ -1,0 +1,95 @@
+// What a buffer render loads: the plugin, Cairo and librsvg; never OpenImageIO, which the image
+// codecs module brings in only for a JPEG/EXR gel or an EXR/TIFF file. Its own executable (one
+// process per test through ctest, and nothing else in it that could load the codecs first).
+#include <gtest/gtest.h>
+#include <link.h>
+#include <unistd.h>
+#include <dlls/cpp/dlls.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Whether a shared object whose path contains `name` is mapped into this process.
+bool loaded(const std::string &name) {
+    struct Search {
+        const std::string &name;
+        bool found = false;
+    } search{name};
+    dl_iterate_phdr(
+        [](dl_phdr_info *info, size_t, void *data) {
+            auto &s = *static_cast<Search *>(data);
+            if (info->dlpi_name && std::string(info->dlpi_name).find(s.name) != std::string::npos)
+                s.found = true;
+            return 0;
+        },
+        &search);
+    return search.found;
+}
+
+const std::string kScene =
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 64 48'>"
+    "<rect width='64' height='48' fill='#d0c8b0'/>"
+    "<rect id='card' x='20' y='12' width='16' height='20' fill='#405070' data-height='8'/>"
+    "</svg>";
+
+std::filesystem::path scratch(const std::string &name) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("dlls_lazy_codecs_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir / name;
+}
+
+TEST(LazyCodecs, ABufferRenderDoesNotLoadOpenImageIo) {
+    ASSERT_FALSE(loaded("OpenImageIO")) << "the test executable itself links OpenImageIO";
+    dlls::Plugin plugin(DLLS_PLUGIN_PATH);
+    dlls::Instance instance(plugin);
+    dlls::LightApi light(instance);
+    dlls::RenderApi api(instance);
+    const dlls::Scene scene = api.loadScene(kScene.data(), kScene.size());
+    dlls_light_params params = light.defaults();
+    params.blur_a = 3;
+    params.blur_b = 2;
+    std::vector<float> irradiance(64 * 48 * 3);
+    std::vector<uint8_t> composite(64 * 48 * 4);
+    dlls_image_view e{irradiance.data(), 64 * 12, 64, 48, DLLS_PIXEL_RGB_F32, 0};
+    dlls_image_view c{composite.data(), 64 * 4, 64, 48, DLLS_PIXEL_RGBA8_SRGB, 0};
+    for (uint32_t quality = DLLS_QUALITY_DRAFT; quality <= DLLS_QUALITY_REFERENCE; ++quality) {
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.scale = 1;
+        r.window = {0, 0, 64, 48};
+        r.quality = quality;
+        r.samples = 4;
+        r.irradiance = &e;
+        r.composite = &c;
+        api.render(scene, params, nullptr, r);
+    }
+    EXPECT_GT(irradiance[(24 * 64 + 8) * 3], 0.5f);  // it rendered light
+    // PNG in and out go through libpng, which Cairo has already loaded.
+    for (uint32_t bits : {8u, 16u}) {
+        const auto png = scratch("lit" + std::to_string(bits) + ".png");
+        api.writeImage(png.string(), c, bits, 96);
+        const dlls::Gel pngGel = api.loadGel(png.string());
+        EXPECT_TRUE(pngGel.get());
+    }
+    EXPECT_FALSE(loaded("OpenImageIO"));
+    EXPECT_FALSE(loaded("libdlls-codecs"));
+
+    // The first EXR loads the codecs (so the check above can see them).
+    const std::vector<float> pixels = {1, 0.5f, 0.25f, 0.2f, 0.4f, 0.6f, 0, 0, 0, 1, 1, 1};
+    dlls_image_view small{const_cast<float *>(pixels.data()), 2 * 12, 2, 2, DLLS_PIXEL_RGB_F32, 0};
+    const auto exr = scratch("gel.exr");
+    api.writeImage(exr.string(), small);
+    EXPECT_TRUE(loaded("libdlls-codecs"));
+    EXPECT_TRUE(loaded("OpenImageIO"));
+    const dlls::Gel exrGel = api.loadGel(exr.string());
+    std::filesystem::remove_all(scratch("").parent_path());
+}
+
+}  // namespace
