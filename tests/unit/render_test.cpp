@@ -234,7 +234,10 @@ TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
     EXPECT_NEAR(e[edge * 3], 0.5, 0.02);  // the pixel mean: half under the box
     const ArtLayers layers = rasterizeArtLayers(*scene, grid, 0, 0, 160, 120, {1, 1, 1});
     std::vector<float> under(size_t(160) * 120 * 4), lit(under.size());
-    compositeUnderArt(layers, e.data(), 160 * 3, p.ambient, under.data(), 2);
+    compositeUnderArt(
+        layers, e.data(), 160 * 3, p.ambient,
+        [&](int j, const float *row) { std::copy(row, row + 160 * 4, &under[size_t(j) * 160 * 4]); },
+        2);
     CompositeOptions options;
     options.ambient = p.ambient;
     options.lightArt = true;

@@ -39,8 +39,13 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
                          std::to_string(o.dots_per_inch));
         const int w = view->width, h = view->height;
         const int outChannels = exr ? 3 : (view->format == DLLS_PIXEL_RGB_F32 ? 3 : 4);
-        const PackedPixels packed = packPixels(*view, int(bits), outChannels);
-        const void *data = exr          ? static_cast<const void *>(packed.floats.data())
+        // An 8-bit sRGB view is what an 8-bit PNG stores: written from the host's rows as they
+        // are; anything else is packed first.
+        const bool asIs =
+            png && bits == 8 && view->format == DLLS_PIXEL_RGBA8_SRGB && view->row_bytes > 0;
+        const PackedPixels packed = asIs ? PackedPixels{} : packPixels(*view, int(bits), outChannels);
+        const void *data = asIs         ? view->pixels
+                           : exr        ? static_cast<const void *>(packed.floats.data())
                            : bits == 16 ? static_cast<const void *>(packed.words.data())
                                         : static_cast<const void *>(packed.bytes.data());
 
@@ -66,7 +71,8 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
         if (png) {
             // libpng (loaded with Cairo): writing a PNG loads no codecs module.
             char why[256] = "";
-            const size_t rowBytes = size_t(w) * outChannels * (bits / 8);
+            const size_t rowBytes =
+                asIs ? size_t(view->row_bytes) : size_t(w) * outChannels * (bits / 8);
             if (dlls_png_write(temp.c_str(), w, h, outChannels, int32_t(bits), data, rowBytes, 1,
                                o.dots_per_inch, why, sizeof why))
                 throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);

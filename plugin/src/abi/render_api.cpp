@@ -9,6 +9,7 @@
 #include "abi/objects.h"
 #include "composite/composite.h"
 #include "core/parallel.h"
+#include "core/uninitialized.h"
 #include "image/color.h"
 #include "render/irradiance.h"
 #include "render/quality.h"
@@ -52,14 +53,6 @@ void validateRequest(const dlls_render_request &r) {
         throwInvalid("the request has no output buffer (irradiance or composite)");
 }
 
-template <class Write>
-void writeView(const dlls_image_view &view, Write &&writePixel) {
-    for (int j = 0; j < view.height; ++j) {
-        auto *row = static_cast<uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
-        for (int i = 0; i < view.width; ++i) writePixel(row, i, j);
-    }
-}
-
 // Everything a render needs, validated, with the scene's caches looked up.
 struct Prepared {
     const Scene *scene = nullptr;
@@ -68,8 +61,8 @@ struct Prepared {
     int width = 0, height = 0;
     WorkCounters work;
     // Where E is rendered: straight into the host's RGB float buffer when it has one (no copy),
-    // else into `scratch`.
-    std::vector<float> scratch;
+    // else into `scratch` (every pixel is written: not zero-filled first).
+    UninitializedVector<float> scratch;
     float *target = nullptr;
     int64_t targetRowFloats = 0;
     bool direct = false;
@@ -159,7 +152,20 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
     };
     if (r.composite) {
         const Light &light = p.inputs.light;
-        std::vector<float> rgba(size_t(w) * h * 4);
+        const dlls_image_view &view = *r.composite;
+        const bool srgb8 = view.format == DLLS_PIXEL_RGBA8_SRGB;
+        // One row of linear RGBA into the host's view, in its format.
+        auto storeRow = [&](int j, const float *px) {
+            uint8_t *row = static_cast<uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
+            if (!srgb8) {
+                std::memcpy(row, px, size_t(w) * 16);
+                return;
+            }
+            for (int i = 0; i < w; ++i) {
+                for (int c = 0; c < 3; ++c) row[i * 4 + c] = linearToSrgb8(px[i * 4 + c]);
+                row[i * 4 + 3] = 255;
+            }
+        };
         if (r.composite_mode == DLLS_COMPOSITE_LIGHT_ART) {
             CompositeOptions options;
             options.ambient = light.params.ambient;
@@ -171,27 +177,21 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
                                         light.hasBlur()));
             const IrradianceEstimator estimator(light, p.inputs.gel.get(), p.inputs.occluders.get(),
                                                 artSamples, r.seed);
+            std::vector<float> rgba(size_t(w) * h * 4);
             compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target, estimator,
                             options, rgba.data(), p.inputs.threads);
             work.rasterizations += 1 + p.scene->objects().size();
+            reportProgress(0.97);
+            for (int j = 0; j < h; ++j) storeRow(j, &rgba[size_t(j) * w * 4]);
         } else {
+            // Composited a row at a time straight into the host's view (no full-size float
+            // image in between).
             const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
             reportProgress(0.9);
-            compositeUnderArt(*layers, p.target, p.targetRowFloats, light.params.ambient,
-                              rgba.data(), p.inputs.threads);
+            compositeUnderArt(*layers, p.target, p.targetRowFloats, light.params.ambient, storeRow,
+                              p.inputs.threads);
+            reportProgress(0.97);
         }
-        reportProgress(0.97);
-        const bool srgb8 = r.composite->format == DLLS_PIXEL_RGBA8_SRGB;
-        writeView(*r.composite, [&](uint8_t *row, int i, int j) {
-            const float *px = &rgba[(size_t(j) * w + i) * 4];
-            if (srgb8) {
-                uint8_t *dst = row + i * 4;
-                for (int c = 0; c < 3; ++c) dst[c] = linearToSrgb8(px[c]);
-                dst[3] = 255;
-            } else {
-                std::memcpy(row + i * 16, px, 16);
-            }
-        });
     }
     // A non-zero answer to the last report cancels too (the buffers are then unspecified).
     reportProgress(1.0);

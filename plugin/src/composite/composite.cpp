@@ -12,16 +12,20 @@ namespace dlls {
 
 namespace {
 
+bool restsOnCanvas(const SceneObject &o) {
+    return o.elevation <= 0 && o.opacity >= 1;
+}
+
 // The coverage of the window by the opaque objects that rest on the canvas (whose E is zero
 // under them), one float per pixel.
 std::vector<float> restingCoverage(const Scene &scene, const PixelGrid &grid, int x0, int y0, int w,
                                    int h) {
-    auto rests = [](const SceneObject &o) { return o.elevation <= 0 && o.opacity >= 1; };
-    if (std::none_of(scene.objects().begin(), scene.objects().end(), rests))
+    if (std::none_of(scene.objects().begin(), scene.objects().end(), restsOnCanvas))
         return std::vector<float>(size_t(w) * h, 0.0f);
     return rasterizeCoverage(w, h, [&](cairo_t *cr) {
         for (size_t index = 0; index < scene.objects().size(); ++index)
-            if (rests(scene.objects()[index])) scene.drawObjectShape(index, cr, grid, x0, y0);
+            if (restsOnCanvas(scene.objects()[index]))
+                scene.drawObjectShape(index, cr, grid, x0, y0);
     });
 }
 
@@ -38,43 +42,61 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
     ArtLayers layers;
     layers.width = x1 - x0;
     layers.height = y1 - y0;
-    const std::vector<float> flat = rasterizeLinearRgba(
-        layers.width, layers.height, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
-    layers.backdrop.resize(size_t(layers.width) * layers.height * 3);
-    for (size_t p = 0; p < size_t(layers.width) * layers.height; ++p)
-        for (int c = 0; c < 3; ++c)
-            layers.backdrop[p * 3 + c] = flat[p * 4 + c] + (1 - flat[p * 4 + 3]) * background[c];
-    layers.raised = rasterizeLinearRgba(layers.width, layers.height, [&](cairo_t *cr) {
+    layers.background = background;
+    layers.flat = std::make_unique<CairoImage>(CAIRO_FORMAT_ARGB32, layers.width, layers.height);
+    layers.flat->draw([&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
+    layers.raised = std::make_unique<CairoImage>(CAIRO_FORMAT_ARGB32, layers.width, layers.height);
+    layers.raised->draw([&](cairo_t *cr) {
         for (size_t index = 0; index < scene.objects().size(); ++index)
             scene.drawObject(index, cr, grid, x0, y0);
     });
-    const std::vector<float> resting =
-        restingCoverage(scene, grid, x0, y0, layers.width, layers.height);
-    layers.irradianceWeight.resize(resting.size());
-    for (size_t p = 0; p < resting.size(); ++p)
-        layers.irradianceWeight[p] =
-            std::min(1.0f, (1 - layers.raised[p * 4 + 3]) * visibleFactor(resting[p]));
+    if (std::any_of(scene.objects().begin(), scene.objects().end(), restsOnCanvas)) {
+        layers.resting = std::make_unique<CairoImage>(CAIRO_FORMAT_A8, layers.width, layers.height);
+        layers.resting->draw([&](cairo_t *cr) {
+            for (size_t index = 0; index < scene.objects().size(); ++index)
+                if (restsOnCanvas(scene.objects()[index]))
+                    scene.drawObjectShape(index, cr, grid, x0, y0);
+        });
+    }
     return layers;
 }
 
 void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
-                       double ambient, float *out, int threads) {
+                       double ambient, const std::function<void(int, const float *)> &rowOut,
+                       int threads) {
     const int w = layers.width;
     const float a = float(ambient), b = float(1 - ambient);
+    const PremultipliedDecode &decode = premultipliedDecode();
+    const Rgb &background = layers.background;
     parallelTiles(
         {0, 0, 1, layers.height}, 16, threads,
         [&](const TileWindow &t) {
+            std::vector<float> out(size_t(w) * 4);
             for (int j = t.y0; j < t.y1; ++j) {
                 const float *e = irradiance + int64_t(j) * rowFloats;
-                for (size_t i = 0, p = size_t(j) * w; i < size_t(w); ++i, ++p) {
-                    const float *r = &layers.raised[p * 4];
+                const auto *flat = reinterpret_cast<const uint32_t *>(
+                    layers.flat->data() + size_t(j) * layers.flat->stride());
+                const auto *raised = reinterpret_cast<const uint32_t *>(
+                    layers.raised->data() + size_t(j) * layers.raised->stride());
+                const uint8_t *resting =
+                    layers.resting ? layers.resting->data() + size_t(j) * layers.resting->stride()
+                                   : nullptr;
+                for (int i = 0; i < w; ++i) {
+                    float f[4], r[4];
+                    linearFromArgb(decode, flat[i], f);
+                    linearFromArgb(decode, raised[i], r);
                     // (1 - a) of the canvas shows, lit by E / (1 - c).
-                    const float visible = 1 - r[3], weight = layers.irradianceWeight[p];
-                    for (int c = 0; c < 3; ++c)
-                        out[p * 4 + c] = r[c] + layers.backdrop[p * 3 + c] *
-                                                    (visible * a + weight * b * e[i * 3 + c]);
-                    out[p * 4 + 3] = 1;
+                    const float visible = 1 - r[3];
+                    const float c = resting ? resting[i] / 255.0f : 0.0f;
+                    const float weight = std::min(1.0f, visible * visibleFactor(c));
+                    float *o = &out[size_t(i) * 4];
+                    for (int k = 0; k < 3; ++k) {
+                        const float backdrop = f[k] + (1 - f[3]) * background[k];
+                        o[k] = r[k] + backdrop * (visible * a + weight * b * e[i * 3 + k]);
+                    }
+                    o[3] = 1;
                 }
+                rowOut(j, out.data());
             }
         },
         nullptr);

@@ -12,8 +12,10 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
+#include "image/cairo_image.h"
 #include "render/irradiance.h"
 #include "scene/scene.h"
 
@@ -25,23 +27,28 @@ struct CompositeOptions {
     Rgb background{1, 1, 1};  // linear
 };
 
-// The art of a window, rasterized once per scene and view and reused by every light: the
-// backdrop (flat art over the background, linear RGB) and all raised objects composited in
-// document order over transparent (linear premultiplied RGBA; "over" is associative).
+// The art of a window, rasterized once per scene and view and reused by every light, as Cairo
+// drew it (premultiplied sRGB bytes, 9 bytes per pixel; decoded per row while compositing): the
+// flat art, and all raised objects composited in document order over transparent ("over" is
+// associative); the coverage of the opaque objects resting on the canvas, when there are any.
 struct ArtLayers {
     int width = 0, height = 0;
-    std::vector<float> backdrop, raised;
-    // Per pixel, the weight of E in the lit canvas: (1 - alpha) / (1 - c), c the coverage of
-    // opaque objects resting on the canvas (at most 1).
-    std::vector<float> irradianceWeight;
+    std::unique_ptr<CairoImage> flat, raised;
+    std::unique_ptr<CairoImage> resting;  // A8; null: nothing rests on the canvas
+    Rgb background{1, 1, 1};              // linear
+    size_t bytes() const { return size_t(width) * height * (resting ? 9 : 8); }
 };
 ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
                              int y1, const Rgb &background);
 
-// out = raised + (1 - raised.alpha) backdrop (ambient + (1 - ambient) E), 4 floats per pixel;
-// irradiance rows are rowFloats apart.
+// Per row j of the window, 4 floats per pixel (linear RGBA, alpha 1):
+//   raised + backdrop ((1 - alpha) ambient + w (1 - ambient) E),  w = min(1, (1 - alpha) / (1 - c))
+// with alpha the raised objects' and c the resting coverage (backdrop = flat art over the
+// background), handed to rowOut(j, row) from the worker threads (each row once, any order).
+// Irradiance rows are rowFloats apart.
 void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
-                       double ambient, float *out, int threads);
+                       double ambient, const std::function<void(int, const float *)> &rowOut,
+                       int threads);
 
 // irradiance: the window's E (RGB, 3 floats per pixel, row-major). out: RGBA linear,
 // straight alpha = 1, 4 floats per pixel, row-major. estimator is used only with lightArt.

@@ -3,6 +3,7 @@
 
 #include <cairo.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,10 +13,27 @@
 
 namespace dlls {
 
-// The IEC 61966-2-1 transfer functions (what OpenImageIO's "sRGB" colour space applies).
+// The IEC 61966-2-1 transfer functions.
 float srgbToLinear(float encoded);
 float linearToSrgb(float linear);
+// round(255 linearToSrgb(linear)), by a table of the 255 thresholds between codes (bit for bit
+// the same as the formula; NaN encodes as 0).
 uint8_t linearToSrgb8(float linear);
+
+// Cairo's premultiplied sRGB bytes as linear premultiplied floats: entry [a][c] is colour byte c
+// under alpha byte a, unpremultiplied to the nearest code, decoded, times a / 255.
+using PremultipliedDecode = std::array<std::array<float, 256>, 256>;
+const PremultipliedDecode &premultipliedDecode();
+
+// One Cairo ARGB32 pixel as linear premultiplied RGBA.
+inline void linearFromArgb(const PremultipliedDecode &decode, uint32_t argb, float *px) {
+    const uint32_t a = argb >> 24;
+    const auto &row = decode[a];
+    px[0] = row[(argb >> 16) & 255];
+    px[1] = row[(argb >> 8) & 255];
+    px[2] = row[argb & 255];
+    px[3] = float(a) / 255.0f;
+}
 
 // A Cairo ARGB32 surface (premultiplied, sRGB-encoded) as linear premultiplied RGBA floats.
 std::vector<float> linearRgbaFromCairo(cairo_surface_t *surface);

@@ -15,34 +15,16 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/uninitialized.h"
 #include "image/gel.h"
 #include "light/light.h"
 #include "scene/scene.h"
 
 namespace dlls {
 
-// A vector allocator that leaves resized floats uninitialized: the filter writes every value
-// it keeps, and zero-filling ~100 MB of planes first would cost a whole progressive pass in
-// page faults.
-template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = UninitializedAllocator<U>;
-    };
-    UninitializedAllocator() = default;
-    template <class U>
-    UninitializedAllocator(const UninitializedAllocator<U> &) {}
-    template <class U>
-    void construct(U *p) noexcept {
-        ::new (static_cast<void *>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U *p, Args &&...args) {
-        ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
-    }
-};
-using FloatPlanes = std::vector<float, UninitializedAllocator<float>>;
+// The filter writes every value it keeps: zero-filling ~100 MB of planes first would cost a whole
+// progressive pass in page faults.
+using FloatPlanes = UninitializedVector<float>;
 
 // The blur ellipse in pixel offsets: per row, a run of full taps and fractional end taps.
 struct EllipseKernel {
