@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "peers.h"
 #include "plot.h"
 #include "plugin_path.h"
+#include "process_bench.h"
 #include "timing.h"
 
 namespace {
@@ -49,6 +51,13 @@ struct Options {
     uint32_t threads = 0;
     bool quick = false;
     std::string scalingCsv;  // non-empty: also measure time against pixel count
+    std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
+    // What to measure (the reference is always computed: every error needs it).
+    std::vector<std::string> parts{"levels", "drag",  "final-spp", "reference-spp",
+                                   "progressive", "gestures", "peers", "process"};
+    bool has(const std::string &part) const {
+        return std::find(parts.begin(), parts.end(), part) != parts.end();
+    }
 };
 
 class SceneBench {
@@ -116,7 +125,8 @@ class SceneBench {
             referenceSpp{"dlls-reference-spp", {}}, progressive{"dlls-progressive", {}};
 
         // The levels as a host calls them: one stateless render call each.
-        for (uint32_t q = DLLS_QUALITY_DRAFT; q <= DLLS_QUALITY_FINAL; ++q) {
+        for (uint32_t q = DLLS_QUALITY_DRAFT; q <= DLLS_QUALITY_FINAL && options_.has("levels");
+             ++q) {
             dlls_render_stats st{};
             const double ms = bench::medianMilliseconds(
                 options_.runs, [&] { st = render(scene_, s_.light, q, 0, image); });
@@ -125,7 +135,7 @@ class SceneBench {
         }
         // Interactive: a shadow-handle drag (the direction alternates every frame) into one
         // accumulator at preview quality; the gel filter and masks stay cached.
-        {
+        if (options_.has("drag")) {
             dlls::Accumulator acc(instance_);
             dlls_light_params a = s_.light, b = s_.light;
             const double turn = 2 * M_PI / 180;
@@ -149,10 +159,28 @@ class SceneBench {
             });
             acc.renderPass(scene_, a, gel(), d);
             add("dlls-drag", "draft", 0, draftMs, &image);
+            // The rectangle moved by 1 % of its width, and the blur grown by 5 %, at draft.
+            dlls_light_params rect = s_.light, blur = s_.light;
+            rect.texture_rect.x += 0.01 * rect.texture_rect.width;
+            blur.blur_a *= 1.05;
+            blur.blur_b *= 1.05;
+            for (const auto &[name, moved] : {std::pair{"dlls-drag-rect", &rect},
+                                              std::pair{"dlls-drag-blur", &blur}}) {
+                acc.renderPass(scene_, *moved, gel(), d);
+                const double gestureMs =
+                    bench::medianMilliseconds(std::max(9, options_.runs * 2), [&] {
+                        acc.renderPass(scene_, frame++ % 2 ? *moved : a, gel(), d);
+                    });
+                add(name, "draft", 0, gestureMs, nullptr);
+            }
+            // The memory-bound floor a drag frame is measured against, in the same run.
+            const double probe = bench::timeWriteLimit(w, h, std::max(9, options_.runs * 2));
+            add("write-limit", "-", 0, probe, nullptr);
+            std::fprintf(stderr, "  drag preview / write limit: %.2f\n", ms / probe);
         }
         // Final with more or fewer penumbra samples.
         for (uint32_t spp : {16u, 32u, 128u, 256u}) {
-            if (options_.quick && spp > 32) break;
+            if ((options_.quick && spp > 32) || !options_.has("final-spp")) break;
             const double ms = bench::medianMilliseconds(std::max(1, options_.runs / 2), [&] {
                 render(scene_, s_.light, DLLS_QUALITY_FINAL, spp, image);
             });
@@ -162,7 +190,7 @@ class SceneBench {
         std::sort(finalSpp.points.begin(), finalSpp.points.end());
         // The reference estimator everywhere (the Monte Carlo baseline).
         for (uint32_t spp : {4u, 16u, 64u, 256u}) {
-            if (options_.quick && spp > 16) break;
+            if ((options_.quick && spp > 16) || !options_.has("reference-spp")) break;
             const int runs = spp >= 64 ? 1 : std::max(1, options_.runs / 3);
             const double ms = bench::medianMilliseconds(
                 runs, [&] { render(scene_, s_.light, DLLS_QUALITY_REFERENCE, spp, image); });
@@ -170,17 +198,20 @@ class SceneBench {
                 add("dlls-reference-spp", spp == 256 ? "reference" : "reference", spp, ms, &image);
             referenceSpp.points.push_back({ms, r.error.relRmse});
         }
-        runProgressive(rows, progressive, reference, add);
-        runGestures(add);
+        if (options_.has("progressive")) runProgressive(rows, progressive, reference, add);
+        if (options_.has("gestures")) runGestures(add);
 
-        const double art = bench::timeLibrsvgArt(s_, view_, options_.runs);
-        add("librsvg-art", "-", 0, art, nullptr);
-        const double spot = bench::timeLibrsvgSpotLight(s_, view_, std::max(1, options_.runs / 2));
-        add("librsvg-fespotlight", "-", 0, spot, nullptr);
+        double art = 0, spot = 0;
+        if (options_.has("peers")) {
+            art = bench::timeLibrsvgArt(s_, view_, options_.runs);
+            add("librsvg-art", "-", 0, art, nullptr);
+            spot = bench::timeLibrsvgSpotLight(s_, view_, std::max(1, options_.runs / 2));
+            add("librsvg-fespotlight", "-", 0, spot, nullptr);
+        }
 
         panel.title = s_.name + " (" + std::to_string(w) + "x" + std::to_string(h) + ")";
         panel.curves = {levels, progressive, finalSpp, referenceSpp};
-        panel.markers = {{"librsvg-art", art}, {"librsvg-fespotlight", spot}};
+        if (art > 0) panel.markers = {{"librsvg-art", art}, {"librsvg-fespotlight", spot}};
     }
 
   private:
@@ -347,6 +378,51 @@ std::string number(double v) {
     return s.str();
 }
 
+// What a command line pays: the plugin's load, then dlls-demo against rsvg-convert per sample
+// and level, as whole processes (rows in the main CSV; peak memory in the process CSV).
+void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, const Options &o,
+                  int width, int height, std::vector<Row> &rows) {
+    const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
+    const std::string demo = (self.parent_path() / "dlls-demo").string();
+    const std::string plugin = demo::findPlugin(o.plugin);
+    const int runs = std::max(3, o.runs);
+    std::ofstream csv(o.processCsv);
+    if (!csv) throw std::runtime_error("cannot write " + o.processCsv);
+    csv << "scene,quality,width,height,dlls_ms,dlls_peak_mib,rsvg_ms,rsvg_peak_mib,ratio,"
+           "bytes_per_pixel\n";
+    const double loadMs = bench::timePluginLoad((self.parent_path() / "dlls-load-probe").string(),
+                                                plugin, std::max(9, 2 * o.runs));
+    std::fprintf(stderr, "plugin load (dlopen + entry + instance): %.1f ms\n", loadMs);
+    rows.push_back({"-", "plugin-load", "-", 0, 0, 0, loadMs, false, {}, 0});
+    csv << "-,load,0,0," << number(loadMs) << ",,,,,\n";
+    const std::string scratch = std::filesystem::temp_directory_path().string();
+    for (const std::string &name : o.scenes) {
+        const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
+        const View view = bench::fillView(scene, width, height);
+        for (const bench::ProcessTiming &t :
+             bench::timeProcesses(demo, plugin, scene, view, runs, scratch)) {
+            const double ratio = t.hasRsvg ? t.dlls.ms / t.rsvg.ms : 0;
+            const double bytesPerPixel =
+                t.dlls.peakMiB * 1048576.0 / (double(view.width) * view.height);
+            std::fprintf(stderr,
+                         "%s: process %-8s dlls-demo %7.1f ms %6.1f MiB   rsvg-convert %7.1f ms "
+                         "%6.1f MiB   ratio %.2f\n",
+                         name.c_str(), t.quality.c_str(), t.dlls.ms, t.dlls.peakMiB, t.rsvg.ms,
+                         t.rsvg.peakMiB, ratio);
+            rows.push_back({name, "process-dlls-demo", t.quality, 0, view.width, view.height,
+                            t.dlls.ms, false, {}, 0});
+            if (t.hasRsvg)
+                rows.push_back({name, "process-rsvg-convert", t.quality, 0, view.width,
+                                view.height, t.rsvg.ms, false, {}, 0});
+            csv << name << ',' << t.quality << ',' << view.width << ',' << view.height << ','
+                << number(t.dlls.ms) << ',' << number(t.dlls.peakMiB) << ','
+                << (t.hasRsvg ? number(t.rsvg.ms) : "") << ','
+                << (t.hasRsvg ? number(t.rsvg.peakMiB) : "") << ','
+                << (t.hasRsvg ? number(ratio) : "") << ',' << number(bytesPerPixel) << '\n';
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -365,6 +441,12 @@ int main(int argc, char **argv) {
     app.add_option("--plot", o.plot, "PNG plot output");
     app.add_option("--scaling", o.scalingCsv,
                    "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
+    app.add_option("--parts", o.parts,
+                   "what to measure: levels,drag,final-spp,reference-spp,progressive,gestures,"
+                   "peers,process (default all)")
+        ->delimiter(',');
+    app.add_option("--process-csv", o.processCsv,
+                   "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
     app.add_flag("--quick", o.quick,
                  "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
     CLI11_PARSE(app, argc, argv);
@@ -395,6 +477,7 @@ int main(int argc, char **argv) {
             panels.emplace_back();
             b.run(rows, panels.back());
         }
+        if (o.has("process")) runProcesses(instance, api, o, width, height, rows);
         std::ofstream csv(o.csv), regions(o.regionsCsv);
         if (!csv || !regions)
             throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);

@@ -148,7 +148,8 @@ std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::str
     const double s = resolution / std::max(w, h);
     const int width = int(std::clamp(std::round(w * s), 1.0, double(resolution))),
               height = int(std::clamp(std::round(h * s), 1.0, double(resolution)));
-    const std::vector<float> rgba = rasterizeLinearRgba(width, height, [&](cairo_t *cr) {
+    CairoImage image(CAIRO_FORMAT_ARGB32, width, height);
+    image.draw([&](cairo_t *cr) {
         const RsvgRectangle viewport{0, 0, double(width), double(height)};
         gboolean ok = false;
         runOnDeepStack(
@@ -159,9 +160,17 @@ std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::str
             throw Error(ErrorCode::Parse, "cannot render gel " + name + ": " + message);
         }
     });
+    // Linear premultiplied colour straight from Cairo's bytes (transmission = colour x alpha).
+    const PremultipliedDecode &decode = premultipliedDecode();
     std::vector<float> rgb(size_t(width) * height * 3);
-    for (size_t p = 0; p < size_t(width) * height; ++p)
-        for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = rgba[p * 4 + c];  // premultiplied
+    for (int j = 0; j < height; ++j) {
+        const auto *row = reinterpret_cast<const uint32_t *>(image.data() + size_t(j) * image.stride());
+        for (int i = 0; i < width; ++i) {
+            float px[4];
+            linearFromArgb(decode, row[i], px);
+            std::copy(px, px + 3, &rgb[(size_t(j) * width + i) * 3]);
+        }
+    }
     return std::make_shared<Gel>(width, height, std::move(rgb));
 }
 
