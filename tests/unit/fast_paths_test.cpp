@@ -443,6 +443,33 @@ class FastPathsNoReference : public ::testing::Test {
     RenderInputs in_;
 };
 
+// A oneShot call filters the gel and composes E0 band by band instead of keeping the
+// full-window filter: the same bits, for suns and lamps, sharp and wide blurs (the latter on
+// the filter's coarser grid), with and without a gel, whole windows and odd ones.
+TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
+    LightParams lamp = softLight(), wide = softLight(), sharp = softLight();
+    lamp.alphaE = 0.3;
+    wide.blurA = 20;
+    wide.blurB = 12;
+    wide.alphaE = 0.15;
+    sharp.blurA = sharp.blurB = 0;
+    for (const LightParams &p : {softLight(), lamp, wide, sharp})
+        for (bool gel : {true, false})
+            for (const TileWindow &window : {TileWindow{0, 0, 320, 240}, TileWindow{13, 7, 301, 233}})
+                for (Quality q : {Quality::Draft, Quality::Preview}) {
+                    RenderInputs kept = in_;
+                    kept.light = Light::derive(p);
+                    kept.window = window;
+                    if (!gel) kept.gel = nullptr;
+                    RenderInputs once = kept;
+                    once.oneShot = true;
+                    const Images a = renderLevel(kept, q), b = renderLevel(once, q);
+                    ASSERT_EQ(std::memcmp(a.e.data(), b.e.data(), a.e.size() * 4), 0)
+                        << "blur " << p.blurA << " alpha_e " << p.alphaE << " gel " << gel
+                        << " window x0 " << window.x0 << " level " << int(q);
+                }
+}
+
 TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) {
     for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
         RenderInputs one = in_;

@@ -239,7 +239,8 @@ dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
             p.work.shadowRays += in.occluders ? uint64_t(samples) * p.width * p.height : 0;
             report.converged = true;
         } else {
-            RenderState state;
+            RenderState state;  // this call's alone: nothing is kept for a later one
+            p.inputs.oneShot = true;
             const double share = r.composite ? 0.8 : 1.0;
             p.inputs.progress = [&](double f) {
                 return r.progress && r.progress(r.progress_user, f * share) != 0;

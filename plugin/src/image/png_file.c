@@ -52,9 +52,11 @@ int dlls_png_write(const char *path, int32_t width, int32_t height, int32_t chan
         return 1;
     }
     png_init_io(png, file);
-    /* Level 6 with the adaptive filters: what most writers use; level 1 was measured
-     * (README) to save little time on renders, which compress well. */
+    /* zlib level 6 with the Up filter alone: renders are smooth down their columns, and
+     * trying every filter per row (libpng's default) doubled the encode time for 6 % of the
+     * file (README, "One-shot renders"). */
     png_set_compression_level(png, 6);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, bits,
                  color_types[channels - 1], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);

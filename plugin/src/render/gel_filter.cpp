@@ -131,8 +131,12 @@ bool FilteredGel::firstLookDiffers(const Light &light, const PixelGrid &grid) {
 }
 
 FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, const PixelGrid &grid,
-                         const TileWindow &window, int threads, Mode mode)
-    : window_(window), gel_(std::move(gel)) {
+                         const TileWindow &window, int threads, Mode mode, Storage *storage)
+    : window_(window), gel_(std::move(gel)), storage_(storage) {
+    if (storage_) {
+        planes_ = std::move(storage_->planes);
+        averaged_ = std::move(storage_->averaged);
+    }
     factor_ = naturalFactor(light, grid);
     int thinning = 1;  // fewer gel sub-samples per pixel side on a stand-in's coarser grid
     if (mode == Mode::Preview && previewDiffers(light, grid)) {
@@ -156,6 +160,14 @@ FilteredGel::FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, con
              down(window.y1 - 1) + 2},
             thinning);
     if (mode != Mode::Deferred) refine(bandCount_, threads);
+}
+
+FilteredGel::~FilteredGel() {
+    if (!storage_) return;
+    // Whichever buffers this filter still holds go back (the larger one as the planes).
+    if (averaged_.capacity() > planes_.capacity()) std::swap(averaged_, planes_);
+    storage_->planes = std::move(planes_);
+    storage_->averaged = std::move(averaged_);
 }
 
 void FilteredGel::sample(int i, int j, float out[9]) const {
@@ -311,8 +323,8 @@ void FilteredGel::refine(int bands, int threads) {
     if (planeCount_ == 3) {  // no blur: the averaged rows are the planes
         nextBand_ = last;
         if (complete()) {
-            planes_ = std::move(averaged_);
-            averaged_ = {};
+            std::swap(planes_, averaged_);
+            if (!storage_) averaged_ = {};
             gel_.reset();
         }
         return;
@@ -332,25 +344,29 @@ void FilteredGel::refine(int bands, int threads) {
     // depend on where the window (and so the source row) starts.
     const float normF = float(areaScale_ / kernel.totalWeight);
     const double toValue = 1 / fixedScale_, fixedScale = fixedScale_;
+    // One run of consecutive bands per thread, so each allocates its scratch once (a band's
+    // values do not depend on which thread computes it).
+    const int perThread = (last - first + std::max(1, threads) - 1) / std::max(1, threads);
     parallelTiles(
-        {0, first, 1, last}, 1, threads,
+        {0, first, 1, last}, perThread, threads,
         [&](const TileWindow &t) {
             const size_t n = static_cast<size_t>(width_), stride = static_cast<size_t>(pw) + 1;
             std::vector<float> f0(n), mx(n), my(n), rowSum(n);
-            std::vector<uint64_t> prefixA, prefixB;
+            UninitializedVector<uint64_t> prefixA, prefixB;  // every entry written per band
             for (int band = t.y0; band < t.y1; ++band) {
                 const int r0 = band * kBand, r1 = std::min(height, r0 + kBand);
                 // The source rows the band reads.
                 const int s0 = std::clamp(r0 + offY - padY, 0, ph);
                 const int s1 = std::clamp(r1 + offY + padY, s0, ph);
-                prefixA.assign(size_t(s1 - s0) * 3 * stride, 0);
-                prefixB.assign(prefixA.size(), 0);
+                prefixA.resize(size_t(s1 - s0) * 3 * stride);
+                prefixB.resize(prefixA.size());
                 for (int sr = s0; sr < s1; ++sr)
                     for (int c = 0; c < 3; ++c) {
                         const float *src = &averaged[(size_t(sr) * 3 + c) * pw];
                         uint64_t *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
                         uint64_t *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
                         uint64_t accA = 0, accB = 0;
+                        pa[0] = pb[0] = 0;
                         for (int q = 0; q < pw; ++q) {
                             const uint64_t v = uint64_t(std::llrint(double(src[q]) * fixedScale));
                             pa[q + 1] = accA += v;
@@ -419,7 +435,7 @@ void FilteredGel::refine(int bands, int threads) {
         nullptr);
     nextBand_ = last;
     if (complete()) {  // the inputs are no longer needed
-        averaged_ = {};
+        if (!storage_) averaged_ = {};
         kernel_ = {};
         gel_.reset();
     }

@@ -60,8 +60,18 @@ class FilteredGel {
 
     // Filters over `window` (usually the footprint's pixels). gel may be null (white).
     // (The gel is kept while bands remain.)
+    // Buffers a sequence of filters can pass on (a oneShot render's bands): a filter built with
+    // one takes its buffers and gives them back when destroyed, so each band reuses the pages
+    // of the last instead of faulting in fresh ones. Must outlive the filters that use it.
+    struct Storage {
+        FloatPlanes planes, averaged;
+    };
     FilteredGel(const Light &light, std::shared_ptr<const Gel> gel, const PixelGrid &grid,
-                const TileWindow &window, int threads, Mode mode = Mode::Immediate);
+                const TileWindow &window, int threads, Mode mode = Mode::Immediate,
+                Storage *storage = nullptr);
+    ~FilteredGel();
+    FilteredGel(const FilteredGel &) = delete;
+    FilteredGel &operator=(const FilteredGel &) = delete;
 
     // Deferred filters: convolves the next `bands` bands of rows; complete() once all are.
     void refine(int bands, int threads);
@@ -133,6 +143,7 @@ class FilteredGel {
     PixelGrid grid_;
     Rect rect_;
     int nextBand_ = 0, bandCount_ = 0;
+    Storage *storage_ = nullptr;
 };
 
 }  // namespace dlls

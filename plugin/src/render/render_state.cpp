@@ -92,7 +92,17 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
                         in.grid.origin.x, in.grid.origin.y,  in.grid.scale,     footprint.x0,
                         footprint.y0,     footprint.x1,      footprint.y1};
     bool resetSamples = false;
-    if (!gelKey_ || !(*gelKey_ == gelKey)) {
+    if (gelStart == GelStart::None) {
+        // The caller filters band by band; what is kept is reset (nothing must read it).
+        gel_.reset();
+        fullGel_.reset();
+        gelKey_.reset();
+        unshadowedKey_.reset();
+        if (!emptyWindow(footprint)) {
+            ++work.gelFilterings;
+            if (l.hasBlur()) ++work.blurFilterings;
+        }
+    } else if (!gelKey_ || !(*gelKey_ == gelKey)) {
         const FilteredGel::Mode mode = gelStart == GelStart::Preview ? FilteredGel::Mode::Preview
                                        : gelStart == GelStart::FirstLook
                                            ? FilteredGel::Mode::FirstLook
@@ -514,16 +524,16 @@ const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool s
     return unshadowed_;
 }
 
-void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
-                        int64_t rowFloats) const {
-    const TileWindow &win = in.window, &fp = e0.window();
+RenderState::WritePlan RenderState::planWrite(const TileWindow &fp) const {
+    WritePlan plan;
     // The full-resolution passes show once they can classify (16), the coarse ones before.
-    const HardShadows *fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
-    const HardShadows *coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
+    plan.fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
+    plan.coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
+    const HardShadows *fine = plan.fine, *coarse = plan.coarse;
+    TileWindow &cv = plan.cv;
+    std::vector<float> &coarseRows = plan.coarseRows;
+    int &cw = plan.cw;
     // The coarse visibility over its touched window, padded by one cell of edge values.
-    TileWindow cv{0, 0, 0, 0};
-    std::vector<float> coarseRows;
-    int cw = 0;
     if (!fine && coarse && !emptyWindow(coarse->touched())) {
         const TileWindow &t = coarse->touched(), &r = coarse->region();
         cv = {t.x0 - 1, t.y0 - 1, t.x1 + 1, t.y1 + 1};
@@ -534,13 +544,13 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
                 coarseRows[size_t(b - cv.y0) * cw + (a - cv.x0)] = coarse->visibility(
                     std::clamp(a, r.x0, r.x1 - 1), std::clamp(b, r.y0, r.y1 - 1));
     } else {
-        coarse = nullptr;
+        plan.coarse = coarse = nullptr;
     }
     // Per output column: its coarse taps (the same on every row); per coarse row: whether it is
     // lit throughout (two such rows make a row of output lit).
-    CoarseTaps taps;
-    std::vector<uint8_t> rowLit;
-    int ci0 = 0, ci1 = 0;
+    CoarseTaps &taps = plan.taps;
+    std::vector<uint8_t> &rowLit = plan.rowLit;
+    int &ci0 = plan.ci0, &ci1 = plan.ci1;
     if (coarse) {
         const int f = coarse_.factor;
         ci0 = std::max(fp.x0, cv.x0 * f + f / 2);
@@ -551,8 +561,21 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
             rowLit.push_back(std::all_of(row, row + cw, [](float v) { return v == 1; }));
         }
     }
+    return plan;
+}
+
+void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
+                            const UnshadowedImage &e0, int y0, int y1, float *out,
+                            int64_t rowFloats) const {
+    const TileWindow &win = in.window, &fp = e0.window();
+    const HardShadows *fine = plan.fine, *coarse = plan.coarse;
+    const TileWindow &cv = plan.cv;
+    const std::vector<float> &coarseRows = plan.coarseRows;
+    const int cw = plan.cw, ci0 = plan.ci0, ci1 = plan.ci1;
+    const CoarseTaps &taps = plan.taps;
+    const std::vector<uint8_t> &rowLit = plan.rowLit;
     parallelTiles(
-        {0, win.y0, 1, win.y1}, 8, in.threads,
+        {0, std::max(y0, win.y0), 1, std::min(y1, win.y1)}, 8, in.threads,
         [&](const TileWindow &t) {
             for (int j = t.y0; j < t.y1; ++j) {
                 float *row = out + int64_t(j - win.y0) * rowFloats;
@@ -637,6 +660,56 @@ void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float
         nullptr);
 }
 
+void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
+                        int64_t rowFloats) const {
+    writeRows(in, planWrite(e0.window()), e0, in.window.y0, in.window.y1, out, rowFloats);
+}
+
+namespace {
+
+// Rows per band of a oneShot render: at least 64, and four kernel reaches (the rows a band's
+// filter reads beyond its own are then at most half of them).
+int oneShotBandRows(const Light &light, const PixelGrid &grid) {
+    const double reach = std::max(light.params.blurA, light.params.blurB) * grid.scale;
+    const double rows = std::clamp(4 * reach, 64.0, 1024.0);
+    return int(std::ceil(rows / 32)) * 32;
+}
+
+}  // namespace
+
+void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
+                              int64_t rowFloats, WorkCounters &) {
+    const Light &l = in.light;
+    const TileWindow &win = in.window;
+    const TileWindow fp = pixelsCovering(lightFootprint(l), in.grid, win);
+    const WritePlan plan = planWrite(fp);
+    const UnshadowedImage dark;  // rows beside the footprint
+    if (emptyWindow(fp)) {
+        writeRows(in, plan, dark, win.y0, win.y1, out, rowFloats);
+        return;
+    }
+    const GeometryField geometry(l, in.grid, fp);
+    const float scale = float(l.params.intensity * l.normalizationFactor);
+    // Draft may use the coarser gel stand-in, as renderLevel's does.
+    const FilteredGel::Mode mode =
+        level == Quality::Draft ? FilteredGel::Mode::Preview : FilteredGel::Mode::Immediate;
+    const int band = oneShotBandRows(l, in.grid);
+    FilteredGel::Storage storage;  // one band's buffers, reused by the next
+    for (int y0 = win.y0; y0 < win.y1; y0 += band) {
+        const int y1 = std::min(win.y1, y0 + band);
+        const TileWindow rows{fp.x0, std::max(fp.y0, y0), fp.x1, std::min(fp.y1, y1)};
+        if (emptyWindow(rows)) {
+            writeRows(in, plan, dark, y0, y1, out, rowFloats);
+            continue;
+        }
+        const FilteredGel gel(l, in.gel, in.grid, rows, in.threads, mode, &storage);
+        UnshadowedImage e0;
+        e0.prepare(gel, geometry, scale, in.threads);
+        writeRows(in, plan, e0, y0, y1, out, rowFloats);
+        checkpoint(in, 0.5 + 0.5 * double(y1 - win.y0) / double(win.y1 - win.y0));
+    }
+}
+
 PassReport RenderState::report() const {
     PassReport r;
     r.pass = pass_;
@@ -656,7 +729,11 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
                                     int64_t rowFloats, WorkCounters &work) {
     // Draft may use the coarser gel stand-in; preview and final filter at full resolution
     // (the stand-in misses sharp gel detail by up to ~10/255 in lit regions).
-    sync(in, work, level == Quality::Draft ? GelStart::Preview : GelStart::Full);
+    const bool banded = in.oneShot && (level == Quality::Draft || level == Quality::Preview);
+    sync(in, work,
+         banded                    ? GelStart::None
+         : level == Quality::Draft ? GelStart::Preview
+                                   : GelStart::Full);
     const bool blur = in.light.hasBlur();
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
@@ -679,7 +756,10 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
         }
     }
     pass_ = std::max(pass_, 1);
-    write(in, unshadowedFor(in, true), out, rowFloats);
+    if (banded)
+        writeBanded(in, level, out, rowFloats, work);
+    else
+        write(in, unshadowedFor(in, true), out, rowFloats);
     return report();
 }
 

@@ -36,6 +36,7 @@
 #include "image/gel.h"
 #include "light/light.h"
 #include "render/gel_filter.h"
+#include "render/coarse_taps.h"
 #include "render/geometry_field.h"
 #include "render/hard_shadows.h"
 #include "render/quality.h"
@@ -63,6 +64,10 @@ struct RenderInputs {
     int passBudgetMicros = 30000;
     // [optional] fraction done; returns true to cancel (RenderState then throws Cancelled).
     std::function<bool(double)> progress;
+    // A stateless call that keeps nothing: draft and preview then filter the gel and compose E0
+    // a band of rows at a time into the output (the same values, without the full-window gel
+    // planes: 36 bytes per pixel with blur).
+    bool oneShot = false;
 };
 
 struct PassReport {
@@ -123,7 +128,8 @@ class RenderState {
     // How a changed gel filter starts: at full resolution now, or with a coarser stand-in
     // (twice coarser for draft, four times for a progressive pass's first image) until
     // refineGel() completes the full one.
-    enum class GelStart { Full, Preview, FirstLook };
+    // (None: no filter is kept; a oneShot call filters band by band.)
+    enum class GelStart { Full, Preview, FirstLook, None };
     void sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart);
     // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
     // few bands of the convolution); swaps it in when complete.
@@ -142,8 +148,25 @@ class RenderState {
     // store: keep E0 when it is the same as in the previous call with store (a later pass over
     // one light); write-time calls only bring it up to date.
     const UnshadowedImage &unshadowedFor(const RenderInputs &in, bool store);
+    // What writing needs besides E0: the passes that show and the coarse visibility, set up
+    // once per write, then used by every band of rows.
+    struct WritePlan {
+        const HardShadows *fine = nullptr, *coarse = nullptr;
+        TileWindow cv{0, 0, 0, 0};  // the padded coarse window coarseRows holds
+        std::vector<float> coarseRows;
+        int cw = 0, ci0 = 0, ci1 = 0;
+        CoarseTaps taps;
+        std::vector<uint8_t> rowLit;
+    };
+    WritePlan planWrite(const TileWindow &fp) const;
+    // Rows [y0, y1) of the window: E0 (over its window, zero beside it) times the shadow ratio.
+    void writeRows(const RenderInputs &in, const WritePlan &plan, const UnshadowedImage &e0,
+                   int y0, int y1, float *out, int64_t rowFloats) const;
     void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
+    // Draft and preview of a oneShot call: E0 band by band (see RenderInputs::oneShot).
+    void writeBanded(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
+                     WorkCounters &work);
     PassReport report() const;
     // gel_ is a coarser stand-in (draft, first look) for the full-resolution filter.
     bool gelIsStandIn() const { return gel_ && gel_->standIn(); }
