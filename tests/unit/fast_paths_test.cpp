@@ -470,6 +470,29 @@ TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
                 }
 }
 
+// A drag reuses one state: the sweeps' tables and the replaced gel filter's buffers are
+// recycled from frame to frame. Every frame must be the image a fresh state renders.
+TEST_F(FastPathsNoReference, ADragsFramesAreTheImagesOfFreshStates) {
+    for (double alphaE : {0.0, 0.3})
+        for (Quality q : {Quality::Draft, Quality::Preview}) {
+            RenderState dragged;
+            LightParams p = softLight();
+            p.alphaE = alphaE;
+            for (int frame = 0; frame < 6; ++frame) {
+                // Shadow turned, rect moved, blur grown: each frame changes what it keys on.
+                const double turn = 0.05 * frame;
+                p.shadowDir = {std::cos(turn), 0.4 + std::sin(turn)};
+                if (frame % 3 == 1) p.textureRect.x += 1.5;
+                if (frame % 3 == 2) p.blurA *= 1.1;
+                RenderInputs in = in_;
+                in.light = Light::derive(p);
+                const Images kept = renderLevel(in, q, &dragged), fresh = renderLevel(in, q);
+                ASSERT_EQ(std::memcmp(kept.e.data(), fresh.e.data(), kept.e.size() * 4), 0)
+                    << "alpha_e " << alphaE << " level " << int(q) << " frame " << frame;
+            }
+        }
+}
+
 TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) {
     for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
         RenderInputs one = in_;

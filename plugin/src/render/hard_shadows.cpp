@@ -150,6 +150,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                    ? span
                    : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
                                 std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    if (sweepBuffers_.size() < builds.size()) sweepBuffers_.resize(builds.size());
     parallelTiles(
         {0, 0, 1, int(builds.size())}, 1, threads,
         [&](const TileWindow &t) {
@@ -176,7 +177,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                                      pixels.y + std::min(z0 * v.y, z1 * v.y),
                                      pixels.width + std::abs((z1 - z0) * v.x),
                                      pixels.height + std::abs((z1 - z0) * v.y)};
-                    po.sweep = std::make_unique<ShadowSweep>(*o.mask, v, &reach);
+                    po.sweep = std::make_unique<ShadowSweep>(*o.mask, v, &reach, &sweepBuffers_[b]);
                     continue;
                 }
                 // Rays converge on c = w / a: segments from the box lie in the box scaled
@@ -193,7 +194,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                             y1 = std::max(y1, qy);
                         }
                 const Rect reach{x0, y0, x1 - x0, y1 - y0};
-                po.radial = std::make_unique<RadialSweep>(*o.mask, c, a, &reach);
+                po.radial = std::make_unique<RadialSweep>(*o.mask, c, a, &reach, &sweepBuffers_[b]);
             }
         },
         nullptr);
@@ -247,6 +248,11 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
             }
         },
         progress);
+    for (size_t b = 0; b < builds.size(); ++b) {
+        PassObject &po = *builds[b].object;
+        if (po.sweep) po.sweep->release(sweepBuffers_[b]);
+        if (po.radial) po.radial->release(sweepBuffers_[b]);
+    }
     return finished;
 }
 

@@ -18,6 +18,7 @@
 
 #include "core/parallel.h"
 #include "light/light.h"
+#include "render/sweep_buffers.h"
 #include "render/work_counters.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
@@ -82,6 +83,8 @@ class HardShadows {
     std::vector<uint8_t> low_, high_;  // min and max of V over shadowed passes (1/255 units)
     std::vector<uint16_t> shadowed_;   // passes with V < 1
     std::vector<uint8_t> shadowTiles_;
+    // The last call's sweep tables, one set per sweep it built (render/sweep_buffers.h).
+    std::vector<SweepBuffers> sweepBuffers_;
 };
 
 }  // namespace dlls

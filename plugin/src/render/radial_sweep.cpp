@@ -32,8 +32,11 @@ std::vector<Vertex> clipToCone(const std::vector<Vertex> &poly, double side) {
 
 }  // namespace
 
-RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant)
+RadialSweep::RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant,
+                         SweepBuffers *buffers)
     : center_(center), a_(a) {
+    if (buffers)
+        for (size_t f = 0; f < faces_.size(); ++f) faces_[f].prefix = std::move(buffers->tables[f]);
     const Rect whole = mask.bounds();
     Rect box = whole;
     if (relevant) {
@@ -127,6 +130,11 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     }
 }
 
+void RadialSweep::release(SweepBuffers &buffers) {
+    for (size_t f = 0; f < faces_.size(); ++f)
+        if (faces_[f].prefix.capacity() > 0) buffers.tables[f] = std::move(faces_[f].prefix);
+}
+
 size_t RadialSweep::cells() const {
     size_t n = 0;
     for (const Face &f : faces_) n += size_t(f.rows) * f.cols;
@@ -191,7 +199,7 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
     if (rowHi < face.rowLo || colHi < face.colLo) return;
     face.rows = rowHi - face.rowLo + 1;
     face.cols = colHi - face.colLo + 1;
-    face.prefix.assign(size_t(face.rows) * (face.cols + 1), 0);
+    face.prefix.resize(size_t(face.rows) * (face.cols + 1));  // each row written below
     // Along a row the sample point moves linearly in mask cells: q = c + t (e_major + s e_minor).
     const Rect &b = mask.bounds();
     const double scale = mask.scale();
@@ -229,6 +237,7 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
         // needs no bounds tests (outside samples count as empty either way).
         while (cIn < cOut && !inBounds(cIn)) ++cIn;
         while (cOut > cIn && !inBounds(cOut - 1)) --cOut;
+        std::fill(row, row + cIn + 1, uint16_t(0));  // before the line enters the mask
         uint16_t count = 0;
         for (int c = cIn; c < cOut; ++c) {
             const double t = tAt(c);
@@ -236,7 +245,7 @@ void RadialSweep::buildFace(Face &face, bool xMajor, double sign, const Rect &bo
             count = uint16_t(count + cells[y * width + x]);
             row[c + 1] = count;
         }
-        std::fill(row + cOut + 1, row + face.cols + 1, count);  // zeros before cIn stay
+        std::fill(row + cOut + 1, row + face.cols + 1, count);
     }
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "render/sweep_buffers.h"
 #include "scene/occluders.h"
 
 namespace dlls {
@@ -28,7 +29,11 @@ class RadialSweep {
   public:
     // center: the canvas point c rays converge to; a > 0: the convergence per unit height;
     // relevant: [optional] the canvas rectangle the queried segments stay in.
-    RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant = nullptr);
+    // buffers: [optional] storage to build the face tables in (taken; see release()).
+    RadialSweep(const OccluderMask &mask, Point2 center, double a, const Rect *relevant = nullptr,
+                SweepBuffers *buffers = nullptr);
+    // Gives the tables' storage back for the next sweep (this sweep is then empty).
+    void release(SweepBuffers &buffers);
 
     // True when the segment q(z), z in [z0, z1], from receiver point p meets the mask.
     bool hits(Point2 p, double z0, double z1) const {
@@ -57,7 +62,7 @@ class RadialSweep {
         int rowLo = 0, colLo = 0;  // lattice indices of table row 0 and column 0
         double s0 = 0, invDs = 0;
         double t0 = 0, invDt = 0;
-        std::vector<uint16_t> prefix;
+        SweepTable prefix;
     };
     void buildFace(Face &face, bool xMajor, double sign, const Rect &box, const Rect &whole,
                    const OccluderMask &mask);

@@ -107,8 +107,13 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
                                        : gelStart == GelStart::FirstLook
                                            ? FilteredGel::Mode::FirstLook
                                            : FilteredGel::Mode::Immediate;
-        gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode);
+        // The old filter first, so that the new one is built in its buffers (a rect or blur
+        // drag replaces the filter every frame).
+        unshadowedKey_.reset();
+        gel_.reset();
         fullGel_.reset();
+        gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode,
+                                             &gelStorage_);
         ++gelBuilds_;
         if (!emptyWindow(footprint)) {
             ++work.gelFilterings;

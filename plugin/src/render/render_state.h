@@ -175,6 +175,9 @@ class RenderState {
     }
 
     std::optional<GelKey> gelKey_;
+    // The buffers of the filter a gesture replaces, for the next (declared before gel_: the
+    // filter gives them back when destroyed).
+    FilteredGel::Storage gelStorage_;
     std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
     std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
     ShadowLayer fine_, coarse_;

@@ -5,7 +5,8 @@
 
 namespace dlls {
 
-ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant)
+ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant,
+                         SweepBuffers *buffers)
     : origin_{mask.bounds().x, mask.bounds().y}, scale_(mask.scale()) {
     const Vector2 d = slope * scale_;
     transposed_ = std::abs(d.y) > std::abs(d.x);
@@ -45,10 +46,12 @@ ShadowSweep::ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *re
     }
     kMin_ = crossLo - maxShift;
     lines_ = (crossHi - 1 - minShift) - kMin_ + 1;
-    prefix_.assign(size_t(lines_) * (columns_ + 1), 0);
+    if (buffers) prefix_ = std::move(buffers->tables[0]);
+    prefix_.resize(size_t(lines_) * (columns_ + 1));
     for (int k = 0; k < lines_; ++k) {
         uint16_t *row = &prefix_[size_t(k) * (columns_ + 1)];
         uint16_t count = 0;
+        row[0] = 0;
         for (int c = 0; c < columns_; ++c) {
             const int cross = k + kMin_ + shift[size_t(c)];
             if (cross >= crossLo && cross < crossHi && inside(c + colLo, cross)) ++count;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "render/sweep_buffers.h"
 #include "scene/occluders.h"
 
 namespace dlls {
@@ -22,7 +23,13 @@ namespace dlls {
 class ShadowSweep {
   public:
     // relevant: [optional] the canvas rectangle the queried segments stay in.
-    ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant = nullptr);
+    // buffers: [optional] storage to build the table in (taken; see release()).
+    ShadowSweep(const OccluderMask &mask, Vector2 slope, const Rect *relevant = nullptr,
+                SweepBuffers *buffers = nullptr);
+    // Gives the table's storage back for the next sweep (this sweep is then empty).
+    void release(SweepBuffers &buffers) {
+        if (prefix_.capacity() > 0) buffers.tables[0] = std::move(prefix_);
+    }
 
     // True when the segment p + z sigma, z in [z0, z1], meets the mask.
     bool hits(Point2 p, double z0, double z1) const {
@@ -88,7 +95,7 @@ class ShadowSweep {
     double slopeRatio_ = 0;    // cross-axis / sweep-axis
     int columns_ = 0, lines_ = 0, kMin_ = 0;
     int columnOffset_ = 0;          // first mask column (sweep axis) the table holds
-    std::vector<uint16_t> prefix_;  // per line, count of inside cells before each column
+    SweepTable prefix_;  // per line, count of inside cells before each column
 };
 
 }  // namespace dlls
