@@ -17,7 +17,7 @@
 #include <iostream>
 
 #include "cli_numbers.h"
-#include "editor/editor.h"
+#include "editor/editor_module.h"
 #include "light_json.h"
 #include "light_options.h"
 #include "plugin_path.h"
@@ -197,7 +197,7 @@ int main(int argc, char **argv) {
             editorOptions.width = int(size[0]);
             editorOptions.height = int(size[1]);
             editorOptions.pluginPath = pluginPath;
-            return demo::runEditor(editorOptions);
+            return demo::runEditorModule(editorOptions);
         }
     } catch (const std::invalid_argument &e) {
         std::fprintf(stderr, "dlls-demo: error: %s\n", e.what());
