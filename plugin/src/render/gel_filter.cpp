@@ -389,8 +389,11 @@ void FilteredGel::refine(int bands, int threads) {
                         for (const EllipseKernel::Row &row : kernel.rows) {
                             const int sr = r + offY + row.dy;   // source row
                             if (sr < s0 || sr >= s1) continue;  // the gel is zero there
-                            // This kernel row's share of F0 (its My contribution is dy times it).
-                            std::fill(rowSum.begin(), rowSum.end(), 0.0f);
+                            // This kernel row's share of F0 (its My contribution is dy times it):
+                            // its full run assigns every output's sum; without one, the partial
+                            // taps add to zero.
+                            if (row.fullHi < row.fullLo)
+                                std::fill(rowSum.begin(), rowSum.end(), 0.0f);
                             if (row.fullHi >= row.fullLo) {
                                 const uint64_t *pa = &prefixA[(size_t(sr - s0) * 3 + c) * stride];
                                 const uint64_t *pb = &prefixB[(size_t(sr - s0) * 3 + c) * stride];
