@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
-Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]"""
+Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]
+       [docs/bench-process.csv]   (the optional files are told apart by their columns)"""
 import csv
 import sys
 
@@ -69,17 +70,68 @@ def main():
             cells = [next((fmt_ms(r["ms_median"]) for r in gestures
                            if r["scene"] == scene and r["quality"] == k), "—") for k in kinds]
             print(f"| {scene} | " + " | ".join(cells) + " |")
-    if len(sys.argv) > 3:
+    drags(rows, scenes)
+    for extra in sys.argv[3:]:
+        table = load(extra)
+        if table and "dlls_peak_mib" in table[0]:
+            processes(table)
+        elif table:
+            scaling_table(table)
+
+
+def drags(rows, scenes):
+    """Interactive frames at the view size, and the memory-bound floor measured alongside."""
+    def ms(scene, method, quality):
+        return next((float(r["ms_median"]) for r in rows if r["scene"] == scene
+                     and r["method"] == method and r["quality"] == quality), None)
+    if not any(r["method"] == "write-limit" for r in rows):
+        return
+    print()
+    print("| scene | shadow drag, preview | shadow drag, draft | rect drag, draft | blur drag, draft | "
+          "write limit | preview / write limit |")
+    print("|---|---|---|---|---|---|---|")
+    for scene in scenes:
+        values = [ms(scene, "dlls-drag", "preview"), ms(scene, "dlls-drag", "draft"),
+                  ms(scene, "dlls-drag-rect", "draft"), ms(scene, "dlls-drag-blur", "draft"),
+                  ms(scene, "write-limit", "-")]
+        if values[0] is None or values[4] is None:
+            continue
+        cells = [fmt_ms(v) if v is not None else "—" for v in values]
+        print(f"| {scene} | " + " | ".join(cells) + f" | {values[0] / values[4]:.1f} |")
+
+
+def processes(table):
+    """Whole processes: dlls-demo render against rsvg-convert of the same SVG and crop."""
+    load_row = next((r for r in table if r["quality"] == "load"), None)
+    if load_row:
         print()
-        print("| view | Mpx | preview ms | preview ns/px | final ms | final ns/px |")
-        print("|---|---|---|---|---|---|")
-        scaling = load(sys.argv[3])
-        sizes = list(dict.fromkeys((r["width"], r["height"]) for r in scaling))
-        for w, h in sizes:
-            p = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "preview")
-            f = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "final")
-            print(f"| {w} × {h} | {float(p['mpx']):.1f} | {fmt_ms(p['ms_median'])} | {float(p['ns_per_pixel']):.0f} | "
-                  f"{fmt_ms(f['ms_median'])} | {float(f['ns_per_pixel']):.0f} |")
+        print(f"Plugin load (dlopen + dlls_entry + instance, fresh process, median): "
+              f"{float(load_row['dlls_ms']):.1f} ms")
+    print()
+    print("| scene | level | size | dlls-demo ms | rsvg-convert ms | ratio | dlls-demo peak MiB | "
+          "bytes / pixel | rsvg-convert peak MiB |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in table:
+        if r["quality"] == "load":
+            continue
+        rsvg = fmt_ms(r["rsvg_ms"]) if r["rsvg_ms"] else "—"
+        ratio = f"{float(r['ratio']):.2f}" if r["ratio"] else "—"
+        rsvg_mib = f"{float(r['rsvg_peak_mib']):.0f}" if r["rsvg_peak_mib"] else "—"
+        print(f"| {r['scene']} | {r['quality']} | {r['width']} × {r['height']} | {fmt_ms(r['dlls_ms'])} | "
+              f"{rsvg} | {ratio} | {float(r['dlls_peak_mib']):.0f} | {float(r['bytes_per_pixel']):.0f} | "
+              f"{rsvg_mib} |")
+
+
+def scaling_table(scaling):
+    print()
+    print("| view | Mpx | preview ms | preview ns/px | final ms | final ns/px |")
+    print("|---|---|---|---|---|---|")
+    sizes = list(dict.fromkeys((r["width"], r["height"]) for r in scaling))
+    for w, h in sizes:
+        p = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "preview")
+        f = next(r for r in scaling if (r["width"], r["height"]) == (w, h) and r["quality"] == "final")
+        print(f"| {w} × {h} | {float(p['mpx']):.1f} | {fmt_ms(p['ms_median'])} | {float(p['ns_per_pixel']):.0f} | "
+              f"{fmt_ms(f['ms_median'])} | {float(f['ns_per_pixel']):.0f} |")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,12 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
-# for every level, the progressive curve, the passes after gestures and both peers, and a PNG plot.
+# for every level, the drags and the write-limit probe, the progressive curve, the passes after
+# gestures, both peers, the whole-process rows and the plugin's load time, and a PNG plot.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.csv
                         --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
+                        --process-csv ${OUT}/process.csv
                 RESULT_VARIABLE status ERROR_VARIABLE log)
 if(NOT status EQUAL 0)
     message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
@@ -18,10 +20,27 @@ foreach(needle "still-life,dlls,draft," "still-life,dlls,preview," "still-life,d
                "still-life,dlls-drag,preview," "still-life,dlls-progressive,pass-3,"
                "still-life,dlls-reference-spp,reference," "still-life,librsvg-art,"
                "still-life,librsvg-fespotlight," "still-life,dlls-gesture,rect-move,"
-               "still-life,dlls-gesture,blur," "still-life,dlls-gesture,shadow,")
+               "still-life,dlls-gesture,blur," "still-life,dlls-gesture,shadow,"
+               "still-life,dlls-drag,draft," "still-life,dlls-drag-rect,draft,"
+               "still-life,dlls-drag-blur,draft," "still-life,write-limit,"
+               "still-life,process-dlls-demo,draft," "still-life,process-dlls-demo,final,"
+               "-,plugin-load,")
     string(FIND "${lines}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the CSV")
+    endif()
+endforeach()
+file(STRINGS ${OUT}/process.csv process)
+list(GET process 0 header)
+if(NOT header STREQUAL
+   "scene,quality,width,height,dlls_ms,dlls_peak_mib,rsvg_ms,rsvg_peak_mib,ratio,bytes_per_pixel")
+    message(FATAL_ERROR "unexpected process CSV header: ${header}")
+endif()
+foreach(needle "-,load," "still-life,draft,320,200," "still-life,preview,320,200,"
+               "still-life,final,320,200,")
+    string(FIND "${process}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the process CSV")
     endif()
 endforeach()
 file(READ ${OUT}/bench.png magic LIMIT 8 HEX)
