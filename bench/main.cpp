@@ -122,7 +122,8 @@ class SceneBench {
         };
         const char *names[] = {"draft", "preview", "final", "reference"};
         bench::Curve levels{"dlls-levels", {}}, finalSpp{"dlls-final-spp", {}},
-            referenceSpp{"dlls-reference-spp", {}}, progressive{"dlls-progressive", {}};
+            referenceSpp{"dlls-reference-spp", {}}, progressive{"dlls-progressive", {}},
+            drag{"dlls-drag", {}};
 
         // The levels as a host calls them: one stateless render call each.
         for (uint32_t q = DLLS_QUALITY_DRAFT; q <= DLLS_QUALITY_FINAL && options_.has("levels");
@@ -149,7 +150,7 @@ class SceneBench {
                 acc.renderPass(scene_, frame++ % 2 ? b : a, gel(), r);
             });
             acc.renderPass(scene_, a, gel(), r);
-            add("dlls-drag", "preview", 0, ms, &image);
+            const Row preview = add("dlls-drag", "preview", 0, ms, &image);
             // The same drag at draft quality (one half-resolution pass).
             dlls_render_request d = r;
             d.quality = DLLS_QUALITY_DRAFT;
@@ -158,7 +159,8 @@ class SceneBench {
                 acc.renderPass(scene_, frame++ % 2 ? b : a, gel(), d);
             });
             acc.renderPass(scene_, a, gel(), d);
-            add("dlls-drag", "draft", 0, draftMs, &image);
+            const Row draft = add("dlls-drag", "draft", 0, draftMs, &image);
+            drag.points = {{draftMs, draft.error.relRmse}, {ms, preview.error.relRmse}};
             // The rectangle moved by 1 % of its width, and the blur grown by 5 %, at draft.
             dlls_light_params rect = s_.light, blur = s_.light;
             rect.texture_rect.x += 0.01 * rect.texture_rect.width;
@@ -210,7 +212,7 @@ class SceneBench {
         }
 
         panel.title = s_.name + " (" + std::to_string(w) + "x" + std::to_string(h) + ")";
-        panel.curves = {levels, progressive, finalSpp, referenceSpp};
+        panel.curves = {levels, progressive, finalSpp, referenceSpp, drag};
         if (art > 0) panel.markers = {{"librsvg-art", art}, {"librsvg-fespotlight", spot}};
     }
 
@@ -381,7 +383,7 @@ std::string number(double v) {
 // What a command line pays: the plugin's load, then dlls-demo against rsvg-convert per sample
 // and level, as whole processes (rows in the main CSV; peak memory in the process CSV).
 void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, const Options &o,
-                  int width, int height, std::vector<Row> &rows) {
+                  int width, int height, std::vector<Row> &rows, std::vector<bench::Panel> &panels) {
     const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
     const std::string demo = (self.parent_path() / "dlls-demo").string();
     const std::string plugin = demo::findPlugin(o.plugin);
@@ -396,7 +398,8 @@ void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, co
     rows.push_back({"-", "plugin-load", "-", 0, 0, 0, loadMs, false, {}, 0});
     csv << "-,load,0,0," << number(loadMs) << ",,,,,\n";
     const std::string scratch = std::filesystem::temp_directory_path().string();
-    for (const std::string &name : o.scenes) {
+    for (size_t index = 0; index < o.scenes.size(); ++index) {
+        const std::string &name = o.scenes[index];
         const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
         const View view = bench::fillView(scene, width, height);
         for (const bench::ProcessTiming &t :
@@ -411,6 +414,11 @@ void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, co
                          t.rsvg.peakMiB, ratio);
             rows.push_back({name, "process-dlls-demo", t.quality, 0, view.width, view.height,
                             t.dlls.ms, false, {}, 0});
+            // The plot marks the whole-process preview, against rsvg-convert's.
+            if (t.quality == "preview" && index < panels.size()) {
+                panels[index].markers.push_back({"process-dlls-demo", t.dlls.ms});
+                if (t.hasRsvg) panels[index].markers.push_back({"process-rsvg-convert", t.rsvg.ms});
+            }
             if (t.hasRsvg)
                 rows.push_back({name, "process-rsvg-convert", t.quality, 0, view.width,
                                 view.height, t.rsvg.ms, false, {}, 0});
@@ -477,7 +485,7 @@ int main(int argc, char **argv) {
             panels.emplace_back();
             b.run(rows, panels.back());
         }
-        if (o.has("process")) runProcesses(instance, api, o, width, height, rows);
+        if (o.has("process")) runProcesses(instance, api, o, width, height, rows, panels);
         std::ofstream csv(o.csv), regions(o.regionsCsv);
         if (!csv || !regions)
             throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);

@@ -19,7 +19,9 @@ Colour colourFor(const std::string &method) {
     static const std::map<std::string, Colour> known = {
         {"dlls-levels", {0.80, 0.33, 0.10}},    {"dlls-progressive", {0.12, 0.47, 0.71}},
         {"dlls-final-spp", {0.17, 0.63, 0.17}}, {"dlls-reference-spp", {0.50, 0.50, 0.50}},
-        {"librsvg-art", {0.58, 0.40, 0.74}},    {"librsvg-fespotlight", {0.84, 0.15, 0.16}}};
+        {"librsvg-art", {0.58, 0.40, 0.74}},    {"librsvg-fespotlight", {0.84, 0.15, 0.16}},
+        {"dlls-drag", {0.90, 0.62, 0.00}},      {"process-dlls-demo", {0.35, 0.20, 0.05}},
+        {"process-rsvg-convert", {0.30, 0.75, 0.80}}};
     const auto it = known.find(method);
     return it != known.end() ? it->second : Colour{0, 0, 0};
 }
@@ -133,7 +135,7 @@ void drawPanel(cairo_t *cr, const Panel &panel, double x0, double y0, double w, 
 void writeErrorTimePlot(const std::vector<Panel> &panels, const std::string &path) {
     const int columns = panels.size() > 1 ? 2 : 1;
     const int rows = int((panels.size() + columns - 1) / columns);
-    const double pw = 520, ph = 340, legend = 34;
+    const double pw = 520, ph = 340, legend = 56;
     const int width = int(pw * columns), height = int(ph * rows + legend);
     cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
     cairo_t *cr = cairo_create(surface);
@@ -142,11 +144,15 @@ void writeErrorTimePlot(const std::vector<Panel> &panels, const std::string &pat
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     for (size_t i = 0; i < panels.size(); ++i)
         drawPanel(cr, panels[i], pw * double(i % columns), ph * double(i / columns), pw, ph);
-    // Legend.
-    double x = 20;
-    const double y = height - 12;
+    // Legend, in two rows.
+    double x = 20, y = height - 34;
     for (const char *m : {"dlls-levels", "dlls-progressive", "dlls-final-spp", "dlls-reference-spp",
-                          "librsvg-art", "librsvg-fespotlight"}) {
+                          "dlls-drag", "librsvg-art", "librsvg-fespotlight", "process-dlls-demo",
+                          "process-rsvg-convert"}) {
+        if (std::string(m) == "librsvg-art") {
+            x = 20;
+            y = height - 12;
+        }
         const Colour c = colourFor(m);
         cairo_set_source_rgb(cr, c.r, c.g, c.b);
         cairo_rectangle(cr, x, y - 9, 14, 10);

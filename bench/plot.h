@@ -13,7 +13,7 @@ struct Curve {
 
 struct Marker {
     std::string method;
-    double ms;  // a peer without a comparable error: a vertical line
+    double ms;  // a peer without a comparable error (or a whole process): a vertical line
 };
 
 struct Panel {
