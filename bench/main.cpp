@@ -463,6 +463,11 @@ int main(int argc, char **argv) {
         if (app.count("--runs") == 0) o.runs = 2;
         if (app.count("--ref-samples") == 0) o.refSamples = 64;
     }
+    // Before anything grows: the measured programs are forked from this small child.
+    if (o.has("process")) bench::startSpawner();
+    struct StopSpawner {
+        ~StopSpawner() { bench::stopSpawner(); }
+    } stopSpawner;
     int width = 0, height = 0;
     if (std::sscanf(o.size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
         std::fprintf(stderr, "dlls-bench: error: --size must be WxH, got '%s'\n", o.size.c_str());

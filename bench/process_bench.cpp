@@ -42,13 +42,22 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-ProcessRun runProcess(const std::vector<std::string> &argv) {
+namespace {
+
+// Runs argv to completion: wall time, the child's ru_maxrss (KiB) and its exit status.
+struct Measured {
+    double ms = 0, maxrssKiB = 0;
+    int status = -1;
+};
+
+Measured measure(const std::vector<std::string> &argv) {
     std::vector<char *> args;
     for (const std::string &a : argv) args.push_back(const_cast<char *>(a.c_str()));
     args.push_back(nullptr);
+    Measured m;
     const Clock::time_point start = Clock::now();
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot fork");
+    if (pid < 0) return m;
     if (pid == 0) {
         const int null = open("/dev/null", O_WRONLY);
         if (null >= 0) {
@@ -60,16 +69,101 @@ ProcessRun runProcess(const std::vector<std::string> &argv) {
     }
     int status = 0;
     rusage usage{};
-    if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error("cannot wait");
-    ProcessRun run;
-    run.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    run.peakMiB = double(usage.ru_maxrss) / 1024.0;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (wait4(pid, &status, 0, &usage) != pid) return m;
+    m.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    m.maxrssKiB = double(usage.ru_maxrss);
+    m.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return m;
+}
+
+bool readAll(int fd, void *data, size_t n) {
+    auto *p = static_cast<char *>(data);
+    while (n > 0) {
+        const ssize_t got = read(fd, p, n);
+        if (got <= 0) return false;
+        p += got;
+        n -= size_t(got);
+    }
+    return true;
+}
+
+bool writeAll(int fd, const void *data, size_t n) {
+    const auto *p = static_cast<const char *>(data);
+    while (n > 0) {
+        const ssize_t put = write(fd, p, n);
+        if (put <= 0) return false;
+        p += put;
+        n -= size_t(put);
+    }
+    return true;
+}
+
+// The spawner: a child forked before the bench grows, which forks the measured programs. A
+// child's ru_maxrss counts the memory it had between fork and exec (Linux keeps it across
+// exec), so forking them from the bench itself would report the bench's own size.
+struct Spawner {
+    pid_t pid = -1;
+    int toChild = -1, fromChild = -1;
+};
+Spawner spawner;
+
+}  // namespace
+
+void startSpawner() {
+    int request[2], reply[2];
+    if (pipe(request) != 0 || pipe(reply) != 0) throw std::runtime_error("cannot pipe");
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("cannot fork");
+    if (pid == 0) {
+        close(request[1]);
+        close(reply[0]);
+        for (uint32_t count = 0; readAll(request[0], &count, sizeof count);) {
+            std::vector<std::string> argv(count);
+            for (std::string &a : argv) {
+                uint32_t n = 0;
+                if (!readAll(request[0], &n, sizeof n)) _exit(1);
+                a.resize(n);
+                if (n && !readAll(request[0], a.data(), n)) _exit(1);
+            }
+            const Measured m = measure(argv);
+            if (!writeAll(reply[1], &m, sizeof m)) _exit(1);
+        }
+        _exit(0);
+    }
+    close(request[0]);
+    close(reply[1]);
+    spawner = {pid, request[1], reply[0]};
+}
+
+void stopSpawner() {
+    if (spawner.pid < 0) return;
+    close(spawner.toChild);
+    close(spawner.fromChild);
+    waitpid(spawner.pid, nullptr, 0);
+    spawner = {};
+}
+
+ProcessRun runProcess(const std::vector<std::string> &argv) {
+    Measured m;
+    if (spawner.pid > 0) {
+        const uint32_t count = uint32_t(argv.size());
+        bool ok = writeAll(spawner.toChild, &count, sizeof count);
+        for (const std::string &a : argv) {
+            const uint32_t n = uint32_t(a.size());
+            ok = ok && writeAll(spawner.toChild, &n, sizeof n) &&
+                 writeAll(spawner.toChild, a.data(), n);
+        }
+        if (!ok || !readAll(spawner.fromChild, &m, sizeof m))
+            throw std::runtime_error("the process spawner stopped");
+    } else {
+        m = measure(argv);
+    }
+    if (m.status != 0) {
         std::string line;
         for (const std::string &a : argv) line += a + " ";
         throw std::runtime_error("failed: " + line);
     }
-    return run;
+    return {m.ms, m.maxrssKiB / 1024.0};
 }
 
 std::vector<ProcessTiming> timeProcesses(const std::string &demo, const std::string &plugin,

@@ -20,8 +20,12 @@ struct ProcessRun {
     double peakMiB = 0;  // the child's ru_maxrss
 };
 
-// Runs argv (stdout and stderr to /dev/null); throws std::runtime_error when it fails.
+// Runs argv (stdout and stderr to /dev/null); throws std::runtime_error when it fails. Through
+// the spawner when one was started (its peak RSS is then the program's own).
 ProcessRun runProcess(const std::vector<std::string> &argv);
+// The spawner: call first thing in main, while this process is small; stop before exiting.
+void startSpawner();
+void stopSpawner();
 
 struct ProcessTiming {
     std::string quality;  // draft | preview | final

@@ -444,8 +444,9 @@ class FastPathsNoReference : public ::testing::Test {
 };
 
 // A oneShot call filters the gel and composes E0 band by band instead of keeping the
-// full-window filter: the same bits, for suns and lamps, sharp and wide blurs (the latter on
-// the filter's coarser grid), with and without a gel, whole windows and odd ones.
+// full-window filter (final: E0 first, then the penumbra samples, then the ratio in place): the
+// same bits, for suns and lamps, sharp and wide blurs (the latter on the filter's coarser
+// grid), with and without a gel, whole windows and odd ones.
 TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
     LightParams lamp = softLight(), wide = softLight(), sharp = softLight();
     lamp.alphaE = 0.3;
@@ -456,7 +457,7 @@ TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
     for (const LightParams &p : {softLight(), lamp, wide, sharp})
         for (bool gel : {true, false})
             for (const TileWindow &window : {TileWindow{0, 0, 320, 240}, TileWindow{13, 7, 301, 233}})
-                for (Quality q : {Quality::Draft, Quality::Preview}) {
+                for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
                     RenderInputs kept = in_;
                     kept.light = Light::derive(p);
                     kept.window = window;

@@ -324,7 +324,8 @@ void RenderState::classify(const RenderInputs &in) {
 }
 
 void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                                 WorkCounters &work) {
+                                 WorkCounters &work, const float *e0Image,
+                                 int64_t e0RowFloats, double progressFrom) {
     if (tiles_.empty()) return;
     std::vector<PenumbraTile *> active;
     int64_t activePixels = 0;
@@ -370,7 +371,9 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         activePixels = pixelsTaken;
     }
     const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
-    const GeometryField &geometry = geometryFor(in);
+    // The error estimate's weight per channel: E0 without its moment terms from the kept
+    // filter, or the E0 already written.
+    const GeometryField *geometry = gel_ ? &geometryFor(in) : nullptr;
     const TileWindow &r = fine_.shadows->region();
     const int rw = r.x1 - r.x0;
     // Each tile's samples this batch, then the work in chunks of a tile's pixels (so that the
@@ -431,17 +434,25 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     }
                     // At each power of two: the change of the ratio since the last one.
                     if (!doubling && reached != 16) continue;
-                    const double e0 = estimator.scale() * geometry.value(i, j).mean;
-                    float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-                    gel_->sample(i, j, f0);
+                    double weight[3];
+                    if (geometry) {
+                        const double e0 = estimator.scale() * geometry->value(i, j).mean;
+                        float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+                        gel_->sample(i, j, f0);
+                        for (int ch = 0; ch < 3; ++ch) weight[ch] = e0 * f0[ch];
+                    } else {
+                        const float *px = e0Image + int64_t(j - in.window.y0) * e0RowFloats +
+                                          int64_t(i - in.window.x0) * 3;
+                        for (int ch = 0; ch < 3; ++ch) weight[ch] = px[ch];
+                    }
                     double worst = 0;
                     for (int ch = 0; ch < 3; ++ch) {
                         const double den = s[3 + ch] + s[9 + ch];
                         if (den <= 0) continue;
                         const double ratio = (s[ch] + s[6 + ch]) / den;
                         if (doubling)
-                            worst = std::max(worst, kHalvingToError * std::abs(ratio - s[12 + ch]) *
-                                                        e0 * f0[ch]);
+                            worst = std::max(worst, kHalvingToError *
+                                                        std::abs(ratio - s[12 + ch]) * weight[ch]);
                         if (doubling || reached == 16) s[12 + ch] = ratio;
                     }
                     chunk.errorSquares += worst * worst;
@@ -449,7 +460,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                 }
             }
         },
-        stage(in, 0.5, 0.95));
+        stage(in, progressFrom, 0.95));
     if (!sampled) {
         // Some tiles' sums took part of this batch: classify and sample afresh next time.
         classified_ = false;
@@ -570,9 +581,9 @@ RenderState::WritePlan RenderState::planWrite(const TileWindow &fp) const {
 }
 
 void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
-                            const UnshadowedImage &e0, int y0, int y1, float *out,
-                            int64_t rowFloats) const {
-    const TileWindow &win = in.window, &fp = e0.window();
+                            const UnshadowedImage *e0, const TileWindow &fp, int y0, int y1,
+                            float *out, int64_t rowFloats) const {
+    const TileWindow &win = in.window;
     const HardShadows *fine = plan.fine, *coarse = plan.coarse;
     const TileWindow &cv = plan.cv;
     const std::vector<float> &coarseRows = plan.coarseRows;
@@ -584,16 +595,19 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
         [&](const TileWindow &t) {
             for (int j = t.y0; j < t.y1; ++j) {
                 float *row = out + int64_t(j - win.y0) * rowFloats;
-                if (j < fp.y0 || j >= fp.y1 || fp.x0 >= fp.x1) {
-                    std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                const bool dark = j < fp.y0 || j >= fp.y1 || fp.x0 >= fp.x1;
+                if (dark) {
+                    if (e0) std::fill(row, row + int64_t(win.x1 - win.x0) * 3, 0.0f);
                     continue;
                 }
-                // Beside the footprint: exactly dark.
-                std::fill(row, row + int64_t(fp.x0 - win.x0) * 3, 0.0f);
-                std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3,
-                          0.0f);
                 float *px = row + int64_t(fp.x0 - win.x0) * 3;
-                e0.row(j, px);
+                if (e0) {
+                    // Beside the footprint: exactly dark.
+                    std::fill(row, row + int64_t(fp.x0 - win.x0) * 3, 0.0f);
+                    std::fill(row + int64_t(fp.x1 - win.x0) * 3,
+                              row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                    e0->row(j, px);
+                }
                 if (fine) {
                     const TileWindow &r = fine->region();
                     const TileWindow &touched = classifiedWindow_;
@@ -667,7 +681,8 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
 
 void RenderState::write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                         int64_t rowFloats) const {
-    writeRows(in, planWrite(e0.window()), e0, in.window.y0, in.window.y1, out, rowFloats);
+    writeRows(in, planWrite(e0.window()), &e0, e0.window(), in.window.y0, in.window.y1, out,
+              rowFloats);
 }
 
 namespace {
@@ -683,14 +698,14 @@ int oneShotBandRows(const Light &light, const PixelGrid &grid) {
 }  // namespace
 
 void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
-                              int64_t rowFloats, WorkCounters &) {
+                              int64_t rowFloats, bool shadows, double from, double to) {
     const Light &l = in.light;
     const TileWindow &win = in.window;
     const TileWindow fp = pixelsCovering(lightFootprint(l), in.grid, win);
-    const WritePlan plan = planWrite(fp);
+    const WritePlan plan = shadows ? planWrite(fp) : WritePlan{};
     const UnshadowedImage dark;  // rows beside the footprint
     if (emptyWindow(fp)) {
-        writeRows(in, plan, dark, win.y0, win.y1, out, rowFloats);
+        writeRows(in, plan, &dark, dark.window(), win.y0, win.y1, out, rowFloats);
         return;
     }
     const GeometryField geometry(l, in.grid, fp);
@@ -704,14 +719,14 @@ void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
         const int y1 = std::min(win.y1, y0 + band);
         const TileWindow rows{fp.x0, std::max(fp.y0, y0), fp.x1, std::min(fp.y1, y1)};
         if (emptyWindow(rows)) {
-            writeRows(in, plan, dark, y0, y1, out, rowFloats);
+            writeRows(in, plan, &dark, dark.window(), y0, y1, out, rowFloats);
             continue;
         }
         const FilteredGel gel(l, in.gel, in.grid, rows, in.threads, mode, &storage);
         UnshadowedImage e0;
         e0.prepare(gel, geometry, scale, in.threads);
-        writeRows(in, plan, e0, y0, y1, out, rowFloats);
-        checkpoint(in, 0.5 + 0.5 * double(y1 - win.y0) / double(win.y1 - win.y0));
+        writeRows(in, plan, &e0, e0.window(), y0, y1, out, rowFloats);
+        checkpoint(in, from + (to - from) * double(y1 - win.y0) / double(win.y1 - win.y0));
     }
 }
 
@@ -734,12 +749,13 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
                                     int64_t rowFloats, WorkCounters &work) {
     // Draft may use the coarser gel stand-in; preview and final filter at full resolution
     // (the stand-in misses sharp gel detail by up to ~10/255 in lit regions).
-    const bool banded = in.oneShot && (level == Quality::Draft || level == Quality::Preview);
+    const bool banded = in.oneShot && level != Quality::Reference;
     sync(in, work,
          banded                    ? GelStart::None
          : level == Quality::Draft ? GelStart::Preview
                                    : GelStart::Full);
     const bool blur = in.light.hasBlur();
+    const int finalSamples = in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur);
     const OccluderSet *coarseSet =
         in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
     // Without raised objects there are no passes to take (and no set to pass).
@@ -754,17 +770,23 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
             default:
                 addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
                 classify(in);
-                samplePenumbra(
-                    in, in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur), 0,
-                    false, work);
+                // (A oneShot final samples once E0 is written: it weighs the error estimate.)
+                if (!banded) samplePenumbra(in, finalSamples, 0, false, work);
                 break;
         }
     }
     pass_ = std::max(pass_, 1);
-    if (banded)
-        writeBanded(in, level, out, rowFloats, work);
-    else
+    if (!banded) {
         write(in, unshadowedFor(in, true), out, rowFloats);
+    } else if (level == Quality::Final && hasOccluders(in)) {
+        writeBanded(in, level, out, rowFloats, false, 0.5, 0.6);
+        samplePenumbra(in, finalSamples, 0, false, work, out, rowFloats, 0.6);
+        writeRows(in, planWrite(pixelsCovering(lightFootprint(in.light), in.grid, in.window)),
+                  nullptr, pixelsCovering(lightFootprint(in.light), in.grid, in.window),
+                  in.window.y0, in.window.y1, out, rowFloats);
+    } else {
+        writeBanded(in, level, out, rowFloats, true, 0.5, 1.0);
+    }
     return report();
 }
 

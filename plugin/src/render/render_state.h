@@ -139,8 +139,11 @@ class RenderState {
     void addHardPasses(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
                        int total, WorkCounters &work);
     void classify(const RenderInputs &in);
+    // e0Image: [oneShot final] the window's E0, already written (rowFloats apart), weighting
+    // the error estimate when no gel filter is kept.
     void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                        WorkCounters &work);
+                        WorkCounters &work, const float *e0Image = nullptr,
+                        int64_t e0RowFloats = 0, double progressFrom = 0.5);
     // Gbar and g for the current light and view, rebuilt only when they change (a progressive
     // pass runs many penumbra batches against the same light).
     const GeometryField &geometryFor(const RenderInputs &in);
@@ -159,14 +162,17 @@ class RenderState {
         std::vector<uint8_t> rowLit;
     };
     WritePlan planWrite(const TileWindow &fp) const;
-    // Rows [y0, y1) of the window: E0 (over its window, zero beside it) times the shadow ratio.
-    void writeRows(const RenderInputs &in, const WritePlan &plan, const UnshadowedImage &e0,
-                   int y0, int y1, float *out, int64_t rowFloats) const;
+    // Rows [y0, y1) of the window: E0 (over fp, zero beside it) times the shadow ratio. e0
+    // null: the rows already hold E0 (a oneShot final), only the ratio is applied.
+    void writeRows(const RenderInputs &in, const WritePlan &plan, const UnshadowedImage *e0,
+                   const TileWindow &fp, int y0, int y1, float *out, int64_t rowFloats) const;
     void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
-    // Draft and preview of a oneShot call: E0 band by band (see RenderInputs::oneShot).
+    // A oneShot call: E0 band by band (see RenderInputs::oneShot), times the shadow ratio
+    // unless `shadows` is false (final applies it after sampling, which reads E0).
+    // Progress rises from `from` to `to` over the bands.
     void writeBanded(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
-                     WorkCounters &work);
+                     bool shadows, double from, double to);
     PassReport report() const;
     // gel_ is a coarser stand-in (draft, first look) for the full-resolution filter.
     bool gelIsStandIn() const { return gel_ && gel_->standIn(); }
