@@ -27,7 +27,7 @@ def pct(v):
 def main():
     rows = load(sys.argv[1])
     regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in load(sys.argv[2])}
-    scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))
     print("| scene | method | quality | spp | ms (median) | rel. RMSE | p99 abs | penumbra rel. RMSE | p99 lit | p99 umbra |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for scene in scenes:
