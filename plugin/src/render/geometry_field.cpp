@@ -1,6 +1,7 @@
 #include "render/geometry_field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace dlls {
@@ -33,7 +34,8 @@ std::vector<KernelPoint> diskRule() {
 GeometryTerms fitGeometry(const Light &light, Point2 p, const std::vector<Vector2> &kappas,
                           const std::vector<double> &weights, double scale) {
     double mean = 0;
-    std::vector<double> g(kappas.size());
+    // (At most the 60 points of the disk rule: no allocation per node.)
+    std::array<double, 64> g;
     for (size_t n = 0; n < kappas.size(); ++n) {
         g[n] = light.geometryRatio(light.slope(p, kappas[n]));
         mean += weights[n] * g[n];
@@ -66,7 +68,8 @@ GeometryTerms GeometryField::exactAt(double px, double py) const {
                        grid_.scale);
 }
 
-GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window)
+GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window,
+                             int threads)
     : light_(light), grid_(grid) {
     std::vector<Vector2> &kappas = kappas_;
     std::vector<double> &weights = weights_;
@@ -100,12 +103,18 @@ GeometryField::GeometryField(const Light &light, const PixelGrid &grid, const Ti
     columns_ = std::max(2, (window.x1 + kMargin - originX_ + spacing_ - 1) / spacing_ + 2);
     rows_ = std::max(2, (window.y1 + kMargin - originY_ + spacing_ - 1) / spacing_ + 2);
     nodes_.resize(size_t(columns_) * rows_);
-    for (int b = 0; b < rows_; ++b)
-        for (int a = 0; a < columns_; ++a) {
-            const Point2 p =
-                grid.canvasFromPixel(originX_ + a * spacing_ + 0.5, originY_ + b * spacing_ + 0.5);
-            nodes_[size_t(b) * columns_ + a] = fitGeometry(light, p, kappas, weights, grid.scale);
-        }
+    parallelTiles(
+        {0, 0, 1, rows_}, 8, threads,
+        [&](const TileWindow &t) {
+            for (int b = t.y0; b < t.y1; ++b)
+                for (int a = 0; a < columns_; ++a) {
+                    const Point2 p = grid.canvasFromPixel(originX_ + a * spacing_ + 0.5,
+                                                          originY_ + b * spacing_ + 0.5);
+                    nodes_[size_t(b) * columns_ + a] =
+                        fitGeometry(light, p, kappas, weights, grid.scale);
+                }
+        },
+        nullptr);
 }
 
 }  // namespace dlls

@@ -29,7 +29,9 @@ struct GeometryTerms {
 
 class GeometryField {
   public:
-    GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window);
+    // (The lattice's nodes are fitted on `threads` threads; the field does not depend on it.)
+    GeometryField(const Light &light, const PixelGrid &grid, const TileWindow &window,
+                  int threads = 1);
 
     // At the centre of pixel (i, j).
     GeometryTerms value(int i, int j) const { return at(i, j); }

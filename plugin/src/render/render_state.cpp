@@ -520,7 +520,7 @@ const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
                           fp.x1,
                           fp.y1};
     if (!geometry_ || !(*geometryKey_ == key)) {
-        geometry_ = std::make_unique<GeometryField>(l, in.grid, fp);
+        geometry_ = std::make_unique<GeometryField>(l, in.grid, fp, in.threads);
         ++geometryBuilds_;
         geometryKey_ = key;
     }
@@ -708,7 +708,7 @@ void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
         writeRows(in, plan, &dark, dark.window(), win.y0, win.y1, out, rowFloats);
         return;
     }
-    const GeometryField geometry(l, in.grid, fp);
+    const GeometryField geometry(l, in.grid, fp, in.threads);
     const float scale = float(l.params.intensity * l.normalizationFactor);
     // Draft may use the coarser gel stand-in, as renderLevel's does.
     const FilteredGel::Mode mode =
