@@ -166,8 +166,9 @@ class SceneBench {
             rect.texture_rect.x += 0.01 * rect.texture_rect.width;
             blur.blur_a *= 1.05;
             blur.blur_b *= 1.05;
-            for (const auto &[name, moved] : {std::pair{"dlls-drag-rect", &rect},
+            for (const auto &[name, light] : {std::pair{"dlls-drag-rect", &rect},
                                               std::pair{"dlls-drag-blur", &blur}}) {
+                const dlls_light_params *moved = light;  // (clang 14 captures no bindings)
                 acc.renderPass(scene_, *moved, gel(), d);
                 const double gestureMs =
                     bench::medianMilliseconds(std::max(9, options_.runs * 2), [&] {
