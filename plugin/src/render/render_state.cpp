@@ -540,8 +540,12 @@ const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool s
     return unshadowed_;
 }
 
-RenderState::WritePlan RenderState::planWrite(const TileWindow &fp) const {
-    WritePlan plan;
+const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const {
+    WritePlan &plan = plan_;
+    plan.fine = plan.coarse = nullptr;
+    plan.cv = {0, 0, 0, 0};
+    plan.cw = plan.ci0 = plan.ci1 = 0;
+    plan.rowLit.clear();
     // The full-resolution passes show once they can classify (16), the coarse ones before.
     plan.fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
     plan.coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
@@ -702,7 +706,8 @@ void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
     const Light &l = in.light;
     const TileWindow &win = in.window;
     const TileWindow fp = pixelsCovering(lightFootprint(l), in.grid, win);
-    const WritePlan plan = shadows ? planWrite(fp) : WritePlan{};
+    const WritePlan none;
+    const WritePlan &plan = shadows ? planWrite(fp) : none;
     const UnshadowedImage dark;  // rows beside the footprint
     if (emptyWindow(fp)) {
         writeRows(in, plan, &dark, dark.window(), win.y0, win.y1, out, rowFloats);

@@ -161,7 +161,8 @@ class RenderState {
         CoarseTaps taps;
         std::vector<uint8_t> rowLit;
     };
-    WritePlan planWrite(const TileWindow &fp) const;
+    // (Filled into plan_, whose buffers a drag's frames reuse.)
+    const WritePlan &planWrite(const TileWindow &fp) const;
     // Rows [y0, y1) of the window: E0 (over fp, zero beside it) times the shadow ratio. e0
     // null: the rows already hold E0 (a oneShot final), only the ratio is applied.
     void writeRows(const RenderInputs &in, const WritePlan &plan, const UnshadowedImage *e0,
@@ -180,6 +181,7 @@ class RenderState {
         return in.occluders && !in.occluders->empty();
     }
 
+    mutable WritePlan plan_;
     std::optional<GelKey> gelKey_;
     // The buffers of the filter a gesture replaces, for the next (declared before gel_: the
     // filter gives them back when destroyed).

@@ -90,6 +90,17 @@ void UnshadowedImage::composeRow(int j, float *px) const {
         }
         return;
     }
+    if (gel.hasMoments() && geometry.constant()) {
+        // (A distant emitter: the terms are the same at every pixel, and the loop vectorizes.)
+        const float *f[9];
+        for (int c = 0; c < 9; ++c) f[c] = &gel.value(c, x0, j);
+        const GeometryTerms g = geometry.value(x0, j);
+        for (int q = 0; q < w; ++q)
+            for (int c = 0; c < 3; ++c)
+                px[q * 3 + c] = scale * std::max(0.0f, g.mean * f[c][q] + g.gx * f[3 + c][q] +
+                                                           g.gy * f[6 + c][q]);
+        return;
+    }
     if (gel.hasMoments()) {
         const float *f[9];
         for (int c = 0; c < 9; ++c) f[c] = &gel.value(c, x0, j);
@@ -102,6 +113,12 @@ void UnshadowedImage::composeRow(int j, float *px) const {
         return;
     }
     const float *f[3] = {&gel.value(0, x0, j), &gel.value(1, x0, j), &gel.value(2, x0, j)};
+    if (geometry.constant()) {
+        const float e0 = scale * geometry.value(x0, j).mean;
+        for (int q = 0; q < w; ++q)
+            for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
+        return;
+    }
     for (int q = 0; q < w; ++q) {
         const float e0 = scale * geometry.value(x0 + q, j).mean;
         for (int c = 0; c < 3; ++c) px[q * 3 + c] = e0 * f[c][q];
