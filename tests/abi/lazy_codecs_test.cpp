@@ -92,4 +92,47 @@ TEST(LazyCodecs, ABufferRenderDoesNotLoadOpenImageIo) {
     std::filesystem::remove_all(scratch("").parent_path());
 }
 
+// A plugin installed without its codecs module still renders and writes PNG; an EXR is then a
+// clear error naming the module it looked for, not a crash, and nothing is written.
+TEST(LazyCodecs, AMissingCodecsModuleIsAClearError) {
+    const auto dir = scratch("alone");
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(DLLS_PLUGIN_PATH, dir / "libdlls.so");
+    {
+        dlls::Plugin plugin((dir / "libdlls.so").string());
+        dlls::Instance instance(plugin);
+        dlls::RenderApi api(instance);
+        const dlls::Scene scene = api.loadScene(kScene.data(), kScene.size());
+        std::vector<uint8_t> composite(64 * 48 * 4);
+        dlls_image_view c{composite.data(), 64 * 4, 64, 48, DLLS_PIXEL_RGBA8_SRGB, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.scale = 1;
+        r.window = {0, 0, 64, 48};
+        r.quality = DLLS_QUALITY_PREVIEW;
+        r.composite = &c;
+        dlls::LightApi light(instance);
+        api.render(scene, light.defaults(), nullptr, r);
+        api.writeImage((dir / "lit.png").string(), c);
+        EXPECT_TRUE(std::filesystem::exists(dir / "lit.png"));
+        std::vector<float> rgb(64 * 48 * 3, 0.5f);
+        dlls_image_view e{rgb.data(), 64 * 12, 64, 48, DLLS_PIXEL_RGB_F32, 0};
+        try {
+            api.writeImage((dir / "e.exr").string(), e);
+            ADD_FAILURE() << "an EXR was written without the codecs module";
+        } catch (const dlls::Failure &f) {
+            EXPECT_EQ(f.code(), DLLS_ERR_UNSUPPORTED);
+            const std::string what = f.what();
+            EXPECT_NE(what.find("cannot load the image codecs " + (dir / "libdlls-codecs.so").string()),
+                      std::string::npos)
+                << what;
+        }
+        EXPECT_FALSE(std::filesystem::exists(dir / "e.exr"));
+        EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                                std::filesystem::directory_iterator()),
+                  2);  // the plugin and the PNG: no temporary left behind
+    }
+    std::filesystem::remove_all(dir.parent_path());
+}
+
 }  // namespace

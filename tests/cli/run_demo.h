@@ -29,13 +29,14 @@ inline std::string readFile(const std::filesystem::path &path) {
 }
 
 // stdinFile: what the program reads on standard input (default: nothing).
-inline DemoResult runDemo(const std::vector<std::string> &args,
-                          const std::string &stdinFile = "/dev/null") {
+// Runs the program at `exe` (a dlls-demo) with args.
+inline DemoResult runDemoAt(const std::string &exe, const std::vector<std::string> &args,
+                            const std::string &stdinFile = "/dev/null") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path() /
                      ("dlls-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::create_directories(dir);
-    std::string command = shellQuote(DLLS_DEMO_PATH);
+    std::string command = shellQuote(exe);
     for (const auto &a : args) command += " " + shellQuote(a);
     command += " >" + shellQuote((dir / "out").string()) + " 2>" +
                shellQuote((dir / "err").string()) + " <" + shellQuote(stdinFile);
@@ -46,4 +47,9 @@ inline DemoResult runDemo(const std::vector<std::string> &args,
     result.err = readFile(dir / "err");
     std::filesystem::remove_all(dir);
     return result;
+}
+
+inline DemoResult runDemo(const std::vector<std::string> &args,
+                          const std::string &stdinFile = "/dev/null") {
+    return runDemoAt(DLLS_DEMO_PATH, args, stdinFile);
 }
