@@ -53,8 +53,8 @@ struct Options {
     std::string scalingCsv;  // non-empty: also measure time against pixel count
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
-    std::vector<std::string> parts{"levels", "drag",  "final-spp", "reference-spp",
-                                   "progressive", "gestures", "peers", "process"};
+    std::vector<std::string> parts{"levels",      "drag",     "final-spp", "reference-spp",
+                                   "progressive", "gestures", "peers",     "process"};
     bool has(const std::string &part) const {
         return std::find(parts.begin(), parts.end(), part) != parts.end();
     }
@@ -166,14 +166,13 @@ class SceneBench {
             rect.texture_rect.x += 0.01 * rect.texture_rect.width;
             blur.blur_a *= 1.05;
             blur.blur_b *= 1.05;
-            for (const auto &[name, light] : {std::pair{"dlls-drag-rect", &rect},
-                                              std::pair{"dlls-drag-blur", &blur}}) {
+            for (const auto &[name, light] :
+                 {std::pair{"dlls-drag-rect", &rect}, std::pair{"dlls-drag-blur", &blur}}) {
                 const dlls_light_params *moved = light;  // (clang 14 captures no bindings)
                 acc.renderPass(scene_, *moved, gel(), d);
-                const double gestureMs =
-                    bench::medianMilliseconds(std::max(9, options_.runs * 2), [&] {
-                        acc.renderPass(scene_, frame++ % 2 ? *moved : a, gel(), d);
-                    });
+                const double gestureMs = bench::medianMilliseconds(
+                    std::max(9, options_.runs * 2),
+                    [&] { acc.renderPass(scene_, frame++ % 2 ? *moved : a, gel(), d); });
                 add(name, "draft", 0, gestureMs, nullptr);
             }
             // The memory-bound floor a drag frame is measured against, in the same run.
@@ -384,7 +383,8 @@ std::string number(double v) {
 // What a command line pays: the plugin's load, then dlls-demo against rsvg-convert per sample
 // and level, as whole processes (rows in the main CSV; peak memory in the process CSV).
 void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, const Options &o,
-                  int width, int height, std::vector<Row> &rows, std::vector<bench::Panel> &panels) {
+                  int width, int height, std::vector<Row> &rows,
+                  std::vector<bench::Panel> &panels) {
     const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
     const std::string demo = (self.parent_path() / "dlls-demo").string();
     const std::string plugin = demo::findPlugin(o.plugin);
@@ -413,16 +413,32 @@ void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, co
                          "%6.1f MiB   ratio %.2f\n",
                          name.c_str(), t.quality.c_str(), t.dlls.ms, t.dlls.peakMiB, t.rsvg.ms,
                          t.rsvg.peakMiB, ratio);
-            rows.push_back({name, "process-dlls-demo", t.quality, 0, view.width, view.height,
-                            t.dlls.ms, false, {}, 0});
+            rows.push_back({name,
+                            "process-dlls-demo",
+                            t.quality,
+                            0,
+                            view.width,
+                            view.height,
+                            t.dlls.ms,
+                            false,
+                            {},
+                            0});
             // The plot marks the whole-process preview, against rsvg-convert's.
             if (t.quality == "preview" && index < panels.size()) {
                 panels[index].markers.push_back({"process-dlls-demo", t.dlls.ms});
                 if (t.hasRsvg) panels[index].markers.push_back({"process-rsvg-convert", t.rsvg.ms});
             }
             if (t.hasRsvg)
-                rows.push_back({name, "process-rsvg-convert", t.quality, 0, view.width,
-                                view.height, t.rsvg.ms, false, {}, 0});
+                rows.push_back({name,
+                                "process-rsvg-convert",
+                                t.quality,
+                                0,
+                                view.width,
+                                view.height,
+                                t.rsvg.ms,
+                                false,
+                                {},
+                                0});
             csv << name << ',' << t.quality << ',' << view.width << ',' << view.height << ','
                 << number(t.dlls.ms) << ',' << number(t.dlls.peakMiB) << ','
                 << (t.hasRsvg ? number(t.rsvg.ms) : "") << ','

@@ -17,10 +17,10 @@ struct Colour {
 
 Colour colourFor(const std::string &method) {
     static const std::map<std::string, Colour> known = {
-        {"dlls-levels", {0.80, 0.33, 0.10}},    {"dlls-progressive", {0.12, 0.47, 0.71}},
-        {"dlls-final-spp", {0.17, 0.63, 0.17}}, {"dlls-reference-spp", {0.50, 0.50, 0.50}},
-        {"librsvg-art", {0.58, 0.40, 0.74}},    {"librsvg-fespotlight", {0.84, 0.15, 0.16}},
-        {"dlls-drag", {0.90, 0.62, 0.00}},      {"process-dlls-demo", {0.35, 0.20, 0.05}},
+        {"dlls-levels", {0.80, 0.33, 0.10}},         {"dlls-progressive", {0.12, 0.47, 0.71}},
+        {"dlls-final-spp", {0.17, 0.63, 0.17}},      {"dlls-reference-spp", {0.50, 0.50, 0.50}},
+        {"librsvg-art", {0.58, 0.40, 0.74}},         {"librsvg-fespotlight", {0.84, 0.15, 0.16}},
+        {"dlls-drag", {0.90, 0.62, 0.00}},           {"process-dlls-demo", {0.35, 0.20, 0.05}},
         {"process-rsvg-convert", {0.30, 0.75, 0.80}}};
     const auto it = known.find(method);
     return it != known.end() ? it->second : Colour{0, 0, 0};
@@ -146,9 +146,9 @@ void writeErrorTimePlot(const std::vector<Panel> &panels, const std::string &pat
         drawPanel(cr, panels[i], pw * double(i % columns), ph * double(i / columns), pw, ph);
     // Legend, in two rows.
     double x = 20, y = height - 34;
-    for (const char *m : {"dlls-levels", "dlls-progressive", "dlls-final-spp", "dlls-reference-spp",
-                          "dlls-drag", "librsvg-art", "librsvg-fespotlight", "process-dlls-demo",
-                          "process-rsvg-convert"}) {
+    for (const char *m :
+         {"dlls-levels", "dlls-progressive", "dlls-final-spp", "dlls-reference-spp", "dlls-drag",
+          "librsvg-art", "librsvg-fespotlight", "process-dlls-demo", "process-rsvg-convert"}) {
         if (std::string(m) == "librsvg-art") {
             x = 20;
             y = height - 12;

@@ -173,23 +173,24 @@ std::vector<ProcessTiming> timeProcesses(const std::string &demo, const std::str
     const std::string out = scratchDir + "/process-" + scene.name + ".png";
     // The same crop for both: the view's canvas region at its scale.
     const double w = view.width / view.scale, h = view.height / view.scale;
-    const std::string region = number(view.origin[0]) + "," + number(view.origin[1]) + "," +
-                               number(w) + "," + number(h);
-    const std::vector<std::string> rsvg = {"rsvg-convert",
-                                           "--zoom=" + number(view.scale),
-                                           "--page-width=" + std::to_string(view.width),
-                                           "--page-height=" + std::to_string(view.height),
-                                           "--left=" + number(-(view.origin[0] - scene.canvasX) * view.scale),
-                                           "--top=" + number(-(view.origin[1] - scene.canvasY) * view.scale),
-                                           svg,
-                                           "-o",
-                                           scratchDir + "/process-" + scene.name + "-rsvg.png"};
+    const std::string region =
+        number(view.origin[0]) + "," + number(view.origin[1]) + "," + number(w) + "," + number(h);
+    const std::vector<std::string> rsvg = {
+        "rsvg-convert",
+        "--zoom=" + number(view.scale),
+        "--page-width=" + std::to_string(view.width),
+        "--page-height=" + std::to_string(view.height),
+        "--left=" + number(-(view.origin[0] - scene.canvasX) * view.scale),
+        "--top=" + number(-(view.origin[1] - scene.canvasY) * view.scale),
+        svg,
+        "-o",
+        scratchDir + "/process-" + scene.name + "-rsvg.png"};
     const bool hasRsvg = onPath("rsvg-convert");
     std::vector<ProcessTiming> timings;
     for (const char *quality : {"draft", "preview", "final"}) {
         const std::vector<std::string> dlls = {
-            demo, "--plugin", plugin, "render", svg, "-o", out, "--quality", quality,
-            "--scale", number(view.scale), "--region", region};
+            demo,        "--plugin", plugin,    "render",           svg,        "-o",  out,
+            "--quality", quality,    "--scale", number(view.scale), "--region", region};
         std::vector<double> dllsMs, dllsRss, rsvgMs, rsvgRss;
         for (int r = 0; r < std::max(1, runs); ++r) {
             const ProcessRun d = runProcess(dlls);

@@ -12,7 +12,8 @@ int runEditorModule(const EditorOptions &options) {
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
     const std::vector<std::filesystem::path> candidates = {
-        exe.parent_path() / kEditorModule, exe.parent_path() / ".." / "lib" / "dlls" / kEditorModule};
+        exe.parent_path() / kEditorModule,
+        exe.parent_path() / ".." / "lib" / "dlls" / kEditorModule};
     std::string tried;
     for (const std::filesystem::path &path : candidates) {
         if (!std::filesystem::exists(path, ec)) {

@@ -39,8 +39,8 @@ const std::string kScene =
     "</svg>";
 
 std::filesystem::path scratch(const std::string &name) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("dlls_lazy_codecs_" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("dlls_lazy_codecs_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     return dir / name;
 }
@@ -123,8 +123,9 @@ TEST(LazyCodecs, AMissingCodecsModuleIsAClearError) {
         } catch (const dlls::Failure &f) {
             EXPECT_EQ(f.code(), DLLS_ERR_UNSUPPORTED);
             const std::string what = f.what();
-            EXPECT_NE(what.find("cannot load the image codecs " + (dir / "libdlls-codecs.so").string()),
-                      std::string::npos)
+            EXPECT_NE(
+                what.find("cannot load the image codecs " + (dir / "libdlls-codecs.so").string()),
+                std::string::npos)
                 << what;
         }
         EXPECT_FALSE(std::filesystem::exists(dir / "e.exr"));

@@ -119,8 +119,8 @@ struct TempDir {
 // `edit` loads the GTK editor module; without it (a partial install) the command says which
 // files it looked for, in one line, and the other commands never needed it.
 TEST(CliEdit, AMissingEditorModuleIsOneClearLine) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("dlls-cli-editor-" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("dlls-cli-editor-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir / "bin");
     const auto demo = dir / "bin" / "dlls-demo";
     std::filesystem::copy_file(DLLS_DEMO_PATH, demo);
@@ -129,11 +129,12 @@ TEST(CliEdit, AMissingEditorModuleIsOneClearLine) {
     const DemoResult r =
         runDemoAt(demo.string(), {"--plugin", plugin, "edit", kSceneDir + "/scene.svg"});
     EXPECT_NE(r.status, 0);
-    EXPECT_EQ(r.err, "dlls-demo: error: the editor module libdlls-demo-editor.so is not "
-                     "installed (looked for " +
-                         (dir / "bin" / "libdlls-demo-editor.so").string() + ", " +
-                         (dir / "bin" / ".." / "lib" / "dlls" / "libdlls-demo-editor.so").string() +
-                         ")\n");
+    EXPECT_EQ(r.err,
+              "dlls-demo: error: the editor module libdlls-demo-editor.so is not "
+              "installed (looked for " +
+                  (dir / "bin" / "libdlls-demo-editor.so").string() + ", " +
+                  (dir / "bin" / ".." / "lib" / "dlls" / "libdlls-demo-editor.so").string() +
+                  ")\n");
     const DemoResult light = runDemoAt(demo.string(), {"--plugin", plugin, "light"});
     EXPECT_EQ(light.status, 0) << light.err;
     std::filesystem::remove_all(dir);

@@ -456,7 +456,8 @@ TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
     sharp.blurA = sharp.blurB = 0;
     for (const LightParams &p : {softLight(), lamp, wide, sharp})
         for (bool gel : {true, false})
-            for (const TileWindow &window : {TileWindow{0, 0, 320, 240}, TileWindow{13, 7, 301, 233}})
+            for (const TileWindow &window :
+                 {TileWindow{0, 0, 320, 240}, TileWindow{13, 7, 301, 233}})
                 for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
                     RenderInputs kept = in_;
                     kept.light = Light::derive(p);

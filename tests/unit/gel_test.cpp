@@ -91,7 +91,8 @@ TEST(Gel, PngIsSrgbDecodedAndAlphaMultipliesTransmission) {
 // file's values, written here by an independent writer (OpenImageIO) and by libpng interlaced.
 TEST(Gel, PngLayoutsReadAsTheirValues) {
     const std::string path = tempPath("layouts.png");
-    writeImage<uint16_t>(path, 2, 1, 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535, 1000, 2000, 3000});
+    writeImage<uint16_t>(path, 2, 1, 3, OIIO::TypeDesc::UINT16,
+                         {32768, 0, 65535, 1000, 2000, 3000});
     auto gel = Gel::load(path);
     EXPECT_FLOAT_EQ(gel->texels()[0], srgbToLinear(32768 / 65535.0f));
     EXPECT_EQ(gel->texels()[1], 0.0f);

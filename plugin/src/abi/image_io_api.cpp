@@ -43,7 +43,8 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
         // are; anything else is packed first.
         const bool asIs =
             png && bits == 8 && view->format == DLLS_PIXEL_RGBA8_SRGB && view->row_bytes > 0;
-        const PackedPixels packed = asIs ? PackedPixels{} : packPixels(*view, int(bits), outChannels);
+        const PackedPixels packed =
+            asIs ? PackedPixels{} : packPixels(*view, int(bits), outChannels);
         const void *data = asIs         ? view->pixels
                            : exr        ? static_cast<const void *>(packed.floats.data())
                            : bits == 16 ? static_cast<const void *>(packed.words.data())

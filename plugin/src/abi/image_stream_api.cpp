@@ -92,7 +92,8 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
         spec.srgb = !s->floatFile;
         std::string why;
         s->out = imageCodecs().createTiled(s->temp.string(), spec, why);
-        if (!s->out) throw Error(ErrorCode::Io, std::string("cannot write tiles to ") + path + ": " + why);
+        if (!s->out)
+            throw Error(ErrorCode::Io, std::string("cannot write tiles to ") + path + ": " + why);
         registerHandle(s.get(), HandleKind::ImageStream);
         *result = s.release();
     });

@@ -164,7 +164,8 @@ std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::str
     const PremultipliedDecode &decode = premultipliedDecode();
     std::vector<float> rgb(size_t(width) * height * 3);
     for (int j = 0; j < height; ++j) {
-        const auto *row = reinterpret_cast<const uint32_t *>(image.data() + size_t(j) * image.stride());
+        const auto *row =
+            reinterpret_cast<const uint32_t *>(image.data() + size_t(j) * image.stride());
         for (int i = 0; i < width; ++i) {
             float px[4];
             linearFromArgb(decode, row[i], px);
@@ -179,19 +180,19 @@ std::shared_ptr<const Gel> svgGel(std::span<const uint8_t> bytes, const std::str
 std::shared_ptr<const Gel> pngGel(std::span<const uint8_t> bytes, const std::string &name) {
     const ImageHeader header = readImageHeader(bytes, ImageFormat::Png, "gel " + name);
     checkImageSize(header, kMaxGelSide, kMaxGelPixels, "gel " + name);
-    char why[256] = "";
-    dlls_png_info info{};
-    if (dlls_png_read_info(bytes.data(), bytes.size(), &info, why, sizeof why))
-        throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
-    if (info.width != header.width || info.height != header.height)
-        throw Error(ErrorCode::Parse,
-                    "gel " + name + ": the decoder sees " + std::to_string(info.width) + " x " +
-                        std::to_string(info.height) + ", the header says " +
-                        std::to_string(header.width) + " x " + std::to_string(header.height));
+    // The texels are allocated for the size the header said (checked: at most kMaxGelSide a
+    // side); the decoder must see the same.
+    const int width = int(header.width), height = int(header.height);
     struct Rows {
-        dlls_png_info info;
+        int width, height;
+        dlls_png_info info{};
         std::vector<float> rgb;
-    } rows{info, std::vector<float>(size_t(info.width) * info.height * 3)};
+    } rows{width, height, {}, std::vector<float>(size_t(width) * size_t(height) * 3)};
+    auto begin = [](void *user, const dlls_png_info *info) {
+        Rows &r = *static_cast<Rows *>(user);
+        r.info = *info;
+        return info->width == r.width && info->height == r.height ? 0 : 1;
+    };
     // Straight alpha: the colour is sRGB-decoded as stored, then multiplied by alpha.
     auto store = [](void *user, int32_t y, const uint16_t *samples) {
         Rows &r = *static_cast<Rows *>(user);
@@ -200,17 +201,25 @@ std::shared_ptr<const Gel> pngGel(std::span<const uint8_t> bytes, const std::str
         auto value = [&](uint16_t v) {
             return r.info.bits == 8 ? float(v / 257) / 255.0f : float(v) / 65535.0f;
         };
-        float *out = &r.rgb[size_t(y) * r.info.width * 3];
-        for (int32_t i = 0; i < r.info.width; ++i) {
+        float *out = &r.rgb[size_t(y) * r.width * 3];
+        for (int32_t i = 0; i < r.width; ++i) {
             const uint16_t *px = samples + size_t(i) * nc;
             const float a = hasAlpha ? value(px[nc - 1]) : 1.0f;
             for (int c = 0; c < 3; ++c)
                 out[i * 3 + c] = a > 0 ? srgbToLinear(value(px[nc >= 3 ? c : 0])) * a : 0.0f;
         }
     };
-    if (dlls_png_read(bytes.data(), bytes.size(), store, &rows, why, sizeof why))
+    char why[256] = "";
+    if (dlls_png_read(bytes.data(), bytes.size(), begin, store, &rows, why, sizeof why)) {
+        if (rows.info.width > 0 &&
+            (rows.info.width != header.width || rows.info.height != header.height))
+            throw Error(ErrorCode::Parse,
+                        "gel " + name + ": the decoder sees " + std::to_string(rows.info.width) +
+                            " x " + std::to_string(rows.info.height) + ", the header says " +
+                            std::to_string(header.width) + " x " + std::to_string(header.height));
         throw Error(ErrorCode::Parse, "cannot read gel " + name + ": " + why);
-    return std::make_shared<Gel>(info.width, info.height, std::move(rows.rgb));
+    }
+    return std::make_shared<Gel>(rows.width, rows.height, std::move(rows.rgb));
 }
 
 // A JPEG or EXR gel, decoded by the codecs' reader for exactly that format from memory,
@@ -244,8 +253,7 @@ std::shared_ptr<const Gel> rasterGel(std::span<const uint8_t> bytes, ImageFormat
     const int nc = spec.channels, w = spec.width, h = spec.height;
     const int alpha =
         spec.alphaChannel >= 0 ? spec.alphaChannel : (nc == 2 || nc == 4 ? nc - 1 : -1);
-    const int band =
-        spec.tileHeight > 0 ? spec.tileHeight * std::max(1, 64 / spec.tileHeight) : 64;
+    const int band = spec.tileHeight > 0 ? spec.tileHeight * std::max(1, 64 / spec.tileHeight) : 64;
     std::vector<float> rgb(size_t(w) * h * 3), pixels(size_t(w) * band * nc);
     for (int y0 = 0; y0 < h; y0 += band) {
         const int y1 = std::min(h, y0 + band);

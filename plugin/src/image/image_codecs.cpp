@@ -16,8 +16,7 @@ std::atomic<const ImageCodecs *> loaded{nullptr};
 // The folder of the object this code is linked into (libdlls.so, or a test executable).
 std::filesystem::path ownFolder() {
     Dl_info info{};
-    if (!dladdr(reinterpret_cast<const void *>(&imageCodecs), &info) || !info.dli_fname)
-        return {};
+    if (!dladdr(reinterpret_cast<const void *>(&imageCodecs), &info) || !info.dli_fname) return {};
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::canonical(info.dli_fname, ec);
     return ec ? std::filesystem::path(info.dli_fname).parent_path() : self.parent_path();
@@ -30,8 +29,8 @@ const ImageCodecs *load() {
     void *module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!module) {
         const char *why = dlerror();
-        throw Error(ErrorCode::Unsupported, "cannot load the image codecs " + path.string() +
-                                                ": " + (why ? why : "unknown error"));
+        throw Error(ErrorCode::Unsupported, "cannot load the image codecs " + path.string() + ": " +
+                                                (why ? why : "unknown error"));
     }
     const auto entry = reinterpret_cast<ImageCodecsEntry>(dlsym(module, kImageCodecsEntry));
     const ImageCodecs *codecs = entry ? entry(kImageCodecsVersion) : nullptr;

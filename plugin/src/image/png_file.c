@@ -1,7 +1,7 @@
 #include "image/png_file.h"
 
-#include <png.h>
 #include <errno.h>
+#include <png.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,9 +29,9 @@ static int fail(char *why, size_t size, const char *message) {
     return 1;
 }
 
-int dlls_png_write(const char *path, int32_t width, int32_t height, int32_t channels,
-                   int32_t bits, const void *pixels, size_t row_bytes, int srgb,
-                   double dots_per_inch, char *why, size_t why_size) {
+int dlls_png_write(const char *path, int32_t width, int32_t height, int32_t channels, int32_t bits,
+                   const void *pixels, size_t row_bytes, int srgb, double dots_per_inch, char *why,
+                   size_t why_size) {
     static const int color_types[4] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
     if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || (bits != 8 && bits != 16))
@@ -112,28 +112,8 @@ static int start_read(png_structp png, png_infop info, dlls_png_info *out) {
     return passes;
 }
 
-int dlls_png_read_info(const uint8_t *bytes, size_t size, dlls_png_info *info, char *why,
-                       size_t why_size) {
-    memory_source source = {bytes, size, 0};
-    failure f = {why, why_size};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &f, on_error, on_warning);
-    png_infop pinfo = png ? png_create_info_struct(png) : NULL;
-    if (!pinfo) {
-        png_destroy_read_struct(&png, NULL, NULL);
-        return fail(why, why_size, "out of memory");
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_read_struct(&png, &pinfo, NULL);
-        return 1;
-    }
-    png_set_read_fn(png, &source, read_memory);
-    start_read(png, pinfo, info);
-    png_destroy_read_struct(&png, &pinfo, NULL);
-    return 0;
-}
-
-int dlls_png_read(const uint8_t *bytes, size_t size, dlls_png_row_fn row, void *user, char *why,
-                  size_t why_size) {
+int dlls_png_read(const uint8_t *bytes, size_t size, dlls_png_begin_fn begin, dlls_png_row_fn row,
+                  void *user, char *why, size_t why_size) {
     memory_source source = {bytes, size, 0};
     failure f = {why, why_size};
     /* Volatile: they change between setjmp and a longjmp back to it. */
@@ -156,6 +136,7 @@ int dlls_png_read(const uint8_t *bytes, size_t size, dlls_png_row_fn row, void *
     png_set_read_fn(png, &source, read_memory);
     dlls_png_info info;
     const int passes = start_read(png, pinfo, &info);
+    if (begin(user, &info) != 0) png_error(png, "refused by the caller");
     const size_t count = (size_t)info.width * (size_t)info.channels;
     const size_t row_bytes = png_get_rowbytes(png, pinfo);
     samples = (uint16_t *)malloc(count * sizeof(uint16_t));

@@ -324,8 +324,8 @@ void RenderState::classify(const RenderInputs &in) {
 }
 
 void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                                 WorkCounters &work, const float *e0Image,
-                                 int64_t e0RowFloats, double progressFrom) {
+                                 WorkCounters &work, const float *e0Image, int64_t e0RowFloats,
+                                 double progressFrom) {
     if (tiles_.empty()) return;
     std::vector<PenumbraTile *> active;
     int64_t activePixels = 0;
@@ -451,8 +451,8 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                         if (den <= 0) continue;
                         const double ratio = (s[ch] + s[6 + ch]) / den;
                         if (doubling)
-                            worst = std::max(worst, kHalvingToError *
-                                                        std::abs(ratio - s[12 + ch]) * weight[ch]);
+                            worst = std::max(
+                                worst, kHalvingToError * std::abs(ratio - s[12 + ch]) * weight[ch]);
                         if (doubling || reached == 16) s[12 + ch] = ratio;
                     }
                     chunk.errorSquares += worst * worst;
@@ -608,8 +608,8 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                 if (e0) {
                     // Beside the footprint: exactly dark.
                     std::fill(row, row + int64_t(fp.x0 - win.x0) * 3, 0.0f);
-                    std::fill(row + int64_t(fp.x1 - win.x0) * 3,
-                              row + int64_t(win.x1 - win.x0) * 3, 0.0f);
+                    std::fill(row + int64_t(fp.x1 - win.x0) * 3, row + int64_t(win.x1 - win.x0) * 3,
+                              0.0f);
                     e0->row(j, px);
                 }
                 if (fine) {
@@ -701,8 +701,8 @@ int oneShotBandRows(const Light &light, const PixelGrid &grid) {
 
 }  // namespace
 
-void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out,
-                              int64_t rowFloats, bool shadows, double from, double to) {
+void RenderState::writeBanded(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
+                              bool shadows, double from, double to) {
     const Light &l = in.light;
     const TileWindow &win = in.window;
     const TileWindow fp = pixelsCovering(lightFootprint(l), in.grid, win);

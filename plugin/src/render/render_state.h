@@ -35,8 +35,8 @@
 
 #include "image/gel.h"
 #include "light/light.h"
-#include "render/gel_filter.h"
 #include "render/coarse_taps.h"
+#include "render/gel_filter.h"
 #include "render/geometry_field.h"
 #include "render/hard_shadows.h"
 #include "render/quality.h"
@@ -142,8 +142,8 @@ class RenderState {
     // e0Image: [oneShot final] the window's E0, already written (rowFloats apart), weighting
     // the error estimate when no gel filter is kept.
     void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                        WorkCounters &work, const float *e0Image = nullptr,
-                        int64_t e0RowFloats = 0, double progressFrom = 0.5);
+                        WorkCounters &work, const float *e0Image = nullptr, int64_t e0RowFloats = 0,
+                        double progressFrom = 0.5);
     // Gbar and g for the current light and view, rebuilt only when they change (a progressive
     // pass runs many penumbra batches against the same light).
     const GeometryField &geometryFor(const RenderInputs &in);

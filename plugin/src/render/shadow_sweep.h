@@ -94,8 +94,8 @@ class ShadowSweep {
     double step_ = 0;          // sweep-axis cells per unit height
     double slopeRatio_ = 0;    // cross-axis / sweep-axis
     int columns_ = 0, lines_ = 0, kMin_ = 0;
-    int columnOffset_ = 0;          // first mask column (sweep axis) the table holds
-    SweepTable prefix_;  // per line, count of inside cells before each column
+    int columnOffset_ = 0;  // first mask column (sweep axis) the table holds
+    SweepTable prefix_;     // per line, count of inside cells before each column
 };
 
 }  // namespace dlls
