@@ -104,6 +104,23 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                             int count, int threads, WorkCounters &work,
                             const std::function<bool(double)> &progress) {
     count = std::min(count, kMaxPasses - passes_);
+    // In groups: a group's sweeps are alive together, and a lamp's radial tables can take
+    // several MB per object and pass (the poster's 16 final passes held 131 MB at once). Each
+    // pixel still sums its passes in order, so the grouping changes no bit.
+    constexpr int kGroup = 4;
+    for (int done = 0; done < count; done += kGroup) {
+        const int n = std::min(kGroup, count - done);
+        std::function<bool(double)> groupProgress;
+        if (progress)
+            groupProgress = [&](double f) { return progress((done + f * n) / count); };
+        if (!addPassGroup(light, occluders, grid, n, threads, work, groupProgress)) return false;
+    }
+    return true;
+}
+
+bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
+                               const PixelGrid &grid, int count, int threads, WorkCounters &work,
+                               const std::function<bool(double)> &progress) {
     if (count <= 0 || emptyWindow(region_)) return true;
     const bool parallelRays = light.alphaE == 0;
     const double a = light.alphaE / light.gelHeight;

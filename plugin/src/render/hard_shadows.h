@@ -72,6 +72,10 @@ class HardShadows {
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
   private:
+    // Passes [passes(), passes() + count) with all their sweeps built at once.
+    bool addPassGroup(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
+                      int count, int threads, WorkCounters &work,
+                      const std::function<bool(double)> &progress);
     size_t index(int i, int j) const {
         return size_t(j - region_.y0) * size_t(region_.x1 - region_.x0) + size_t(i - region_.x0);
     }
