@@ -541,8 +541,7 @@ const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool s
 }
 
 const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const {
-    WritePlan &plan = plan_;
-    plan.fine = plan.coarse = nullptr;
+    WritePlan &plan = plan_;  // (its buffers keep their capacity from the last frame)
     plan.cv = {0, 0, 0, 0};
     plan.cw = plan.ci0 = plan.ci1 = 0;
     plan.rowLit.clear();
@@ -786,9 +785,8 @@ PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float
     } else if (level == Quality::Final && hasOccluders(in)) {
         writeBanded(in, level, out, rowFloats, false, 0.5, 0.6);
         samplePenumbra(in, finalSamples, 0, false, work, out, rowFloats, 0.6);
-        writeRows(in, planWrite(pixelsCovering(lightFootprint(in.light), in.grid, in.window)),
-                  nullptr, pixelsCovering(lightFootprint(in.light), in.grid, in.window),
-                  in.window.y0, in.window.y1, out, rowFloats);
+        const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
+        writeRows(in, planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
     } else {
         writeBanded(in, level, out, rowFloats, true, 0.5, 1.0);
     }
