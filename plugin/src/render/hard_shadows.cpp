@@ -105,8 +105,8 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                             const std::function<bool(double)> &progress) {
     count = std::min(count, kMaxPasses - passes_);
     // In groups: a group's sweeps are alive together, and a lamp's radial tables can take
-    // several MB per object and pass (the poster's 16 final passes held 131 MB at once). Each
-    // pixel still sums its passes in order, so the grouping changes no bit.
+    // several MB per object and pass. Each pixel still sums its passes in order, so the
+    // grouping changes no bit.
     constexpr int kGroup = 4;
     for (int done = 0; done < count; done += kGroup) {
         const int n = std::min(kGroup, count - done);
