@@ -61,14 +61,6 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
                 if (!keep) std::filesystem::remove(path, ec);
             }
         } discard{temp};
-        ImageFileSpec spec;
-        spec.width = w;
-        spec.height = h;
-        spec.channels = outChannels;
-        spec.type = exr ? SampleType::F32 : bits == 16 ? SampleType::U16 : SampleType::U8;
-        spec.srgb = png;
-        spec.zip = exr;
-        spec.dotsPerInch = float(o.dots_per_inch);
         if (png) {
             // libpng (loaded with Cairo): writing a PNG loads no codecs module.
             char why[256] = "";
@@ -77,7 +69,14 @@ void write(const char *path, const dlls_image_view *view, const dlls_image_write
             if (dlls_png_write(temp.c_str(), w, h, outChannels, int32_t(bits), data, rowBytes, 1,
                                o.dots_per_inch, why, sizeof why))
                 throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);
-        } else {
+        } else {  // EXR: float RGB, zip-compressed
+            ImageFileSpec spec;
+            spec.width = w;
+            spec.height = h;
+            spec.channels = outChannels;
+            spec.type = SampleType::F32;
+            spec.zip = true;
+            spec.dotsPerInch = float(o.dots_per_inch);
             std::string why;
             if (!imageCodecs().writeImage(temp.string(), spec, data, why))
                 throw Error(ErrorCode::Io, std::string("cannot write ") + path + ": " + why);

@@ -16,17 +16,21 @@ bool restsOnCanvas(const SceneObject &o) {
     return o.elevation <= 0 && o.opacity >= 1;
 }
 
-// The coverage of the window by the opaque objects that rest on the canvas (whose E is zero
-// under them), one float per pixel.
+bool anyRests(const Scene &scene) {
+    return std::any_of(scene.objects().begin(), scene.objects().end(), restsOnCanvas);
+}
+
+// The shapes of the opaque objects that rest on the canvas (whose E is zero under them).
+void drawResting(const Scene &scene, const PixelGrid &grid, int x0, int y0, cairo_t *cr) {
+    for (size_t index = 0; index < scene.objects().size(); ++index)
+        if (restsOnCanvas(scene.objects()[index])) scene.drawObjectShape(index, cr, grid, x0, y0);
+}
+
+// Their coverage of the window, one float per pixel.
 std::vector<float> restingCoverage(const Scene &scene, const PixelGrid &grid, int x0, int y0, int w,
                                    int h) {
-    if (std::none_of(scene.objects().begin(), scene.objects().end(), restsOnCanvas))
-        return std::vector<float>(size_t(w) * h, 0.0f);
-    return rasterizeCoverage(w, h, [&](cairo_t *cr) {
-        for (size_t index = 0; index < scene.objects().size(); ++index)
-            if (restsOnCanvas(scene.objects()[index]))
-                scene.drawObjectShape(index, cr, grid, x0, y0);
-    });
+    if (!anyRests(scene)) return std::vector<float>(size_t(w) * h, 0.0f);
+    return rasterizeCoverage(w, h, [&](cairo_t *cr) { drawResting(scene, grid, x0, y0, cr); });
 }
 
 // What E is multiplied by to light the visible part of a pixel whose resting coverage is c:
@@ -50,13 +54,9 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
         for (size_t index = 0; index < scene.objects().size(); ++index)
             scene.drawObject(index, cr, grid, x0, y0);
     });
-    if (std::any_of(scene.objects().begin(), scene.objects().end(), restsOnCanvas)) {
+    if (anyRests(scene)) {
         layers.resting = std::make_unique<CairoImage>(CAIRO_FORMAT_A8, layers.width, layers.height);
-        layers.resting->draw([&](cairo_t *cr) {
-            for (size_t index = 0; index < scene.objects().size(); ++index)
-                if (restsOnCanvas(scene.objects()[index]))
-                    scene.drawObjectShape(index, cr, grid, x0, y0);
-        });
+        layers.resting->draw([&](cairo_t *cr) { drawResting(scene, grid, x0, y0, cr); });
     }
     return layers;
 }

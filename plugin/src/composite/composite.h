@@ -36,7 +36,6 @@ struct ArtLayers {
     std::unique_ptr<CairoImage> flat, raised;
     std::unique_ptr<CairoImage> resting;  // A8; null: nothing rests on the canvas
     Rgb background{1, 1, 1};              // linear
-    size_t bytes() const { return size_t(width) * height * (resting ? 9 : 8); }
 };
 ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1,
                              int y1, const Rgb &background);

@@ -50,8 +50,4 @@ const ImageCodecs &imageCodecs() {
     return *loaded.load(std::memory_order_relaxed);
 }
 
-bool imageCodecsLoaded() {
-    return loaded.load(std::memory_order_acquire) != nullptr;
-}
-
 }  // namespace dlls

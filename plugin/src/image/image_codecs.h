@@ -55,7 +55,8 @@ class ImageWriter {
 
 class ImageCodecs {
   public:
-    // reader: "png", "jpeg" or "openexr"; `name` appears in messages only.
+    // reader: "jpeg" or "openexr" (PNG is read by image/png_file.h); `name` appears in
+    // messages only.
     virtual std::unique_ptr<ImageReader> openMemory(const char *reader,
                                                     std::span<const uint8_t> bytes,
                                                     const std::string &name,
@@ -81,7 +82,5 @@ using ImageCodecsEntry = const ImageCodecs *(*)(uint32_t version);
 // The codecs, loaded on first use (thread-safe; the module stays loaded). Throws
 // Error(Unsupported) naming the module's path when it cannot be loaded.
 const ImageCodecs &imageCodecs();
-// Whether this process has loaded the codecs module (tests, diagnostics).
-bool imageCodecsLoaded();
 
 }  // namespace dlls

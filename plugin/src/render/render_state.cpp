@@ -40,6 +40,11 @@ int progressiveCap(const RenderInputs &in) {
     return in.light.hasBlur() ? 1024 : 256;
 }
 
+void countGelFiltering(const Light &light, WorkCounters &work) {
+    ++work.gelFilterings;
+    if (light.hasBlur()) ++work.blurFilterings;
+}
+
 // Counts the window's tiles inside and outside the footprint.
 void countTiles(const TileWindow &window, const TileWindow &footprint, WorkCounters &work) {
     for (int y = window.y0; y < window.y1; y += kTile)
@@ -98,10 +103,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         fullGel_.reset();
         gelKey_.reset();
         unshadowedKey_.reset();
-        if (!emptyWindow(footprint)) {
-            ++work.gelFilterings;
-            if (l.hasBlur()) ++work.blurFilterings;
-        }
+        if (!emptyWindow(footprint)) countGelFiltering(l, work);
     } else if (!gelKey_ || !(*gelKey_ == gelKey)) {
         const FilteredGel::Mode mode = gelStart == GelStart::Preview ? FilteredGel::Mode::Preview
                                        : gelStart == GelStart::FirstLook
@@ -115,10 +117,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode,
                                              &gelStorage_);
         ++gelBuilds_;
-        if (!emptyWindow(footprint)) {
-            ++work.gelFilterings;
-            if (l.hasBlur()) ++work.blurFilterings;
-        }
+        if (!emptyWindow(footprint)) countGelFiltering(l, work);
         gelKey_ = gelKey;
         resetSamples = true;
         checkpoint(in, 0.1);
@@ -227,8 +226,7 @@ void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
     if (!fullGel_->complete()) return;
     gel_ = std::move(fullGel_);
     ++gelBuilds_;
-    ++work.gelFilterings;
-    if (in.light.hasBlur()) ++work.blurFilterings;
+    countGelFiltering(in.light, work);
 }
 
 void RenderState::classify(const RenderInputs &in) {
