@@ -23,6 +23,8 @@ add_library(dlls_core STATIC
     src/render/geometry_field.cpp
     src/render/hard_shadows.cpp
     src/render/irradiance.cpp
+    src/render/light_set.cpp
+    src/render/reference_level.cpp
     src/render/render_state.cpp
     src/render/shadow_sweep.cpp
     src/render/radial_sweep.cpp
@@ -70,6 +72,7 @@ add_library(dlls MODULE
     src/abi/image_stream_api.cpp
     src/abi/light_api.cpp
     src/abi/light_convert.cpp
+    src/abi/light_set_convert.cpp
     src/abi/pixel_pack.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp

@@ -235,13 +235,16 @@ TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
     const ArtLayers layers = rasterizeArtLayers(*scene, grid, 0, 0, 160, 120, {1, 1, 1});
     std::vector<float> under(size_t(160) * 120 * 4), lit(under.size());
     compositeUnderArt(
-        layers, e.data(), 160 * 3, p.ambient,
+        layers, e.data(), 160 * 3, {p.ambient, p.ambient, p.ambient},
         [&](int j, const float *row) { std::copy(row, row + 160 * 4, &under[size_t(j) * 160 * 4]); },
         2);
     CompositeOptions options;
-    options.ambient = p.ambient;
+    options.ambient = {p.ambient, p.ambient, p.ambient};
     options.lightArt = true;
-    compositeWindow(*scene, grid, 0, 0, 160, 120, e.data(), estimator, options, lit.data(), 2);
+    const TopIrradiance tops = [&](const PixelGrid &g, int64_t i, int64_t j, double h) {
+        return estimator.pixel(g, i, j, h);
+    };
+    compositeWindow(*scene, grid, 0, 0, 160, 120, e.data(), tops, options, lit.data(), 2);
     // Half black art, half white canvas under full light.
     for (const auto *out : {&under, &lit}) {
         EXPECT_NEAR((*out)[edge * 4], 0.5, 0.02);

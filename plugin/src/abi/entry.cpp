@@ -35,6 +35,8 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (std::strcmp(id, DLLS_GEL_V3_ID) == 0) return &gelInterfaceV3();
     if (std::strcmp(id, DLLS_RENDER_ID) == 0) return &renderInterfaceV1();
     if (std::strcmp(id, DLLS_PROGRESSIVE_ID) == 0) return &progressiveInterfaceV1();
+    if (std::strcmp(id, DLLS_RENDER_V2_ID) == 0) return &renderInterfaceV2();
+    if (std::strcmp(id, DLLS_PROGRESSIVE_V2_ID) == 0) return &progressiveInterfaceV2();
     if (std::strcmp(id, DLLS_IMAGE_IO_ID) == 0) return &imageIoInterfaceV1();
     if (std::strcmp(id, DLLS_IMAGE_IO_V2_ID) == 0) return &imageIoInterfaceV2();
     if (std::strcmp(id, DLLS_IMAGE_STREAM_ID) == 0) return &imageStreamInterfaceV1();

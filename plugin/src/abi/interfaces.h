@@ -13,6 +13,8 @@ const dlls_gel_v2 &gelInterfaceV2();
 const dlls_gel_v3 &gelInterfaceV3();
 const dlls_render_v1 &renderInterfaceV1();
 const dlls_progressive_v1 &progressiveInterfaceV1();
+const dlls_render_v2 &renderInterfaceV2();
+const dlls_progressive_v2 &progressiveInterfaceV2();
 const dlls_image_io_v1 &imageIoInterfaceV1();
 const dlls_image_io_v2 &imageIoInterfaceV2();
 const dlls_image_stream_v1 &imageStreamInterfaceV1();

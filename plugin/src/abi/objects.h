@@ -10,7 +10,7 @@
 #include "abi/handles.h"
 #include "composite/composite.h"
 #include "image/gel.h"
-#include "render/render_state.h"
+#include "render/light_set.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 
@@ -39,10 +39,10 @@ struct dlls_scene_t {
     mutable std::list<std::pair<ArtKey, std::shared_ptr<const dlls::ArtLayers>>> art_;
 };
 
-// A host-owned progressive accumulation state ("dlls.progressive/1").
+// A host-owned progressive accumulation state ("dlls.progressive/1" and "/2").
 struct dlls_accumulator_t {
     std::mutex mutex;  // one pass at a time per accumulator
-    dlls::RenderState state;
+    dlls::LightSetAccumulator lights;
 };
 
 struct dlls_gel_t {

@@ -5,30 +5,18 @@
 
 #include "abi/guard.h"
 #include "abi/interfaces.h"
-#include "abi/light_convert.h"
+#include "abi/light_set_convert.h"
 #include "abi/objects.h"
 #include "composite/composite.h"
 #include "core/parallel.h"
 #include "core/uninitialized.h"
 #include "image/color.h"
 #include "render/irradiance.h"
+#include "render/light_set.h"
 #include "render/quality.h"
-#include "render/render_state.h"
 
 namespace dlls::abi {
 namespace {
-
-Light deriveForScene(const dlls_light_params *params, const Scene &scene) {
-    const double top = scene.tallestTop();
-    const Light light = Light::derive(lightParamsFromC(readVersionedInput(params, "light")),
-                                      top > 0 ? 1.5 * top : kDefaultGelHeight);
-    for (const SceneObject &o : scene.objects())
-        if (o.top() >= light.gelHeight)
-            throwInvalid("object \"" + o.id + "\" (top " + formatNumber(o.top()) +
-                         ") reaches the gel at height " + formatNumber(light.gelHeight) +
-                         "; raise gel_height above the tallest object");
-    return light;
-}
 
 void validateRequest(const dlls_render_request &r) {
     if (r.quality > DLLS_QUALITY_REFERENCE)
@@ -57,7 +45,8 @@ void validateRequest(const dlls_render_request &r) {
 struct Prepared {
     const Scene *scene = nullptr;
     dlls_render_request request{};
-    RenderInputs inputs;
+    RenderLights lights;
+    RenderInputs inputs;  // every light's (the light and gel are each SetLight's)
     int width = 0, height = 0;
     WorkCounters work;
     // Where E is rendered: straight into the host's RGB float buffer when it has one (no copy),
@@ -68,12 +57,14 @@ struct Prepared {
     bool direct = false;
 };
 
-Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, dlls_gel gelHandle,
-                 const dlls_render_request *request, dlls_render_stats *stats, bool progressive) {
+// lightsFor converts the call's lights once the scene is known.
+template <class LightsFor>
+Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_render_request *request,
+                 dlls_render_stats *stats, bool progressive) {
     Prepared p;
     const dlls_scene_t &sceneObject = requireScene(sceneHandle);
     p.scene = sceneObject.scene.get();
-    const dlls_gel_t *gel = optionalGel(gelHandle);
+    p.lights = lightsFor(*p.scene);
     const dlls_render_request r = readVersionedInput(request, "request");
     validateRequest(r);
     if (stats) checkVersionedOutput(stats, "stats", offsetof(dlls_render_stats, pass));
@@ -88,7 +79,6 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
                   {DLLS_PIXEL_RGBA_F32, DLLS_PIXEL_RGBA8_SRGB});
 
     RenderInputs &in = p.inputs;
-    in.light = deriveForScene(lightParams, *p.scene);
     in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
     in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
     if (!p.scene->objects().empty()) {
@@ -105,7 +95,6 @@ Prepared prepare(dlls_scene sceneHandle, const dlls_light_params *lightParams, d
             in.coarseOccluders = sceneObject.occluders(
                 maskScaleFor(*p.scene, r.scale / kCoarseFactor, pixels), false, p.work);
     }
-    if (gel) in.gel = gel->gel;
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
     in.seed = r.seed;
     in.sampleCap = int(std::min<uint32_t>(r.samples, 1u << 20));
@@ -151,7 +140,6 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             throw Error(ErrorCode::Cancelled, "the render was cancelled");
     };
     if (r.composite) {
-        const Light &light = p.inputs.light;
         const dlls_image_view &view = *r.composite;
         const bool srgb8 = view.format == DLLS_PIXEL_RGBA8_SRGB;
         // One row of linear RGBA into the host's view, in its format.
@@ -168,17 +156,34 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
         };
         if (r.composite_mode == DLLS_COMPOSITE_LIGHT_ART) {
             CompositeOptions options;
-            options.ambient = light.params.ambient;
+            options.ambient = p.lights.ambient;
             options.lightArt = true;
             // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
-            const int artSamples =
-                std::max(light.hasBlur() ? 4 : 1,
-                         defaultSamples(Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)),
-                                        light.hasBlur()));
-            const IrradianceEstimator estimator(light, p.inputs.gel.get(), p.inputs.occluders.get(),
-                                                artSamples, r.seed);
+            std::vector<IrradianceEstimator> estimators;
+            estimators.reserve(p.lights.lights.size());
+            for (const SetLight &l : p.lights.lights) {
+                const bool blur = l.light.hasBlur();
+                const int artSamples =
+                    std::max(blur ? 4 : 1,
+                             defaultSamples(
+                                 Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)), blur));
+                estimators.emplace_back(l.light, l.gel.get(), p.inputs.occluders.get(), artSamples,
+                                        r.seed);
+            }
+            const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j,
+                                           double height) {
+                Rgb sum{0, 0, 0};
+                for (size_t k = 0; k < estimators.size(); ++k) {
+                    const Rgb e = estimators[k].pixel(grid, i, j, height);
+                    const RgbFactor &c = p.lights.lights[k].color;
+                    if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return e;
+                    for (int q = 0; q < 3; ++q)
+                        sum[size_t(q)] += float(c[size_t(q)]) * e[size_t(q)];
+                }
+                return sum;
+            };
             std::vector<float> rgba(size_t(w) * h * 4);
-            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target, estimator,
+            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target, tops,
                             options, rgba.data(), p.inputs.threads);
             work.rasterizations += 1 + p.scene->objects().size();
             reportProgress(0.97);
@@ -188,7 +193,7 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             // image in between).
             const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
             reportProgress(0.9);
-            compositeUnderArt(*layers, p.target, p.targetRowFloats, light.params.ambient, storeRow,
+            compositeUnderArt(*layers, p.target, p.targetRowFloats, p.lights.ambient, storeRow,
                               p.inputs.threads);
             reportProgress(0.97);
         }
@@ -200,7 +205,7 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
         s.struct_size = sizeof s;
         s.samples = uint32_t(samples);
         s.pixels = uint64_t(w) * h;
-        s.gel_height = p.inputs.light.gelHeight;
+        s.gel_height = p.lights.lights.empty() ? 0 : p.lights.lights[0].light.gelHeight;
         s.pass = uint32_t(report.pass);
         s.hard_passes = uint32_t(report.hardPasses);
         s.penumbra_samples = uint32_t(report.penumbraSamples);
@@ -214,43 +219,43 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
     }
 }
 
+// One call: every light at the request's level.
+template <class LightsFor>
+void renderOnce(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_render_request *request,
+                dlls_render_stats *stats) {
+    Prepared p = prepare(sceneHandle, lightsFor, request, stats, false);
+    const dlls_render_request &r = p.request;
+    const double share = r.composite ? 0.8 : 1.0;
+    p.inputs.oneShot = true;  // nothing is kept for a later call
+    p.inputs.progress = [&](double f) {
+        return r.progress && r.progress(r.progress_user, f * share) != 0;
+    };
+    PassReport report = renderLightSet(p.inputs, p.lights.lights, Quality(r.quality), p.target,
+                                       p.targetRowFloats, p.work);
+    report.converged = true;
+    const int samples =
+        r.quality == DLLS_QUALITY_REFERENCE ? report.pixelSamples : report.penumbraSamples;
+    deliver(p, requireScene(sceneHandle), report, samples, stats);
+}
+
 dlls_result DLLS_ABI render(dlls_instance inst, dlls_scene sceneHandle,
                             const dlls_light_params *lightParams, dlls_gel gelHandle,
                             const dlls_render_request *request, dlls_render_stats *stats) {
     return guarded(inst, [&](dlls_instance_t &) {
-        Prepared p = prepare(sceneHandle, lightParams, gelHandle, request, stats, false);
-        const dlls_render_request &r = p.request;
-        RenderInputs &in = p.inputs;
-        PassReport report;
-        int samples = 0;
-        if (r.quality == DLLS_QUALITY_REFERENCE) {
-            samples = in.sampleCap > 0 ? in.sampleCap
-                                       : defaultSamples(Quality::Reference, in.light.hasBlur());
-            const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), samples,
-                                                in.seed);
-            const double share = r.composite ? 0.8 : 1.0;
-            auto progress = [&](double f) {
-                return r.progress && r.progress(r.progress_user, f * share) != 0;
-            };
-            if (!renderIrradiance(estimator, in.grid, in.window.x0, in.window.y0, in.window.x1,
-                                  in.window.y1, p.target, p.targetRowFloats, 3, in.threads,
-                                  progress))
-                throw Error(ErrorCode::Cancelled, "the render was cancelled");
-            p.work.shadowRays += in.occluders ? uint64_t(samples) * p.width * p.height : 0;
-            report.converged = true;
-        } else {
-            RenderState state;  // this call's alone: nothing is kept for a later one
-            p.inputs.oneShot = true;
-            const double share = r.composite ? 0.8 : 1.0;
-            p.inputs.progress = [&](double f) {
-                return r.progress && r.progress(r.progress_user, f * share) != 0;
-            };
-            report = state.renderLevel(p.inputs, Quality(r.quality), p.target, p.targetRowFloats,
-                                       p.work);
-            samples = report.penumbraSamples;
-            report.converged = true;
-        }
-        deliver(p, requireScene(sceneHandle), report, samples, stats);
+        renderOnce(
+            sceneHandle,
+            [&](const Scene &scene) { return renderLightsFromV1(lightParams, gelHandle, scene); },
+            request, stats);
+    });
+}
+
+dlls_result DLLS_ABI renderSet(dlls_instance inst, dlls_scene sceneHandle,
+                               const dlls_light_set *lights, const dlls_render_request *request,
+                               dlls_render_stats *stats) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        renderOnce(
+            sceneHandle, [&](const Scene &scene) { return renderLightsFromSet(lights, scene); },
+            request, stats);
     });
 }
 
@@ -276,26 +281,37 @@ void DLLS_ABI accumulatorDestroy(dlls_accumulator handle) {
     destroyHandle(handle, HandleKind::Accumulator);
 }
 
+template <class LightsFor>
+void renderAccumulated(dlls_accumulator accumulator, dlls_scene sceneHandle, LightsFor &&lightsFor,
+                       const dlls_render_request *request, dlls_render_stats *stats) {
+    dlls_accumulator_t &acc = requireAccumulator(accumulator);
+    Prepared p = prepare(sceneHandle, lightsFor, request, stats, true);
+    const uint32_t q = p.request.quality;
+    std::lock_guard lock(acc.mutex);
+    const PassReport report = acc.lights.renderPass(p.inputs, p.lights.lights, Quality(q), p.target,
+                                                    p.targetRowFloats, p.work);
+    deliver(p, requireScene(sceneHandle), report, report.penumbraSamples, stats);
+}
+
 dlls_result DLLS_ABI renderPass(dlls_instance inst, dlls_accumulator accumulator,
                                 dlls_scene sceneHandle, const dlls_light_params *lightParams,
                                 dlls_gel gelHandle, const dlls_render_request *request,
                                 dlls_render_stats *stats) {
     return guarded(inst, [&](dlls_instance_t &) {
-        dlls_accumulator_t &acc = requireAccumulator(accumulator);
-        Prepared p = prepare(sceneHandle, lightParams, gelHandle, request, stats, true);
-        const uint32_t q = p.request.quality;
-        if (q == DLLS_QUALITY_FINAL && p.inputs.sampleCap == 0)
-            p.inputs.sampleCap = defaultSamples(Quality::Final, p.inputs.light.hasBlur());
-        std::lock_guard lock(acc.mutex);
-        PassReport report;
-        if (q <= DLLS_QUALITY_PREVIEW) {
-            report =
-                acc.state.renderLevel(p.inputs, Quality(q), p.target, p.targetRowFloats, p.work);
-            report.converged = true;
-        } else {
-            report = acc.state.advance(p.inputs, p.target, p.targetRowFloats, p.work);
-        }
-        deliver(p, requireScene(sceneHandle), report, report.penumbraSamples, stats);
+        renderAccumulated(
+            accumulator, sceneHandle,
+            [&](const Scene &scene) { return renderLightsFromV1(lightParams, gelHandle, scene); },
+            request, stats);
+    });
+}
+
+dlls_result DLLS_ABI renderPassSet(dlls_instance inst, dlls_accumulator accumulator,
+                                   dlls_scene sceneHandle, const dlls_light_set *lights,
+                                   const dlls_render_request *request, dlls_render_stats *stats) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        renderAccumulated(
+            accumulator, sceneHandle,
+            [&](const Scene &scene) { return renderLightsFromSet(lights, scene); }, request, stats);
     });
 }
 
@@ -308,6 +324,16 @@ const dlls_render_v1 &renderInterfaceV1() {
 
 const dlls_progressive_v1 &progressiveInterfaceV1() {
     static const dlls_progressive_v1 table = {accumulatorCreate, accumulatorDestroy, renderPass};
+    return table;
+}
+
+const dlls_render_v2 &renderInterfaceV2() {
+    static const dlls_render_v2 table = {renderSet};
+    return table;
+}
+
+const dlls_progressive_v2 &progressiveInterfaceV2() {
+    static const dlls_progressive_v2 table = {accumulatorCreate, accumulatorDestroy, renderPassSet};
     return table;
 }
 

@@ -62,10 +62,11 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
 }
 
 void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
-                       double ambient, const std::function<void(int, const float *)> &rowOut,
-                       int threads) {
+                       const RgbFactor &ambient,
+                       const std::function<void(int, const float *)> &rowOut, int threads) {
     const int w = layers.width;
-    const float a = float(ambient), b = float(1 - ambient);
+    const float a[3] = {float(ambient[0]), float(ambient[1]), float(ambient[2])};
+    const float b[3] = {float(1 - ambient[0]), float(1 - ambient[1]), float(1 - ambient[2])};
     const PremultipliedDecode &decode = premultipliedDecode();
     const Rgb &background = layers.background;
     parallelTiles(
@@ -92,7 +93,7 @@ void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t
                     float *o = &out[size_t(i) * 4];
                     for (int k = 0; k < 3; ++k) {
                         const float backdrop = f[k] + (1 - f[3]) * background[k];
-                        o[k] = r[k] + backdrop * (visible * a + weight * b * e[i * 3 + k]);
+                        o[k] = r[k] + backdrop * (visible * a[k] + weight * b[k] * e[i * 3 + k]);
                     }
                     o[3] = 1;
                 }
@@ -103,10 +104,10 @@ void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t
 }
 
 void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
-                     const float *irradiance, const IrradianceEstimator &estimator,
+                     const float *irradiance, const TopIrradiance &topIrradiance,
                      const CompositeOptions &options, float *out, int threads) {
     const int w = x1 - x0, h = y1 - y0;
-    const double ambient = options.ambient;
+    const RgbFactor &ambient = options.ambient;
     const std::vector<float> flat =
         rasterizeLinearRgba(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
     // E on the visible canvas: E / (1 - c) under the resting objects' edges (the objects'
@@ -117,7 +118,7 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
         const float unhidden = visibleFactor(resting[p]);
         for (int c = 0; c < 3; ++c) {
             const float backdrop = flat[p * 4 + c] + (1 - a) * options.background[c];
-            const float m = float(ambient + (1 - ambient) * irradiance[p * 3 + c] * unhidden);
+            const float m = float(ambient[c] + (1 - ambient[c]) * irradiance[p * 3 + c] * unhidden);
             out[p * 4 + c] = backdrop * m;
         }
         out[p * 4 + 3] = 1;
@@ -150,9 +151,9 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
                         if (a[3] <= 0) continue;
                         Rgb m{1, 1, 1};
                         if (options.lightArt) {
-                            const Rgb e = estimator.pixel(grid, i, j, object.top());
+                            const Rgb e = topIrradiance(grid, i, j, object.top());
                             for (int c = 0; c < 3; ++c)
-                                m[c] = float(ambient + (1 - ambient) * e[c]);
+                                m[c] = float(ambient[c] + (1 - ambient[c]) * e[c]);
                         }
                         float *o = &out[(size_t(j - y0) * w + (i - x0)) * 4];
                         for (int c = 0; c < 3; ++c) o[c] = a[c] * m[c] + (1 - a[3]) * o[c];

@@ -1,7 +1,7 @@
 // composite.h: the lit design, in linear light (DESIGN.md section 4).
 //
 //   backdrop = flat art over the canvas background
-//   lit      = backdrop * (ambient + (1 - ambient) E)
+//   lit      = backdrop * (ambient + (1 - ambient) E)   per channel (ambient is an RGB fraction)
 //   raised objects painted over it in document order, unlit, or (lightArt) each multiplied by
 //   the irradiance at its own top, shadowed by taller objects.
 //
@@ -21,8 +21,13 @@
 
 namespace dlls {
 
+// The irradiance at the top of a raised object (at height h) over pixel (i, j): the sum over a
+// light set's lights (lightArt).
+using TopIrradiance =
+    std::function<Rgb(const PixelGrid &grid, int64_t i, int64_t j, double height)>;
+
 struct CompositeOptions {
-    double ambient = 0.2;
+    RgbFactor ambient{0.2, 0.2, 0.2};
     bool lightArt = false;
     Rgb background{1, 1, 1};  // linear
 };
@@ -46,13 +51,13 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
 // background), handed to rowOut(j, row) from the worker threads (each row once, any order).
 // Irradiance rows are rowFloats apart.
 void compositeUnderArt(const ArtLayers &layers, const float *irradiance, int64_t rowFloats,
-                       double ambient, const std::function<void(int, const float *)> &rowOut,
-                       int threads);
+                       const RgbFactor &ambient,
+                       const std::function<void(int, const float *)> &rowOut, int threads);
 
 // irradiance: the window's E (RGB, 3 floats per pixel, row-major). out: RGBA linear,
-// straight alpha = 1, 4 floats per pixel, row-major. estimator is used only with lightArt.
+// straight alpha = 1, 4 floats per pixel, row-major. topIrradiance is used only with lightArt.
 void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, int x1, int y1,
-                     const float *irradiance, const IrradianceEstimator &estimator,
+                     const float *irradiance, const TopIrradiance &topIrradiance,
                      const CompositeOptions &options, float *out, int threads);
 
 }  // namespace dlls

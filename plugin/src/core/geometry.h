@@ -1,9 +1,13 @@
 // geometry.h: points and vectors in the canvas frame, kept apart by type (pbrt style).
 #pragma once
 
+#include <array>
 #include <cmath>
 
 namespace dlls {
+
+// A linear RGB colour or factor in double precision (ambient light, a light's colour).
+using RgbFactor = std::array<double, 3>;
 
 // floor(a / b) for b > 0 (C++ division truncates toward zero).
 constexpr int floorDiv(int a, int b) {

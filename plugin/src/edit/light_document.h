@@ -1,9 +1,15 @@
-// light_document.h: a light as a document stores it (its gestures and its gel), as JSON.
+// light_document.h: lights as a document stores them (their gestures and gels), as JSON.
 //
+// One light ("dlls.light", version 1; what dlls.document/1 reads and writes):
 //   {"format": "dlls.light", "version": 1, "gel": "blinds.svg",
 //    "texture_rect": [x, y, w, h], "shadow_dir": [dx, dy], "alpha_s": a,
 //    "blur": [ka, kb, degrees], "alpha_e": a, "gel_height": z, "intensity": i,
 //    "ambient": a, "normalize": "exact" | "paper"}
+// A set of lights ("dlls.lights", version 1; dlls.document/2):
+//   {"format": "dlls.lights", "version": 1, "ambient": [r, g, b],
+//    "lights": [{"name": "key", "color": [r, g, b], "gel": ..., "texture_rect": ..., ...}]}
+// each light with the one-light keys but format, version and ambient (the set's), plus an
+// optional name and colour. A one-light document reads as a set of one (ambient grey).
 //
 // Numbers are written in the shortest form that reads back to the same double, so a light
 // round-trips exactly. Reading is strict (hostile input is expected: it may come from any
@@ -13,6 +19,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "light/light_params.h"
 
@@ -24,12 +31,38 @@ struct StoredLight {
     bool operator==(const StoredLight &) const;
 };
 
+struct StoredSetLight {
+    StoredLight light;  // light.params.ambient is not used (the set's is)
+    std::string name;   // unique in the set, or empty
+    RgbFactor color{1, 1, 1};
+    bool operator==(const StoredSetLight &) const;
+};
+
+struct StoredLightSet {
+    RgbFactor ambient{0.2, 0.2, 0.2};
+    std::vector<StoredSetLight> lights;
+    bool operator==(const StoredLightSet &) const = default;
+};
+
 inline constexpr size_t kMaxLightJsonBytes = 65536;
 inline constexpr size_t kMaxGelPathBytes = 1023;
+inline constexpr size_t kMaxLightNameBytes = 63;
+inline constexpr size_t kMaxStoredLights = 16;
+inline constexpr double kMaxLightColor = 1e30;
 
 // Throws Error(InvalidArgument) for an invalid light.
 std::string lightToJson(const StoredLight &light);
 // Throws Error(Parse, Unsupported, Limit or InvalidArgument) naming what was wrong.
 StoredLight lightFromJson(std::string_view json);
+
+// Throws Error(InvalidArgument or Limit) for an invalid set (names unique, colours in
+// [0, kMaxLightColor], ambient in [0, 1], at most kMaxStoredLights lights).
+void validateLightSet(const StoredLightSet &set);
+std::string lightSetToJson(const StoredLightSet &set);
+// Reads either form (a one-light document is a set of one with its ambient, grey).
+StoredLightSet lightSetFromJson(std::string_view json);
+// The one light a set is, when dlls.document/1 can say it exactly (one white light, a grey
+// ambient); else throws Error(Unsupported).
+StoredLight singleLightOf(const StoredLightSet &set);
 
 }  // namespace dlls

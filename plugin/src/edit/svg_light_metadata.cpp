@@ -100,7 +100,6 @@ std::string rootName(std::string_view s, size_t tagEnd) {
     return std::string(s.substr(open + 1, e - open - 1));
 }
 
-
 // The light element's qualified name as the document spells it ("dlls:light", "light").
 std::string lightQualifiedName(std::span<const uint8_t> svg) {
     XmlDocPtr doc = parseSvgXml(svg);
@@ -142,9 +141,7 @@ void removeForeignLight(std::string &text) {
     const size_t open = text.rfind("<metadata", start);
     const size_t openEnd = open == std::string::npos ? open : text.find('>', open);
     const size_t closeMeta = text.find("</metadata>", end);
-    auto blank = [&](size_t a, size_t b) {
-        return text.find_first_not_of(" \t\r\n", a) >= b;
-    };
+    auto blank = [&](size_t a, size_t b) { return text.find_first_not_of(" \t\r\n", a) >= b; };
     if (open != std::string::npos && openEnd < start && text[openEnd - 1] != '/' &&
         closeMeta != std::string::npos && blank(openEnd + 1, start) && blank(end, closeMeta)) {
         start = open;
@@ -157,22 +154,34 @@ void removeForeignLight(std::string &text) {
 
 }  // namespace
 
-std::optional<StoredLight> readSvgLight(std::span<const uint8_t> svg) {
+std::optional<StoredLightSet> readSvgLightSet(std::span<const uint8_t> svg) {
     XmlDocPtr doc = parseSvgXml(svg);
     std::vector<xmlNode *> found;
     findLights(xmlDocGetRootElement(doc.get()), found);
     if (found.empty()) return std::nullopt;
     if (found.size() > 1)
         throw Error(ErrorCode::Parse, "the SVG stores " + std::to_string(found.size()) +
-                                          " DLLS lights; it must store at most one");
+                                          " DLLS light elements; it must store at most one");
     xmlChar *content = xmlNodeGetContent(found[0]);
     const std::string json = content ? reinterpret_cast<const char *>(content) : "";
     xmlFree(content);
-    return lightFromJson(json);
+    return lightSetFromJson(json);
 }
 
-std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light) {
-    readSvgLight(svg);  // the input must be well-formed, with at most one light
+std::optional<StoredLight> readSvgLight(std::span<const uint8_t> svg) {
+    const std::optional<StoredLightSet> set = readSvgLightSet(svg);
+    if (!set) return std::nullopt;
+    return singleLightOf(*set);
+}
+
+namespace {
+
+std::optional<StoredLightSet> readBack(const std::string &text) {
+    return readSvgLightSet({reinterpret_cast<const uint8_t *>(text.data()), text.size()});
+}
+
+// The document with its stored light(s) removed and, when json is given, that block stored.
+std::string replaceStoredJson(std::span<const uint8_t> svg, const std::string *json) {
     std::string text(reinterpret_cast<const char *>(svg.data()), svg.size());
     // Remove the blocks this writer made, and only those (a foreign <metadata id="dlls-light">
     // that holds no DLLS light is someone else's): with the line break and indent before
@@ -205,15 +214,14 @@ std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light
     }
     // A light some other writer re-serialized (Inkscape moves the namespace to the root and
     // breaks the tags across lines): its element, and a metadata block left holding only it.
-    if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
-        removeForeignLight(text);
-    if (readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()}))
+    if (readBack(text)) removeForeignLight(text);
+    if (readBack(text))
         throw Error(ErrorCode::Unsupported,
                     "the SVG stores a DLLS light outside <metadata id=\"dlls-light\">; remove "
                     "it by hand before storing a new one");
-    if (light) {
+    if (json) {
         const std::string block =
-            std::string(kBlockOpen) + lightOpen + escapeText(lightToJson(*light)) + lightClose;
+            std::string(kBlockOpen) + lightOpen + escapeText(*json) + lightClose;
         bool selfClosing = false;
         const size_t end = rootStartTagEnd(text, selfClosing);
         if (selfClosing) {  // no whitespace around the block: how removal knows to close it
@@ -223,11 +231,34 @@ std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light
             text.insert(end, "\n  " + block);
         }
     }
+    return text;
+}
+
+}  // namespace
+
+std::string writeSvgLight(std::span<const uint8_t> svg, const StoredLight *light) {
+    readSvgLightSet(svg);  // the input must be well-formed, with at most one light element
+    std::optional<std::string> json;
+    if (light) json = lightToJson(*light);
+    const std::string text = replaceStoredJson(svg, json ? &*json : nullptr);
     // Read back: exactly the light written (or none).
-    const std::optional<StoredLight> back =
-        readSvgLight({reinterpret_cast<const uint8_t *>(text.data()), text.size()});
-    if (bool(back) != bool(light) || (light && !(*back == *light)))
+    const std::optional<StoredLightSet> back = readBack(text);
+    if (bool(back) != bool(light) || (light && !(singleLightOf(*back) == *light)))
         throw Error(ErrorCode::Internal, "the SVG with the stored light does not read back");
+    return text;
+}
+
+std::string writeSvgLightSet(std::span<const uint8_t> svg, const StoredLightSet *set) {
+    const std::optional<StoredLightSet> stored = readSvgLightSet(svg);
+    // What the document already says is left as it is (an older one-light form included).
+    if (set && stored && *stored == *set) return {svg.begin(), svg.end()};
+    if (!set && !stored) return {svg.begin(), svg.end()};
+    std::optional<std::string> json;
+    if (set) json = lightSetToJson(*set);
+    const std::string text = replaceStoredJson(svg, json ? &*json : nullptr);
+    const std::optional<StoredLightSet> back = readBack(text);
+    if (bool(back) != bool(set) || (set && !(*back == *set)))
+        throw Error(ErrorCode::Internal, "the SVG with the stored lights does not read back");
     return text;
 }
 

@@ -77,6 +77,7 @@ struct PassReport {
     uint64_t penumbraPixels = 0;
     double estimatedError = 0;  // largest per-tile RMS error estimate, irradiance units
     bool converged = false;
+    int pixelSamples = 0;  // reference: samples per pixel (every pixel)
 };
 
 inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;

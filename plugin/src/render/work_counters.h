@@ -18,6 +18,22 @@ struct WorkCounters {
     uint64_t rasterizations = 0;   // SVG rasterizations (occluder masks, art layers)
     uint64_t gelFilterings = 0;    // gel resampled onto the pixel grid
     uint64_t blurFilterings = 0;   // of those, convolved with the blur ellipse
+
+    // (A light set's counters are its lights' summed.)
+    WorkCounters &operator+=(const WorkCounters &o) {
+        tilesShaded += o.tilesShaded;
+        tilesSkipped += o.tilesSkipped;
+        shadowTiles += o.shadowTiles;
+        hardPasses += o.hardPasses;
+        shadowSweeps += o.shadowSweeps;
+        shadowRays += o.shadowRays;
+        penumbraPixels += o.penumbraPixels;
+        penumbraSamples += o.penumbraSamples;
+        rasterizations += o.rasterizations;
+        gelFilterings += o.gelFilterings;
+        blurFilterings += o.blurFilterings;
+        return *this;
+    }
 };
 
 }  // namespace dlls

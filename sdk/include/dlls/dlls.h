@@ -8,6 +8,7 @@
 #include "dlls_entry.h"
 #include "dlls_host.h"
 #include "dlls_light.h"
+#include "dlls_light_set.h"
 #include "dlls_platform.h"
 #include "dlls_render.h"
 #include "dlls_result.h"

@@ -12,6 +12,7 @@
 #define DLLS_RENDER_H
 
 #include "dlls_light.h"
+#include "dlls_light_set.h"
 #include "dlls_scene.h"
 
 DLLS_EXTERN_C_BEGIN
@@ -132,6 +133,36 @@ typedef struct dlls_progressive_v1 {
                                        dlls_gel gel, const dlls_render_request *request,
                                        dlls_render_stats *stats);
 } dlls_progressive_v1;
+
+/* "dlls.render/2" and "dlls.progressive/2" (since 1.6): dlls.render/1 and dlls.progressive/1
+ * for a set of lights (dlls_light_set.h). The request, buffers, stats and errors are as there;
+ * stats->work sums the lights' counters, stats->gel_height is the first light's (0 without
+ * lights), hard_passes sums the lights' and converged is every light's. A light that reaches
+ * DLLS_ERR_INVALID_ARGUMENT names its index ("lights[1]: ...").
+ * An accumulator serves either version; with progressive/2 a gesture on one light re-renders
+ * only that light (the others' passes and samples stay cached, matched by name). */
+#define DLLS_RENDER_V2_ID "dlls.render/2"
+#define DLLS_PROGRESSIVE_V2_ID "dlls.progressive/2"
+
+typedef struct dlls_render_v2 {
+    /* [reentrant] As dlls.render/1's render, for every light of the set. */
+    dlls_result(DLLS_ABI *render)(dlls_instance inst, dlls_scene scene,
+                                  const dlls_light_set *lights,
+                                  const dlls_render_request *request, dlls_render_stats *stats);
+} dlls_render_v2;
+
+typedef struct dlls_progressive_v2 {
+    /* [any-thread] As dlls.progressive/1's. */
+    dlls_result(DLLS_ABI *accumulator_create)(dlls_instance inst, dlls_accumulator *out);
+    /* [any-thread] As dlls.progressive/1's. */
+    void(DLLS_ABI *accumulator_destroy)(dlls_accumulator accumulator);
+    /* [object-serial] (per accumulator) One bounded pass over the set; the lights still
+     * refining share its time budget. */
+    dlls_result(DLLS_ABI *render_pass)(dlls_instance inst, dlls_accumulator accumulator,
+                                       dlls_scene scene, const dlls_light_set *lights,
+                                       const dlls_render_request *request,
+                                       dlls_render_stats *stats);
+} dlls_progressive_v2;
 
 typedef struct dlls_image_io_v1 {
     /* [any-thread] Writes pixels to path: ".png" (8-bit sRGB; float input is encoded) or

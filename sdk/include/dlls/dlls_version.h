@@ -28,6 +28,9 @@
  *          16-bit PNG, the resolution recorded); dlls.gel/3 (load_embedded: a stored light's
  *          gel "#id" in the document itself); renders bit-identical under window splits with
  *          blur too.
+ *   1.6.0  dlls.render/2 and dlls.progressive/2: a set of up to 16 lights (dlls_light_set.h),
+ *          each with its own gel and colour, the ambient as an RGB fraction of the set;
+ *          dlls.document/2 (several stored lights).
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -35,7 +38,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 5u
+#define DLLS_ABI_VERSION_MINOR 6u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

@@ -4,6 +4,7 @@
 
 #include <dlls/cpp/loader.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,48 @@ using Scene = Owned<dlls_scene, dlls_scene_v1>;
 using Gel = Owned<dlls_gel, dlls_gel_v1>;
 
 // "dlls.scene/1", "dlls.gel/1", "dlls.render/1", "dlls.image-io/1" with typed, throwing calls.
+// The lights of one render for dlls.render/2 and dlls.progressive/2 (ABI 1.6). Holds the
+// names the C structs point to; the gels must outlive the renders that use them.
+class LightSet {
+  public:
+    std::array<double, 3> ambient{0.2, 0.2, 0.2};
+
+    dlls_set_light &add(const dlls_light_params &params, dlls_gel gel = nullptr,
+                        std::array<double, 3> color = {1, 1, 1}, std::string name = {}) {
+        dlls_set_light light{};
+        light.struct_size = sizeof light;
+        light.params = params;
+        light.gel = gel;
+        for (int k = 0; k < 3; ++k) light.color[k] = color[size_t(k)];
+        lights_.push_back(light);
+        names_.push_back(std::move(name));
+        return lights_.back();
+    }
+    void remove(size_t index) {
+        lights_.erase(lights_.begin() + long(index));
+        names_.erase(names_.begin() + long(index));
+    }
+    size_t size() const { return lights_.size(); }
+    dlls_set_light &operator[](size_t index) { return lights_[index]; }
+    const dlls_set_light &operator[](size_t index) const { return lights_[index]; }
+    std::string &name(size_t index) { return names_[index]; }
+    // The C view (valid until the set changes).
+    dlls_light_set view() const {
+        for (size_t k = 0; k < lights_.size(); ++k)
+            lights_[k].name = names_[k].empty() ? nullptr : names_[k].c_str();
+        dlls_light_set set{};
+        set.struct_size = sizeof set;
+        set.count = uint32_t(lights_.size());
+        set.lights = lights_.empty() ? nullptr : lights_.data();
+        for (int k = 0; k < 3; ++k) set.ambient[k] = ambient[size_t(k)];
+        return set;
+    }
+
+  private:
+    mutable std::vector<dlls_set_light> lights_;
+    std::vector<std::string> names_;
+};
+
 class RenderApi {
   public:
     explicit RenderApi(const Instance &instance)
@@ -123,6 +166,7 @@ class RenderApi {
           gel2_(instance.plugin().interface<dlls_gel_v2>(DLLS_GEL_V2_ID)),
           gel3_(instance.plugin().interface<dlls_gel_v3>(DLLS_GEL_V3_ID)),
           render_(instance.plugin().require<dlls_render_v1>(DLLS_RENDER_ID)),
+          render2_(instance.plugin().interface<dlls_render_v2>(DLLS_RENDER_V2_ID)),
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)),
           io2_(instance.plugin().interface<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID)) {}
 
@@ -183,6 +227,17 @@ class RenderApi {
                                        gel ? gel->get() : nullptr, &request, &stats));
         return stats;
     }
+    // Several lights (dlls.render/2, ABI 1.6).
+    dlls_render_stats render(const Scene &scene, const LightSet &lights,
+                             const dlls_render_request &request) const {
+        if (!render2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_RENDER_V2_ID);
+        const dlls_light_set set = lights.view();
+        dlls_render_stats stats{};
+        stats.struct_size = sizeof stats;
+        instance_.check(render2_->render(instance_.get(), scene.get(), &set, &request, &stats));
+        return stats;
+    }
+    bool hasLightSets() const { return render2_ != nullptr; }
     void writeImage(const std::string &path, const dlls_image_view &view) const {
         instance_.check(io_.write(instance_.get(), path.c_str(), &view));
     }
@@ -213,6 +268,7 @@ class RenderApi {
     const dlls_gel_v2 *gel2_;
     const dlls_gel_v3 *gel3_;
     const dlls_render_v1 &render_;
+    const dlls_render_v2 *render2_;
     const dlls_image_io_v1 &io_;
     const dlls_image_io_v2 *io2_;
 };
@@ -222,7 +278,8 @@ class Accumulator {
   public:
     explicit Accumulator(const Instance &instance)
         : instance_(instance),
-          table_(instance.plugin().require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID)) {
+          table_(instance.plugin().require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID)),
+          table2_(instance.plugin().interface<dlls_progressive_v2>(DLLS_PROGRESSIVE_V2_ID)) {
         instance_.check(table_.accumulator_create(instance_.get(), &handle_));
     }
     ~Accumulator() { table_.accumulator_destroy(handle_); }
@@ -237,11 +294,24 @@ class Accumulator {
                                            gel ? gel->get() : nullptr, &request, &stats));
         return stats;
     }
+    // Several lights (dlls.progressive/2, ABI 1.6).
+    dlls_render_stats renderPass(const Scene &scene, const LightSet &lights,
+                                 const dlls_render_request &request) const {
+        if (!table2_)
+            throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_PROGRESSIVE_V2_ID);
+        const dlls_light_set set = lights.view();
+        dlls_render_stats stats{};
+        stats.struct_size = sizeof stats;
+        instance_.check(
+            table2_->render_pass(instance_.get(), handle_, scene.get(), &set, &request, &stats));
+        return stats;
+    }
     dlls_accumulator get() const { return handle_; }
 
   private:
     const Instance &instance_;
     const dlls_progressive_v1 &table_;
+    const dlls_progressive_v2 *table2_;
     dlls_accumulator handle_ = nullptr;
 };
 

@@ -1,0 +1,112 @@
+#include "abi/light_set_convert.h"
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+
+#include "abi/guard.h"
+#include "abi/light_convert.h"
+#include "abi/objects.h"
+
+namespace dlls::abi {
+namespace {
+
+std::shared_ptr<const Gel> gelOf(dlls_gel handle) {
+    const dlls_gel_t *gel = optionalGel(handle);
+    return gel ? gel->gel : nullptr;
+}
+
+void requireFraction(const char *name, double v) {
+    if (!(std::isfinite(v) && v >= 0 && v <= 1))
+        throwInvalid(std::string(name) + " must be in [0, 1], got " + formatNumber(v));
+}
+
+std::string nameOf(const char *name) {
+    if (!name) return {};
+    const size_t length = strnlen(name, DLLS_MAX_LIGHT_NAME_BYTES + 1);
+    if (length > DLLS_MAX_LIGHT_NAME_BYTES)
+        throwInvalid("name is longer than " + std::to_string(DLLS_MAX_LIGHT_NAME_BYTES) + " bytes");
+    return {name, length};
+}
+
+SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
+    requireReserved(c.reserved, "reserved");
+    SetLight light;
+    light.light = deriveForScene(lightParamsFromC(readVersionedInput(&c.params, "params")), scene);
+    light.gel = gelOf(c.gel);
+    for (int k = 0; k < 3; ++k) {
+        const double v = c.color[k];
+        if (!(std::isfinite(v) && v >= 0 && v <= DLLS_MAX_LIGHT_COLOR))
+            throwInvalid("color[" + std::to_string(k) + "] must be in [0, " +
+                         formatNumber(DLLS_MAX_LIGHT_COLOR) + "], got " + formatNumber(v));
+        light.color[size_t(k)] = v;
+    }
+    light.name = nameOf(c.name);
+    return light;
+}
+
+}  // namespace
+
+Light deriveForScene(const LightParams &params, const Scene &scene) {
+    const double top = scene.tallestTop();
+    const Light light = Light::derive(params, top > 0 ? 1.5 * top : kDefaultGelHeight);
+    for (const SceneObject &o : scene.objects())
+        if (o.top() >= light.gelHeight)
+            throwInvalid("object \"" + o.id + "\" (top " + formatNumber(o.top()) +
+                         ") reaches the gel at height " + formatNumber(light.gelHeight) +
+                         "; raise gel_height above the tallest object");
+    return light;
+}
+
+RenderLights renderLightsFromV1(const dlls_light_params *params, dlls_gel gel, const Scene &scene) {
+    RenderLights out;
+    SetLight light;
+    light.light = deriveForScene(lightParamsFromC(readVersionedInput(params, "light")), scene);
+    light.gel = gelOf(gel);
+    const double a = light.light.params.ambient;
+    out.ambient = {a, a, a};
+    out.lights.push_back(std::move(light));
+    return out;
+}
+
+RenderLights renderLightsFromSet(const dlls_light_set *set, const Scene &scene) {
+    const dlls_light_set s = readVersionedInput(set, "lights");
+    RenderLights out;
+    for (int k = 0; k < 3; ++k) {
+        requireFraction(("ambient[" + std::to_string(k) + "]").c_str(), s.ambient[k]);
+        out.ambient[size_t(k)] = s.ambient[k];
+    }
+    if (s.count > DLLS_MAX_LIGHTS)
+        throw Error(ErrorCode::Limit, "a light set holds at most " +
+                                          std::to_string(DLLS_MAX_LIGHTS) + " lights, got " +
+                                          std::to_string(s.count));
+    if (s.count == 0) return out;
+    requirePointer(s.lights, "lights->lights");
+    // Entries are lights[0].struct_size apart (a newer host's larger entries).
+    const uint32_t stride = requireStructSize(s.lights, "lights->lights[0]",
+                                              offsetof(dlls_set_light, name) + sizeof(char *));
+    const auto *bytes = reinterpret_cast<const unsigned char *>(s.lights);
+    for (uint32_t k = 0; k < s.count; ++k) {
+        const std::string where = "lights[" + std::to_string(k) + "]";
+        const auto *entry = reinterpret_cast<const dlls_set_light *>(bytes + size_t(k) * stride);
+        try {
+            uint32_t size = 0;
+            std::memcpy(&size, entry, sizeof size);
+            if (size != stride)
+                throw Error(ErrorCode::StructSize, "struct_size is " + std::to_string(size) +
+                                                       ", lights[0]'s is " +
+                                                       std::to_string(stride));
+            out.lights.push_back(setLightFromC(readVersionedInput(entry, "light"), scene));
+        } catch (const Error &e) {
+            throw Error(e.code(), where + ": " + e.what());
+        }
+        const std::string &name = out.lights.back().name;
+        for (uint32_t other = 0; other < k; ++other)
+            if (!name.empty() && out.lights[other].name == name)
+                throwInvalid(where + ": the name \"" + name + "\" is also lights[" +
+                             std::to_string(other) + "]'s (names are unique in a set)");
+    }
+    return out;
+}
+
+}  // namespace dlls::abi

@@ -1,0 +1,57 @@
+// light_set.h: several lights in one render.
+//
+//   E = sum_i c_i E_i
+//
+// Each E_i is rendered by the level's own path (render_state.h, reference_level.h) with its
+// own gel, shadows and caches; c_i is the light's linear RGB colour. Lights are summed in
+// their order, so the result is as deterministic as each E_i (tiling, threads). The ambient is
+// not part of E: the composite applies it once for the set.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/render_state.h"
+
+namespace dlls {
+
+inline constexpr int kMaxLights = 16;
+
+struct SetLight {
+    Light light;
+    std::shared_ptr<const Gel> gel;  // null: white
+    RgbFactor color{1, 1, 1};        // linear; multiplies E_i
+    std::string name;                // unique within the set, or empty
+};
+
+// One call at `level` (each light's path as for a single light; `common`'s light and gel are
+// ignored). perLight, when given, receives each light's own counters (summed into work too).
+PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> lights,
+                          Quality level, float *out, int64_t rowFloats, WorkCounters &work,
+                          std::vector<WorkCounters> *perLight = nullptr);
+
+// Progressive refinement of a set: one RenderState per light, matched from call to call by
+// name (by position for unnamed lights), so a gesture on one light re-renders only that one;
+// the others keep every cache and sample. Busy lights share a pass's time budget.
+class LightSetAccumulator {
+  public:
+    // ceiling Draft or Preview: that level, converged in one pass; Final or Reference: one
+    // bounded progressive pass, penumbra samples up to common.sampleCap (0: final's default
+    // per light, or the reference's refinement to its error target).
+    PassReport renderPass(const RenderInputs &common, std::span<const SetLight> lights,
+                          Quality ceiling, float *out, int64_t rowFloats, WorkCounters &work,
+                          std::vector<WorkCounters> *perLight = nullptr);
+
+  private:
+    struct Slot {
+        std::string key;
+        std::unique_ptr<RenderState> state;
+        bool converged = false;  // at its last pass
+    };
+    std::vector<Slot> slots_;
+};
+
+}  // namespace dlls
