@@ -1,10 +1,37 @@
-// fuzz_light_json: light JSON read; whatever reads must write and read back to the same light.
+// fuzz_light_json: light JSON read, as one light (dlls.document/1) and as a set
+// (dlls.document/2); whatever reads must write and read back to the same light(s).
 #include <cstring>
 #include <string>
 
 #include "harness.h"
 
+namespace {
+
+void roundTripSet(const uint8_t *data, size_t size) {
+    auto &m = dlls::fuzz::module();
+    const auto &doc = m.plugin.require<dlls_document_v2>(DLLS_DOCUMENT_V2_ID);
+    static dlls_stored_light_set set, back;
+    std::memset(&set, 0, sizeof set);
+    set.struct_size = sizeof set;
+    const dlls_result read =
+        doc.light_set_from_json(m.instance.get(), reinterpret_cast<const char *>(data), size, &set);
+    dlls::fuzz::expectDocumented(read);
+    if (read != DLLS_OK) return;
+    static char buffer[DLLS_MAX_LIGHT_JSON_BYTES * 4];
+    size_t length = 0;
+    if (doc.light_set_to_json(m.instance.get(), &set, buffer, sizeof buffer, &length) != DLLS_OK)
+        dlls::fuzz::finding("a light set that was read cannot be written");
+    std::memset(&back, 0, sizeof back);
+    back.struct_size = sizeof back;
+    if (doc.light_set_from_json(m.instance.get(), buffer, length, &back) != DLLS_OK ||
+        std::memcmp(&back, &set, sizeof set) != 0)
+        dlls::fuzz::finding("light-set JSON does not round-trip");
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    roundTripSet(data, size);
     auto &m = dlls::fuzz::module();
     const auto &doc = m.plugin.require<dlls_document_v1>(DLLS_DOCUMENT_ID);
     dlls_stored_light light{};

@@ -146,3 +146,120 @@ TEST_F(EditAbi, TheLightRoundTripsThroughJsonAndTheSvg) {
 }
 
 }  // namespace
+
+namespace {
+
+class LightSetDocument : public EditAbi {};
+
+TEST_F(LightSetDocument, ASetRoundTripsThroughJsonAndTheSvg) {
+    dlls_stored_light_set set = dlls::DocumentApi::emptySet();
+    set.ambient[0] = 0.05;
+    set.ambient[1] = 0.1;
+    set.ambient[2] = 0.3;
+    dlls_stored_set_light &warm = dlls::DocumentApi::add(set, params_, "gels/warm.png", "warm");
+    warm.color[1] = 0.55;
+    warm.color[2] = 1.0 / 3;
+    params_.alpha_e = 0.25;
+    params_.shadow_dir[1] = -2;
+    dlls::DocumentApi::add(set, params_, "", "cool").color[0] = 0.2;
+    const std::string json = document_.toJson(set);
+    EXPECT_NE(json.find("\"format\":\"dlls.lights\""), std::string::npos) << json;
+    const dlls_stored_light_set back = document_.setFromJson(json);
+    ASSERT_EQ(back.count, 2u);
+    for (uint32_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(std::memcmp(&back.lights[k].params, &set.lights[k].params,
+                              offsetof(dlls_light_params, ambient)),
+                  0);
+        EXPECT_STREQ(back.lights[k].name, set.lights[k].name);
+        EXPECT_STREQ(back.lights[k].gel, set.lights[k].gel);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(back.lights[k].color[c], set.lights[k].color[c]);
+    }
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(back.ambient[c], set.ambient[c]);
+
+    const std::string text = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'>\n</svg>";
+    const std::vector<char> svg(text.begin(), text.end());
+    const std::vector<char> stored = document_.writeSvgLights(svg, &set);
+    const auto read = document_.readSvgLights(stored);
+    ASSERT_TRUE(read);
+    EXPECT_EQ(read->count, 2u);
+    EXPECT_STREQ(read->lights[1].name, "cool");
+    // Unchanged lights leave the document byte for byte; a changed one rewrites it.
+    EXPECT_EQ(document_.writeSvgLights(stored, &*read), stored);
+    dlls_stored_light_set changed = *read;
+    changed.lights[1].params.alpha_s = 0.5;
+    EXPECT_NE(document_.writeSvgLights(stored, &changed), stored);
+    // dlls.document/1 cannot say two lights: a clear UNSUPPORTED, not the first one.
+    dlls_stored_light one{};
+    one.struct_size = sizeof one;
+    dlls_bool found = 0;
+    EXPECT_EQ(
+        documents_.svg_read_light(instance_.get(), reinterpret_cast<const uint8_t *>(stored.data()),
+                                  stored.size(), &one, &found),
+        DLLS_ERR_UNSUPPORTED);
+    EXPECT_NE(instance_.lastError().find("2 lights"), std::string::npos);
+    // Removing them all.
+    EXPECT_FALSE(document_.readSvgLights(document_.writeSvgLights(stored, nullptr)));
+}
+
+TEST_F(LightSetDocument, AOneLightDocumentReadsAsASetAndStaysAsItIsUntilChanged) {
+    const dlls_stored_light s = dlls::DocumentApi::stored(params_, "gel.png");
+    const std::string text = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'>\n</svg>";
+    const std::vector<char> old = document_.writeSvg({text.begin(), text.end()}, &s);
+    const auto set = document_.readSvgLights(old);
+    ASSERT_TRUE(set);
+    ASSERT_EQ(set->count, 1u);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(set->ambient[c], params_.ambient);
+        EXPECT_EQ(set->lights[0].color[c], 1.0);
+    }
+    EXPECT_STREQ(set->lights[0].gel, "gel.png");
+    EXPECT_STREQ(set->lights[0].name, "");
+    EXPECT_EQ(document_.writeSvgLights(old, &*set), old);  // the old form stays
+    dlls_stored_light_set two = *set;
+    dlls::DocumentApi::add(two, params_, "", "fill");
+    const std::vector<char> written = document_.writeSvgLights(old, &two);
+    const std::string now(written.begin(), written.end());
+    EXPECT_NE(now.find("dlls.lights"), std::string::npos);
+    EXPECT_EQ(now.find("\"format\":\"dlls.light\""), std::string::npos);  // one element, replaced
+    EXPECT_EQ(document_.readSvgLights(written)->count, 2u);
+}
+
+TEST_F(LightSetDocument, BadSetsAreClearErrors) {
+    auto fails = [&](const std::string &json, dlls_result code, const std::string &words) {
+        dlls_stored_light_set out = dlls::DocumentApi::emptySet();
+        out.count = 7;
+        const dlls_document_v2 &t = plugin_.require<dlls_document_v2>(DLLS_DOCUMENT_V2_ID);
+        EXPECT_EQ(t.light_set_from_json(instance_.get(), json.data(), json.size(), &out), code)
+            << json;
+        EXPECT_NE(instance_.lastError().find(words), std::string::npos) << instance_.lastError();
+        EXPECT_EQ(out.count, 7u);  // untouched
+    };
+    const std::string head = "{\"format\":\"dlls.lights\",\"version\":1,";
+    fails(head + "\"lights\":[{\"name\":\"a\"},{\"name\":\"a\"}]}", DLLS_ERR_INVALID_ARGUMENT,
+          "lights[1]: the name \"a\"");
+    fails(head + "\"lights\":[{\"alpha_s\":1,\"alpha_s\":1}]}", DLLS_ERR_PARSE, "appears twice");
+    fails(head + "\"lights\":[{\"ambient\":0.3}]}", DLLS_ERR_PARSE, "\"ambient\"");
+    fails(head + "\"lights\":[{\"color\":[1,-1,1]}]}", DLLS_ERR_INVALID_ARGUMENT, "color[1]");
+    fails(head + "\"ambient\":[0,0,2],\"lights\":[]}", DLLS_ERR_INVALID_ARGUMENT, "ambient[2]");
+    fails(head + "\"lights\":[{\"alpha_s\":0}]}", DLLS_ERR_INVALID_ARGUMENT, "lights[0]: alpha_s");
+    fails(head + "\"lights\":{}}", DLLS_ERR_PARSE, "\"lights\"");
+    fails("{\"format\":\"dlls.lights\",\"version\":2,\"lights\":[]}", DLLS_ERR_UNSUPPORTED,
+          "version 2");
+    std::string many = head + "\"lights\":[";
+    for (int k = 0; k <= DLLS_MAX_LIGHTS; ++k) many += std::string(k ? "," : "") + "{}";
+    fails(many + "]}", DLLS_ERR_LIMIT, "at most 16");
+    fails(head + "\"lights\":[{\"blur\":[[[1]]]}]}", DLLS_ERR_PARSE, "nested too deeply");
+
+    dlls_stored_light_set set = dlls::DocumentApi::emptySet();
+    dlls::DocumentApi::add(set, params_, "", "x");
+    set.lights[0].struct_size = 8;
+    const dlls_document_v2 &t = plugin_.require<dlls_document_v2>(DLLS_DOCUMENT_V2_ID);
+    size_t length = 0;
+    EXPECT_EQ(t.light_set_to_json(instance_.get(), &set, nullptr, 0, &length),
+              DLLS_ERR_STRUCT_SIZE);
+    set.lights[0].struct_size = sizeof set.lights[0];
+    set.count = DLLS_MAX_LIGHTS + 1;
+    EXPECT_EQ(t.light_set_to_json(instance_.get(), &set, nullptr, 0, &length), DLLS_ERR_LIMIT);
+}
+
+}  // namespace

@@ -1,4 +1,4 @@
-// document_api.cpp: "dlls.document/1": light JSON and the light stored in an SVG.
+// document_api.cpp: "dlls.document/1" and "/2": light JSON and the lights stored in an SVG.
 #include <cstring>
 
 #include "abi/guard.h"
@@ -25,6 +25,55 @@ dlls_stored_light storedToC(const StoredLight &light) {
     c.struct_size = sizeof c;
     c.params = lightParamsToC(light.params);
     std::memcpy(c.gel, light.gel.data(), std::min(light.gel.size(), sizeof c.gel - 1));
+    return c;
+}
+
+StoredLightSet setFromC(const dlls_stored_light_set *c) {
+    requirePointer(c, "set");
+    const dlls_stored_light_set s = readVersionedInput(c, "set");
+    if (s.count > DLLS_MAX_LIGHTS)
+        throw Error(ErrorCode::Limit, "a light set holds at most " +
+                                          std::to_string(DLLS_MAX_LIGHTS) + " lights, got " +
+                                          std::to_string(s.count));
+    StoredLightSet set;
+    for (int k = 0; k < 3; ++k) set.ambient[size_t(k)] = s.ambient[k];
+    for (uint32_t k = 0; k < s.count; ++k) {
+        const dlls_stored_set_light &l = s.lights[k];
+        const std::string where = "set->lights[" + std::to_string(k) + "]";
+        if (l.struct_size != sizeof l)
+            throw Error(ErrorCode::StructSize, where + ".struct_size is " +
+                                                   std::to_string(l.struct_size) + ", expected " +
+                                                   std::to_string(sizeof l));
+        requireReserved(l.reserved, (where + ".reserved").c_str());
+        StoredSetLight one;
+        one.light.params = lightParamsFromC(readVersionedInput(&l.params, "params"));
+        for (int c = 0; c < 3; ++c) one.color[size_t(c)] = l.color[c];
+        if (!std::memchr(l.name, '\0', sizeof l.name))
+            throwInvalid(where + ".name is not NUL-terminated");
+        if (!std::memchr(l.gel, '\0', sizeof l.gel))
+            throwInvalid(where + ".gel is not NUL-terminated");
+        one.name = l.name;
+        one.light.gel = l.gel;
+        set.lights.push_back(std::move(one));
+    }
+    validateLightSet(set);
+    return set;
+}
+
+dlls_stored_light_set setToC(const StoredLightSet &set) {
+    dlls_stored_light_set c{};
+    c.struct_size = sizeof c;
+    c.count = uint32_t(set.lights.size());
+    for (int k = 0; k < 3; ++k) c.ambient[k] = set.ambient[size_t(k)];
+    for (size_t k = 0; k < set.lights.size(); ++k) {
+        const StoredSetLight &l = set.lights[k];
+        dlls_stored_set_light &o = c.lights[k];
+        o.struct_size = sizeof o;
+        o.params = lightParamsToC(l.light.params);
+        for (int q = 0; q < 3; ++q) o.color[q] = l.color[size_t(q)];
+        std::memcpy(o.name, l.name.data(), std::min(l.name.size(), sizeof o.name - 1));
+        std::memcpy(o.gel, l.light.gel.data(), std::min(l.light.gel.size(), sizeof o.gel - 1));
+    }
     return c;
 }
 
@@ -84,7 +133,50 @@ dlls_result DLLS_ABI svgWrite(dlls_instance inst, const uint8_t *svg, size_t len
     });
 }
 
+dlls_result DLLS_ABI setToJson(dlls_instance inst, const dlls_stored_light_set *set, char *buffer,
+                               size_t capacity, size_t *length) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        deliver(lightSetToJson(setFromC(set)), buffer, capacity, length, true);
+    });
+}
+
+dlls_result DLLS_ABI setFromJson(dlls_instance inst, const char *json, size_t length,
+                                 dlls_stored_light_set *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(json, "json");
+        checkVersionedOutput(out, "out");
+        writeVersionedOutput(out, setToC(lightSetFromJson({json, length})));
+    });
+}
+
+dlls_result DLLS_ABI svgReadSet(dlls_instance inst, const uint8_t *svg, size_t length,
+                                dlls_stored_light_set *out, dlls_bool *found) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        checkVersionedOutput(out, "out");
+        requirePointer(found, "found");
+        const std::optional<StoredLightSet> set = readSvgLightSet(bytesFromC(svg, length));
+        *found = set ? 1 : 0;
+        if (set) writeVersionedOutput(out, setToC(*set));
+    });
+}
+
+dlls_result DLLS_ABI svgWriteSet(dlls_instance inst, const uint8_t *svg, size_t length,
+                                 const dlls_stored_light_set *set, uint8_t *buffer, size_t capacity,
+                                 size_t *written) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        std::optional<StoredLightSet> stored;
+        if (set) stored = setFromC(set);
+        deliver(writeSvgLightSet(bytesFromC(svg, length), stored ? &*stored : nullptr), buffer,
+                capacity, written, false);
+    });
+}
+
 }  // namespace
+
+const dlls_document_v2 &documentInterfaceV2() {
+    static const dlls_document_v2 table = {setToJson, setFromJson, svgReadSet, svgWriteSet};
+    return table;
+}
 
 const dlls_document_v1 &documentInterfaceV1() {
     static const dlls_document_v1 table = {toJson, fromJson, svgRead, svgWrite};

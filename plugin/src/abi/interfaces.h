@@ -20,5 +20,6 @@ const dlls_image_io_v2 &imageIoInterfaceV2();
 const dlls_image_stream_v1 &imageStreamInterfaceV1();
 const dlls_edit_v1 &editInterfaceV1();
 const dlls_document_v1 &documentInterfaceV1();
+const dlls_document_v2 &documentInterfaceV2();
 
 }  // namespace dlls::abi

@@ -15,6 +15,7 @@
 
 #include "dlls_core.h"
 #include "dlls_light.h"
+#include "dlls_light_set.h"
 #include "dlls_types.h"
 
 DLLS_EXTERN_C_BEGIN
@@ -63,6 +64,52 @@ typedef struct dlls_document_v1 {
                                            const dlls_stored_light *light, uint8_t *buffer,
                                            size_t capacity, size_t *written);
 } dlls_document_v1;
+
+/* "dlls.document/2" (since 1.6): a set of lights as JSON and in the SVG.
+ *
+ * The set's JSON is {"format": "dlls.lights", "version": 1, "ambient": [r, g, b],
+ * "lights": [{"name": ..., "color": [r, g, b], "gel": ..., "texture_rect": ..., ...}]}, each
+ * light with the one-light keys but "ambient". It is stored in the same SVG element as one
+ * light; reading accepts either form (a one-light document is a set of one, its ambient
+ * grey), and dlls.document/1 reads a set only when it is one white light with a grey ambient
+ * (else DLLS_ERR_UNSUPPORTED). */
+#define DLLS_DOCUMENT_V2_ID "dlls.document/2"
+
+typedef struct dlls_stored_set_light {
+    uint32_t struct_size;     /* sizeof(dlls_stored_set_light) */
+    uint32_t reserved;        /* 0 */
+    dlls_light_params params; /* params.struct_size must be set; params.ambient is not used */
+    double color[3];          /* linear RGB factor, as dlls_set_light's */
+    char name[DLLS_MAX_LIGHT_NAME_BYTES + 1]; /* UTF-8, NUL-terminated; "" unnamed */
+    char gel[DLLS_MAX_GEL_PATH_BYTES];        /* as dlls_stored_light's */
+} dlls_stored_set_light;
+
+/* Embedded by value, its lights are frozen: each lights[k].struct_size must be
+ * sizeof(dlls_stored_set_light); only this outer struct grows. */
+typedef struct dlls_stored_light_set {
+    uint32_t struct_size; /* sizeof(dlls_stored_light_set) */
+    uint32_t count;       /* 0..DLLS_MAX_LIGHTS */
+    double ambient[3];    /* linear RGB, each [0, 1] */
+    dlls_stored_set_light lights[DLLS_MAX_LIGHTS];
+} dlls_stored_light_set;
+
+typedef struct dlls_document_v2 {
+    /* [any-thread] The set as JSON; the two-call pattern of light_to_json. */
+    dlls_result(DLLS_ABI *light_set_to_json)(dlls_instance inst, const dlls_stored_light_set *set,
+                                             char *buffer, size_t capacity, size_t *length);
+    /* [any-thread] Reads either form; failures as light_from_json's (*out untouched). */
+    dlls_result(DLLS_ABI *light_set_from_json)(dlls_instance inst, const char *json,
+                                               size_t length, dlls_stored_light_set *out);
+    /* [any-thread] The lights an SVG stores (either form); *found 0 when it stores none. */
+    dlls_result(DLLS_ABI *svg_read_lights)(dlls_instance inst, const uint8_t *svg, size_t length,
+                                           dlls_stored_light_set *out, dlls_bool *found);
+    /* [any-thread] The SVG with `set` stored (NULL: with any stored light removed), as
+     * svg_write_light; when the document already stores exactly this set it is returned
+     * byte for byte (an older one-light form stays until the lights change). */
+    dlls_result(DLLS_ABI *svg_write_lights)(dlls_instance inst, const uint8_t *svg, size_t length,
+                                            const dlls_stored_light_set *set, uint8_t *buffer,
+                                            size_t capacity, size_t *written);
+} dlls_document_v2;
 
 DLLS_EXTERN_C_END
 

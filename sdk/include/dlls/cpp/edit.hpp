@@ -84,7 +84,8 @@ class DocumentApi {
   public:
     explicit DocumentApi(const Instance &instance)
         : instance_(instance),
-          table_(instance.plugin().require<dlls_document_v1>(DLLS_DOCUMENT_ID)) {}
+          table_(instance.plugin().require<dlls_document_v1>(DLLS_DOCUMENT_ID)),
+          table2_(instance.plugin().interface<dlls_document_v2>(DLLS_DOCUMENT_V2_ID)) {}
 
     static dlls_stored_light stored(const dlls_light_params &params, const std::string &gel) {
         dlls_stored_light s{};
@@ -135,9 +136,80 @@ class DocumentApi {
         return out;
     }
 
+    // Sets of lights (dlls.document/2, ABI 1.6).
+    bool hasLightSets() const { return table2_ != nullptr; }
+    static dlls_stored_light_set emptySet() {
+        dlls_stored_light_set s{};
+        s.struct_size = sizeof s;
+        s.ambient[0] = s.ambient[1] = s.ambient[2] = 0.2;
+        return s;
+    }
+    // Appends a light (Failure(LIMIT) when the set is full or a string too long).
+    static dlls_stored_set_light &add(dlls_stored_light_set &set, const dlls_light_params &params,
+                                      const std::string &gel, const std::string &name = {}) {
+        if (set.count >= DLLS_MAX_LIGHTS)
+            throw Failure(DLLS_ERR_LIMIT, "a light set holds at most 16 lights");
+        dlls_stored_set_light &l = set.lights[set.count];
+        l = dlls_stored_set_light{};
+        l.struct_size = sizeof l;
+        l.params = params;
+        l.color[0] = l.color[1] = l.color[2] = 1;
+        if (gel.size() >= sizeof l.gel || name.size() >= sizeof l.name)
+            throw Failure(DLLS_ERR_LIMIT, "gel path or light name too long");
+        gel.copy(l.gel, gel.size());
+        name.copy(l.name, name.size());
+        ++set.count;
+        return l;
+    }
+    std::string toJson(const dlls_stored_light_set &set) const {
+        const dlls_document_v2 &t = require2();
+        size_t length = 0;
+        const dlls_result r = t.light_set_to_json(instance_.get(), &set, nullptr, 0, &length);
+        if (r != DLLS_ERR_LIMIT) instance_.check(r);
+        std::string json(length, '\0');
+        instance_.check(
+            t.light_set_to_json(instance_.get(), &set, json.data(), length + 1, &length));
+        return json;
+    }
+    dlls_stored_light_set setFromJson(const std::string &json) const {
+        dlls_stored_light_set out = emptySet();
+        instance_.check(
+            require2().light_set_from_json(instance_.get(), json.data(), json.size(), &out));
+        return out;
+    }
+    std::optional<dlls_stored_light_set> readSvgLights(const std::vector<char> &svg) const {
+        dlls_stored_light_set out = emptySet();
+        dlls_bool found = 0;
+        instance_.check(require2().svg_read_lights(instance_.get(),
+                                                   reinterpret_cast<const uint8_t *>(svg.data()),
+                                                   svg.size(), &out, &found));
+        if (!found) return std::nullopt;
+        return out;
+    }
+    // The SVG with `set` stored (nullptr: removed); unchanged when it stores this set.
+    std::vector<char> writeSvgLights(const std::vector<char> &svg,
+                                     const dlls_stored_light_set *set) const {
+        const dlls_document_v2 &t = require2();
+        const auto *bytes = reinterpret_cast<const uint8_t *>(svg.data());
+        size_t size = 0;
+        const dlls_result r =
+            t.svg_write_lights(instance_.get(), bytes, svg.size(), set, nullptr, 0, &size);
+        if (r != DLLS_ERR_LIMIT) instance_.check(r);
+        std::vector<char> out(size);
+        instance_.check(t.svg_write_lights(instance_.get(), bytes, svg.size(), set,
+                                           reinterpret_cast<uint8_t *>(out.data()), out.size(),
+                                           &size));
+        return out;
+    }
+
   private:
+    const dlls_document_v2 &require2() const {
+        if (!table2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_DOCUMENT_V2_ID);
+        return *table2_;
+    }
     const Instance &instance_;
     const dlls_document_v1 &table_;
+    const dlls_document_v2 *table2_;
 };
 
 }  // namespace dlls
