@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <dlls/dlls.h>
+
 #include "cli_numbers.h"
 
 namespace demo {
@@ -23,28 +25,89 @@ void LightOptions::addTo(CLI::App &app) {
         ->group("Light");
     app.add_option("--intensity", intensity, "irradiance at the texture centre (default 1)")
         ->group("Light");
-    app.add_option("--ambient", ambient, "light in full shadow, [0,1] (default 0.2)")
+    app.add_option("--ambient", ambient,
+                   "light in full shadow, [0,1] (default 0.2); R,G,B for a coloured ambient "
+                   "(linear; one for the whole set of lights)")
         ->group("Light");
     app.add_option("--normalize", normalize, "exact|paper (default exact)")->group("Light");
 }
 
-void LightOptions::addSourceTo(CLI::App &app) {
-    app.add_option("--light", lightFile,
-                   "the light to start from: a stored-light JSON file (store --print writes one; "
-                   "- reads stdin), instead of the SVG's stored light. The other light options "
-                   "change only the fields they name.")
+void addPerSetOptions(CLI::App &app, LightOptions &o) {
+    app.add_option("--color", o.color,
+                   "the light's colour R,G,B, linear, each >= 0 (default 1,1,1)")
         ->group("Light");
-    app.add_flag("--ignore-stored-light", ignoreStored,
-                 "start from the defaults, not from the light the SVG stores")
+    app.add_option("--name", o.name, "the light's name (unique among the scene's lights)")
         ->group("Light");
 }
 
-bool LightOptions::anyGiven(const CLI::App &app) const {
-    for (const char *name : {"--gel", "--rect", "--shadow-dir", "--alpha-s", "--blur", "--alpha-e",
-                             "--gel-height", "--intensity", "--ambient", "--normalize", "--light",
-                             "--ignore-stored-light"})
-        if (app.count(name) > 0) return true;
+void LightOptions::addSourceTo(CLI::App &app) {
+    app.add_option("--light", lightFiles,
+                   "the lights to start from: stored-light JSON files, one light or a set each "
+                   "(store --print writes one; - reads stdin), instead of the SVG's stored "
+                   "lights; repeat for several. The other light options change only the fields "
+                   "they name, of the --select'ed light.")
+        ->group("Light");
+    app.add_flag("--ignore-stored-light", ignoreStored,
+                 "start from the defaults, not from the lights the SVG stores")
+        ->group("Light");
+    app.add_option("--select", select,
+                   "the light the light options change: its 1-based index or its name "
+                   "(default: the first)")
+        ->group("Light");
+    addPerSetOptions(app, *this);
+}
+
+namespace {
+
+constexpr const char *kPerLightOptions[] = {
+    "--gel",        "--rect",      "--shadow-dir", "--alpha-s", "--blur", "--alpha-e",
+    "--gel-height", "--intensity", "--normalize",  "--color",   "--name"};
+
+bool given(const CLI::App &app, const char *name) {
+    try {
+        return app.count(name) > 0;
+    } catch (const CLI::OptionNotFound &) {
+        return false;  // a command without that option
+    }
+}
+
+}  // namespace
+
+bool LightOptions::anyPerLightGiven(const CLI::App &app) const {
+    for (const char *name : kPerLightOptions)
+        if (given(app, name)) return true;
     return false;
+}
+
+bool LightOptions::anyGiven(const CLI::App &app) const {
+    if (anyPerLightGiven(app)) return true;
+    for (const char *name : {"--ambient", "--light", "--ignore-stored-light", "--select"})
+        if (given(app, name)) return true;
+    return false;
+}
+
+void LightOptions::applyColor(std::array<double, 3> &c) const {
+    if (color.empty()) return;
+    const auto v = parseList(color, "--color", 3, 3);
+    for (size_t k = 0; k < 3; ++k) {
+        if (!(v[k] >= 0 && v[k] <= DLLS_MAX_LIGHT_COLOR))
+            throw std::invalid_argument("--color components must be in [0, 1e30], got '" + color +
+                                        "'");
+        c[k] = v[k];
+    }
+}
+
+void LightOptions::applyAmbient(std::array<double, 3> &a) const {
+    if (ambient.empty()) return;
+    const auto v = parseList(ambient, "--ambient", 1, 3);
+    if (v.size() == 2)
+        throw std::invalid_argument("--ambient takes A or R,G,B, got '" + ambient + "'");
+    for (size_t k = 0; k < 3; ++k) {
+        const double x = v[v.size() == 1 ? 0 : k];
+        if (!(x >= 0 && x <= 1))
+            throw std::invalid_argument("--ambient must be in [0, 1], got '" + ambient + "'");
+        a[k] = x;
+    }
 }
 
 void LightOptions::apply(dlls_light_params &params) const {
@@ -73,7 +136,6 @@ void LightOptions::apply(dlls_light_params &params) const {
                                         gelHeight + "'");
     }
     if (!intensity.empty()) params.intensity = parseNumber(intensity, "--intensity");
-    if (!ambient.empty()) params.ambient = parseNumber(ambient, "--ambient");
     if (normalize.empty())
         ;  // unchanged
     else if (normalize == "exact")

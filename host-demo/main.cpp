@@ -35,6 +35,7 @@ int runLight(const std::string &pluginPath, const demo::LightOptions &options, b
     const dlls::LightApi light(instance);
     dlls_light_params params = light.defaults();
     options.apply(params);
+    if (!options.ambient.empty()) params.ambient = demo::parseNumber(options.ambient, "--ambient");
     const dlls_light_derived derived = light.derive(params);
     const auto description = demo::lightToJson(params, derived);
     if (json) {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <dlls/cpp/dlls.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -134,10 +135,13 @@ std::string formatRect(const dlls_rect_d &r) {
 }
 
 // The light alone as a layer to multiply over the art: ambient + (1 - ambient) E, at most 1.
-std::vector<float> lightMapOf(const std::vector<float> &irradiance, double ambient) {
+std::vector<float> lightMapOf(const std::vector<float> &irradiance,
+                              const std::array<double, 3> &ambient) {
     std::vector<float> map(irradiance.size());
-    const float a = float(ambient);
-    for (size_t k = 0; k < map.size(); ++k) map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
+    for (size_t k = 0; k < map.size(); ++k) {
+        const float a = float(ambient[k % 3]);
+        map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
+    }
     return map;
 }
 
@@ -277,11 +281,25 @@ int RenderOptions::run(const std::string &pluginPath) const {
                                         "'");
     }
 
-    // The light options, else the light stored in the SVG, else the defaults.
-    const SceneLight sceneLight = resolveSceneLight(instance, svg, baseDir, info.canvas, light);
-    const dlls_light_params params = sceneLight.params;
-    const dlls::Gel gel = loadSceneGel(api, sceneLight, svg, baseDir, folders.allowed);
-    const dlls::Gel *gelPointer = gel.get() ? &gel : nullptr;
+    // The --light files, else the lights stored in the SVG, else the defaults; changed by
+    // the light options.
+    const SceneLights sceneLights = resolveSceneLights(instance, svg, baseDir, info.canvas, light);
+    std::vector<dlls::Gel> gels;
+    for (const SceneLight &l : sceneLights.lights)
+        gels.push_back(loadSceneGel(api, l, svg, baseDir, folders.allowed));
+    const dlls::LightSet lights = renderSetOf(sceneLights, gels);
+    // One white light under a grey ambient is what dlls.render/1 renders too (same bits): a
+    // plugin older than ABI 1.6 still serves it.
+    const bool single = sceneLights.lights.size() == 1 && lights[0].color[0] == 1 &&
+                        lights[0].color[1] == 1 && lights[0].color[2] == 1 &&
+                        lights.ambient[1] == lights.ambient[0] &&
+                        lights.ambient[2] == lights.ambient[0];
+    auto renderCall = [&](const dlls_render_request &r) {
+        if (api.hasLightSets() || !single) return api.render(sceneHandle, lights, r);
+        dlls_light_params params = sceneLights.lights[0].params;
+        params.ambient = lights.ambient[0];
+        return api.render(sceneHandle, params, gels[0].get() ? &gels[0] : nullptr, r);
+    };
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
     request.origin[0] = area.x;
@@ -313,10 +331,10 @@ int RenderOptions::run(const std::string &pluginPath) const {
             }
             request.progress = &ProgressBar::callback;
             request.progress_user = &bar;
-            api.render(sceneHandle, params, gelPointer, request);
+            renderCall(request);
             if (!irradiance.empty()) api.writeImage(irradiance, irradianceView, 0, dotsPerInch);
             if (!lightMap.empty()) {
-                const std::vector<float> map = lightMapOf(irradianceBuffer, params.ambient);
+                const std::vector<float> map = lightMapOf(irradianceBuffer, sceneLights.ambient);
                 const dlls_image_view mapView{
                     const_cast<float *>(map.data()), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
                 api.writeImage(lightMap, mapView, extensionOf(lightMap) == ".png" ? bits : 0,
@@ -352,7 +370,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
                 TiledProgress progress{&bar, double(t) / tileCount, 1.0 / tileCount};
                 request.progress = &TiledProgress::callback;
                 request.progress_user = &progress;
-                api.render(sceneHandle, params, gelPointer, request);
+                renderCall(request);
                 out.writeTile(x0, y0, compositeView);
                 if (irr) irr->writeTile(x0, y0, irradianceView);
             }

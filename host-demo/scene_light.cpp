@@ -3,7 +3,6 @@
 #include "file_io.h"
 
 #include <filesystem>
-#include <optional>
 #include <stdexcept>
 
 namespace demo {
@@ -32,41 +31,120 @@ dlls::Gel loadSceneGel(const dlls::RenderApi &api, const SceneLight &light,
     return light.gelPath.empty() ? dlls::Gel() : api.loadGel(light.gelPath);
 }
 
-SceneLight resolveSceneLight(const dlls::Instance &instance, const std::vector<char> &svg,
-                             const std::string &svgDir, const dlls_rect_d &canvas,
-                             const LightOptions &options) {
+SceneLight defaultSceneLight(const dlls::LightApi &lightApi, const dlls_rect_d &canvas) {
+    SceneLight light;
+    light.params = lightApi.defaults();
+    light.params.texture_rect = canvas;
+    return light;
+}
+
+namespace {
+
+// The lights of a stored set, their gels named relative to svgDir.
+void appendStored(SceneLights &out, const dlls_stored_light_set &set, const std::string &svgDir) {
+    for (uint32_t k = 0; k < set.count; ++k) {
+        const dlls_stored_set_light &l = set.lights[k];
+        SceneLight light;
+        light.params = l.params;
+        light.name = l.name;
+        for (size_t c = 0; c < 3; ++c) light.color[c] = l.color[c];
+        light.storedGel = l.gel;
+        if (!light.storedGel.empty())
+            light.gelPath = light.storedGel[0] == '#'
+                                ? light.storedGel
+                                : (fs::path(svgDir) / light.storedGel).string();
+        light.fromDocument = true;
+        out.lights.push_back(std::move(light));
+    }
+}
+
+}  // namespace
+
+size_t findLight(const SceneLights &set, const std::string &which, const std::string &option) {
+    for (size_t k = 0; k < set.lights.size(); ++k)
+        if (!set.lights[k].name.empty() && set.lights[k].name == which) return k;
+    if (!which.empty() && which.find_first_not_of("0123456789") == std::string::npos &&
+        which.size() < 4) {
+        const size_t index = std::stoul(which);
+        if (index >= 1 && index <= set.lights.size()) return index - 1;
+    }
+    throw std::invalid_argument(option + " " + which + ": the scene has " +
+                                std::to_string(set.lights.size()) +
+                                " light(s); name one by its 1-based index or its name");
+}
+
+SceneLights resolveSceneLights(const dlls::Instance &instance, const std::vector<char> &svg,
+                               const std::string &svgDir, const dlls_rect_d &canvas,
+                               const LightOptions &options, bool addLight) {
     const dlls::LightApi lightApi(instance);
     const dlls::DocumentApi documents(instance);
-    SceneLight out;
-    out.params = lightApi.defaults();
-    out.params.texture_rect = canvas;
-    std::optional<dlls_stored_light> base;
-    if (!options.lightFile.empty()) {
-        const std::vector<char> json = readFileOrStdin(options.lightFile, 1u << 20);
-        try {
-            base = documents.fromJson(std::string(json.begin(), json.end()));
-        } catch (const dlls::Failure &e) {
-            throw std::runtime_error("--light " + options.lightFile + ": " + e.what());
+    SceneLights out;
+    bool haveAmbient = false;
+    if (!options.lightFiles.empty()) {
+        for (const std::string &file : options.lightFiles) {
+            const std::vector<char> json = readFileOrStdin(file, 1u << 20);
+            dlls_stored_light_set set;
+            try {
+                set = documents.setFromJson(std::string(json.begin(), json.end()));
+            } catch (const dlls::Failure &e) {
+                throw std::runtime_error("--light " + file + ": " + e.what());
+            }
+            if (!haveAmbient)
+                for (size_t c = 0; c < 3; ++c) out.ambient[c] = set.ambient[c];
+            haveAmbient = true;
+            appendStored(out, set, svgDir);
         }
+        if (out.lights.size() > DLLS_MAX_LIGHTS)
+            throw std::invalid_argument("the --light files hold " +
+                                        std::to_string(out.lights.size()) +
+                                        " lights; a scene has at most 16");
     } else if (!options.ignoreStored) {
-        base = documents.readSvg(svg);
+        if (const auto stored = documents.readSvgLights(svg)) {
+            for (size_t c = 0; c < 3; ++c) out.ambient[c] = stored->ambient[c];
+            appendStored(out, *stored, svgDir);
+            out.fromDocument = true;
+            haveAmbient = true;
+        }
     }
-    if (base) {
-        out.params = base->params;
-        out.storedGel = base->gel;
-        if (!out.storedGel.empty())
-            out.gelPath = out.storedGel[0] == '#' ? out.storedGel
-                                                  : (fs::path(svgDir) / out.storedGel).string();
-        out.fromDocument = true;
+    if (!haveAmbient && !addLight) out.lights.push_back(defaultSceneLight(lightApi, canvas));
+    if (!haveAmbient) out.ambient.fill(out.lights.empty() ? 0.2 : out.lights[0].params.ambient);
+    if (addLight) {
+        if (out.lights.size() >= DLLS_MAX_LIGHTS)
+            throw std::invalid_argument("the scene has 16 lights already (the most a set holds)");
+        out.lights.push_back(defaultSceneLight(lightApi, canvas));
+        out.selected = out.lights.size() - 1;
+    } else if (!options.select.empty()) {
+        out.selected = findLight(out, options.select, "--select");
     }
-    options.apply(out.params);
+    options.applyAmbient(out.ambient);
+    if (out.lights.empty()) return out;
+    SceneLight &light = out.lights[out.selected];
+    options.apply(light.params);
+    options.applyColor(light.color);
+    if (!options.name.empty()) {
+        if (options.name.size() > DLLS_MAX_LIGHT_NAME_BYTES)
+            throw std::invalid_argument("--name is longer than 63 bytes");
+        for (size_t k = 0; k < out.lights.size(); ++k)
+            if (k != out.selected && out.lights[k].name == options.name)
+                throw std::invalid_argument("--name " + options.name +
+                                            ": another light of the scene has that name");
+        light.name = options.name;
+    }
     if (!options.gel.empty()) {  // a gel the user names, not the document
-        out.gelPath = options.gel;
-        out.storedGel.clear();
-        out.fromDocument = false;
+        light.gelPath = options.gel;
+        light.storedGel.clear();
+        light.fromDocument = false;
     }
-    lightApi.validate(out.params);
+    for (const SceneLight &l : out.lights) lightApi.validate(l.params);
     return out;
+}
+
+dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls::Gel> &gels) {
+    dlls::LightSet lights;
+    lights.ambient = set.ambient;
+    for (size_t k = 0; k < set.lights.size(); ++k)
+        lights.add(set.lights[k].params, gels[k].get(), set.lights[k].color, set.lights[k].name);
+    return lights;
 }
 
 }  // namespace demo

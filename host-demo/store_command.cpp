@@ -1,5 +1,6 @@
 #include "store_command.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -13,19 +14,58 @@ void StoreOptions::addTo(CLI::App &command) {
     command_ = &command;
     command.add_option("scene", scene, "the SVG scene")->required();
     command.add_option("-o,--output", output, "write here instead of over SCENE");
-    command.add_flag("--remove", remove, "remove the stored light instead");
-    command.add_flag("--print", print, "print the stored light's JSON instead of writing");
+    command.add_flag("--add", add,
+                     "add a light (the defaults, on the whole canvas, changed by the light "
+                     "options) to the stored ones");
+    command.add_option("--remove-light", removeLight,
+                       "remove one stored light: its 1-based index or its name");
+    command.add_flag("--remove", remove, "remove every stored light instead");
+    command.add_flag("--print", print, "print the stored lights' JSON instead of writing");
+    command.add_flag("--list", list, "list the stored lights, one line each, instead of writing");
     folders.addTo(command);
     light.addTo(command);
     light.addSourceTo(command);
 }
 
+namespace {
+
+// One line per light: index, name, colour, rect, shadow and blur.
+void printList(const SceneLights &set) {
+    std::printf("ambient %g,%g,%g\n", set.ambient[0], set.ambient[1], set.ambient[2]);
+    for (size_t k = 0; k < set.lights.size(); ++k) {
+        const SceneLight &l = set.lights[k];
+        const dlls_light_params &p = l.params;
+        std::printf(
+            "%zu %s color %g,%g,%g rect %g,%g,%g,%g shadow-dir %g,%g alpha-s %g "
+            "blur %g,%g,%g gel %s\n",
+            k + 1, l.name.empty() ? "-" : l.name.c_str(), l.color[0], l.color[1], l.color[2],
+            p.texture_rect.x, p.texture_rect.y, p.texture_rect.width, p.texture_rect.height,
+            p.shadow_dir[0], p.shadow_dir[1], p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg,
+            l.storedGel.empty() ? "-" : l.storedGel.c_str());
+    }
+}
+
+}  // namespace
+
 int StoreOptions::run(const std::string &pluginPath) const {
-    if (print && remove) throw std::invalid_argument("--print and --remove are alternatives");
-    if ((print || remove) && command_ && light.anyGiven(*command_))
-        throw std::invalid_argument(std::string(print ? "--print" : "--remove") +
+    std::vector<std::string> modes;
+    for (const auto &[given, name] : {std::pair{print, "--print"},
+                                      {remove, "--remove"},
+                                      {list, "--list"},
+                                      {add, "--add"},
+                                      {!removeLight.empty(), "--remove-light"}})
+        if (given) modes.push_back(name);
+    if (modes.size() > 1)
+        throw std::invalid_argument(modes[0] + " and " + modes[1] + " are alternatives");
+    if ((print || remove || list || !removeLight.empty()) && command_ && light.anyGiven(*command_))
+        throw std::invalid_argument(std::string(print    ? "--print"
+                                                : remove ? "--remove"
+                                                : list   ? "--list"
+                                                         : "--remove-light") +
                                     " takes no light options (they would be ignored)");
-    if (print && !output.empty()) throw std::invalid_argument("--print writes no file: drop -o");
+    if ((print || list) && !output.empty())
+        throw std::invalid_argument(std::string(print ? "--print" : "--list") +
+                                    " writes no file: drop -o");
     const std::vector<char> svg = readFile(scene);
     const dlls::Plugin plugin(findPlugin(pluginPath));
     const dlls::Instance instance(plugin);
@@ -33,32 +73,57 @@ int StoreOptions::run(const std::string &pluginPath) const {
     const dlls::DocumentApi documents(instance);
     const std::string svgDir = folders.base(scene);
     if (print) {
-        const auto stored = documents.readSvg(svg);
+        const auto stored = documents.readSvgLights(svg);
         if (!stored) throw std::runtime_error(scene + " stores no light");
-        std::cout << documents.toJson(*stored) << "\n";
+        // One white light under a grey ambient prints as one light (what --light and older
+        // plugins read); several as the set.
+        const dlls_stored_set_light &first = stored->lights[0];
+        const bool one = stored->count == 1 && first.color[0] == 1 && first.color[1] == 1 &&
+                         first.color[2] == 1 && stored->ambient[1] == stored->ambient[0] &&
+                         stored->ambient[2] == stored->ambient[0] && first.name[0] == 0;
+        if (one) {
+            dlls_light_params params = first.params;
+            params.ambient = stored->ambient[0];
+            std::cout << documents.toJson(dlls::DocumentApi::stored(params, first.gel)) << "\n";
+        } else {
+            std::cout << documents.toJson(*stored) << "\n";
+        }
         return std::cout.flush() ? 0 : 1;
     }
     std::vector<char> result;
     if (remove) {
-        result = documents.writeSvg(svg, nullptr);
+        result = documents.writeSvgLights(svg, nullptr);
     } else {
         const dlls::Scene sceneHandle =
             api.loadScene(svg.data(), svg.size(), svgDir.c_str(), nullptr, 0, folders.allowed);
+        SceneLights set =
+            resolveSceneLights(instance, svg, svgDir, api.info(sceneHandle).canvas, light, add);
+        if (list) {
+            printList(set);
+            return std::fflush(stdout) == 0 ? 0 : 1;
+        }
+        if (!removeLight.empty()) {
+            if (!set.fromDocument) throw std::runtime_error(scene + " stores no light");
+            set.lights.erase(set.lights.begin() +
+                             long(findLight(set, removeLight, "--remove-light")));
+        }
         // Gels are named relative to where the document lives: its --base-dir when given (a
         // host storing into a temporary copy), else the folder written to.
         const std::string outDir =
             !folders.baseDir.empty()
                 ? svgDir
                 : std::filesystem::absolute(output.empty() ? scene : output).parent_path().string();
-        const SceneLight sceneLight =
-            resolveSceneLight(instance, svg, svgDir, api.info(sceneHandle).canvas, light);
-        // An embedded gel ("#id") stays as the document names it.
-        const std::string gel = sceneLight.gelPath.empty() ? std::string()
-                                : sceneLight.gelPath[0] == '#'
-                                    ? sceneLight.gelPath
-                                    : gelPathForDocument(sceneLight.gelPath, outDir);
-        const dlls_stored_light stored = dlls::DocumentApi::stored(sceneLight.params, gel);
-        result = documents.writeSvg(svg, &stored);
+        dlls_stored_light_set stored = dlls::DocumentApi::emptySet();
+        for (size_t c = 0; c < 3; ++c) stored.ambient[c] = set.ambient[c];
+        for (const SceneLight &l : set.lights) {
+            // An embedded gel ("#id") stays as the document names it.
+            const std::string gel = l.gelPath.empty()     ? std::string()
+                                    : l.gelPath[0] == '#' ? l.gelPath
+                                                          : gelPathForDocument(l.gelPath, outDir);
+            dlls_stored_set_light &s = dlls::DocumentApi::add(stored, l.params, gel, l.name);
+            for (size_t c = 0; c < 3; ++c) s.color[c] = l.color[c];
+        }
+        result = documents.writeSvgLights(svg, &stored);
     }
     writeFileAtomically(output.empty() ? scene : output, result);
     return 0;

@@ -1,5 +1,6 @@
-// store_command.h: `dlls-demo store SCENE.svg [light] [-o OUT.svg] [--remove]`: writes the
-// light into the SVG's metadata (in place unless -o), so the lit design travels as one file.
+// store_command.h: `dlls-demo store SCENE.svg [light] [-o OUT.svg] [--add | --remove-light L |
+// --remove | --print | --list]`: writes the lights into the SVG's metadata (in place unless
+// -o), so the lit design travels as one file.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,8 +13,8 @@
 namespace demo {
 
 struct StoreOptions {
-    std::string scene, output;
-    bool remove = false, print = false;
+    std::string scene, output, removeLight;
+    bool remove = false, print = false, list = false, add = false;
     LightOptions light;
     DocumentFolders folders;
     const CLI::App *command_ = nullptr;

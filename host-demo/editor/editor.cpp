@@ -41,7 +41,8 @@ class Editor {
         svgDir_ = std::filesystem::absolute(o.scene).parent_path().string();
         scene_ = api_.loadScene(svg_.data(), svg_.size(), svgDir_.c_str());
         info_ = api_.info(scene_);
-        const SceneLight sl = resolveSceneLight(instance_, svg_, svgDir_, info_.canvas, {});
+        const SceneLight sl =
+            resolveSceneLights(instance_, svg_, svgDir_, info_.canvas, {}).lights.at(0);
         params_ = sl.params;
         storedGel_ = sl.storedGel;
         gel_ = loadSceneGel(api_, sl, svg_, svgDir_);

@@ -659,3 +659,83 @@ TEST(CliHosts, AStoredLightsEmbeddedGel) {
 }
 
 }  // namespace
+
+namespace {
+
+// Several lights: store adds, lists, selects, changes and removes them; render sums them, each
+// tinted by its colour, under the set's ambient.
+TEST(CliLights, StoreAddsListsAndRemovesLightsAndRenderSumsThem) {
+    TempDir dir;
+    const std::string svg = dir / "scene.svg";
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>\n"
+                          "<rect width='40' height='30' fill='#fff'/></svg>";
+    auto irradiance = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render",       svg,           "-o",        dir / "e.png",
+                                         "--irradiance", dir / "e.exr", "--quality", "draft"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const DemoResult r = runDemo(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        int w = 0, h = 0, tile = 0;
+        return readExr(dir / "e.exr", w, h, tile);
+    };
+    ASSERT_EQ(runDemo({"store", svg, "--rect", "0,0,20,30", "--name", "left"}).status, 0);
+    DemoResult r = runDemo({"store", svg, "--add", "--name", "right", "--rect", "20,0,20,30",
+                            "--color", "0.25,0.5,1", "--intensity", "2"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runDemo({"store", svg, "--list"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("1 left color 1,1,1 rect 0,0,20,30"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("2 right color 0.25,0.5,1 rect 20,0,20,30"), std::string::npos) << r.out;
+    EXPECT_NE(json::parse(runDemo({"store", svg, "--print"}).out)["format"], "dlls.light");
+
+    std::vector<float> e = irradiance({});
+    const size_t left = size_t(15 * 40 + 5) * 3, right = size_t(15 * 40 + 35) * 3;
+    EXPECT_NEAR(e[left], 1.0f, 0.01f);
+    EXPECT_NEAR(e[left + 2], 1.0f, 0.01f);
+    EXPECT_NEAR(e[right], 0.5f, 0.01f);  // 2 x 0.25
+    EXPECT_NEAR(e[right + 1], 1.0f, 0.01f);
+    EXPECT_NEAR(e[right + 2], 2.0f, 0.02f);
+
+    // --select changes one light for a render (by name or index), leaving the file alone.
+    const std::string before = readFile(svg);
+    e = irradiance({"--select", "right", "--intensity", "4"});
+    EXPECT_NEAR(e[right + 2], 4.0f, 0.04f);
+    EXPECT_NEAR(e[left], 1.0f, 0.01f);
+    e = irradiance({"--select", "1", "--color", "0,1,0"});
+    EXPECT_NEAR(e[left], 0.0f, 1e-6f);
+    EXPECT_NEAR(e[left + 1], 1.0f, 0.01f);
+    EXPECT_EQ(readFile(svg), before);
+    // A coloured ambient for the set.
+    ASSERT_EQ(runDemo({"store", svg, "--ambient", "0.1,0.2,0.3"}).status, 0);
+    EXPECT_NE(runDemo({"store", svg, "--list"}).out.find("ambient 0.1,0.2,0.3"), std::string::npos);
+    // Storing what is stored leaves every byte.
+    const std::string stored = readFile(svg);
+    ASSERT_EQ(runDemo({"store", svg}).status, 0);
+    EXPECT_EQ(readFile(svg), stored);
+
+    expectOneLineError({"render", svg, "-o", dir / "x.png", "--select", "3"},
+                       "--select 3: the scene has 2 light(s)");
+    expectOneLineError({"store", svg, "--add", "--name", "left"},
+                       "--name left: another light of the scene has that name");
+    expectOneLineError({"store", svg, "--remove-light", "nope"}, "--remove-light nope");
+    expectOneLineError({"store", svg, "--add", "--list"}, "--list and --add are alternatives");
+    expectOneLineError({"render", svg, "-o", dir / "x.png", "--color", "1,1"}, "--color");
+    EXPECT_EQ(readFile(svg), stored);
+
+    ASSERT_EQ(runDemo({"store", svg, "--remove-light", "left"}).status, 0);
+    r = runDemo({"store", svg, "--list"});
+    EXPECT_EQ(r.out.find("left"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 right"), std::string::npos) << r.out;
+
+    // --light repeats: each file one light or a set, their lights in order.
+    std::ofstream(dir / "a.json")
+        << R"({"format":"dlls.light","version":1,"texture_rect":[0,0,40,30],"ambient":0})";
+    std::ofstream(dir / "b.json")
+        << R"({"format":"dlls.lights","version":1,"ambient":[0.5,0.5,0.5],)"
+        << R"("lights":[{"color":[0,0,1],"texture_rect":[0,0,40,30]}]})";
+    e = irradiance({"--light", dir / "a.json", "--light", dir / "b.json"});
+    EXPECT_NEAR(e[left], 1.0f, 0.01f);
+    EXPECT_NEAR(e[left + 2], 2.0f, 0.02f);
+}
+
+}  // namespace
