@@ -287,7 +287,9 @@ int RenderOptions::run(const std::string &pluginPath) const {
     std::vector<dlls::Gel> gels;
     for (const SceneLight &l : sceneLights.lights)
         gels.push_back(loadSceneGel(api, l, svg, baseDir, folders.allowed));
-    const dlls::LightSet lights = renderSetOf(sceneLights, gels);
+    std::vector<dlls_gel> gelHandles;
+    for (const dlls::Gel &g : gels) gelHandles.push_back(g.get());
+    const dlls::LightSet lights = renderSetOf(sceneLights, gelHandles);
     // One white light under a grey ambient is what dlls.render/1 renders too (same bits): a
     // plugin older than ABI 1.6 still serves it.
     const bool single = sceneLights.lights.size() == 1 && lights[0].color[0] == 1 &&

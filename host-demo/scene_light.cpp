@@ -139,11 +139,11 @@ SceneLights resolveSceneLights(const dlls::Instance &instance, const std::vector
     return out;
 }
 
-dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls::Gel> &gels) {
+dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls_gel> &gels) {
     dlls::LightSet lights;
     lights.ambient = set.ambient;
     for (size_t k = 0; k < set.lights.size(); ++k)
-        lights.add(set.lights[k].params, gels[k].get(), set.lights[k].color, set.lights[k].name);
+        lights.add(set.lights[k].params, gels[k], set.lights[k].color, set.lights[k].name);
     return lights;
 }
 

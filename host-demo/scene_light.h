@@ -51,8 +51,8 @@ size_t findLight(const SceneLights &set, const std::string &which, const std::st
 // svgDir's tree is refused (std::runtime_error): documents name gels only inside their folder.
 std::string gelPathForDocument(const std::string &gel, const std::string &svgDir);
 
-// The set as dlls.render/2 takes it; gels holds each light's loaded gel (kept alive by the
-// caller for the renders).
-dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls::Gel> &gels);
+// The set as dlls.render/2 takes it; gels holds each light's gel handle (NULL: white), kept
+// alive by the caller for the renders.
+dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls_gel> &gels);
 
 }  // namespace demo

@@ -12,6 +12,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "file_io.h"
@@ -41,11 +43,9 @@ class Editor {
         svgDir_ = std::filesystem::absolute(o.scene).parent_path().string();
         scene_ = api_.loadScene(svg_.data(), svg_.size(), svgDir_.c_str());
         info_ = api_.info(scene_);
-        const SceneLight sl =
-            resolveSceneLights(instance_, svg_, svgDir_, info_.canvas, {}).lights.at(0);
-        params_ = sl.params;
-        storedGel_ = sl.storedGel;
-        gel_ = loadSceneGel(api_, sl, svg_, svgDir_);
+        lights_ = resolveSceneLights(instance_, svg_, svgDir_, info_.canvas, {});
+        for (const SceneLight &l : lights_.lights)
+            gels_.push_back(std::make_shared<dlls::Gel>(loadSceneGel(api_, l, svg_, svgDir_)));
         editOptions_ = edit_.defaultsFor(info_);
         accumulator_ = std::make_unique<dlls::Accumulator>(instance_);
     }
@@ -170,7 +170,7 @@ class Editor {
         r.composite = &composite;
         const auto start = std::chrono::steady_clock::now();
         try {
-            stats_ = accumulator_->renderPass(scene_, params_, gel_.get() ? &gel_ : nullptr, r);
+            stats_ = accumulator_->renderPass(scene_, renderSetOf(lights_, gelHandles()), r);
         } catch (const std::exception &e) {
             setStatus(std::string("render failed: ") + e.what());
             idle_ = 0;
@@ -221,14 +221,29 @@ class Editor {
             cairo_paint(cr);
         }
         if (overlayVisible_) {
-            try {
-                const dlls_affine v = view();
-                const dlls_overlay o = edit_.overlay(params_, editOptions_, v);
-                const dlls_overlay_style style = dlls_overlay_style_default();
-                dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
-            } catch (const std::exception &) {
-                // An invalid light has no overlay; the status line says why.
+            const dlls_affine v = view();
+            // The other lights faint and thin, the selected one over them with its handles.
+            for (size_t k = 0; k < lights_.lights.size(); ++k) {
+                if (k == selected()) continue;
+                try {
+                    const dlls_overlay o = edit_.overlay(lights_.lights[k].params, editOptions_, v);
+                    dlls_overlay_style style = dlls_overlay_style_default();
+                    style.line_width = 1;
+                    style.handle_size = 6;
+                    cairo_push_group(cr);
+                    dlls_overlay_draw_cairo(cr, &o, &v, DLLS_HANDLE_NONE, &style);
+                    cairo_pop_group_to_source(cr);
+                    cairo_paint_with_alpha(cr, 0.35);
+                } catch (const std::exception &) {
+                }
             }
+            if (hasLight()) try {
+                    const dlls_overlay o = edit_.overlay(params(), editOptions_, v);
+                    const dlls_overlay_style style = dlls_overlay_style_default();
+                    dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
+                } catch (const std::exception &) {
+                    // An invalid light has no overlay; the status line says why.
+                }
         }
         // What is on screen now (a test screenshots after this, not after a guessed delay).
         if (image_) trace("drawn");
@@ -245,12 +260,17 @@ class Editor {
         if (e->type != GDK_BUTTON_PRESS) return FALSE;
         gtk_widget_grab_focus(area_);
         uint32_t handle = DLLS_HANDLE_NONE;
-        if (e->button == 1 && overlayVisible_)
-            handle = edit_.hitTest(params_, editOptions_, view(), e->x, e->y, kHitTolerancePx);
+        if (e->button == 1 && overlayVisible_) {
+            // The selected light's handles first; else a faint one selects its light.
+            if (hasLight()) handle = hitTest(selected(), e->x, e->y);
+            for (size_t k = 0; handle == DLLS_HANDLE_NONE && k < lights_.lights.size(); ++k)
+                if (k != selected() && (handle = hitTest(k, e->x, e->y)) != DLLS_HANDLE_NONE)
+                    select(k);
+        }
         if (handle != DLLS_HANDLE_NONE) {
-            drag_ = edit_.begin(params_, editOptions_, view(), handle, e->x, e->y);
+            drag_ = edit_.begin(params(), editOptions_, view(), handle, e->x, e->y);
             dragging_ = true;
-            undo_.push_back(params_);
+            pushUndo();
         } else if (e->button == 1 || e->button == 2) {
             panning_ = true;
             panStart_[0] = e->x;
@@ -263,16 +283,15 @@ class Editor {
 
     gboolean motion(GdkEventMotion *e) {
         if (dragging_) {
-            params_ = edit_.update(drag_, e->x, e->y, modifiers(e->state));
+            params() = edit_.update(drag_, e->x, e->y, modifiers(e->state));
             modified_ = true;
             schedule(true);
         } else if (panning_) {
             origin_[0] = originStart_[0] - (e->x - panStart_[0]) / zoom_;
             origin_[1] = originStart_[1] - (e->y - panStart_[1]) / zoom_;
             schedule(true);
-        } else if (overlayVisible_) {
-            const uint32_t hot =
-                edit_.hitTest(params_, editOptions_, view(), e->x, e->y, kHitTolerancePx);
+        } else if (overlayVisible_ && hasLight()) {
+            const uint32_t hot = hitTest(selected(), e->x, e->y);
             if (hot != hot_) {
                 hot_ = hot;
                 gtk_widget_queue_draw(area_);
@@ -283,7 +302,7 @@ class Editor {
 
     gboolean release(GdkEventButton *e) {
         if (dragging_) {
-            params_ = edit_.end(drag_, e->x, e->y, modifiers(e->state));
+            params() = edit_.end(drag_, e->x, e->y, modifiers(e->state));
             dragging_ = false;
             trace("drag-end");
             schedule(false);
@@ -341,9 +360,26 @@ class Editor {
                 return TRUE;
             case GDK_KEY_z:
                 if (!ctrl || undo_.empty()) return FALSE;
-                params_ = undo_.back();
+                std::tie(lights_, gels_) = std::move(undo_.back());
                 undo_.pop_back();
+                modified_ = true;
                 schedule(false);
+                trace("lights");
+                return TRUE;
+            case GDK_KEY_Tab:
+            case GDK_KEY_ISO_Left_Tab:
+                if (dragging_ || lights_.lights.size() < 2) return TRUE;
+                select((selected() + (e->keyval == GDK_KEY_Tab ? 1 : lights_.lights.size() - 1)) %
+                       lights_.lights.size());
+                return TRUE;
+            case GDK_KEY_n:
+            case GDK_KEY_N:
+                if (dragging_) return FALSE;
+                addLight();
+                return TRUE;
+            case GDK_KEY_Delete:
+                if (dragging_ || !hasLight()) return FALSE;
+                removeLight();
                 return TRUE;
             case GDK_KEY_1:
             case GDK_KEY_2:
@@ -364,7 +400,7 @@ class Editor {
                 return TRUE;
             case GDK_KEY_Escape:
                 if (!dragging_) return FALSE;
-                params_ = drag_.start;
+                params() = drag_.start;
                 dragging_ = false;
                 undo_.pop_back();
                 schedule(false);
@@ -382,15 +418,18 @@ class Editor {
         try {
             const std::string path = savePath();
             const std::string outDir = std::filesystem::absolute(path).parent_path().string();
-            // The gel as the saved document should name it (relative to its folder; an
-            // embedded one, "#id", as it was).
-            const std::string gel =
-                storedGel_.empty() || storedGel_[0] == '#'
-                    ? storedGel_
-                    : gelPathForDocument((std::filesystem::path(svgDir_) / storedGel_).string(),
-                                         outDir);
-            const dlls_stored_light stored = dlls::DocumentApi::stored(params_, gel);
-            writeFileAtomically(path, documents_.writeSvg(svg_, &stored));
+            dlls_stored_light_set stored = dlls::DocumentApi::emptySet();
+            for (size_t c = 0; c < 3; ++c) stored.ambient[c] = lights_.ambient[c];
+            for (const SceneLight &l : lights_.lights) {
+                // The gel as the saved document should name it (relative to its folder; an
+                // embedded one, "#id", as it was).
+                const std::string gel = l.gelPath.empty() || l.gelPath[0] == '#'
+                                            ? l.gelPath
+                                            : gelPathForDocument(l.gelPath, outDir);
+                dlls_stored_set_light &s = dlls::DocumentApi::add(stored, l.params, gel, l.name);
+                for (size_t c = 0; c < 3; ++c) s.color[c] = l.color[c];
+            }
+            writeFileAtomically(path, documents_.writeSvgLights(svg_, &stored));
             modified_ = false;
             setStatus("saved " + path);
             trace("saved");
@@ -419,7 +458,7 @@ class Editor {
             r.scale = 1;
             r.window = {0, 0, w, h};
             r.composite = &out;
-            api_.render(scene_, params_, gel_.get() ? &gel_ : nullptr, r);
+            api_.render(scene_, renderSetOf(lights_, gelHandles()), r);
             api_.writeImage(path, out);
             setStatus("exported " + path);
             trace("exported", path);
@@ -429,15 +468,75 @@ class Editor {
     }
 
     void updateStatus() {
-        char text[512];
+        char text[640];
+        char light[256] = "no light (N adds one)";
+        if (hasLight()) {
+            const dlls_light_params &p = params();
+            const std::string &name = lights_.lights[selected()].name;
+            std::snprintf(light, sizeof light,
+                          "light %zu/%zu %s  α_s %.3f  blur %.2f×%.2f@%.0f°  α_e %.2f",
+                          selected() + 1, lights_.lights.size(), name.empty() ? "" : name.c_str(),
+                          p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg, p.alpha_e);
+        }
         std::snprintf(text, sizeof text,
-                      "%s%s  pass %u  %.1f ms  penumbra %u spp%s  |  zoom %.0f%%  |  α_s %.3f  "
-                      "blur %.2f×%.2f@%.0f°  α_e %.2f%s",
+                      "%s%s  pass %u  %.1f ms  penumbra %u spp%s  |  zoom %.0f%%  |  %s%s",
                       kQualityNames[lastQuality_], dragging_ ? " (dragging)" : "", stats_.pass,
                       frameMs_, stats_.penumbra_samples, converged_ ? "  converged" : "",
-                      zoom_ * 100, params_.alpha_s, params_.blur_a, params_.blur_b,
-                      params_.blur_angle_deg, params_.alpha_e, modified_ ? "  [modified]" : "");
+                      zoom_ * 100, light, modified_ ? "  [modified]" : "");
         setStatus(text);
+    }
+
+    // The light set: the selected light's handles are the live ones.
+    bool hasLight() const { return !lights_.lights.empty(); }
+    size_t selected() const { return lights_.selected; }
+    dlls_light_params &params() { return lights_.lights[selected()].params; }
+    uint32_t hitTest(size_t light, double x, double y) {
+        return edit_.hitTest(lights_.lights[light].params, editOptions_, view(), x, y,
+                             kHitTolerancePx);
+    }
+    void select(size_t light) {
+        lights_.selected = light;
+        hot_ = DLLS_HANDLE_NONE;
+        updateStatus();
+        gtk_widget_queue_draw(area_);
+        trace("lights");
+    }
+    std::vector<dlls_gel> gelHandles() const {
+        std::vector<dlls_gel> handles;
+        for (const auto &g : gels_) handles.push_back(g->get());
+        return handles;
+    }
+    void pushUndo() { undo_.emplace_back(lights_, gels_); }
+    // N: a new white light on the whole canvas, named uniquely, selected.
+    void addLight() {
+        if (lights_.lights.size() >= DLLS_MAX_LIGHTS) {
+            setStatus("a scene has at most 16 lights");
+            return;
+        }
+        pushUndo();
+        SceneLight light = defaultSceneLight(dlls::LightApi(instance_), info_.canvas);
+        for (int n = int(lights_.lights.size()) + 1;; ++n) {
+            light.name = "light-" + std::to_string(n);
+            if (std::none_of(lights_.lights.begin(), lights_.lights.end(),
+                             [&](const SceneLight &l) { return l.name == light.name; }))
+                break;
+        }
+        lights_.lights.push_back(std::move(light));
+        gels_.push_back(std::make_shared<dlls::Gel>());
+        modified_ = true;
+        select(lights_.lights.size() - 1);
+        schedule(false);
+    }
+    // Delete: the selected light goes (Ctrl+Z brings it back).
+    void removeLight() {
+        pushUndo();
+        lights_.lights.erase(lights_.lights.begin() + long(selected()));
+        gels_.erase(gels_.begin() + long(selected()));
+        lights_.selected =
+            lights_.lights.empty() ? 0 : std::min(selected(), lights_.lights.size() - 1);
+        modified_ = true;
+        select(selected());
+        schedule(false);
     }
     void setStatus(const std::string &text) {
         gtk_label_set_text(GTK_LABEL(status_), text.c_str());
@@ -455,16 +554,18 @@ class Editor {
         j["view"] = {zoom_, origin_[0], origin_[1], width_, height_};
         if (event == std::string("saved")) j["path"] = savePath();
         if (!path.empty()) j["path"] = path;
-        try {
-            const dlls_overlay o = edit_.overlay(params_, editOptions_, view());
-            for (const auto &[name, h] : {std::pair{"shadow", DLLS_HANDLE_SHADOW},
-                                          {"blur_a", DLLS_HANDLE_BLUR_A},
-                                          {"blur_b", DLLS_HANDLE_BLUR_B},
-                                          {"move", DLLS_HANDLE_RECT_MOVE},
-                                          {"bottom_right", DLLS_HANDLE_RECT_BOTTOM_RIGHT}})
-                j["handles"][name] = {o.handles[h].screen[0], o.handles[h].screen[1]};
-        } catch (const std::exception &) {
-        }
+        j["lights"] = lights_.lights.size();
+        j["selected"] = selected();
+        if (hasLight()) try {
+                const dlls_overlay o = edit_.overlay(params(), editOptions_, view());
+                for (const auto &[name, h] : {std::pair{"shadow", DLLS_HANDLE_SHADOW},
+                                              {"blur_a", DLLS_HANDLE_BLUR_A},
+                                              {"blur_b", DLLS_HANDLE_BLUR_B},
+                                              {"move", DLLS_HANDLE_RECT_MOVE},
+                                              {"bottom_right", DLLS_HANDLE_RECT_BOTTOM_RIGHT}})
+                    j["handles"][name] = {o.handles[h].screen[0], o.handles[h].screen[1]};
+            } catch (const std::exception &) {
+            }
         std::printf("%s\n", j.dump().c_str());
         std::fflush(stdout);
     }
@@ -476,14 +577,14 @@ class Editor {
     dlls::EditApi edit_;
     dlls::DocumentApi documents_;
     std::vector<char> svg_;
-    std::string svgDir_, storedGel_;
+    std::string svgDir_;
     dlls::Scene scene_;
     dlls_scene_info info_{};
-    dlls::Gel gel_;
-    dlls_light_params params_{};
+    SceneLights lights_;
+    std::vector<std::shared_ptr<dlls::Gel>> gels_;  // lights_'s, in its order
     dlls_edit_options editOptions_{};
     std::unique_ptr<dlls::Accumulator> accumulator_;
-    std::vector<dlls_light_params> undo_;
+    std::vector<std::pair<SceneLights, std::vector<std::shared_ptr<dlls::Gel>>>> undo_;
 
     GtkWidget *window_ = nullptr, *area_ = nullptr, *status_ = nullptr;
     std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> image_;

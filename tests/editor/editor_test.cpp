@@ -300,4 +300,84 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
                 before.mean(sx(10), sy(10), sx(60), sy(60)), 0.01);
 }
 
+// Several lights: N adds one (selected, named), its handles drag it and not the first,
+// Tab selects the other, Delete removes it, Ctrl+S stores them all.
+TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
+    const std::string scene = (dir_ / "scene.svg").string();
+    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
+                            "<rect width='400' height='300' fill='#e8e8e8'/>"
+                            "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
+                            " data-height='40'/></svg>";
+    const std::string demo = DLLS_DEMO_PATH;
+    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) +
+                           " --shadow-dir 1,0 --alpha-s 0.7 --name key")
+                              .c_str()),
+              0);
+    editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
+    json frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    EXPECT_EQ(frame["lights"], 1);
+    std::string window;
+    {
+        FILE *p = popen(
+            ("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'").c_str(),
+            "r");
+        ASSERT_TRUE(p);
+        char id[64] = {0};
+        ASSERT_TRUE(fgets(id, sizeof id, p));
+        pclose(p);
+        window = std::to_string(std::stoul(id));
+    }
+    ASSERT_TRUE(x("windowmove " + window + " 0 0"));
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    const json keyShadow = frame["handles"]["shadow"];
+
+    ASSERT_TRUE(x("key n"));
+    json lights = editor_.waitFor("lights", false, 10000);
+    ASSERT_FALSE(lights.is_null());
+    EXPECT_EQ(lights["lights"], 2);
+    EXPECT_EQ(lights["selected"], 1);
+    frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    // The new light (defaults: shadows toward +x+y) has its own shadow handle: drag it up.
+    const double hx = frame["handles"]["shadow"][0], hy = frame["handles"]["shadow"][1];
+    dragOnWindow(window, hx, hy, hx, hy - 60);
+    ASSERT_FALSE(editor_.waitFor("drag-end", false, 10000).is_null());
+    frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    ASSERT_TRUE(x("key Tab"));
+    lights = editor_.waitFor("lights", false, 10000);
+    ASSERT_FALSE(lights.is_null());
+    EXPECT_EQ(lights["selected"], 0);
+    // The first light's handle did not move.
+    EXPECT_NEAR(double(lights["handles"]["shadow"][0]), double(keyShadow[0]), 0.5);
+    EXPECT_NEAR(double(lights["handles"]["shadow"][1]), double(keyShadow[1]), 0.5);
+    ASSERT_TRUE(x("key ctrl+s"));
+    ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+
+    auto list = [&] {
+        FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
+        std::string text;
+        char buf[4096];
+        while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+        pclose(p);
+        return text;
+    };
+    std::string text = list();
+    EXPECT_NE(text.find("1 key "), std::string::npos) << text;
+    EXPECT_NE(text.find("shadow-dir 1,0 "), std::string::npos) << text;
+    EXPECT_NE(text.find("2 light-2 "), std::string::npos) << text;
+    EXPECT_EQ(text.find("shadow-dir 1,1 "), std::string::npos) << text;  // light-2 was dragged
+
+    ASSERT_TRUE(x("key Delete"));  // the selected (first) light
+    lights = editor_.waitFor("lights", false, 10000);
+    ASSERT_FALSE(lights.is_null());
+    EXPECT_EQ(lights["lights"], 1);
+    ASSERT_TRUE(x("key ctrl+s"));
+    ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+    text = list();
+    EXPECT_EQ(text.find(" key "), std::string::npos) << text;
+    EXPECT_NE(text.find("1 light-2 "), std::string::npos) << text;
+}
+
 }  // namespace
