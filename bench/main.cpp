@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <dlls/cpp/dlls.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,8 +54,9 @@ struct Options {
     std::string scalingCsv;  // non-empty: also measure time against pixel count
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
-    std::vector<std::string> parts{"levels",      "drag",     "final-spp", "reference-spp",
-                                   "progressive", "gestures", "peers",     "process"};
+    std::vector<std::string> parts{"levels",   "drag",  "final-spp", "reference-spp", "progressive",
+                                   "gestures", "peers", "process",   "lights"};
+    std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
     bool has(const std::string &part) const {
         return std::find(parts.begin(), parts.end(), part) != parts.end();
     }
@@ -380,6 +382,65 @@ std::string number(double v) {
     return s.str();
 }
 
+// The cost of several lights (dlls.render/2): the first scene's light and copies of it turned
+// by 90 degrees each (their own shadows), 1, 2 and 4 lights, one stateless call each; the
+// ratio to one light is taken within the run.
+void runLights(const dlls::Instance &instance, const BenchScene &s, const View &view,
+               const Options &o) {
+    const dlls::RenderApi api(instance);
+    const dlls::Scene scene = api.loadScene(s.svg.data(), s.svg.size(), s.dir.c_str());
+    dlls::Gel gel;
+    if (!s.gelPath.empty()) gel = api.loadGel(s.gelPath);
+    std::ofstream csv(o.lightsCsv);
+    if (!csv) throw std::runtime_error("cannot write " + o.lightsCsv);
+    csv << "scene,quality,lights,width,height,ms_median,ratio_to_one\n";
+    std::vector<float> out(size_t(view.width) * view.height * 3);
+    dlls_image_view v{out.data(), int64_t(view.width) * 12, view.width, view.height,
+                      DLLS_PIXEL_RGB_F32, 0};
+    const std::array<double, 3> colors[4] = {
+        {1, 1, 1}, {1, 0.6, 0.3}, {0.3, 0.5, 1}, {0.6, 1, 0.5}};
+    const int counts[3] = {1, 2, 4};
+    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<dlls::LightSet> sets(3);
+        for (int c = 0; c < 3; ++c) {
+            sets[size_t(c)].ambient.fill(s.light.ambient);
+            for (int k = 0; k < counts[c]; ++k) {
+                dlls_light_params p = s.light;
+                // Turned by k x 90 degrees: shadows in four directions.
+                for (int t = 0; t < k; ++t) {
+                    const double x = p.shadow_dir[0];
+                    p.shadow_dir[0] = -p.shadow_dir[1];
+                    p.shadow_dir[1] = x;
+                }
+                sets[size_t(c)].add(p, gel.get(), colors[k], "light-" + std::to_string(k + 1));
+            }
+        }
+        dlls_render_request r =
+            bench::viewRequest(view, q, {0, 0, view.width, view.height}, o.threads);
+        r.irradiance = &v;
+        r.seed = 7;
+        // Interleaved (1, 2, 4, 1, 2, 4, ...), so a slow spell of the machine weighs on every
+        // count alike; medians of each.
+        std::vector<std::vector<double>> ms(3);
+        for (int run = 0; run < std::max(3, o.runs); ++run)
+            for (int c = 0; c < 3; ++c)
+                ms[size_t(c)].push_back(
+                    bench::medianMilliseconds(1, [&] { api.render(scene, sets[size_t(c)], r); }));
+        double one = 0;
+        for (int c = 0; c < 3; ++c) {
+            std::vector<double> &m = ms[size_t(c)];
+            std::nth_element(m.begin(), m.begin() + long(m.size() / 2), m.end());
+            const double median = m[m.size() / 2];
+            if (c == 0) one = median;
+            const char *name = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
+            std::fprintf(stderr, "lights %s %-8s %d light(s) %9.1f ms  x%.2f of one\n",
+                         s.name.c_str(), name, counts[c], median, median / one);
+            csv << s.name << ',' << name << ',' << counts[c] << ',' << view.width << ','
+                << view.height << ',' << number(median) << ',' << number(median / one) << '\n';
+        }
+    }
+}
+
 // What a command line pays: the plugin's load, then dlls-demo against rsvg-convert per sample
 // and level, as whole processes (rows in the main CSV; peak memory in the process CSV).
 void runProcesses(const dlls::Instance &instance, const dlls::RenderApi &api, const Options &o,
@@ -468,8 +529,10 @@ int main(int argc, char **argv) {
                    "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
     app.add_option("--parts", o.parts,
                    "what to measure: levels,drag,final-spp,reference-spp,progressive,gestures,"
-                   "peers,process (default all)")
+                   "peers,process,lights (default all)")
         ->delimiter(',');
+    app.add_option("--lights-csv", o.lightsCsv,
+                   "the cost of 1, 2 and 4 lights on the first scene (CSV)");
     app.add_option("--process-csv", o.processCsv,
                    "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
     app.add_flag("--quick", o.quick,
@@ -500,6 +563,10 @@ int main(int argc, char **argv) {
         if (!o.scalingCsv.empty() && !o.scenes.empty())
             runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api),
                        o);
+        if (o.has("lights") && !o.scenes.empty()) {
+            const BenchScene first = bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api);
+            runLights(instance, first, bench::fillView(first, width, height), o);
+        }
         for (const std::string &name : o.scenes) {
             const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
             const View view = bench::fillView(scene, width, height);
@@ -508,6 +575,8 @@ int main(int argc, char **argv) {
             b.run(rows, panels.back());
         }
         if (o.has("process")) runProcesses(instance, api, o, width, height, rows, panels);
+        // A run of other parts alone (--parts lights) leaves the main CSVs and plot as they are.
+        if (rows.empty()) return 0;
         std::ofstream csv(o.csv), regions(o.regionsCsv);
         if (!csv || !regions)
             throw std::runtime_error("cannot write " + o.csv + " or " + o.regionsCsv);

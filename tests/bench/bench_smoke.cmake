@@ -1,12 +1,13 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
 # for every level, the drags and the write-limit probe, the progressive curve, the passes after
-# gestures, both peers, the whole-process rows and the plugin's load time, and a PNG plot.
+# gestures, both peers, the whole-process rows and the plugin's load time, the cost of 1, 2 and
+# 4 lights, and a PNG plot.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.csv
                         --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
-                        --process-csv ${OUT}/process.csv
+                        --process-csv ${OUT}/process.csv --lights-csv ${OUT}/lights.csv
                 RESULT_VARIABLE status ERROR_VARIABLE log)
 if(NOT status EQUAL 0)
     message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
@@ -41,6 +42,18 @@ foreach(needle "-,load," "still-life,draft,320,200," "still-life,preview,320,200
     string(FIND "${process}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the process CSV")
+    endif()
+endforeach()
+file(STRINGS ${OUT}/lights.csv lights)
+list(GET lights 0 header)
+if(NOT header STREQUAL "scene,quality,lights,width,height,ms_median,ratio_to_one")
+    message(FATAL_ERROR "unexpected lights CSV header: ${header}")
+endif()
+foreach(needle "still-life,preview,1,320,200," "still-life,preview,4,320,200,"
+               "still-life,final,2,320,200,")
+    string(FIND "${lights}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the lights CSV")
     endif()
 endforeach()
 file(READ ${OUT}/bench.png magic LIMIT 8 HEX)
