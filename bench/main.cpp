@@ -382,9 +382,11 @@ std::string number(double v) {
     return s.str();
 }
 
-// The cost of several lights (dlls.render/2): the first scene's light and copies of it turned
-// by 90 degrees each (their own shadows), 1, 2 and 4 lights, one stateless call each; the
-// ratio to one light is taken within the run.
+// The cost of several lights (dlls.render/2) on the first scene: its light and copies of it
+// turned by 90 degrees each (their own shadows), as sets of 1, 2 and 4 lights, one stateless
+// call each, against the same lights rendered alone (the sum of their one-light calls); and a
+// shadow drag on the first light of a set of 1 and of 4 (one accumulator, preview: the other
+// lights' passes stay cached). Runs are interleaved; ratios are within the run.
 void runLights(const dlls::Instance &instance, const BenchScene &s, const View &view,
                const Options &o) {
     const dlls::RenderApi api(instance);
@@ -393,52 +395,96 @@ void runLights(const dlls::Instance &instance, const BenchScene &s, const View &
     if (!s.gelPath.empty()) gel = api.loadGel(s.gelPath);
     std::ofstream csv(o.lightsCsv);
     if (!csv) throw std::runtime_error("cannot write " + o.lightsCsv);
-    csv << "scene,quality,lights,width,height,ms_median,ratio_to_one\n";
+    csv << "scene,quality,lights,width,height,ms_median,ratio_to_one,ms_alone,ratio_to_alone\n";
     std::vector<float> out(size_t(view.width) * view.height * 3);
-    dlls_image_view v{out.data(), int64_t(view.width) * 12, view.width, view.height,
-                      DLLS_PIXEL_RGB_F32, 0};
+    dlls_image_view v{out.data(),  int64_t(view.width) * 12, view.width,
+                      view.height, DLLS_PIXEL_RGB_F32,       0};
     const std::array<double, 3> colors[4] = {
         {1, 1, 1}, {1, 0.6, 0.3}, {0.3, 0.5, 1}, {0.6, 1, 0.5}};
-    const int counts[3] = {1, 2, 4};
-    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
-        std::vector<dlls::LightSet> sets(3);
-        for (int c = 0; c < 3; ++c) {
-            sets[size_t(c)].ambient.fill(s.light.ambient);
-            for (int k = 0; k < counts[c]; ++k) {
-                dlls_light_params p = s.light;
-                // Turned by k x 90 degrees: shadows in four directions.
-                for (int t = 0; t < k; ++t) {
-                    const double x = p.shadow_dir[0];
-                    p.shadow_dir[0] = -p.shadow_dir[1];
-                    p.shadow_dir[1] = x;
-                }
-                sets[size_t(c)].add(p, gel.get(), colors[k], "light-" + std::to_string(k + 1));
-            }
+    std::vector<dlls_light_params> lights;
+    for (int k = 0; k < 4; ++k) {
+        dlls_light_params p = s.light;
+        for (int t = 0; t < k; ++t) {  // turned by k x 90 degrees
+            const double x = p.shadow_dir[0];
+            p.shadow_dir[0] = -p.shadow_dir[1];
+            p.shadow_dir[1] = x;
         }
+        lights.push_back(p);
+    }
+    auto setOf = [&](int first, int count) {
+        dlls::LightSet set;
+        set.ambient.fill(s.light.ambient);
+        for (int k = first; k < first + count; ++k)
+            set.add(lights[size_t(k)], gel.get(), colors[k], "light-" + std::to_string(k + 1));
+        return set;
+    };
+    auto median = [](std::vector<double> m) {
+        std::nth_element(m.begin(), m.begin() + long(m.size() / 2), m.end());
+        return m[m.size() / 2];
+    };
+    const int counts[3] = {1, 2, 4};
+    const int runs = std::max(3, o.runs);
+    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<dlls::LightSet> sets, alone;
+        for (int c : counts) sets.push_back(setOf(0, c));
+        for (int k = 0; k < 4; ++k) alone.push_back(setOf(k, 1));
         dlls_render_request r =
             bench::viewRequest(view, q, {0, 0, view.width, view.height}, o.threads);
         r.irradiance = &v;
         r.seed = 7;
-        // Interleaved (1, 2, 4, 1, 2, 4, ...), so a slow spell of the machine weighs on every
-        // count alike; medians of each.
-        std::vector<std::vector<double>> ms(3);
-        for (int run = 0; run < std::max(3, o.runs); ++run)
-            for (int c = 0; c < 3; ++c)
-                ms[size_t(c)].push_back(
-                    bench::medianMilliseconds(1, [&] { api.render(scene, sets[size_t(c)], r); }));
-        double one = 0;
-        for (int c = 0; c < 3; ++c) {
-            std::vector<double> &m = ms[size_t(c)];
-            std::nth_element(m.begin(), m.begin() + long(m.size() / 2), m.end());
-            const double median = m[m.size() / 2];
-            if (c == 0) one = median;
-            const char *name = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
-            std::fprintf(stderr, "lights %s %-8s %d light(s) %9.1f ms  x%.2f of one\n",
-                         s.name.c_str(), name, counts[c], median, median / one);
+        std::vector<std::vector<double>> setMs(3), aloneMs(4);
+        for (int run = 0; run < runs; ++run) {
+            for (size_t c = 0; c < 3; ++c)
+                setMs[c].push_back(
+                    bench::medianMilliseconds(1, [&] { api.render(scene, sets[c], r); }));
+            for (size_t k = 0; k < 4; ++k)
+                aloneMs[k].push_back(
+                    bench::medianMilliseconds(1, [&] { api.render(scene, alone[k], r); }));
+        }
+        const double one = median(setMs[0]);
+        const char *name = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
+        for (size_t c = 0; c < 3; ++c) {
+            const double ms = median(setMs[c]);
+            double sum = 0;
+            for (int k = 0; k < counts[c]; ++k) sum += median(aloneMs[size_t(k)]);
+            std::fprintf(stderr,
+                         "lights %s %-8s %d light(s) %9.1f ms  x%.2f of one, x%.2f of the lights "
+                         "alone (%.1f ms)\n",
+                         s.name.c_str(), name, counts[c], ms, ms / one, ms / sum, sum);
             csv << s.name << ',' << name << ',' << counts[c] << ',' << view.width << ','
-                << view.height << ',' << number(median) << ',' << number(median / one) << '\n';
+                << view.height << ',' << number(ms) << ',' << number(ms / one) << ',' << number(sum)
+                << ',' << number(ms / sum) << '\n';
         }
     }
+    // The drag: light 1's shadow turned by 2 degrees every frame, the others unchanged.
+    const int frames = 14;
+    std::vector<std::vector<double>> frameMs(2);
+    for (int run = 0; run < 3; ++run)
+        for (size_t c = 0; c < 2; ++c) {
+            dlls::LightSet set = setOf(0, c == 0 ? 1 : 4);
+            const dlls::Accumulator acc(instance);
+            dlls_render_request r = bench::viewRequest(view, DLLS_QUALITY_PREVIEW,
+                                                       {0, 0, view.width, view.height}, o.threads);
+            r.irradiance = &v;
+            acc.renderPass(scene, set, r);  // the first frame builds everything
+            for (int f = 0; f < frames; ++f) {
+                const double angle = (f % 2 ? 2.0 : -2.0) * M_PI / 180;
+                const dlls_light_params &base = lights[0];
+                set[0].params.shadow_dir[0] =
+                    base.shadow_dir[0] * std::cos(angle) - base.shadow_dir[1] * std::sin(angle);
+                set[0].params.shadow_dir[1] =
+                    base.shadow_dir[0] * std::sin(angle) + base.shadow_dir[1] * std::cos(angle);
+                frameMs[c].push_back(
+                    bench::medianMilliseconds(1, [&] { acc.renderPass(scene, set, r); }));
+            }
+        }
+    const double drag1 = median(frameMs[0]), drag4 = median(frameMs[1]);
+    std::fprintf(stderr, "lights %s drag-preview: 1 light %.2f ms, 4 lights %.2f ms (x%.2f)\n",
+                 s.name.c_str(), drag1, drag4, drag4 / drag1);
+    csv << s.name << ",drag-preview,1," << view.width << ',' << view.height << ',' << number(drag1)
+        << ",1,,\n";
+    csv << s.name << ",drag-preview,4," << view.width << ',' << view.height << ',' << number(drag4)
+        << ',' << number(drag4 / drag1) << ",,\n";
 }
 
 // What a command line pays: the plugin's load, then dlls-demo against rsvg-convert per sample
@@ -564,10 +610,15 @@ int main(int argc, char **argv) {
             runScaling(instance, bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api),
                        o);
         if (o.has("lights") && !o.scenes.empty()) {
-            const BenchScene first = bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api);
+            const BenchScene first =
+                bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api);
             runLights(instance, first, bench::fillView(first, width, height), o);
         }
+        const bool perScene = std::any_of(o.parts.begin(), o.parts.end(), [](const std::string &p) {
+            return p != "process" && p != "lights";
+        });
         for (const std::string &name : o.scenes) {
+            if (!perScene) break;
             const BenchScene scene = bench::loadBenchScene(o.samplesDir, name, instance, api);
             const View view = bench::fillView(scene, width, height);
             SceneBench b(instance, scene, view, o);

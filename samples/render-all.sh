@@ -7,6 +7,7 @@
 #   low-sun        a low sun: long, warm shadows
 #   overhead-spot  a soft overhead spot: a large anisotropic emitter close behind the gel
 #   business-card  a document in millimetres (Inkscape's form), rendered at 150 dpi
+#   two-lights     a warm key and a cool fill: two lights of different colours, two shadows each
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -14,9 +15,9 @@ quality="${2:-final}"
 docs="$here/../docs"
 mkdir -p "$docs"
 docs="$(cd "$docs" && pwd)"
-for name in still-life poster low-sun overhead-spot; do
+for name in still-life poster low-sun overhead-spot two-lights; do
     "$build/bin/dlls-demo" render "$here/$name/scene.svg" -o "$docs/$name.png" --quality "$quality"
 done
 "$build/bin/dlls-demo" render "$here/business-card/scene.svg" -o "$docs/business-card.png" \
     --quality "$quality" --dpi 150
-echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,business-card}.png"
+echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,two-lights,business-card}.png"

@@ -273,4 +273,30 @@ TEST_F(LightSetAbi, AGestureOnOneLightReRendersOnlyThatLight) {
     for (size_t p = 0; p < e.size(); p += 97) EXPECT_NEAR(e[p], before[p], 1e-5f * (1 + before[p]));
 }
 
+TEST_F(LightSetAbi, AfterAGestureTheConvergedImageIsAFreshAccumulatorsBitForBit) {
+    // While the moved light refines, the resting lights' sum is kept (not re-rendered); once it
+    // converges the image is summed in the lights' order again: with three lights the order
+    // changes the bits, so this fails if the kept sum is what converges.
+    std::vector<float> e;
+    dlls_image_view v;
+    const dlls_render_request r = request(DLLS_QUALITY_FINAL, e, v);
+    dlls_light_params c = a_;
+    c.shadow_dir[0] = 0.2;
+    c.shadow_dir[1] = -1;
+    c.texture_rect = {20, 10, 150, 120};
+    dlls::LightSet set;
+    set.add(a_, nullptr, {1, 0.5, 0.2}, "a");
+    set.add(b_, nullptr, {0.2, 0.5, 1}, "b");
+    set.add(c, nullptr, {0.3, 0.9, 0.4}, "c");
+    const dlls::Accumulator acc(instance_);
+    converge(acc, scene_, set, r);
+    set[0].params.shadow_dir[1] = 0.8;  // a gesture on the first light
+    const dlls_work_counters gesture = converge(acc, scene_, set, r);
+    EXPECT_GT(gesture.hard_passes, 0u);
+    const std::vector<float> after = e;
+    const dlls::Accumulator fresh(instance_);
+    converge(fresh, scene_, set, r);
+    EXPECT_EQ(0, std::memcmp(after.data(), e.data(), e.size() * 4));
+}
+
 }  // namespace

@@ -46,11 +46,11 @@ foreach(needle "-,load," "still-life,draft,320,200," "still-life,preview,320,200
 endforeach()
 file(STRINGS ${OUT}/lights.csv lights)
 list(GET lights 0 header)
-if(NOT header STREQUAL "scene,quality,lights,width,height,ms_median,ratio_to_one")
+if(NOT header STREQUAL "scene,quality,lights,width,height,ms_median,ratio_to_one,ms_alone,ratio_to_alone")
     message(FATAL_ERROR "unexpected lights CSV header: ${header}")
 endif()
 foreach(needle "still-life,preview,1,320,200," "still-life,preview,4,320,200,"
-               "still-life,final,2,320,200,")
+               "still-life,final,2,320,200," "still-life,drag-preview,4,320,200,")
     string(FIND "${lights}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the lights CSV")

@@ -85,6 +85,7 @@ struct Rect {
     double x = 0, y = 0, width = 0, height = 0;
     Point2 center() const { return {x + 0.5 * width, y + 0.5 * height}; }
     Vector2 size() const { return {width, height}; }
+    bool operator==(const Rect &) const = default;
 };
 
 }  // namespace dlls

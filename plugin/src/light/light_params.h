@@ -17,6 +17,7 @@ struct LightParams {
     double intensity = 1;  // irradiance at the texture centre, white gel, unshadowed
     double ambient = 0.2;  // fraction of the art's colour kept in full shadow
     Normalization normalization = Normalization::Exact;
+    bool operator==(const LightParams &) const = default;
 };
 
 // The smallest alpha_s accepted: tan(theta) stays below 1e9, so slopes and their squares stay

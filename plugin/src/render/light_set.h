@@ -10,10 +10,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/uninitialized.h"
 #include "render/render_state.h"
 
 namespace dlls {
@@ -35,7 +37,8 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
 
 // Progressive refinement of a set: one RenderState per light, matched from call to call by
 // name (by position for unnamed lights), so a gesture on one light re-renders only that one;
-// the others keep every cache and sample. Busy lights share a pass's time budget.
+// the others keep every cache and sample, and while it refines they are not even re-written (their
+// sum is kept). Busy lights share a pass's time budget.
 class LightSetAccumulator {
   public:
     // ceiling Draft or Preview: that level, converged in one pass; Final or Reference: one
@@ -49,9 +52,25 @@ class LightSetAccumulator {
     struct Slot {
         std::string key;
         std::unique_ptr<RenderState> state;
-        bool converged = false;  // at its last pass
+        bool converged = false;        // at its last pass
+        std::optional<SetLight> last;  // the light of its last pass
+        PassReport report;             // and what that pass reported
+    };
+    // What a resting light's image depends on besides the light.
+    struct View {
+        const OccluderSet *occluders;
+        double ox, oy, scale;
+        int x0, y0, x1, y1;
+        uint64_t seed;
+        int sampleCap;
+        Quality ceiling;
+        bool operator==(const View &) const;
     };
     std::vector<Slot> slots_;
+    std::optional<View> view_;
+    // The sum of the resting lights (restingKeys_, in order), while others refine.
+    UninitializedVector<float> restingSum_, scratch_;
+    std::vector<std::string> restingKeys_;
 };
 
 }  // namespace dlls
