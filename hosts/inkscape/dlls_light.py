@@ -2,10 +2,12 @@
 """Inkscape effect: lights the document with a DLLS light, rendered through the plugin's C ABI
 (the dlls Python binding), and inserts the result as a locked layer of its own.
 
-The light comes from the document's stored light or from the dialog; the document's own folder
-(DOCUMENT_PATH, not the temporary copy Inkscape hands us) is where its images and stored gel
-resolve. A second run replaces its layer. With "store", the light is written back into the
-document's metadata (a gel is stored relative to the document's folder)."""
+The light comes from the document's stored lights (all of them: a stored set renders every
+light, each with its colour, under the set's ambient) or from the dialog; the document's own
+folder (DOCUMENT_PATH, not the temporary copy Inkscape hands us) is where its images and stored
+gels resolve. A second run replaces its layer. With "store", the light is written back into the
+document's metadata (a gel is stored relative to the document's folder); a dialog light replaces
+the first of several stored lights and keeps the others."""
 import base64
 import ctypes
 import os
@@ -65,27 +67,47 @@ class DllsLight(inkex.EffectExtension):
         try:
             plugin = dlls.Plugin()
             scene = plugin.load_scene(data=data, base_dir=folder)
-            light, gel, reference = self.light(plugin, scene, data, folder)
-            png = self.render(plugin, scene, light, gel)
-            if self.options.store:
-                self.store(plugin, light, reference)
+            stored = self.stored_lights(plugin, data)
+            if stored and self.options.source == "document":
+                lights, ambient = stored
+                gels = [self.stored_gel(plugin, data, folder, l["gel"]) for l in lights]
+                png = self.render_set(plugin, scene, lights, gels, ambient)
+            else:
+                light, gel, reference = self.light(plugin, scene, data, folder)
+                png = self.render(plugin, scene, light, gel)
+                if self.options.store:
+                    self.store(plugin, light, reference, stored)
         except dlls.Error as e:
             raise inkex.AbortExtension("DLLS: %s" % e.message)
         self.insert_layer(png, scene.canvas)
 
+    @staticmethod
+    def stored_lights(plugin, data):
+        """(lights, ambient) the document stores, or None (an older plugin: its one light)."""
+        try:
+            return plugin.svg_read_lights(data)
+        except dlls.Error as e:
+            if e.name != "DLLS_ERR_UNSUPPORTED":
+                raise
+        one = plugin.svg_read_light(data)
+        if not one:
+            return None
+        light, reference = one
+        return [{"light": light, "gel": reference, "color": (1.0, 1.0, 1.0), "name": ""}], \
+            (light.ambient,) * 3
+
+    @staticmethod
+    def stored_gel(plugin, data, folder, reference):
+        if reference.startswith("#"):  # embedded in the document itself
+            return plugin.load_embedded_gel(data, reference[1:])
+        if reference and not folder:
+            raise inkex.AbortExtension("Save the document first: its light's gel %s is "
+                                       "relative to the document's folder." % reference)
+        return plugin.load_stored_gel(folder, reference) if reference else None
+
     def light(self, plugin, scene, data, folder):
-        """(light params, gel handle or None, the gel reference to store)."""
+        """(light params, gel handle or None, the gel reference to store): the dialog's."""
         o = self.options
-        stored = plugin.svg_read_light(data) if o.source == "document" else None
-        if stored:
-            light, reference = stored
-            if reference.startswith("#"):  # embedded in the document itself
-                return light, plugin.load_embedded_gel(data, reference[1:]), reference
-            if reference and not folder:
-                raise inkex.AbortExtension("Save the document first: its light's gel %s is "
-                                           "relative to the document's folder." % reference)
-            gel = plugin.load_stored_gel(folder, reference) if reference else None
-            return light, gel, reference
         light = plugin.default_light(
             texture_rect=parse_rect(o.rect) if o.rect else scene.canvas,
             shadow_dir=(o.shadow_dx, o.shadow_dy), alpha_s=o.alpha_s, blur_a=o.blur_a,
@@ -150,10 +172,39 @@ class DllsLight(inkex.EffectExtension):
             with open(out, "rb") as f:
                 return f.read()
 
-    def store(self, plugin, light, reference):
+    def render_set(self, plugin, scene, lights, gels, ambient):
+        """As render(), for the document's stored lights."""
+        o = self.options
+        scale = scene.px_per_unit * o.dpi / 96.0
+        items = [dict(l, gel=g) for l, g in zip(lights, gels)]
+        if o.mode == "lit":
+            image = plugin.render_lights(scene, items, ambient, scale=scale, quality=o.quality,
+                                         composite=True)
+        else:
+            import numpy
+            e = plugin.render_lights(scene, items, ambient, scale=scale,
+                                     quality=o.quality).array()
+            a = numpy.array(ambient, numpy.float32)
+            rgba = numpy.ones((e.shape[0], e.shape[1], 4), numpy.float32)
+            rgba[..., :3] = numpy.clip(a + (1 - a) * e, 0, 1)
+            image = dlls.Image(e.shape[1], e.shape[0], abi.PIXEL_RGBA_F32)
+            ctypes.memmove(image.buffer, rgba.tobytes(), len(image.buffer))
+        with tempfile.TemporaryDirectory() as work:
+            out = os.path.join(work, "light.png")
+            plugin.write_image(out, image)
+            with open(out, "rb") as f:
+                return f.read()
+
+    def store(self, plugin, light, reference, stored=None):
         # In the document tree (Inkscape re-serializes it: the namespace moves to the root,
-        # quotes become entities), with the plugin's JSON.
-        text = plugin.light_to_json(light, reference)
+        # quotes become entities), with the plugin's JSON. Of several stored lights, the
+        # dialog's replaces the first.
+        if stored and len(stored[0]) > 1:
+            lights, _ = stored
+            lights[0] = dict(lights[0], light=light, gel=reference)
+            text = plugin.lights_to_json(lights, (light.ambient,) * 3)
+        else:
+            text = plugin.light_to_json(light, reference)
         lights = self.svg.xpath("//*[local-name()='light' and namespace-uri()='%s']" % LIGHT_NS)
         for extra in lights[1:]:
             extra.getparent().remove(extra)

@@ -115,6 +115,28 @@ class LightEffect(unittest.TestCase):
         self.assertIn('"texture_rect":[0.0,0.0,100.0,60.0]', stored)
         self.assertIn('"alpha_s":0.6', stored)
 
+    def test_a_document_with_several_lights_renders_them_all(self):
+        document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                    "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
+                    "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
+                    "\"lights\":[{\"name\":\"red\",\"color\":[1,0,0],\"alpha_s\":1,"
+                    "\"texture_rect\":[0,0,20,30]},{\"name\":\"blue\",\"color\":[0,0,1],"
+                    "\"alpha_s\":1,\"texture_rect\":[20,0,20,30]}]}</dlls:light></metadata>"
+                    "<rect width='40' height='30' fill='#ffffff'/></svg>")
+        status, out, err = run("dlls_light.py", document.encode(),
+                               ["--quality=draft", "--dpi=96"])
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        width, height, channels, rows = read_png(layer_png(tree)[2])
+        left = rows[15][5 * channels:5 * channels + 3]
+        right = rows[15][35 * channels:35 * channels + 3]
+        self.assertEqual(list(left), [255, 0, 0])
+        self.assertEqual(list(right), [0, 0, 255])
+        # The stored set is left as it was (both lights).
+        stored = tree.xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn("dlls.lights", stored)
+        self.assertIn("blue", stored)
+
     def test_a_gel_outside_the_documents_folder_is_used_but_not_stored(self):
         with tempfile.TemporaryDirectory() as work:
             gel = write_gel(work, "#f80")

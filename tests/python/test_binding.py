@@ -118,6 +118,45 @@ class Binding(unittest.TestCase):
         removed = self.plugin.svg_write_light(stored, None)
         self.assertIsNone(self.plugin.svg_read_light(removed))
 
+    def test_several_lights_render_sum_and_store(self):
+        scene = self.plugin.load_scene(data=SCENE)
+        left = self.plugin.default_light(texture_rect=(0, 0, 20, 30), alpha_s=1.0)
+        right = self.plugin.default_light(texture_rect=(20, 0, 20, 30), alpha_s=1.0)
+        lights = [{"light": left, "name": "left"},
+                  {"light": right, "color": (0.25, 0.5, 1.0), "name": "right"}]
+        e = self.plugin.render_lights(scene, lights, quality="draft").array()
+        self.assertAlmostEqual(float(e[25, 5, 0]), 1.0, delta=1e-3)
+        self.assertAlmostEqual(float(e[25, 35, 0]), 0.25, delta=1e-3)
+        self.assertAlmostEqual(float(e[25, 35, 2]), 1.0, delta=1e-3)
+        # The set is its lights rendered alone, tinted and summed.
+        alone = self.plugin.render(scene, right, quality="draft").array()
+        self.assertTrue(numpy.array_equal(e[..., 1], numpy.float32(0.5) * alone[..., 1] +
+                                          self.plugin.render(scene, left, quality="draft")
+                                          .array()[..., 1]))
+        accumulator = self.plugin.accumulator()
+        stats = {}
+        for _ in range(200):
+            p = accumulator.render_lights_pass(scene, lights, quality="final", stats=stats)
+            if stats["converged"]:
+                break
+        self.assertTrue(stats["converged"])
+        self.assertEqual(p.array().shape, (30, 40, 3))
+        stored = self.plugin.svg_write_lights(SCENE, [{"light": left, "gel": "g.png",
+                                                       "name": "left"},
+                                                      {"light": right, "color": (1, 0, 0)}],
+                                              ambient=(0.1, 0.2, 0.3))
+        back, ambient = self.plugin.svg_read_lights(stored)
+        self.assertEqual(ambient, (0.1, 0.2, 0.3))
+        self.assertEqual([(l["name"], l["gel"], l["color"]) for l in back],
+                         [("left", "g.png", (1.0, 1.0, 1.0)), ("", "", (1.0, 0.0, 0.0))])
+        self.assertIn("dlls.lights", self.plugin.lights_to_json(back, ambient))
+        self.assertEqual(self.plugin.svg_write_lights(stored, back, ambient), stored)
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.render_lights(scene, [{"light": left, "name": "x"},
+                                              {"light": right, "name": "x"}])
+        self.assertEqual(e.exception.name, "DLLS_ERR_INVALID_ARGUMENT")
+        self.assertIn("lights[1]", e.exception.message)
+
     def test_a_gel_the_document_embeds(self):
         svg = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 3'><defs><image id='g' "
                "width='1' height='1' href='data:image/svg+xml,%3Csvg xmlns=%22http://www.w3.org/"

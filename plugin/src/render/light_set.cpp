@@ -247,7 +247,9 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
     const PassReport moving =
         sumLights(common, lights, busy, true, out, rowFloats, scratch_, work, perLight, renderOne);
     mergeReport(total, moving);
-    if (!total.converged) return total;
+    // Draft and preview frames (a drag) keep the kept sum: they differ from the lights summed in
+    // order by the rounding of the order alone; the next pass with nothing changed sums in order.
+    if (!total.converged || ceiling <= Quality::Preview) return total;
     // Every light rests now: the converged image in the lights' order (each only writes).
     restingSum_.clear();
     restingKeys_.clear();

@@ -38,7 +38,9 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
 // Progressive refinement of a set: one RenderState per light, matched from call to call by
 // name (by position for unnamed lights), so a gesture on one light re-renders only that one;
 // the others keep every cache and sample, and while it refines they are not even re-written (their
-// sum is kept). Busy lights share a pass's time budget.
+// sum is kept; a draft or preview frame then differs from the lights summed in order by the
+// rounding of the order, and a converged image, or a pass with nothing changed, is the in-order
+// sum bit for bit). Busy lights share a pass's time budget.
 class LightSetAccumulator {
   public:
     // ceiling Draft or Preview: that level, converged in one pass; Final or Reference: one

@@ -150,6 +150,16 @@ class Accumulator(_Handle):
     def render_pass(self, scene, light, gel=None, **request):
         return self._plugin._render(scene, light, gel, self._handle, **request)
 
+    def render_lights_pass(self, scene, lights, ambient=(0.2, 0.2, 0.2), **request):
+        """One pass over several lights (dlls.progressive/2); see Plugin.render_lights."""
+        return self._plugin._render(scene, None, None, self._handle,
+                                    light_set=self._plugin._light_set(lights, ambient), **request)
+
+
+def _optional_table(entry, id, struct):
+    pointer = entry.get_interface(id)
+    return C.cast(pointer, C.POINTER(struct)).contents if pointer else None
+
 
 def _table(entry, id, struct):
     pointer = entry.get_interface(id)
@@ -193,6 +203,11 @@ class Plugin:
         self._progressive = _table(entry, abi.PROGRESSIVE_ID, abi.dlls_progressive_v1)
         self._io = _table(entry, abi.IMAGE_IO_V2_ID, abi.dlls_image_io_v2)
         self._document = _table(entry, abi.DOCUMENT_ID, abi.dlls_document_v1)
+        # Several lights (ABI 1.6): None with an older plugin.
+        self._renderer2 = _optional_table(entry, abi.RENDER_V2_ID, abi.dlls_render_v2)
+        self._progressive2 = _optional_table(entry, abi.PROGRESSIVE_V2_ID,
+                                             abi.dlls_progressive_v2)
+        self._document2 = _optional_table(entry, abi.DOCUMENT_V2_ID, abi.dlls_document_v2)
         inst = abi.instance()
         self._check(self._core.instance_create(None, C.byref(inst)))
         self._inst = inst
@@ -316,6 +331,39 @@ class Plugin:
         Returns the irradiance Image, the composite, or (irradiance, composite) when both."""
         return self._render(scene, light, gel, None, **request)
 
+    def render_lights(self, scene, lights, ambient=(0.2, 0.2, 0.2), **request):
+        """Renders several lights (dlls.render/2): lights is a list of dicts with "light" (a
+        dlls_light_params), and optionally "gel" (a Gel), "color" ((r, g, b), linear) and
+        "name"; ambient is the set's (r, g, b). Keywords and result as render()."""
+        return self._render(scene, None, None, None, light_set=self._light_set(lights, ambient),
+                            **request)
+
+    def _need(self, table, id):
+        if table is None:
+            raise Error(13, "DLLS_ERR_UNSUPPORTED", "the plugin lacks the %s interface"
+                        % id.decode())
+        return table
+
+    def _light_set(self, lights, ambient):
+        """The C set, with what it points to kept alive on it."""
+        entries = (abi.dlls_set_light * max(1, len(lights)))()
+        names = []
+        for k, item in enumerate(lights):
+            e = entries[k]
+            e.struct_size = C.sizeof(abi.dlls_set_light)
+            e.params = item["light"]
+            e.params.struct_size = C.sizeof(abi.dlls_light_params)
+            gel = item.get("gel")
+            e.gel = gel._handle if gel else None
+            e.color = tuple(item.get("color", (1.0, 1.0, 1.0)))
+            names.append(_bytes(item["name"]) if item.get("name") else None)
+            e.name = names[-1]
+        s = abi.dlls_light_set(struct_size=C.sizeof(abi.dlls_light_set), count=len(lights))
+        s.lights = entries
+        s.ambient = tuple(ambient)
+        s._keep = (entries, names)
+        return s
+
     def accumulator(self):
         handle = abi.accumulator()
         self._check(self._progressive.accumulator_create(self._inst, C.byref(handle)))
@@ -323,7 +371,7 @@ class Plugin:
 
     def _render(self, scene, light, gel, accumulator, scale=1.0, origin=None, size=None,
                 window=None, quality="final", samples=0, seed=0, threads=0, light_art=False,
-                irradiance=None, composite=False, progress=None, stats=None):
+                irradiance=None, composite=False, progress=None, stats=None, light_set=None):
         canvas = scene.canvas
         if origin is None:
             origin = (canvas[0], canvas[1])
@@ -357,7 +405,14 @@ class Plugin:
             r.progress = callback
         s = abi.dlls_render_stats(struct_size=C.sizeof(abi.dlls_render_stats))
         gel_handle = gel._handle if gel else None
-        if accumulator is None:
+        if light_set is not None and accumulator is None:
+            code = self._need(self._renderer2, abi.RENDER_V2_ID).render(
+                self._inst, scene._handle, C.byref(light_set), C.byref(r), C.byref(s))
+        elif light_set is not None:
+            code = self._need(self._progressive2, abi.PROGRESSIVE_V2_ID).render_pass(
+                self._inst, accumulator, scene._handle, C.byref(light_set), C.byref(r),
+                C.byref(s))
+        elif accumulator is None:
             code = self._renderer.render(self._inst, scene._handle, C.byref(light), gel_handle,
                                          C.byref(r), C.byref(s))
         else:
@@ -427,4 +482,55 @@ class Plugin:
         data = _bytes(svg)
         stored = C.byref(self._stored(light, gel)) if light is not None else None
         return self._two_calls(lambda b, cap, n: self._document.svg_write_light(
+            self._inst, data, len(data), stored, b, cap, n))
+
+    # Documents with several lights (dlls.document/2).
+    def _stored_set(self, lights, ambient):
+        if len(lights) > abi.MAX_LIGHTS:
+            raise Error(11, "DLLS_ERR_LIMIT", "a light set holds at most %d lights"
+                        % abi.MAX_LIGHTS)
+        stored = abi.dlls_stored_light_set(struct_size=C.sizeof(abi.dlls_stored_light_set),
+                                           count=len(lights))
+        stored.ambient = tuple(ambient)
+        for k, item in enumerate(lights):
+            e = stored.lights[k]
+            e.struct_size = C.sizeof(abi.dlls_stored_set_light)
+            e.params = item["light"]
+            e.params.struct_size = C.sizeof(abi.dlls_light_params)
+            e.color = tuple(item.get("color", (1.0, 1.0, 1.0)))
+            e.name = _bytes(item.get("name") or "")
+            e.gel = _bytes(item.get("gel") or "")
+        return stored
+
+    @staticmethod
+    def _lights_of(stored):
+        lights = [{"light": stored.lights[k].params, "gel": stored.lights[k].gel.decode("utf-8"),
+                   "color": tuple(stored.lights[k].color),
+                   "name": stored.lights[k].name.decode("utf-8")} for k in range(stored.count)]
+        return lights, tuple(stored.ambient)
+
+    def svg_read_lights(self, svg):
+        """(lights, ambient) stored in the SVG (either stored form), or None; each light a dict
+        with "light", "gel" (the path as stored), "color" and "name"."""
+        table = self._need(self._document2, abi.DOCUMENT_V2_ID)
+        data = _bytes(svg)
+        stored = abi.dlls_stored_light_set(struct_size=C.sizeof(abi.dlls_stored_light_set))
+        found = abi.bool32(0)
+        self._check(table.svg_read_lights(self._inst, data, len(data), C.byref(stored),
+                                          C.byref(found)))
+        return self._lights_of(stored) if found.value else None
+
+    def lights_to_json(self, lights, ambient):
+        table = self._need(self._document2, abi.DOCUMENT_V2_ID)
+        stored = self._stored_set(lights, ambient)
+        return self._two_calls(lambda b, cap, n: table.light_set_to_json(
+            self._inst, C.byref(stored), b, cap, n)).decode("utf-8")
+
+    def svg_write_lights(self, svg, lights, ambient=(0.2, 0.2, 0.2)):
+        """The SVG with the lights stored (lights None: with any removed); unchanged when it
+        stores exactly these."""
+        table = self._need(self._document2, abi.DOCUMENT_V2_ID)
+        data = _bytes(svg)
+        stored = C.byref(self._stored_set(lights, ambient)) if lights is not None else None
+        return self._two_calls(lambda b, cap, n: table.svg_write_lights(
             self._inst, data, len(data), stored, b, cap, n))

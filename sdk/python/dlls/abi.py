@@ -24,6 +24,9 @@ IMAGE_IO_ID = b"dlls.image-io/1"
 IMAGE_IO_V2_ID = b"dlls.image-io/2"
 PROGRESSIVE_ID = b"dlls.progressive/1"
 DOCUMENT_ID = b"dlls.document/1"
+RENDER_V2_ID = b"dlls.render/2"
+PROGRESSIVE_V2_ID = b"dlls.progressive/2"
+DOCUMENT_V2_ID = b"dlls.document/2"
 ENTRY_SYMBOL = "dlls_entry"
 ABI_MAJOR = 1
 
@@ -34,6 +37,8 @@ QUALITY = {"draft": 0, "preview": 1, "final": 2, "reference": 3}
 COMPOSITE_UNDER_ART, COMPOSITE_LIGHT_ART = 0, 1
 NORMALIZE_EXACT, NORMALIZE_PAPER = 0, 1
 MAX_GEL_PATH_BYTES = 1024
+MAX_LIGHTS = 16
+MAX_LIGHT_NAME_BYTES = 63
 
 
 def fn(restype, *argtypes):
@@ -223,10 +228,62 @@ class dlls_document_v1(C.Structure):
                                C.POINTER(C.c_size_t)))]
 
 
+class dlls_set_light(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
+                ("params", dlls_light_params), ("gel", gel), ("color", C.c_double * 3),
+                ("name", C.c_char_p)]
+
+
+class dlls_light_set(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("count", C.c_uint32),
+                ("lights", C.POINTER(dlls_set_light)), ("ambient", C.c_double * 3)]
+
+
+_render_set_args = (instance, scene, C.POINTER(dlls_light_set), C.POINTER(dlls_render_request),
+                    C.POINTER(dlls_render_stats))
+
+
+class dlls_render_v2(C.Structure):
+    _fields_ = [("render", fn(result, *_render_set_args))]
+
+
+class dlls_progressive_v2(C.Structure):
+    _fields_ = [("accumulator_create", fn(result, instance, C.POINTER(accumulator))),
+                ("accumulator_destroy", fn(None, accumulator)),
+                ("render_pass", fn(result, instance, accumulator, *_render_set_args[1:]))]
+
+
+class dlls_stored_set_light(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
+                ("params", dlls_light_params), ("color", C.c_double * 3),
+                ("name", C.c_char * (MAX_LIGHT_NAME_BYTES + 1)),
+                ("gel", C.c_char * MAX_GEL_PATH_BYTES)]
+
+
+class dlls_stored_light_set(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("count", C.c_uint32),
+                ("ambient", C.c_double * 3), ("lights", dlls_stored_set_light * MAX_LIGHTS)]
+
+
+class dlls_document_v2(C.Structure):
+    _fields_ = [
+        ("light_set_to_json", fn(result, instance, C.POINTER(dlls_stored_light_set), C.c_char_p,
+                                 C.c_size_t, C.POINTER(C.c_size_t))),
+        ("light_set_from_json", fn(result, instance, C.c_char_p, C.c_size_t,
+                                   C.POINTER(dlls_stored_light_set))),
+        ("svg_read_lights", fn(result, instance, C.c_char_p, C.c_size_t,
+                               C.POINTER(dlls_stored_light_set), C.POINTER(bool32))),
+        ("svg_write_lights", fn(result, instance, C.c_char_p, C.c_size_t,
+                                C.POINTER(dlls_stored_light_set), C.c_char_p, C.c_size_t,
+                                C.POINTER(C.c_size_t)))]
+
+
 # Every struct the layout test checks against the headers.
 STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image_view,
            dlls_core_v1, dlls_light_params, dlls_light_derived, dlls_light_v1,
            dlls_height_override, dlls_scene_desc, dlls_scene_info, dlls_object_info,
            dlls_scene_v1, dlls_gel_v2, dlls_gel_v3, dlls_render_request, dlls_work_counters,
            dlls_render_stats, dlls_render_v1, dlls_progressive_v1, dlls_image_io_v1,
-           dlls_image_write_options, dlls_image_io_v2, dlls_stored_light, dlls_document_v1]
+           dlls_image_write_options, dlls_image_io_v2, dlls_stored_light, dlls_document_v1,
+           dlls_set_light, dlls_light_set, dlls_render_v2, dlls_progressive_v2,
+           dlls_stored_set_light, dlls_stored_light_set, dlls_document_v2]
