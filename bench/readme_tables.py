@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
 Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]
-       [docs/bench-process.csv]   (the optional files are told apart by their columns)"""
+       [docs/bench-process.csv] [docs/bench-lights.csv]   (the optional files are told apart by
+       their columns)"""
 import csv
 import sys
 
@@ -75,8 +76,22 @@ def main():
         table = load(extra)
         if table and "dlls_peak_mib" in table[0]:
             processes(table)
+        elif table and "ratio_to_alone" in table[0]:
+            lights_table(table)
         elif table:
             scaling_table(table)
+
+
+def lights_table(table):
+    print()
+    print("| scene | quality | lights | ms (median) | × one light | × the lights rendered alone |")
+    print("|---|---|---|---|---|---|")
+    for r in table:
+        alone = f"{float(r['ratio_to_alone']):.2f}" if r["ratio_to_alone"] else "—"
+        quality = "drag frame (preview, one light moving)" if r["quality"] == "drag-preview" \
+            else r["quality"]
+        print(f"| {r['scene']} | {quality} | {r['lights']} | {fmt_ms(r['ms_median'])} | "
+              f"{float(r['ratio_to_one']):.2f} | {alone} |")
 
 
 def drags(rows, scenes):
