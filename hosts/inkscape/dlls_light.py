@@ -151,39 +151,27 @@ class DllsLight(inkex.EffectExtension):
         return "#" + GEL_ID
 
     def render(self, plugin, scene, light, gel):
-        """The layer's PNG bytes: the lit design, or the light map (ambient + (1 - ambient) E,
-        to multiply over the art)."""
-        o = self.options
-        scale = scene.px_per_unit * o.dpi / 96.0
-        if o.mode == "lit":
-            image = plugin.render(scene, light, gel, scale=scale, quality=o.quality,
-                                  composite=True)
-        else:
-            import numpy
-            e = plugin.render(scene, light, gel, scale=scale, quality=o.quality).array()
-            a = light.ambient
-            rgba = numpy.ones((e.shape[0], e.shape[1], 4), numpy.float32)
-            rgba[..., :3] = numpy.clip(a + (1 - a) * e, 0, 1)
-            image = dlls.Image(e.shape[1], e.shape[0], abi.PIXEL_RGBA_F32)
-            ctypes.memmove(image.buffer, rgba.tobytes(), len(image.buffer))
-        with tempfile.TemporaryDirectory() as work:
-            out = os.path.join(work, "light.png")
-            plugin.write_image(out, image)
-            with open(out, "rb") as f:
-                return f.read()
+        """The layer's PNG bytes under the dialog's light (see rendered)."""
+        return self.rendered(lambda **request: plugin.render(scene, light, gel, **request),
+                             plugin, scene, (light.ambient,) * 3)
 
     def render_set(self, plugin, scene, lights, gels, ambient):
         """As render(), for the document's stored lights."""
+        items = [dict(l, gel=g) for l, g in zip(lights, gels)]
+        return self.rendered(
+            lambda **request: plugin.render_lights(scene, items, ambient, **request), plugin,
+            scene, ambient)
+
+    def rendered(self, render, plugin, scene, ambient):
+        """The layer's PNG bytes: the lit design, or the light map (ambient + (1 - ambient) E
+        per channel, to multiply over the art)."""
         o = self.options
         scale = scene.px_per_unit * o.dpi / 96.0
-        items = [dict(l, gel=g) for l, g in zip(lights, gels)]
         if o.mode == "lit":
-            image = plugin.render_lights(scene, items, ambient, scale=scale, quality=o.quality,
-                                         composite=True)
+            image = render(scale=scale, quality=o.quality, composite=True)
         else:
             import numpy
-            e = plugin.render_lights(scene, items, ambient, scale=scale,
-                                     quality=o.quality).array()
+            e = render(scale=scale, quality=o.quality).array()
             a = numpy.array(ambient, numpy.float32)
             rgba = numpy.ones((e.shape[0], e.shape[1], 4), numpy.float32)
             rgba[..., :3] = numpy.clip(a + (1 - a) * e, 0, 1)

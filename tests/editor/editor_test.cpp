@@ -176,6 +176,17 @@ class EditorUnderXvfb : public ::testing::Test {
         in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, s.rgb.data());
         return s;
     }
+    // The editor's X window id ("" when it has none).
+    std::string editorWindow() const {
+        FILE *p = popen(
+            ("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'").c_str(),
+            "r");
+        if (!p) return "";
+        char id[64] = {0};
+        const bool read = fgets(id, sizeof id, p) != nullptr;
+        pclose(p);
+        return read ? std::to_string(std::stoul(id)) : "";
+    }
     // Press at a, move in steps to b, release (window-relative pixels).
     void dragOnWindow(const std::string &window, double ax, double ay, double bx, double by) {
         auto at = [&](double px, double py) {
@@ -211,17 +222,8 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
     editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
     json frame = editor_.waitFor("frame", true);
     ASSERT_FALSE(frame.is_null()) << "the editor showed no converged frame";
-    std::string window;
-    {
-        FILE *p = popen(
-            ("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'").c_str(),
-            "r");
-        ASSERT_TRUE(p);
-        char id[64] = {0};
-        ASSERT_TRUE(fgets(id, sizeof id, p));
-        pclose(p);
-        window = std::to_string(std::stoul(id));
-    }
+    const std::string window = editorWindow();
+    ASSERT_FALSE(window.empty());
     ASSERT_TRUE(x("windowmove " + window + " 0 0"));
     // Keys go to the focused window as real (XTEST) events: GTK ignores sent ones.
     ASSERT_TRUE(x("windowfocus --sync " + window));
@@ -317,17 +319,8 @@ TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
     json frame = editor_.waitFor("frame", true);
     ASSERT_FALSE(frame.is_null());
     EXPECT_EQ(frame["lights"], 1);
-    std::string window;
-    {
-        FILE *p = popen(
-            ("DISPLAY=" + display_ + " xdotool search --sync --name 'dlls-demo edit'").c_str(),
-            "r");
-        ASSERT_TRUE(p);
-        char id[64] = {0};
-        ASSERT_TRUE(fgets(id, sizeof id, p));
-        pclose(p);
-        window = std::to_string(std::stoul(id));
-    }
+    const std::string window = editorWindow();
+    ASSERT_FALSE(window.empty());
     ASSERT_TRUE(x("windowmove " + window + " 0 0"));
     ASSERT_TRUE(x("windowfocus --sync " + window));
     const json keyShadow = frame["handles"]["shadow"];
