@@ -28,6 +28,7 @@ add_executable(dlls_abi_tests
     abi/edit_abi_test.cpp
     abi/extremes_abi_test.cpp
     abi/image_stream_test.cpp
+    abi/gel_rotation_abi_test.cpp
     abi/light_set_abi_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp

@@ -64,6 +64,23 @@ _Static_assert(sizeof(dlls_image_io_v1) == 8, "dlls_image_io_v1");
 _Static_assert(sizeof(dlls_image_stream_v1) == 24, "dlls_image_stream_v1");
 _Static_assert(sizeof(dlls_edit_v1) == 48, "dlls_edit_v1");
 _Static_assert(sizeof(dlls_document_v1) == 32, "dlls_document_v1");
+/* 1.6: light sets. */
+_Static_assert(sizeof(dlls_set_light) == 176, "dlls_set_light");
+_Static_assert(offsetof(dlls_set_light, gel) == 128, "dlls_set_light.gel");
+_Static_assert(offsetof(dlls_set_light, color) == 136, "dlls_set_light.color");
+_Static_assert(offsetof(dlls_set_light, name) == 160, "dlls_set_light.name");
+_Static_assert(offsetof(dlls_set_light, gel_rotation_deg) == 168,
+               "dlls_set_light.gel_rotation_deg");
+_Static_assert(sizeof(dlls_light_set) == 40, "dlls_light_set");
+_Static_assert(offsetof(dlls_light_set, ambient) == 16, "dlls_light_set.ambient");
+_Static_assert(sizeof(dlls_stored_set_light) == 1248, "dlls_stored_set_light");
+_Static_assert(offsetof(dlls_stored_set_light, gel_rotation_deg) == 152,
+               "dlls_stored_set_light.gel_rotation_deg");
+_Static_assert(offsetof(dlls_stored_set_light, gel) == 224, "dlls_stored_set_light.gel");
+_Static_assert(sizeof(dlls_stored_light_set) == 20000, "dlls_stored_light_set");
+_Static_assert(sizeof(dlls_render_v2) == 8, "dlls_render_v2");
+_Static_assert(sizeof(dlls_progressive_v2) == 24, "dlls_progressive_v2");
+_Static_assert(sizeof(dlls_document_v2) == 32, "dlls_document_v2");
 #endif
 
 int dlls_struct_layout_frozen(void) {

@@ -32,7 +32,9 @@ std::string nameOf(const char *name) {
 SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
     requireReserved(c.reserved, "reserved");
     SetLight light;
-    light.light = deriveForScene(lightParamsFromC(readVersionedInput(&c.params, "params")), scene);
+    LightParams params = lightParamsFromC(readVersionedInput(&c.params, "params"));
+    params.gelRotationDeg = c.gel_rotation_deg;
+    light.light = deriveForScene(params, scene);
     light.gel = gelOf(c.gel);
     for (int k = 0; k < 3; ++k) {
         const double v = c.color[k];
@@ -83,8 +85,8 @@ RenderLights renderLightsFromSet(const dlls_light_set *set, const Scene &scene) 
     if (s.count == 0) return out;
     requirePointer(s.lights, "lights->lights");
     // Entries are lights[0].struct_size apart (a newer host's larger entries).
-    const uint32_t stride = requireStructSize(s.lights, "lights->lights[0]",
-                                              offsetof(dlls_set_light, name) + sizeof(char *));
+    const uint32_t stride =
+        requireStructSize(s.lights, "lights->lights[0]", sizeof(dlls_set_light));
     const auto *bytes = reinterpret_cast<const unsigned char *>(s.lights);
     for (uint32_t k = 0; k < s.count; ++k) {
         const std::string where = "lights[" + std::to_string(k) + "]";

@@ -9,8 +9,12 @@
 namespace dlls::abi {
 namespace {
 
-float unit(float v) { return v > 0 ? (v < 1 ? v : 1.0f) : 0.0f; }  // NaN -> 0
-uint16_t word(float v) { return uint16_t(std::lround(unit(v) * 65535.0f)); }
+float unit(float v) {
+    return v > 0 ? (v < 1 ? v : 1.0f) : 0.0f;
+}  // NaN -> 0
+uint16_t word(float v) {
+    return uint16_t(std::lround(unit(v) * 65535.0f));
+}
 
 }  // namespace
 
@@ -38,9 +42,9 @@ PackedPixels packPixels(const dlls_image_view &view, int bits, int channels) {
                 if (floatFile)
                     out.floats.push_back(px[c]);
                 else if (bits == 16)
-                    out.words.push_back(!inputFloat ? uint16_t(bx[c] * 257)
-                                                    : word(c < 3 ? linearToSrgb(unit(px[c]))
-                                                                 : unit(px[3])));
+                    out.words.push_back(
+                        !inputFloat ? uint16_t(bx[c] * 257)
+                                    : word(c < 3 ? linearToSrgb(unit(px[c])) : unit(px[3])));
                 else if (inputFloat)
                     out.bytes.push_back(
                         c < 3 ? linearToSrgb8(px[c])

@@ -80,6 +80,17 @@ inline Vector2 unitFromDegrees(double degrees) {
     return {std::cos(radians), std::sin(radians)};
 }
 
+// The same, exact at multiples of 90 degrees (a quarter turn is then a permutation with signs,
+// not cos(pi/2) = 6e-17).
+inline Vector2 unitFromDegreesExact(double degrees) {
+    const double turn = std::fmod(degrees, 360.0);
+    if (turn == 0) return {1, 0};
+    if (turn == 90 || turn == -270) return {0, 1};
+    if (turn == 180 || turn == -180) return {-1, 0};
+    if (turn == 270 || turn == -90) return {0, -1};
+    return unitFromDegrees(turn);
+}
+
 // A rectangle in canvas units, SVG convention (x, y is the top-left corner, y down).
 struct Rect {
     double x = 0, y = 0, width = 0, height = 0;

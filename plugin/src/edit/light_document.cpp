@@ -106,6 +106,7 @@ void writeLightFields(Json &j, const StoredLight &light, bool ambient) {
     j["intensity"] = p.intensity;
     if (ambient) j["ambient"] = p.ambient;
     j["normalize"] = p.normalization == Normalization::Paper ? "paper" : "exact";
+    if (!ambient) j["gel_rotation"] = p.gelRotationDeg;  // (the set form only)
 }
 
 // Reads one light field; false when `key` is not one.
@@ -136,6 +137,8 @@ bool readLightField(const std::string &key, const Json &v, StoredLight &light, b
         p.intensity = number(v, key);
     } else if (key == "ambient" && ambient) {
         p.ambient = number(v, key);
+    } else if (key == "gel_rotation" && !ambient) {
+        p.gelRotationDeg = number(v, key);
     } else if (key == "normalize") {
         if (v == "exact")
             p.normalization = Normalization::Exact;
@@ -201,6 +204,9 @@ bool StoredSetLight::operator==(const StoredSetLight &o) const {
 
 std::string lightToJson(const StoredLight &light) {
     validateLightParams(light.params);
+    if (light.params.gelRotationDeg != 0)
+        throw Error(ErrorCode::Unsupported,
+                    "a rotated gel is stored in the light-set form (dlls.document/2) only");
     checkGelPath(light.gel);
     Json j;
     j["format"] = kFormat;
@@ -327,10 +333,10 @@ StoredLight singleLightOf(const StoredLightSet &set) {
                         " lights; dlls.document/1 reads one (use dlls.document/2)");
     const StoredSetLight &l = set.lights[0];
     if (l.color != RgbFactor{1, 1, 1} || set.ambient[1] != set.ambient[0] ||
-        set.ambient[2] != set.ambient[0])
+        set.ambient[2] != set.ambient[0] || l.light.params.gelRotationDeg != 0)
         throw Error(ErrorCode::Unsupported,
-                    "the stored light has a colour or a coloured ambient; dlls.document/1 "
-                    "cannot say it (use dlls.document/2)");
+                    "the stored light has a colour, a coloured ambient or a rotated gel; "
+                    "dlls.document/1 cannot say it (use dlls.document/2)");
     StoredLight light = l.light;
     light.params.ambient = set.ambient[0];
     return light;

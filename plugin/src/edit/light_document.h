@@ -7,9 +7,11 @@
 //    "ambient": a, "normalize": "exact" | "paper"}
 // A set of lights ("dlls.lights", version 1; dlls.document/2):
 //   {"format": "dlls.lights", "version": 1, "ambient": [r, g, b],
-//    "lights": [{"name": "key", "color": [r, g, b], "gel": ..., "texture_rect": ..., ...}]}
+//    "lights": [{"name": "key", "color": [r, g, b], "gel": ..., "texture_rect": ...,
+//                "gel_rotation": degrees, ...}]}
 // each light with the one-light keys but format, version and ambient (the set's), plus an
-// optional name and colour. A one-light document reads as a set of one (ambient grey).
+// optional name, colour and gel rotation. A one-light document reads as a set of one (ambient
+// grey).
 //
 // Numbers are written in the shortest form that reads back to the same double, so a light
 // round-trips exactly. Reading is strict (hostile input is expected: it may come from any

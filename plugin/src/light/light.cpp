@@ -26,6 +26,8 @@ Light Light::derive(const LightParams &params, double autoGelHeight) {
 
     light.textureCenter = params.textureRect.center();
     light.textureSize = params.textureRect.size();
+    light.gelAxisU = unitFromDegreesExact(params.gelRotationDeg);
+    light.gelAxisV = {-light.gelAxisU.y, light.gelAxisU.x};
     light.invGelHeight = 1 / light.gelHeight;
     light.invTextureSize = {1 / light.textureSize.x, 1 / light.textureSize.y};
     // Subnormal sizes have no finite reciprocal: no renderer could use them.

@@ -11,6 +11,7 @@
 //   tanTheta            1              tau = sqrt(1 - a_s^2) / a_s
 //   kernelAxisA/B       canvas units   semi-axis vectors of the blur ellipse on the canvas
 //   gelHeight           canvas units   z_g
+//   gelAxisU/V          unit vectors   the gel's axes, rotated by phi about c_t
 #pragma once
 
 #include "core/geometry.h"
@@ -30,11 +31,25 @@ class Light {
     Vector2 slope(Point2 p, Vector2 kappa) const {
         return centerSlope + ((textureCenter - p) * alphaE + kappa * oneMinusAlphaE) * invGelHeight;
     }
-    // u = (p - c_t + kappa) / (w_t, h_t) + 1/2; (0,0) is the top-left corner of the texture.
+    // u = R(-phi) (p - c_t + kappa) / (w_t, h_t) + 1/2; (0,0) is the top-left corner of the
+    // texture, phi the gel's rotation about c_t.
     Point2 gelCoord(Point2 p, Vector2 kappa) const {
-        const Vector2 d = (p - textureCenter) + kappa;
+        const Vector2 d = gelLocal((p - textureCenter) + kappa);
         return {d.x * invTextureSize.x + 0.5, d.y * invTextureSize.y + 0.5};
     }
+    // A canvas offset from the texture centre in the gel's own axes (at phi = 0 the same
+    // numbers: x 1 + y 0 adds a zero).
+    Vector2 gelLocal(Vector2 d) const {
+        return {d.x * gelAxisU.x + d.y * gelAxisU.y, d.x * gelAxisV.x + d.y * gelAxisV.y};
+    }
+    // Half extents (x, y) on the canvas of the (rotated) texture rectangle.
+    Vector2 textureHalfExtent() const {
+        return {
+            std::abs(gelAxisU.x) * 0.5 * textureSize.x + std::abs(gelAxisV.x) * 0.5 * textureSize.y,
+            std::abs(gelAxisU.y) * 0.5 * textureSize.x +
+                std::abs(gelAxisV.y) * 0.5 * textureSize.y};
+    }
+    bool gelRotated() const { return gelAxisU.y != 0; }
     // G / G_c = (cos(theta) / alpha_s)^4 = ((1 + tau^2) / (1 + |sigma|^2))^2.
     double geometryRatio(Vector2 sigma) const {
         const double r = onePlusTan2 / (1 + lengthSquared(sigma));
@@ -43,7 +58,7 @@ class Light {
     // The same forms for a receiver at height h (the top of a raised object): the canvas
     // moves up to z = h. With D = 1 - alpha_e h / z_g:
     //   sigma_h = sigma(p, kappa) / D
-    //   u_h     = [(p - c_t) + s tau h + kappa (1 - h / z_g)] / (w_t, h_t) / D + 1/2
+    //   u_h     = R(-phi) [(p - c_t) + s tau h + kappa (1 - h / z_g)] / (w_t, h_t) / D + 1/2
     //   G / G_c = ((1 + tau^2) / (1 + |sigma_h|^2))^2 / D^2
     // One reciprocal serves all three; at h = 0 (D = 1) they equal the plain forms bit for bit.
     struct ReceiverForms {
@@ -53,8 +68,8 @@ class Light {
     };
     ReceiverForms receiverFormsAt(Point2 p, double h, Vector2 kappa) const {
         const double invD = 1 / (1 - alphaE * h * invGelHeight);
-        const Vector2 d =
-            (p - textureCenter) + shadowDir * (tanTheta * h) + kappa * (1 - h * invGelHeight);
+        const Vector2 d = gelLocal((p - textureCenter) + shadowDir * (tanTheta * h) +
+                                   kappa * (1 - h * invGelHeight));
         const Vector2 sigma = slope(p, kappa) * invD;
         return {{d.x * invTextureSize.x * invD + 0.5, d.y * invTextureSize.y * invD + 0.5},
                 sigma,
@@ -76,6 +91,8 @@ class Light {
     Vector2 invTextureSize;
     Point2 textureCenter;
     Vector2 textureSize;
+    // The gel's axes on the canvas: (cos phi, sin phi) and (-sin phi, cos phi).
+    Vector2 gelAxisU{1, 0}, gelAxisV{0, 1};
     Vector2 shadowDir;  // normalized s
     double sinTheta = 0, tanTheta = 0, onePlusTan2 = 1;
     double alphaE = 0, oneMinusAlphaE = 1;

@@ -79,6 +79,8 @@ void validateLightParams(const LightParams &p) {
     requireFinite("ambient", p.ambient);
     if (!(p.ambient >= 0 && p.ambient <= 1))
         throwInvalid("ambient must be in [0, 1], got " + formatNumber(p.ambient));
+    requireFinite("gel_rotation_deg", p.gelRotationDeg);
+    requireAtMost("gel_rotation_deg", p.gelRotationDeg, kMaxGelRotationDeg);
     if (p.normalization != Normalization::Exact && p.normalization != Normalization::Paper)
         throwInvalid("normalization must be 0 (exact) or 1 (paper), got " +
                      std::to_string(static_cast<int>(p.normalization)));

@@ -16,6 +16,9 @@ struct LightParams {
     double gelHeight = 0;                           // z_g; 0 = automatic (resolved by deriveLight)
     double intensity = 1;  // irradiance at the texture centre, white gel, unshadowed
     double ambient = 0.2;  // fraction of the art's colour kept in full shadow
+    // The gel's rotation about the rectangle's centre, degrees from +x toward +y (as SVG's
+    // rotate()); |value| <= kMaxGelRotationDeg.
+    double gelRotationDeg = 0;
     Normalization normalization = Normalization::Exact;
     bool operator==(const LightParams &) const = default;
 };
@@ -27,6 +30,7 @@ inline constexpr double kMinAlphaS = 1e-9;
 inline constexpr double kMinLength = 1e-12, kMaxLength = 1e12, kMaxCoordinate = 1e15;
 inline constexpr double kMaxIntensity = 1e30;
 inline constexpr double kDefaultGelHeight = 100.0;
+inline constexpr double kMaxGelRotationDeg = 1e6;
 
 // Throws Error(InvalidArgument) with a message naming the first value out of its domain.
 void validateLightParams(const LightParams &params);

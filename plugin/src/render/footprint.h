@@ -2,7 +2,8 @@
 //
 // A ground point p sees the gel at u = (p - c_t + kappa) / (w_t, h_t) + 1/2 for kappa in the
 // blur ellipse (DESIGN.md section 3), whatever alpha_s and alpha_e: the footprint is the
-// texture rectangle grown by the ellipse's half extents. Outside it E = 0 exactly.
+// (rotated) texture rectangle's bounds grown by the ellipse's half extents. Outside it E = 0
+// exactly.
 #pragma once
 
 #include <algorithm>
@@ -23,7 +24,7 @@ inline Vector2 kernelHalfExtent(const Light &light) {
 inline Rect lightFootprint(const Light &light) {
     const Vector2 e = kernelHalfExtent(light);
     const Point2 c = light.textureCenter;
-    const Vector2 h = light.textureSize * 0.5 + e;
+    const Vector2 h = light.textureHalfExtent() + e;
     return {c.x - h.x, c.y - h.y, 2 * h.x, 2 * h.y};
 }
 

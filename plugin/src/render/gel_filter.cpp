@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/vector_clones.h"
+#include "render/quad_coverage.h"
 
 namespace dlls {
 
@@ -221,9 +222,21 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
     // costs the rectangle's cells, not the kernel's.
     padX_ = blur ? kernel_.radiusX + 1 : 0;
     padY_ = blur ? kernel_.radiusY : 0;
-    rect_ = {light.textureCenter.x - 0.5 * light.textureSize.x,
-             light.textureCenter.y - 0.5 * light.textureSize.y, light.textureSize.x,
-             light.textureSize.y};
+    // (With a rotated gel, the rectangle's bounds; its pixels' coverage is then the quad's.)
+    const Vector2 half = light.textureHalfExtent();
+    rect_ = {light.textureCenter.x - half.x, light.textureCenter.y - half.y, 2 * half.x,
+             2 * half.y};
+    quad_.reset();
+    if (light.gelRotated()) {
+        std::array<Point2, 4> corners;
+        const Vector2 u = light.gelAxisU * (0.5 * light.textureSize.x),
+                      v = light.gelAxisV * (0.5 * light.textureSize.y);
+        corners[0] = light.textureCenter - u - v;
+        corners[1] = light.textureCenter + u - v;
+        corners[2] = light.textureCenter + u + v;
+        corners[3] = light.textureCenter - u + v;
+        quad_ = corners;
+    }
     const Rect &rect = rect_;
     auto cell = [&](double canvas, double origin) {
         return std::clamp(std::floor((canvas - origin) * s), -2e9, 2e9);
@@ -247,8 +260,8 @@ void FilteredGel::prepare(const Light &light, const PixelGrid &grid, const TileW
     grid_ = grid;
     sub_ = 1;  // sub-samples per pixel side where gel texels are smaller than pixels
     if (gel_)
-        sub_ = int(std::clamp(std::ceil(std::max(gel_->width() / (rect_.width * s),
-                                                 gel_->height() / (rect_.height * s))),
+        sub_ = int(std::clamp(std::ceil(std::max(gel_->width() / (light.textureSize.x * s),
+                                                 gel_->height() / (light.textureSize.y * s))),
                               1.0, 4.0));
     sub_ = std::max(1, sub_ / thinning);
     // The prefix tables' quantum: the largest run sum (kernel width x the largest averaged
@@ -288,7 +301,9 @@ void FilteredGel::averageRows(int rows, int threads) {
                 for (int q = 0; q < pw; ++q) {
                     const int i = px0 + q;
                     const double x0 = grid_.origin.x + i / s, x1 = grid_.origin.x + (i + 1) / s;
-                    const double coverage = cy * overlap(x0, x1, rect.x, rect.x + rect.width) * s;
+                    const double coverage =
+                        quad_ ? quadBoxOverlap(*quad_, x0, y0, x1, y1) * s * s
+                              : cy * overlap(x0, x1, rect.x, rect.x + rect.width) * s;
                     if (coverage <= 0) continue;
                     double sum[3] = {1, 1, 1};
                     if (gel) {

@@ -3,15 +3,17 @@
 //   F0(p) = (box_pixel * gel_on_rect * K)(p),  K = the uniform blur ellipse, normalized
 //
 // The gel is averaged over each pixel (supersampled when its texels are smaller than pixels;
-// the rectangle's edge by exact coverage), then convolved with K by row spans: per kernel row
-// one run of full-weight taps kept as a running sum plus a few fractional taps at its ends, so
-// the ellipse is exact and anti-aliased (not a Gaussian) at O(kernel height) per pixel. The
-// same pass gives the kernel's first moments (for the gel-geometry covariance).
-// F0 depends on the gel, the texture rectangle and the blur only: shadow-handle, alpha_e and
+// the rectangle's edge by exact coverage, of a rotated rectangle too), then convolved with K by row
+// spans: per kernel row one run of full-weight taps kept as a running sum plus a few fractional
+// taps at its ends, so the ellipse is exact and anti-aliased (not a Gaussian) at O(kernel height)
+// per pixel. The same pass gives the kernel's first moments (for the gel-geometry covariance). F0
+// depends on the gel, the texture rectangle and the blur only: shadow-handle, alpha_e and
 // gel-height gestures never re-filter it.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/parallel.h"
@@ -141,7 +143,8 @@ class FilteredGel {
     std::shared_ptr<const Gel> gel_;
     Light light_;
     PixelGrid grid_;
-    Rect rect_;
+    Rect rect_;                                  // the texture rectangle's bounds
+    std::optional<std::array<Point2, 4>> quad_;  // its corners, when the gel is rotated
     int nextBand_ = 0, bandCount_ = 0;
     Storage *storage_ = nullptr;
 };

@@ -92,10 +92,10 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
     const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
     countTiles(in.window, footprint, work);
 
-    const GelKey gelKey{in.gel.get(),     l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
-                        l.textureSize.y,  p.blurA,           p.blurB,           p.blurAngleDeg,
-                        in.grid.origin.x, in.grid.origin.y,  in.grid.scale,     footprint.x0,
-                        footprint.y0,     footprint.x1,      footprint.y1};
+    const GelKey gelKey{in.gel.get(),    l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
+                        l.textureSize.y, p.gelRotationDeg,  p.blurA,           p.blurB,
+                        p.blurAngleDeg,  in.grid.origin.x,  in.grid.origin.y,  in.grid.scale,
+                        footprint.x0,    footprint.y0,      footprint.x1,      footprint.y1};
     bool resetSamples = false;
     if (gelStart == GelStart::None) {
         // The caller filters band by band; what is kept is reset (nothing must read it).

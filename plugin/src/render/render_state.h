@@ -21,8 +21,8 @@
 //              8-bit level; once every tile has an estimate, batches go to the tiles whose
 //              samples remove the most squared error
 //
-// Cache keys: F0 <- gel, texture rect, blur, pixel grid. Hard passes <- occluders, shadow
-// direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
+// Cache keys: F0 <- gel, texture rect and its rotation, blur, pixel grid. Hard passes <- occluders,
+// shadow direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
 // and a footprint no larger than the one they were made for.
 // Penumbra samples <- both. Gbar is recomputed per call (microseconds at alpha_e = 0).
 #pragma once
@@ -96,7 +96,7 @@ class RenderState {
   private:
     struct GelKey {
         const Gel *gel;
-        double cx, cy, w, h, blurA, blurB, angle, ox, oy, scale;
+        double cx, cy, w, h, rotation, blurA, blurB, angle, ox, oy, scale;
         int x0, y0, x1, y1;
         bool operator==(const GelKey &) const = default;
     };

@@ -80,6 +80,7 @@ typedef struct dlls_stored_set_light {
     uint32_t reserved;        /* 0 */
     dlls_light_params params; /* params.struct_size must be set; params.ambient is not used */
     double color[3];          /* linear RGB factor, as dlls_set_light's */
+    double gel_rotation_deg;  /* as dlls_set_light's */
     char name[DLLS_MAX_LIGHT_NAME_BYTES + 1]; /* UTF-8, NUL-terminated; "" unnamed */
     char gel[DLLS_MAX_GEL_PATH_BYTES];        /* as dlls_stored_light's */
 } dlls_stored_set_light;

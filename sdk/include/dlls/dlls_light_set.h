@@ -20,6 +20,8 @@ DLLS_EXTERN_C_BEGIN
 #define DLLS_MAX_LIGHTS 16
 /* A light's name, UTF-8, at most this many bytes before its NUL. */
 #define DLLS_MAX_LIGHT_NAME_BYTES 63
+/* The largest |gel_rotation_deg|. */
+#define DLLS_MAX_GEL_ROTATION_DEG 1e6
 /* The largest colour component (as intensity: irradiance stays a finite float). */
 #define DLLS_MAX_LIGHT_COLOR 1e30
 
@@ -34,6 +36,10 @@ typedef struct dlls_set_light {
      * named light to its cached passes by name (unnamed ones by position), so adding, removing
      * or reordering named lights re-renders none of the others. */
     const char *name;
+    /* The gel's rotation about the texture rectangle's centre, degrees from +x toward +y (as
+     * SVG's rotate()), |value| <= DLLS_MAX_GEL_ROTATION_DEG; the gel coordinate becomes
+     * u = R(-phi)(p - c_t + kappa) / (w, h) + 1/2. Normalization is unchanged. */
+    double gel_rotation_deg;
 } dlls_set_light;
 
 typedef struct dlls_light_set {

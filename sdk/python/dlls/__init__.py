@@ -333,8 +333,9 @@ class Plugin:
 
     def render_lights(self, scene, lights, ambient=(0.2, 0.2, 0.2), **request):
         """Renders several lights (dlls.render/2): lights is a list of dicts with "light" (a
-        dlls_light_params), and optionally "gel" (a Gel), "color" ((r, g, b), linear) and
-        "name"; ambient is the set's (r, g, b). Keywords and result as render()."""
+        dlls_light_params), and optionally "gel" (a Gel), "color" ((r, g, b), linear), "name"
+        and "gel_rotation" (degrees); ambient is the set's (r, g, b). Keywords and result
+        as render()."""
         return self._render(scene, None, None, None, light_set=self._light_set(lights, ambient),
                             **request)
 
@@ -356,6 +357,7 @@ class Plugin:
             gel = item.get("gel")
             e.gel = gel._handle if gel else None
             e.color = tuple(item.get("color", (1.0, 1.0, 1.0)))
+            e.gel_rotation_deg = item.get("gel_rotation", 0.0)
             names.append(_bytes(item["name"]) if item.get("name") else None)
             e.name = names[-1]
         s = abi.dlls_light_set(struct_size=C.sizeof(abi.dlls_light_set), count=len(lights))
@@ -498,6 +500,7 @@ class Plugin:
             e.params = item["light"]
             e.params.struct_size = C.sizeof(abi.dlls_light_params)
             e.color = tuple(item.get("color", (1.0, 1.0, 1.0)))
+            e.gel_rotation_deg = item.get("gel_rotation", 0.0)
             e.name = _bytes(item.get("name") or "")
             e.gel = _bytes(item.get("gel") or "")
         return stored
@@ -506,6 +509,7 @@ class Plugin:
     def _lights_of(stored):
         lights = [{"light": stored.lights[k].params, "gel": stored.lights[k].gel.decode("utf-8"),
                    "color": tuple(stored.lights[k].color),
+                   "gel_rotation": stored.lights[k].gel_rotation_deg,
                    "name": stored.lights[k].name.decode("utf-8")} for k in range(stored.count)]
         return lights, tuple(stored.ambient)
 

@@ -231,7 +231,7 @@ class dlls_document_v1(C.Structure):
 class dlls_set_light(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
                 ("params", dlls_light_params), ("gel", gel), ("color", C.c_double * 3),
-                ("name", C.c_char_p)]
+                ("name", C.c_char_p), ("gel_rotation_deg", C.c_double)]
 
 
 class dlls_light_set(C.Structure):
@@ -256,6 +256,7 @@ class dlls_progressive_v2(C.Structure):
 class dlls_stored_set_light(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
                 ("params", dlls_light_params), ("color", C.c_double * 3),
+                ("gel_rotation_deg", C.c_double),
                 ("name", C.c_char * (MAX_LIGHT_NAME_BYTES + 1)),
                 ("gel", C.c_char * MAX_GEL_PATH_BYTES)]
 
