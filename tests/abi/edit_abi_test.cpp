@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <dlls/cpp/edit.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -260,6 +261,103 @@ TEST_F(LightSetDocument, BadSetsAreClearErrors) {
     set.lights[0].struct_size = sizeof set.lights[0];
     set.count = DLLS_MAX_LIGHTS + 1;
     EXPECT_EQ(t.light_set_to_json(instance_.get(), &set, nullptr, 0, &length), DLLS_ERR_LIMIT);
+}
+
+}  // namespace
+
+namespace {
+
+class EditRotation : public EditAbi {
+  protected:
+    // The canvas point at (x, y) of the rectangle's own frame, turned by `degrees` (computed
+    // here, not by the plugin).
+    static std::array<double, 2> at(const dlls_rect_d &r, double degrees, double x, double y) {
+        const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+        const double cx = r.x + r.width / 2, cy = r.y + r.height / 2;
+        return {cx + c * x - s * y, cy + s * x + c * y};
+    }
+};
+
+TEST_F(EditRotation, HandlesTurnWithTheGelAndTheRotationHandleTurnsIt) {
+    ASSERT_TRUE(edit_.hasRotation());
+    const dlls_edit_light light = dlls::EditApi::light(params_, 30);
+    const dlls_overlay_v2 o = edit_.overlay(light, options_, view_);
+    const dlls_rect_d &r = params_.texture_rect;
+    const double hw = r.width / 2, hh = r.height / 2;
+    const double corners[4][2] = {{-hw, -hh}, {hw, -hh}, {hw, hh}, {-hw, hh}};
+    for (int k = 0; k < 4; ++k) {
+        const auto p = at(r, 30, corners[k][0], corners[k][1]);
+        EXPECT_NEAR(o.overlay.rect_screen[k][0], 3 * p[0] - 5, 1e-9) << k;
+        EXPECT_NEAR(o.overlay.rect_screen[k][1], 3 * p[1] + 7, 1e-9) << k;
+    }
+    const auto top = at(r, 30, 0, -hh);
+    EXPECT_NEAR(o.overlay.handles[DLLS_HANDLE_RECT_TOP].canvas[0], top[0], 1e-9);
+    // The rotation handle: 26 px beyond the top edge's middle, along the gel's -y.
+    ASSERT_TRUE(o.rotate.visible);
+    const auto rot = at(r, 30, 0, -hh - 26.0 / 3);
+    EXPECT_NEAR(o.rotate.canvas[0], rot[0], 1e-9);
+    EXPECT_NEAR(o.rotate.canvas[1], rot[1], 1e-9);
+    EXPECT_EQ(o.gel_rotation_deg, 30);
+    // Every handle hits where it is drawn; inside the turned rectangle moves it; a corner of
+    // the upright rectangle outside the turned one hits nothing.
+    EXPECT_EQ(edit_.hitTest(light, options_, view_, o.rotate.screen[0] + 1, o.rotate.screen[1], 5),
+              uint32_t(DLLS_HANDLE_GEL_ROTATE));
+    for (uint32_t h = DLLS_HANDLE_RECT_TOP_LEFT; h <= DLLS_HANDLE_RECT_LEFT; ++h)
+        EXPECT_EQ(edit_.hitTest(light, options_, view_, o.overlay.handles[h].screen[0],
+                                o.overlay.handles[h].screen[1], 5),
+                  h);
+    const auto inside = at(r, 30, hw - 3, 0);
+    EXPECT_EQ(edit_.hitTest(light, options_, view_, 3 * inside[0] - 5, 3 * inside[1] + 7, 1),
+              uint32_t(DLLS_HANDLE_RECT_MOVE));
+    EXPECT_EQ(edit_.hitTest(light, options_, view_, 3 * (r.x + 1) - 5, 3 * (r.y + 1) + 7, 1),
+              uint32_t(DLLS_HANDLE_NONE));
+
+    // Dragging the rotation handle 40 degrees about the centre turns the gel by 40 (Shift: to
+    // 15-degree steps); the rest of the light is as it was.
+    const dlls_drag_v2 d = edit_.begin(light, options_, view_, DLLS_HANDLE_GEL_ROTATE,
+                                       o.rotate.screen[0], o.rotate.screen[1]);
+    const auto turned = at(r, 70, 0, -hh - 26.0 / 3);
+    const dlls_edit_light after = edit_.update(d, 3 * turned[0] - 5, 3 * turned[1] + 7, 0);
+    EXPECT_NEAR(after.gel_rotation_deg, 70, 1e-9);
+    EXPECT_EQ(std::memcmp(&after.params, &params_, sizeof params_), 0);
+    EXPECT_NEAR(edit_.end(d, 3 * turned[0] - 5, 3 * turned[1] + 7, DLLS_MODIFIER_SHIFT)
+                    .gel_rotation_deg,
+                75, 1e-9);
+}
+
+TEST_F(EditRotation, ACornerDragWorksInTheTurnedRectanglesFrame) {
+    const dlls_edit_light light = dlls::EditApi::light(params_, 30);
+    const dlls_overlay_v2 o = edit_.overlay(light, options_, view_);
+    const double *corner = o.overlay.handles[DLLS_HANDLE_RECT_BOTTOM_RIGHT].screen;
+    const dlls_drag_v2 d = edit_.begin(light, options_, view_, DLLS_HANDLE_RECT_BOTTOM_RIGHT,
+                                       corner[0], corner[1]);
+    // 12 screen px along the gel's own x: the width grows by 4 canvas units, the height stays,
+    // the rotation stays and the opposite (top-left) corner stays where it was.
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    const dlls_edit_light after = edit_.update(d, corner[0] + 12 * c, corner[1] + 12 * s, 0);
+    EXPECT_NEAR(after.params.texture_rect.width, params_.texture_rect.width + 4, 1e-9);
+    EXPECT_NEAR(after.params.texture_rect.height, params_.texture_rect.height, 1e-9);
+    EXPECT_EQ(after.gel_rotation_deg, 30);
+    const dlls_overlay_v2 moved = edit_.overlay(after, options_, view_);
+    EXPECT_NEAR(moved.overlay.rect_screen[0][0], o.overlay.rect_screen[0][0], 1e-9);
+    EXPECT_NEAR(moved.overlay.rect_screen[0][1], o.overlay.rect_screen[0][1], 1e-9);
+}
+
+TEST_F(EditRotation, UnturnedItIsEditOneAndEditOneNeverSeesTheRotationHandle) {
+    const dlls_overlay one = edit_.overlay(params_, options_, view_);
+    const dlls_overlay_v2 two = edit_.overlay(dlls::EditApi::light(params_, 0), options_, view_);
+    EXPECT_EQ(std::memcmp(&one, &two.overlay, sizeof one), 0);
+    // dlls.edit/1 refuses the rotation handle; its hit test never answers it.
+    const double p[2] = {two.rotate.screen[0], two.rotate.screen[1]};
+    dlls_drag drag{};
+    drag.struct_size = sizeof drag;
+    EXPECT_EQ(table_.drag_begin(instance_.get(), &params_, &options_, &view_,
+                                DLLS_HANDLE_GEL_ROTATE, p, &drag),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(edit_.hitTest(params_, options_, view_, p[0], p[1], 3),
+              uint32_t(DLLS_HANDLE_GEL_ROTATE));
+    EXPECT_EQ(edit_.hitTest(dlls::EditApi::light(params_, 0), options_, view_, p[0], p[1], 3),
+              uint32_t(DLLS_HANDLE_GEL_ROTATE));
 }
 
 }  // namespace

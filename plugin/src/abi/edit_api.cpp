@@ -1,4 +1,4 @@
-// edit_api.cpp: "dlls.edit/1": overlay, hit-testing and drags over the core's edit/.
+// edit_api.cpp: "dlls.edit/1" and "/2": overlay, hit-testing and drags over the core's edit/.
 #include <cmath>
 
 #include "abi/guard.h"
@@ -56,11 +56,34 @@ LightParams paramsFromC(const dlls_light_params *params) {
     return lightParamsFromC(readVersionedInput(params, "params"));
 }
 
-Handle handleFromC(uint32_t h) {
-    if (h < uint32_t(Handle::RectMove) || h >= uint32_t(kHandleCount))
-        throwInvalid("handle " + std::to_string(h) +
-                     " is not a handle (DLLS_HANDLE_RECT_MOVE .. DLLS_HANDLE_GEL_HEIGHT)");
+// count: kHandleCountV1 (dlls.edit/1) or kHandleCount.
+Handle handleFromC(uint32_t h, int count) {
+    if (h < uint32_t(Handle::RectMove) || h >= uint32_t(count))
+        throwInvalid("handle " + std::to_string(h) + " is not a handle (DLLS_HANDLE_RECT_MOVE .. " +
+                     (count == kHandleCount ? "DLLS_HANDLE_GEL_ROTATE)" : "DLLS_HANDLE_GEL_HEIGHT)"));
     return Handle(h);
+}
+
+LightParams editLightFromC(const dlls_edit_light *light) {
+    const dlls_edit_light l = readVersionedInput(light, "light");
+    requireReserved(l.reserved, "light->reserved");
+    LightParams p = lightParamsFromC(readVersionedInput(&l.params, "light->params"));
+    p.gelRotationDeg = l.gel_rotation_deg;
+    return p;
+}
+
+dlls_edit_light editLightToC(const LightParams &p) {
+    dlls_edit_light c{};
+    c.struct_size = sizeof c;
+    c.params = lightParamsToC(p);
+    c.gel_rotation_deg = p.gelRotationDeg;
+    return c;
+}
+
+EditOptions optionsWithRotation(const dlls_edit_options *options) {
+    EditOptions o = optionsFromC(readVersionedInput(options, "options"));
+    o.rotationHandle = true;
+    return o;
 }
 
 void put(double out[2], Point2 p) {
@@ -75,6 +98,35 @@ dlls_result DLLS_ABI optionsDefault(dlls_instance inst, dlls_edit_options *optio
     });
 }
 
+dlls_overlay overlayToC(const Overlay &o, const Affine &screen) {
+    dlls_overlay c{};
+    c.struct_size = sizeof c;
+    for (int h = 1; h < kHandleCountV1; ++h) {
+        dlls_handle_info &info = c.handles[h];
+        info.kind = uint32_t(h);
+        info.visible = o.handles[size_t(h)].visible;
+        put(info.canvas, o.handles[size_t(h)].canvas);
+        put(info.screen, screen.apply(o.handles[size_t(h)].canvas));
+    }
+    for (int k = 0; k < 4; ++k) put(c.rect_screen[k], screen.apply(o.corners[size_t(k)]));
+    put(c.center_screen, screen.apply(o.center));
+    put(c.shadow_guide_screen[0], screen.apply(o.center));
+    put(c.shadow_guide_screen[1], screen.apply(o.handles[size_t(Handle::Shadow)].canvas));
+    c.reference_height = o.referenceHeight;
+    c.shadow_length = o.shadowLength;
+    c.shadow_angle_deg = o.shadowAngleDeg;
+    put(c.blur_center, o.center);
+    c.blur_semi_axes[0] = o.blurA;
+    c.blur_semi_axes[1] = o.blurB;
+    c.blur_angle_deg = o.blurAngleDeg;
+    put(c.slider_screen[0], screen.apply(o.sliderStart));
+    put(c.slider_screen[1], screen.apply(o.sliderEnd));
+    put(c.stem_screen[0], screen.apply(o.center));
+    put(c.stem_screen[1], screen.apply(o.handles[size_t(Handle::GelHeight)].canvas));
+    c.gel_height = o.gelHeight;
+    return c;
+}
+
 dlls_result DLLS_ABI overlay(dlls_instance inst, const dlls_light_params *params,
                              const dlls_edit_options *options, const dlls_affine *view,
                              dlls_overlay *out) {
@@ -83,31 +135,26 @@ dlls_result DLLS_ABI overlay(dlls_instance inst, const dlls_light_params *params
         const Affine screen = affineFromC(view);
         const Overlay o = layoutOverlay(
             paramsFromC(params), optionsFromC(readVersionedInput(options, "options")), screen);
-        dlls_overlay c{};
+        writeVersionedOutput(out, overlayToC(o, screen));
+    });
+}
+
+dlls_result DLLS_ABI overlayV2(dlls_instance inst, const dlls_edit_light *light,
+                               const dlls_edit_options *options, const dlls_affine *view,
+                               dlls_overlay_v2 *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        checkVersionedOutput(out, "out");
+        const Affine screen = affineFromC(view);
+        const Overlay o = layoutOverlay(editLightFromC(light), optionsWithRotation(options), screen);
+        dlls_overlay_v2 c{};
         c.struct_size = sizeof c;
-        for (int h = 1; h < kHandleCount; ++h) {
-            dlls_handle_info &info = c.handles[h];
-            info.kind = uint32_t(h);
-            info.visible = o.handles[size_t(h)].visible;
-            put(info.canvas, o.handles[size_t(h)].canvas);
-            put(info.screen, screen.apply(o.handles[size_t(h)].canvas));
-        }
-        for (int k = 0; k < 4; ++k) put(c.rect_screen[k], screen.apply(o.corners[size_t(k)]));
-        put(c.center_screen, screen.apply(o.center));
-        put(c.shadow_guide_screen[0], screen.apply(o.center));
-        put(c.shadow_guide_screen[1], screen.apply(o.handles[size_t(Handle::Shadow)].canvas));
-        c.reference_height = o.referenceHeight;
-        c.shadow_length = o.shadowLength;
-        c.shadow_angle_deg = o.shadowAngleDeg;
-        put(c.blur_center, o.center);
-        c.blur_semi_axes[0] = o.blurA;
-        c.blur_semi_axes[1] = o.blurB;
-        c.blur_angle_deg = o.blurAngleDeg;
-        put(c.slider_screen[0], screen.apply(o.sliderStart));
-        put(c.slider_screen[1], screen.apply(o.sliderEnd));
-        put(c.stem_screen[0], screen.apply(o.center));
-        put(c.stem_screen[1], screen.apply(o.handles[size_t(Handle::GelHeight)].canvas));
-        c.gel_height = o.gelHeight;
+        c.overlay = overlayToC(o, screen);
+        const Overlay::Entry &rotate = o.handles[size_t(Handle::GelRotate)];
+        c.rotate.kind = DLLS_HANDLE_GEL_ROTATE;
+        c.rotate.visible = rotate.visible;
+        put(c.rotate.canvas, rotate.canvas);
+        put(c.rotate.screen, screen.apply(rotate.canvas));
+        c.gel_rotation_deg = o.gelRotationDeg;
         writeVersionedOutput(out, c);
     });
 }
@@ -131,7 +178,7 @@ dlls_result DLLS_ABI dragBegin(dlls_instance inst, const dlls_light_params *para
         const LightParams start = paramsFromC(params);
         validateLightParams(start);
         const EditOptions o = optionsFromC(readVersionedInput(options, "options"));
-        handleFromC(handle);
+        handleFromC(handle, kHandleCountV1);
         dlls_drag d{};
         d.struct_size = sizeof d;
         d.handle = handle;
@@ -154,7 +201,7 @@ dlls_result DLLS_ABI dragUpdate(dlls_instance inst, const dlls_drag *drag, const
         if (modifiers & ~uint32_t(DLLS_MODIFIER_SHIFT | DLLS_MODIFIER_ALT))
             throwInvalid("modifiers has unknown flags: " + std::to_string(modifiers));
         DragStart start;
-        start.handle = handleFromC(d.handle);
+        start.handle = handleFromC(d.handle, kHandleCountV1);
         start.start = paramsFromC(&d.start);
         start.options = optionsFromC(readVersionedInput(&d.options, "drag->options"));
         start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
@@ -164,7 +211,65 @@ dlls_result DLLS_ABI dragUpdate(dlls_instance inst, const dlls_drag *drag, const
     });
 }
 
+dlls_result DLLS_ABI hitTestV2(dlls_instance inst, const dlls_edit_light *light,
+                               const dlls_edit_options *options, const dlls_affine *view,
+                               const double pointer[2], double tolerancePx, uint32_t *handle) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        requirePointer(handle, "handle");
+        *handle = uint32_t(hitTest(editLightFromC(light), optionsWithRotation(options),
+                                   affineFromC(view), pointFromC(pointer, "pointer"), tolerancePx));
+    });
+}
+
+dlls_result DLLS_ABI dragBeginV2(dlls_instance inst, const dlls_edit_light *light,
+                                 const dlls_edit_options *options, const dlls_affine *view,
+                                 uint32_t handle, const double pointer[2], dlls_drag_v2 *drag) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        checkVersionedOutput(drag, "drag");
+        const LightParams start = editLightFromC(light);
+        validateLightParams(start);
+        const EditOptions o = optionsWithRotation(options);
+        handleFromC(handle, kHandleCount);
+        dlls_drag_v2 d{};
+        d.struct_size = sizeof d;
+        d.handle = handle;
+        d.start = editLightToC(start);
+        d.options = optionsToC(o);
+        affineFromC(view);
+        d.screen_from_canvas = *view;
+        const Point2 p = pointFromC(pointer, "pointer");
+        d.pointer_start[0] = p.x;
+        d.pointer_start[1] = p.y;
+        writeVersionedOutput(drag, d);
+    });
+}
+
+dlls_result DLLS_ABI dragUpdateV2(dlls_instance inst, const dlls_drag_v2 *drag,
+                                  const double pointer[2], uint32_t modifiers,
+                                  dlls_edit_light *out) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        checkVersionedOutput(out, "out");
+        const dlls_drag_v2 d = readVersionedInput(drag, "drag");
+        if (modifiers & ~uint32_t(DLLS_MODIFIER_SHIFT | DLLS_MODIFIER_ALT))
+            throwInvalid("modifiers has unknown flags: " + std::to_string(modifiers));
+        DragStart start;
+        start.handle = handleFromC(d.handle, kHandleCount);
+        start.start = editLightFromC(&d.start);
+        start.options = optionsWithRotation(&d.options);
+        start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
+        start.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
+        writeVersionedOutput(out,
+                             editLightToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
+    });
+}
+
 }  // namespace
+
+const dlls_edit_v2 &editInterfaceV2() {
+    static const dlls_edit_v2 table = {optionsDefault, overlayV2,    hitTestV2,
+                                       dragBeginV2,    dragUpdateV2, dragUpdateV2};
+    return table;
+}
 
 const dlls_edit_v1 &editInterfaceV1() {
     static const dlls_edit_v1 table = {optionsDefault, overlay,    hitTestC,

@@ -41,6 +41,7 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (std::strcmp(id, DLLS_IMAGE_IO_V2_ID) == 0) return &imageIoInterfaceV2();
     if (std::strcmp(id, DLLS_IMAGE_STREAM_ID) == 0) return &imageStreamInterfaceV1();
     if (std::strcmp(id, DLLS_EDIT_ID) == 0) return &editInterfaceV1();
+    if (std::strcmp(id, DLLS_EDIT_V2_ID) == 0) return &editInterfaceV2();
     if (std::strcmp(id, DLLS_DOCUMENT_ID) == 0) return &documentInterfaceV1();
     if (std::strcmp(id, DLLS_DOCUMENT_V2_ID) == 0) return &documentInterfaceV2();
     return nullptr;

@@ -19,6 +19,7 @@ const dlls_image_io_v1 &imageIoInterfaceV1();
 const dlls_image_io_v2 &imageIoInterfaceV2();
 const dlls_image_stream_v1 &imageStreamInterfaceV1();
 const dlls_edit_v1 &editInterfaceV1();
+const dlls_edit_v2 &editInterfaceV2();
 const dlls_document_v1 &documentInterfaceV1();
 const dlls_document_v2 &documentInterfaceV2();
 

@@ -107,14 +107,38 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
         case Handle::TopRight:
         case Handle::BottomRight:
         case Handle::BottomLeft:
-            p.textureRect = dragCorner(drag.start.textureRect, drag.handle, delta, mods, least);
-            break;
         case Handle::Top:
         case Handle::Right:
         case Handle::Bottom:
-        case Handle::Left:
-            p.textureRect = dragEdge(drag.start.textureRect, drag.handle, delta, mods, least);
+        case Handle::Left: {
+            const bool corner = drag.handle <= Handle::BottomLeft;
+            const Rect &r0 = drag.start.textureRect;
+            if (drag.start.gelRotationDeg == 0) {
+                p.textureRect = corner ? dragCorner(r0, drag.handle, delta, mods, least)
+                                       : dragEdge(r0, drag.handle, delta, mods, least);
+                break;
+            }
+            // A turned rectangle: the same drag in its own frame (centred on its centre),
+            // the result's centre mapped back to the canvas.
+            const Vector2 u = unitFromDegreesExact(drag.start.gelRotationDeg), v{-u.y, u.x};
+            const Rect local{-0.5 * r0.width, -0.5 * r0.height, r0.width, r0.height};
+            const Vector2 d{dot(delta, u), dot(delta, v)};
+            const Rect r = corner ? dragCorner(local, drag.handle, d, mods, least)
+                                  : dragEdge(local, drag.handle, d, mods, least);
+            const Point2 moved = c + u * r.center().x + v * r.center().y;
+            p.textureRect = {moved.x - 0.5 * r.width, moved.y - 0.5 * r.height, r.width,
+                             r.height};
             break;
+        }
+        case Handle::GelRotate: {
+            // The handle points up the gel's own frame (-v), at the rotation plus -90 degrees.
+            const Vector2 w = handle - c;
+            if (!(length(w) > 0)) break;  // onto the centre: the rotation is kept
+            double degrees = std::atan2(w.y, w.x) * kDegrees + 90;
+            if (mods & kModifierShift) degrees = snapDegrees(degrees, 15);
+            p.gelRotationDeg = degrees;
+            break;
+        }
         case Handle::Shadow: {
             Vector2 v = handle - c;
             const double l = length(v);
@@ -168,7 +192,7 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
         }
         default:
             throwInvalid("drag handle " + std::to_string(uint32_t(drag.handle)) +
-                         " is not a handle (DLLS_HANDLE_RECT_MOVE .. DLLS_HANDLE_GEL_HEIGHT)");
+                         " is not a handle (DLLS_HANDLE_RECT_MOVE .. DLLS_HANDLE_GEL_ROTATE)");
     }
     validateLightParams(p);
     return p;

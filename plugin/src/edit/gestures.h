@@ -13,7 +13,8 @@
 namespace dlls {
 
 enum Modifier : uint32_t {
-    kModifierShift = 1u << 0,  // corners: keep aspect; move: one axis; angles: 15-degree steps
+    kModifierShift = 1u << 0,  // corners: keep aspect; move: one axis; angles (shadow, blur,
+                               // gel rotation): 15-degree steps
     kModifierAlt = 1u << 1,    // corners and edges: about the centre; blur a: both axes
 };
 

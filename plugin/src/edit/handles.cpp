@@ -32,6 +32,7 @@ void validateEditOptions(const EditOptions &o) {
     requirePositiveOption("min_handle_distance_px", o.minHandleDistancePx);
     requirePositiveOption("slider_offset_px", o.sliderOffsetPx);
     requirePositiveOption("min_rect_size_px", o.minRectSizePx);
+    requirePositiveOption("rotation_handle_offset_px", o.rotationHandleOffsetPx);
     if (!(o.maxAlphaE > 0 && o.maxAlphaE < 1))
         throwInvalid("max_alpha_e must be in (0, 1), got " + formatNumber(o.maxAlphaE));
 }
@@ -61,17 +62,34 @@ Overlay layoutOverlay(const LightParams &p, const EditOptions &o, const Affine &
     const Rect &r = p.textureRect;
     const Point2 c = r.center();
     overlay.center = c;
-    overlay.corners = {Point2{r.x, r.y}, Point2{r.x + r.width, r.y},
-                       Point2{r.x + r.width, r.y + r.height}, Point2{r.x, r.y + r.height}};
+    // The gel's axes: the rectangle turns with it about its centre.
+    const Vector2 u = unitFromDegreesExact(p.gelRotationDeg), v{-u.y, u.x};
+    auto at = [&](double x, double y) {  // (x, y) in the rectangle's own frame, from c
+        return c + u * x + v * y;
+    };
+    const double hw = 0.5 * r.width, hh = 0.5 * r.height;
+    if (p.gelRotationDeg == 0) {  // (the upright corners exactly as given)
+        overlay.corners = {Point2{r.x, r.y}, Point2{r.x + r.width, r.y},
+                           Point2{r.x + r.width, r.y + r.height}, Point2{r.x, r.y + r.height}};
+        set(Handle::Top, {c.x, r.y});
+        set(Handle::Right, {r.x + r.width, c.y});
+        set(Handle::Bottom, {c.x, r.y + r.height});
+        set(Handle::Left, {r.x, c.y});
+    } else {
+        overlay.corners = {at(-hw, -hh), at(hw, -hh), at(hw, hh), at(-hw, hh)};
+        set(Handle::Top, at(0, -hh));
+        set(Handle::Right, at(hw, 0));
+        set(Handle::Bottom, at(0, hh));
+        set(Handle::Left, at(-hw, 0));
+    }
     set(Handle::RectMove, c);
     set(Handle::TopLeft, overlay.corners[0]);
     set(Handle::TopRight, overlay.corners[1]);
     set(Handle::BottomRight, overlay.corners[2]);
     set(Handle::BottomLeft, overlay.corners[3]);
-    set(Handle::Top, {c.x, r.y});
-    set(Handle::Right, {r.x + r.width, c.y});
-    set(Handle::Bottom, {c.x, r.y + r.height});
-    set(Handle::Left, {r.x, c.y});
+    overlay.gelRotationDeg = p.gelRotationDeg;
+    if (o.rotationHandle)
+        set(Handle::GelRotate, at(0, -hh - o.rotationHandleOffsetPx / pixels));
 
     // The shadow an object of the reference height casts, from the texture centre.
     const double dirLength = length(p.shadowDir);

@@ -1,7 +1,7 @@
 // handles.h: where a light's on-canvas handles are, and which one a pointer is over.
 //
 // All handles derive from the light parameters and the host's view: the rectangle's corners
-// and edges, the shadow handle at the end of the shadow an object of the reference height
+// and edges (turned with the gel), a rotation handle beyond its top edge (dlls.edit/2), the shadow handle at the end of the shadow an object of the reference height
 // casts from the texture centre (length h_ref tan(theta), DESIGN.md section 2), the blur
 // ellipse's axis ends (kept a few screen pixels out so a zero blur stays grabbable), an
 // alpha_e slider under the rectangle and a gel-height stem pointing up the screen.
@@ -31,8 +31,10 @@ enum class Handle : uint32_t {
     BlurB,
     AlphaE,
     GelHeight,
+    GelRotate,  // dlls.edit/2 only
 };
-inline constexpr int kHandleCount = 15;
+inline constexpr int kHandleCount = 16;
+inline constexpr int kHandleCountV1 = 15;  // dlls.edit/1's handles (without GelRotate)
 
 struct EditOptions {
     double referenceHeight = 20;
@@ -43,6 +45,10 @@ struct EditOptions {
     double sliderOffsetPx = 22;
     double minRectSizePx = 4;
     double maxAlphaE = 0.9;
+    // The gel-rotation handle, this far beyond the rectangle's top edge (screen pixels); false:
+    // no such handle (dlls.edit/1).
+    bool rotationHandle = false;
+    double rotationHandleOffsetPx = 26;
 };
 void validateEditOptions(const EditOptions &options);
 
@@ -58,6 +64,7 @@ struct Overlay {
     double blurA = 0, blurB = 0, blurAngleDeg = 0;
     Point2 sliderStart, sliderEnd;  // alpha_e = 0 and max_alpha_e
     double gelHeight = 0;
+    double gelRotationDeg = 0;
 };
 
 // Throws Error(InvalidArgument) for invalid parameters, options or view.

@@ -152,6 +152,69 @@ typedef struct dlls_edit_v1 {
                                     dlls_light_params *out);
 } dlls_edit_v1;
 
+/* "dlls.edit/2" (since 1.6): dlls.edit/1 for a light with a turned gel. The rectangle's
+ * corners and edges turn with the gel (a corner or edge drag works in the rectangle's own
+ * frame), and a rotation handle sits rotation_handle_offset_px beyond the top edge's middle:
+ * dragging it turns the gel about the texture centre (Shift: 15-degree steps). */
+#define DLLS_EDIT_V2_ID "dlls.edit/2"
+
+enum {
+    DLLS_HANDLE_GEL_ROTATE = 15, /* beyond the top edge: the gel's rotation (dlls.edit/2) */
+    DLLS_HANDLE_COUNT_V2 = 16
+};
+
+/* The light an edit works on: the gestures and the gel's rotation. */
+typedef struct dlls_edit_light {
+    uint32_t struct_size;     /* sizeof(dlls_edit_light) */
+    uint32_t reserved;        /* 0 */
+    dlls_light_params params; /* params.struct_size must be set */
+    double gel_rotation_deg;  /* as dlls_set_light's */
+} dlls_edit_light;
+
+typedef struct dlls_overlay_v2 {
+    uint32_t struct_size;     /* sizeof(dlls_overlay_v2) */
+    uint32_t reserved;
+    dlls_overlay overlay;     /* rect_screen and the rectangle's handles turned with the gel */
+    dlls_handle_info rotate;  /* DLLS_HANDLE_GEL_ROTATE */
+    double gel_rotation_deg;
+} dlls_overlay_v2;
+
+typedef struct dlls_drag_v2 {
+    uint32_t struct_size;  /* sizeof(dlls_drag_v2) */
+    uint32_t handle;       /* DLLS_HANDLE_* being dragged, DLLS_HANDLE_GEL_ROTATE included */
+    dlls_edit_light start; /* the light when the drag began (the host's undo point) */
+    dlls_edit_options options;
+    dlls_affine screen_from_canvas;
+    double pointer_start[2]; /* screen pixels */
+} dlls_drag_v2;
+
+typedef struct dlls_edit_v2 {
+    /* [any-thread] As dlls.edit/1's. */
+    dlls_result(DLLS_ABI *options_default)(dlls_instance inst, dlls_edit_options *options);
+    /* [any-thread] As dlls.edit/1's, with the rotation handle. */
+    dlls_result(DLLS_ABI *overlay)(dlls_instance inst, const dlls_edit_light *light,
+                                   const dlls_edit_options *options,
+                                   const dlls_affine *screen_from_canvas, dlls_overlay_v2 *out);
+    /* [any-thread] As dlls.edit/1's; may answer DLLS_HANDLE_GEL_ROTATE. */
+    dlls_result(DLLS_ABI *hit_test)(dlls_instance inst, const dlls_edit_light *light,
+                                    const dlls_edit_options *options,
+                                    const dlls_affine *screen_from_canvas, const double pointer[2],
+                                    double tolerance_px, uint32_t *handle);
+    /* [any-thread] As dlls.edit/1's. */
+    dlls_result(DLLS_ABI *drag_begin)(dlls_instance inst, const dlls_edit_light *light,
+                                      const dlls_edit_options *options,
+                                      const dlls_affine *screen_from_canvas, uint32_t handle,
+                                      const double pointer[2], dlls_drag_v2 *drag);
+    /* [any-thread] As dlls.edit/1's. */
+    dlls_result(DLLS_ABI *drag_update)(dlls_instance inst, const dlls_drag_v2 *drag,
+                                       const double pointer[2], uint32_t modifiers,
+                                       dlls_edit_light *out);
+    /* [any-thread] As dlls.edit/1's. */
+    dlls_result(DLLS_ABI *drag_end)(dlls_instance inst, const dlls_drag_v2 *drag,
+                                    const double pointer[2], uint32_t modifiers,
+                                    dlls_edit_light *out);
+} dlls_edit_v2;
+
 DLLS_EXTERN_C_END
 
 #endif /* DLLS_EDIT_H */

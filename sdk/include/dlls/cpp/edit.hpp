@@ -14,7 +14,9 @@ namespace dlls {
 class EditApi {
   public:
     explicit EditApi(const Instance &instance)
-        : instance_(instance), table_(instance.plugin().require<dlls_edit_v1>(DLLS_EDIT_ID)) {}
+        : instance_(instance),
+          table_(instance.plugin().require<dlls_edit_v1>(DLLS_EDIT_ID)),
+          table2_(instance.plugin().interface<dlls_edit_v2>(DLLS_EDIT_V2_ID)) {}
 
     dlls_edit_options defaults() const {
         dlls_edit_options o{};
@@ -64,7 +66,60 @@ class EditApi {
         return call(table_.drag_end, drag, x, y, modifiers);
     }
 
+    // A light with a turned gel (dlls.edit/2, ABI 1.6).
+    bool hasRotation() const { return table2_ != nullptr; }
+    static dlls_edit_light light(const dlls_light_params &params, double gelRotationDeg) {
+        dlls_edit_light l{};
+        l.struct_size = sizeof l;
+        l.params = params;
+        l.gel_rotation_deg = gelRotationDeg;
+        return l;
+    }
+    dlls_overlay_v2 overlay(const dlls_edit_light &light, const dlls_edit_options &options,
+                            const dlls_affine &view) const {
+        dlls_overlay_v2 out{};
+        out.struct_size = sizeof out;
+        instance_.check(require2().overlay(instance_.get(), &light, &options, &view, &out));
+        return out;
+    }
+    uint32_t hitTest(const dlls_edit_light &light, const dlls_edit_options &options,
+                     const dlls_affine &view, double x, double y, double tolerancePx) const {
+        const double p[2] = {x, y};
+        uint32_t handle = DLLS_HANDLE_NONE;
+        instance_.check(
+            require2().hit_test(instance_.get(), &light, &options, &view, p, tolerancePx, &handle));
+        return handle;
+    }
+    dlls_drag_v2 begin(const dlls_edit_light &light, const dlls_edit_options &options,
+                       const dlls_affine &view, uint32_t handle, double x, double y) const {
+        const double p[2] = {x, y};
+        dlls_drag_v2 drag{};
+        drag.struct_size = sizeof drag;
+        instance_.check(
+            require2().drag_begin(instance_.get(), &light, &options, &view, handle, p, &drag));
+        return drag;
+    }
+    dlls_edit_light update(const dlls_drag_v2 &drag, double x, double y, uint32_t modifiers) const {
+        return call2(require2().drag_update, drag, x, y, modifiers);
+    }
+    dlls_edit_light end(const dlls_drag_v2 &drag, double x, double y, uint32_t modifiers) const {
+        return call2(require2().drag_end, drag, x, y, modifiers);
+    }
+
   private:
+    const dlls_edit_v2 &require2() const {
+        if (!table2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_EDIT_V2_ID);
+        return *table2_;
+    }
+    template <class Fn>
+    dlls_edit_light call2(Fn fn, const dlls_drag_v2 &drag, double x, double y,
+                          uint32_t modifiers) const {
+        const double p[2] = {x, y};
+        dlls_edit_light out{};
+        out.struct_size = sizeof out;
+        instance_.check(fn(instance_.get(), &drag, p, modifiers, &out));
+        return out;
+    }
     template <class Fn>
     dlls_light_params call(Fn fn, const dlls_drag &drag, double x, double y,
                            uint32_t modifiers) const {
@@ -77,6 +132,7 @@ class EditApi {
 
     const Instance &instance_;
     const dlls_edit_v1 &table_;
+    const dlls_edit_v2 *table2_;
 };
 
 // The light as JSON and stored in an SVG.
