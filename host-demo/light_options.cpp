@@ -1,5 +1,6 @@
 #include "light_options.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <dlls/dlls.h>
@@ -37,6 +38,10 @@ void addPerSetOptions(CLI::App &app, LightOptions &o) {
                    "the light's colour R,G,B, linear, each >= 0 (default 1,1,1)")
         ->group("Light");
     app.add_option("--name", o.name, "the light's name (unique among the scene's lights)")
+        ->group("Light");
+    app.add_option("--gel-rotation", o.gelRotation,
+                   "turn the gel about the rectangle's centre, degrees from +x toward +y "
+                   "(default 0)")
         ->group("Light");
 }
 
@@ -95,6 +100,17 @@ void LightOptions::applyColor(std::array<double, 3> &c) const {
                                         "'");
         c[k] = v[k];
     }
+}
+
+void LightOptions::applyRotation(double &degrees) const {
+    if (gelRotation.empty()) return;
+    const double v = parseNumber(gelRotation, "--gel-rotation");
+    if (!(std::abs(v) <= DLLS_MAX_GEL_ROTATION_DEG))
+        throw std::invalid_argument(
+            "--gel-rotation must be a finite angle of at most 1e6 "
+            "degrees, got '" +
+            gelRotation + "'");
+    degrees = v;
 }
 
 void LightOptions::applyAmbient(std::array<double, 3> &a) const {

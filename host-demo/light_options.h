@@ -13,7 +13,7 @@ namespace demo {
 
 struct LightOptions {
     std::string gel, rect, shadowDir, alphaS, blur, alphaE, gelHeight, intensity, ambient;
-    std::string normalize, color, name;
+    std::string normalize, color, name, gelRotation;
     // The lights the options modify (render, store): stored-light JSON files ("-": stdin),
     // each one light or a set, in order; else the SVG's stored lights unless ignoreStored,
     // else one light with the defaults.
@@ -37,6 +37,8 @@ struct LightOptions {
     // --color over a light's colour; --ambient over a set's (one number: grey).
     void applyColor(std::array<double, 3> &color) const;
     void applyAmbient(std::array<double, 3> &ambient) const;
+    // --gel-rotation over a light's gel rotation (degrees).
+    void applyRotation(double &degrees) const;
 };
 
 }  // namespace demo

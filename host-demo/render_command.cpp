@@ -292,9 +292,9 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls::LightSet lights = renderSetOf(sceneLights, gelHandles);
     // One white light under a grey ambient is what dlls.render/1 renders too (same bits): a
     // plugin older than ABI 1.6 still serves it.
-    const bool single = sceneLights.lights.size() == 1 && lights[0].color[0] == 1 &&
-                        lights[0].color[1] == 1 && lights[0].color[2] == 1 &&
-                        lights.ambient[1] == lights.ambient[0] &&
+    const bool single = sceneLights.lights.size() == 1 && lights[0].gel_rotation_deg == 0 &&
+                        lights[0].color[0] == 1 && lights[0].color[1] == 1 &&
+                        lights[0].color[2] == 1 && lights.ambient[1] == lights.ambient[0] &&
                         lights.ambient[2] == lights.ambient[0];
     auto renderCall = [&](const dlls_render_request &r) {
         if (api.hasLightSets() || !single) return api.render(sceneHandle, lights, r);

@@ -48,6 +48,7 @@ void appendStored(SceneLights &out, const dlls_stored_light_set &set, const std:
         light.params = l.params;
         light.name = l.name;
         for (size_t c = 0; c < 3; ++c) light.color[c] = l.color[c];
+        light.gelRotationDeg = l.gel_rotation_deg;
         light.storedGel = l.gel;
         if (!light.storedGel.empty())
             light.gelPath = light.storedGel[0] == '#'
@@ -121,6 +122,7 @@ SceneLights resolveSceneLights(const dlls::Instance &instance, const std::vector
     SceneLight &light = out.lights[out.selected];
     options.apply(light.params);
     options.applyColor(light.color);
+    options.applyRotation(light.gelRotationDeg);
     if (!options.name.empty()) {
         if (options.name.size() > DLLS_MAX_LIGHT_NAME_BYTES)
             throw std::invalid_argument("--name is longer than 63 bytes");
@@ -143,7 +145,8 @@ dlls::LightSet renderSetOf(const SceneLights &set, const std::vector<dlls_gel> &
     dlls::LightSet lights;
     lights.ambient = set.ambient;
     for (size_t k = 0; k < set.lights.size(); ++k)
-        lights.add(set.lights[k].params, gels[k], set.lights[k].color, set.lights[k].name);
+        lights.add(set.lights[k].params, gels[k], set.lights[k].color, set.lights[k].name)
+            .gel_rotation_deg = set.lights[k].gelRotationDeg;
     return lights;
 }
 

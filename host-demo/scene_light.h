@@ -18,6 +18,7 @@ struct SceneLight {
     bool fromDocument = false;
     std::string name;
     std::array<double, 3> color{1, 1, 1};
+    double gelRotationDeg = 0;
 };
 
 struct SceneLights {

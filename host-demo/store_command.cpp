@@ -37,11 +37,11 @@ void printList(const SceneLights &set) {
         const dlls_light_params &p = l.params;
         std::printf(
             "%zu %s color %g,%g,%g rect %g,%g,%g,%g shadow-dir %g,%g alpha-s %g "
-            "blur %g,%g,%g gel %s\n",
+            "blur %g,%g,%g gel-rotation %g gel %s\n",
             k + 1, l.name.empty() ? "-" : l.name.c_str(), l.color[0], l.color[1], l.color[2],
             p.texture_rect.x, p.texture_rect.y, p.texture_rect.width, p.texture_rect.height,
             p.shadow_dir[0], p.shadow_dir[1], p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg,
-            l.storedGel.empty() ? "-" : l.storedGel.c_str());
+            l.gelRotationDeg, l.storedGel.empty() ? "-" : l.storedGel.c_str());
     }
 }
 
@@ -80,7 +80,8 @@ int StoreOptions::run(const std::string &pluginPath) const {
         const dlls_stored_set_light &first = stored->lights[0];
         const bool one = stored->count == 1 && first.color[0] == 1 && first.color[1] == 1 &&
                          first.color[2] == 1 && stored->ambient[1] == stored->ambient[0] &&
-                         stored->ambient[2] == stored->ambient[0] && first.name[0] == 0;
+                         stored->ambient[2] == stored->ambient[0] && first.name[0] == 0 &&
+                         first.gel_rotation_deg == 0;
         if (one) {
             dlls_light_params params = first.params;
             params.ambient = stored->ambient[0];
@@ -122,6 +123,7 @@ int StoreOptions::run(const std::string &pluginPath) const {
                                                           : gelPathForDocument(l.gelPath, outDir);
             dlls_stored_set_light &s = dlls::DocumentApi::add(stored, l.params, gel, l.name);
             for (size_t c = 0; c < 3; ++c) s.color[c] = l.color[c];
+            s.gel_rotation_deg = l.gelRotationDeg;
         }
         result = documents.writeSvgLights(svg, &stored);
     }

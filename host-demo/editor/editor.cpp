@@ -154,7 +154,7 @@ class Editor {
             quality = std::min<uint32_t>(restQuality_, DLLS_QUALITY_PREVIEW);
             const uint32_t h = dragging_ ? drag_.handle : DLLS_HANDLE_NONE;
             if ((h >= DLLS_HANDLE_RECT_MOVE && h <= DLLS_HANDLE_RECT_LEFT) ||
-                h == DLLS_HANDLE_BLUR_A || h == DLLS_HANDLE_BLUR_B)
+                h == DLLS_HANDLE_BLUR_A || h == DLLS_HANDLE_BLUR_B || h == DLLS_HANDLE_GEL_ROTATE)
                 quality = DLLS_QUALITY_DRAFT;
         }
         dlls_image_view composite{rgba_.data(), int64_t(width_) * 4,   width_,
@@ -226,21 +226,21 @@ class Editor {
             for (size_t k = 0; k < lights_.lights.size(); ++k) {
                 if (k == selected()) continue;
                 try {
-                    const dlls_overlay o = edit_.overlay(lights_.lights[k].params, editOptions_, v);
+                    const dlls_overlay_v2 o = edit_.overlay(editLight(k), editOptions_, v);
                     dlls_overlay_style style = dlls_overlay_style_default();
                     style.line_width = 1;
                     style.handle_size = 6;
                     cairo_push_group(cr);
-                    dlls_overlay_draw_cairo(cr, &o, &v, DLLS_HANDLE_NONE, &style);
+                    dlls_overlay_v2_draw_cairo(cr, &o, &v, DLLS_HANDLE_NONE, &style);
                     cairo_pop_group_to_source(cr);
                     cairo_paint_with_alpha(cr, 0.35);
                 } catch (const std::exception &) {
                 }
             }
             if (hasLight()) try {
-                    const dlls_overlay o = edit_.overlay(params(), editOptions_, v);
+                    const dlls_overlay_v2 o = edit_.overlay(editLight(selected()), editOptions_, v);
                     const dlls_overlay_style style = dlls_overlay_style_default();
-                    dlls_overlay_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
+                    dlls_overlay_v2_draw_cairo(cr, &o, &v, dragging_ ? drag_.handle : hot_, &style);
                 } catch (const std::exception &) {
                     // An invalid light has no overlay; the status line says why.
                 }
@@ -268,7 +268,7 @@ class Editor {
                     select(k);
         }
         if (handle != DLLS_HANDLE_NONE) {
-            drag_ = edit_.begin(params(), editOptions_, view(), handle, e->x, e->y);
+            drag_ = edit_.begin(editLight(selected()), editOptions_, view(), handle, e->x, e->y);
             dragging_ = true;
             pushUndo();
         } else if (e->button == 1 || e->button == 2) {
@@ -283,7 +283,7 @@ class Editor {
 
     gboolean motion(GdkEventMotion *e) {
         if (dragging_) {
-            params() = edit_.update(drag_, e->x, e->y, modifiers(e->state));
+            setEditLight(edit_.update(drag_, e->x, e->y, modifiers(e->state)));
             modified_ = true;
             schedule(true);
         } else if (panning_) {
@@ -302,7 +302,7 @@ class Editor {
 
     gboolean release(GdkEventButton *e) {
         if (dragging_) {
-            params() = edit_.end(drag_, e->x, e->y, modifiers(e->state));
+            setEditLight(edit_.end(drag_, e->x, e->y, modifiers(e->state)));
             dragging_ = false;
             trace("drag-end");
             schedule(false);
@@ -400,7 +400,7 @@ class Editor {
                 return TRUE;
             case GDK_KEY_Escape:
                 if (!dragging_) return FALSE;
-                params() = drag_.start;
+                setEditLight(drag_.start);
                 dragging_ = false;
                 undo_.pop_back();
                 schedule(false);
@@ -428,6 +428,7 @@ class Editor {
                                             : gelPathForDocument(l.gelPath, outDir);
                 dlls_stored_set_light &s = dlls::DocumentApi::add(stored, l.params, gel, l.name);
                 for (size_t c = 0; c < 3; ++c) s.color[c] = l.color[c];
+                s.gel_rotation_deg = l.gelRotationDeg;
             }
             writeFileAtomically(path, documents_.writeSvgLights(svg_, &stored));
             modified_ = false;
@@ -474,9 +475,10 @@ class Editor {
             const dlls_light_params &p = params();
             const std::string &name = lights_.lights[selected()].name;
             std::snprintf(light, sizeof light,
-                          "light %zu/%zu %s  α_s %.3f  blur %.2f×%.2f@%.0f°  α_e %.2f",
+                          "light %zu/%zu %s  α_s %.3f  blur %.2f×%.2f@%.0f°  α_e %.2f  gel %.1f°",
                           selected() + 1, lights_.lights.size(), name.empty() ? "" : name.c_str(),
-                          p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg, p.alpha_e);
+                          p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg, p.alpha_e,
+                          lights_.lights[selected()].gelRotationDeg);
         }
         std::snprintf(text, sizeof text,
                       "%s%s  pass %u  %.1f ms  penumbra %u spp%s  |  zoom %.0f%%  |  %s%s",
@@ -490,9 +492,17 @@ class Editor {
     bool hasLight() const { return !lights_.lights.empty(); }
     size_t selected() const { return lights_.selected; }
     dlls_light_params &params() { return lights_.lights[selected()].params; }
+    // The light as dlls.edit/2 takes it (the gel's rotation with the gestures).
+    dlls_edit_light editLight(size_t light) const {
+        return dlls::EditApi::light(lights_.lights[light].params,
+                                    lights_.lights[light].gelRotationDeg);
+    }
+    void setEditLight(const dlls_edit_light &l) {
+        params() = l.params;
+        lights_.lights[selected()].gelRotationDeg = l.gel_rotation_deg;
+    }
     uint32_t hitTest(size_t light, double x, double y) {
-        return edit_.hitTest(lights_.lights[light].params, editOptions_, view(), x, y,
-                             kHitTolerancePx);
+        return edit_.hitTest(editLight(light), editOptions_, view(), x, y, kHitTolerancePx);
     }
     void select(size_t light) {
         lights_.selected = light;
@@ -557,7 +567,11 @@ class Editor {
         j["lights"] = lights_.lights.size();
         j["selected"] = selected();
         if (hasLight()) try {
-                const dlls_overlay o = edit_.overlay(params(), editOptions_, view());
+                const dlls_overlay_v2 ov =
+                    edit_.overlay(editLight(selected()), editOptions_, view());
+                const dlls_overlay &o = ov.overlay;
+                j["handles"]["rotate"] = {ov.rotate.screen[0], ov.rotate.screen[1]};
+                j["gel_rotation"] = ov.gel_rotation_deg;
                 for (const auto &[name, h] : {std::pair{"shadow", DLLS_HANDLE_SHADOW},
                                               {"blur_a", DLLS_HANDLE_BLUR_A},
                                               {"blur_b", DLLS_HANDLE_BLUR_B},
@@ -594,7 +608,7 @@ class Editor {
     guint idle_ = 0, restTimer_ = 0;
     bool interactive_ = false, converged_ = false, dragging_ = false, panning_ = false;
     bool overlayVisible_ = true, modified_ = false;
-    dlls_drag drag_{};
+    dlls_drag_v2 drag_{};
     uint32_t hot_ = DLLS_HANDLE_NONE;
     double panStart_[2] = {0, 0}, originStart_[2] = {0, 0};
     uint32_t restQuality_ = DLLS_QUALITY_FINAL, lastQuality_ = DLLS_QUALITY_PREVIEW;

@@ -160,6 +160,7 @@ TEST_F(LightSetDocument, ASetRoundTripsThroughJsonAndTheSvg) {
     dlls_stored_set_light &warm = dlls::DocumentApi::add(set, params_, "gels/warm.png", "warm");
     warm.color[1] = 0.55;
     warm.color[2] = 1.0 / 3;
+    warm.gel_rotation_deg = 33.5;
     params_.alpha_e = 0.25;
     params_.shadow_dir[1] = -2;
     dlls::DocumentApi::add(set, params_, "", "cool").color[0] = 0.2;
@@ -174,6 +175,22 @@ TEST_F(LightSetDocument, ASetRoundTripsThroughJsonAndTheSvg) {
         EXPECT_STREQ(back.lights[k].name, set.lights[k].name);
         EXPECT_STREQ(back.lights[k].gel, set.lights[k].gel);
         for (int c = 0; c < 3; ++c) EXPECT_EQ(back.lights[k].color[c], set.lights[k].color[c]);
+        EXPECT_EQ(back.lights[k].gel_rotation_deg, set.lights[k].gel_rotation_deg);
+    }
+    // A turned gel cannot be said by dlls.document/1.
+    {
+        dlls_stored_light_set one = dlls::DocumentApi::emptySet();
+        dlls::DocumentApi::add(one, params_, "").gel_rotation_deg = 10;
+        const std::string text = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'/>";
+        const std::vector<char> turned = document_.writeSvgLights({text.begin(), text.end()}, &one);
+        dlls_stored_light single{};
+        single.struct_size = sizeof single;
+        dlls_bool found = 0;
+        EXPECT_EQ(documents_.svg_read_light(instance_.get(),
+                                            reinterpret_cast<const uint8_t *>(turned.data()),
+                                            turned.size(), &single, &found),
+                  DLLS_ERR_UNSUPPORTED);
+        EXPECT_EQ(document_.readSvgLights(turned)->lights[0].gel_rotation_deg, 10);
     }
     for (int c = 0; c < 3; ++c) EXPECT_EQ(back.ambient[c], set.ambient[c]);
 
@@ -320,17 +337,17 @@ TEST_F(EditRotation, HandlesTurnWithTheGelAndTheRotationHandleTurnsIt) {
     const dlls_edit_light after = edit_.update(d, 3 * turned[0] - 5, 3 * turned[1] + 7, 0);
     EXPECT_NEAR(after.gel_rotation_deg, 70, 1e-9);
     EXPECT_EQ(std::memcmp(&after.params, &params_, sizeof params_), 0);
-    EXPECT_NEAR(edit_.end(d, 3 * turned[0] - 5, 3 * turned[1] + 7, DLLS_MODIFIER_SHIFT)
-                    .gel_rotation_deg,
-                75, 1e-9);
+    EXPECT_NEAR(
+        edit_.end(d, 3 * turned[0] - 5, 3 * turned[1] + 7, DLLS_MODIFIER_SHIFT).gel_rotation_deg,
+        75, 1e-9);
 }
 
 TEST_F(EditRotation, ACornerDragWorksInTheTurnedRectanglesFrame) {
     const dlls_edit_light light = dlls::EditApi::light(params_, 30);
     const dlls_overlay_v2 o = edit_.overlay(light, options_, view_);
     const double *corner = o.overlay.handles[DLLS_HANDLE_RECT_BOTTOM_RIGHT].screen;
-    const dlls_drag_v2 d = edit_.begin(light, options_, view_, DLLS_HANDLE_RECT_BOTTOM_RIGHT,
-                                       corner[0], corner[1]);
+    const dlls_drag_v2 d =
+        edit_.begin(light, options_, view_, DLLS_HANDLE_RECT_BOTTOM_RIGHT, corner[0], corner[1]);
     // 12 screen px along the gel's own x: the width grows by 4 canvas units, the height stays,
     // the rotation stays and the opposite (top-left) corner stays where it was.
     const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);

@@ -701,6 +701,10 @@ TEST(CliLights, StoreAddsListsAndRemovesLightsAndRenderSumsThem) {
     e = irradiance({"--select", "right", "--intensity", "4"});
     EXPECT_NEAR(e[right + 2], 4.0f, 0.04f);
     EXPECT_NEAR(e[left], 1.0f, 0.01f);
+    // The right light's gel turned by a quarter about (30, 15): it now spans x 15..45, y 5..25.
+    e = irradiance({"--select", "right", "--gel-rotation", "90"});
+    EXPECT_NEAR(e[size_t(15 * 40 + 17) * 3 + 2], 3.0f, 0.03f);  // the left light's 1 + 2
+    EXPECT_NEAR(e[size_t(2 * 40 + 35) * 3 + 2], 0.0f, 1e-6f);   // above the turned gel
     e = irradiance({"--select", "1", "--color", "0,1,0"});
     EXPECT_NEAR(e[left], 0.0f, 1e-6f);
     EXPECT_NEAR(e[left + 1], 1.0f, 0.01f);

@@ -373,4 +373,46 @@ TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
     EXPECT_NE(text.find("1 light-2 "), std::string::npos) << text;
 }
 
+// The rotation handle turns the gel about the rectangle's centre; Shift snaps to 15 degrees.
+TEST_F(EditorUnderXvfb, TheRotationHandleTurnsTheGelAndSaveStoresIt) {
+    const std::string scene = (dir_ / "scene.svg").string();
+    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
+                            "<rect width='400' height='300' fill='#e8e8e8'/></svg>";
+    const std::string demo = DLLS_DEMO_PATH;
+    ASSERT_EQ(
+        std::system((quote(demo) + " store " + quote(scene) + " --rect 100,75,200,150").c_str()),
+        0);
+    editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
+    json frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    EXPECT_EQ(double(frame["gel_rotation"]), 0);
+    const std::string window = editorWindow();
+    ASSERT_FALSE(window.empty());
+    ASSERT_TRUE(x("windowmove " + window + " 0 0"));
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    const double zoom = frame["view"][0], ox = frame["view"][1], oy = frame["view"][2];
+    const double cx = (200 - ox) * zoom, cy = (150 - oy) * zoom;  // the rectangle's centre
+    const double kx = frame["handles"]["rotate"][0], ky = frame["handles"]["rotate"][1];
+    EXPECT_NEAR(kx, cx, 0.5);  // straight above the centre
+    const double reach = std::hypot(kx - cx, ky - cy);
+    // To the right of the centre, a little off: a quarter turn with Shift's 15-degree steps.
+    ASSERT_TRUE(x("keydown shift"));
+    dragOnWindow(window, kx, ky, cx + reach, cy + 9);
+    ASSERT_TRUE(x("keyup shift"));
+    ASSERT_FALSE(editor_.waitFor("drag-end", false, 10000).is_null());
+    frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    EXPECT_EQ(double(frame["gel_rotation"]), 90);
+    ASSERT_TRUE(x("key ctrl+s"));
+    ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+    FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
+    ASSERT_TRUE(p);
+    std::string text;
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+    pclose(p);
+    EXPECT_NE(text.find("gel-rotation 90 "), std::string::npos) << text;
+    EXPECT_NE(text.find("rect 100,75,200,150 "), std::string::npos) << text;
+}
+
 }  // namespace

@@ -59,8 +59,9 @@ LightParams paramsFromC(const dlls_light_params *params) {
 // count: kHandleCountV1 (dlls.edit/1) or kHandleCount.
 Handle handleFromC(uint32_t h, int count) {
     if (h < uint32_t(Handle::RectMove) || h >= uint32_t(count))
-        throwInvalid("handle " + std::to_string(h) + " is not a handle (DLLS_HANDLE_RECT_MOVE .. " +
-                     (count == kHandleCount ? "DLLS_HANDLE_GEL_ROTATE)" : "DLLS_HANDLE_GEL_HEIGHT)"));
+        throwInvalid(
+            "handle " + std::to_string(h) + " is not a handle (DLLS_HANDLE_RECT_MOVE .. " +
+            (count == kHandleCount ? "DLLS_HANDLE_GEL_ROTATE)" : "DLLS_HANDLE_GEL_HEIGHT)"));
     return Handle(h);
 }
 
@@ -145,7 +146,8 @@ dlls_result DLLS_ABI overlayV2(dlls_instance inst, const dlls_edit_light *light,
     return guarded(inst, [&](dlls_instance_t &) {
         checkVersionedOutput(out, "out");
         const Affine screen = affineFromC(view);
-        const Overlay o = layoutOverlay(editLightFromC(light), optionsWithRotation(options), screen);
+        const Overlay o =
+            layoutOverlay(editLightFromC(light), optionsWithRotation(options), screen);
         dlls_overlay_v2 c{};
         c.struct_size = sizeof c;
         c.overlay = overlayToC(o, screen);
@@ -258,8 +260,8 @@ dlls_result DLLS_ABI dragUpdateV2(dlls_instance inst, const dlls_drag_v2 *drag,
         start.options = optionsWithRotation(&d.options);
         start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
         start.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
-        writeVersionedOutput(out,
-                             editLightToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
+        writeVersionedOutput(
+            out, editLightToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
     });
 }
 

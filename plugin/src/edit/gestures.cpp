@@ -126,8 +126,7 @@ LightParams dragTo(const DragStart &drag, Point2 pointer, uint32_t mods) {
             const Rect r = corner ? dragCorner(local, drag.handle, d, mods, least)
                                   : dragEdge(local, drag.handle, d, mods, least);
             const Point2 moved = c + u * r.center().x + v * r.center().y;
-            p.textureRect = {moved.x - 0.5 * r.width, moved.y - 0.5 * r.height, r.width,
-                             r.height};
+            p.textureRect = {moved.x - 0.5 * r.width, moved.y - 0.5 * r.height, r.width, r.height};
             break;
         }
         case Handle::GelRotate: {

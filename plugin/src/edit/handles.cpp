@@ -88,8 +88,7 @@ Overlay layoutOverlay(const LightParams &p, const EditOptions &o, const Affine &
     set(Handle::BottomRight, overlay.corners[2]);
     set(Handle::BottomLeft, overlay.corners[3]);
     overlay.gelRotationDeg = p.gelRotationDeg;
-    if (o.rotationHandle)
-        set(Handle::GelRotate, at(0, -hh - o.rotationHandleOffsetPx / pixels));
+    if (o.rotationHandle) set(Handle::GelRotate, at(0, -hh - o.rotationHandleOffsetPx / pixels));
 
     // The shadow an object of the reference height casts, from the texture centre.
     const double dirLength = length(p.shadowDir);

@@ -188,14 +188,7 @@ std::string formatOf(const Json &j) {
 }  // namespace
 
 bool StoredLight::operator==(const StoredLight &o) const {
-    const LightParams &a = params, &b = o.params;
-    return gel == o.gel && a.textureRect.x == b.textureRect.x &&
-           a.textureRect.y == b.textureRect.y && a.textureRect.width == b.textureRect.width &&
-           a.textureRect.height == b.textureRect.height && a.shadowDir == b.shadowDir &&
-           a.alphaS == b.alphaS && a.blurA == b.blurA && a.blurB == b.blurB &&
-           a.blurAngleDeg == b.blurAngleDeg && a.alphaE == b.alphaE && a.gelHeight == b.gelHeight &&
-           a.intensity == b.intensity && a.ambient == b.ambient &&
-           a.normalization == b.normalization;
+    return gel == o.gel && params == o.params;
 }
 
 bool StoredSetLight::operator==(const StoredSetLight &o) const {

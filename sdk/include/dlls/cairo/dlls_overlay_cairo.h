@@ -149,4 +149,36 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
     cairo_restore(cr);
 }
 
+/* Draws a dlls.edit/2 overlay: the one above, plus the rotation handle (a round knob on a
+ * stem from the top edge's middle). */
+static inline void dlls_overlay_v2_draw_cairo(cairo_t *cr, const dlls_overlay_v2 *o,
+                                              const dlls_affine *view, uint32_t hot,
+                                              const dlls_overlay_style *style) {
+    const double *top = o->overlay.handles[DLLS_HANDLE_RECT_TOP].screen;
+    const double *knob = o->rotate.screen;
+    const double *c = hot == DLLS_HANDLE_GEL_ROTATE ? style->hot_color : style->color;
+    int k;
+    dlls_overlay_draw_cairo(cr, &o->overlay, view, hot, style);
+    if (!o->rotate.visible) return;
+    cairo_save(cr);
+    for (k = 0; k < 2; ++k) {
+        cairo_new_path(cr);
+        dlls_overlay_line_(cr, top, knob);
+        cairo_set_line_width(cr, style->line_width * (k == 0 ? 3 : 1));
+        if (k == 0)
+            cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+        else
+            cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
+        cairo_stroke(cr);
+    }
+    cairo_new_path(cr);
+    cairo_arc(cr, knob[0], knob[1], style->handle_size * 0.6, 0, 2 * DLLS_OVERLAY_PI_);
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.7);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
 #endif /* DLLS_OVERLAY_CAIRO_H */
