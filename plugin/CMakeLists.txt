@@ -84,9 +84,12 @@ target_compile_options(dlls PRIVATE ${DLLS_WARNINGS})
 set_target_properties(dlls PROPERTIES
     PREFIX "lib" OUTPUT_NAME "dlls"
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# nodelete: librsvg registers GObject types that cannot be unregistered; a host's dlclose and
+# reload of the plugin would otherwise re-register them and abort the process.
 target_link_options(dlls PRIVATE
     -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
-    -Wl,--exclude-libs,ALL)
+    -Wl,--exclude-libs,ALL
+    -Wl,-z,nodelete)
 # No undefined symbols, except in sanitizer builds (the runtime lives in the executable).
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     target_link_options(dlls PRIVATE -Wl,-z,defs)

@@ -30,6 +30,7 @@ add_executable(dlls_abi_tests
     abi/image_stream_test.cpp
     abi/gel_rotation_abi_test.cpp
     abi/light_set_abi_test.cpp
+    abi/transmission_abi_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp
     abi/render_abi_test.cpp

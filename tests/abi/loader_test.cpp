@@ -1,6 +1,8 @@
 // Loading: version refusal before anything is called, reference-counted init/deinit.
 #include <dlfcn.h>
+
 #include <gtest/gtest.h>
+#include <cstring>
 #include <dlls/cpp/dlls.hpp>
 
 namespace {
@@ -50,6 +52,40 @@ TEST(Loader, ReportsMissingFilesAndNonPlugins) {
         FAIL();
     } catch (const dlls::Failure &e) {
         EXPECT_EQ(e.code(), DLLS_ERR_UNSUPPORTED);
+    }
+}
+
+TEST(Loader, UnloadAndReloadManyTimesInOneProcess) {
+    // dlopen, a scene that fails to parse and one that loads, dlclose; twenty times. librsvg's
+    // GObject types outlive an unload: without the plugin staying mapped (-z nodelete) the
+    // second load re-registers them and aborts the process.
+    for (int cycle = 0; cycle < 20; ++cycle) {
+        void *module = dlopen(DLLS_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL);
+        ASSERT_NE(module, nullptr) << dlerror();
+        const auto *entry = static_cast<const dlls_plugin_entry *>(dlsym(module, "dlls_entry"));
+        ASSERT_NE(entry, nullptr);
+        ASSERT_EQ(entry->init(), DLLS_OK);
+        const auto *core = static_cast<const dlls_core_v1 *>(entry->get_interface(DLLS_CORE_ID));
+        const auto *scenes =
+            static_cast<const dlls_scene_v1 *>(entry->get_interface(DLLS_SCENE_ID));
+        dlls_instance inst = nullptr;
+        ASSERT_EQ(core->instance_create(nullptr, &inst), DLLS_OK);
+        for (const char *svg : {"<svg xmlns='http://www.w3.org/2000/svg'><rect data-height='x'/>"
+                                "</svg>",
+                                "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'>"
+                                "<rect width='4' height='4' data-height='2'/></svg>"}) {
+            dlls_scene_desc desc{};
+            desc.struct_size = sizeof desc;
+            desc.svg_data = reinterpret_cast<const uint8_t *>(svg);
+            desc.svg_size = std::strlen(svg);
+            dlls_scene scene = nullptr;
+            const dlls_result r = scenes->create(inst, &desc, &scene);
+            EXPECT_TRUE(r == DLLS_OK || r == DLLS_ERR_PARSE) << r;
+            scenes->destroy(scene);
+        }
+        core->instance_destroy(inst);
+        entry->deinit();
+        dlclose(module);
     }
 }
 

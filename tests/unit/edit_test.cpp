@@ -68,9 +68,10 @@ TEST(Handles, LayoutFollowsTheParametersAndTheView) {
 
 TEST(Handles, HitTestPicksTheNearestHandleThenEdgesThenInside) {
     const LightParams p = baseLight();
-    const EditOptions o;
+    EditOptions o;
+    o.rotationHandle = true;  // every handle (dlls.edit/2's)
     for (int h = int(Handle::TopLeft); h < kHandleCount; ++h) {
-        const Point2 at = screenOf(p, Handle(h));
+        const Point2 at = screenOf(p, Handle(h), o);
         EXPECT_EQ(hitTest(p, o, kView, at + Vector2{1.5, -1}, 6), Handle(h)) << h;
     }
     // Along the top edge, away from its midpoint: the edge.

@@ -22,6 +22,10 @@ struct dlls_scene_t {
     // per object built.
     std::shared_ptr<const dlls::OccluderSet> occluders(double maskScale, bool outlines,
                                                        dlls::WorkCounters &work) const;
+    // `set` (one of occluders()') with its tinted objects transmitting one channel, kept as
+    // long as the scene (so accumulators see the same set pass after pass).
+    std::shared_ptr<const dlls::OccluderSet> channelOccluders(
+        const std::shared_ptr<const dlls::OccluderSet> &set, int channel) const;
     // The art layers of the most recently composited views (a few), for the same reason.
     std::shared_ptr<const dlls::ArtLayers> artLayers(const dlls::PixelGrid &grid, int x0, int y0,
                                                      int x1, int y1,
@@ -37,6 +41,9 @@ struct dlls_scene_t {
     // By mask scale and whether the masks keep sub-pixel outlines.
     mutable std::map<std::pair<double, bool>, std::shared_ptr<const dlls::OccluderSet>> occluders_;
     mutable std::list<std::pair<ArtKey, std::shared_ptr<const dlls::ArtLayers>>> art_;
+    mutable std::map<std::pair<const dlls::OccluderSet *, int>,
+                     std::shared_ptr<const dlls::OccluderSet>>
+        channels_;
 };
 
 // A host-owned progressive accumulation state ("dlls.progressive/1" and "/2").

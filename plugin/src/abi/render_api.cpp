@@ -1,4 +1,5 @@
 // render_api.cpp: "dlls.render/1".
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -94,6 +95,16 @@ Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_rende
         if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
             in.coarseOccluders = sceneObject.occluders(
                 maskScaleFor(*p.scene, r.scale / kCoarseFactor, pixels), false, p.work);
+    }
+    // Tinted objects: every light once per channel, each with its channel's transmittances.
+    if (in.occluders && p.scene->hasTintedObjects()) {
+        std::array<std::shared_ptr<const OccluderSet>, 3> fine, coarse;
+        for (int c = 0; c < 3; ++c) {
+            fine[size_t(c)] = sceneObject.channelOccluders(in.occluders, c);
+            if (in.coarseOccluders)
+                coarse[size_t(c)] = sceneObject.channelOccluders(in.coarseOccluders, c);
+        }
+        p.lights.lights = splitByChannel(p.lights.lights, fine, coarse);
     }
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
     in.seed = r.seed;

@@ -15,6 +15,14 @@ std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScal
     return slot;
 }
 
+std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::channelOccluders(
+    const std::shared_ptr<const dlls::OccluderSet> &set, int channel) const {
+    std::lock_guard lock(mutex_);
+    auto &slot = channels_[{set.get(), channel}];
+    if (!slot) slot = set->forChannel(*scene, channel);
+    return slot;
+}
+
 std::shared_ptr<const dlls::ArtLayers> dlls_scene_t::artLayers(const dlls::PixelGrid &grid, int x0,
                                                                int y0, int x1, int y1,
                                                                dlls::WorkCounters &work) const {

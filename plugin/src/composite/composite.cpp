@@ -12,8 +12,9 @@ namespace dlls {
 
 namespace {
 
+// (A tinted object lets light through: it darkens nothing by covering it.)
 bool restsOnCanvas(const SceneObject &o) {
-    return o.elevation <= 0 && o.opacity >= 1;
+    return o.elevation <= 0 && o.opacity >= 1 && !o.tinted;
 }
 
 bool anyRests(const Scene &scene) {

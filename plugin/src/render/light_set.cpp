@@ -43,9 +43,12 @@ void scaleRows(float *out, int64_t rowFloats, int w, int h, const RgbFactor &c, 
         nullptr);
 }
 
+// channel >= 0: that channel alone is added.
 void addRows(float *out, int64_t rowFloats, const float *e, int w, int h, const RgbFactor &c,
-             int threads) {
-    const float cr = float(c[0]), cg = float(c[1]), cb = float(c[2]);
+             int threads, int channel = -1) {
+    const float cr = channel < 0 || channel == 0 ? float(c[0]) : 0.0f;
+    const float cg = channel < 0 || channel == 1 ? float(c[1]) : 0.0f;
+    const float cb = channel < 0 || channel == 2 ? float(c[2]) : 0.0f;
     parallelTiles(
         {0, 0, 1, h}, 32, threads,
         [&](const TileWindow &t) {
@@ -82,12 +85,21 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
                 std::fill_n(out + int64_t(j) * rowFloats, size_t(w) * 3, 0.0f);
         return total;
     }
+    // A first light of one channel only starts from zero (its other channels are not its).
+    if (!accumulate && lights[order[0]].channel >= 0) {
+        for (int j = 0; j < h; ++j) std::fill_n(out + int64_t(j) * rowFloats, size_t(w) * 3, 0.0f);
+        accumulate = true;
+    }
     const double share = 1.0 / double(order.size());
     for (size_t n = 0; n < order.size(); ++n) {
         const size_t k = order[n];
         RenderInputs in = common;
         in.light = lights[k].light;
         in.gel = lights[k].gel;
+        if (lights[k].occluders) {
+            in.occluders = lights[k].occluders;
+            in.coarseOccluders = lights[k].coarseOccluders;
+        }
         if (common.progress) {
             const double lo = double(n) * share;
             in.progress = [&common, lo, share](double f) {
@@ -106,7 +118,7 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
         if (direct) {
             if (!isWhite(c)) scaleRows(out, rowFloats, w, h, c, common.threads);
         } else {
-            addRows(out, rowFloats, scratch.data(), w, h, c, common.threads);
+            addRows(out, rowFloats, scratch.data(), w, h, c, common.threads, lights[k].channel);
         }
     }
     return total;
@@ -120,10 +132,27 @@ std::vector<size_t> allOf(size_t n) {
 
 bool sameLight(const SetLight &a, const SetLight &b) {
     return a.light.params == b.light.params && a.light.gelHeight == b.light.gelHeight &&
-           a.gel == b.gel && a.color == b.color && a.name == b.name;
+           a.gel == b.gel && a.color == b.color && a.name == b.name && a.channel == b.channel &&
+           a.occluders == b.occluders && a.coarseOccluders == b.coarseOccluders;
 }
 
 }  // namespace
+
+std::vector<SetLight> splitByChannel(
+    std::span<const SetLight> lights, const std::array<std::shared_ptr<const OccluderSet>, 3> &fine,
+    const std::array<std::shared_ptr<const OccluderSet>, 3> &coarse) {
+    std::vector<SetLight> out;
+    out.reserve(lights.size() * 3);
+    for (const SetLight &l : lights)
+        for (int c = 0; c < 3; ++c) {
+            SetLight one = l;
+            one.channel = c;
+            one.occluders = fine[size_t(c)];
+            one.coarseOccluders = coarse[size_t(c)];
+            out.push_back(std::move(one));
+        }
+    return out;
+}
 
 PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> lights,
                           Quality level, float *out, int64_t rowFloats, WorkCounters &work,
@@ -157,6 +186,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
     for (size_t k = 0; k < lights.size(); ++k) {
         std::string key(1, lights[k].name.empty() ? '#' : '=');
         key += lights[k].name.empty() ? std::to_string(k) : lights[k].name;
+        if (lights[k].channel >= 0) key += "/" + std::to_string(lights[k].channel);
         auto it = std::find_if(slots_.begin(), slots_.end(),
                                [&](const Slot &s) { return s.state && s.key == key; });
         if (it != slots_.end()) {

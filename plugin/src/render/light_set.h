@@ -8,6 +8,7 @@
 // not part of E: the composite applies it once for the set.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -27,7 +28,18 @@ struct SetLight {
     std::shared_ptr<const Gel> gel;  // null: white
     RgbFactor color{1, 1, 1};        // linear; multiplies E_i
     std::string name;                // unique within the set, or empty
+    // Coloured shadows (tinted objects): the light rendered once per channel, each render with
+    // that channel's transmittances, contributing that channel only. -1: every channel.
+    int channel = -1;
+    // [optional] The objects this light sees (instead of the call's).
+    std::shared_ptr<const OccluderSet> occluders, coarseOccluders;
 };
+
+// Each light once per channel, with `channels[c]` (and coarse[c]) as its objects: what a scene
+// with tinted objects renders (the light's own occluders, when it has them, are replaced).
+std::vector<SetLight> splitByChannel(
+    std::span<const SetLight> lights, const std::array<std::shared_ptr<const OccluderSet>, 3> &fine,
+    const std::array<std::shared_ptr<const OccluderSet>, 3> &coarse);
 
 // One call at `level` (each light's path as for a single light; `common`'s light and gel are
 // ignored). perLight, when given, receives each light's own counters (summed into work too).

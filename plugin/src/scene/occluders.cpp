@@ -285,6 +285,15 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
     }
 }
 
+std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
+    auto set = std::make_shared<OccluderSet>(*this);
+    for (size_t i = 0; i < occluders_.size(); ++i) {
+        const SceneObject &o = scene.objects()[i];
+        if (o.tinted) set->occluders_[i].transmittance = o.transmittance[size_t(c)];
+    }
+    return set;
+}
+
 namespace {
 
 // The heights above the receiver that object o spans, or nothing when o is below it.

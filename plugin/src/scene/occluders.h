@@ -90,7 +90,7 @@ class OccluderMask {
 
 struct Occluder {
     double bottom = 0, top = 0;
-    double transmittance = 0;  // 1 - opacity
+    double transmittance = 0;  // 1 - opacity, or (a tinted object) one channel's
     std::shared_ptr<const OccluderMask> mask;
 };
 
@@ -124,6 +124,10 @@ class OccluderSet {
     // axis) can reach.
     OccluderCandidates candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
                                   double receiverHeight) const;
+
+    // The same objects (the same masks) with every tinted object transmitting its channel c
+    // (0, 1, 2): renders of each channel alone give coloured shadows exactly.
+    std::shared_ptr<const OccluderSet> forChannel(const Scene &scene, int c) const;
 
     bool empty() const { return occluders_.empty(); }
     const std::vector<Occluder> &occluders() const { return occluders_; }

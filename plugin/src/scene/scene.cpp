@@ -120,7 +120,8 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
     for (const SvgObject &o : docs.objects) {
-        SceneObject object{o.id, o.layerId, o.elevation, o.height, o.opacity, {}};
+        SceneObject object{o.id,      o.layerId, o.elevation,     o.height,
+                           o.opacity, o.tinted,  o.transmittance, {}};
         object.bounds = scene->inkBounds(o.layerId);
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);
@@ -190,6 +191,12 @@ void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
 void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
                             int y0) const {
     draw(shapes_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
+}
+
+bool Scene::hasTintedObjects() const {
+    for (const SceneObject &o : objects_)
+        if (o.tinted) return true;
+    return false;
 }
 
 }  // namespace dlls

@@ -20,11 +20,13 @@ typedef struct _RsvgHandle RsvgHandle;
 namespace dlls {
 
 struct SceneObject {
-    std::string id;                    // as the document names it
-    std::string layerId;               // what librsvg draws it by
-    double elevation = 0, height = 0;  // z in [elevation, elevation + height]
-    double opacity = 1;                // transmits 1 - opacity
-    Rect bounds;                       // ink bounds in canvas units
+    std::string id;                                // as the document names it
+    std::string layerId;                           // what librsvg draws it by
+    double elevation = 0, height = 0;              // z in [elevation, elevation + height]
+    double opacity = 1;                            // transmits 1 - opacity (grey), unless tinted
+    bool tinted = false;                           // transmits `transmittance` per channel instead
+    std::array<double, 3> transmittance{0, 0, 0};  // linear
+    Rect bounds;                                   // ink bounds in canvas units
     double top() const { return elevation + height; }
 };
 
@@ -53,6 +55,8 @@ class Scene {
     Scene &operator=(const Scene &) = delete;
 
     const Rect &canvas() const { return canvas_; }
+    // Whether any raised object transmits a colour (data-transmittance).
+    bool hasTintedObjects() const;
     // CSS pixels (1/96 inch) per canvas unit, from the root's width and height (mm, cm, in,
     // pt, pc, px) against its viewBox, as preserveAspectRatio fits one into the other (meet:
     // the smaller ratio, slice: the larger, none: the horizontal one); 1 when the document

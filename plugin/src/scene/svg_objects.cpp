@@ -13,6 +13,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "image/color.h"
 #include "light/light_params.h"
 #include "scene/svg_safety.h"
 #include "scene/svg_xml.h"
@@ -44,6 +45,26 @@ std::string property(xmlNode *node, const char *prop) {
         start = end + 1;
     }
     return value;
+}
+
+// "#rrggbb" or "#rgb" as linear RGB (the sRGB curve decoded); false for anything else.
+bool parseHexColor(const std::string &text, std::array<double, 3> &out) {
+    if (text.size() != 4 && text.size() != 7) return false;
+    if (text[0] != '#') return false;
+    auto digit = [](char c) {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return -1;
+    };
+    const bool shortForm = text.size() == 4;
+    for (size_t c = 0; c < 3; ++c) {
+        const int hi = digit(text[1 + c * (shortForm ? 1 : 2)]);
+        const int lo = shortForm ? hi : digit(text[2 + c * 2]);
+        if (hi < 0 || lo < 0) return false;
+        out[c] = srgbToLinear(float(hi * 16 + lo) / 255.0f);
+    }
+    return true;
 }
 
 double opacityProperty(xmlNode *node, const char *prop) {
@@ -138,6 +159,14 @@ class Walker {
                 object.height = height;
                 object.elevation = elevation;
                 object.opacity = opacity * opacityProperty(n, "fill-opacity");
+                if (hasAttribute(n, "data-transmittance")) {
+                    const std::string text = xmlAttribute(n, "data-transmittance");
+                    if (!parseHexColor(text, object.transmittance))
+                        throw Error(ErrorCode::Parse,
+                                    "data-transmittance of " + describeElement(n) +
+                                        " must be a colour #rrggbb or #rgb, got '" + text + "'");
+                    object.tinted = true;
+                }
                 if (objects.size() >= kMaxRaisedObjects)
                     throw Error(ErrorCode::Limit, "the SVG raises more than " +
                                                       std::to_string(kMaxRaisedObjects) +

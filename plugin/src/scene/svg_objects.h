@@ -5,6 +5,7 @@
 // serializes two documents for librsvg: the full one and the flat one (raised objects removed).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -25,6 +26,10 @@ struct SvgObject {
     std::string layerId;  // what librsvg draws it by (id, unless librsvg cannot look that up)
     double elevation = 0, height = 0;  // occupies z in [elevation, elevation + height]
     double opacity = 1;                // effective opacity: transmits 1 - opacity
+    // data-transmittance="#rrggbb" (or "#rgb"): what the object lets through per channel,
+    // linear (after sRGB decoding), in place of 1 - opacity; tinted false without it.
+    bool tinted = false;
+    std::array<double, 3> transmittance{0, 0, 0};
 };
 
 struct SvgDocuments {

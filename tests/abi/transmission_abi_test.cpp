@@ -1,0 +1,129 @@
+// Through the ABI: objects of coloured glass (data-transmittance). Yardstick: the product of
+// the objects' transmittances, decoded here from their sRGB colours by the IEC 61966-2-1
+// formula, under an overhead sun (every ray vertical: a pixel behind an object sees it whole).
+#include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kScene =
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 60'>"
+    "<rect width='100' height='60' fill='#fff'/>"
+    "<rect id='amber' x='20' y='20' width='20' height='20' fill='#ff9040' fill-opacity='0.6'"
+    " data-height='10' data-transmittance='#ff9040'/>"
+    "<rect id='blue' x='30' y='20' width='20' height='20' fill='#80c0ff' data-height='5'"
+    " data-elevation='2' data-transmittance='#8cf'/>"
+    "<rect id='grey' x='60' y='20' width='20' height='20' fill='#000' opacity='0.25'"
+    " data-height='8'/>"
+    "</svg>";
+
+double linear(int byte) {
+    const double v = byte / 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+class Transmission : public ::testing::Test {
+  protected:
+    Transmission() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), api_(instance_) {
+        scene_ = api_.loadScene(kScene.data(), kScene.size());
+        params_ = dlls::LightApi(instance_).defaults();
+        params_.texture_rect = {0, 0, 100, 60};
+        params_.alpha_s = 1;  // overhead: shadows straight down
+    }
+    std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
+        std::vector<float> out(size_t(100) * 60 * 3, -1.0f);
+        dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.quality = quality;
+        r.scale = 1;
+        r.window = {0, 0, 100, 60};
+        r.samples = quality >= DLLS_QUALITY_FINAL ? 16 : 0;
+        r.irradiance = &view;
+        api_.render(scene_, set, r);
+        return out;
+    }
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::RenderApi api_;
+    dlls::Scene scene_;
+    dlls_light_params params_{};
+};
+
+TEST_F(Transmission, LightThroughColouredGlassIsTintedAndOverlapsMultiply) {
+    const double amber[3] = {linear(0xff), linear(0x90), linear(0x40)};
+    const double blue[3] = {linear(0x88), linear(0xcc), linear(0xff)};
+    dlls::LightSet set;
+    set.add(params_);
+    for (uint32_t q :
+         {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL, DLLS_QUALITY_REFERENCE}) {
+        const std::vector<float> e = render(q, set);
+        auto at = [&](int i, int j, int c) { return double(e[(size_t(j) * 100 + i) * 3 + c]); };
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(at(25, 30, c), amber[c], 1e-5) << "amber, q " << q << " c " << c;
+            EXPECT_NEAR(at(45, 30, c), blue[c], 1e-5) << "blue, q " << q;
+            EXPECT_NEAR(at(35, 30, c), amber[c] * blue[c], 1e-5) << "both, q " << q;
+            EXPECT_NEAR(at(70, 30, c), 0.75, 1e-5) << "grey keeps 1 - opacity, q " << q;
+            EXPECT_NEAR(at(90, 50, c), 1.0, 1e-5) << "open canvas, q " << q;
+        }
+    }
+    // A light's colour multiplies the tint; a second light adds its own.
+    dlls::LightSet two;
+    two.add(params_, nullptr, {0.5, 1, 1}, "a");
+    two.add(params_, nullptr, {0.25, 0.25, 0.25}, "b");
+    const std::vector<float> e = render(DLLS_QUALITY_PREVIEW, two);
+    EXPECT_NEAR(e[(size_t(30) * 100 + 25) * 3], 0.75 * amber[0], 1e-5);
+    EXPECT_NEAR(e[(size_t(30) * 100 + 35) * 3 + 2], 1.25 * amber[2] * blue[2], 1e-5);
+}
+
+TEST_F(Transmission, ABadColourIsAParseErrorNamingTheObject) {
+    const dlls_scene_v1 &scenes = plugin_.require<dlls_scene_v1>(DLLS_SCENE_ID);
+    for (const char *bad : {"orange", "#12345", "#gg0000", "", "#ff904"}) {
+        const std::string svg =
+            std::string(
+                "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 9 9'><rect id='g' "
+                "width='4' height='4' data-height='2' data-transmittance='") +
+            bad + "'/></svg>";
+        dlls_scene_desc desc{};
+        desc.struct_size = sizeof desc;
+        desc.svg_data = reinterpret_cast<const uint8_t *>(svg.data());
+        desc.svg_size = svg.size();
+        dlls_scene scene = nullptr;
+        EXPECT_EQ(scenes.create(instance_.get(), &desc, &scene), DLLS_ERR_PARSE) << bad;
+        EXPECT_EQ(scene, nullptr);
+        EXPECT_NE(instance_.lastError().find("data-transmittance of"), std::string::npos)
+            << instance_.lastError();
+    }
+}
+
+TEST_F(Transmission, AProgressiveGestureKeepsTheChannelsCached) {
+    // Three renders per light, each with its channel's objects; the objects' sets are kept
+    // by the scene, so a pass that changes nothing builds nothing.
+    dlls::LightSet set;
+    params_.alpha_s = 0.7;
+    params_.blur_a = 2;
+    params_.blur_b = 1;
+    set.add(params_, nullptr, {1, 1, 1}, "key");
+    std::vector<float> out(size_t(100) * 60 * 3);
+    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.quality = DLLS_QUALITY_FINAL;
+    r.scale = 1;
+    r.window = {0, 0, 100, 60};
+    r.irradiance = &view;
+    const dlls::Accumulator acc(instance_);
+    dlls_render_stats s{};
+    for (int pass = 0; pass < 500 && !s.converged; ++pass) s = acc.renderPass(scene_, set, r);
+    ASSERT_TRUE(s.converged);
+    s = acc.renderPass(scene_, set, r);
+    EXPECT_EQ(s.work.hard_passes, 0u);
+    EXPECT_EQ(s.work.gel_filterings, 0u);
+    EXPECT_EQ(s.work.penumbra_samples, 0u);
+}
+
+}  // namespace
