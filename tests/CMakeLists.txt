@@ -29,6 +29,7 @@ add_executable(dlls_abi_tests
     abi/extremes_abi_test.cpp
     abi/image_stream_test.cpp
     abi/gel_rotation_abi_test.cpp
+    abi/light_masks_abi_test.cpp
     abi/light_set_abi_test.cpp
     abi/transmission_abi_test.cpp
     abi/loader_test.cpp

@@ -65,7 +65,10 @@ _Static_assert(sizeof(dlls_image_stream_v1) == 24, "dlls_image_stream_v1");
 _Static_assert(sizeof(dlls_edit_v1) == 48, "dlls_edit_v1");
 _Static_assert(sizeof(dlls_document_v1) == 32, "dlls_document_v1");
 /* 1.6: light sets. */
-_Static_assert(sizeof(dlls_set_light) == 176, "dlls_set_light");
+_Static_assert(sizeof(dlls_set_light) == 200, "dlls_set_light");
+_Static_assert(offsetof(dlls_set_light, no_shadow_ids) == 176, "dlls_set_light.no_shadow_ids");
+_Static_assert(offsetof(dlls_set_light, no_shadow_count) == 192,
+               "dlls_set_light.no_shadow_count");
 _Static_assert(offsetof(dlls_set_light, gel) == 128, "dlls_set_light.gel");
 _Static_assert(offsetof(dlls_set_light, color) == 136, "dlls_set_light.color");
 _Static_assert(offsetof(dlls_set_light, name) == 160, "dlls_set_light.name");

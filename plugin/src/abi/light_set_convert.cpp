@@ -47,6 +47,27 @@ SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
     return light;
 }
 
+// The scene objects an id list names (every id must name a raised object).
+std::vector<bool> objectsNamed(const char *const *ids, uint32_t count, const Scene &scene,
+                               const char *field) {
+    std::vector<bool> named(scene.objects().size(), false);
+    if (count == 0) return named;
+    if (count > DLLS_MAX_MASK_IDS)
+        throw Error(ErrorCode::Limit, std::string(field) + " holds more than " +
+                                          std::to_string(DLLS_MAX_MASK_IDS) + " ids");
+    requirePointer(ids, field);
+    for (uint32_t k = 0; k < count; ++k) {
+        const std::string where = std::string(field) + "[" + std::to_string(k) + "]";
+        requirePointer(ids[k], where.c_str());
+        const std::string id(ids[k], strnlen(ids[k], 4096));
+        bool found = false;
+        for (size_t o = 0; o < scene.objects().size(); ++o)
+            if (scene.objects()[o].id == id) named[o] = found = true;
+        if (!found) throwInvalid(where + ": no raised object has the id \"" + id + "\"");
+    }
+    return named;
+}
+
 }  // namespace
 
 Light deriveForScene(const LightParams &params, const Scene &scene) {
@@ -98,7 +119,12 @@ RenderLights renderLightsFromSet(const dlls_light_set *set, const Scene &scene) 
                 throw Error(ErrorCode::StructSize, "struct_size is " + std::to_string(size) +
                                                        ", lights[0]'s is " +
                                                        std::to_string(stride));
-            out.lights.push_back(setLightFromC(readVersionedInput(entry, "light"), scene));
+            const dlls_set_light c = readVersionedInput(entry, "light");
+            out.lights.push_back(setLightFromC(c, scene));
+            out.noShadow.push_back(
+                objectsNamed(c.no_shadow_ids, c.no_shadow_count, scene, "no_shadow_ids"));
+            out.noLight.push_back(
+                objectsNamed(c.no_light_ids, c.no_light_count, scene, "no_light_ids"));
         } catch (const Error &e) {
             throw Error(e.code(), where + ": " + e.what());
         }

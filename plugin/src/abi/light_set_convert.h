@@ -14,6 +14,8 @@ namespace dlls::abi {
 struct RenderLights {
     std::vector<SetLight> lights;
     RgbFactor ambient{0.2, 0.2, 0.2};
+    // Per light: the object indices excluded by the host (no_shadow_ids, no_light_ids).
+    std::vector<std::vector<bool>> noShadow, noLight;
 };
 
 // Derives a light for `scene`: gel_height 0 becomes 1.5 x the tallest object top; an object

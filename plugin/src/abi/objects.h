@@ -26,6 +26,14 @@ struct dlls_scene_t {
     // long as the scene (so accumulators see the same set pass after pass).
     std::shared_ptr<const dlls::OccluderSet> channelOccluders(
         const std::shared_ptr<const dlls::OccluderSet> &set, int channel) const;
+    // `set` with only the objects `casts` marks, kept as long as the scene.
+    std::shared_ptr<const dlls::OccluderSet> subsetOccluders(
+        const std::shared_ptr<const dlls::OccluderSet> &set, const std::vector<bool> &casts) const;
+    // The coverage of the marked objects over a window (row-major, tight), of the most
+    // recent views.
+    std::shared_ptr<const std::vector<float>> coverage(const dlls::PixelGrid &grid,
+                                                       const dlls::TileWindow &window,
+                                                       const std::vector<bool> &objects) const;
     // The art layers of the most recently composited views (a few), for the same reason.
     std::shared_ptr<const dlls::ArtLayers> artLayers(const dlls::PixelGrid &grid, int x0, int y0,
                                                      int x1, int y1,
@@ -44,6 +52,16 @@ struct dlls_scene_t {
     mutable std::map<std::pair<const dlls::OccluderSet *, int>,
                      std::shared_ptr<const dlls::OccluderSet>>
         channels_;
+    mutable std::map<std::pair<const dlls::OccluderSet *, std::vector<bool>>,
+                     std::shared_ptr<const dlls::OccluderSet>>
+        subsets_;
+    struct CoverageKey {
+        double ox, oy, scale;
+        int x0, y0, x1, y1;
+        std::vector<bool> objects;
+        bool operator==(const CoverageKey &) const = default;
+    };
+    mutable std::list<std::pair<CoverageKey, std::shared_ptr<const std::vector<float>>>> coverage_;
 };
 
 // A host-owned progressive accumulation state ("dlls.progressive/1" and "/2").

@@ -58,6 +58,34 @@ struct Prepared {
     bool direct = false;
 };
 
+// Per-light masks: each light's own set of casting objects (data-casts, no_shadow_ids) and
+// the coverage of the objects that receive none of its light (data-receives, no_light_ids).
+void applyLightMasks(Prepared &p, const dlls_scene_t &sceneObject) {
+    const std::vector<SceneObject> &objects = p.scene->objects();
+    if (objects.empty()) return;
+    RenderLights &set = p.lights;
+    const RenderInputs &in = p.inputs;
+    for (size_t k = 0; k < set.lights.size(); ++k) {
+        SetLight &light = set.lights[k];
+        std::vector<bool> casts(objects.size()), unlit(objects.size());
+        bool allCast = true, anyUnlit = false;
+        for (size_t o = 0; o < objects.size(); ++o) {
+            const bool hostShadow = k < set.noShadow.size() && set.noShadow[k][o];
+            const bool hostLight = k < set.noLight.size() && set.noLight[k][o];
+            casts[o] = objects[o].casts.includes(light.name) && !hostShadow;
+            unlit[o] = !objects[o].receives.includes(light.name) || hostLight;
+            allCast = allCast && casts[o];
+            anyUnlit = anyUnlit || unlit[o];
+        }
+        if (!allCast && in.occluders) {
+            light.occluders = sceneObject.subsetOccluders(in.occluders, casts);
+            if (in.coarseOccluders)
+                light.coarseOccluders = sceneObject.subsetOccluders(in.coarseOccluders, casts);
+        }
+        if (anyUnlit) light.unlit = sceneObject.coverage(in.grid, in.window, unlit);
+    }
+}
+
 // lightsFor converts the call's lights once the scene is known.
 template <class LightsFor>
 Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_render_request *request,
@@ -96,15 +124,21 @@ Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_rende
             in.coarseOccluders = sceneObject.occluders(
                 maskScaleFor(*p.scene, r.scale / kCoarseFactor, pixels), false, p.work);
     }
+    applyLightMasks(p, sceneObject);
     // Tinted objects: every light once per channel, each with its channel's transmittances.
     if (in.occluders && p.scene->hasTintedObjects()) {
-        std::array<std::shared_ptr<const OccluderSet>, 3> fine, coarse;
-        for (int c = 0; c < 3; ++c) {
-            fine[size_t(c)] = sceneObject.channelOccluders(in.occluders, c);
-            if (in.coarseOccluders)
-                coarse[size_t(c)] = sceneObject.channelOccluders(in.coarseOccluders, c);
-        }
-        p.lights.lights = splitByChannel(p.lights.lights, fine, coarse);
+        std::vector<SetLight> split;
+        for (const SetLight &l : p.lights.lights)
+            for (int c = 0; c < 3; ++c) {
+                SetLight one = l;
+                one.channel = c;
+                one.occluders =
+                    sceneObject.channelOccluders(l.occluders ? l.occluders : in.occluders, c);
+                const auto &coarse = l.occluders ? l.coarseOccluders : in.coarseOccluders;
+                one.coarseOccluders = coarse ? sceneObject.channelOccluders(coarse, c) : nullptr;
+                split.push_back(std::move(one));
+            }
+        p.lights.lights = std::move(split);
     }
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
     in.seed = r.seed;

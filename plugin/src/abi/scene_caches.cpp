@@ -1,5 +1,6 @@
 // scene_caches.cpp: what a scene handle keeps between renders (occluder masks, art layers).
 #include "abi/objects.h"
+#include "image/color.h"
 
 std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScale, bool outlines,
                                                                  dlls::WorkCounters &work) const {
@@ -21,6 +22,39 @@ std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::channelOccluders(
     auto &slot = channels_[{set.get(), channel}];
     if (!slot) slot = set->forChannel(*scene, channel);
     return slot;
+}
+
+std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::subsetOccluders(
+    const std::shared_ptr<const dlls::OccluderSet> &set, const std::vector<bool> &casts) const {
+    std::lock_guard lock(mutex_);
+    auto &slot = subsets_[{set.get(), casts}];
+    if (!slot) slot = set->subset(casts);
+    return slot;
+}
+
+std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
+    const dlls::PixelGrid &grid, const dlls::TileWindow &window,
+    const std::vector<bool> &objects) const {
+    constexpr size_t kViews = 8;  // a few views of a few lights
+    CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0,
+                    window.y0,     window.x1,     window.y1,  objects};
+    {
+        std::lock_guard lock(mutex_);
+        for (auto it = coverage_.begin(); it != coverage_.end(); ++it)
+            if (it->first == key) {
+                coverage_.splice(coverage_.begin(), coverage_, it);
+                return coverage_.front().second;
+            }
+    }
+    auto cover = std::make_shared<const std::vector<float>>(
+        dlls::rasterizeCoverage(window.x1 - window.x0, window.y1 - window.y0, [&](cairo_t *cr) {
+            for (size_t o = 0; o < objects.size(); ++o)
+                if (objects[o]) scene->drawObjectShape(o, cr, grid, window.x0, window.y0);
+        }));
+    std::lock_guard lock(mutex_);
+    coverage_.emplace_front(std::move(key), cover);
+    if (coverage_.size() > kViews) coverage_.pop_back();
+    return cover;
 }
 
 std::shared_ptr<const dlls::ArtLayers> dlls_scene_t::artLayers(const dlls::PixelGrid &grid, int x0,

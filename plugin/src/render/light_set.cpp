@@ -43,6 +43,25 @@ void scaleRows(float *out, int64_t rowFloats, int w, int h, const RgbFactor &c, 
         nullptr);
 }
 
+// out (rows rowFloats apart) *= 1 - coverage (a tight window).
+void unlightRows(float *out, int64_t rowFloats, const std::vector<float> &coverage, int w, int h,
+                 int threads) {
+    parallelTiles(
+        {0, 0, 1, h}, 32, threads,
+        [&](const TileWindow &t) {
+            for (int j = t.y0; j < t.y1; ++j) {
+                float *o = out + int64_t(j) * rowFloats;
+                const float *c = coverage.data() + int64_t(j) * w;
+                for (int i = 0; i < w; ++i) {
+                    if (c[i] == 0) continue;
+                    const float keep = 1 - c[i];
+                    for (int q = 0; q < 3; ++q) o[i * 3 + q] *= keep;
+                }
+            }
+        },
+        nullptr);
+}
+
 // channel >= 0: that channel alone is added.
 void addRows(float *out, int64_t rowFloats, const float *e, int w, int h, const RgbFactor &c,
              int threads, int channel = -1) {
@@ -114,6 +133,8 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
         mergeReport(total, renderOne(k, in, target, targetRow, counters));
         work += counters;
         if (perLight) (*perLight)[k] += counters;
+        if (lights[k].unlit && lights[k].unlit->size() == size_t(w) * h)
+            unlightRows(target, targetRow, *lights[k].unlit, w, h, common.threads);
         const RgbFactor &c = lights[k].color;
         if (direct) {
             if (!isWhite(c)) scaleRows(out, rowFloats, w, h, c, common.threads);
@@ -133,7 +154,8 @@ std::vector<size_t> allOf(size_t n) {
 bool sameLight(const SetLight &a, const SetLight &b) {
     return a.light.params == b.light.params && a.light.gelHeight == b.light.gelHeight &&
            a.gel == b.gel && a.color == b.color && a.name == b.name && a.channel == b.channel &&
-           a.occluders == b.occluders && a.coarseOccluders == b.coarseOccluders;
+           a.occluders == b.occluders && a.coarseOccluders == b.coarseOccluders &&
+           a.unlit == b.unlit;
 }
 
 }  // namespace

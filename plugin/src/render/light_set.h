@@ -33,6 +33,9 @@ struct SetLight {
     int channel = -1;
     // [optional] The objects this light sees (instead of the call's).
     std::shared_ptr<const OccluderSet> occluders, coarseOccluders;
+    // [optional] Per window pixel (row-major, tight): the coverage of the objects that receive
+    // none of this light; its E is multiplied by 1 - coverage there.
+    std::shared_ptr<const std::vector<float>> unlit;
 };
 
 // Each light once per channel, with `channels[c]` (and coarse[c]) as its objects: what a scene

@@ -277,6 +277,7 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
     for (size_t i = 0; i < scene.objects().size(); ++i) {
         const SceneObject &o = scene.objects()[i];
         Occluder occluder;
+        occluder.object = uint32_t(i);
         occluder.bottom = o.elevation;
         occluder.top = o.top();
         occluder.transmittance = 1 - o.opacity;
@@ -287,10 +288,17 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
 
 std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
     auto set = std::make_shared<OccluderSet>(*this);
-    for (size_t i = 0; i < occluders_.size(); ++i) {
-        const SceneObject &o = scene.objects()[i];
-        if (o.tinted) set->occluders_[i].transmittance = o.transmittance[size_t(c)];
+    for (Occluder &occluder : set->occluders_) {
+        const SceneObject &o = scene.objects()[occluder.object];
+        if (o.tinted) occluder.transmittance = o.transmittance[size_t(c)];
     }
+    return set;
+}
+
+std::shared_ptr<const OccluderSet> OccluderSet::subset(const std::vector<bool> &casts) const {
+    auto set = std::make_shared<OccluderSet>(*this);
+    std::erase_if(set->occluders_,
+                  [&](const Occluder &o) { return o.object >= casts.size() || !casts[o.object]; });
     return set;
 }
 

@@ -89,6 +89,7 @@ class OccluderMask {
 };
 
 struct Occluder {
+    uint32_t object = 0;  // index in the scene's objects
     double bottom = 0, top = 0;
     double transmittance = 0;  // 1 - opacity, or (a tinted object) one channel's
     std::shared_ptr<const OccluderMask> mask;
@@ -128,6 +129,8 @@ class OccluderSet {
     // The same objects (the same masks) with every tinted object transmitting its channel c
     // (0, 1, 2): renders of each channel alone give coloured shadows exactly.
     std::shared_ptr<const OccluderSet> forChannel(const Scene &scene, int c) const;
+    // The objects whose scene index `casts` marks (the same masks): a light's own shadows.
+    std::shared_ptr<const OccluderSet> subset(const std::vector<bool> &casts) const;
 
     bool empty() const { return occluders_.empty(); }
     const std::vector<Occluder> &occluders() const { return occluders_; }

@@ -120,8 +120,8 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
     for (const SvgObject &o : docs.objects) {
-        SceneObject object{o.id,      o.layerId, o.elevation,     o.height,
-                           o.opacity, o.tinted,  o.transmittance, {}};
+        SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
+                           o.tinted, o.transmittance, o.casts,     o.receives, {}};
         object.bounds = scene->inkBounds(o.layerId);
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);

@@ -26,7 +26,8 @@ struct SceneObject {
     double opacity = 1;                            // transmits 1 - opacity (grey), unless tinted
     bool tinted = false;                           // transmits `transmittance` per channel instead
     std::array<double, 3> transmittance{0, 0, 0};  // linear
-    Rect bounds;                                   // ink bounds in canvas units
+    LightList casts, receives;  // the lights it casts for / receives (data-casts, data-receives)
+    Rect bounds;                // ink bounds in canvas units
     double top() const { return elevation + height; }
 };
 

@@ -47,6 +47,33 @@ std::string property(xmlNode *node, const char *prop) {
     return value;
 }
 
+// A light list attribute: "none", or light names separated by spaces or commas (each at most
+// 63 bytes, at most 16 of them); absent: every light.
+LightList lightList(xmlNode *n, const char *attribute) {
+    LightList list;
+    if (!hasAttribute(n, attribute)) return list;
+    list.allLights = false;
+    const std::string text = xmlAttribute(n, attribute);
+    std::string name;
+    auto flush = [&] {
+        if (name.empty()) return;
+        if (name.size() > 63 || list.names.size() >= 16)
+            throw Error(ErrorCode::Parse, std::string(attribute) + " of " + describeElement(n) +
+                                              " names at most 16 lights of at most 63 bytes");
+        list.names.push_back(name);
+        name.clear();
+    };
+    for (char c : text) {
+        if (c == ' ' || c == ',' || c == '\t' || c == '\n' || c == '\r')
+            flush();
+        else
+            name += c;
+    }
+    flush();
+    if (list.names.size() == 1 && list.names[0] == "none") list.names.clear();
+    return list;
+}
+
 // "#rrggbb" or "#rgb" as linear RGB (the sRGB curve decoded); false for anything else.
 bool parseHexColor(const std::string &text, std::array<double, 3> &out) {
     if (text.size() != 4 && text.size() != 7) return false;
@@ -167,6 +194,8 @@ class Walker {
                                         " must be a colour #rrggbb or #rgb, got '" + text + "'");
                     object.tinted = true;
                 }
+                object.casts = lightList(n, "data-casts");
+                object.receives = lightList(n, "data-receives");
                 if (objects.size() >= kMaxRaisedObjects)
                     throw Error(ErrorCode::Limit, "the SVG raises more than " +
                                                       std::to_string(kMaxRaisedObjects) +

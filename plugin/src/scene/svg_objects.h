@@ -21,6 +21,18 @@ struct HeightOverride {
     double elevation = 0;
 };
 
+// The lights an object's attribute names.
+struct LightList {
+    bool allLights = true;
+    std::vector<std::string> names;  // when !allLights (empty: none)
+    bool includes(const std::string &light) const {
+        if (allLights) return true;
+        for (const std::string &n : names)
+            if (!light.empty() && n == light) return true;
+        return false;
+    }
+};
+
 struct SvgObject {
     std::string id;       // as the document names it (or assigned when it has none)
     std::string layerId;  // what librsvg draws it by (id, unless librsvg cannot look that up)
@@ -30,6 +42,9 @@ struct SvgObject {
     // linear (after sRGB decoding), in place of 1 - opacity; tinted false without it.
     bool tinted = false;
     std::array<double, 3> transmittance{0, 0, 0};
+    // data-casts / data-receives: the lights (by name) it casts shadows for / receives light
+    // from ("none": no light); allLights when the attribute is absent.
+    LightList casts, receives;
 };
 
 struct SvgDocuments {

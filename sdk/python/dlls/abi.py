@@ -231,7 +231,9 @@ class dlls_document_v1(C.Structure):
 class dlls_set_light(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32),
                 ("params", dlls_light_params), ("gel", gel), ("color", C.c_double * 3),
-                ("name", C.c_char_p), ("gel_rotation_deg", C.c_double)]
+                ("name", C.c_char_p), ("gel_rotation_deg", C.c_double),
+                ("no_shadow_ids", C.POINTER(C.c_char_p)), ("no_light_ids", C.POINTER(C.c_char_p)),
+                ("no_shadow_count", C.c_uint32), ("no_light_count", C.c_uint32)]
 
 
 class dlls_light_set(C.Structure):

@@ -1,0 +1,138 @@
+// Through the ABI: per-light masks. An object casts shadows only for the lights its data-casts
+// names and its area receives only the lights its data-receives names; a light's
+// no_shadow_ids and no_light_ids add exclusions. Yardstick: an overhead sun on a white canvas,
+// where every value is 0 or 1 exactly (shadowed or not, lit or not).
+#include <gtest/gtest.h>
+#include <dlls/cpp/dlls.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kScene =
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 60'>"
+    "<rect width='100' height='60' fill='#fff'/>"
+    "<rect id='ghost' x='10' y='10' width='15' height='15' data-height='5' data-casts='none'/>"
+    "<rect id='keyonly' x='40' y='10' width='15' height='15' data-height='5' data-casts='key'/>"
+    "<rect id='plain' x='70' y='10' width='15' height='15' data-height='5'/>"
+    "<rect id='panel' x='10' y='35' width='15' height='15' data-height='5' data-casts='none'"
+    " data-receives='fill'/>"
+    "<rect id='spot' x='40' y='35' width='15' height='15' data-height='5' data-casts='none'/>"
+    "</svg>";
+
+class LightMasks : public ::testing::Test {
+  protected:
+    LightMasks() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), api_(instance_) {
+        scene_ = api_.loadScene(kScene.data(), kScene.size());
+        params_ = dlls::LightApi(instance_).defaults();
+        params_.texture_rect = {0, 0, 100, 60};
+        params_.alpha_s = 1;
+    }
+    std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
+        std::vector<float> out(size_t(100) * 60 * 3, -1.0f);
+        dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
+        dlls_render_request r{};
+        r.struct_size = sizeof r;
+        r.quality = quality;
+        r.scale = 1;
+        r.window = {0, 0, 100, 60};
+        r.samples = quality >= DLLS_QUALITY_FINAL ? 8 : 0;
+        r.irradiance = &view;
+        api_.render(scene_, set, r);
+        return out;
+    }
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::RenderApi api_;
+    dlls::Scene scene_;
+    dlls_light_params params_{};
+};
+
+// Channel 0 carries "key" (red), channel 2 "fill" (blue).
+float red(const std::vector<float> &e, int i, int j) {
+    return e[(size_t(j) * 100 + i) * 3];
+}
+float blue(const std::vector<float> &e, int i, int j) {
+    return e[(size_t(j) * 100 + i) * 3 + 2];
+}
+
+TEST_F(LightMasks, ObjectsCastAndReceiveOnlyForTheLightsTheyName) {
+    dlls::LightSet set;
+    set.add(params_, nullptr, {1, 0, 0}, "key");
+    set.add(params_, nullptr, {0, 0, 1}, "fill");
+    for (uint32_t q :
+         {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL, DLLS_QUALITY_REFERENCE}) {
+        const std::vector<float> e = render(q, set);
+        EXPECT_EQ(red(e, 17, 17), 1.0f) << "ghost casts for no light, q " << q;
+        EXPECT_EQ(blue(e, 17, 17), 1.0f);
+        EXPECT_EQ(red(e, 47, 17), 0.0f) << "keyonly shadows the key, q " << q;
+        EXPECT_EQ(blue(e, 47, 17), 1.0f) << "and not the fill, q " << q;
+        EXPECT_EQ(red(e, 77, 17), 0.0f) << "plain shadows both, q " << q;
+        EXPECT_EQ(blue(e, 77, 17), 0.0f);
+        EXPECT_EQ(red(e, 17, 42), 0.0f) << "panel receives the fill only, q " << q;
+        EXPECT_EQ(blue(e, 17, 42), 1.0f);
+        EXPECT_EQ(red(e, 90, 50), 1.0f) << "open canvas, q " << q;
+        EXPECT_EQ(blue(e, 90, 50), 1.0f);
+    }
+}
+
+TEST_F(LightMasks, TheHostExcludesObjectsPerLight) {
+    dlls::LightSet set;
+    set.add(params_, nullptr, {1, 0, 0}, "key");
+    set.add(params_, nullptr, {0, 0, 1}, "fill");
+    const char *noShadow[] = {"plain"};
+    const char *noLight[] = {"spot"};
+    set[1].no_shadow_ids = noShadow;
+    set[1].no_shadow_count = 1;
+    set[0].no_light_ids = noLight;
+    set[0].no_light_count = 1;
+    const std::vector<float> e = render(DLLS_QUALITY_PREVIEW, set);
+    EXPECT_EQ(red(e, 77, 17), 0.0f);   // plain still shadows the key
+    EXPECT_EQ(blue(e, 77, 17), 1.0f);  // not the fill any more
+    EXPECT_EQ(red(e, 47, 42), 0.0f);   // spot's area receives no key light
+    EXPECT_EQ(blue(e, 47, 42), 1.0f);
+
+    const dlls_render_v2 &table = plugin_.require<dlls_render_v2>(DLLS_RENDER_V2_ID);
+    const char *unknown[] = {"nope"};
+    set[1].no_shadow_ids = unknown;
+    const dlls_light_set c = set.view();
+    std::vector<float> out(size_t(100) * 60 * 3);
+    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.scale = 1;
+    r.window = {0, 0, 100, 60};
+    r.irradiance = &view;
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &c, &r, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("lights[1]: no_shadow_ids[0]: no raised object has the "
+                                         "id \"nope\""),
+              std::string::npos)
+        << instance_.lastError();
+}
+
+TEST_F(LightMasks, AConvergedAccumulatorBuildsNothingMore) {
+    dlls::LightSet set;
+    params_.alpha_s = 0.8;
+    set.add(params_, nullptr, {1, 0, 0}, "key");
+    set.add(params_, nullptr, {0, 0, 1}, "fill");
+    std::vector<float> out(size_t(100) * 60 * 3);
+    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.quality = DLLS_QUALITY_FINAL;
+    r.scale = 1;
+    r.window = {0, 0, 100, 60};
+    r.irradiance = &view;
+    const dlls::Accumulator acc(instance_);
+    dlls_render_stats s{};
+    for (int pass = 0; pass < 500 && !s.converged; ++pass) s = acc.renderPass(scene_, set, r);
+    ASSERT_TRUE(s.converged);
+    s = acc.renderPass(scene_, set, r);
+    EXPECT_EQ(s.work.hard_passes, 0u);
+    EXPECT_EQ(s.work.penumbra_samples, 0u);
+    EXPECT_EQ(s.work.rasterizations, 0u);
+}
+
+}  // namespace
