@@ -24,8 +24,6 @@ constexpr int kMinSamplesToStop = 64;
 constexpr int64_t kSamplesPerVisit = 32;
 // Pixels per unit of parallel work within a batch.
 constexpr uint32_t kChunkPixels = 128;
-constexpr int kSlot =
-    15;  // doubles per penumbra pixel: fgv, fg (even), fgv, fg (odd), ratio at N/2
 // QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
 // N^-0.75 rate of a discontinuous integrand.
 constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
@@ -317,7 +315,7 @@ void RenderState::classify(const RenderInputs &in) {
         if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
     // Uninitialized: each tile zeroes its slots on its first visit (in the parallel batches;
     // zeroing 15 doubles per penumbra pixel here took most of the classification's time).
-    sums_.reset(new double[size_t(slots) * kSlot]);
+    sums_.reset(new PenumbraSums[size_t(slots)]);
     slotSamples_.assign(size_t(slots), 0);
 }
 
@@ -415,19 +413,14 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     const uint32_t index = tile.pixels[p];
                     const int i = r.x0 + int(index % uint32_t(rw)),
                               j = r.y0 + int(index / uint32_t(rw));
-                    double *s = &sums_[size_t(slot_[index]) * kSlot];
-                    if (tile.samples == 0) std::fill(s, s + kSlot, 0.0);
+                    PenumbraSums &s = sums_[size_t(slot_[index])];
+                    if (tile.samples == 0) s.clear();
                     const PixelSampler sampler = estimator.samplerFor(i, j);
                     SampleBatch samples;
                     for (int n0 = tile.samples; n0 < reached; n0 += SampleBatch::kSize) {
                         estimator.samples(in.grid, sampler, i, j, n0, reached - n0, 0, samples);
                         for (int k = 0; k < samples.count; ++k) {
-                            if (!samples.onGel[k]) continue;
-                            double *half = s + ((n0 + k) & 1) * 6;
-                            for (int ch = 0; ch < 3; ++ch) {
-                                half[ch] += samples.fg[k][ch] * samples.v[k];
-                                half[3 + ch] += samples.fg[k][ch];
-                            }
+                            if (samples.onGel[k]) s.add(n0 + k, samples.fg[k], samples.v[k]);
                         }
                     }
                     // At each power of two: the change of the ratio since the last one.
@@ -445,13 +438,14 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     }
                     double worst = 0;
                     for (int ch = 0; ch < 3; ++ch) {
-                        const double den = s[3 + ch] + s[9 + ch];
+                        const double den = s.weight(ch);
                         if (den <= 0) continue;
-                        const double ratio = (s[ch] + s[6 + ch]) / den;
+                        const double ratio = s.visibleWeight(ch) / den;
                         if (doubling)
-                            worst = std::max(
-                                worst, kHalvingToError * std::abs(ratio - s[12 + ch]) * weight[ch]);
-                        if (doubling || reached == 16) s[12 + ch] = ratio;
+                            worst = std::max(worst, kHalvingToError *
+                                                        std::abs(ratio - s.lastRatio[ch]) *
+                                                        weight[ch]);
+                        if (doubling || reached == 16) s.lastRatio[ch] = ratio;
                     }
                     chunk.errorSquares += worst * worst;
                     ++chunk.errorCount;
@@ -637,11 +631,11 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         // fading to none at 2K samples: the first samples cannot make the
                         // estimate worse than the passes, and from 2K on the estimate is the
                         // sampled ratio alone (unbiased).
-                        const double *s = &sums_[size_t(slot) * kSlot];
+                        const PenumbraSums &s = sums_[size_t(slot)];
                         if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
-                                const double den = s[3 + c] + s[9 + c];
-                                p[c] *= float(den > 0 ? (s[c] + s[6 + c]) / den
+                                const double den = s.weight(c);
+                                p[c] *= float(den > 0 ? s.visibleWeight(c) / den
                                                       : fine->visibility(i, j));
                             }
                             continue;
@@ -650,8 +644,8 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         const double prior = passes - taken / 2;
                         const double norm = 1 / (prior + taken);
                         for (int c = 0; c < 3; ++c) {
-                            const double den = s[3 + c] + s[9 + c];
-                            const double mc = den > 0 ? (s[c] + s[6 + c]) / den : hard;
+                            const double den = s.weight(c);
+                            const double mc = den > 0 ? s.visibleWeight(c) / den : hard;
                             p[c] *= float((prior * hard + taken * mc) * norm);
                         }
                     }

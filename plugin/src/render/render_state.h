@@ -39,6 +39,7 @@
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
 #include "render/hard_shadows.h"
+#include "render/penumbra_sums.h"
 #include "render/quality.h"
 #include "render/unshadowed_image.h"
 #include "render/work_counters.h"
@@ -211,8 +212,7 @@ class RenderState {
     // grown pixel may lie beyond every pass's shadow work, and still be sampled).
     TileWindow classifiedWindow_{0, 0, 0, 0};
     std::vector<PenumbraTile> tiles_;
-    // Per penumbra pixel (kSlot doubles): fgv, fg of even samples, of odd ones, ratio at N/2.
-    std::unique_ptr<double[]> sums_;
+    std::unique_ptr<PenumbraSums[]> sums_;  // per penumbra pixel
     std::vector<int32_t> slot_;         // region pixel -> sums_ slot, -1 outside penumbrae
     std::vector<int32_t> slotSamples_;  // samples in each slot's sums
     int pass_ = 0;
