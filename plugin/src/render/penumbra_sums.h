@@ -16,7 +16,7 @@ struct PenumbraSums {
         double fgv[3];  // sum f G V per channel
         double fg[3];   // sum f G
     };
-    Half half[2];          // even and odd samples
+    Half half[2];         // even and odd samples
     double lastRatio[3];  // the ratio at the last power of two (16, 32, 64, ...)
 
     void clear() { *this = PenumbraSums{}; }

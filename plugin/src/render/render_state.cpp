@@ -442,9 +442,9 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                         if (den <= 0) continue;
                         const double ratio = s.visibleWeight(ch) / den;
                         if (doubling)
-                            worst = std::max(worst, kHalvingToError *
-                                                        std::abs(ratio - s.lastRatio[ch]) *
-                                                        weight[ch]);
+                            worst =
+                                std::max(worst, kHalvingToError *
+                                                    std::abs(ratio - s.lastRatio[ch]) * weight[ch]);
                         if (doubling || reached == 16) s.lastRatio[ch] = ratio;
                     }
                     chunk.errorSquares += worst * worst;

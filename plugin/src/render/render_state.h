@@ -213,8 +213,8 @@ class RenderState {
     TileWindow classifiedWindow_{0, 0, 0, 0};
     std::vector<PenumbraTile> tiles_;
     std::unique_ptr<PenumbraSums[]> sums_;  // per penumbra pixel
-    std::vector<int32_t> slot_;         // region pixel -> sums_ slot, -1 outside penumbrae
-    std::vector<int32_t> slotSamples_;  // samples in each slot's sums
+    std::vector<int32_t> slot_;             // region pixel -> sums_ slot, -1 outside penumbrae
+    std::vector<int32_t> slotSamples_;      // samples in each slot's sums
     int pass_ = 0;
     bool converged_ = false;
     size_t cursor_ = 0;  // round-robin start among active penumbra tiles
