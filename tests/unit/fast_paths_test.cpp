@@ -2,6 +2,8 @@
 // every quality level per region, progressive convergence, tiling and thread invariance.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -571,6 +573,47 @@ TEST_F(FastPathsNoReference, ProgressiveConvergesToOneImageWhateverTheThreadsAnd
     };
     const Images a = converge(1, 1), b = converge(3, 30000);
     EXPECT_EQ(std::memcmp(a.e.data(), b.e.data(), a.e.size() * 4), 0);
+}
+
+TEST_F(FastPathsNoReference, PassesGroupUnitsByTheInjectedClockAlone) {
+    // The scheduler reads time only through RenderInputs::clock. A clock that never moves fits
+    // every unit into the first pass; one that jumps by a second at every reading fits one unit
+    // per pass; a clock that ticks 1 ms per reading groups units the same way every run. The
+    // converged image is the same bits whatever the grouping.
+    struct Run {
+        std::vector<std::pair<int, int>> passes;  // hard passes, penumbra samples shown
+        Images img{std::vector<float>(size_t(320) * 240 * 3), 320, 240};
+    };
+    auto converge = [&](std::function<double()> clock) {
+        Run run;
+        RenderState state;
+        RenderInputs in = in_;
+        in.sampleCap = 128;
+        in.clock = std::move(clock);
+        PassReport report;
+        for (int pass = 0; pass < 5000 && !report.converged; ++pass) {
+            WorkCounters work;
+            report = state.advance(in, run.img.e.data(), int64_t(run.img.w) * 3, work);
+            run.passes.emplace_back(report.hardPasses, report.penumbraSamples);
+        }
+        EXPECT_TRUE(report.converged);
+        return run;
+    };
+    const Run frozen = converge([] { return 0.0; });
+    EXPECT_EQ(frozen.passes.size(), 1u);
+    double t = 0;
+    const Run jumping = converge([&t] { return t += 1e6; });
+    EXPECT_GT(jumping.passes.size(), 20u);
+    for (size_t k = 1; k < jumping.passes.size(); ++k)  // each pass adds to the last
+        EXPECT_GE(jumping.passes[k].second, jumping.passes[k - 1].second) << k;
+    double u = 0, v = 0;
+    const Run ticking = converge([&u] { return u += 1000; });
+    const Run again = converge([&v] { return v += 1000; });
+    EXPECT_EQ(ticking.passes, again.passes);
+    EXPECT_GT(ticking.passes.size(), 1u);
+    EXPECT_LT(ticking.passes.size(), jumping.passes.size());
+    for (const Run *r : {&jumping, &ticking})
+        EXPECT_EQ(std::memcmp(frozen.img.e.data(), r->img.e.data(), frozen.img.e.size() * 4), 0);
 }
 
 TEST_F(FastPathsNoReference, APreviewThatWouldOverrunItsPassShowsTheDraftFirst) {

@@ -28,6 +28,13 @@ constexpr uint32_t kChunkPixels = 128;
 // N^-0.75 rate of a discontinuous integrand.
 constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
 
+// The steady clock in microseconds (progressive passes' budgets).
+double steadyMicros() {
+    return std::chrono::duration<double, std::micro>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
 // Whether a tile estimates its error on reaching n samples (each doubling from 32 on).
 bool estimatesAt(int n) {
     return n >= 32 && (n & (n - 1)) == 0;
@@ -791,14 +798,13 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     // pass stays bounded whatever the scene costs per unit. Only the grouping into passes
     // depends on timing: every unit continues a fixed sequence (hard passes, per-pixel
     // samples in order, stopping decisions at powers of two), so the converged image does not.
-    using Clock = std::chrono::steady_clock;
-    const Clock::time_point start = Clock::now();
+    const auto now = [&] { return in.clock ? in.clock() : steadyMicros(); };
+    const double start = now();
     // Until a write is timed, assume 2.5 ns per window pixel (measured: 4.7-5 ms at 1080p).
     const double windowPixels =
         double(in.window.x1 - in.window.x0) * double(in.window.y1 - in.window.y0);
     const double writeEstimate = writeMicros_ > 0 ? writeMicros_ : 0.0025 * windowPixels;
-    const Clock::time_point deadline =
-        start + std::chrono::microseconds(in.passBudgetMicros - int64_t(writeEstimate));
+    const double deadline = start + double(in.passBudgetMicros - int64_t(writeEstimate));
     sync(in, work, GelStart::FirstLook);
     if (!converged_) {
         ++pass_;
@@ -812,15 +818,14 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         unshadowedFor(in, true);
         bool first = wasStored || !unshadowed_.materialised();
         auto fits = [&](double unitMicros) {
-            const bool ok =
-                first || Clock::now() + std::chrono::microseconds(int64_t(unitMicros)) <= deadline;
+            const bool ok = first || now() + double(int64_t(unitMicros)) <= deadline;
             first = false;
             return ok;
         };
-        auto timed = [](double &unitMicros, auto &&unit) {
-            const Clock::time_point t0 = Clock::now();
+        auto timed = [&](double &unitMicros, auto &&unit) {
+            const double t0 = now();
             unit();
-            unitMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+            unitMicros = now() - t0;
         };
         // 1. The preview first (what a drag shows). Partial sets of hard passes are not
         // monotone in error (one central pass can beat three), so a pass shows 1 or all 8.
@@ -834,9 +839,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         if (previewPending()) {
             const int have = coarse_.active() ? coarse_.shadows->passes() : 0;
             const double rest = coarsePassMicros_ * (kPreviewPasses - have);
-            const bool overruns =
-                coarsePassMicros_ > 0 &&
-                Clock::now() + std::chrono::microseconds(int64_t(rest)) > deadline;
+            const bool overruns = coarsePassMicros_ > 0 && now() + double(int64_t(rest)) > deadline;
             const int target = have == 0 && overruns ? 1 : kPreviewPasses;
             if (have == 0 || fits(rest)) {
                 double micros = 0;
@@ -885,9 +888,9 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         }
     }
     const UnshadowedImage &e0 = unshadowedFor(in, false);
-    const Clock::time_point writeStart = Clock::now();
+    const double writeStart = now();
     write(in, e0, out, rowFloats);
-    writeMicros_ = std::chrono::duration<double, std::micro>(Clock::now() - writeStart).count();
+    writeMicros_ = now() - writeStart;
     return report();
 }
 

@@ -63,6 +63,9 @@ struct RenderInputs {
     // Wall-time target of one progressive pass, writing included (each pass does at least
     // one unit of work, so a tiny budget means one unit per pass).
     int passBudgetMicros = 30000;
+    // Microseconds on a monotonic clock, what the budget is measured with; null: the steady
+    // clock. (Tests inject one, so how units group into passes is tested without timing.)
+    std::function<double()> clock;
     // [optional] fraction done; returns true to cancel (RenderState then throws Cancelled).
     std::function<bool(double)> progress;
     // A stateless call that keeps nothing: draft and preview then filter the gel and compose E0
