@@ -26,6 +26,9 @@ add_library(dlls_core STATIC
     src/render/light_set.cpp
     src/render/reference_level.cpp
     src/render/render_state.cpp
+    src/render/penumbra_sampling.cpp
+    src/render/composition.cpp
+    src/render/progressive.cpp
     src/render/shadow_sweep.cpp
     src/render/radial_sweep.cpp
     src/render/unshadowed_image.cpp

@@ -1,5 +1,7 @@
 // render_state.h: the fast quality levels and progressive refinement, over caches that each
-// gesture invalidates only as far as it must.
+// gesture invalidates only as far as it must. One class in four files: render_state.cpp (the
+// caches and the levels), penumbra_sampling.cpp, composition.cpp (E0 R, row by row or band by
+// band) and progressive.cpp (the scheduler); the reference level is render/reference_level.h.
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/geometry_field.h, gel_filter.h)
 //
