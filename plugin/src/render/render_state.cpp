@@ -17,14 +17,10 @@ using namespace render_state_detail;
 
 void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart) {
     const Light &l = in.light;
-    const LightParams &p = l.params;
     const TileWindow footprint = pixelsCovering(lightFootprint(l), in.grid, in.window);
     countTiles(in.window, footprint, work);
 
-    const GelKey gelKey{in.gel.get(),    l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
-                        l.textureSize.y, p.gelRotationDeg,  p.blurA,           p.blurB,
-                        p.blurAngleDeg,  in.grid.origin.x,  in.grid.origin.y,  in.grid.scale,
-                        footprint.x0,    footprint.y0,      footprint.x1,      footprint.y1};
+    const GelKey gelKey = gelKeyFor(l, in.gel.get(), in.grid, footprint);
     bool resetSamples = false;
     if (gelStart == GelStart::None) {
         // The caller filters band by band; what is kept is reset (nothing must read it).
@@ -84,33 +80,13 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
 bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
                             const OccluderSet &occluders, int factor, int halo) {
     const Light &l = in.light;
-    const LightParams &p = l.params;
     const PixelGrid grid{in.grid.origin, in.grid.scale / factor};
     const TileWindow grown{floorDiv(in.window.x0, factor) - halo,
                            floorDiv(in.window.y0, factor) - halo,
                            floorDiv(in.window.x1 + factor - 1, factor) + halo,
                            floorDiv(in.window.y1 + factor - 1, factor) + halo};
     const TileWindow region = pixelsCovering(lightFootprint(l), grid, grown);
-    const bool fan = l.alphaE > 0;  // the rect moves the fan's apex only then
-    const ShadowKey key{&occluders,
-                        l.shadowDir.x,
-                        l.shadowDir.y,
-                        p.alphaS,
-                        p.blurA,
-                        p.blurB,
-                        p.blurAngleDeg,
-                        l.alphaE,
-                        l.gelHeight,
-                        fan ? l.textureCenter.x : 0,
-                        fan ? l.textureCenter.y : 0,
-                        grid.origin.x,
-                        grid.origin.y,
-                        grid.scale,
-                        grown.x0,
-                        grown.y0,
-                        grown.x1,
-                        grown.y1,
-                        in.seed};
+    const ShadowKey key = shadowKeyFor(l, occluders, grid, grown, in.seed);
     // The passes cover the footprint they were made for; a footprint inside it (a rect drag
     // that does not grow the light) keeps them.
     const TileWindow &old = layer.region;
@@ -161,24 +137,7 @@ void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
 const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
     const Light &l = in.light;
     const TileWindow &fp = gel_->window();
-    const GeometryKey key{l.centerSlope.x,
-                          l.centerSlope.y,
-                          l.textureCenter.x,
-                          l.textureCenter.y,
-                          l.alphaE,
-                          l.gelHeight,
-                          l.onePlusTan2,
-                          l.kernelAxisA.x,
-                          l.kernelAxisA.y,
-                          l.kernelAxisB.x,
-                          l.kernelAxisB.y,
-                          in.grid.origin.x,
-                          in.grid.origin.y,
-                          in.grid.scale,
-                          fp.x0,
-                          fp.y0,
-                          fp.x1,
-                          fp.y1};
+    const GeometryKey key = geometryKeyFor(l, in.grid, fp);
     if (!geometry_ || !(*geometryKey_ == key)) {
         geometry_ = std::make_unique<GeometryField>(l, in.grid, fp, in.threads);
         ++geometryBuilds_;

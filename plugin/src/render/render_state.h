@@ -23,10 +23,7 @@
 //              8-bit level; once every tile has an estimate, batches go to the tiles whose
 //              samples remove the most squared error
 //
-// Cache keys: F0 <- gel, texture rect and its rotation, blur, pixel grid. Hard passes <- occluders,
-// shadow direction, alpha_s, blur, alpha_e, gel height (and the rect only when alpha_e > 0), grid,
-// and a footprint no larger than the one they were made for.
-// Penumbra samples <- both. Gbar is recomputed per call (microseconds at alpha_e = 0).
+// Cache keys: render/cache_keys.h.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +34,7 @@
 
 #include "image/gel.h"
 #include "light/light.h"
+#include "render/cache_keys.h"
 #include "render/coarse_taps.h"
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
@@ -100,19 +98,6 @@ class RenderState {
     PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
 
   private:
-    struct GelKey {
-        const Gel *gel;
-        double cx, cy, w, h, rotation, blurA, blurB, angle, ox, oy, scale;
-        int x0, y0, x1, y1;
-        bool operator==(const GelKey &) const = default;
-    };
-    struct ShadowKey {
-        const OccluderSet *occluders;
-        double sx, sy, alphaS, blurA, blurB, angle, alphaE, gelHeight, cx, cy, ox, oy, scale;
-        int x0, y0, x1, y1;
-        uint64_t seed;
-        bool operator==(const ShadowKey &) const = default;
-    };
     struct PenumbraTile {
         std::vector<uint32_t> pixels;  // indices into the hard-shadow region
         int samples = 0;
@@ -196,11 +181,6 @@ class RenderState {
     std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
     std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
     ShadowLayer fine_, coarse_;
-    struct GeometryKey {
-        double sx, sy, cx, cy, alphaE, gelHeight, tan2, ax, ay, bx, by, ox, oy, scale;
-        int x0, y0, x1, y1;
-        bool operator==(const GeometryKey &) const = default;
-    };
     std::optional<GeometryKey> geometryKey_;
     std::unique_ptr<GeometryField> geometry_;
     // Builds of gel_ and geometry_ so far: E0 is current while both and the scale match.
