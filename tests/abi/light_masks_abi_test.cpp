@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <dlls/cpp/dlls.hpp>
 
+#include "irradiance_request.h"
+
 #include <string>
 #include <vector>
 
@@ -30,16 +32,11 @@ class LightMasks : public ::testing::Test {
         params_.alpha_s = 1;
     }
     std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
-        std::vector<float> out(size_t(100) * 60 * 3, -1.0f);
-        dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
-        dlls_render_request r{};
-        r.struct_size = sizeof r;
-        r.quality = quality;
-        r.scale = 1;
-        r.window = {0, 0, 100, 60};
-        r.samples = quality >= DLLS_QUALITY_FINAL ? 8 : 0;
-        r.irradiance = &view;
-        api_.render(scene_, set, r);
+        std::vector<float> out;
+        dlls_image_view view;
+        api_.render(scene_, set,
+                    dlls_test::irradianceRequest(out, view, 100, 60, quality,
+                                                 quality >= DLLS_QUALITY_FINAL ? 8 : 0));
         return out;
     }
     dlls::Plugin plugin_;
@@ -97,13 +94,9 @@ TEST_F(LightMasks, TheHostExcludesObjectsPerLight) {
     const char *unknown[] = {"nope"};
     set[1].no_shadow_ids = unknown;
     const dlls_light_set c = set.view();
-    std::vector<float> out(size_t(100) * 60 * 3);
-    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
-    dlls_render_request r{};
-    r.struct_size = sizeof r;
-    r.scale = 1;
-    r.window = {0, 0, 100, 60};
-    r.irradiance = &view;
+    std::vector<float> out;
+    dlls_image_view view;
+    const dlls_render_request r = dlls_test::irradianceRequest(out, view, 100, 60, 0);
     EXPECT_EQ(table.render(instance_.get(), scene_.get(), &c, &r, nullptr),
               DLLS_ERR_INVALID_ARGUMENT);
     EXPECT_NE(instance_.lastError().find("lights[1]: no_shadow_ids[0]: no raised object has the "
@@ -117,19 +110,12 @@ TEST_F(LightMasks, AConvergedAccumulatorBuildsNothingMore) {
     params_.alpha_s = 0.8;
     set.add(params_, nullptr, {1, 0, 0}, "key");
     set.add(params_, nullptr, {0, 0, 1}, "fill");
-    std::vector<float> out(size_t(100) * 60 * 3);
-    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
-    dlls_render_request r{};
-    r.struct_size = sizeof r;
-    r.quality = DLLS_QUALITY_FINAL;
-    r.scale = 1;
-    r.window = {0, 0, 100, 60};
-    r.irradiance = &view;
+    std::vector<float> out;
+    dlls_image_view view;
+    const dlls_render_request r =
+        dlls_test::irradianceRequest(out, view, 100, 60, DLLS_QUALITY_FINAL);
     const dlls::Accumulator acc(instance_);
-    dlls_render_stats s{};
-    for (int pass = 0; pass < 500 && !s.converged; ++pass) s = acc.renderPass(scene_, set, r);
-    ASSERT_TRUE(s.converged);
-    s = acc.renderPass(scene_, set, r);
+    const dlls_render_stats s = dlls_test::passAfterConvergence(acc, scene_, set, r);
     EXPECT_EQ(s.work.hard_passes, 0u);
     EXPECT_EQ(s.work.penumbra_samples, 0u);
     EXPECT_EQ(s.work.rasterizations, 0u);

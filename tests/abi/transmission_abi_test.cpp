@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <dlls/cpp/dlls.hpp>
 
+#include "irradiance_request.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -35,16 +37,11 @@ class Transmission : public ::testing::Test {
         params_.alpha_s = 1;  // overhead: shadows straight down
     }
     std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
-        std::vector<float> out(size_t(100) * 60 * 3, -1.0f);
-        dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
-        dlls_render_request r{};
-        r.struct_size = sizeof r;
-        r.quality = quality;
-        r.scale = 1;
-        r.window = {0, 0, 100, 60};
-        r.samples = quality >= DLLS_QUALITY_FINAL ? 16 : 0;
-        r.irradiance = &view;
-        api_.render(scene_, set, r);
+        std::vector<float> out;
+        dlls_image_view view;
+        api_.render(scene_, set,
+                    dlls_test::irradianceRequest(out, view, 100, 60, quality,
+                                                 quality >= DLLS_QUALITY_FINAL ? 16 : 0));
         return out;
     }
     dlls::Plugin plugin_;
@@ -108,19 +105,12 @@ TEST_F(Transmission, AProgressiveGestureKeepsTheChannelsCached) {
     params_.blur_a = 2;
     params_.blur_b = 1;
     set.add(params_, nullptr, {1, 1, 1}, "key");
-    std::vector<float> out(size_t(100) * 60 * 3);
-    dlls_image_view view{out.data(), 100 * 12, 100, 60, DLLS_PIXEL_RGB_F32, 0};
-    dlls_render_request r{};
-    r.struct_size = sizeof r;
-    r.quality = DLLS_QUALITY_FINAL;
-    r.scale = 1;
-    r.window = {0, 0, 100, 60};
-    r.irradiance = &view;
+    std::vector<float> out;
+    dlls_image_view view;
+    const dlls_render_request r =
+        dlls_test::irradianceRequest(out, view, 100, 60, DLLS_QUALITY_FINAL);
     const dlls::Accumulator acc(instance_);
-    dlls_render_stats s{};
-    for (int pass = 0; pass < 500 && !s.converged; ++pass) s = acc.renderPass(scene_, set, r);
-    ASSERT_TRUE(s.converged);
-    s = acc.renderPass(scene_, set, r);
+    const dlls_render_stats s = dlls_test::passAfterConvergence(acc, scene_, set, r);
     EXPECT_EQ(s.work.hard_passes, 0u);
     EXPECT_EQ(s.work.gel_filterings, 0u);
     EXPECT_EQ(s.work.penumbra_samples, 0u);

@@ -1,0 +1,40 @@
+// irradiance_request.h: what the ABI tests of light sets share: a request for a window's
+// irradiance (linear RGB floats, tight rows) and an accumulator run to convergence.
+#pragma once
+
+#include <dlls/cpp/dlls.hpp>
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace dlls_test {
+
+// The w x h window at `scale` (canvas origin 0, 0) into out, which it sizes.
+inline dlls_render_request irradianceRequest(std::vector<float> &out, dlls_image_view &view, int w,
+                                             int h, uint32_t quality, uint32_t samples = 0,
+                                             double scale = 1) {
+    out.assign(size_t(w) * h * 3, -1.0f);
+    view = {out.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.quality = quality;
+    r.scale = scale;
+    r.window = {0, 0, w, h};
+    r.samples = samples;
+    r.irradiance = &view;
+    return r;
+}
+
+// Passes until converged; then one more, whose stats are returned (the work a pass with nothing
+// changed does).
+inline dlls_render_stats passAfterConvergence(const dlls::Accumulator &acc,
+                                              const dlls::Scene &scene, const dlls::LightSet &set,
+                                              const dlls_render_request &r) {
+    dlls_render_stats s{};
+    for (int pass = 0; pass < 500 && !s.converged; ++pass) s = acc.renderPass(scene, set, r);
+    EXPECT_TRUE(s.converged);
+    return acc.renderPass(scene, set, r);
+}
+
+}  // namespace dlls_test
