@@ -79,15 +79,15 @@ bool given(const CLI::App &app, const char *name) {
 }  // namespace
 
 bool LightOptions::anyPerLightGiven(const CLI::App &app) const {
-    for (const char *name : kPerLightOptions)
-        if (given(app, name)) return true;
+    for (const char *option : kPerLightOptions)
+        if (given(app, option)) return true;
     return false;
 }
 
 bool LightOptions::anyGiven(const CLI::App &app) const {
     if (anyPerLightGiven(app)) return true;
-    for (const char *name : {"--ambient", "--light", "--ignore-stored-light", "--select"})
-        if (given(app, name)) return true;
+    for (const char *option : {"--ambient", "--light", "--ignore-stored-light", "--select"})
+        if (given(app, option)) return true;
     return false;
 }
 

@@ -152,7 +152,7 @@ class Editor {
         uint32_t quality = restQuality_;
         if (interactive_) {
             quality = std::min<uint32_t>(restQuality_, DLLS_QUALITY_PREVIEW);
-            const uint32_t h = dragging_ ? drag_.handle : DLLS_HANDLE_NONE;
+            const uint32_t h = dragging_ ? drag_.handle : uint32_t(DLLS_HANDLE_NONE);
             if ((h >= DLLS_HANDLE_RECT_MOVE && h <= DLLS_HANDLE_RECT_LEFT) ||
                 h == DLLS_HANDLE_BLUR_A || h == DLLS_HANDLE_BLUR_B || h == DLLS_HANDLE_GEL_ROTATE)
                 quality = DLLS_QUALITY_DRAFT;

@@ -86,7 +86,7 @@ TEST_F(GelRotation, AQuarterTurnIsThePreTurnedGelImage) {
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             float *t = &texels[(size_t(y) * W + x) * 4];
-            t[0] = 0.2f + 0.8f * x / (W - 1);
+            t[0] = 0.2f + 0.8f * float(x) / float(W - 1);
             t[1] = y == 2 ? 1.0f : 0.3f;
             t[2] = unit(random);
             t[3] = 1;

@@ -28,9 +28,9 @@ dlls_stored_light storedToC(const StoredLight &light) {
     return c;
 }
 
-StoredLightSet setFromC(const dlls_stored_light_set *c) {
-    requirePointer(c, "set");
-    const dlls_stored_light_set s = readVersionedInput(c, "set");
+StoredLightSet setFromC(const dlls_stored_light_set *input) {
+    requirePointer(input, "set");
+    const dlls_stored_light_set s = readVersionedInput(input, "set");
     if (s.count > DLLS_MAX_LIGHTS)
         throw Error(ErrorCode::Limit, "a light set holds at most " +
                                           std::to_string(DLLS_MAX_LIGHTS) + " lights, got " +

@@ -208,13 +208,19 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
     for (size_t k = 0; k < lights.size(); ++k) {
         std::string key(1, lights[k].name.empty() ? '#' : '=');
         key += lights[k].name.empty() ? std::to_string(k) : lights[k].name;
-        if (lights[k].channel >= 0) key += "/" + std::to_string(lights[k].channel);
+        if (lights[k].channel >= 0) {
+            key += '/';
+            key += std::to_string(lights[k].channel);
+        }
         auto it = std::find_if(slots_.begin(), slots_.end(),
                                [&](const Slot &s) { return s.state && s.key == key; });
         if (it != slots_.end()) {
             slots.push_back(std::move(*it));
         } else {
-            slots.push_back({key, std::make_unique<RenderState>(), false, std::nullopt});
+            Slot slot;
+            slot.key = key;
+            slot.state = std::make_unique<RenderState>();
+            slots.push_back(std::move(slot));
         }
     }
     slots_ = std::move(slots);
