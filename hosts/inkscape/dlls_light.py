@@ -49,6 +49,7 @@ class DllsLight(inkex.EffectExtension):
         for name, default in (("shadow_dx", 1.0), ("shadow_dy", 1.0), ("alpha_s", 0.8),
                               ("blur_a", 0.0), ("blur_b", 0.0), ("blur_angle", 0.0),
                               ("alpha_e", 0.0), ("gel_height", 0.0), ("intensity", 1.0),
+                              ("gel_rotation", 0.0),
                               ("ambient", 0.2), ("dpi", 96.0)):
             pars.add_argument("--" + name, type=float, default=default)
         pars.add_argument("--mode", default="lit", choices=["lit", "lightmap"])
@@ -74,9 +75,14 @@ class DllsLight(inkex.EffectExtension):
                 png = self.render_set(plugin, scene, lights, gels, ambient)
             else:
                 light, gel, reference = self.light(plugin, scene, data, folder)
-                png = self.render(plugin, scene, light, gel)
+                rotation = self.options.gel_rotation
+                if rotation:  # a turned gel: the light-set path (ABI 1.6)
+                    one = {"light": light, "gel_rotation": rotation}
+                    png = self.render_set(plugin, scene, [one], [gel], (light.ambient,) * 3)
+                else:
+                    png = self.render(plugin, scene, light, gel)
                 if self.options.store:
-                    self.store(plugin, light, reference, stored)
+                    self.store(plugin, light, reference, stored, rotation)
         except dlls.Error as e:
             raise inkex.AbortExtension("DLLS: %s" % e.message)
         self.insert_layer(png, scene.canvas)
@@ -183,13 +189,13 @@ class DllsLight(inkex.EffectExtension):
             with open(out, "rb") as f:
                 return f.read()
 
-    def store(self, plugin, light, reference, stored=None):
+    def store(self, plugin, light, reference, stored=None, rotation=0.0):
         # In the document tree (Inkscape re-serializes it: the namespace moves to the root,
         # quotes become entities), with the plugin's JSON. Of several stored lights, the
-        # dialog's replaces the first.
-        if stored and len(stored[0]) > 1:
-            lights, _ = stored
-            lights[0] = dict(lights[0], light=light, gel=reference)
+        # dialog's replaces the first; a turned gel needs the light-set form.
+        if (stored and len(stored[0]) > 1) or rotation:
+            lights = list(stored[0]) if stored else [{}]
+            lights[0] = dict(lights[0], light=light, gel=reference, gel_rotation=rotation)
             text = plugin.lights_to_json(lights, (light.ambient,) * 3)
         else:
             text = plugin.light_to_json(light, reference)

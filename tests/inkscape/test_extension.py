@@ -137,6 +137,21 @@ class LightEffect(unittest.TestCase):
         self.assertIn("dlls.lights", stored)
         self.assertIn("blue", stored)
 
+    def test_a_dialog_light_with_a_turned_gel(self):
+        # A 20 x 10 rectangle centred at (20, 20), turned by 90 degrees: 10 wide, 20 high.
+        document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 40'>"
+                    "<rect width='40' height='40' fill='#ffffff'/></svg>")
+        args = ["--source=dialog", "--rect=10,15,20,10", "--gel_rotation=90", "--alpha_s=1",
+                "--ambient=0", "--mode=lightmap", "--quality=draft", "--dpi=96"]
+        status, out, err = run("dlls_light.py", document.encode(), args)
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        width, height, channels, rows = read_png(layer_png(tree)[2])
+        self.assertEqual(rows[12][20 * channels], 255)  # inside the turned rectangle only
+        self.assertEqual(rows[20][12 * channels], 0)    # inside the upright one only
+        stored = tree.xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn('"gel_rotation":90.0', stored)
+
     def test_a_gel_outside_the_documents_folder_is_used_but_not_stored(self):
         with tempfile.TemporaryDirectory() as work:
             gel = write_gel(work, "#f80")
