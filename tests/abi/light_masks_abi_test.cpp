@@ -1,5 +1,6 @@
 // Through the ABI: per-light masks. An object casts shadows only for the lights its data-casts
-// names and its area receives only the lights its data-receives names; a light's
+// names and its area (or a flat element's: a region) receives only the lights its
+// data-receives names; a light's
 // no_shadow_ids and no_light_ids add exclusions. Yardstick: an overhead sun on a white canvas,
 // where every value is 0 or 1 exactly (shadowed or not, lit or not).
 #include <gtest/gtest.h>
@@ -21,6 +22,8 @@ const std::string kScene =
     "<rect id='panel' x='10' y='35' width='15' height='15' data-height='5' data-casts='none'"
     " data-receives='fill'/>"
     "<rect id='spot' x='40' y='35' width='15' height='15' data-height='5' data-casts='none'/>"
+    "<g transform='translate(70 35)'><rect width='15' height='15' fill='#eee'"
+    " data-receives='key'/></g>"
     "</svg>";
 
 class LightMasks : public ::testing::Test {
@@ -69,6 +72,8 @@ TEST_F(LightMasks, ObjectsCastAndReceiveOnlyForTheLightsTheyName) {
         EXPECT_EQ(blue(e, 77, 17), 0.0f);
         EXPECT_EQ(red(e, 17, 42), 0.0f) << "panel receives the fill only, q " << q;
         EXPECT_EQ(blue(e, 17, 42), 1.0f);
+        EXPECT_EQ(red(e, 77, 42), 1.0f) << "a flat region receives the key, q " << q;
+        EXPECT_EQ(blue(e, 77, 42), 0.0f) << "and not the fill, q " << q;
         EXPECT_EQ(red(e, 90, 50), 1.0f) << "open canvas, q " << q;
         EXPECT_EQ(blue(e, 90, 50), 1.0f);
     }

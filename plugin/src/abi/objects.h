@@ -29,11 +29,12 @@ struct dlls_scene_t {
     // `set` with only the objects `casts` marks, kept as long as the scene.
     std::shared_ptr<const dlls::OccluderSet> subsetOccluders(
         const std::shared_ptr<const dlls::OccluderSet> &set, const std::vector<bool> &casts) const;
-    // The coverage of the marked objects over a window (row-major, tight), of the most
-    // recent views.
+    // The coverage of the marked objects and data-receives regions over a window (row-major,
+    // tight), of the most recent views.
     std::shared_ptr<const std::vector<float>> coverage(const dlls::PixelGrid &grid,
                                                        const dlls::TileWindow &window,
-                                                       const std::vector<bool> &objects) const;
+                                                       const std::vector<bool> &objects,
+                                                       const std::vector<bool> &regions) const;
     // The art layers of the most recently composited views (a few), for the same reason.
     std::shared_ptr<const dlls::ArtLayers> artLayers(const dlls::PixelGrid &grid, int x0, int y0,
                                                      int x1, int y1,
@@ -58,7 +59,7 @@ struct dlls_scene_t {
     struct CoverageKey {
         double ox, oy, scale;
         int x0, y0, x1, y1;
-        std::vector<bool> objects;
+        std::vector<bool> objects, regions;
         bool operator==(const CoverageKey &) const = default;
     };
     mutable std::list<std::pair<CoverageKey, std::shared_ptr<const std::vector<float>>>> coverage_;

@@ -62,7 +62,8 @@ struct Prepared {
 // the coverage of the objects that receive none of its light (data-receives, no_light_ids).
 void applyLightMasks(Prepared &p, const dlls_scene_t &sceneObject) {
     const std::vector<SceneObject> &objects = p.scene->objects();
-    if (objects.empty()) return;
+    const std::vector<SvgRegion> &regions = p.scene->regions();
+    if (objects.empty() && regions.empty()) return;
     RenderLights &set = p.lights;
     const RenderInputs &in = p.inputs;
     for (size_t k = 0; k < set.lights.size(); ++k) {
@@ -82,7 +83,12 @@ void applyLightMasks(Prepared &p, const dlls_scene_t &sceneObject) {
             if (in.coarseOccluders)
                 light.coarseOccluders = sceneObject.subsetOccluders(in.coarseOccluders, casts);
         }
-        if (anyUnlit) light.unlit = sceneObject.coverage(in.grid, in.window, unlit);
+        std::vector<bool> unlitRegions(regions.size());
+        for (size_t r = 0; r < regions.size(); ++r) {
+            unlitRegions[r] = !regions[r].receives.includes(light.name);
+            anyUnlit = anyUnlit || unlitRegions[r];
+        }
+        if (anyUnlit) light.unlit = sceneObject.coverage(in.grid, in.window, unlit, unlitRegions);
     }
 }
 

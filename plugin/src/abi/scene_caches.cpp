@@ -33,8 +33,8 @@ std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::subsetOccluders(
 }
 
 std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
-    const dlls::PixelGrid &grid, const dlls::TileWindow &window,
-    const std::vector<bool> &objects) const {
+    const dlls::PixelGrid &grid, const dlls::TileWindow &window, const std::vector<bool> &objects,
+    const std::vector<bool> &regions) const {
     constexpr size_t kViews = 8;  // a few views of a few lights
     CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0,
                     window.y0,     window.x1,     window.y1,  objects};
@@ -50,6 +50,8 @@ std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
         dlls::rasterizeCoverage(window.x1 - window.x0, window.y1 - window.y0, [&](cairo_t *cr) {
             for (size_t o = 0; o < objects.size(); ++o)
                 if (objects[o]) scene->drawObjectShape(o, cr, grid, window.x0, window.y0);
+            for (size_t r = 0; r < regions.size(); ++r)
+                if (regions[r]) scene->drawRegion(r, cr, grid, window.x0, window.y0);
         }));
     std::lock_guard lock(mutex_);
     coverage_.emplace_front(std::move(key), cover);

@@ -126,6 +126,7 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);
     }
+    scene->regions_ = docs.regions;
     return scene;
 }
 
@@ -191,6 +192,10 @@ void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
 void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
                             int y0) const {
     draw(shapes_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
+}
+
+void Scene::drawRegion(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
+    draw(full_, ("#" + regions_.at(index).layerId).c_str(), cr, grid, x0, y0);
 }
 
 bool Scene::hasTintedObjects() const {

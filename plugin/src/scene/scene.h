@@ -64,6 +64,8 @@ class Scene {
     // gives no absolute width and height (its user units are then CSS pixels).
     double pxPerUnit() const { return pxPerUnit_; }
     const std::vector<SceneObject> &objects() const { return objects_; }
+    // Flat elements with data-receives (scene/svg_objects.h).
+    const std::vector<SvgRegion> &regions() const { return regions_; }
     double tallestTop() const;
 
     // Draws into `cr` (whose device space is the pixel grid's pixels, translated so that pixel
@@ -71,6 +73,8 @@ class Scene {
     void drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
     void drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
     void drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
+    // A data-receives region as it is drawn (its coverage masks the lights it does not name).
+    void drawRegion(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const;
 
   private:
     Scene() = default;
@@ -81,6 +85,7 @@ class Scene {
     Rect canvas_;
     double pxPerUnit_ = 1;
     std::vector<SceneObject> objects_;
+    std::vector<SvgRegion> regions_;
     RsvgHandle *full_ = nullptr, *flat_ = nullptr, *shapes_ = nullptr;
     mutable std::mutex rsvgMutex_;
 };

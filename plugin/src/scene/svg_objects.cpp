@@ -172,17 +172,9 @@ class Walker {
             if (raised && nm != "svg") {
                 SvgObject object;
                 object.id = id;
-                object.layerId = id;
-                // librsvg finds a layer by "#id": an id it cannot name (empty, or with spaces,
-                // quotes, '#'...) gets one it can; the object keeps reporting its own.
-                if (!isPlainId(id)) {
-                    do object.layerId = "dlls-object-" + std::to_string(nextId_++);
-                    while (ids_.count(object.layerId));
-                    xmlSetProp(n, reinterpret_cast<const xmlChar *>("id"),
-                               reinterpret_cast<const xmlChar *>(object.layerId.c_str()));
-                    ids_.insert(object.layerId);
-                    if (object.id.empty()) object.id = object.layerId;
-                }
+                // (The object keeps reporting its own id.)
+                object.layerId = layerIdFor(n, id);
+                if (object.id.empty()) object.id = object.layerId;
                 object.height = height;
                 object.elevation = elevation;
                 object.opacity = opacity * opacityProperty(n, "fill-opacity");
@@ -204,8 +196,33 @@ class Walker {
                 nodes.push_back(n);
                 continue;  // a raised group is one object
             }
+            if (hasAttribute(n, "data-receives") && nm != "svg") {
+                SvgRegion region;
+                region.id = id;
+                region.layerId = layerIdFor(n, id);
+                if (region.id.empty()) region.id = region.layerId;
+                region.receives = lightList(n, "data-receives");
+                if (regions.size() >= kMaxRaisedObjects)
+                    throw Error(ErrorCode::Limit, "the SVG has more than " +
+                                                      std::to_string(kMaxRaisedObjects) +
+                                                      " data-receives regions");
+                regions.push_back(std::move(region));
+            }
             if (n->children) findObjects(n->children, opacity);
         }
+    }
+
+    // The id librsvg draws an element by: its own, or one assigned when librsvg cannot look
+    // that up (empty, or with spaces, quotes, '#'...).
+    std::string layerIdFor(xmlNode *n, const std::string &id) {
+        if (isPlainId(id)) return id;
+        std::string layerId;
+        do layerId = "dlls-object-" + std::to_string(nextId_++);
+        while (ids_.count(layerId));
+        xmlSetProp(n, reinterpret_cast<const xmlChar *>("id"),
+                   reinterpret_cast<const xmlChar *>(layerId.c_str()));
+        ids_.insert(layerId);
+        return layerId;
     }
 
     void checkOverridesUsed() const {
@@ -216,6 +233,7 @@ class Walker {
     }
 
     std::vector<SvgObject> objects;
+    std::vector<SvgRegion> regions;
     std::vector<xmlNode *> nodes;
 
   private:
@@ -266,6 +284,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
 
     SvgDocuments out;
     out.objects = walker.objects;
+    out.regions = walker.regions;
     out.preserveAspectRatio = trimSpace(xmlAttribute(root, "preserveAspectRatio"));
     out.full = serializeXml(doc.get());
     for (xmlNode *n : walker.nodes) {

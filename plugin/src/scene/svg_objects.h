@@ -47,11 +47,19 @@ struct SvgObject {
     LightList casts, receives;
 };
 
+// A flat element that receives only the lights its data-receives names (a region of the
+// canvas: its coverage masks the other lights).
+struct SvgRegion {
+    std::string id, layerId;
+    LightList receives;
+};
+
 struct SvgDocuments {
     std::string full;    // every element, raised objects carrying ids
     std::string flat;    // raised objects removed
     std::string shapes;  // raised objects and their ancestors at full opacity (occluder masks)
     std::vector<SvgObject> objects;   // in document order
+    std::vector<SvgRegion> regions;   // flat elements with data-receives, in document order
     std::string preserveAspectRatio;  // the root's (empty when absent)
 };
 
