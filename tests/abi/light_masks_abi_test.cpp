@@ -126,4 +126,33 @@ TEST_F(LightMasks, AConvergedAccumulatorBuildsNothingMore) {
     EXPECT_EQ(s.work.rasterizations, 0u);
 }
 
+TEST_F(LightMasks, ALitTopReceivesOnlyItsLights) {
+    // A white raised panel that receives the fill only: lit at its own top, it is blue.
+    const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+        "<rect width='40' height='30' fill='#fff'/>"
+        "<rect id='panel' x='10' y='10' width='20' height='10' fill='#fff' data-height='4'"
+        " data-receives='fill'/></svg>";
+    const dlls::Scene scene = api_.loadScene(svg.data(), svg.size());
+    dlls::LightSet set;
+    dlls_light_params p = params_;
+    p.texture_rect = {0, 0, 40, 30};
+    set.add(p, nullptr, {1, 0, 0}, "key");
+    set.add(p, nullptr, {0, 0, 1}, "fill");
+    set.ambient = {0, 0, 0};
+    std::vector<float> e, lit(size_t(40) * 30 * 4);
+    dlls_image_view view;
+    dlls_render_request r = dlls_test::irradianceRequest(e, view, 40, 30, DLLS_QUALITY_PREVIEW);
+    dlls_image_view composite{lit.data(), 40 * 16, 40, 30, DLLS_PIXEL_RGBA_F32, 0};
+    r.composite = &composite;
+    r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
+    api_.render(scene, set, r);
+    const float *top = &lit[(size_t(15) * 40 + 20) * 4];
+    EXPECT_NEAR(top[0], 0.0f, 1e-4);
+    EXPECT_NEAR(top[2], 1.0f, 1e-3);
+    const float *canvas = &lit[(size_t(25) * 40 + 35) * 4];  // the open canvas: both
+    EXPECT_NEAR(canvas[0], 1.0f, 1e-3);
+    EXPECT_NEAR(canvas[2], 1.0f, 1e-3);
+}
+
 }  // namespace

@@ -21,6 +21,7 @@ const std::string kScene =
     " data-elevation='2' data-transmittance='#8cf'/>"
     "<rect id='grey' x='60' y='20' width='20' height='20' fill='#000' opacity='0.25'"
     " data-height='8'/>"
+    "<rect id='white' x='85' y='2' width='12' height='12' fill='#fff' data-height='3'/>"
     "</svg>";
 
 double linear(int byte) {
@@ -114,6 +115,22 @@ TEST_F(Transmission, AProgressiveGestureKeepsTheChannelsCached) {
     EXPECT_EQ(s.work.hard_passes, 0u);
     EXPECT_EQ(s.work.gel_filterings, 0u);
     EXPECT_EQ(s.work.penumbra_samples, 0u);
+}
+
+TEST_F(Transmission, LitArtTopsSumEachChannelOnce) {
+    // With the art lit at its own tops, a white top in full light is white: each channel's
+    // render adds its own channel only.
+    dlls::LightSet set;
+    set.add(params_);
+    set.ambient = {0, 0, 0};
+    std::vector<float> e, lit(size_t(100) * 60 * 4);
+    dlls_image_view view;
+    dlls_render_request r = dlls_test::irradianceRequest(e, view, 100, 60, DLLS_QUALITY_PREVIEW);
+    dlls_image_view composite{lit.data(), 100 * 16, 100, 60, DLLS_PIXEL_RGBA_F32, 0};
+    r.composite = &composite;
+    r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
+    api_.render(scene_, set, r);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(lit[(size_t(8) * 100 + 91) * 4 + c], 1.0f, 1e-3) << c;
 }
 
 }  // namespace

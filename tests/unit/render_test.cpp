@@ -236,12 +236,14 @@ TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
     std::vector<float> under(size_t(160) * 120 * 4), lit(under.size());
     compositeUnderArt(
         layers, e.data(), 160 * 3, {p.ambient, p.ambient, p.ambient},
-        [&](int j, const float *row) { std::copy(row, row + 160 * 4, &under[size_t(j) * 160 * 4]); },
+        [&](int j, const float *row) {
+            std::copy(row, row + 160 * 4, &under[size_t(j) * 160 * 4]);
+        },
         2);
     CompositeOptions options;
     options.ambient = {p.ambient, p.ambient, p.ambient};
     options.lightArt = true;
-    const TopIrradiance tops = [&](const PixelGrid &g, int64_t i, int64_t j, double h) {
+    const TopIrradiance tops = [&](const PixelGrid &g, int64_t i, int64_t j, double h, size_t) {
         return estimator.pixel(g, i, j, h);
     };
     compositeWindow(*scene, grid, 0, 0, 160, 120, e.data(), tops, options, lit.data(), 2);

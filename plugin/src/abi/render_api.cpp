@@ -1,4 +1,5 @@
 // render_api.cpp: "dlls.render/1".
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -89,6 +90,8 @@ void applyLightMasks(Prepared &p, const dlls_scene_t &sceneObject) {
             anyUnlit = anyUnlit || unlitRegions[r];
         }
         if (anyUnlit) light.unlit = sceneObject.coverage(in.grid, in.window, unlit, unlitRegions);
+        if (std::find(unlit.begin(), unlit.end(), true) != unlit.end())
+            light.unlitObjects = std::make_shared<const std::vector<bool>>(unlit);
     }
 }
 
@@ -221,15 +224,20 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
                 estimators.emplace_back(l.light, l.gel.get(), p.inputs.occluders.get(), artSamples,
                                         r.seed);
             }
+            // Each light's share of an object's top: its colour, its channel (tinted scenes),
+            // none when the object receives none of it.
             const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j,
-                                           double height) {
+                                           double height, size_t object) {
                 Rgb sum{0, 0, 0};
                 for (size_t k = 0; k < estimators.size(); ++k) {
+                    const SetLight &l = p.lights.lights[k];
+                    if (l.unlitObjects && (*l.unlitObjects)[object]) continue;
                     const Rgb e = estimators[k].pixel(grid, i, j, height);
-                    const RgbFactor &c = p.lights.lights[k].color;
+                    const RgbFactor &c = l.color;
                     if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return e;
                     for (int q = 0; q < 3; ++q)
-                        sum[size_t(q)] += float(c[size_t(q)]) * e[size_t(q)];
+                        if (l.channel < 0 || l.channel == q)
+                            sum[size_t(q)] += float(c[size_t(q)]) * e[size_t(q)];
                 }
                 return sum;
             };

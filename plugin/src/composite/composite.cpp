@@ -152,7 +152,7 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
                         if (a[3] <= 0) continue;
                         Rgb m{1, 1, 1};
                         if (options.lightArt) {
-                            const Rgb e = topIrradiance(grid, i, j, object.top());
+                            const Rgb e = topIrradiance(grid, i, j, object.top(), index);
                             for (int c = 0; c < 3; ++c)
                                 m[c] = float(ambient[c] + (1 - ambient[c]) * e[c]);
                         }

@@ -21,10 +21,10 @@
 
 namespace dlls {
 
-// The irradiance at the top of a raised object (at height h) over pixel (i, j): the sum over a
-// light set's lights (lightArt).
+// The irradiance at the top of raised object `object` (at height h) over pixel (i, j): the sum
+// over a light set's lights that reach it (lightArt).
 using TopIrradiance =
-    std::function<Rgb(const PixelGrid &grid, int64_t i, int64_t j, double height)>;
+    std::function<Rgb(const PixelGrid &grid, int64_t i, int64_t j, double height, size_t object)>;
 
 struct CompositeOptions {
     RgbFactor ambient{0.2, 0.2, 0.2};

@@ -36,6 +36,9 @@ struct SetLight {
     // [optional] Per window pixel (row-major, tight): the coverage of the objects that receive
     // none of this light; its E is multiplied by 1 - coverage there.
     std::shared_ptr<const std::vector<float>> unlit;
+    // [optional] Per scene object: true when its own top receives none of this light
+    // (lightArt composites).
+    std::shared_ptr<const std::vector<bool>> unlitObjects;
 };
 
 // Each light once per channel, with `channels[c]` (and coarse[c]) as its objects: what a scene
