@@ -27,6 +27,13 @@ std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::channelOccluders(
 std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::subsetOccluders(
     const std::shared_ptr<const dlls::OccluderSet> &set, const std::vector<bool> &casts) const {
     std::lock_guard lock(mutex_);
+    // Bounded: a host cycling through exclusions would otherwise grow the scene without end (a
+    // render holds its own references; a later one rebuilds what it needs).
+    constexpr size_t kMaxSubsets = 256;
+    if (subsets_.size() >= kMaxSubsets && !subsets_.count({set.get(), casts})) {
+        subsets_.clear();
+        channels_.clear();
+    }
     auto &slot = subsets_[{set.get(), casts}];
     if (!slot) slot = set->subset(casts);
     return slot;
