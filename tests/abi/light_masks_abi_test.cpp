@@ -155,4 +155,30 @@ TEST_F(LightMasks, ALitTopReceivesOnlyItsLights) {
     EXPECT_NEAR(canvas[2], 1.0f, 1e-3);
 }
 
+TEST_F(LightMasks, RegionsMaskedFromDifferentLightsKeepTheirOwnCoverage) {
+    // Two flat regions and no object masks: the lights differ only in the regions they skip,
+    // so a coverage kept by the scene for one light must not serve the other.
+    const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 20'>"
+        "<rect width='40' height='20' fill='#fff'/>"
+        "<rect x='0' y='0' width='20' height='20' fill='#eee' data-receives='fill'/>"
+        "<rect x='20' y='0' width='20' height='20' fill='#eee' data-receives='key'/></svg>";
+    const dlls::Scene scene = api_.loadScene(svg.data(), svg.size());
+    dlls::LightSet set;
+    dlls_light_params p = params_;
+    p.texture_rect = {0, 0, 40, 20};
+    set.add(p, nullptr, {1, 0, 0}, "key");
+    set.add(p, nullptr, {0, 0, 1}, "fill");
+    for (uint32_t q : {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<float> e;
+        dlls_image_view view;
+        api_.render(scene, set, dlls_test::irradianceRequest(e, view, 40, 20, q));
+        const auto at = [&](int i, int c) { return e[(size_t(10) * 40 + i) * 3 + c]; };
+        EXPECT_EQ(at(10, 0), 0.0f) << "the left region receives no key, q " << q;
+        EXPECT_EQ(at(10, 2), 1.0f) << "the left region receives the fill, q " << q;
+        EXPECT_EQ(at(30, 0), 1.0f) << "the right region receives the key, q " << q;
+        EXPECT_EQ(at(30, 2), 0.0f) << "the right region receives no fill, q " << q;
+    }
+}
+
 }  // namespace

@@ -43,8 +43,8 @@ std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
     const dlls::PixelGrid &grid, const dlls::TileWindow &window, const std::vector<bool> &objects,
     const std::vector<bool> &regions) const {
     constexpr size_t kViews = 8;  // a few views of a few lights
-    CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0,
-                    window.y0,     window.x1,     window.y1,  objects};
+    CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0, window.y0,
+                    window.x1,     window.y1,     objects,    regions};
     {
         std::lock_guard lock(mutex_);
         for (auto it = coverage_.begin(); it != coverage_.end(); ++it)
