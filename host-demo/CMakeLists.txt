@@ -1,6 +1,6 @@
 # dlls-demo: a host that loads libdlls only through the public C ABI (sdk/), like any host.
 # The option parsing and plugin lookup, shared with dlls-bench.
-add_library(dlls_demo_options STATIC cli_numbers.cpp light_options.cpp plugin_path.cpp)
+add_library(dlls_demo_options STATIC cli_numbers.cpp light_help.cpp light_options.cpp plugin_path.cpp)
 target_include_directories(dlls_demo_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dlls_demo_options PUBLIC dlls::sdk CLI11::CLI11)
 target_compile_options(dlls_demo_options PRIVATE ${DLLS_WARNINGS})

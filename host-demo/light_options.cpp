@@ -14,23 +14,19 @@ void LightOptions::addTo(CLI::App &app) {
         ->group("Light");
     app.add_option("--rect", rect, "texture rectangle X,Y,W,H (default: the whole canvas)")
         ->group("Light");
-    app.add_option("--shadow-dir", shadowDir, "direction shadows fall DX,DY (default 1,1)")
+    app.add_option("--shadow-dir", shadowDir, "direction shadows fall DX,DY")->group("Light");
+    app.add_option("--alpha-s", alphaS, "shadow length: cos of the light angle")->group("Light");
+    app.add_option("--blur", blur, "blur ellipse on the canvas KA,KB[,DEG] (DEG: 0 when left out)")
         ->group("Light");
-    app.add_option("--alpha-s", alphaS, "shadow length: cos of the light angle, (0,1] (0.8)")
+    app.add_option("--alpha-e", alphaE, "emitter ratio z_g/z_e")->group("Light");
+    app.add_option("--gel-height", gelHeight,
+                   "gel height z_g (default 0: 1.5 x the tallest object)")
         ->group("Light");
-    app.add_option("--blur", blur, "blur ellipse on the canvas KA,KB[,DEG] (default 0,0)")
-        ->group("Light");
-    app.add_option("--alpha-e", alphaE, "emitter ratio z_g/z_e in [0,1) (default 0)")
-        ->group("Light");
-    app.add_option("--gel-height", gelHeight, "gel height z_g (default 1.5 x tallest object)")
-        ->group("Light");
-    app.add_option("--intensity", intensity, "irradiance at the texture centre (default 1)")
-        ->group("Light");
+    app.add_option("--intensity", intensity, "irradiance at the texture centre")->group("Light");
     app.add_option("--ambient", ambient,
-                   "light in full shadow, [0,1] (default 0.2); R,G,B for a coloured ambient "
-                   "(linear; one for the whole set of lights)")
+                   "light in full shadow, A or R,G,B (linear; one for the whole set of lights)")
         ->group("Light");
-    app.add_option("--normalize", normalize, "exact|paper (default exact)")->group("Light");
+    app.add_option("--normalize", normalize, "how the centre stays at --intensity")->group("Light");
 }
 
 void addPerSetOptions(CLI::App &app, LightOptions &o) {
@@ -40,8 +36,7 @@ void addPerSetOptions(CLI::App &app, LightOptions &o) {
     app.add_option("--name", o.name, "the light's name (unique among the scene's lights)")
         ->group("Light");
     app.add_option("--gel-rotation", o.gelRotation,
-                   "turn the gel about the rectangle's centre, degrees from +x toward +y "
-                   "(default 0)")
+                   "turn the gel about the rectangle's centre, from +x toward +y")
         ->group("Light");
 }
 

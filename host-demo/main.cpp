@@ -18,6 +18,7 @@
 
 #include "cli_numbers.h"
 #include "editor/editor_module.h"
+#include "light_help.h"
 #include "light_json.h"
 #include "light_options.h"
 #include "plugin_path.h"
@@ -169,8 +170,10 @@ int main(int argc, char **argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp &e) {
+        demo::describeLightOptionsFromPlugin(app, argc, argv);
         return app.exit(e);
     } catch (const CLI::CallForAllHelp &e) {
+        demo::describeLightOptionsFromPlugin(app, argc, argv);
         return app.exit(e);
     } catch (const CLI::CallForVersion &e) {
         return app.exit(e);

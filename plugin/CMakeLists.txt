@@ -5,6 +5,7 @@ add_library(dlls_core STATIC
     src/core/deep_stack.cpp
     src/core/error.cpp
     src/core/parallel.cpp
+    src/core/require.cpp
     src/edit/gestures.cpp
     src/edit/handles.cpp
     src/edit/light_document.cpp
@@ -17,6 +18,7 @@ add_library(dlls_core STATIC
     src/io/confined_file.cpp
     src/io/temporary_file.cpp
     src/light/light.cpp
+    src/light/light_fields.cpp
     src/light/light_params.cpp
     src/light/normalization.cpp
     src/render/gel_filter.cpp
@@ -74,6 +76,7 @@ add_library(dlls MODULE
     src/abi/image_io_api.cpp
     src/abi/image_stream_api.cpp
     src/abi/light_api.cpp
+    src/abi/light_fields_api.cpp
     src/abi/light_convert.cpp
     src/abi/light_set_convert.cpp
     src/abi/pixel_pack.cpp

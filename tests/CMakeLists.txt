@@ -29,6 +29,7 @@ add_executable(dlls_abi_tests
     abi/extremes_abi_test.cpp
     abi/image_stream_test.cpp
     abi/gel_rotation_abi_test.cpp
+    abi/light_fields_abi_test.cpp
     abi/light_masks_abi_test.cpp
     abi/light_set_abi_test.cpp
     abi/transmission_abi_test.cpp
@@ -37,7 +38,8 @@ add_executable(dlls_abi_tests
     abi/render_abi_test.cpp
     abi/result_codes_test.cpp
 )
-target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
+target_link_libraries(dlls_abi_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads
+    nlohmann_json::nlohmann_json)
 target_compile_definitions(dlls_abi_tests PRIVATE
     DLLS_PLUGIN_PATH="$<TARGET_FILE:dlls>"
     DLLS_BAD_VERSION_PLUGIN_PATH="$<TARGET_FILE:dlls_bad_version>")

@@ -84,6 +84,15 @@ _Static_assert(sizeof(dlls_stored_light_set) == 20000, "dlls_stored_light_set");
 _Static_assert(sizeof(dlls_render_v2) == 8, "dlls_render_v2");
 _Static_assert(sizeof(dlls_progressive_v2) == 24, "dlls_progressive_v2");
 _Static_assert(sizeof(dlls_document_v2) == 32, "dlls_document_v2");
+/* 1.7: the light's parameters described. */
+_Static_assert(sizeof(dlls_light_field_info) == 88, "dlls_light_field_info");
+_Static_assert(offsetof(dlls_light_field_info, choices) == 48, "dlls_light_field_info.choices");
+_Static_assert(offsetof(dlls_light_field_info, json_index) == 56,
+               "dlls_light_field_info.json_index");
+_Static_assert(offsetof(dlls_light_field_info, minimum) == 64, "dlls_light_field_info.minimum");
+_Static_assert(offsetof(dlls_light_field_info, default_value) == 80,
+               "dlls_light_field_info.default_value");
+_Static_assert(sizeof(dlls_light_fields_v1) == 16, "dlls_light_fields_v1");
 #endif
 
 int dlls_struct_layout_frozen(void) {

@@ -742,4 +742,34 @@ TEST(CliLights, StoreAddsListsAndRemovesLightsAndRenderSumsThem) {
     EXPECT_NEAR(e[left + 2], 2.0f, 0.02f);
 }
 
+// The light options' domains and defaults come from the plugin's description of the light
+// (dlls.light_fields/1), not from a copy in the demo.
+TEST(CliHelp, LightOptionsShowThePluginsDomainsAndDefaults) {
+    const DemoResult r = runDemo({"render", "--help"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto line = [&](const std::string &option) {
+        const size_t at = r.out.find(std::string("  ").append(option).append(" "));
+        EXPECT_NE(at, std::string::npos) << option;
+        return at == std::string::npos ? std::string()
+                                       : r.out.substr(at, r.out.find('\n', at) - at);
+    };
+    EXPECT_NE(line("--alpha-s").find("(0, 1], at least 1e-09 (default 0.8)"), std::string::npos)
+        << line("--alpha-s");
+    EXPECT_NE(line("--alpha-e").find("[0, 1) (default 0)"), std::string::npos);
+    EXPECT_NE(line("--intensity").find("(0, 1e+30] (default 1)"), std::string::npos);
+    EXPECT_NE(line("--normalize").find("exact|paper (default exact)"), std::string::npos);
+    EXPECT_NE(line("--gel-height").find("0 (automatic) or [1e-12, 1e+12] (canvas units)"),
+              std::string::npos);
+    EXPECT_NE(line("--blur").find("blur_a, blur_b: [0, 1e+12] (canvas units)"), std::string::npos);
+    EXPECT_NE(line("--gel-rotation").find("|v| <= 1e+06 (degrees) (default 0)"), std::string::npos);
+    // The demo's own default for the rectangle (the canvas) is not replaced by the plugin's.
+    EXPECT_EQ(line("--rect").find("(default 0,0,100,100)"), std::string::npos);
+
+    // Without a plugin the help still prints, without the domains.
+    const DemoResult bare = runDemo({"--plugin", "/nonexistent/libdlls.so", "render", "--help"});
+    EXPECT_EQ(bare.status, 0);
+    EXPECT_NE(bare.out.find("--alpha-s"), std::string::npos);
+    EXPECT_EQ(bare.out.find("at least 1e-09"), std::string::npos);
+}
+
 }  // namespace

@@ -37,7 +37,7 @@ inline DemoResult runDemoAt(const std::string &exe, const std::vector<std::strin
                      ("dlls-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::create_directories(dir);
     std::string command = shellQuote(exe);
-    for (const auto &a : args) command += " " + shellQuote(a);
+    for (const auto &a : args) command.append(" ").append(shellQuote(a));
     command += " >" + shellQuote((dir / "out").string()) + " 2>" +
                shellQuote((dir / "err").string()) + " <" + shellQuote(stdinFile);
     const int raw = std::system(command.c_str());

@@ -37,6 +37,21 @@ class Binding(unittest.TestCase):
             dlls.Plugin("/nonexistent/libdlls.so")
         self.assertEqual(e.exception.name, "DLLS_ERR_IO")
 
+    def test_light_fields_describe_what_validate_accepts(self):
+        rows = {row["name"]: row for row in self.plugin.light_fields()}
+        light = self.plugin.default_light()
+        self.assertEqual(rows["alpha_s"]["default"], light.alpha_s)
+        self.assertEqual(rows["blur_b"]["json_key"], "blur")
+        self.assertEqual(rows["blur_b"]["json_index"], 1)
+        self.assertEqual(rows["normalization"]["choices"], "exact|paper")
+        self.assertFalse(rows["gel_rotation_deg"]["flags"] & dlls.abi.FIELD_IN_PARAMS)
+        # alpha_e's maximum is exclusive: the bound itself is refused, just below it accepted.
+        self.assertTrue(rows["alpha_e"]["flags"] & dlls.abi.FIELD_MAX_EXCLUSIVE)
+        self.plugin.validate(self.plugin.default_light(alpha_e=0.999))
+        with self.assertRaises(dlls.Error) as e:
+            self.plugin.validate(self.plugin.default_light(alpha_e=rows["alpha_e"]["maximum"]))
+        self.assertIn("alpha_e", str(e.exception))
+
     def test_an_overhead_sun_shadows_exactly_the_footprint(self):
         scene = self.plugin.load_scene(data=SCENE)
         self.assertEqual(scene.canvas, (0.0, 0.0, 40.0, 30.0))

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "light/light.h"
+#include "light/light_fields.h"
 
 namespace dlls {
 namespace {
@@ -27,6 +28,28 @@ void expectRejected(const std::function<void(LightParams &)> &edit, const std::s
     } catch (const Error &e) {
         EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
         EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+}
+
+// A member added to LightParams without a row in light_fields.def changes its size.
+TEST(LightFields, EveryMemberHasARowAndEachRowItsOwnMember) {
+    const auto fields = lightFields();
+    EXPECT_EQ(sizeof(LightParams), fields.size() * sizeof(double));
+    const LightParams defaults;
+    EXPECT_EQ(defaults.alphaS, 0.8);  // (the documented defaults, dlls_light.h)
+    EXPECT_EQ(defaults.textureRect, (Rect{0, 0, 100, 100}));
+    EXPECT_EQ(defaults.ambient, 0.2);
+    EXPECT_EQ(defaults.normalization, Normalization::Exact);
+    for (size_t k = 0; k < fields.size(); ++k) {
+        LightParams p;
+        fields[k].set(p, 1);
+        if (fields[k].defaultValue == 1) fields[k].set(p, 0);
+        EXPECT_NE(p, defaults) << fields[k].name << " changes a member";
+        for (size_t other = 0; other < fields.size(); ++other) {
+            if (other == k) continue;
+            EXPECT_EQ(fields[other].get(p), fields[other].defaultValue)
+                << fields[k].name << " also changed " << fields[other].name;
+        }
     }
 }
 

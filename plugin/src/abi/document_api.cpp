@@ -46,8 +46,7 @@ StoredLightSet setFromC(const dlls_stored_light_set *input) {
                                                    std::to_string(sizeof l));
         requireReserved(l.reserved, (where + ".reserved").c_str());
         StoredSetLight one;
-        one.light.params = lightParamsFromC(readVersionedInput(&l.params, "params"));
-        one.light.params.gelRotationDeg = l.gel_rotation_deg;
+        one.light.params = lightParamsFromCLight(l, "params");
         for (int c = 0; c < 3; ++c) one.color[size_t(c)] = l.color[c];
         if (!std::memchr(l.name, '\0', sizeof l.name))
             throwInvalid(where + ".name is not NUL-terminated");
@@ -70,8 +69,7 @@ dlls_stored_light_set setToC(const StoredLightSet &set) {
         const StoredSetLight &l = set.lights[k];
         dlls_stored_set_light &o = c.lights[k];
         o.struct_size = sizeof o;
-        o.params = lightParamsToC(l.light.params);
-        o.gel_rotation_deg = l.light.params.gelRotationDeg;
+        lightParamsToCLight(l.light.params, o);
         for (int q = 0; q < 3; ++q) o.color[q] = l.color[size_t(q)];
         std::memcpy(o.name, l.name.data(), std::min(l.name.size(), sizeof o.name - 1));
         std::memcpy(o.gel, l.light.gel.data(), std::min(l.light.gel.size(), sizeof o.gel - 1));

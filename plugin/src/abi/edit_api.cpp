@@ -68,16 +68,13 @@ Handle handleFromC(uint32_t h, int count) {
 LightParams editLightFromC(const dlls_edit_light *light) {
     const dlls_edit_light l = readVersionedInput(light, "light");
     requireReserved(l.reserved, "light->reserved");
-    LightParams p = lightParamsFromC(readVersionedInput(&l.params, "light->params"));
-    p.gelRotationDeg = l.gel_rotation_deg;
-    return p;
+    return lightParamsFromCLight(l, "light->params");
 }
 
 dlls_edit_light editLightToC(const LightParams &p) {
     dlls_edit_light c{};
     c.struct_size = sizeof c;
-    c.params = lightParamsToC(p);
-    c.gel_rotation_deg = p.gelRotationDeg;
+    lightParamsToCLight(p, c);
     return c;
 }
 

@@ -29,6 +29,7 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (!id || gInitCount.load() == 0) return nullptr;
     if (std::strcmp(id, DLLS_CORE_ID) == 0) return &coreInterfaceV1();
     if (std::strcmp(id, DLLS_LIGHT_ID) == 0) return &lightInterfaceV1();
+    if (std::strcmp(id, DLLS_LIGHT_FIELDS_ID) == 0) return &lightFieldsInterfaceV1();
     if (std::strcmp(id, DLLS_SCENE_ID) == 0) return &sceneInterfaceV1();
     if (std::strcmp(id, DLLS_GEL_ID) == 0) return &gelInterfaceV1();
     if (std::strcmp(id, DLLS_GEL_V2_ID) == 0) return &gelInterfaceV2();

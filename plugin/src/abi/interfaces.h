@@ -7,6 +7,7 @@ namespace dlls::abi {
 
 const dlls_core_v1 &coreInterfaceV1();
 const dlls_light_v1 &lightInterfaceV1();
+const dlls_light_fields_v1 &lightFieldsInterfaceV1();
 const dlls_scene_v1 &sceneInterfaceV1();
 const dlls_gel_v1 &gelInterfaceV1();
 const dlls_gel_v2 &gelInterfaceV2();

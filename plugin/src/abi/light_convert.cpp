@@ -1,39 +1,27 @@
 #include "abi/light_convert.h"
 
+#include "light/light_fields.h"
+
 namespace dlls::abi {
 
 LightParams lightParamsFromC(const dlls_light_params &c) {
     LightParams p;
-    p.textureRect = {c.texture_rect.x, c.texture_rect.y, c.texture_rect.width,
-                     c.texture_rect.height};
-    p.shadowDir = {c.shadow_dir[0], c.shadow_dir[1]};
-    p.alphaS = c.alpha_s;
-    p.blurA = c.blur_a;
-    p.blurB = c.blur_b;
-    p.blurAngleDeg = c.blur_angle_deg;
-    p.alphaE = c.alpha_e;
-    p.gelHeight = c.gel_height;
-    p.intensity = c.intensity;
-    p.ambient = c.ambient;
-    p.normalization = static_cast<Normalization>(c.normalization);
+#define DLLS_LIGHT_FIELD(name, member, cMember, ...) assignField(p.member, fieldNumber(c.cMember));
+#define DLLS_LIGHT_FIELD_BESIDE(...)
+#include "light/light_fields.def"
+#undef DLLS_LIGHT_FIELD
+#undef DLLS_LIGHT_FIELD_BESIDE
     return p;
 }
 
 dlls_light_params lightParamsToC(const LightParams &p) {
     dlls_light_params c{};
     c.struct_size = sizeof c;
-    c.normalization = static_cast<uint32_t>(p.normalization);
-    c.texture_rect = {p.textureRect.x, p.textureRect.y, p.textureRect.width, p.textureRect.height};
-    c.shadow_dir[0] = p.shadowDir.x;
-    c.shadow_dir[1] = p.shadowDir.y;
-    c.alpha_s = p.alphaS;
-    c.blur_a = p.blurA;
-    c.blur_b = p.blurB;
-    c.blur_angle_deg = p.blurAngleDeg;
-    c.alpha_e = p.alphaE;
-    c.gel_height = p.gelHeight;
-    c.intensity = p.intensity;
-    c.ambient = p.ambient;
+#define DLLS_LIGHT_FIELD(name, member, cMember, ...) assignField(c.cMember, fieldNumber(p.member));
+#define DLLS_LIGHT_FIELD_BESIDE(...)
+#include "light/light_fields.def"
+#undef DLLS_LIGHT_FIELD
+#undef DLLS_LIGHT_FIELD_BESIDE
     return c;
 }
 

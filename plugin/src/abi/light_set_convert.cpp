@@ -32,9 +32,7 @@ std::string nameOf(const char *name) {
 SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
     requireReserved(c.reserved, "reserved");
     SetLight light;
-    LightParams params = lightParamsFromC(readVersionedInput(&c.params, "params"));
-    params.gelRotationDeg = c.gel_rotation_deg;
-    light.light = deriveForScene(params, scene);
+    light.light = deriveForScene(lightParamsFromCLight(c, "params"), scene);
     light.gel = gelOf(c.gel);
     for (int k = 0; k < 3; ++k) {
         const double v = c.color[k];

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "light/light_fields.h"
 
 namespace dlls {
 
@@ -91,65 +92,83 @@ void checkVersion(const Json &j) {
                                                 "plugin reads version 1)");
 }
 
-// The fields of one light (shared by both forms); ambient is one of them only in the
-// one-light form.
-void writeLightFields(Json &j, const StoredLight &light, bool ambient) {
-    const LightParams &p = light.params;
-    if (!light.gel.empty()) j["gel"] = light.gel;
-    j["texture_rect"] = {p.textureRect.x, p.textureRect.y, p.textureRect.width,
-                         p.textureRect.height};
-    j["shadow_dir"] = {p.shadowDir.x, p.shadowDir.y};
-    j["alpha_s"] = p.alphaS;
-    j["blur"] = {p.blurA, p.blurB, p.blurAngleDeg};
-    j["alpha_e"] = p.alphaE;
-    j["gel_height"] = p.gelHeight;
-    j["intensity"] = p.intensity;
-    if (ambient) j["ambient"] = p.ambient;
-    j["normalize"] = p.normalization == Normalization::Paper ? "paper" : "exact";
-    if (!ambient) j["gel_rotation"] = p.gelRotationDeg;  // (the set form only)
+bool inForm(const LightField &field, bool single) {
+    return field.forms == JsonForms::Both || (field.forms == JsonForms::Single) == single;
 }
 
-// Reads one light field; false when `key` is not one.
-bool readLightField(const std::string &key, const Json &v, StoredLight &light, bool ambient) {
-    LightParams &p = light.params;
+// The rows of the key `field` starts (rows of one key are adjacent in the table).
+std::span<const LightField> rowsOfKey(std::span<const LightField> fields, size_t first) {
+    size_t end = first + 1;
+    while (end < fields.size() && std::string_view(fields[end].jsonKey) == fields[first].jsonKey)
+        ++end;
+    return fields.subspan(first, end - first);
+}
+
+// The first parameter the one-light form cannot hold that is not at its default.
+const LightField *setOnlyFieldUsed(const LightParams &p) {
+    for (const LightField &field : lightFields())
+        if (field.forms == JsonForms::Set && field.get(p) != field.defaultValue) return &field;
+    return nullptr;
+}
+
+Json jsonValue(const LightField &field, double value) {
+    if (field.domain == FieldDomain::Normalization)
+        return normalizationName(Normalization(int64_t(value)));
+    return value;
+}
+
+// The fields of one light in the form `single` ("dlls.light", with the ambient) or a set's
+// entry, in the table's order.
+void writeLightFields(Json &j, const StoredLight &light, bool single) {
+    if (!light.gel.empty()) j["gel"] = light.gel;
+    const auto fields = lightFields();
+    for (size_t k = 0; k < fields.size();) {
+        const auto rows = rowsOfKey(fields, k);
+        k += rows.size();
+        if (!inForm(rows[0], single)) continue;
+        Json &out = j[rows[0].jsonKey];
+        if (rows[0].jsonIndex < 0) {
+            out = jsonValue(rows[0], rows[0].get(light.params));
+        } else {
+            out = Json::array();
+            for (const LightField &row : rows) out.push_back(row.get(light.params));
+        }
+    }
+}
+
+double fieldFromJson(const LightField &field, const Json &v, const std::string &key) {
+    if (field.domain != FieldDomain::Normalization) return number(v, key);
+    const auto n = v.is_string() ? normalizationNamed(v.get<std::string>()) : std::nullopt;
+    if (!n) badField(key, "must be \"exact\" or \"paper\"");
+    return fieldNumber(*n);
+}
+
+// Reads one light field; false when `key` is not one in this form.
+bool readLightField(const std::string &key, const Json &v, StoredLight &light, bool single) {
     if (key == "gel") {
         if (!v.is_string()) badField(key, "must be a string");
         light.gel = v.get<std::string>();
         checkGelPath(light.gel);
-    } else if (key == "texture_rect") {
-        const auto r = numbers<4>(v, key);
-        p.textureRect = {r[0], r[1], r[2], r[3]};
-    } else if (key == "shadow_dir") {
-        const auto d = numbers<2>(v, key);
-        p.shadowDir = {d[0], d[1]};
-    } else if (key == "blur") {
-        const auto b = numbers<3>(v, key);
-        p.blurA = b[0];
-        p.blurB = b[1];
-        p.blurAngleDeg = b[2];
-    } else if (key == "alpha_s") {
-        p.alphaS = number(v, key);
-    } else if (key == "alpha_e") {
-        p.alphaE = number(v, key);
-    } else if (key == "gel_height") {
-        p.gelHeight = number(v, key);
-    } else if (key == "intensity") {
-        p.intensity = number(v, key);
-    } else if (key == "ambient" && ambient) {
-        p.ambient = number(v, key);
-    } else if (key == "gel_rotation" && !ambient) {
-        p.gelRotationDeg = number(v, key);
-    } else if (key == "normalize") {
-        if (v == "exact")
-            p.normalization = Normalization::Exact;
-        else if (v == "paper")
-            p.normalization = Normalization::Paper;
-        else
-            badField(key, "must be \"exact\" or \"paper\"");
-    } else {
-        return false;
+        return true;
     }
-    return true;
+    const auto fields = lightFields();
+    for (size_t k = 0; k < fields.size(); ++k) {
+        if (key != fields[k].jsonKey) continue;
+        const auto rows = rowsOfKey(fields, k);
+        if (!inForm(rows[0], single)) return false;
+        if (rows[0].jsonIndex < 0) {
+            rows[0].set(light.params, fieldFromJson(rows[0], v, key));
+            return true;
+        }
+        if (!v.is_array() || v.size() != rows.size())
+            badField(key, "must be an array of " + std::to_string(rows.size()) + " numbers");
+        // Every element is checked before any is stored.
+        std::vector<double> values;
+        for (size_t i = 0; i < rows.size(); ++i) values.push_back(number(v[i], key));
+        for (size_t i = 0; i < rows.size(); ++i) rows[i].set(light.params, values[i]);
+        return true;
+    }
+    return false;
 }
 
 void validateStored(const LightParams &p, const std::string &where) {
@@ -197,9 +216,10 @@ bool StoredSetLight::operator==(const StoredSetLight &o) const {
 
 std::string lightToJson(const StoredLight &light) {
     validateLightParams(light.params);
-    if (light.params.gelRotationDeg != 0)
-        throw Error(ErrorCode::Unsupported,
-                    "a rotated gel is stored in the light-set form (dlls.document/2) only");
+    if (const LightField *f = setOnlyFieldUsed(light.params))
+        throw Error(ErrorCode::Unsupported, std::string(f->name) +
+                                                " is stored in the light-set form "
+                                                "(dlls.document/2) only");
     checkGelPath(light.gel);
     Json j;
     j["format"] = kFormat;
@@ -326,10 +346,11 @@ StoredLight singleLightOf(const StoredLightSet &set) {
                         " lights; dlls.document/1 reads one (use dlls.document/2)");
     const StoredSetLight &l = set.lights[0];
     if (l.color != RgbFactor{1, 1, 1} || set.ambient[1] != set.ambient[0] ||
-        set.ambient[2] != set.ambient[0] || l.light.params.gelRotationDeg != 0)
+        set.ambient[2] != set.ambient[0] || setOnlyFieldUsed(l.light.params))
         throw Error(ErrorCode::Unsupported,
-                    "the stored light has a colour, a coloured ambient or a rotated gel; "
-                    "dlls.document/1 cannot say it (use dlls.document/2)");
+                    "the stored light has a colour, a coloured ambient or a parameter of the "
+                    "set form (a rotated gel); dlls.document/1 cannot say it (use "
+                    "dlls.document/2)");
     StoredLight light = l.light;
     light.params.ambient = set.ambient[0];
     return light;

@@ -7,19 +7,22 @@ namespace dlls {
 
 enum class Normalization { Exact = 0, Paper = 1 };
 
+// The members' defaults, domains and names are the rows of light_fields.def.
 struct LightParams {
-    Rect textureRect{0, 0, 100, 100};
-    Vector2 shadowDir{1, 1};  // any non-zero length; normalized on derivation
-    double alphaS = 0.8;      // cos of the light's angle from the canvas normal, (0, 1]
-    double blurA = 0, blurB = 0, blurAngleDeg = 0;  // blur ellipse on the canvas
-    double alphaE = 0;                              // z_g / z_e, [0, 1)
-    double gelHeight = 0;                           // z_g; 0 = automatic (resolved by deriveLight)
-    double intensity = 1;  // irradiance at the texture centre, white gel, unshadowed
-    double ambient = 0.2;  // fraction of the art's colour kept in full shadow
+    LightParams();  // every member at its default
+
+    Rect textureRect;
+    Vector2 shadowDir;                  // any non-zero length; normalized on derivation
+    double alphaS;                      // cos of the light's angle from the canvas normal, (0, 1]
+    double blurA, blurB, blurAngleDeg;  // blur ellipse on the canvas
+    double alphaE;                      // z_g / z_e, [0, 1)
+    double gelHeight;                   // z_g; 0 = automatic (resolved by deriveLight)
+    double intensity;                   // irradiance at the texture centre, white gel, unshadowed
+    double ambient;                     // fraction of the art's colour kept in full shadow
     // The gel's rotation about the rectangle's centre, degrees from +x toward +y (as SVG's
-    // rotate()); |value| <= kMaxGelRotationDeg.
-    double gelRotationDeg = 0;
-    Normalization normalization = Normalization::Exact;
+    // rotate()).
+    double gelRotationDeg;
+    Normalization normalization;
     bool operator==(const LightParams &) const = default;
 };
 

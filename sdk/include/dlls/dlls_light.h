@@ -133,6 +133,50 @@ typedef struct dlls_light_v1 {
                                         dlls_ray_eval *out);
 } dlls_light_v1;
 
+/* "dlls.light_fields/1" (1.7): the light's parameters described, one row each, so that a host
+ * builds its panels, help and checks from the plugin instead of copying them. Row i names a
+ * member of dlls_light_params (DLLS_FIELD_IN_PARAMS) or one beside `params` in the light
+ * structs of 1.6 (dlls_set_light, dlls_stored_set_light, dlls_edit_light); rows sharing a
+ * json_key are that light-JSON key's array, in order. validate accepts a value exactly when
+ * it is finite and within [minimum, maximum] (exclusive where flagged; 0 too where
+ * DLLS_FIELD_ZERO_IS_AUTOMATIC), plus the one rule between fields: shadow_dir may be zero only
+ * when alpha_s is 1. */
+#define DLLS_LIGHT_FIELDS_ID "dlls.light_fields/1"
+
+enum {
+    DLLS_FIELD_MIN_EXCLUSIVE = 1u << 0,
+    DLLS_FIELD_MAX_EXCLUSIVE = 1u << 1,
+    DLLS_FIELD_ZERO_IS_AUTOMATIC = 1u << 2, /* 0 is accepted: "the plugin chooses" */
+    DLLS_FIELD_CHOICE = 1u << 3,            /* an integer 0 .. maximum, spelled by choices */
+    DLLS_FIELD_IN_PARAMS = 1u << 4,         /* a member of dlls_light_params */
+    DLLS_FIELD_JSON_SINGLE = 1u << 5,       /* written in the one-light form "dlls.light" */
+    DLLS_FIELD_JSON_SET = 1u << 6           /* written in a set's entries "dlls.lights" */
+};
+
+/* Strings are UTF-8, NUL-terminated, owned by the module and valid while it is loaded. */
+typedef struct dlls_light_field_info {
+    uint32_t struct_size; /* sizeof(dlls_light_field_info) */
+    uint32_t flags;       /* DLLS_FIELD_* */
+    const char *name;     /* the C member as messages name it: "alpha_s", "texture_rect.width" */
+    const char *unit;     /* "canvas" (canvas units), "deg" (degrees) or "" (a pure number) */
+    const char *domain;   /* the accepted values as a reader writes them: "[0, 1)" */
+    const char *summary;  /* one line for a help text or a tooltip */
+    const char *json_key; /* its key in the light JSON */
+    const char *choices;  /* DLLS_FIELD_CHOICE: the spellings by value, '|'-separated; else "" */
+    int32_t json_index;   /* its position in json_key's array; -1 when json_key is a number */
+    uint32_t reserved;    /* 0 */
+    double minimum;       /* -HUGE_VAL / HUGE_VAL: no bound (the value must still be finite) */
+    double maximum;
+    double default_value; /* as params_default (and 0 for the members beside params) */
+} dlls_light_field_info;
+
+typedef struct dlls_light_fields_v1 {
+    /* [any-thread] The number of rows. */
+    dlls_result(DLLS_ABI *count)(dlls_instance inst, uint32_t *count);
+    /* [any-thread] Row index (< count); out->struct_size must be set. */
+    dlls_result(DLLS_ABI *info)(dlls_instance inst, uint32_t index, dlls_light_field_info *out);
+} dlls_light_fields_v1;
+
 DLLS_EXTERN_C_END
 
 #endif /* DLLS_LIGHT_H */

@@ -31,6 +31,8 @@
  *   1.6.0  dlls.render/2 and dlls.progressive/2: a set of up to 16 lights (dlls_light_set.h),
  *          each with its own gel and colour, the ambient as an RGB fraction of the set;
  *          dlls.document/2 (several stored lights).
+ *   1.7.0  dlls.light_fields/1: the light's parameters described (name, unit, domain,
+ *          default, JSON key), the table the plugin itself validates and converts by.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -38,7 +40,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 6u
+#define DLLS_ABI_VERSION_MINOR 7u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

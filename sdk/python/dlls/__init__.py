@@ -208,6 +208,8 @@ class Plugin:
         self._progressive2 = _optional_table(entry, abi.PROGRESSIVE_V2_ID,
                                              abi.dlls_progressive_v2)
         self._document2 = _optional_table(entry, abi.DOCUMENT_V2_ID, abi.dlls_document_v2)
+        # The light's parameters described (ABI 1.7): None with an older plugin.
+        self._fields = _optional_table(entry, abi.LIGHT_FIELDS_ID, abi.dlls_light_fields_v1)
         inst = abi.instance()
         self._check(self._core.instance_create(None, C.byref(inst)))
         self._inst = inst
@@ -245,6 +247,26 @@ class Plugin:
                 raise Error(1, "DLLS_ERR_INVALID_ARGUMENT", "no light field " + name)
             setattr(light, name, value)
         return light
+
+    def light_fields(self):
+        """The light's parameters as the plugin describes them (dlls.light_fields/1): a list
+        of dicts with name, unit, domain, summary, json_key, json_index, choices, minimum,
+        maximum, default and flags (abi.FIELD_*). Raises Error with a plugin older than 1.7."""
+        if self._fields is None:
+            raise Error(13, "DLLS_ERR_UNSUPPORTED", "the plugin lacks dlls.light_fields/1")
+        count = C.c_uint32()
+        self._check(self._fields.count(self._inst, C.byref(count)))
+        rows = []
+        for k in range(count.value):
+            info = abi.dlls_light_field_info(struct_size=C.sizeof(abi.dlls_light_field_info))
+            self._check(self._fields.info(self._inst, k, C.byref(info)))
+            row = {name: getattr(info, name) for name in
+                   ("name", "unit", "domain", "summary", "json_key", "choices")}
+            row = {k2: v.decode() for k2, v in row.items()}
+            row.update(json_index=info.json_index, minimum=info.minimum, maximum=info.maximum,
+                       default=info.default_value, flags=info.flags)
+            rows.append(row)
+        return rows
 
     def validate(self, light):
         self._check(self._light.validate(self._inst, C.byref(light)))

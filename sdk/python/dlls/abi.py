@@ -27,6 +27,7 @@ DOCUMENT_ID = b"dlls.document/1"
 RENDER_V2_ID = b"dlls.render/2"
 PROGRESSIVE_V2_ID = b"dlls.progressive/2"
 DOCUMENT_V2_ID = b"dlls.document/2"
+LIGHT_FIELDS_ID = b"dlls.light_fields/1"
 ENTRY_SYMBOL = "dlls_entry"
 ABI_MAJOR = 1
 
@@ -282,6 +283,24 @@ class dlls_document_v2(C.Structure):
 
 
 # Every struct the layout test checks against the headers.
+# 1.7: the light's parameters described.
+FIELD_MIN_EXCLUSIVE, FIELD_MAX_EXCLUSIVE, FIELD_ZERO_IS_AUTOMATIC, FIELD_CHOICE = 1, 2, 4, 8
+FIELD_IN_PARAMS, FIELD_JSON_SINGLE, FIELD_JSON_SET = 16, 32, 64
+
+
+class dlls_light_field_info(C.Structure):
+    _fields_ = [("struct_size", C.c_uint32), ("flags", C.c_uint32), ("name", C.c_char_p),
+                ("unit", C.c_char_p), ("domain", C.c_char_p), ("summary", C.c_char_p),
+                ("json_key", C.c_char_p), ("choices", C.c_char_p), ("json_index", C.c_int32),
+                ("reserved", C.c_uint32), ("minimum", C.c_double), ("maximum", C.c_double),
+                ("default_value", C.c_double)]
+
+
+class dlls_light_fields_v1(C.Structure):
+    _fields_ = [("count", fn(result, instance, C.POINTER(C.c_uint32))),
+                ("info", fn(result, instance, C.c_uint32, C.POINTER(dlls_light_field_info)))]
+
+
 STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image_view,
            dlls_core_v1, dlls_light_params, dlls_light_derived, dlls_light_v1,
            dlls_height_override, dlls_scene_desc, dlls_scene_info, dlls_object_info,
@@ -289,4 +308,5 @@ STRUCTS = [dlls_version, dlls_plugin_entry, dlls_rect_d, dlls_rect_i, dlls_image
            dlls_render_stats, dlls_render_v1, dlls_progressive_v1, dlls_image_io_v1,
            dlls_image_write_options, dlls_image_io_v2, dlls_stored_light, dlls_document_v1,
            dlls_set_light, dlls_light_set, dlls_render_v2, dlls_progressive_v2,
-           dlls_stored_set_light, dlls_stored_light_set, dlls_document_v2]
+           dlls_stored_set_light, dlls_stored_light_set, dlls_document_v2,
+           dlls_light_field_info, dlls_light_fields_v1]

@@ -88,6 +88,30 @@ class LightApi {
     const dlls_light_v1 &table_;
 };
 
+// "dlls.light_fields/1": the light's parameters described (ABI 1.7).
+class LightFieldsApi {
+  public:
+    explicit LightFieldsApi(const Instance &instance)
+        : instance_(instance),
+          table_(instance.plugin().require<dlls_light_fields_v1>(DLLS_LIGHT_FIELDS_ID)) {}
+
+    std::vector<dlls_light_field_info> fields() const {
+        uint32_t count = 0;
+        instance_.check(table_.count(instance_.get(), &count));
+        std::vector<dlls_light_field_info> out(count);
+        for (uint32_t k = 0; k < count; ++k) {
+            out[k].struct_size = sizeof out[k];
+            instance_.check(table_.info(instance_.get(), k, &out[k]));
+        }
+        return out;
+    }
+    const dlls_light_fields_v1 &table() const { return table_; }
+
+  private:
+    const Instance &instance_;
+    const dlls_light_fields_v1 &table_;
+};
+
 // An owned dlls_scene / dlls_gel (move-only).
 template <class Handle, class Table>
 class Owned {
