@@ -27,6 +27,10 @@ add_library(dlls_core STATIC
     src/render/irradiance.cpp
     src/render/light_set.cpp
     src/render/reference_level.cpp
+    src/render/quality_levels.cpp
+    src/render/draft_level.cpp
+    src/render/preview_level.cpp
+    src/render/final_level.cpp
     src/render/render_state.cpp
     src/render/penumbra_sampling.cpp
     src/render/composition.cpp

@@ -474,6 +474,38 @@ TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
                 }
 }
 
+// The levels sit side by side behind renderLevel: Reference through it is the per-pixel
+// estimator itself (64 samples a pixel: the yardstick, computed here without the level), not
+// a final render.
+TEST_F(FastPathsNoReference, RenderLevelReachesEveryLevelTheReferenceIncluded) {
+    RenderInputs in = in_;
+    in.window = {100, 60, 180, 120};
+    const Images reference = renderLevel(in, Quality::Reference);
+    const Images estimator =
+        renderReference(in, defaultSamples(Quality::Reference, in.light.hasBlur()));
+    ASSERT_EQ(std::memcmp(reference.e.data(), estimator.e.data(), reference.e.size() * 4), 0);
+    const Images draft = renderLevel(in, Quality::Draft),
+                 preview = renderLevel(in, Quality::Preview),
+                 final = renderLevel(in, Quality::Final);
+    for (const Images *a : {&draft, &preview, &final}) {
+        for (const Images *b : {&draft, &preview, &final, &reference}) {
+            if (a == b) continue;
+            EXPECT_NE(std::memcmp(a->e.data(), b->e.data(), a->e.size() * 4), 0);
+        }
+    }
+}
+
+// A state writes the best shadow ratio it holds: a preview of a light it has rendered at final
+// shows the final's image (not a worse one), and a fresh preview is the preview.
+TEST_F(FastPathsNoReference, AStateNeverWritesWorseThanItHolds) {
+    RenderState state;
+    const Images final = renderLevel(in_, Quality::Final, &state);
+    const Images after = renderLevel(in_, Quality::Preview, &state);
+    EXPECT_EQ(std::memcmp(final.e.data(), after.e.data(), final.e.size() * 4), 0);
+    const Images fresh = renderLevel(in_, Quality::Preview);
+    EXPECT_NE(std::memcmp(fresh.e.data(), after.e.data(), fresh.e.size() * 4), 0);
+}
+
 // A drag reuses one state: the sweeps' tables and the replaced gel filter's buffers are
 // recycled from frame to frame. Every frame must be the image a fresh state renders.
 TEST_F(FastPathsNoReference, ADragsFramesAreTheImagesOfFreshStates) {

@@ -17,14 +17,20 @@ namespace dlls {
 
 using namespace render_state_detail;
 
+RenderState::HeldRatio RenderState::heldRatio() const {
+    // The full-resolution passes show once they can classify (16), the coarse ones before.
+    if (fine_.active() && classified_) return HeldRatio::Fine;
+    return coarse_.active() ? HeldRatio::Coarse : HeldRatio::None;
+}
+
 const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const {
     WritePlan &plan = plan_;  // (its buffers keep their capacity from the last frame)
     plan.cv = {0, 0, 0, 0};
     plan.cw = plan.ci0 = plan.ci1 = 0;
     plan.rowLit.clear();
-    // The full-resolution passes show once they can classify (16), the coarse ones before.
-    plan.fine = fine_.active() && classified_ ? fine_.shadows.get() : nullptr;
-    plan.coarse = coarse_.active() ? coarse_.shadows.get() : nullptr;
+    const HeldRatio held = heldRatio();
+    plan.fine = held == HeldRatio::Fine ? fine_.shadows.get() : nullptr;
+    plan.coarse = held == HeldRatio::Coarse ? coarse_.shadows.get() : nullptr;
     const HardShadows *fine = plan.fine, *coarse = plan.coarse;
     TileWindow &cv = plan.cv;
     std::vector<float> &coarseRows = plan.coarseRows;

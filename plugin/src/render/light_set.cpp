@@ -5,7 +5,6 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
-#include "render/reference_level.h"
 
 namespace dlls {
 namespace {
@@ -184,7 +183,6 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
     return sumLights(
         common, lights, allOf(lights.size()), false, out, rowFloats, scratch, work, perLight,
         [&](size_t, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
-            if (level == Quality::Reference) return renderReference(in, target, row, counters);
             RenderState state;  // this call's alone
             PassReport report = state.renderLevel(in, level, target, row, counters);
             report.converged = true;

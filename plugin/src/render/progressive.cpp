@@ -32,8 +32,6 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
     sync(in, work, GelStart::FirstLook);
     if (!converged_) {
         ++pass_;
-        const OccluderSet *coarseSet =
-            in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
         // A unit starts only when the last unit of its kind would still end before the
         // deadline (the first unit of a pass always runs), so a pass overshoots its budget by
         // at most the misjudgement of one unit, not by a whole unit.
@@ -67,7 +65,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             const int target = have == 0 && overruns ? 1 : kPreviewPasses;
             if (have == 0 || fits(rest)) {
                 double micros = 0;
-                timed(micros, [&] { addHardPasses(coarse_, in, *coarseSet, target, work); });
+                timed(micros, [&] { addHardPasses(coarse_, in, coarseSetOf(in), target, work); });
                 coarsePassMicros_ = micros / (target - have);
             }
             first = false;

@@ -9,6 +9,7 @@
 #include "render/footprint.h"
 #include "render/geometry_field.h"
 #include "render/irradiance.h"
+#include "render/quality_levels.h"
 #include "render/render_state_internal.h"
 
 namespace dlls {
@@ -59,9 +60,7 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
             tiles_.clear();
             resetSamples = true;
         }
-        if (syncLayer(coarse_, in, in.coarseOccluders ? *in.coarseOccluders : *in.occluders,
-                      kCoarseFactor, 2))
-            resetSamples = true;
+        if (syncLayer(coarse_, in, coarseSetOf(in), kCoarseFactor, 2)) resetSamples = true;
     } else if (fine_.shadows || coarse_.shadows) {
         fine_ = {};
         coarse_ = {};
@@ -176,45 +175,16 @@ PassReport RenderState::report() const {
 
 PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float *out,
                                     int64_t rowFloats, WorkCounters &work) {
-    // Draft may use the coarser gel stand-in; preview and final filter at full resolution
-    // (the stand-in misses sharp gel detail by up to ~10/255 in lit regions).
-    const bool banded = in.oneShot && level != Quality::Reference;
-    sync(in, work,
-         banded                    ? GelStart::None
-         : level == Quality::Draft ? GelStart::Preview
-                                   : GelStart::Full);
-    const bool blur = in.light.hasBlur();
-    const int finalSamples = in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, blur);
-    const OccluderSet *coarseSet =
-        in.coarseOccluders ? in.coarseOccluders.get() : in.occluders.get();
-    // Without raised objects there are no passes to take (and no set to pass).
-    if (hasOccluders(in)) {
-        switch (level) {
-            case Quality::Draft:
-                addHardPasses(coarse_, in, *coarseSet, 1, work);
-                break;
-            case Quality::Preview:
-                addHardPasses(coarse_, in, *coarseSet, kPreviewPasses, work);
-                break;
-            default:
-                addHardPasses(fine_, in, *in.occluders, kClassifyPasses, work);
-                classify(in);
-                // (A oneShot final samples once E0 is written: it weighs the error estimate.)
-                if (!banded) samplePenumbra(in, finalSamples, 0, false, work);
-                break;
-        }
-    }
+    return levelRender(level)(*this, in, out, rowFloats, work);
+}
+
+PassReport RenderState::writeLevel(const RenderInputs &in, Quality level, float *out,
+                                   int64_t rowFloats) {
     pass_ = std::max(pass_, 1);
-    if (!banded) {
-        write(in, unshadowedFor(in, true), out, rowFloats);
-    } else if (level == Quality::Final && hasOccluders(in)) {
-        writeBanded(in, level, out, rowFloats, false, 0.5, 0.6);
-        samplePenumbra(in, finalSamples, 0, false, work, out, rowFloats, 0.6);
-        const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
-        writeRows(in, planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
-    } else {
+    if (in.oneShot)
         writeBanded(in, level, out, rowFloats, true, 0.5, 1.0);
-    }
+    else
+        write(in, unshadowedFor(in, true), out, rowFloats);
     return report();
 }
 

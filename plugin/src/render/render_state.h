@@ -1,7 +1,8 @@
-// render_state.h: the fast quality levels and progressive refinement, over caches that each
-// gesture invalidates only as far as it must. One class in four files: render_state.cpp (the
-// caches and the levels), penumbra_sampling.cpp, composition.cpp (E0 R, row by row or band by
-// band) and progressive.cpp (the scheduler); the reference level is render/reference_level.h.
+// render_state.h: the state the fast quality levels and progressive refinement build, over
+// caches that each gesture invalidates only as far as it must. One class in four files:
+// render_state.cpp (the caches), penumbra_sampling.cpp, composition.cpp (E0 R, row by row or
+// band by band) and progressive.cpp (the scheduler); the levels themselves are functions side
+// by side (render/quality_levels.h), the reference among them.
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/geometry_field.h, gel_filter.h)
 //
@@ -91,13 +92,21 @@ inline constexpr int kCoarseFactor = 2;
 
 class RenderState {
   public:
-    // Renders the level in one call. Reference is not handled here (render/irradiance.h).
+    // Renders the level in one call (render/quality_levels.h: each level's own function).
     PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
                            WorkCounters &work);
     // One bounded progressive pass; writes the current estimate.
     PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
 
   private:
+    // The levels compose the steps below.
+    friend PassReport renderDraft(RenderState &, const RenderInputs &, float *, int64_t,
+                                  WorkCounters &);
+    friend PassReport renderPreview(RenderState &, const RenderInputs &, float *, int64_t,
+                                    WorkCounters &);
+    friend PassReport renderFinal(RenderState &, const RenderInputs &, float *, int64_t,
+                                  WorkCounters &);
+
     struct PenumbraTile {
         std::vector<uint32_t> pixels;  // indices into the hard-shadow region
         int samples = 0;
@@ -143,6 +152,12 @@ class RenderState {
     // store: keep E0 when it is the same as in the previous call with store (a later pass over
     // one light); write-time calls only bring it up to date.
     const UnshadowedImage &unshadowedFor(const RenderInputs &in, bool store);
+    // The shadow ratio the state holds for the current light, best first: the classified
+    // full-resolution passes (with their penumbra samples), else the coarse passes, else none
+    // (lit). Every level and every progressive pass writes this one, so a state never writes
+    // worse than it holds (a preview after a final of the same light shows the final's).
+    enum class HeldRatio { None, Coarse, Fine };
+    HeldRatio heldRatio() const;
     // What writing needs besides E0: the passes that show and the coarse visibility, set up
     // once per write, then used by every band of rows.
     struct WritePlan {
@@ -166,7 +181,13 @@ class RenderState {
     // Progress rises from `from` to `to` over the bands.
     void writeBanded(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
                      bool shadows, double from, double to);
+    // A level's last step: E0 times the ratio the state holds, kept or band by band.
+    PassReport writeLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats);
     PassReport report() const;
+    // The objects the coarse grid's passes test (the coarse masks when the caller has them).
+    const OccluderSet &coarseSetOf(const RenderInputs &in) const {
+        return in.coarseOccluders ? *in.coarseOccluders : *in.occluders;
+    }
     // gel_ is a coarser stand-in (draft, first look) for the full-resolution filter.
     bool gelIsStandIn() const { return gel_ && gel_->standIn(); }
     bool hasOccluders(const RenderInputs &in) const {

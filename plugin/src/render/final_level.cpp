@@ -1,0 +1,33 @@
+// The final level: kClassifyPasses full-resolution passes (8 interior emitter points, 8 on its
+// rim) classify pixels; where they disagree (penumbrae, edges; dilated) R = sum f G V / sum f G
+// over per-pixel samples with exact segment tests, the reference estimator's own samples;
+// elsewhere R is the unanimous passes' value.
+#include "render/quality_levels.h"
+
+#include "render/footprint.h"
+
+namespace dlls {
+
+PassReport renderFinal(RenderState &s, const RenderInputs &in, float *out, int64_t rowFloats,
+                       WorkCounters &work) {
+    s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
+    if (!s.hasOccluders(in)) return s.writeLevel(in, Quality::Final, out, rowFloats);
+    const int samples =
+        in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, in.light.hasBlur());
+    s.addHardPasses(s.fine_, in, *in.occluders, kClassifyPasses, work);
+    s.classify(in);
+    if (!in.oneShot) {
+        s.samplePenumbra(in, samples, 0, false, work);
+        return s.writeLevel(in, Quality::Final, out, rowFloats);
+    }
+    // A oneShot final keeps no E0: it writes E0 band by band first, samples with it (E0 weighs
+    // the error estimate), then applies the ratio in place.
+    s.pass_ = std::max(s.pass_, 1);
+    s.writeBanded(in, Quality::Final, out, rowFloats, false, 0.5, 0.6);
+    s.samplePenumbra(in, samples, 0, false, work, out, rowFloats, 0.6);
+    const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
+    s.writeRows(in, s.planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
+    return s.report();
+}
+
+}  // namespace dlls

@@ -1,0 +1,38 @@
+// quality_levels.h: the quality levels side by side, behind one signature: what one call at
+// that level does, reading top to bottom. RenderState::renderLevel picks one by Quality.
+//
+//   draft_level.cpp      one hard-shadow pass on the coarse grid, interpolated
+//   preview_level.cpp    8 hard-shadow passes on the coarse grid, interpolated
+//   final_level.cpp      16 full-resolution passes classify; penumbra samples where they
+//                        disagree
+//   reference_level.cpp  the per-pixel estimator everywhere (the yardstick; keeps nothing)
+//
+// A state that already holds more for this light (a classified full-resolution layer from an
+// earlier final pass, say) writes the best ratio it holds (RenderState::heldRatio).
+#pragma once
+
+#include <cstdint>
+
+#include "render/quality.h"
+#include "render/render_state.h"
+#include "render/work_counters.h"
+
+namespace dlls {
+
+// E of in.window into out (rows rowFloats apart, 3 floats per pixel); `state` keeps what a
+// later call can reuse. Throws Error(Cancelled) when in.progress asks.
+using LevelRender = PassReport (*)(RenderState &state, const RenderInputs &in, float *out,
+                                   int64_t rowFloats, WorkCounters &work);
+
+PassReport renderDraft(RenderState &state, const RenderInputs &in, float *out, int64_t rowFloats,
+                       WorkCounters &work);
+PassReport renderPreview(RenderState &state, const RenderInputs &in, float *out, int64_t rowFloats,
+                         WorkCounters &work);
+PassReport renderFinal(RenderState &state, const RenderInputs &in, float *out, int64_t rowFloats,
+                       WorkCounters &work);
+PassReport renderReferenceLevel(RenderState &state, const RenderInputs &in, float *out,
+                                int64_t rowFloats, WorkCounters &work);
+
+LevelRender levelRender(Quality level);
+
+}  // namespace dlls
