@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "editor/light_properties.h"
 #include "file_io.h"
 #include "plugin_path.h"
 #include "scene_light.h"
@@ -377,6 +378,11 @@ class Editor {
                 if (dragging_) return FALSE;
                 addLight();
                 return TRUE;
+            case GDK_KEY_p:
+            case GDK_KEY_P:
+                if (dragging_ || !hasLight()) return FALSE;
+                editProperties();
+                return TRUE;
             case GDK_KEY_Delete:
                 if (dragging_ || !hasLight()) return FALSE;
                 removeLight();
@@ -537,6 +543,31 @@ class Editor {
         select(lights_.lights.size() - 1);
         schedule(false);
     }
+    // P: the selected light's name and colour, in a dialog.
+    void editProperties() {
+        SceneLight &light = lights_.lights[selected()];
+        const LightProperties start{light.name, light.color};
+        const auto check = [&](const LightProperties &p) -> std::string {
+            if (p.name.size() > DLLS_MAX_LIGHT_NAME_BYTES)
+                return "a name has at most " + std::to_string(DLLS_MAX_LIGHT_NAME_BYTES) + " bytes";
+            for (size_t k = 0; k < lights_.lights.size(); ++k)
+                if (k != selected() && !p.name.empty() && lights_.lights[k].name == p.name)
+                    return "light " + std::to_string(k + 1) + " is named \"" + p.name + "\"";
+            for (double c : p.color)
+                if (!(c >= 0 && c <= DLLS_MAX_LIGHT_COLOR)) return "the colour is out of range";
+            return "";
+        };
+        const auto edited =
+            runLightProperties(GTK_WINDOW(window_), start, check, [&] { trace("properties"); });
+        if (!edited || (edited->name == start.name && edited->color == start.color)) return;
+        pushUndo();
+        light.name = edited->name;
+        light.color = edited->color;
+        modified_ = true;
+        updateStatus();
+        schedule(false);
+        trace("lights");
+    }
     // Delete: the selected light goes (Ctrl+Z brings it back).
     void removeLight() {
         pushUndo();
@@ -566,6 +597,10 @@ class Editor {
         if (!path.empty()) j["path"] = path;
         j["lights"] = lights_.lights.size();
         j["selected"] = selected();
+        if (hasLight()) {
+            j["name"] = lights_.lights[selected()].name;
+            j["color"] = lights_.lights[selected()].color;
+        }
         if (hasLight()) try {
                 const dlls_overlay_v2 ov =
                     edit_.overlay(editLight(selected()), editOptions_, view());

@@ -6,8 +6,9 @@ The light comes from the document's stored lights (all of them: a stored set ren
 light, each with its colour, under the set's ambient) or from the dialog; the document's own
 folder (DOCUMENT_PATH, not the temporary copy Inkscape hands us) is where its images and stored
 gels resolve. A second run replaces its layer. With "store", the light is written back into the
-document's metadata (a gel is stored relative to the document's folder); a dialog light replaces
-the first of several stored lights and keeps the others."""
+document's metadata (a gel is stored relative to the document's folder). A dialog light
+replaces the stored light the dialog chooses (or is added after the last) and keeps the others;
+the layer then shows the set as stored."""
 import base64
 import ctypes
 import os
@@ -30,6 +31,14 @@ LAYER_ID = "dlls-light-layer"
 GEL_ID = "dlls-gel"
 METADATA_ID = "dlls-light"
 LIGHT_NS = "urn:dlls:light:1"
+
+
+def linear_from_srgb(color):
+    """A light's colour (linear RGB) from the dialog's sRGB colour."""
+    def channel(v):
+        c = v / 255.0
+        return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+    return tuple(channel(v) for v in list(color)[:3])
 
 
 def parse_rect(text):
@@ -56,6 +65,9 @@ class DllsLight(inkex.EffectExtension):
         pars.add_argument("--quality", default="preview", choices=["draft", "preview", "final"])
         pars.add_argument("--store", type=inkex.Boolean, default=True)
         pars.add_argument("--embed_gel", type=inkex.Boolean, default=False)
+        pars.add_argument("--light_index", type=int, default=1)
+        pars.add_argument("--name", default="")
+        pars.add_argument("--color", type=inkex.Color, default=inkex.Color("white"))
 
     def effect(self):
         svg = self.svg
@@ -75,17 +87,45 @@ class DllsLight(inkex.EffectExtension):
                 png = self.render_set(plugin, scene, lights, gels, ambient)
             else:
                 light, gel, reference = self.light(plugin, scene, data, folder)
-                rotation = self.options.gel_rotation
-                if rotation:  # a turned gel: the light-set path (ABI 1.6)
-                    one = {"light": light, "gel_rotation": rotation}
-                    png = self.render_set(plugin, scene, [one], [gel], (light.ambient,) * 3)
-                else:
+                lights, gels = self.with_dialog_light(plugin, data, folder, stored, light, gel,
+                                                      reference)
+                ambient = (light.ambient,) * 3
+                if self.is_plain(lights):  # one light the one-light form says (any plugin)
                     png = self.render(plugin, scene, light, gel)
+                else:  # several, coloured, named or turned: the light-set path (ABI 1.6)
+                    png = self.render_set(plugin, scene, lights, gels, ambient)
                 if self.options.store:
-                    self.store(plugin, light, reference, stored, rotation)
+                    self.store(plugin, lights, ambient)
         except dlls.Error as e:
             raise inkex.AbortExtension("DLLS: %s" % e.message)
         self.insert_layer(png, scene.canvas)
+
+    def with_dialog_light(self, plugin, data, folder, stored, light, gel, reference):
+        """(lights, gels): the stored set with the dialog's light in the chosen place."""
+        o = self.options
+        lights = list(stored[0]) if stored else []
+        index = o.light_index - 1
+        if not 0 <= index <= len(lights):
+            raise inkex.AbortExtension("Light %d: the document stores %d light(s); %d adds one."
+                                       % (o.light_index, len(lights), len(lights) + 1))
+        gels = [self.stored_gel(plugin, data, folder, l["gel"]) if k != index else None
+                for k, l in enumerate(lights)]
+        name = o.name or (lights[index].get("name", "") if index < len(lights) else "")
+        entry = {"light": light, "gel": reference, "gel_rotation": o.gel_rotation,
+                 "color": linear_from_srgb(o.color), "name": name}
+        if index == len(lights):
+            lights.append(entry)
+            gels.append(gel)
+        else:
+            lights[index] = entry
+            gels[index] = gel
+        return lights, gels
+
+    @staticmethod
+    def is_plain(lights):
+        (one,) = lights if len(lights) == 1 else (None,)
+        return bool(one) and not one.get("name") and not one.get("gel_rotation") and \
+            tuple(one.get("color", (1.0, 1.0, 1.0))) == (1.0, 1.0, 1.0)
 
     @staticmethod
     def stored_lights(plugin, data):
@@ -189,21 +229,20 @@ class DllsLight(inkex.EffectExtension):
             with open(out, "rb") as f:
                 return f.read()
 
-    def store(self, plugin, light, reference, stored=None, rotation=0.0):
+    def store(self, plugin, lights, ambient):
         # In the document tree (Inkscape re-serializes it: the namespace moves to the root,
-        # quotes become entities), with the plugin's JSON. Of several stored lights, the
-        # dialog's replaces the first; a turned gel needs the light-set form.
-        if (stored and len(stored[0]) > 1) or rotation:
-            lights = list(stored[0]) if stored else [{}]
-            lights[0] = dict(lights[0], light=light, gel=reference, gel_rotation=rotation)
-            text = plugin.lights_to_json(lights, (light.ambient,) * 3)
+        # quotes become entities), with the plugin's JSON: the one-light form when it says
+        # the light, else the set's.
+        if self.is_plain(lights):
+            text = plugin.light_to_json(lights[0]["light"], lights[0]["gel"])
         else:
-            text = plugin.light_to_json(light, reference)
-        lights = self.svg.xpath("//*[local-name()='light' and namespace-uri()='%s']" % LIGHT_NS)
-        for extra in lights[1:]:
+            text = plugin.lights_to_json(lights, ambient)
+        elements = self.svg.xpath("//*[local-name()='light' and namespace-uri()='%s']"
+                                  % LIGHT_NS)
+        for extra in elements[1:]:
             extra.getparent().remove(extra)
-        if lights:
-            lights[0].text = text
+        if elements:
+            elements[0].text = text
             return
         metadata = etree.Element("{http://www.w3.org/2000/svg}metadata", id=METADATA_ID)
         etree.SubElement(metadata, "{%s}light" % LIGHT_NS, nsmap={"dlls": LIGHT_NS}).text = text

@@ -143,7 +143,7 @@ class EditorUnderXvfb : public ::testing::Test {
             ASSERT_TRUE(onPath(tool)) << tool << " is needed (.ci/install-deps installs it)";
         dir_ = fs::temp_directory_path() / ("dlls-editor-" + std::to_string(getpid()));
         fs::create_directories(dir_);
-        display_ = ":" + std::to_string(70 + getpid() % 200);
+        display_ = std::string(":").append(std::to_string(70 + getpid() % 200));
         xvfb_.start({"/usr/bin/Xvfb", display_, "-screen", "0", "800x600x24", "-nolisten", "tcp"},
                     display_);
         // Wait until the server answers.
@@ -413,6 +413,68 @@ TEST_F(EditorUnderXvfb, TheRotationHandleTurnsTheGelAndSaveStoresIt) {
     pclose(p);
     EXPECT_NE(text.find("gel-rotation 90 "), std::string::npos) << text;
     EXPECT_NE(text.find("rect 100,75,200,150 "), std::string::npos) << text;
+}
+
+// P opens the selected light's properties: its name and colour (sRGB hex, stored linear); a
+// name another light has is refused in the dialog.
+TEST_F(EditorUnderXvfb, ThePropertiesDialogNamesAndColoursALight) {
+    const std::string scene = (dir_ / "scene.svg").string();
+    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
+                            "<rect width='400' height='300' fill='#e8e8e8'/></svg>";
+    const std::string demo = DLLS_DEMO_PATH;
+    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) + " --name key").c_str()), 0);
+    editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
+    ASSERT_FALSE(editor_.waitFor("frame", true).is_null());
+    const std::string window = editorWindow();
+    ASSERT_FALSE(window.empty());
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    // Into the dialog's fields: the name, then (Tab) the colour.
+    const auto fill = [&](const std::string &name, const std::string &hex) {
+        ASSERT_FALSE(editor_.waitFor("properties", false, 10000).is_null());
+        ASSERT_TRUE(x("search --sync --name 'Light properties' windowfocus --sync"));
+        ASSERT_TRUE(x("key ctrl+a"));
+        ASSERT_TRUE(x("type " + quote(name)));
+        if (!hex.empty()) {
+            ASSERT_TRUE(x("key Tab ctrl+a"));
+            ASSERT_TRUE(x("type " + quote(hex)));
+        }
+        ASSERT_TRUE(x("key Return"));
+    };
+    ASSERT_TRUE(x("key p"));
+    fill("warm", "#ff8040");
+    json lights = editor_.waitFor("lights", false, 10000);
+    ASSERT_FALSE(lights.is_null());
+    EXPECT_EQ(lights["name"], "warm");
+    // #ff8040 decoded from sRGB: 1, ((0x80/255 + 0.055)/1.055)^2.4, ((0x40/255 + 0.055)/1.055)^2.4.
+    EXPECT_DOUBLE_EQ(double(lights["color"][0]), 1.0);
+    EXPECT_NEAR(double(lights["color"][1]), 0.2158605, 1e-6);
+    EXPECT_NEAR(double(lights["color"][2]), 0.0512694, 1e-6);
+
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    ASSERT_TRUE(x("key n"));
+    ASSERT_FALSE(editor_.waitFor("lights", false, 10000).is_null());
+    ASSERT_TRUE(x("key p"));
+    fill("warm", "");  // refused: the first light has it; the dialog stays open
+    ASSERT_TRUE(x("key ctrl+a"));
+    ASSERT_TRUE(x("type fill"));
+    ASSERT_TRUE(x("key Return"));
+    lights = editor_.waitFor("lights", false, 10000);
+    ASSERT_FALSE(lights.is_null());
+    EXPECT_EQ(lights["selected"], 1);
+    EXPECT_EQ(lights["name"], "fill");
+    EXPECT_EQ(lights["color"], json::array({1.0, 1.0, 1.0}));  // untouched: exactly as it was
+
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    ASSERT_TRUE(x("key ctrl+s"));
+    ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+    FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
+    ASSERT_TRUE(p);
+    std::string text;
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+    pclose(p);
+    EXPECT_NE(text.find("1 warm color 1,0.215861,0.0512695 "), std::string::npos) << text;
+    EXPECT_NE(text.find("2 fill color 1,1,1 "), std::string::npos) << text;
 }
 
 }  // namespace

@@ -137,6 +137,47 @@ class LightEffect(unittest.TestCase):
         self.assertIn("dlls.lights", stored)
         self.assertIn("blue", stored)
 
+    def test_the_dialog_sets_the_chosen_light_its_name_and_colour_and_keeps_the_others(self):
+        document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                    "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
+                    "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
+                    "\"lights\":[{\"name\":\"red\",\"color\":[1,0,0],\"alpha_s\":1,"
+                    "\"texture_rect\":[0,0,20,30]},{\"name\":\"blue\",\"color\":[0,0,1],"
+                    "\"alpha_s\":1,\"texture_rect\":[20,0,20,30]}]}</dlls:light></metadata>"
+                    "<rect width='40' height='30' fill='#ffffff'/></svg>")
+        # The second light becomes a green one on the right half, named "green" (Inkscape
+        # passes a colour as its RGBA integer: 0x00ff00ff).
+        args = ["--source=dialog", "--light_index=2", "--name=green", "--color=16711935",
+                "--rect=20,0,20,30", "--alpha_s=1", "--ambient=0", "--quality=draft",
+                "--dpi=96"]
+        status, out, err = run("dlls_light.py", document.encode(), args)
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(out)
+        width, height, channels, rows = read_png(layer_png(tree)[2])
+        self.assertEqual(list(rows[15][5 * channels:5 * channels + 3]), [255, 0, 0])  # kept
+        self.assertEqual(list(rows[15][35 * channels:35 * channels + 3]), [0, 255, 0])
+        stored = tree.xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn('"name":"red"', stored)
+        self.assertIn('"name":"green"', stored)
+        self.assertIn('"color":[0.0,1.0,0.0]', stored)
+        self.assertNotIn("blue", stored)
+
+        # One past the last adds a light (named as the dialog says); further is an error.
+        status, again, err = run("dlls_light.py", out, ["--source=dialog", "--light_index=3",
+                                                        "--name=white", "--quality=draft"])
+        self.assertEqual(status, 0, err)
+        stored = etree.fromstring(again).xpath("//dlls:light", namespaces=NS)[0].text
+        for name in ("red", "green", "white"):
+            self.assertIn('"name":"%s"' % name, stored)
+        status, _, err = run("dlls_light.py", out, ["--source=dialog", "--light_index=4"])
+        self.assertNotEqual(status, 0)
+        self.assertIn("stores 2 light(s); 3 adds one", err)
+        # A name another light has is the plugin's clear error, not a broken document.
+        status, _, err = run("dlls_light.py", out, ["--source=dialog", "--light_index=2",
+                                                    "--name=red"])
+        self.assertNotEqual(status, 0)
+        self.assertIn("red", err)
+
     def test_a_dialog_light_with_a_turned_gel(self):
         # A 20 x 10 rectangle centred at (20, 20), turned by 90 degrees: 10 wide, 20 high.
         document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 40'>"
