@@ -32,6 +32,8 @@ add_library(dlls_core STATIC
     src/render/preview_level.cpp
     src/render/final_level.cpp
     src/render/render_state.cpp
+    src/render/scene_caches.cpp
+    src/render/scene_render.cpp
     src/render/penumbra_sampling.cpp
     src/render/composition.cpp
     src/render/progressive.cpp
@@ -86,7 +88,6 @@ add_library(dlls MODULE
     src/abi/pixel_pack.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp
-    src/abi/scene_caches.cpp
 )
 target_link_libraries(dlls PRIVATE dlls_core dlls::sdk)
 target_compile_definitions(dlls PRIVATE DLLS_BUILDING_PLUGIN DLLS_PLUGIN_VERSION="${PROJECT_VERSION}")

@@ -68,17 +68,6 @@ std::vector<bool> objectsNamed(const char *const *ids, uint32_t count, const Sce
 
 }  // namespace
 
-Light deriveForScene(const LightParams &params, const Scene &scene) {
-    const double top = scene.tallestTop();
-    const Light light = Light::derive(params, top > 0 ? 1.5 * top : kDefaultGelHeight);
-    for (const SceneObject &o : scene.objects())
-        if (o.top() >= light.gelHeight)
-            throwInvalid("object \"" + o.id + "\" (top " + formatNumber(o.top()) +
-                         ") reaches the gel at height " + formatNumber(light.gelHeight) +
-                         "; raise gel_height above the tallest object");
-    return light;
-}
-
 RenderLights renderLightsFromV1(const dlls_light_params *params, dlls_gel gel, const Scene &scene) {
     RenderLights out;
     SetLight light;

@@ -6,21 +6,10 @@
 
 #include <vector>
 
-#include "render/light_set.h"
+#include "render/scene_render.h"
 #include "scene/scene.h"
 
 namespace dlls::abi {
-
-struct RenderLights {
-    std::vector<SetLight> lights;
-    RgbFactor ambient{0.2, 0.2, 0.2};
-    // Per light: the object indices excluded by the host (no_shadow_ids, no_light_ids).
-    std::vector<std::vector<bool>> noShadow, noLight;
-};
-
-// Derives a light for `scene`: gel_height 0 becomes 1.5 x the tallest object top; an object
-// reaching the gel is an error naming it.
-Light deriveForScene(const LightParams &params, const Scene &scene);
 
 // dlls.render/1's light: one white, unnamed light; the ambient is params->ambient, grey.
 RenderLights renderLightsFromV1(const dlls_light_params *params, dlls_gel gel, const Scene &scene);

@@ -13,9 +13,8 @@
 #include "core/parallel.h"
 #include "core/uninitialized.h"
 #include "image/color.h"
-#include "render/irradiance.h"
-#include "render/light_set.h"
 #include "render/quality.h"
+#include "render/scene_render.h"
 
 namespace dlls::abi {
 namespace {
@@ -59,42 +58,6 @@ struct Prepared {
     bool direct = false;
 };
 
-// Per-light masks: each light's own set of casting objects (data-casts, no_shadow_ids) and
-// the coverage of the objects that receive none of its light (data-receives, no_light_ids).
-void applyLightMasks(Prepared &p, const dlls_scene_t &sceneObject) {
-    const std::vector<SceneObject> &objects = p.scene->objects();
-    const std::vector<SvgRegion> &regions = p.scene->regions();
-    if (objects.empty() && regions.empty()) return;
-    RenderLights &set = p.lights;
-    const RenderInputs &in = p.inputs;
-    for (size_t k = 0; k < set.lights.size(); ++k) {
-        SetLight &light = set.lights[k];
-        std::vector<bool> casts(objects.size()), unlit(objects.size());
-        bool allCast = true, anyUnlit = false;
-        for (size_t o = 0; o < objects.size(); ++o) {
-            const bool hostShadow = k < set.noShadow.size() && set.noShadow[k][o];
-            const bool hostLight = k < set.noLight.size() && set.noLight[k][o];
-            casts[o] = objects[o].casts.includes(light.name) && !hostShadow;
-            unlit[o] = !objects[o].receives.includes(light.name) || hostLight;
-            allCast = allCast && casts[o];
-            anyUnlit = anyUnlit || unlit[o];
-        }
-        if (!allCast && in.occluders) {
-            light.occluders = sceneObject.subsetOccluders(in.occluders, casts);
-            if (in.coarseOccluders)
-                light.coarseOccluders = sceneObject.subsetOccluders(in.coarseOccluders, casts);
-        }
-        std::vector<bool> unlitRegions(regions.size());
-        for (size_t r = 0; r < regions.size(); ++r) {
-            unlitRegions[r] = !regions[r].receives.includes(light.name);
-            anyUnlit = anyUnlit || unlitRegions[r];
-        }
-        if (anyUnlit) light.unlit = sceneObject.coverage(in.grid, in.window, unlit, unlitRegions);
-        if (std::find(unlit.begin(), unlit.end(), true) != unlit.end())
-            light.unlitObjects = std::make_shared<const std::vector<bool>>(unlit);
-    }
-}
-
 // lightsFor converts the call's lights once the scene is known.
 template <class LightsFor>
 Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_render_request *request,
@@ -119,36 +82,9 @@ Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_rende
     RenderInputs &in = p.inputs;
     in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
     in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
-    if (!p.scene->objects().empty()) {
-        // Outlines only where exact segment tests run: final, reference, progressive
-        // refinement and the art's own tops; draft and preview read the sweeps' binary view.
-        const bool exact = r.quality >= DLLS_QUALITY_FINAL || progressive ||
-                           r.composite_mode == DLLS_COMPOSITE_LIGHT_ART;
-        const int64_t pixels =
-            int64_t(r.window.x1 - r.window.x0) * int64_t(r.window.y1 - r.window.y0);
-        in.occluders =
-            sceneObject.occluders(maskScaleFor(*p.scene, r.scale, pixels), exact, p.work);
-        // Draft and preview work on a coarser grid; reference and final never ask for these.
-        if (r.quality <= DLLS_QUALITY_PREVIEW || progressive)
-            in.coarseOccluders = sceneObject.occluders(
-                maskScaleFor(*p.scene, r.scale / kCoarseFactor, pixels), false, p.work);
-    }
-    applyLightMasks(p, sceneObject);
-    // Tinted objects: every light once per channel, each with its channel's transmittances.
-    if (in.occluders && p.scene->hasTintedObjects()) {
-        std::vector<SetLight> split;
-        for (const SetLight &l : p.lights.lights)
-            for (int c = 0; c < 3; ++c) {
-                SetLight one = l;
-                one.channel = c;
-                one.occluders =
-                    sceneObject.channelOccluders(l.occluders ? l.occluders : in.occluders, c);
-                const auto &coarse = l.occluders ? l.coarseOccluders : in.coarseOccluders;
-                one.coarseOccluders = coarse ? sceneObject.channelOccluders(coarse, c) : nullptr;
-                split.push_back(std::move(one));
-            }
-        p.lights.lights = std::move(split);
-    }
+    attachOccluders(in, sceneObject.caches, Quality(r.quality), progressive,
+                    r.composite_mode == DLLS_COMPOSITE_LIGHT_ART, p.work);
+    prepareLights(p.lights, sceneObject.caches, in);
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
     in.seed = r.seed;
     in.sampleCap = int(std::min<uint32_t>(r.samples, 1u << 20));
@@ -209,48 +145,15 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
             }
         };
         if (r.composite_mode == DLLS_COMPOSITE_LIGHT_ART) {
-            CompositeOptions options;
-            options.ambient = p.lights.ambient;
-            options.lightArt = true;
-            // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
-            std::vector<IrradianceEstimator> estimators;
-            estimators.reserve(p.lights.lights.size());
-            for (const SetLight &l : p.lights.lights) {
-                const bool blur = l.light.hasBlur();
-                const int artSamples =
-                    std::max(blur ? 4 : 1,
-                             defaultSamples(
-                                 Quality(std::min<uint32_t>(r.quality, DLLS_QUALITY_FINAL)), blur));
-                estimators.emplace_back(l.light, l.gel.get(), p.inputs.occluders.get(), artSamples,
-                                        r.seed);
-            }
-            // Each light's share of an object's top: its colour, its channel (tinted scenes),
-            // none when the object receives none of it.
-            const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j,
-                                           double height, size_t object) {
-                Rgb sum{0, 0, 0};
-                for (size_t k = 0; k < estimators.size(); ++k) {
-                    const SetLight &l = p.lights.lights[k];
-                    if (l.unlitObjects && (*l.unlitObjects)[object]) continue;
-                    const Rgb e = estimators[k].pixel(grid, i, j, height);
-                    const RgbFactor &c = l.color;
-                    if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return e;
-                    for (int q = 0; q < 3; ++q)
-                        if (l.channel < 0 || l.channel == q)
-                            sum[size_t(q)] += float(c[size_t(q)]) * e[size_t(q)];
-                }
-                return sum;
-            };
-            std::vector<float> rgba(size_t(w) * h * 4);
-            compositeWindow(*p.scene, p.inputs.grid, x0, y0, x0 + w, y0 + h, p.target, tops,
-                            options, rgba.data(), p.inputs.threads);
-            work.rasterizations += 1 + p.scene->objects().size();
+            const std::vector<float> rgba = compositeLitArt(sceneObject.caches, p.lights, p.inputs,
+                                                            Quality(r.quality), p.target, work);
             reportProgress(0.97);
             for (int j = 0; j < h; ++j) storeRow(j, &rgba[size_t(j) * w * 4]);
         } else {
             // Composited a row at a time straight into the host's view (no full-size float
             // image in between).
-            const auto layers = sceneObject.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
+            const auto layers =
+                sceneObject.caches.artLayers(p.inputs.grid, x0, y0, x0 + w, y0 + h, work);
             reportProgress(0.9);
             compositeUnderArt(*layers, p.target, p.targetRowFloats, p.lights.ambient, storeRow,
                               p.inputs.threads);

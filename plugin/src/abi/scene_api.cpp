@@ -87,8 +87,8 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
             overrides.push_back(
                 {d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
         }
-        auto scene = std::make_unique<dlls_scene_t>();
-        scene->scene = Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides);
+        auto scene = std::make_unique<dlls_scene_t>(
+            Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides));
         registerHandle(scene.get(), HandleKind::Scene);
         *out = scene.release();
     });

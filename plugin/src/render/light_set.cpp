@@ -159,22 +159,6 @@ bool sameLight(const SetLight &a, const SetLight &b) {
 
 }  // namespace
 
-std::vector<SetLight> splitByChannel(
-    std::span<const SetLight> lights, const std::array<std::shared_ptr<const OccluderSet>, 3> &fine,
-    const std::array<std::shared_ptr<const OccluderSet>, 3> &coarse) {
-    std::vector<SetLight> out;
-    out.reserve(lights.size() * 3);
-    for (const SetLight &l : lights)
-        for (int c = 0; c < 3; ++c) {
-            SetLight one = l;
-            one.channel = c;
-            one.occluders = fine[size_t(c)];
-            one.coarseOccluders = coarse[size_t(c)];
-            out.push_back(std::move(one));
-        }
-    return out;
-}
-
 PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> lights,
                           Quality level, float *out, int64_t rowFloats, WorkCounters &work,
                           std::vector<WorkCounters> *perLight) {

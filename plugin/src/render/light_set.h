@@ -41,12 +41,6 @@ struct SetLight {
     std::shared_ptr<const std::vector<bool>> unlitObjects;
 };
 
-// Each light once per channel, with `channels[c]` (and coarse[c]) as its objects: what a scene
-// with tinted objects renders (the light's own occluders, when it has them, are replaced).
-std::vector<SetLight> splitByChannel(
-    std::span<const SetLight> lights, const std::array<std::shared_ptr<const OccluderSet>, 3> &fine,
-    const std::array<std::shared_ptr<const OccluderSet>, 3> &coarse);
-
 // One call at `level` (each light's path as for a single light; `common`'s light and gel are
 // ignored). perLight, when given, receives each light's own counters (summed into work too).
 PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> lights,

@@ -1,31 +1,33 @@
-// scene_caches.cpp: what a scene handle keeps between renders (occluder masks, art layers).
-#include "abi/objects.h"
+#include "render/scene_caches.h"
+
 #include "image/color.h"
 
-std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::occluders(double maskScale, bool outlines,
-                                                                 dlls::WorkCounters &work) const {
+namespace dlls {
+
+std::shared_ptr<const OccluderSet> SceneCaches::occluders(double maskScale, bool outlines,
+                                                          WorkCounters &work) const {
     std::lock_guard lock(mutex_);
     // Masks with outlines serve a caller that needs only the binary view too.
     if (const auto it = occluders_.find({maskScale, true}); it != occluders_.end())
         return it->second;
     auto &slot = occluders_[{maskScale, outlines}];
     if (!slot) {
-        slot = std::make_shared<dlls::OccluderSet>(*scene, maskScale, outlines);
-        work.rasterizations += scene->objects().size();
+        slot = std::make_shared<OccluderSet>(*scene_, maskScale, outlines);
+        work.rasterizations += scene_->objects().size();
     }
     return slot;
 }
 
-std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::channelOccluders(
-    const std::shared_ptr<const dlls::OccluderSet> &set, int channel) const {
+std::shared_ptr<const OccluderSet> SceneCaches::channelOccluders(
+    const std::shared_ptr<const OccluderSet> &set, int channel) const {
     std::lock_guard lock(mutex_);
     auto &slot = channels_[{set.get(), channel}];
-    if (!slot) slot = set->forChannel(*scene, channel);
+    if (!slot) slot = set->forChannel(*scene_, channel);
     return slot;
 }
 
-std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::subsetOccluders(
-    const std::shared_ptr<const dlls::OccluderSet> &set, const std::vector<bool> &casts) const {
+std::shared_ptr<const OccluderSet> SceneCaches::subsetOccluders(
+    const std::shared_ptr<const OccluderSet> &set, const std::vector<bool> &casts) const {
     std::lock_guard lock(mutex_);
     // Bounded: a host cycling through exclusions would otherwise grow the scene without end (a
     // render holds its own references; a later one rebuilds what it needs).
@@ -39,8 +41,8 @@ std::shared_ptr<const dlls::OccluderSet> dlls_scene_t::subsetOccluders(
     return slot;
 }
 
-std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
-    const dlls::PixelGrid &grid, const dlls::TileWindow &window, const std::vector<bool> &objects,
+std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
+    const PixelGrid &grid, const TileWindow &window, const std::vector<bool> &objects,
     const std::vector<bool> &regions) const {
     constexpr size_t kViews = 8;  // a few views of a few lights
     CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0, window.y0,
@@ -54,11 +56,11 @@ std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
             }
     }
     auto cover = std::make_shared<const std::vector<float>>(
-        dlls::rasterizeCoverage(window.x1 - window.x0, window.y1 - window.y0, [&](cairo_t *cr) {
+        rasterizeCoverage(window.x1 - window.x0, window.y1 - window.y0, [&](cairo_t *cr) {
             for (size_t o = 0; o < objects.size(); ++o)
-                if (objects[o]) scene->drawObjectShape(o, cr, grid, window.x0, window.y0);
+                if (objects[o]) scene_->drawObjectShape(o, cr, grid, window.x0, window.y0);
             for (size_t r = 0; r < regions.size(); ++r)
-                if (regions[r]) scene->drawRegion(r, cr, grid, window.x0, window.y0);
+                if (regions[r]) scene_->drawRegion(r, cr, grid, window.x0, window.y0);
         }));
     std::lock_guard lock(mutex_);
     coverage_.emplace_front(std::move(key), cover);
@@ -66,9 +68,8 @@ std::shared_ptr<const std::vector<float>> dlls_scene_t::coverage(
     return cover;
 }
 
-std::shared_ptr<const dlls::ArtLayers> dlls_scene_t::artLayers(const dlls::PixelGrid &grid, int x0,
-                                                               int y0, int x1, int y1,
-                                                               dlls::WorkCounters &work) const {
+std::shared_ptr<const ArtLayers> SceneCaches::artLayers(const PixelGrid &grid, int x0, int y0,
+                                                        int x1, int y1, WorkCounters &work) const {
     constexpr size_t kViews = 2;  // an editor's view and one export, say
     const ArtKey key{grid.origin.x, grid.origin.y, grid.scale, x0, y0, x1, y1};
     {
@@ -80,11 +81,13 @@ std::shared_ptr<const dlls::ArtLayers> dlls_scene_t::artLayers(const dlls::Pixel
             }
     }
     // Rasterized outside the lock (the Scene serializes librsvg itself).
-    auto layers = std::make_shared<const dlls::ArtLayers>(
-        dlls::rasterizeArtLayers(*scene, grid, x0, y0, x1, y1, {1, 1, 1}));
+    auto layers = std::make_shared<const ArtLayers>(
+        rasterizeArtLayers(*scene_, grid, x0, y0, x1, y1, {1, 1, 1}));
     work.rasterizations += 2;
     std::lock_guard lock(mutex_);
     art_.emplace_front(key, layers);
     if (art_.size() > kViews) art_.pop_back();
     return layers;
 }
+
+}  // namespace dlls

@@ -1,0 +1,134 @@
+#include "render/scene_render.h"
+
+#include <algorithm>
+
+#include "composite/composite.h"
+#include "core/error.h"
+#include "render/irradiance.h"
+
+namespace dlls {
+namespace {
+
+void applyLightMasks(RenderLights &set, const SceneCaches &caches, const RenderInputs &in) {
+    const std::vector<SceneObject> &objects = caches.scene().objects();
+    const std::vector<SvgRegion> &regions = caches.scene().regions();
+    if (objects.empty() && regions.empty()) return;
+    for (size_t k = 0; k < set.lights.size(); ++k) {
+        SetLight &light = set.lights[k];
+        std::vector<bool> casts(objects.size()), unlit(objects.size());
+        bool allCast = true, anyUnlit = false;
+        for (size_t o = 0; o < objects.size(); ++o) {
+            const bool hostShadow = k < set.noShadow.size() && set.noShadow[k][o];
+            const bool hostLight = k < set.noLight.size() && set.noLight[k][o];
+            casts[o] = objects[o].casts.includes(light.name) && !hostShadow;
+            unlit[o] = !objects[o].receives.includes(light.name) || hostLight;
+            allCast = allCast && casts[o];
+            anyUnlit = anyUnlit || unlit[o];
+        }
+        if (!allCast && in.occluders) {
+            light.occluders = caches.subsetOccluders(in.occluders, casts);
+            if (in.coarseOccluders)
+                light.coarseOccluders = caches.subsetOccluders(in.coarseOccluders, casts);
+        }
+        std::vector<bool> unlitRegions(regions.size());
+        for (size_t r = 0; r < regions.size(); ++r) {
+            unlitRegions[r] = !regions[r].receives.includes(light.name);
+            anyUnlit = anyUnlit || unlitRegions[r];
+        }
+        if (anyUnlit) light.unlit = caches.coverage(in.grid, in.window, unlit, unlitRegions);
+        if (std::find(unlit.begin(), unlit.end(), true) != unlit.end())
+            light.unlitObjects = std::make_shared<const std::vector<bool>>(unlit);
+    }
+}
+
+void splitTintedByChannel(RenderLights &set, const SceneCaches &caches, const RenderInputs &in) {
+    std::vector<SetLight> split;
+    for (const SetLight &l : set.lights)
+        for (int c = 0; c < 3; ++c) {
+            SetLight one = l;
+            one.channel = c;
+            one.occluders = caches.channelOccluders(l.occluders ? l.occluders : in.occluders, c);
+            const auto &coarse = l.occluders ? l.coarseOccluders : in.coarseOccluders;
+            one.coarseOccluders = coarse ? caches.channelOccluders(coarse, c) : nullptr;
+            split.push_back(std::move(one));
+        }
+    set.lights = std::move(split);
+}
+
+}  // namespace
+
+Light deriveForScene(const LightParams &params, const Scene &scene) {
+    const double top = scene.tallestTop();
+    const Light light = Light::derive(params, top > 0 ? 1.5 * top : kDefaultGelHeight);
+    for (const SceneObject &o : scene.objects())
+        if (o.top() >= light.gelHeight)
+            throwInvalid("object \"" + o.id + "\" (top " + formatNumber(o.top()) +
+                         ") reaches the gel at height " + formatNumber(light.gelHeight) +
+                         "; raise gel_height above the tallest object");
+    return light;
+}
+
+void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level, bool progressive,
+                     bool litArt, WorkCounters &work) {
+    const Scene &scene = caches.scene();
+    if (scene.objects().empty()) return;
+    // Outlines only where exact segment tests run; draft and preview read the sweeps' binary
+    // view.
+    const bool exact = level >= Quality::Final || progressive || litArt;
+    const int64_t pixels =
+        int64_t(in.window.x1 - in.window.x0) * int64_t(in.window.y1 - in.window.y0);
+    const double scale = in.grid.scale;
+    in.occluders = caches.occluders(maskScaleFor(scene, scale, pixels), exact, work);
+    // Draft and preview work on a coarser grid; reference and final never ask for these.
+    if (level <= Quality::Preview || progressive)
+        in.coarseOccluders =
+            caches.occluders(maskScaleFor(scene, scale / kCoarseFactor, pixels), false, work);
+}
+
+void prepareLights(RenderLights &lights, const SceneCaches &caches, const RenderInputs &in) {
+    applyLightMasks(lights, caches, in);
+    if (in.occluders && caches.scene().hasTintedObjects()) splitTintedByChannel(lights, caches, in);
+}
+
+std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights &lights,
+                                   const RenderInputs &in, Quality level, const float *e,
+                                   WorkCounters &work) {
+    const Scene &scene = caches.scene();
+    CompositeOptions options;
+    options.ambient = lights.ambient;
+    options.lightArt = true;
+    // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
+    std::vector<IrradianceEstimator> estimators;
+    estimators.reserve(lights.lights.size());
+    for (const SetLight &l : lights.lights) {
+        const bool blur = l.light.hasBlur();
+        const int samples =
+            std::max(blur ? 4 : 1, defaultSamples(std::min(level, Quality::Final), blur));
+        estimators.emplace_back(l.light, l.gel.get(), in.occluders.get(), samples, in.seed);
+    }
+    // Each light's share of an object's top: its colour, its channel (tinted scenes), none
+    // when the object receives none of it.
+    const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j, double height,
+                                   size_t object) {
+        Rgb sum{0, 0, 0};
+        for (size_t k = 0; k < estimators.size(); ++k) {
+            const SetLight &l = lights.lights[k];
+            if (l.unlitObjects && (*l.unlitObjects)[object]) continue;
+            const Rgb irradiance = estimators[k].pixel(grid, i, j, height);
+            const RgbFactor &c = l.color;
+            if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return irradiance;
+            for (int q = 0; q < 3; ++q)
+                if (l.channel < 0 || l.channel == q)
+                    sum[size_t(q)] += float(c[size_t(q)]) * irradiance[size_t(q)];
+        }
+        return sum;
+    };
+    const TileWindow &w = in.window;
+    std::vector<float> rgba(size_t(w.x1 - w.x0) * (w.y1 - w.y0) * 4);
+    compositeWindow(scene, in.grid, w.x0, w.y0, w.x1, w.y1, e, tops, options, rgba.data(),
+                    in.threads);
+    work.rasterizations += 1 + scene.objects().size();
+    return rgba;
+}
+
+}  // namespace dlls
