@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "bench_scene.h"
@@ -55,8 +56,9 @@ struct Options {
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
     std::vector<std::string> parts{"levels",   "drag",  "final-spp", "reference-spp", "progressive",
-                                   "gestures", "peers", "process",   "lights"};
+                                   "gestures", "peers", "process",   "lights",        "glass"};
     std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
+    std::string glassCsv = DLLS_SOURCE_DIR "/docs/bench-glass.csv";
     bool has(const std::string &part) const {
         return std::find(parts.begin(), parts.end(), part) != parts.end();
     }
@@ -382,6 +384,94 @@ std::string number(double v) {
     return s.str();
 }
 
+// Coloured glass: the stained-glass sample (two lights, three tinted panes) against the same
+// document without its data-transmittance (grey panes), one stateless call each, interleaved:
+// what rendering each light per channel costs.
+void runGlass(const dlls::Instance &instance, const Options &o, int width, int height) {
+    std::ofstream csv(o.glassCsv);
+    if (!csv) throw std::runtime_error("cannot write " + o.glassCsv);
+    csv << "scene,quality,width,height,ms_tinted,ms_grey,ratio\n";
+    const dlls::RenderApi api(instance);
+    const dlls::DocumentApi documents(instance);
+    const std::string dir = o.samplesDir + "/two-lights";
+    std::ifstream file(dir + "/scene.svg", std::ios::binary);
+    const std::vector<char> tinted((std::istreambuf_iterator<char>(file)),
+                                   std::istreambuf_iterator<char>());
+    std::string grey(tinted.begin(), tinted.end());
+    for (size_t at; (at = grey.find(" data-transmittance=\"")) != std::string::npos;)
+        grey.erase(at, grey.find('"', at + 21) + 1 - at);
+    const auto stored = documents.readSvgLights(tinted);
+    if (!stored) throw std::runtime_error(dir + "/scene.svg stores no lights");
+    dlls::LightSet set;
+    for (size_t c = 0; c < 3; ++c) set.ambient[c] = stored->ambient[c];
+    for (uint32_t k = 0; k < stored->count; ++k) {
+        const dlls_stored_set_light &l = stored->lights[k];
+        dlls_set_light &added =
+            set.add(l.params, nullptr, {l.color[0], l.color[1], l.color[2]}, l.name);
+        added.gel_rotation_deg = l.gel_rotation_deg;
+    }
+    const dlls::Scene tintedScene = api.loadScene(tinted.data(), tinted.size(), dir.c_str());
+    const dlls::Scene greyScene = api.loadScene(grey.data(), grey.size(), dir.c_str());
+    const dlls_scene_info info = api.info(tintedScene);
+    View view;
+    view.scale = std::min(width / info.canvas.width, height / info.canvas.height);
+    view.width = int(info.canvas.width * view.scale);
+    view.height = int(info.canvas.height * view.scale);
+    view.origin[0] = info.canvas.x;
+    view.origin[1] = info.canvas.y;
+    std::vector<float> out(size_t(view.width) * view.height * 3);
+    dlls_image_view v{out.data(),  int64_t(view.width) * 12, view.width,
+                      view.height, DLLS_PIXEL_RGB_F32,       0};
+    const int runs = std::max(3, o.runs);
+    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        dlls_render_request r =
+            bench::viewRequest(view, q, {0, 0, view.width, view.height}, o.threads);
+        r.irradiance = &v;
+        std::vector<double> tintedMs, greyMs;
+        for (int run = 0; run < runs; ++run) {
+            tintedMs.push_back(
+                bench::medianMilliseconds(1, [&] { api.render(tintedScene, set, r); }));
+            greyMs.push_back(bench::medianMilliseconds(1, [&] { api.render(greyScene, set, r); }));
+        }
+        std::nth_element(tintedMs.begin(), tintedMs.begin() + runs / 2, tintedMs.end());
+        std::nth_element(greyMs.begin(), greyMs.begin() + runs / 2, greyMs.end());
+        const double a = tintedMs[size_t(runs / 2)], b = greyMs[size_t(runs / 2)];
+        const char *name = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
+        std::fprintf(stderr, "glass two-lights %s: tinted %.1f ms, grey %.1f ms (x%.2f)\n", name, a,
+                     b, a / b);
+        csv << "two-lights," << name << ',' << view.width << ',' << view.height << ',' << number(a)
+            << ',' << number(b) << ',' << number(a / b) << '\n';
+    }
+    // A shadow drag on the first light (one accumulator, preview frames), tinted and grey.
+    std::vector<double> dragMs[2];
+    for (int run = 0; run < 3; ++run)
+        for (int g = 0; g < 2; ++g) {
+            const dlls::Scene &scene = g == 0 ? tintedScene : greyScene;
+            dlls::LightSet frameSet = set;
+            const dlls::Accumulator acc(instance);
+            dlls_render_request r = bench::viewRequest(view, DLLS_QUALITY_PREVIEW,
+                                                       {0, 0, view.width, view.height}, o.threads);
+            r.irradiance = &v;
+            acc.renderPass(scene, frameSet, r);  // the first frame builds everything
+            const dlls_light_params base = frameSet[0].params;
+            for (int f = 0; f < 14; ++f) {
+                const double angle = (f % 2 ? 2.0 : -2.0) * M_PI / 180;
+                frameSet[0].params.shadow_dir[0] =
+                    base.shadow_dir[0] * std::cos(angle) - base.shadow_dir[1] * std::sin(angle);
+                frameSet[0].params.shadow_dir[1] =
+                    base.shadow_dir[0] * std::sin(angle) + base.shadow_dir[1] * std::cos(angle);
+                dragMs[g].push_back(
+                    bench::medianMilliseconds(1, [&] { acc.renderPass(scene, frameSet, r); }));
+            }
+        }
+    for (auto &m : dragMs) std::nth_element(m.begin(), m.begin() + long(m.size() / 2), m.end());
+    const double a = dragMs[0][dragMs[0].size() / 2], b = dragMs[1][dragMs[1].size() / 2];
+    std::fprintf(stderr, "glass two-lights drag-preview: tinted %.2f ms, grey %.2f ms (x%.2f)\n", a,
+                 b, a / b);
+    csv << "two-lights,drag-preview," << view.width << ',' << view.height << ',' << number(a) << ','
+        << number(b) << ',' << number(a / b) << '\n';
+}
+
 // The cost of several lights (dlls.render/2) on the first scene: its light and copies of it
 // turned by 90 degrees each (their own shadows), as sets of 1, 2 and 4 lights, one stateless
 // call each, against the same lights rendered alone (the sum of their one-light calls); and a
@@ -575,10 +665,12 @@ int main(int argc, char **argv) {
                    "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
     app.add_option("--parts", o.parts,
                    "what to measure: levels,drag,final-spp,reference-spp,progressive,gestures,"
-                   "peers,process,lights (default all)")
+                   "peers,process,lights,glass (default all)")
         ->delimiter(',');
     app.add_option("--lights-csv", o.lightsCsv,
                    "the cost of 1, 2 and 4 lights on the first scene (CSV)");
+    app.add_option("--glass-csv", o.glassCsv,
+                   "coloured glass: the stained-glass sample tinted and grey (CSV)");
     app.add_option("--process-csv", o.processCsv,
                    "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
     app.add_flag("--quick", o.quick,
@@ -614,8 +706,9 @@ int main(int argc, char **argv) {
                 bench::loadBenchScene(o.samplesDir, o.scenes[0], instance, api);
             runLights(instance, first, bench::fillView(first, width, height), o);
         }
+        if (o.has("glass")) runGlass(instance, o, width, height);
         const bool perScene = std::any_of(o.parts.begin(), o.parts.end(), [](const std::string &p) {
-            return p != "process" && p != "lights";
+            return p != "process" && p != "lights" && p != "glass";
         });
         for (const std::string &name : o.scenes) {
             if (!perScene) break;

@@ -117,6 +117,28 @@ TEST_F(Transmission, AProgressiveGestureKeepsTheChannelsCached) {
     EXPECT_EQ(s.work.penumbra_samples, 0u);
 }
 
+// A tinted scene renders each light once per channel, but the gel filter, geometry and E0
+// are the light's, not the channel's: filtered once per light, at every level.
+TEST_F(Transmission, TheChannelsOfALightFilterItsGelOnce) {
+    dlls::LightSet set;
+    params_.alpha_s = 0.7;
+    params_.blur_a = 2;
+    params_.blur_b = 1;
+    set.add(params_, nullptr, {1, 1, 1}, "key");
+    dlls_light_params fill = params_;
+    fill.shadow_dir[0] = -1;
+    set.add(fill, nullptr, {0.3, 0.5, 1}, "fill");
+    for (uint32_t q : {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<float> out;
+        dlls_image_view view;
+        const dlls_render_stats s =
+            api_.render(scene_, set, dlls_test::irradianceRequest(out, view, 100, 60, q));
+        EXPECT_EQ(s.work.gel_filterings, 2u) << "q " << q;
+        EXPECT_EQ(s.work.blur_filterings, 2u) << "q " << q;
+        EXPECT_GT(s.work.hard_passes, 0u);
+    }
+}
+
 TEST_F(Transmission, LitArtTopsSumEachChannelOnce) {
     // With the art lit at its own tops, a white top in full light is white: each channel's
     // render adds its own channel only.

@@ -164,11 +164,26 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
                           std::vector<WorkCounters> *perLight) {
     if (perLight) perLight->assign(lights.size(), WorkCounters{});
     UninitializedVector<float> scratch;
+    std::unique_ptr<RenderState> channelState;
     return sumLights(
         common, lights, allOf(lights.size()), false, out, rowFloats, scratch, work, perLight,
-        [&](size_t, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
-            RenderState state;  // this call's alone
-            PassReport report = state.renderLevel(in, level, target, row, counters);
+        [&](size_t k, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
+            // A light split by channel (a scene with tinted objects) renders its channels one
+            // after another through one state that keeps its unshadowed light: the gel filter,
+            // geometry and E0 are the same for the three, only the objects' transmittances
+            // differ (the kept path writes the oneShot path's bits).
+            const int channel = lights[k].channel;
+            if (channel < 0) {
+                RenderState state;  // this call's alone
+                PassReport report = state.renderLevel(in, level, target, row, counters);
+                report.converged = true;
+                return report;
+            }
+            if (channel == 0 || !channelState) channelState = std::make_unique<RenderState>();
+            RenderInputs kept = in;
+            kept.oneShot = false;
+            PassReport report = channelState->renderLevel(kept, level, target, row, counters);
+            if (channel == 2) channelState.reset();
             report.converged = true;
             return report;
         });
