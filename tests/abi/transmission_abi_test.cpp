@@ -136,6 +136,12 @@ TEST_F(Transmission, TheChannelsOfALightFilterItsGelOnce) {
         EXPECT_EQ(s.work.gel_filterings, 2u) << "q " << q;
         EXPECT_EQ(s.work.blur_filterings, 2u) << "q " << q;
         EXPECT_GT(s.work.hard_passes, 0u);
+        // An accumulator's channel states share the light's filter too (its first pass at
+        // preview; the first progressive pass filters a first look, then the full filter).
+        const dlls::Accumulator acc(instance_);
+        const dlls_render_stats first =
+            acc.renderPass(scene_, set, dlls_test::irradianceRequest(out, view, 100, 60, q));
+        EXPECT_EQ(first.work.gel_filterings, 2u) << "q " << q;
     }
 }
 

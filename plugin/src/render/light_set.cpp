@@ -216,7 +216,13 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
         } else {
             Slot slot;
             slot.key = key;
-            slot.state = std::make_unique<RenderState>();
+            // A light's later channels share its first channel's E0 parts (gel filter,
+            // geometry, E0): only the objects' transmittances differ between them.
+            const bool sibling = lights[k].channel > 0 && !slots.empty() &&
+                                 lights[k - 1].channel == lights[k].channel - 1 &&
+                                 lights[k - 1].name == lights[k].name;
+            slot.state = std::make_unique<RenderState>(
+                sibling ? slots.back().state->unshadowedParts() : nullptr);
             slots.push_back(std::move(slot));
         }
     }

@@ -159,7 +159,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
     // The error estimate's weight per channel: E0 without its moment terms from the kept
     // filter, or the E0 already written.
-    const GeometryField *geometry = gel_ ? &geometryFor(in) : nullptr;
+    const GeometryField *geometry = e0_->gel ? &geometryFor(in) : nullptr;
     const TileWindow &r = fine_.shadows->region();
     const int rw = r.x1 - r.x0;
     // Each tile's samples this batch, then the work in chunks of a tile's pixels (so that the
@@ -219,7 +219,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     if (geometry) {
                         const double e0 = estimator.scale() * geometry->value(i, j).mean;
                         float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-                        gel_->sample(i, j, f0);
+                        e0_->gel->sample(i, j, f0);
                         for (int ch = 0; ch < 3; ++ch) weight[ch] = e0 * f0[ch];
                     } else {
                         const float *px = e0Image + int64_t(j - in.window.y0) * e0RowFloats +

@@ -36,9 +36,9 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         // deadline (the first unit of a pass always runs), so a pass overshoots its budget by
         // at most the misjudgement of one unit, not by a whole unit.
         // Storing E0 (the second pass over one light) counts as this pass's first unit.
-        const bool wasStored = unshadowed_.materialised();
+        const bool wasStored = e0_->unshadowed.materialised();
         unshadowedFor(in, true);
-        bool first = wasStored || !unshadowed_.materialised();
+        bool first = wasStored || !e0_->unshadowed.materialised();
         auto fits = [&](double unitMicros) {
             const bool ok = first || now() + double(int64_t(unitMicros)) <= deadline;
             first = false;

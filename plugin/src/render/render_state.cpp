@@ -23,30 +23,35 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
 
     const GelKey gelKey = gelKeyFor(l, in.gel.get(), in.grid, footprint);
     bool resetSamples = false;
+    UnshadowedParts &e0 = *e0_;
     if (gelStart == GelStart::None) {
         // The caller filters band by band; what is kept is reset (nothing must read it).
-        gel_.reset();
-        fullGel_.reset();
-        gelKey_.reset();
-        unshadowedKey_.reset();
+        e0.gel.reset();
+        e0.fullGel.reset();
+        e0.gelKey.reset();
+        e0.unshadowedKey.reset();
+        gelSeen_.reset();
         if (!emptyWindow(footprint)) countGelFiltering(l, work);
-    } else if (!gelKey_ || !(*gelKey_ == gelKey)) {
+    } else if (!e0.gelKey || !(*e0.gelKey == gelKey)) {
         const FilteredGel::Mode mode = gelStart == GelStart::Preview ? FilteredGel::Mode::Preview
                                        : gelStart == GelStart::FirstLook
                                            ? FilteredGel::Mode::FirstLook
                                            : FilteredGel::Mode::Immediate;
         // The old filter first, so that the new one is built in its buffers (a rect or blur
         // drag replaces the filter every frame).
-        unshadowedKey_.reset();
-        gel_.reset();
-        fullGel_.reset();
-        gel_ = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode,
-                                             &gelStorage_);
-        ++gelBuilds_;
+        e0.unshadowedKey.reset();
+        e0.gel.reset();
+        e0.fullGel.reset();
+        e0.gel = std::make_unique<FilteredGel>(l, in.gel, in.grid, footprint, in.threads, mode,
+                                               &e0.gelStorage);
+        ++e0.gelBuilds;
         if (!emptyWindow(footprint)) countGelFiltering(l, work);
-        gelKey_ = gelKey;
-        resetSamples = true;
+        e0.gelKey = gelKey;
         checkpoint(in, 0.1);
+    }
+    if (gelStart != GelStart::None && (!gelSeen_ || !(*gelSeen_ == gelKey))) {
+        gelSeen_ = gelKey;
+        resetSamples = true;
     }
     while (gelStart == GelStart::Full && gelIsStandIn()) refineGel(in, work);
 
@@ -122,40 +127,43 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
     if (!gelIsStandIn()) return;
+    UnshadowedParts &e0 = *e0_;
     // Set up (cheap) and the first bands in one unit, so the unit's time is representative.
-    if (!fullGel_)
-        fullGel_ = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, gel_->window(),
-                                                 in.threads, FilteredGel::Mode::Deferred);
-    fullGel_->refine(2, in.threads);  // 64 rows: one band per thread on 2 cores
-    if (!fullGel_->complete()) return;
-    gel_ = std::move(fullGel_);
-    ++gelBuilds_;
+    if (!e0.fullGel)
+        e0.fullGel = std::make_unique<FilteredGel>(in.light, in.gel, in.grid, e0.gel->window(),
+                                                   in.threads, FilteredGel::Mode::Deferred);
+    e0.fullGel->refine(2, in.threads);  // 64 rows: one band per thread on 2 cores
+    if (!e0.fullGel->complete()) return;
+    e0.gel = std::move(e0.fullGel);
+    ++e0.gelBuilds;
     countGelFiltering(in.light, work);
 }
 
 const GeometryField &RenderState::geometryFor(const RenderInputs &in) {
     const Light &l = in.light;
-    const TileWindow &fp = gel_->window();
+    UnshadowedParts &e0 = *e0_;
+    const TileWindow &fp = e0.gel->window();
     const GeometryKey key = geometryKeyFor(l, in.grid, fp);
-    if (!geometry_ || !(*geometryKey_ == key)) {
-        geometry_ = std::make_unique<GeometryField>(l, in.grid, fp, in.threads);
-        ++geometryBuilds_;
-        geometryKey_ = key;
+    if (!e0.geometry || !(*e0.geometryKey == key)) {
+        e0.geometry = std::make_unique<GeometryField>(l, in.grid, fp, in.threads);
+        ++e0.geometryBuilds;
+        e0.geometryKey = key;
     }
-    return *geometry_;
+    return *e0.geometry;
 }
 
 const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool store) {
     const GeometryField &geometry = geometryFor(in);
-    const UnshadowedKey key{gelBuilds_, geometryBuilds_,
-                            in.light.params.intensity * in.light.normalizationFactor};
-    if (!unshadowedKey_ || !(*unshadowedKey_ == key)) {
-        unshadowed_.prepare(*gel_, geometry, float(key.scale), in.threads);
-        unshadowedKey_ = key;
+    UnshadowedParts &e0 = *e0_;
+    const UnshadowedParts::Key key{e0.gelBuilds, e0.geometryBuilds,
+                                   in.light.params.intensity * in.light.normalizationFactor};
+    if (!e0.unshadowedKey || !(*e0.unshadowedKey == key)) {
+        e0.unshadowed.prepare(*e0.gel, geometry, float(key.scale), in.threads);
+        e0.unshadowedKey = key;
     } else if (store) {
-        unshadowed_.materialise(in.threads);  // asked again: worth storing
+        e0.unshadowed.materialise(in.threads);  // asked again: worth storing
     }
-    return unshadowed_;
+    return e0.unshadowed;
 }
 
 PassReport RenderState::report() const {

@@ -90,8 +90,37 @@ inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 // interpolate the visibility bilinearly (shadow edges soften by about one output pixel).
 inline constexpr int kCoarseFactor = 2;
 
+// What a light's unshadowed irradiance E0 is made of in one view: the gel filter (or its
+// coarser stand-in while the full one is built), the geometry field, and E0 itself. The
+// states that render one light under different objects (a tinted scene's channels) share
+// one, used one state at a time.
+struct UnshadowedParts {
+    std::optional<GelKey> gelKey;
+    // The buffers of the filter a gesture replaces, for the next (declared before gel: the
+    // filter gives them back when destroyed).
+    FilteredGel::Storage gelStorage;
+    std::unique_ptr<FilteredGel> gel;      // the filter E0 uses now
+    std::unique_ptr<FilteredGel> fullGel;  // the full-resolution filter being built
+    std::optional<GeometryKey> geometryKey;
+    std::unique_ptr<GeometryField> geometry;
+    // Builds of gel and geometry so far: E0 is current while both and the scale match.
+    uint64_t gelBuilds = 0, geometryBuilds = 0;
+    struct Key {
+        uint64_t gel, geometry;
+        double scale;
+        bool operator==(const Key &) const = default;
+    };
+    std::optional<Key> unshadowedKey;
+    UnshadowedImage unshadowed;
+};
+
 class RenderState {
   public:
+    // shared: the E0 parts of another state rendering the same light (null: its own).
+    explicit RenderState(std::shared_ptr<UnshadowedParts> shared = nullptr)
+        : e0_(shared ? std::move(shared) : std::make_shared<UnshadowedParts>()) {}
+    const std::shared_ptr<UnshadowedParts> &unshadowedParts() const { return e0_; }
+
     // Renders the level in one call (render/quality_levels.h: each level's own function).
     PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
                            WorkCounters &work);
@@ -188,31 +217,18 @@ class RenderState {
     const OccluderSet &coarseSetOf(const RenderInputs &in) const {
         return in.coarseOccluders ? *in.coarseOccluders : *in.occluders;
     }
-    // gel_ is a coarser stand-in (draft, first look) for the full-resolution filter.
-    bool gelIsStandIn() const { return gel_ && gel_->standIn(); }
+    // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
+    bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
     bool hasOccluders(const RenderInputs &in) const {
         return in.occluders && !in.occluders->empty();
     }
 
     mutable WritePlan plan_;
-    std::optional<GelKey> gelKey_;
-    // The buffers of the filter a gesture replaces, for the next (declared before gel_: the
-    // filter gives them back when destroyed).
-    FilteredGel::Storage gelStorage_;
-    std::unique_ptr<FilteredGel> gel_;      // the filter E0 uses now
-    std::unique_ptr<FilteredGel> fullGel_;  // the full-resolution filter being built
+    // E0's parts, this state's or shared with the states of the same light's other channels.
+    std::shared_ptr<UnshadowedParts> e0_;
+    // The gel this state's samples were taken under (a sharing state may have changed it).
+    std::optional<GelKey> gelSeen_;
     ShadowLayer fine_, coarse_;
-    std::optional<GeometryKey> geometryKey_;
-    std::unique_ptr<GeometryField> geometry_;
-    // Builds of gel_ and geometry_ so far: E0 is current while both and the scale match.
-    uint64_t gelBuilds_ = 0, geometryBuilds_ = 0;
-    struct UnshadowedKey {
-        uint64_t gel, geometry;
-        double scale;
-        bool operator==(const UnshadowedKey &) const = default;
-    };
-    std::optional<UnshadowedKey> unshadowedKey_;
-    UnshadowedImage unshadowed_;
     bool classified_ = false;
     // The pixels classify() looked at: the passes' touched window grown by its dilation (a
     // grown pixel may lie beyond every pass's shadow work, and still be sampled).
