@@ -384,6 +384,15 @@ std::string number(double v) {
     return s.str();
 }
 
+// A drag frame's shadow direction: `base`'s turned by +-2 degrees, alternately.
+void turnShadowForFrame(dlls_light_params &params, const dlls_light_params &base, int frame) {
+    const double angle = (frame % 2 ? 2.0 : -2.0) * M_PI / 180;
+    params.shadow_dir[0] =
+        base.shadow_dir[0] * std::cos(angle) - base.shadow_dir[1] * std::sin(angle);
+    params.shadow_dir[1] =
+        base.shadow_dir[0] * std::sin(angle) + base.shadow_dir[1] * std::cos(angle);
+}
+
 // Coloured glass: the stained-glass sample (two lights, three tinted panes) against the same
 // document without its data-transmittance (grey panes), one stateless call each, interleaved:
 // what rendering each light per channel costs.
@@ -455,11 +464,7 @@ void runGlass(const dlls::Instance &instance, const Options &o, int width, int h
             acc.renderPass(scene, frameSet, r);  // the first frame builds everything
             const dlls_light_params base = frameSet[0].params;
             for (int f = 0; f < 14; ++f) {
-                const double angle = (f % 2 ? 2.0 : -2.0) * M_PI / 180;
-                frameSet[0].params.shadow_dir[0] =
-                    base.shadow_dir[0] * std::cos(angle) - base.shadow_dir[1] * std::sin(angle);
-                frameSet[0].params.shadow_dir[1] =
-                    base.shadow_dir[0] * std::sin(angle) + base.shadow_dir[1] * std::cos(angle);
+                turnShadowForFrame(frameSet[0].params, base, f);
                 dragMs[g].push_back(
                     bench::medianMilliseconds(1, [&] { acc.renderPass(scene, frameSet, r); }));
             }
@@ -558,12 +563,7 @@ void runLights(const dlls::Instance &instance, const BenchScene &s, const View &
             r.irradiance = &v;
             acc.renderPass(scene, set, r);  // the first frame builds everything
             for (int f = 0; f < frames; ++f) {
-                const double angle = (f % 2 ? 2.0 : -2.0) * M_PI / 180;
-                const dlls_light_params &base = lights[0];
-                set[0].params.shadow_dir[0] =
-                    base.shadow_dir[0] * std::cos(angle) - base.shadow_dir[1] * std::sin(angle);
-                set[0].params.shadow_dir[1] =
-                    base.shadow_dir[0] * std::sin(angle) + base.shadow_dir[1] * std::cos(angle);
+                turnShadowForFrame(set[0].params, lights[0], f);
                 frameMs[c].push_back(
                     bench::medianMilliseconds(1, [&] { acc.renderPass(scene, set, r); }));
             }

@@ -114,6 +114,17 @@ struct Child {
     ~Child() { stop(); }
 };
 
+// What `dlls-demo store SCENE --list` prints: one line per stored light.
+std::string storedLights(const std::string &scene) {
+    FILE *p = popen((quote(DLLS_DEMO_PATH) + " store " + quote(scene) + " --list").c_str(), "r");
+    std::string text;
+    if (!p) return text;
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+    pclose(p);
+    return text;
+}
+
 bool onPath(const std::string &tool) {
     return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
 }
@@ -348,15 +359,7 @@ TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
     ASSERT_TRUE(x("key ctrl+s"));
     ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
 
-    auto list = [&] {
-        FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
-        std::string text;
-        char buf[4096];
-        while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
-        pclose(p);
-        return text;
-    };
-    std::string text = list();
+    std::string text = storedLights(scene);
     EXPECT_NE(text.find("1 key "), std::string::npos) << text;
     EXPECT_NE(text.find("shadow-dir 1,0 "), std::string::npos) << text;
     EXPECT_NE(text.find("2 light-2 "), std::string::npos) << text;
@@ -368,7 +371,7 @@ TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
     EXPECT_EQ(lights["lights"], 1);
     ASSERT_TRUE(x("key ctrl+s"));
     ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
-    text = list();
+    text = storedLights(scene);
     EXPECT_EQ(text.find(" key "), std::string::npos) << text;
     EXPECT_NE(text.find("1 light-2 "), std::string::npos) << text;
 }
@@ -405,12 +408,7 @@ TEST_F(EditorUnderXvfb, TheRotationHandleTurnsTheGelAndSaveStoresIt) {
     EXPECT_EQ(double(frame["gel_rotation"]), 90);
     ASSERT_TRUE(x("key ctrl+s"));
     ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
-    FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
-    ASSERT_TRUE(p);
-    std::string text;
-    char buf[4096];
-    while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
-    pclose(p);
+    const std::string text = storedLights(scene);
     EXPECT_NE(text.find("gel-rotation 90 "), std::string::npos) << text;
     EXPECT_NE(text.find("rect 100,75,200,150 "), std::string::npos) << text;
 }
@@ -467,12 +465,7 @@ TEST_F(EditorUnderXvfb, ThePropertiesDialogNamesAndColoursALight) {
     ASSERT_TRUE(x("windowfocus --sync " + window));
     ASSERT_TRUE(x("key ctrl+s"));
     ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
-    FILE *p = popen((quote(demo) + " store " + quote(scene) + " --list").c_str(), "r");
-    ASSERT_TRUE(p);
-    std::string text;
-    char buf[4096];
-    while (size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
-    pclose(p);
+    const std::string text = storedLights(scene);
     EXPECT_NE(text.find("1 warm color 1,0.215861,0.0512695 "), std::string::npos) << text;
     EXPECT_NE(text.find("2 fill color 1,1,1 "), std::string::npos) << text;
 }

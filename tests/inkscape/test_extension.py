@@ -25,6 +25,14 @@ MM_DOCUMENT = ("<svg xmlns='http://www.w3.org/2000/svg' width='100mm' height='60
                "viewBox='0 0 100 60'><rect width='100' height='60' fill='#ffffff'/>"
                "<g transform='translate(30 20)'><rect id='post' width='10' height='10' "
                "fill='#3060a0' data-height='8'/></g></svg>")
+# A red light on the left half, a blue one on the right, stored as a set.
+RED_AND_BLUE = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
+                "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
+                "\"lights\":[{\"name\":\"red\",\"color\":[1,0,0],\"alpha_s\":1,"
+                "\"texture_rect\":[0,0,20,30]},{\"name\":\"blue\",\"color\":[0,0,1],"
+                "\"alpha_s\":1,\"texture_rect\":[20,0,20,30]}]}</dlls:light></metadata>"
+                "<rect width='40' height='30' fill='#ffffff'/></svg>")
 
 
 def run(script, document, args=(), document_path=None):
@@ -116,13 +124,7 @@ class LightEffect(unittest.TestCase):
         self.assertIn('"alpha_s":0.6', stored)
 
     def test_a_document_with_several_lights_renders_them_all(self):
-        document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
-                    "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
-                    "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
-                    "\"lights\":[{\"name\":\"red\",\"color\":[1,0,0],\"alpha_s\":1,"
-                    "\"texture_rect\":[0,0,20,30]},{\"name\":\"blue\",\"color\":[0,0,1],"
-                    "\"alpha_s\":1,\"texture_rect\":[20,0,20,30]}]}</dlls:light></metadata>"
-                    "<rect width='40' height='30' fill='#ffffff'/></svg>")
+        document = RED_AND_BLUE
         status, out, err = run("dlls_light.py", document.encode(),
                                ["--quality=draft", "--dpi=96"])
         self.assertEqual(status, 0, err)
@@ -138,13 +140,7 @@ class LightEffect(unittest.TestCase):
         self.assertIn("blue", stored)
 
     def test_the_dialog_sets_the_chosen_light_its_name_and_colour_and_keeps_the_others(self):
-        document = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
-                    "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
-                    "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
-                    "\"lights\":[{\"name\":\"red\",\"color\":[1,0,0],\"alpha_s\":1,"
-                    "\"texture_rect\":[0,0,20,30]},{\"name\":\"blue\",\"color\":[0,0,1],"
-                    "\"alpha_s\":1,\"texture_rect\":[20,0,20,30]}]}</dlls:light></metadata>"
-                    "<rect width='40' height='30' fill='#ffffff'/></svg>")
+        document = RED_AND_BLUE
         # The second light becomes a green one on the right half, named "green" (Inkscape
         # passes a colour as its RGBA integer: 0x00ff00ff).
         args = ["--source=dialog", "--light_index=2", "--name=green", "--color=16711935",
