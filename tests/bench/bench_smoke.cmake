@@ -1,13 +1,14 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
 # for every level, the drags and the write-limit probe, the progressive curve, the passes after
 # gestures, both peers, the whole-process rows and the plugin's load time, the cost of 1, 2 and
-# 4 lights, and a PNG plot.
+# 4 lights, of coloured glass, and a PNG plot. Nothing is written outside OUT.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.csv
                         --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
                         --process-csv ${OUT}/process.csv --lights-csv ${OUT}/lights.csv
+                        --glass-csv ${OUT}/glass.csv
                 RESULT_VARIABLE status ERROR_VARIABLE log)
 if(NOT status EQUAL 0)
     message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
@@ -54,6 +55,17 @@ foreach(needle "still-life,preview,1,320,200," "still-life,preview,4,320,200,"
     string(FIND "${lights}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the lights CSV")
+    endif()
+endforeach()
+file(STRINGS ${OUT}/glass.csv glass)
+list(GET glass 0 header)
+if(NOT header STREQUAL "scene,quality,width,height,ms_tinted,ms_grey,ratio")
+    message(FATAL_ERROR "unexpected glass CSV header: ${header}")
+endif()
+foreach(needle "two-lights,preview," "two-lights,final," "two-lights,drag-preview,")
+    string(FIND "${glass}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the glass CSV")
     endif()
 endforeach()
 file(READ ${OUT}/bench.png magic LIMIT 8 HEX)
