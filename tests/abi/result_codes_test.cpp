@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,16 @@ struct Arguments {
     dlls_overlay overlay{};
     dlls_drag drag{};
     dlls_stored_light stored{};
+    // The 1.6 forms: a one-light set, its stored form, the light with its gel's turn.
+    dlls_set_light setLight{};
+    dlls_light_set set{};
+    dlls_stored_light_set storedSet{};
+    dlls_edit_light editLight{};
+    dlls_overlay_v2 overlay2{};
+    dlls_drag_v2 drag2{};
+    std::string setJson;
+    dlls_light_field_info field{};
+    uint32_t count = 0;
     dlls_render_request request{};
     dlls_render_stats stats{};
     std::vector<float> pixels = std::vector<float>(40 * 30 * 4, 0.0f);
@@ -73,6 +84,11 @@ class ResultCodes : public ::testing::Test {
         gel3_ = &plugin_.require<dlls_gel_v3>(DLLS_GEL_V3_ID);
         edit_ = &plugin_.require<dlls_edit_v1>(DLLS_EDIT_ID);
         document_ = &plugin_.require<dlls_document_v1>(DLLS_DOCUMENT_ID);
+        render2_ = &plugin_.require<dlls_render_v2>(DLLS_RENDER_V2_ID);
+        progressive2_ = &plugin_.require<dlls_progressive_v2>(DLLS_PROGRESSIVE_V2_ID);
+        edit2_ = &plugin_.require<dlls_edit_v2>(DLLS_EDIT_V2_ID);
+        document2_ = &plugin_.require<dlls_document_v2>(DLLS_DOCUMENT_V2_ID);
+        fields_ = &plugin_.require<dlls_light_fields_v1>(DLLS_LIGHT_FIELDS_ID);
         for (auto *s : {&a_.params.struct_size}) *s = sizeof a_.params;
         light_->params_default(a_.inst, &a_.params);
         a_.params.texture_rect = {0, 0, 40, 30};
@@ -105,6 +121,31 @@ class ResultCodes : public ::testing::Test {
         EXPECT_EQ(document_->light_to_json(a_.inst, &a_.stored, a_.buffer, sizeof a_.buffer, &n),
                   DLLS_OK);
         a_.json.assign(a_.buffer, n);
+        a_.setLight.struct_size = sizeof a_.setLight;
+        a_.setLight.params = a_.params;
+        a_.setLight.color[0] = a_.setLight.color[1] = a_.setLight.color[2] = 1;
+        a_.set.struct_size = sizeof a_.set;
+        a_.set.count = 1;
+        a_.set.lights = &a_.setLight;
+        a_.storedSet.struct_size = sizeof a_.storedSet;
+        a_.storedSet.count = 1;
+        a_.storedSet.ambient[0] = a_.storedSet.ambient[1] = a_.storedSet.ambient[2] = 0.2;
+        a_.storedSet.lights[0].struct_size = sizeof a_.storedSet.lights[0];
+        a_.storedSet.lights[0].params = a_.params;
+        for (double &c : a_.storedSet.lights[0].color) c = 1;
+        EXPECT_EQ(
+            document2_->light_set_to_json(a_.inst, &a_.storedSet, a_.buffer, sizeof a_.buffer, &n),
+            DLLS_OK);
+        a_.setJson.assign(a_.buffer, n);
+        a_.editLight.struct_size = sizeof a_.editLight;
+        a_.editLight.params = a_.params;
+        a_.editLight.gel_rotation_deg = 30;
+        a_.overlay2.struct_size = sizeof a_.overlay2;
+        a_.drag2.struct_size = sizeof a_.drag2;
+        EXPECT_EQ(edit2_->drag_begin(a_.inst, &a_.editLight, &a_.options, &a_.view,
+                                     DLLS_HANDLE_GEL_ROTATE, a_.point, &a_.drag2),
+                  DLLS_OK);
+        a_.field.struct_size = sizeof a_.field;
     }
     ~ResultCodes() override {
         progressive_->accumulator_destroy(a_.accumulator);
@@ -245,6 +286,71 @@ class ResultCodes : public ::testing::Test {
                 &a.stored, reinterpret_cast<uint8_t *>(a.buffer), sizeof a.buffer,
                 orNull(&a.length, k, 1));
         });
+        // 1.6: light sets, the turned gel's handles, stored sets; 1.7: the light's fields.
+        add("render2.render", 2, [this](Arguments &a, int k) {
+            return render2_->render(a.inst, a.scene, orNull(&a.set, k, 0), orNull(&a.request, k, 1),
+                                    nullptr);
+        });
+        add("progressive2.render_pass", 2, [this](Arguments &a, int k) {
+            return progressive2_->render_pass(a.inst, a.accumulator, a.scene, orNull(&a.set, k, 0),
+                                              orNull(&a.request, k, 1), nullptr);
+        });
+        add("edit2.overlay", 4, [this](Arguments &a, int k) {
+            return edit2_->overlay(a.inst, orNull(&a.editLight, k, 0), orNull(&a.options, k, 1),
+                                   orNull(&a.view, k, 2), orNull(&a.overlay2, k, 3));
+        });
+        add("edit2.hit_test", 5, [this](Arguments &a, int k) {
+            return edit2_->hit_test(a.inst, orNull(&a.editLight, k, 0), orNull(&a.options, k, 1),
+                                    orNull(&a.view, k, 2), orNull(a.point, k, 3), 4,
+                                    orNull(&a.handle, k, 4));
+        });
+        add("edit2.drag_begin", 5, [this](Arguments &a, int k) {
+            dlls_drag_v2 d{};
+            d.struct_size = sizeof d;
+            return edit2_->drag_begin(a.inst, orNull(&a.editLight, k, 0), orNull(&a.options, k, 1),
+                                      orNull(&a.view, k, 2), DLLS_HANDLE_SHADOW,
+                                      orNull(a.point, k, 3), orNull(&d, k, 4));
+        });
+        add("edit2.drag_update", 3, [this](Arguments &a, int k) {
+            dlls_edit_light out{};
+            out.struct_size = sizeof out;
+            return edit2_->drag_update(a.inst, orNull(&a.drag2, k, 0), orNull(a.point, k, 1), 0,
+                                       orNull(&out, k, 2));
+        });
+        add("edit2.drag_end", 3, [this](Arguments &a, int k) {
+            dlls_edit_light out{};
+            out.struct_size = sizeof out;
+            return edit2_->drag_end(a.inst, orNull(&a.drag2, k, 0), orNull(a.point, k, 1), 0,
+                                    orNull(&out, k, 2));
+        });
+        add("document2.light_set_to_json", 2, [this](Arguments &a, int k) {
+            return document2_->light_set_to_json(a.inst, orNull(&a.storedSet, k, 0), a.buffer,
+                                                 sizeof a.buffer, orNull(&a.length, k, 1));
+        });
+        add("document2.light_set_from_json", 2, [this](Arguments &a, int k) {
+            auto out = std::make_unique<dlls_stored_light_set>();
+            out->struct_size = sizeof *out;
+            return document2_->light_set_from_json(a.inst, orNull(a.setJson.c_str(), k, 0),
+                                                   a.setJson.size(), orNull(out.get(), k, 1));
+        });
+        add("document2.svg_read_lights", 3, [this](Arguments &a, int k) {
+            auto out = std::make_unique<dlls_stored_light_set>();
+            out->struct_size = sizeof *out;
+            return document2_->svg_read_lights(
+                a.inst, orNull(reinterpret_cast<const uint8_t *>(a.svg.data()), k, 0), a.svg.size(),
+                orNull(out.get(), k, 1), orNull(&a.found, k, 2));
+        });
+        add("document2.svg_write_lights", 2, [this](Arguments &a, int k) {
+            return document2_->svg_write_lights(
+                a.inst, orNull(reinterpret_cast<const uint8_t *>(a.svg.data()), k, 0), a.svg.size(),
+                &a.storedSet, reinterpret_cast<uint8_t *>(a.buffer), sizeof a.buffer,
+                orNull(&a.length, k, 1));
+        });
+        add("light_fields.count", 1,
+            [this](Arguments &a, int k) { return fields_->count(a.inst, orNull(&a.count, k, 0)); });
+        add("light_fields.info", 1, [this](Arguments &a, int k) {
+            return fields_->info(a.inst, 3, orNull(&a.field, k, 0));
+        });
         return c;
     }
 
@@ -262,6 +368,11 @@ class ResultCodes : public ::testing::Test {
     const dlls_gel_v3 *gel3_;
     const dlls_edit_v1 *edit_;
     const dlls_document_v1 *document_;
+    const dlls_render_v2 *render2_;
+    const dlls_progressive_v2 *progressive2_;
+    const dlls_edit_v2 *edit2_;
+    const dlls_document_v2 *document2_;
+    const dlls_light_fields_v1 *fields_;
 };
 
 TEST_F(ResultCodes, EveryEntryPointAnswersWithTheDocumentedCodes) {
