@@ -161,4 +161,45 @@ TEST_F(Transmission, LitArtTopsSumEachChannelOnce) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(lit[(size_t(8) * 100 + 91) * 4 + c], 1.0f, 1e-3) << c;
 }
 
+// A raised top under coloured glass, lit at its own top: the light reaching it is tinted by
+// the pane above, and a pane that casts no shadow for this light does not shade it. The sun
+// falls at tan(theta) = 2 along +x, so each pane's shadow on the top (4 to 5 units below it)
+// lands 8 to 10 units to its right, beside where the pane itself is drawn.
+TEST_F(Transmission, LitArtTopsUnderGlassAreTintedAndMasked) {
+    const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+        "<rect width='40' height='30' fill='#fff'/>"
+        "<rect id='box' x='5' y='5' width='30' height='20' fill='#fff' data-height='4'/>"
+        "<rect id='pane' x='8' y='8' width='10' height='8' fill='#ff9040' fill-opacity='0.3'"
+        " data-height='1' data-elevation='8' data-transmittance='#ff9040'/>"
+        "<rect id='ghost' x='8' y='19' width='10' height='4' fill='#000' fill-opacity='0.3'"
+        " data-height='1' data-elevation='8' data-casts='none'/></svg>";
+    const dlls::Scene scene = api_.loadScene(svg.data(), svg.size());
+    const double amber[3] = {linear(0xff), linear(0x90), linear(0x40)};
+    dlls::LightSet set;
+    dlls_light_params p = params_;
+    p.texture_rect = {0, 0, 40, 30};
+    p.alpha_s = 1 / std::sqrt(5.0);
+    p.shadow_dir[0] = 1;
+    p.shadow_dir[1] = 0;
+    p.gel_height = 40;
+    set.add(p, nullptr, {1, 1, 1}, "sun");
+    set.ambient = {0, 0, 0};
+    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<float> e, lit(size_t(40) * 30 * 4);
+        dlls_image_view view;
+        dlls_render_request r = dlls_test::irradianceRequest(e, view, 40, 30, q);
+        dlls_image_view composite{lit.data(), 40 * 16, 40, 30, DLLS_PIXEL_RGBA_F32, 0};
+        r.composite = &composite;
+        r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
+        api_.render(scene, set, r);
+        const auto at = [&](int i, int j, int c) { return lit[(size_t(j) * 40 + i) * 4 + c]; };
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(at(30, 12, c), 1.0, 2e-3) << "the open top, q " << q;
+            EXPECT_NEAR(at(22, 12, c), amber[c], 2e-3) << "the top under the pane, q " << q;
+            EXPECT_NEAR(at(22, 21, c), 1.0, 2e-3) << "under a pane casting nothing, q " << q;
+        }
+    }
+}
+
 }  // namespace

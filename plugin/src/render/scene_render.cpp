@@ -104,7 +104,9 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
         const bool blur = l.light.hasBlur();
         const int samples =
             std::max(blur ? 4 : 1, defaultSamples(std::min(level, Quality::Final), blur));
-        estimators.emplace_back(l.light, l.gel.get(), in.occluders.get(), samples, in.seed);
+        // The light's own objects: its data-casts subset, its channel's transmittances.
+        const OccluderSet *objects = l.occluders ? l.occluders.get() : in.occluders.get();
+        estimators.emplace_back(l.light, l.gel.get(), objects, samples, in.seed);
     }
     // Each light's share of an object's top: its colour, its channel (tinted scenes), none
     // when the object receives none of it.
