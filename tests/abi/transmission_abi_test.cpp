@@ -202,4 +202,43 @@ TEST_F(Transmission, LitArtTopsUnderGlassAreTintedAndMasked) {
     }
 }
 
+// A light that no tinted object shadows (the pane casts for "key" only) is rendered once, not
+// per channel: its passes are those of the same light in the document with a grey pane, and
+// its image is unchanged.
+TEST_F(Transmission, ALightNoTintedObjectShadowsIsRenderedOnce) {
+    const auto document = [](const char *pane) {
+        return std::string(
+                   "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 60'>"
+                   "<rect width='100' height='60' fill='#fff'/>"
+                   "<rect id='pane' x='20' y='20' width='20' height='20' fill='#f94'"
+                   " data-height='10' data-casts='key' ") +
+               pane +
+               "/><rect id='post' x='60' y='20' width='10' height='10' data-height='6'/></svg>";
+    };
+    const std::string tinted = document("data-transmittance='#ff9040'"), grey = document("");
+    const dlls::Scene tintedScene = api_.loadScene(tinted.data(), tinted.size());
+    const dlls::Scene greyScene = api_.loadScene(grey.data(), grey.size());
+    params_.alpha_s = 0.8;
+    dlls::LightSet fill;
+    fill.add(params_, nullptr, {0.3, 0.5, 1}, "fill");
+    dlls::LightSet key;
+    key.add(params_, nullptr, {1, 1, 1}, "key");
+    for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
+        std::vector<float> a, b, c, d;
+        dlls_image_view va, vb, vc, vd;
+        const dlls_render_stats tintedFill =
+            api_.render(tintedScene, fill, dlls_test::irradianceRequest(a, va, 100, 60, q));
+        const dlls_render_stats greyFill =
+            api_.render(greyScene, fill, dlls_test::irradianceRequest(b, vb, 100, 60, q));
+        EXPECT_EQ(tintedFill.work.hard_passes, greyFill.work.hard_passes) << "q " << q;
+        EXPECT_EQ(a, b) << "q " << q;
+        // The key, which the pane does shadow, is still rendered per channel.
+        const dlls_render_stats tintedKey =
+            api_.render(tintedScene, key, dlls_test::irradianceRequest(c, vc, 100, 60, q));
+        const dlls_render_stats greyKey =
+            api_.render(greyScene, key, dlls_test::irradianceRequest(d, vd, 100, 60, q));
+        EXPECT_EQ(tintedKey.work.hard_passes, 3 * greyKey.work.hard_passes) << "q " << q;
+    }
+}
+
 }  // namespace

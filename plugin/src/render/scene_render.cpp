@@ -41,9 +41,22 @@ void applyLightMasks(RenderLights &set, const SceneCaches &caches, const RenderI
     }
 }
 
+// Whether any object of `set` is tinted (transmits per channel).
+bool castsTinted(const OccluderSet &set, const Scene &scene) {
+    for (const Occluder &o : set.occluders())
+        if (scene.objects()[o.object].tinted) return true;
+    return false;
+}
+
 void splitTintedByChannel(RenderLights &set, const SceneCaches &caches, const RenderInputs &in) {
     std::vector<SetLight> split;
-    for (const SetLight &l : set.lights)
+    for (const SetLight &l : set.lights) {
+        // A light that no tinted object shadows (its data-casts leave them out) needs no split:
+        // its three channels would be the same render.
+        if (!castsTinted(l.occluders ? *l.occluders : *in.occluders, caches.scene())) {
+            split.push_back(l);
+            continue;
+        }
         for (int c = 0; c < 3; ++c) {
             SetLight one = l;
             one.channel = c;
@@ -52,6 +65,7 @@ void splitTintedByChannel(RenderLights &set, const SceneCaches &caches, const Re
             one.coarseOccluders = coarse ? caches.channelOccluders(coarse, c) : nullptr;
             split.push_back(std::move(one));
         }
+    }
     set.lights = std::move(split);
 }
 
