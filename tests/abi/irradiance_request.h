@@ -1,5 +1,6 @@
 // irradiance_request.h: what the ABI tests of light sets share: a request for a window's
-// irradiance (linear RGB floats, tight rows) and an accumulator run to convergence.
+// irradiance (linear RGB floats, tight rows), a window's lit art, and an accumulator run to
+// convergence.
 #pragma once
 
 #include <dlls/cpp/dlls.hpp>
@@ -24,6 +25,20 @@ inline dlls_render_request irradianceRequest(std::vector<float> &out, dlls_image
     r.samples = samples;
     r.irradiance = &view;
     return r;
+}
+
+// The w x h window's lit art (DLLS_COMPOSITE_LIGHT_ART: the art lit at its own tops), linear
+// RGBA floats, tight rows.
+inline std::vector<float> litArt(const dlls::RenderApi &api, const dlls::Scene &scene,
+                                 const dlls::LightSet &set, int w, int h, uint32_t quality) {
+    std::vector<float> e, lit(size_t(w) * h * 4);
+    dlls_image_view view;
+    dlls_render_request r = irradianceRequest(e, view, w, h, quality);
+    dlls_image_view composite{lit.data(), int64_t(w) * 16, w, h, DLLS_PIXEL_RGBA_F32, 0};
+    r.composite = &composite;
+    r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
+    api.render(scene, set, r);
+    return lit;
 }
 
 // Passes until converged; then one more, whose stats are returned (the work a pass with nothing

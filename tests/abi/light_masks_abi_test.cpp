@@ -140,13 +140,8 @@ TEST_F(LightMasks, ALitTopReceivesOnlyItsLights) {
     set.add(p, nullptr, {1, 0, 0}, "key");
     set.add(p, nullptr, {0, 0, 1}, "fill");
     set.ambient = {0, 0, 0};
-    std::vector<float> e, lit(size_t(40) * 30 * 4);
-    dlls_image_view view;
-    dlls_render_request r = dlls_test::irradianceRequest(e, view, 40, 30, DLLS_QUALITY_PREVIEW);
-    dlls_image_view composite{lit.data(), 40 * 16, 40, 30, DLLS_PIXEL_RGBA_F32, 0};
-    r.composite = &composite;
-    r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
-    api_.render(scene, set, r);
+    const std::vector<float> lit =
+        dlls_test::litArt(api_, scene, set, 40, 30, DLLS_QUALITY_PREVIEW);
     const float *top = &lit[(size_t(15) * 40 + 20) * 4];
     EXPECT_NEAR(top[0], 0.0f, 1e-4);
     EXPECT_NEAR(top[2], 1.0f, 1e-3);

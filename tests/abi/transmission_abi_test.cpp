@@ -151,13 +151,8 @@ TEST_F(Transmission, LitArtTopsSumEachChannelOnce) {
     dlls::LightSet set;
     set.add(params_);
     set.ambient = {0, 0, 0};
-    std::vector<float> e, lit(size_t(100) * 60 * 4);
-    dlls_image_view view;
-    dlls_render_request r = dlls_test::irradianceRequest(e, view, 100, 60, DLLS_QUALITY_PREVIEW);
-    dlls_image_view composite{lit.data(), 100 * 16, 100, 60, DLLS_PIXEL_RGBA_F32, 0};
-    r.composite = &composite;
-    r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
-    api_.render(scene_, set, r);
+    const std::vector<float> lit =
+        dlls_test::litArt(api_, scene_, set, 100, 60, DLLS_QUALITY_PREVIEW);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(lit[(size_t(8) * 100 + 91) * 4 + c], 1.0f, 1e-3) << c;
 }
 
@@ -186,13 +181,7 @@ TEST_F(Transmission, LitArtTopsUnderGlassAreTintedAndMasked) {
     set.add(p, nullptr, {1, 1, 1}, "sun");
     set.ambient = {0, 0, 0};
     for (uint32_t q : {DLLS_QUALITY_PREVIEW, DLLS_QUALITY_FINAL}) {
-        std::vector<float> e, lit(size_t(40) * 30 * 4);
-        dlls_image_view view;
-        dlls_render_request r = dlls_test::irradianceRequest(e, view, 40, 30, q);
-        dlls_image_view composite{lit.data(), 40 * 16, 40, 30, DLLS_PIXEL_RGBA_F32, 0};
-        r.composite = &composite;
-        r.composite_mode = DLLS_COMPOSITE_LIGHT_ART;
-        api_.render(scene, set, r);
+        const std::vector<float> lit = dlls_test::litArt(api_, scene, set, 40, 30, q);
         const auto at = [&](int i, int j, int c) { return lit[(size_t(j) * 40 + i) * 4 + c]; };
         for (int c = 0; c < 3; ++c) {
             EXPECT_NEAR(at(30, 12, c), 1.0, 2e-3) << "the open top, q " << q;
