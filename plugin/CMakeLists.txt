@@ -20,6 +20,7 @@ add_library(dlls_core STATIC
     src/light/light.cpp
     src/light/light_fields.cpp
     src/light/light_params.cpp
+    src/light/light_set_rules.cpp
     src/light/normalization.cpp
     src/render/gel_filter.cpp
     src/render/geometry_field.cpp

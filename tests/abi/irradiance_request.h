@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 namespace dlls_test {
@@ -40,6 +41,37 @@ inline std::vector<float> litArt(const dlls::RenderApi &api, const dlls::Scene &
     api.render(scene, set, r);
     return lit;
 }
+
+// A 100 x 60 scene under an overhead sun whose gel covers it: the setting where every pixel
+// is fully lit or fully behind an object (the masks' and the glass's yardstick).
+class SunOverScene : public ::testing::Test {
+  protected:
+    // finalSamples: penumbra samples per pixel at final and above.
+    SunOverScene(const std::string &svg, uint32_t finalSamples)
+        : plugin_(DLLS_PLUGIN_PATH),
+          instance_(plugin_),
+          api_(instance_),
+          finalSamples_(finalSamples) {
+        scene_ = api_.loadScene(svg.data(), svg.size());
+        params_ = dlls::LightApi(instance_).defaults();
+        params_.texture_rect = {0, 0, 100, 60};
+        params_.alpha_s = 1;  // overhead: shadows straight down
+    }
+    std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
+        std::vector<float> out;
+        dlls_image_view view;
+        api_.render(scene_, set,
+                    irradianceRequest(out, view, 100, 60, quality,
+                                      quality >= DLLS_QUALITY_FINAL ? finalSamples_ : 0));
+        return out;
+    }
+    dlls::Plugin plugin_;
+    dlls::Instance instance_;
+    dlls::RenderApi api_;
+    uint32_t finalSamples_;
+    dlls::Scene scene_;
+    dlls_light_params params_{};
+};
 
 // Passes until converged; then one more, whose stats are returned (the work a pass with nothing
 // changed does).

@@ -26,27 +26,9 @@ const std::string kScene =
     " data-receives='key'/></g>"
     "</svg>";
 
-class LightMasks : public ::testing::Test {
+class LightMasks : public dlls_test::SunOverScene {
   protected:
-    LightMasks() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), api_(instance_) {
-        scene_ = api_.loadScene(kScene.data(), kScene.size());
-        params_ = dlls::LightApi(instance_).defaults();
-        params_.texture_rect = {0, 0, 100, 60};
-        params_.alpha_s = 1;
-    }
-    std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
-        std::vector<float> out;
-        dlls_image_view view;
-        api_.render(scene_, set,
-                    dlls_test::irradianceRequest(out, view, 100, 60, quality,
-                                                 quality >= DLLS_QUALITY_FINAL ? 8 : 0));
-        return out;
-    }
-    dlls::Plugin plugin_;
-    dlls::Instance instance_;
-    dlls::RenderApi api_;
-    dlls::Scene scene_;
-    dlls_light_params params_{};
+    LightMasks() : SunOverScene(kScene, 8) {}
 };
 
 // Channel 0 carries "key" (red), channel 2 "fill" (blue).

@@ -29,27 +29,9 @@ double linear(int byte) {
     return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
 }
 
-class Transmission : public ::testing::Test {
+class Transmission : public dlls_test::SunOverScene {
   protected:
-    Transmission() : plugin_(DLLS_PLUGIN_PATH), instance_(plugin_), api_(instance_) {
-        scene_ = api_.loadScene(kScene.data(), kScene.size());
-        params_ = dlls::LightApi(instance_).defaults();
-        params_.texture_rect = {0, 0, 100, 60};
-        params_.alpha_s = 1;  // overhead: shadows straight down
-    }
-    std::vector<float> render(uint32_t quality, const dlls::LightSet &set) const {
-        std::vector<float> out;
-        dlls_image_view view;
-        api_.render(scene_, set,
-                    dlls_test::irradianceRequest(out, view, 100, 60, quality,
-                                                 quality >= DLLS_QUALITY_FINAL ? 16 : 0));
-        return out;
-    }
-    dlls::Plugin plugin_;
-    dlls::Instance instance_;
-    dlls::RenderApi api_;
-    dlls::Scene scene_;
-    dlls_light_params params_{};
+    Transmission() : SunOverScene(kScene, 16) {}
 };
 
 TEST_F(Transmission, LightThroughColouredGlassIsTintedAndOverlapsMultiply) {

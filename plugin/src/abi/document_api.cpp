@@ -31,10 +31,7 @@ dlls_stored_light storedToC(const StoredLight &light) {
 StoredLightSet setFromC(const dlls_stored_light_set *input) {
     requirePointer(input, "set");
     const dlls_stored_light_set s = readVersionedInput(input, "set");
-    if (s.count > DLLS_MAX_LIGHTS)
-        throw Error(ErrorCode::Limit, "a light set holds at most " +
-                                          std::to_string(DLLS_MAX_LIGHTS) + " lights, got " +
-                                          std::to_string(s.count));
+    requireLightCount(s.count);
     StoredLightSet set;
     for (int k = 0; k < 3; ++k) set.ambient[size_t(k)] = s.ambient[k];
     for (uint32_t k = 0; k < s.count; ++k) {

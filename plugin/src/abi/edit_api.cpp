@@ -84,6 +84,41 @@ EditOptions optionsWithRotation(const dlls_edit_options *options) {
     return o;
 }
 
+void requireKnownModifiers(uint32_t modifiers) {
+    if (modifiers & ~uint32_t(DLLS_MODIFIER_SHIFT | DLLS_MODIFIER_ALT))
+        throwInvalid("modifiers has unknown flags: " + std::to_string(modifiers));
+}
+
+// A drag record of either version (dlls_drag, dlls_drag_v2: `start` in that version's form).
+template <class CDrag, class CStart>
+CDrag dragRecord(uint32_t handle, const CStart &start, const EditOptions &options,
+                 const dlls_affine *view, const double pointer[2]) {
+    CDrag d{};
+    d.struct_size = sizeof d;
+    d.handle = handle;
+    d.start = start;
+    d.options = optionsToC(options);
+    affineFromC(view);  // checks it (NULL, singular, non-finite) before it is copied
+    d.screen_from_canvas = *view;
+    const Point2 p = pointFromC(pointer, "pointer");
+    d.pointer_start[0] = p.x;
+    d.pointer_start[1] = p.y;
+    return d;
+}
+
+// What a drag record says; startOf and optionsOf read its start light and options as that
+// version does (in this order, after the handle: the first bad value is the one reported).
+template <class CDrag, class StartOf, class OptionsOf>
+DragStart dragStartOf(const CDrag &d, int handleCount, StartOf &&startOf, OptionsOf &&optionsOf) {
+    DragStart s;
+    s.handle = handleFromC(d.handle, handleCount);
+    s.start = startOf();
+    s.options = optionsOf();
+    s.screenFromCanvas = affineFromC(&d.screen_from_canvas);
+    s.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
+    return s;
+}
+
 void put(double out[2], Point2 p) {
     out[0] = p.x;
     out[1] = p.y;
@@ -178,17 +213,8 @@ dlls_result DLLS_ABI dragBegin(dlls_instance inst, const dlls_light_params *para
         validateLightParams(start);
         const EditOptions o = optionsFromC(readVersionedInput(options, "options"));
         handleFromC(handle, kHandleCountV1);
-        dlls_drag d{};
-        d.struct_size = sizeof d;
-        d.handle = handle;
-        d.start = lightParamsToC(start);
-        d.options = optionsToC(o);
-        affineFromC(view);  // checks it (NULL, singular, non-finite) before it is copied
-        d.screen_from_canvas = *view;
-        const Point2 p = pointFromC(pointer, "pointer");
-        d.pointer_start[0] = p.x;
-        d.pointer_start[1] = p.y;
-        writeVersionedOutput(drag, d);
+        writeVersionedOutput(
+            drag, dragRecord<dlls_drag>(handle, lightParamsToC(start), o, view, pointer));
     });
 }
 
@@ -197,14 +223,10 @@ dlls_result DLLS_ABI dragUpdate(dlls_instance inst, const dlls_drag *drag, const
     return guarded(inst, [&](dlls_instance_t &) {
         checkVersionedOutput(out, "out");
         const dlls_drag d = readVersionedInput(drag, "drag");
-        if (modifiers & ~uint32_t(DLLS_MODIFIER_SHIFT | DLLS_MODIFIER_ALT))
-            throwInvalid("modifiers has unknown flags: " + std::to_string(modifiers));
-        DragStart start;
-        start.handle = handleFromC(d.handle, kHandleCountV1);
-        start.start = paramsFromC(&d.start);
-        start.options = optionsFromC(readVersionedInput(&d.options, "drag->options"));
-        start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
-        start.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
+        requireKnownModifiers(modifiers);
+        const DragStart start = dragStartOf(
+            d, kHandleCountV1, [&] { return paramsFromC(&d.start); },
+            [&] { return optionsFromC(readVersionedInput(&d.options, "drag->options")); });
         writeVersionedOutput(
             out, lightParamsToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
     });
@@ -229,17 +251,8 @@ dlls_result DLLS_ABI dragBeginV2(dlls_instance inst, const dlls_edit_light *ligh
         validateLightParams(start);
         const EditOptions o = optionsWithRotation(options);
         handleFromC(handle, kHandleCount);
-        dlls_drag_v2 d{};
-        d.struct_size = sizeof d;
-        d.handle = handle;
-        d.start = editLightToC(start);
-        d.options = optionsToC(o);
-        affineFromC(view);
-        d.screen_from_canvas = *view;
-        const Point2 p = pointFromC(pointer, "pointer");
-        d.pointer_start[0] = p.x;
-        d.pointer_start[1] = p.y;
-        writeVersionedOutput(drag, d);
+        writeVersionedOutput(
+            drag, dragRecord<dlls_drag_v2>(handle, editLightToC(start), o, view, pointer));
     });
 }
 
@@ -249,14 +262,10 @@ dlls_result DLLS_ABI dragUpdateV2(dlls_instance inst, const dlls_drag_v2 *drag,
     return guarded(inst, [&](dlls_instance_t &) {
         checkVersionedOutput(out, "out");
         const dlls_drag_v2 d = readVersionedInput(drag, "drag");
-        if (modifiers & ~uint32_t(DLLS_MODIFIER_SHIFT | DLLS_MODIFIER_ALT))
-            throwInvalid("modifiers has unknown flags: " + std::to_string(modifiers));
-        DragStart start;
-        start.handle = handleFromC(d.handle, kHandleCount);
-        start.start = editLightFromC(&d.start);
-        start.options = optionsWithRotation(&d.options);
-        start.screenFromCanvas = affineFromC(&d.screen_from_canvas);
-        start.pointerStart = pointFromC(d.pointer_start, "drag->pointer_start");
+        requireKnownModifiers(modifiers);
+        const DragStart start = dragStartOf(
+            d, kHandleCount, [&] { return editLightFromC(&d.start); },
+            [&] { return optionsWithRotation(&d.options); });
         writeVersionedOutput(
             out, editLightToC(dragTo(start, pointFromC(pointer, "pointer"), modifiers)));
     });

@@ -7,8 +7,13 @@
 #include "abi/guard.h"
 #include "abi/light_convert.h"
 #include "abi/objects.h"
+#include "light/light_set_rules.h"
 
 namespace dlls::abi {
+
+static_assert(DLLS_MAX_LIGHTS == kMaxLights && DLLS_MAX_LIGHT_NAME_BYTES == kMaxLightNameBytes &&
+              DLLS_MAX_LIGHT_COLOR == kMaxLightColor);
+
 namespace {
 
 std::shared_ptr<const Gel> gelOf(dlls_gel handle) {
@@ -16,16 +21,12 @@ std::shared_ptr<const Gel> gelOf(dlls_gel handle) {
     return gel ? gel->gel : nullptr;
 }
 
-void requireFraction(const char *name, double v) {
-    if (!(std::isfinite(v) && v >= 0 && v <= 1))
-        throwInvalid(std::string(name) + " must be in [0, 1], got " + formatNumber(v));
-}
-
 std::string nameOf(const char *name) {
     if (!name) return {};
-    const size_t length = strnlen(name, DLLS_MAX_LIGHT_NAME_BYTES + 1);
-    if (length > DLLS_MAX_LIGHT_NAME_BYTES)
-        throwInvalid("name is longer than " + std::to_string(DLLS_MAX_LIGHT_NAME_BYTES) + " bytes");
+    // (Bounded: the host's string is read no further than a name can be.)
+    const size_t length = strnlen(name, kMaxLightNameBytes + 1);
+    if (length > kMaxLightNameBytes)
+        throwInvalid("name is longer than " + std::to_string(kMaxLightNameBytes) + " bytes");
     return {name, length};
 }
 
@@ -34,13 +35,8 @@ SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
     SetLight light;
     light.light = deriveForScene(lightParamsFromCLight(c, "params"), scene);
     light.gel = gelOf(c.gel);
-    for (int k = 0; k < 3; ++k) {
-        const double v = c.color[k];
-        if (!(std::isfinite(v) && v >= 0 && v <= DLLS_MAX_LIGHT_COLOR))
-            throwInvalid("color[" + std::to_string(k) + "] must be in [0, " +
-                         formatNumber(DLLS_MAX_LIGHT_COLOR) + "], got " + formatNumber(v));
-        light.color[size_t(k)] = v;
-    }
+    for (int k = 0; k < 3; ++k) light.color[size_t(k)] = c.color[k];
+    requireLightColor(light.color);
     light.name = nameOf(c.name);
     return light;
 }
@@ -82,14 +78,9 @@ RenderLights renderLightsFromV1(const dlls_light_params *params, dlls_gel gel, c
 RenderLights renderLightsFromSet(const dlls_light_set *set, const Scene &scene) {
     const dlls_light_set s = readVersionedInput(set, "lights");
     RenderLights out;
-    for (int k = 0; k < 3; ++k) {
-        requireFraction(("ambient[" + std::to_string(k) + "]").c_str(), s.ambient[k]);
-        out.ambient[size_t(k)] = s.ambient[k];
-    }
-    if (s.count > DLLS_MAX_LIGHTS)
-        throw Error(ErrorCode::Limit, "a light set holds at most " +
-                                          std::to_string(DLLS_MAX_LIGHTS) + " lights, got " +
-                                          std::to_string(s.count));
+    for (int k = 0; k < 3; ++k) out.ambient[size_t(k)] = s.ambient[k];
+    requireAmbient(out.ambient);
+    requireLightCount(s.count);
     if (s.count == 0) return out;
     requirePointer(s.lights, "lights->lights");
     // Entries are lights[0].struct_size apart (a newer host's larger entries).
@@ -112,14 +103,11 @@ RenderLights renderLightsFromSet(const dlls_light_set *set, const Scene &scene) 
                 objectsNamed(c.no_shadow_ids, c.no_shadow_count, scene, "no_shadow_ids"));
             out.noLight.push_back(
                 objectsNamed(c.no_light_ids, c.no_light_count, scene, "no_light_ids"));
+            requireUniqueName(k,
+                              [&](size_t j) -> const std::string & { return out.lights[j].name; });
         } catch (const Error &e) {
             throw Error(e.code(), where + ": " + e.what());
         }
-        const std::string &name = out.lights.back().name;
-        for (uint32_t other = 0; other < k; ++other)
-            if (!name.empty() && out.lights[other].name == name)
-                throwInvalid(where + ": the name \"" + name + "\" is also lights[" +
-                             std::to_string(other) + "]'s (names are unique in a set)");
     }
     return out;
 }

@@ -236,35 +236,23 @@ StoredLight lightFromJson(std::string_view text) {
 }
 
 void validateLightSet(const StoredLightSet &set) {
-    for (size_t c = 0; c < 3; ++c)
-        if (!(std::isfinite(set.ambient[c]) && set.ambient[c] >= 0 && set.ambient[c] <= 1))
-            throwInvalid("ambient[" + std::to_string(c) + "] must be in [0, 1], got " +
-                         formatNumber(set.ambient[c]));
-    if (set.lights.size() > kMaxStoredLights)
-        throw Error(ErrorCode::Limit, "a light set holds at most " +
-                                          std::to_string(kMaxStoredLights) + " lights, got " +
-                                          std::to_string(set.lights.size()));
+    requireAmbient(set.ambient);
+    requireLightCount(set.lights.size());
     for (size_t k = 0; k < set.lights.size(); ++k) {
         const StoredSetLight &l = set.lights[k];
-        const std::string where = "lights[" + std::to_string(k) + "]: ";
         try {
             validateLightParams(l.light.params);
             checkGelPath(l.light.gel);
+            if (l.name.size() > kMaxLightNameBytes)
+                throwInvalid("name is longer than " + std::to_string(kMaxLightNameBytes) +
+                             " bytes");
+            if (l.name.find('\0') != std::string::npos) throwInvalid("name contains a NUL");
+            requireLightColor(l.color);
+            requireUniqueName(k,
+                              [&](size_t j) -> const std::string & { return set.lights[j].name; });
         } catch (const Error &e) {
-            throw Error(e.code(), where + e.what());
+            throw Error(e.code(), "lights[" + std::to_string(k) + "]: " + e.what());
         }
-        if (l.name.size() > kMaxLightNameBytes)
-            throwInvalid(where + "name is longer than " + std::to_string(kMaxLightNameBytes) +
-                         " bytes");
-        if (l.name.find('\0') != std::string::npos) throwInvalid(where + "name contains a NUL");
-        for (size_t c = 0; c < 3; ++c)
-            if (!(std::isfinite(l.color[c]) && l.color[c] >= 0 && l.color[c] <= kMaxLightColor))
-                throwInvalid(where + "color[" + std::to_string(c) + "] must be in [0, " +
-                             formatNumber(kMaxLightColor) + "], got " + formatNumber(l.color[c]));
-        for (size_t other = 0; other < k; ++other)
-            if (!l.name.empty() && set.lights[other].name == l.name)
-                throwInvalid(where + "the name \"" + l.name + "\" is also lights[" +
-                             std::to_string(other) + "]'s (names are unique in a set)");
     }
 }
 
@@ -308,9 +296,9 @@ StoredLightSet lightSetFromJson(std::string_view text) {
             set.ambient = numbers<3>(v, key);
         } else if (key == "lights") {
             if (!v.is_array()) badField(key, "must be an array of lights");
-            if (v.size() > kMaxStoredLights)
+            if (v.size() > kMaxLights)
                 throw Error(ErrorCode::Limit, "light JSON: a set holds at most " +
-                                                  std::to_string(kMaxStoredLights) + " lights");
+                                                  std::to_string(kMaxLights) + " lights");
             for (const Json &item : v) {
                 if (!item.is_object()) badField(key, "must be an array of light objects");
                 StoredSetLight one;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "light/light_params.h"
+#include "light/light_set_rules.h"
 
 namespace dlls {
 
@@ -48,9 +49,6 @@ struct StoredLightSet {
 
 inline constexpr size_t kMaxLightJsonBytes = 65536;
 inline constexpr size_t kMaxGelPathBytes = 1023;
-inline constexpr size_t kMaxLightNameBytes = 63;
-inline constexpr size_t kMaxStoredLights = 16;
-inline constexpr double kMaxLightColor = 1e30;
 
 // Throws Error(InvalidArgument) for an invalid light.
 std::string lightToJson(const StoredLight &light);
@@ -58,7 +56,7 @@ std::string lightToJson(const StoredLight &light);
 StoredLight lightFromJson(std::string_view json);
 
 // Throws Error(InvalidArgument or Limit) for an invalid set (names unique, colours in
-// [0, kMaxLightColor], ambient in [0, 1], at most kMaxStoredLights lights).
+// [0, kMaxLightColor], ambient in [0, 1], at most kMaxLights lights: light_set_rules.h).
 void validateLightSet(const StoredLightSet &set);
 std::string lightSetToJson(const StoredLightSet &set);
 // Reads either form (a one-light document is a set of one with its ambient, grey).

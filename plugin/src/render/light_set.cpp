@@ -164,26 +164,20 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
                           std::vector<WorkCounters> *perLight) {
     if (perLight) perLight->assign(lights.size(), WorkCounters{});
     UninitializedVector<float> scratch;
-    std::unique_ptr<RenderState> channelState;
+    std::shared_ptr<UnshadowedParts> channelParts;  // the split light's, while its channels run
     return sumLights(
         common, lights, allOf(lights.size()), false, out, rowFloats, scratch, work, perLight,
         [&](size_t k, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
-            // A light split by channel (a scene with tinted objects) renders its channels one
-            // after another through one state that keeps its unshadowed light: the gel filter,
-            // geometry and E0 are the same for the three, only the objects' transmittances
-            // differ (the kept path writes the oneShot path's bits).
-            const int channel = lights[k].channel;
-            if (channel < 0) {
-                RenderState state;  // this call's alone
-                PassReport report = state.renderLevel(in, level, target, row, counters);
-                report.converged = true;
-                return report;
-            }
-            if (channel == 0 || !channelState) channelState = std::make_unique<RenderState>();
-            RenderInputs kept = in;
-            kept.oneShot = false;
-            PassReport report = channelState->renderLevel(kept, level, target, row, counters);
-            if (channel == 2) channelState.reset();
+            // A light split by channel (a scene with tinted objects) renders its channels with
+            // states that share its E0 parts (the gel filter, geometry and E0 are the light's;
+            // only the objects' transmittances differ), kept between them (the kept path writes
+            // the oneShot path's bits).
+            RenderInputs mine = in;
+            if (lights[k].channel == 0) channelParts = std::make_shared<UnshadowedParts>();
+            if (lights[k].channel >= 0) mine.oneShot = false;
+            RenderState state(lights[k].channel >= 0 ? channelParts : nullptr);
+            PassReport report = state.renderLevel(mine, level, target, row, counters);
+            if (lights[k].channel == 2) channelParts.reset();
             report.converged = true;
             return report;
         });

@@ -21,8 +21,6 @@
 
 namespace dlls {
 
-inline constexpr int kMaxLights = 16;
-
 struct SetLight {
     Light light;
     std::shared_ptr<const Gel> gel;  // null: white
