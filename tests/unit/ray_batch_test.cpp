@@ -123,7 +123,7 @@ TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {
                 {*xMin, *yMin}, {*xMax, *yMax}, {*sxMin, *syMin}, {*sxMax, *syMax}, receiverHeight);
             EXPECT_FALSE(reach.all);
             if (local) {
-                EXPECT_LT(reach.count, 4u);  // the far rect is never a candidate
+                EXPECT_LT(reach.index.size(), 4u);  // the far rect is never a candidate
             }
             const RayColumns rays{x.data(), y.data(), sx.data(), sy.data(), active.data()};
             for (const OccluderCandidates &candidates : {reach, OccluderCandidates{}}) {

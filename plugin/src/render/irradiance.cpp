@@ -74,8 +74,9 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
             sMin = {std::min(sMin.x, batch.slopeX[k]), std::min(sMin.y, batch.slopeY[k])};
             sMax = {std::max(sMax.x, batch.slopeX[k]), std::max(sMax.y, batch.slopeY[k])};
         }
-        const OccluderCandidates reach =
-            occluders_->candidates(pMin, pMax, sMin, sMax, receiverHeight);
+        // (Per thread: its storage is reused batch after batch.)
+        thread_local OccluderCandidates reach;
+        occluders_->candidates(pMin, pMax, sMin, sMax, receiverHeight, reach);
         occluders_->transmittance(batch.count,
                                   {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
                                   receiverHeight, reach, batch.v);

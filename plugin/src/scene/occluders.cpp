@@ -284,6 +284,18 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
         occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
         occluders_.push_back(std::move(occluder));
     }
+    buildIndex();
+}
+
+void OccluderSet::buildIndex() {
+    std::vector<Rect> bounds;
+    bounds.reserve(occluders_.size());
+    tallestTop_ = 0;
+    for (const Occluder &o : occluders_) {
+        bounds.push_back(o.mask->bounds());
+        tallestTop_ = std::max(tallestTop_, o.top);
+    }
+    index_ = OccluderIndex(bounds);
 }
 
 std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
@@ -299,6 +311,7 @@ std::shared_ptr<const OccluderSet> OccluderSet::subset(const std::vector<bool> &
     auto set = std::make_shared<OccluderSet>(*this);
     std::erase_if(set->occluders_,
                   [&](const Occluder &o) { return o.object >= casts.size() || !casts[o.object]; });
+    set->buildIndex();
     return set;
 }
 
@@ -362,7 +375,7 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
         for (int k = 0; k < n; ++k)
             if (active[k]) out[k] = 1;
         const bool all = candidates.all;
-        const size_t objects = all ? occluders_.size() : candidates.count;
+        const size_t objects = all ? occluders_.size() : candidates.index.size();
         for (size_t m = 0; m < objects; ++m) {
             const Occluder &o = occluders_[all ? m : candidates.index[m]];
             double z0, z1;
@@ -387,9 +400,21 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
 OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin,
                                            Vector2 sigmaMax, double receiverHeight) const {
     OccluderCandidates c;
-    if (occluders_.size() > c.index.size()) return c;  // too many to list: test all
-    c.all = false;
-    for (size_t k = 0; k < occluders_.size(); ++k) {
+    candidates(pMin, pMax, sigmaMin, sigmaMax, receiverHeight, c);
+    return c;
+}
+
+void OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
+                             double receiverHeight, OccluderCandidates &c) const {
+    c.index.clear();
+    // The objects whose bins the rays pass, then each by its own heights and bounds.
+    c.all = !index_.query(pMin, pMax, sigmaMin, sigmaMax, tallestTop_ - receiverHeight, c.index);
+    if (c.all) {
+        c.index.clear();
+        return;
+    }
+    size_t kept = 0;
+    for (const uint32_t k : c.index) {
         // Every ray's segment lies in the box of these two: rounding is monotone in each
         // operand, and the rays' segments are computed the same way (z >= 0).
         Point2 lowA, lowB, highA, highB;
@@ -399,12 +424,10 @@ OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sig
                        std::max(highA.x, highB.x), std::min(lowA.y, lowB.y),
                        std::max(highA.y, highB.y)))
             continue;
-        c.index[c.count++] = uint16_t(k);
+        c.index[kept++] = k;
     }
-    return c;
+    c.index.resize(kept);
 }
-
-static_assert(kMaxRaisedObjects <= 65535, "candidate lists index objects in 16 bits");
 
 double maskScaleFor(const Scene &scene, double outputScale, int64_t windowPixels) {
     double scale = std::max(outputScale, 1.0), area = 0;

@@ -27,6 +27,7 @@
 
 #include "core/geometry.h"
 #include "scene/edge_cells.h"
+#include "scene/occluder_index.h"
 #include "scene/scene.h"
 
 namespace dlls {
@@ -97,9 +98,8 @@ struct Occluder {
 
 // The objects that a bundle of rays can reach (by their masks' bounds), in scene order.
 struct OccluderCandidates {
-    bool all = true;  // more objects than fit: test every one
-    uint32_t count = 0;
-    std::array<uint16_t, 32> index{};
+    bool all = true;  // test every object (the default, and the answer to unbounded rays)
+    std::vector<uint32_t> index;
 };
 
 // Rays as columns: from (x[k], y[k]) on the receiver with slope (slopeX[k], slopeY[k]).
@@ -125,6 +125,9 @@ class OccluderSet {
     // axis) can reach.
     OccluderCandidates candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
                                   double receiverHeight) const;
+    // The same into `out`, reusing its storage (a sampler asks once per batch of rays).
+    void candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
+                    double receiverHeight, OccluderCandidates &out) const;
 
     // The same objects (the same masks) with every tinted object transmitting its channel c
     // (0, 1, 2): renders of each channel alone give coloured shadows exactly.
@@ -137,8 +140,11 @@ class OccluderSet {
     double maskScale() const { return maskScale_; }
 
   private:
+    void buildIndex();
     std::vector<Occluder> occluders_;
     double maskScale_;
+    double tallestTop_ = 0;
+    OccluderIndex index_;  // over the masks' bounds
 };
 
 // The mask resolution for a render at `outputScale` of a window of windowPixels: at least the

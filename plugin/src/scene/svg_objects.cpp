@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "image/color.h"
@@ -287,9 +288,13 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     out.regions = walker.regions;
     out.preserveAspectRatio = trimSpace(xmlAttribute(root, "preserveAspectRatio"));
     out.full = serializeXml(doc.get());
+    // Each ancestor once: the objects of one group share it (a root with thousands of raised
+    // children would otherwise collect thousands of copies of the same declaration).
+    std::unordered_set<const xmlNode *> opaqueAncestors;
     for (xmlNode *n : walker.nodes) {
         forceOpaque(n, false);
         for (xmlNode *a = n->parent; a && a->type == XML_ELEMENT_NODE; a = a->parent) {
+            if (!opaqueAncestors.insert(a).second) break;  // it and its ancestors are done
             const std::string style = xmlAttribute(a, "style");
             const std::string forced = style + (style.empty() ? "" : ";") + "opacity:1";
             xmlSetProp(a, reinterpret_cast<const xmlChar *>("style"),
