@@ -45,6 +45,7 @@ add_library(dlls_core STATIC
     src/scene/occluder_index.cpp
     src/scene/occluders.cpp
     src/scene/scene.cpp
+    src/scene/svg_object_batches.cpp
     src/scene/svg_objects.cpp
     src/scene/svg_safety.cpp
     src/scene/svg_xml.cpp

@@ -3,8 +3,10 @@
 // librsvg renders by recursion (groups, filters, masks, <use>); the safety pass bounds the
 // depth (scene/svg_safety.h), but what that depth needs depends on the stack it runs on, and a
 // host's worker threads may have small ones (musl: 128 KiB; measured: a depth-128 document
-// needs between 512 KiB and 1 MiB). So each render call runs on a thread of its own with
-// kDeepStackBytes of stack, while the caller waits: the same result, on any host thread.
+// needs between 512 KiB and 1 MiB). So each render call runs on a thread with kDeepStackBytes
+// of stack, while the caller waits: the same result, on any host thread. The threads are kept
+// parked between calls (a scene of thousands of objects makes thousands of calls; starting a
+// thread and mapping its stack each time cost more than drawing a small object).
 #pragma once
 
 #include <cstddef>

@@ -115,14 +115,19 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     std::shared_ptr<Scene> scene(new Scene());
     scene->full_ = loadHandle(docs.full);
     scene->flat_ = loadHandle(docs.flat);
-    scene->shapes_ = loadHandle(docs.shapes);
+    for (const std::string &batch : docs.objectBatches.documents)
+        scene->objectBatches_.push_back(loadHandle(batch));
+    for (const std::string &batch : docs.shapeBatches.documents)
+        scene->shapeBatches_.push_back(loadHandle(batch));
     scene->canvas_ = canvasOf(scene->full_);
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
-    for (const SvgObject &o : docs.objects) {
+    for (size_t k = 0; k < docs.objects.size(); ++k) {
+        const SvgObject &o = docs.objects[k];
         SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
                            o.tinted, o.transmittance, o.casts,     o.receives, {}};
-        object.bounds = scene->inkBounds(o.layerId);
+        object.batch = k / docs.shapeBatches.objectsPerBatch;
+        object.bounds = scene->inkBounds(object.batch, o.layerId);
         if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
         scene->objects_.push_back(object);
     }
@@ -130,7 +135,7 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     return scene;
 }
 
-Rect Scene::inkBounds(const std::string &id) const {
+Rect Scene::inkBounds(size_t batch, const std::string &id) const {
     // What the object draws, recorded (not rasterized) at one device unit per canvas unit
     // through the same viewport as every render: its extents are where its ink is, whatever
     // the document's width, height and viewBox (librsvg's layer geometry is not: it misplaces
@@ -138,7 +143,7 @@ Rect Scene::inkBounds(const std::string &id) const {
     cairo_surface_t *recording = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
     cairo_t *cr = cairo_create(recording);
     try {
-        draw(shapes_, ("#" + id).c_str(), cr, PixelGrid{{0, 0}, 1}, 0, 0);
+        draw(shapeBatches_.at(batch), ("#" + id).c_str(), cr, PixelGrid{{0, 0}, 1}, 0, 0);
     } catch (...) {
         cairo_destroy(cr);
         cairo_surface_destroy(recording);
@@ -152,8 +157,10 @@ Rect Scene::inkBounds(const std::string &id) const {
 }
 
 Scene::~Scene() {
-    for (RsvgHandle *h : {full_, flat_, shapes_})
+    for (RsvgHandle *h : {full_, flat_})
         if (h) g_object_unref(h);
+    for (const auto *batches : {&objectBatches_, &shapeBatches_})
+        for (RsvgHandle *h : *batches) g_object_unref(h);
 }
 
 double Scene::tallestTop() const {
@@ -186,12 +193,14 @@ void Scene::drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
 }
 
 void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
-    draw(full_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
+    const SceneObject &o = objects_.at(index);
+    draw(objectBatches_.at(o.batch), ("#" + o.layerId).c_str(), cr, grid, x0, y0);
 }
 
 void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
                             int y0) const {
-    draw(shapes_, ("#" + objects_.at(index).layerId).c_str(), cr, grid, x0, y0);
+    const SceneObject &o = objects_.at(index);
+    draw(shapeBatches_.at(o.batch), ("#" + o.layerId).c_str(), cr, grid, x0, y0);
 }
 
 void Scene::drawRegion(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {

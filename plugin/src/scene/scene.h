@@ -28,6 +28,7 @@ struct SceneObject {
     std::array<double, 3> transmittance{0, 0, 0};  // linear
     LightList casts, receives;  // the lights it casts for / receives (data-casts, data-receives)
     Rect bounds;                // ink bounds in canvas units
+    size_t batch = 0;           // the batch documents that draw it
     double top() const { return elevation + height; }
 };
 
@@ -78,7 +79,7 @@ class Scene {
 
   private:
     Scene() = default;
-    Rect inkBounds(const std::string &id) const;
+    Rect inkBounds(size_t batch, const std::string &id) const;
     void draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
               int y0) const;
 
@@ -86,7 +87,9 @@ class Scene {
     double pxPerUnit_ = 1;
     std::vector<SceneObject> objects_;
     std::vector<SvgRegion> regions_;
-    RsvgHandle *full_ = nullptr, *flat_ = nullptr, *shapes_ = nullptr;
+    RsvgHandle *full_ = nullptr, *flat_ = nullptr;
+    // Per batch of objects (scene/svg_object_batches.h): their art, their shapes.
+    std::vector<RsvgHandle *> objectBatches_, shapeBatches_;
     mutable std::mutex rsvgMutex_;
 };
 

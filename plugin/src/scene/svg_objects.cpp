@@ -118,14 +118,6 @@ bool isPlainId(const std::string &id) {
     return true;
 }
 
-// Elements whose subtree is not rendered where it stands.
-bool isNonRendering(const std::string &n) {
-    static const std::set<std::string> names{
-        "defs",           "clipPath", "mask",  "pattern",  "symbol", "marker", "linearGradient",
-        "radialGradient", "filter",   "style", "metadata", "title",  "desc",   "script"};
-    return names.count(n) > 0;
-}
-
 class Walker {
   public:
     Walker(const std::vector<HeightOverride> &overrides) {
@@ -146,7 +138,7 @@ class Walker {
         for (xmlNode *n = node; n; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
             const std::string nm = xmlName(n);
-            if (isNonRendering(nm)) continue;
+            if (isNonRenderingElement(nm)) continue;
             const double opacity = inheritedOpacity * opacityProperty(n, "opacity");
             const std::string id = xmlAttribute(n, "id");
             double height = 0, elevation = 0;
@@ -288,6 +280,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     out.regions = walker.regions;
     out.preserveAspectRatio = trimSpace(xmlAttribute(root, "preserveAspectRatio"));
     out.full = serializeXml(doc.get());
+    out.objectBatches = batchObjects(doc.get(), walker.nodes);
     // Each ancestor once: the objects of one group share it (a root with thousands of raised
     // children would otherwise collect thousands of copies of the same declaration).
     std::unordered_set<const xmlNode *> opaqueAncestors;
@@ -301,7 +294,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
                        reinterpret_cast<const xmlChar *>(forced.c_str()));
         }
     }
-    out.shapes = serializeXml(doc.get());
+    out.shapeBatches = batchObjects(doc.get(), walker.nodes);
     for (xmlNode *n : walker.nodes) {
         xmlUnlinkNode(n);
         xmlFreeNode(n);

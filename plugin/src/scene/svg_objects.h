@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/confined_file.h"
+#include "scene/svg_object_batches.h"
 
 namespace dlls {
 
@@ -57,7 +58,10 @@ struct SvgRegion {
 struct SvgDocuments {
     std::string full;    // every element, raised objects carrying ids
     std::string flat;    // raised objects removed
-    std::string shapes;  // raised objects and their ancestors at full opacity (occluder masks)
+    // The objects in small documents (scene/svg_object_batches.h), to draw one at a time: as
+    // they are (their art) and at full opacity with their ancestors (their shapes: occluder
+    // masks, ink bounds).
+    SvgObjectBatches objectBatches, shapeBatches;
     std::vector<SvgObject> objects;   // in document order
     std::vector<SvgRegion> regions;   // flat elements with data-receives, in document order
     std::string preserveAspectRatio;  // the root's (empty when absent)

@@ -1,6 +1,7 @@
 #include "scene/svg_xml.h"
 
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "core/error.h"
@@ -21,6 +22,13 @@ std::string trimSpace(const std::string &s) {
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
+bool isNonRenderingElement(const std::string &name) {
+    static const std::set<std::string> names{
+        "defs",           "clipPath", "mask",  "pattern",  "symbol", "marker", "linearGradient",
+        "radialGradient", "filter",   "style", "metadata", "title",  "desc",   "script"};
+    return names.count(name) > 0;
+}
+
 std::string xmlAttribute(xmlNode *node, const char *name) {
     xmlChar *value = xmlGetProp(node, reinterpret_cast<const xmlChar *>(name));
     if (!value) return {};
@@ -35,9 +43,11 @@ std::string xmlName(xmlNode *node) {
 
 std::string describeElement(xmlNode *node) {
     std::string id = xmlAttribute(node, "id");
-    if (id.size() > 64) id = id.substr(0, 64) + "...";
-    return "<" + xmlName(node) + (id.empty() ? "" : " id=\"" + id + "\"") + "> (line " +
-           std::to_string(xmlGetLineNo(node)) + ")";
+    if (id.size() > 64) id.replace(64, std::string::npos, "...");
+    std::string text = "<";
+    text.append(xmlName(node));
+    if (!id.empty()) text.append(" id=\"").append(id).append("\"");
+    return text.append("> (line ").append(std::to_string(xmlGetLineNo(node))).append(")");
 }
 
 std::string serializeXml(xmlDoc *doc) {

@@ -29,5 +29,7 @@ std::string xmlName(xmlNode *node);
 // "<rect id="a"> (line 12)", for messages.
 std::string describeElement(xmlNode *node);
 std::string trimSpace(const std::string &s);
+// Elements whose subtree is not rendered where it stands (defs, clipPath, style...).
+bool isNonRenderingElement(const std::string &name);
 
 }  // namespace dlls
