@@ -24,7 +24,9 @@ add_library(dlls_core STATIC
     src/light/normalization.cpp
     src/render/gel_filter.cpp
     src/render/geometry_field.cpp
+    src/render/field_shadow_pass.cpp
     src/render/hard_shadows.cpp
+    src/render/occluder_field.cpp
     src/render/irradiance.cpp
     src/render/light_set.cpp
     src/render/reference_level.cpp

@@ -6,6 +6,7 @@ add_executable(dlls_unit_tests
     unit/edit_test.cpp
     unit/exact_shadow_test.cpp
     unit/fast_paths_test.cpp
+    unit/field_shadow_test.cpp
     unit/color_test.cpp
     unit/gel_test.cpp
     unit/light_geometry_test.cpp

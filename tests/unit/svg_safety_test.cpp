@@ -275,9 +275,12 @@ TEST_F(SvgSafety, RaisedObjectsAreCappedAndMasksShareOneBudget) {
         smallCells += int64_t(o.mask->width()) * o.mask->height();
     EXPECT_LE(smallCells, kMinMaskBudget + kMinMaskBudget / 20);
     std::string flood = kHead;
-    for (size_t i = 0; i <= kMaxRaisedObjects; ++i)
-        flood += "<rect width='1' height='1' data-height='1'/>";
-    expectRejected(flood + "</svg>", "raises more than 4096 objects");
+    for (size_t i = 0; i <= kMaxRaisedObjects; ++i) flood += "<rect width='1' height='1' data-height='1'/>";
+    expectRejected(flood + "</svg>", "raises more than 100000 objects");
+    std::string regions = kHead;
+    for (size_t i = 0; i <= kMaxReceiveRegions; ++i)
+        regions += "<rect width='1' height='1' data-receives='key'/>";
+    expectRejected(regions + "</svg>", "has more than 4096 data-receives regions");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "image/color.h"
@@ -52,8 +53,10 @@ ArtLayers rasterizeArtLayers(const Scene &scene, const PixelGrid &grid, int x0, 
     layers.flat->draw([&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
     layers.raised = std::make_unique<CairoImage>(CAIRO_FORMAT_ARGB32, layers.width, layers.height);
     layers.raised->draw([&](cairo_t *cr) {
-        for (size_t index = 0; index < scene.objects().size(); ++index)
-            scene.drawObject(index, cr, grid, x0, y0);
+        runOnDeepStack([&] {  // once for all objects
+            for (size_t index = 0; index < scene.objects().size(); ++index)
+                scene.drawObject(index, cr, grid, x0, y0);
+        });
     });
     if (anyRests(scene)) {
         layers.resting = std::make_unique<CairoImage>(CAIRO_FORMAT_A8, layers.width, layers.height);

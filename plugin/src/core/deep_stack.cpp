@@ -26,8 +26,10 @@ constexpr size_t kMaxIdle = 4;  // parked threads kept (each has reserved, not t
 
 std::mutex poolMutex;
 std::vector<Worker *> idle;
+thread_local bool onDeepStack = false;  // this thread is a deep-stack worker
 
 void *workerLoop(void *arg) {
+    onDeepStack = true;
     Worker &w = *static_cast<Worker *>(arg);
     std::unique_lock lock(w.mutex);
     for (;;) {
@@ -85,6 +87,10 @@ void runOnDeepStack(const std::function<void()> &work) {
         return true;
     }();
     (void)atForkRegistered;
+    if (onDeepStack) {  // already on a deep stack (a loop of calls moved there at once)
+        work();
+        return;
+    }
     Worker *w = nullptr;
     {
         std::lock_guard lock(poolMutex);

@@ -17,7 +17,9 @@ namespace dlls {
 inline constexpr size_t kDeepStackBytes = size_t(32) << 20;  // reserved, touched as used
 
 // Runs work() to completion on a thread with kDeepStackBytes of stack; exceptions propagate
-// to the caller. Throws Error(OutOfMemory) when no thread can be started.
+// to the caller. Throws Error(OutOfMemory) when no thread can be started. Called from such a
+// thread, runs work() in place: a loop of many library calls moved onto a deep stack at once
+// pays for one hand-over (about 20 us), not one per call.
 void runOnDeepStack(const std::function<void()> &work);
 
 }  // namespace dlls

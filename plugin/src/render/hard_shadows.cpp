@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "render/field_shadow_pass.h"
 #include "render/footprint.h"
 #include "render/radial_sweep.h"
 #include "render/sampler.h"
@@ -107,6 +108,15 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     // In groups: a group's sweeps are alive together, and a lamp's radial tables can take
     // several MB per object and pass. Each pixel still sums its passes in order, so the
     // grouping changes no bit.
+    // Parallel rays over many objects walk one field; a few objects sweep their own shadow
+    // boxes, which is less work (the choice depends on the scene alone, never on the window,
+    // so tiles agree).
+    if (light.alphaE == 0 && fieldPasses_ && occluders.occluders().size() >= fieldFrom_) {
+        bool cancelled = false;
+        if (addFieldPasses(light, occluders, grid, count, threads, work, progress, cancelled))
+            return true;
+        if (cancelled) return false;
+    }
     constexpr int kGroup = 4;
     for (int done = 0; done < count; done += kGroup) {
         const int n = std::min(kGroup, count - done);
@@ -114,6 +124,115 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
         if (progress)
             groupProgress = [&](double f) { return progress((done + f * n) / count); };
         if (!addPassGroup(light, occluders, grid, n, threads, work, groupProgress)) return false;
+    }
+    return true;
+}
+
+int64_t HardShadows::maxFieldPixels(const TileWindow &region) {
+    const int64_t pixels =
+        int64_t(std::max(0, region.x1 - region.x0)) * int64_t(std::max(0, region.y1 - region.y0));
+    return 4 * pixels + (int64_t(1) << 22);
+}
+
+bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluders,
+                                 const PixelGrid &grid, int count, int threads, WorkCounters &work,
+                                 const std::function<bool(double)> &progress, bool &cancelled) {
+    if (count <= 0 || emptyWindow(region_)) return true;
+    struct FieldPass {
+        bool inMean = true;
+        ParallelPassRays rays;
+        TileWindow span{0, 0, 0, 0};  // the pixels some object may shadow in this pass
+    };
+    std::vector<FieldPass> passes(static_cast<size_t>(count));
+    std::vector<Vector2> slopes;
+    for (int k = 0; k < count; ++k) {
+        FieldPass &pass = passes[size_t(k)];
+        Vector2 disk;
+        passPoint(light, passes_ + k, pass.rays.ox, pass.rays.oy, disk);
+        pass.inMean = !isRimPass(light, passes_ + k);
+        pass.rays.slope = light.slope({0, 0}, light.kappaFromDisk(disk));
+        slopes.push_back(pass.rays.slope);
+    }
+    const PixelGrid fieldGrid = fieldGridFor(occluders, grid);
+    const TileWindow box = fieldBoxFor(occluders, fieldGrid, grid, region_, slopes);
+    const double density = fieldGrid.scale / grid.scale;  // field cells per pixel, per axis
+    if (double(box.x1 - box.x0) * double(box.y1 - box.y0) >
+        double(maxFieldPixels(region_)) * std::max(1.0, density * density))
+        return false;
+    const bool reuse = field_ && fieldSet_ == occluders.id() &&
+                       fieldGrid_.scale == fieldGrid.scale && field_->box().x0 <= box.x0 &&
+                       field_->box().y0 <= box.y0 && field_->box().x1 >= box.x1 &&
+                       field_->box().y1 >= box.y1;
+    if (!reuse && !emptyWindow(box)) {
+        field_ = std::make_shared<const OccluderField>(occluders, fieldGrid, box, threads);
+        fieldSet_ = occluders.id();
+        fieldGrid_ = fieldGrid;
+        ++work.shadowSweeps;
+    }
+
+    const int tilesX = (region_.x1 - region_.x0 + tileSize_ - 1) / tileSize_;
+    const int tilesY = (region_.y1 - region_.y0 + tileSize_ - 1) / tileSize_;
+    shadowTiles_.resize(size_t(tilesX) * tilesY, 0);
+    TileWindow span{region_.x1, region_.y1, region_.x0, region_.y0};
+    for (FieldPass &pass : passes) {
+        TileWindow &own = pass.span;
+        own = {region_.x1, region_.y1, region_.x0, region_.y0};
+        for (const Occluder &o : occluders.occluders()) {
+            const Rect shadow = shadowBox(o.mask->bounds(), pass.rays.slope, 0, o.bottom, o.top);
+            const TileWindow b = pixelsCovering(shadow, grid, region_);
+            if (emptyWindow(b)) continue;
+            own = {std::min(own.x0, b.x0), std::min(own.y0, b.y0), std::max(own.x1, b.x1),
+                   std::max(own.y1, b.y1)};
+            for (int ty = (b.y0 - region_.y0) / tileSize_; ty <= (b.y1 - 1 - region_.y0) / tileSize_;
+                 ++ty)
+                for (int tx = (b.x0 - region_.x0) / tileSize_;
+                     tx <= (b.x1 - 1 - region_.x0) / tileSize_; ++tx)
+                    shadowTiles_[size_t(ty) * tilesX + tx] = 1;
+        }
+        if (own.x0 < own.x1)
+            span = {std::min(span.x0, own.x0), std::min(span.y0, own.y0),
+                    std::max(span.x1, own.x1), std::max(span.y1, own.y1)};
+    }
+    for (const FieldPass &pass : passes) meanPasses_ += pass.inMean;
+    passes_ += count;
+    work.hardPasses += uint64_t(count);
+    if (span.x0 >= span.x1) return true;  // no pass casts anything here
+    touched_ = emptyWindow(touched_)
+                   ? span
+                   : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
+                                std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    for (int k = 0; k < count; ++k) {
+        const FieldPass &pass = passes[size_t(k)];
+        if (pass.span.x0 >= pass.span.x1 || !field_) continue;
+        // Only the receivers some object can shadow in this pass.
+        const TileWindow &receivers = pass.span;
+        const int width = receivers.x1 - receivers.x0;
+        passVisibility_.resize(size_t(width) * size_t(receivers.y1 - receivers.y0));
+        fieldShadowPass(*field_, fieldGrid_, occluders, grid, receivers, pass.rays, threads,
+                        fieldPassBuffers_, passVisibility_.data());
+        // A lit pass changes nothing (the sums start lit), so only shadowed pixels are written.
+        parallelTiles(
+            {0, receivers.y0, 1, receivers.y1}, 16, threads,
+            [&](const TileWindow &t) {
+                for (int j = t.y0; j < t.y1; ++j) {
+                    const float *row = &passVisibility_[size_t(j - receivers.y0) * size_t(width)];
+                    const size_t base = index(receivers.x0, j);
+                    for (int q = 0; q < width; ++q) {
+                        const float vi = row[q];
+                        if (vi == 1) continue;
+                        if (pass.inMean) occlusion_[base + q] += 1 - vi;
+                        const uint8_t level = uint8_t(vi * 255 + 0.5f);
+                        low_[base + q] = std::min(low_[base + q], level);
+                        high_[base + q] = std::max(high_[base + q], level);
+                        ++shadowed_[base + q];
+                    }
+                }
+            },
+            nullptr);
+        if (progress && progress(double(k + 1) / count)) {
+            cancelled = true;
+            return false;
+        }
     }
     return true;
 }

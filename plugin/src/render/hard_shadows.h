@@ -14,10 +14,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/parallel.h"
 #include "light/light.h"
+#include "render/field_shadow_pass.h"
+#include "render/occluder_field.h"
 #include "render/sweep_buffers.h"
 #include "render/work_counters.h"
 #include "scene/occluders.h"
@@ -37,6 +40,15 @@ class HardShadows {
     bool addPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
                    int count, int threads, WorkCounters &work,
                    const std::function<bool(double)> &progress = nullptr);
+
+    // Whether parallel-ray passes over kFieldObjects objects or more walk one occluder field
+    // (the default) or sweep each object (the path lamps and smaller scenes take; tests
+    // compare the two). fieldFrom: the object count from which the field is walked.
+    static constexpr size_t kFieldObjects = 64;
+    void setFieldPasses(bool on, size_t fieldFrom = kFieldObjects) {
+        fieldPasses_ = on;
+        fieldFrom_ = fieldFrom;
+    }
 
     int passes() const { return passes_; }
     // Passes in the mean visibility: all but the rim passes of a blurred light (those find
@@ -71,7 +83,18 @@ class HardShadows {
     }
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
+    // Cells of occluder field a parallel-ray pass may sample, at most, at one cell per pixel
+    // (times the cells per pixel of a finer field; beyond it, a pass falls back to one sweep
+    // per object): the region's pixels four times over, and 4 M more.
+    static int64_t maxFieldPixels(const TileWindow &region);
+
   private:
+    // Passes [passes(), passes() + count) of parallel rays through one occluder field over the
+    // region (render/field_shadow_pass.h), whatever the number of objects. False when the field
+    // would exceed maxFieldPixels (nothing is added then) or progress() cancelled.
+    bool addFieldPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
+                        int count, int threads, WorkCounters &work,
+                        const std::function<bool(double)> &progress, bool &cancelled);
     // Passes [passes(), passes() + count) with all their sweeps built at once.
     bool addPassGroup(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
                       int count, int threads, WorkCounters &work,
@@ -89,6 +112,15 @@ class HardShadows {
     std::vector<uint8_t> shadowTiles_;
     // The last call's sweep tables, one set per sweep it built (render/sweep_buffers.h).
     std::vector<SweepBuffers> sweepBuffers_;
+    // The occluder field of the last parallel-ray passes, kept while the objects and the grid
+    // stay (the passes of a drag's frames reuse it while it covers what they need).
+    std::shared_ptr<const OccluderField> field_;
+    uint64_t fieldSet_ = 0;
+    PixelGrid fieldGrid_;
+    std::vector<float> passVisibility_;  // one pass's transmittance over the region
+    FieldPassBuffers fieldPassBuffers_;
+    bool fieldPasses_ = true;
+    size_t fieldFrom_ = kFieldObjects;
 };
 
 }  // namespace dlls

@@ -1,10 +1,12 @@
 #include "scene/occluders.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <tuple>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 #include "image/cairo_image.h"
 
@@ -272,18 +274,30 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
     return false;
 }
 
+namespace {
+
+uint64_t nextSetId() {
+    static std::atomic<uint64_t> last{0};
+    return ++last;
+}
+
+}  // namespace
+
 OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
-    : maskScale_(maskScale) {
-    for (size_t i = 0; i < scene.objects().size(); ++i) {
-        const SceneObject &o = scene.objects()[i];
-        Occluder occluder;
-        occluder.object = uint32_t(i);
-        occluder.bottom = o.elevation;
-        occluder.top = o.top();
-        occluder.transmittance = 1 - o.opacity;
-        occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
-        occluders_.push_back(std::move(occluder));
-    }
+    : maskScale_(maskScale), id_(nextSetId()) {
+    // (One move onto librsvg's deep stack for all objects, not one per object and band.)
+    runOnDeepStack([&] {
+        for (size_t i = 0; i < scene.objects().size(); ++i) {
+            const SceneObject &o = scene.objects()[i];
+            Occluder occluder;
+            occluder.object = uint32_t(i);
+            occluder.bottom = o.elevation;
+            occluder.top = o.top();
+            occluder.transmittance = 1 - o.opacity;
+            occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
+            occluders_.push_back(std::move(occluder));
+        }
+    });
     buildIndex();
 }
 
@@ -300,6 +314,7 @@ void OccluderSet::buildIndex() {
 
 std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
     auto set = std::make_shared<OccluderSet>(*this);
+    set->id_ = nextSetId();
     for (Occluder &occluder : set->occluders_) {
         const SceneObject &o = scene.objects()[occluder.object];
         if (o.tinted) occluder.transmittance = o.transmittance[size_t(c)];
@@ -309,6 +324,7 @@ std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, i
 
 std::shared_ptr<const OccluderSet> OccluderSet::subset(const std::vector<bool> &casts) const {
     auto set = std::make_shared<OccluderSet>(*this);
+    set->id_ = nextSetId();
     std::erase_if(set->occluders_,
                   [&](const Occluder &o) { return o.object >= casts.size() || !casts[o.object]; });
     set->buildIndex();

@@ -57,6 +57,12 @@ class OccluderMask {
     // The binary view: the 0.5 contour of each cell's coverage.
     bool cellAt(int i, int j) const { return cells_[size_t(j) * width_ + i] != 0; }
     const uint8_t *cellData() const { return cells_.data(); }  // row-major, 1 = inside
+    // The binary view at canvas point p (false outside the mask).
+    bool binaryAt(Point2 p) const {
+        const double x = (p.x - bounds_.x) * scale_, y = (p.y - bounds_.y) * scale_;
+        if (!(x >= 0 && y >= 0 && x < width_ && y < height_)) return false;
+        return cellAt(int(x), int(y));
+    }
     int width() const { return width_; }
     int height() const { return height_; }
     size_t edgeCells() const { return edges_.size(); }  // cells kept with their outline
@@ -136,6 +142,9 @@ class OccluderSet {
     std::shared_ptr<const OccluderSet> subset(const std::vector<bool> &casts) const;
 
     bool empty() const { return occluders_.empty(); }
+    // Unique to this set's contents in the process (a derived set gets its own): what caches
+    // of things made from the set are keyed by, never its address.
+    uint64_t id() const { return id_; }
     const std::vector<Occluder> &occluders() const { return occluders_; }
     double maskScale() const { return maskScale_; }
 
@@ -145,6 +154,7 @@ class OccluderSet {
     double maskScale_;
     double tallestTop_ = 0;
     OccluderIndex index_;  // over the masks' bounds
+    uint64_t id_;
 };
 
 // The mask resolution for a render at `outputScale` of a window of windowPixels: at least the

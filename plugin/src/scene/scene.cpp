@@ -122,15 +122,18 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     scene->canvas_ = canvasOf(scene->full_);
     scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
 
-    for (size_t k = 0; k < docs.objects.size(); ++k) {
-        const SvgObject &o = docs.objects[k];
-        SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
-                           o.tinted, o.transmittance, o.casts,     o.receives, {}};
-        object.batch = k / docs.shapeBatches.objectsPerBatch;
-        object.bounds = scene->inkBounds(object.batch, o.layerId);
-        if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
-        scene->objects_.push_back(object);
-    }
+    // (One move onto librsvg's deep stack for all objects, not one per object.)
+    runOnDeepStack([&] {
+        for (size_t k = 0; k < docs.objects.size(); ++k) {
+            const SvgObject &o = docs.objects[k];
+            SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
+                               o.tinted, o.transmittance, o.casts,     o.receives, {}};
+            object.batch = k / docs.shapeBatches.objectsPerBatch;
+            object.bounds = scene->inkBounds(object.batch, o.layerId);
+            if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
+            scene->objects_.push_back(object);
+        }
+    });
     scene->regions_ = docs.regions;
     return scene;
 }

@@ -195,9 +195,9 @@ class Walker {
                 region.layerId = layerIdFor(n, id);
                 if (region.id.empty()) region.id = region.layerId;
                 region.receives = lightList(n, "data-receives");
-                if (regions.size() >= kMaxRaisedObjects)
+                if (regions.size() >= kMaxReceiveRegions)
                     throw Error(ErrorCode::Limit, "the SVG has more than " +
-                                                      std::to_string(kMaxRaisedObjects) +
+                                                      std::to_string(kMaxReceiveRegions) +
                                                       " data-receives regions");
                 regions.push_back(std::move(region));
             }

@@ -67,8 +67,10 @@ struct SvgDocuments {
     std::string preserveAspectRatio;  // the root's (empty when absent)
 };
 
-// Raised objects are each rasterized and swept: their number is capped (documented).
-inline constexpr size_t kMaxRaisedObjects = 4096;
+// Raised objects are each rasterized; their number is capped (documented), and so is the
+// number of data-receives regions (each is drawn for every light that skips it).
+inline constexpr size_t kMaxRaisedObjects = 100000;
+inline constexpr size_t kMaxReceiveRegions = 4096;
 
 // Runs the safety pass (scene/svg_safety.h; files: where the document's references resolve),
 // then finds the objects. Throws Error(Parse | Limit | InvalidArgument | ...) naming what was
