@@ -20,6 +20,7 @@
 
 #include "bench_scene.h"
 #include "metrics.h"
+#include "objects_bench.h"
 #include "peers.h"
 #include "plot.h"
 #include "plugin_path.h"
@@ -56,9 +57,13 @@ struct Options {
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
     std::vector<std::string> parts{"levels",   "drag",  "final-spp", "reference-spp", "progressive",
-                                   "gestures", "peers", "process",   "lights",        "glass"};
+                                   "gestures", "peers", "process",   "lights",        "glass",
+                                   "objects"};
     std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
     std::string glassCsv = DLLS_SOURCE_DIR "/docs/bench-glass.csv";
+    std::string objectsCsv = DLLS_SOURCE_DIR "/docs/bench-objects.csv";
+    std::string objectsPlot = DLLS_SOURCE_DIR "/docs/bench-objects.png";
+    std::vector<int> objectCounts{1, 10, 100, 1000, 10000, 100000};
     bool has(const std::string &part) const {
         return std::find(parts.begin(), parts.end(), part) != parts.end();
     }
@@ -673,6 +678,10 @@ int main(int argc, char **argv) {
                    "coloured glass: the stained-glass sample tinted and grey (CSV)");
     app.add_option("--process-csv", o.processCsv,
                    "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
+    app.add_option("--objects-csv", o.objectsCsv, "CSV of the objects part");
+    app.add_option("--objects-plot", o.objectsPlot, "plot of the objects part");
+    app.add_option("--objects", o.objectCounts, "object counts of the objects part")
+        ->delimiter(',');
     app.add_flag("--quick", o.quick,
                  "small and fast (a smoke test): 320x200, 2 runs, 64 spp reference");
     CLI11_PARSE(app, argc, argv);
@@ -680,9 +689,10 @@ int main(int argc, char **argv) {
         if (app.count("--size") == 0) o.size = "320x200";
         if (app.count("--runs") == 0) o.runs = 2;
         if (app.count("--ref-samples") == 0) o.refSamples = 64;
+        if (app.count("--objects") == 0) o.objectCounts = {1, 10, 100};
     }
     // Before anything grows: the measured programs are forked from this small child.
-    if (o.has("process")) bench::startSpawner();
+    if (o.has("process") || o.has("objects")) bench::startSpawner();
     struct StopSpawner {
         ~StopSpawner() { bench::stopSpawner(); }
     } stopSpawner;
@@ -707,8 +717,23 @@ int main(int argc, char **argv) {
             runLights(instance, first, bench::fillView(first, width, height), o);
         }
         if (o.has("glass")) runGlass(instance, o, width, height);
+        if (o.has("objects")) {
+            bench::ObjectsBenchOptions objects;
+            objects.width = width;
+            objects.height = height;
+            objects.runs = std::max(1, o.runs / 2);
+            objects.threads = o.threads;
+            objects.counts = o.objectCounts;
+            const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
+            objects.demo = (self.parent_path() / "dlls-demo").string();
+            objects.plugin = demo::findPlugin(o.plugin);
+            objects.csv = o.objectsCsv;
+            objects.plot = o.objectsPlot;
+            objects.scratchDir = std::filesystem::temp_directory_path().string();
+            bench::runObjects(instance, objects);
+        }
         const bool perScene = std::any_of(o.parts.begin(), o.parts.end(), [](const std::string &p) {
-            return p != "process" && p != "lights" && p != "glass";
+            return p != "process" && p != "lights" && p != "glass" && p != "objects";
         });
         for (const std::string &name : o.scenes) {
             if (!perScene) break;

@@ -1,14 +1,16 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
 # for every level, the drags and the write-limit probe, the progressive curve, the passes after
 # gestures, both peers, the whole-process rows and the plugin's load time, the cost of 1, 2 and
-# 4 lights, of coloured glass, and a PNG plot. Nothing is written outside OUT.
+# 4 lights, of coloured glass, of the number of raised objects, and PNG plots. Nothing is
+# written outside OUT.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.csv
                         --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
                         --process-csv ${OUT}/process.csv --lights-csv ${OUT}/lights.csv
-                        --glass-csv ${OUT}/glass.csv
+                        --glass-csv ${OUT}/glass.csv --objects-csv ${OUT}/objects.csv
+                        --objects-plot ${OUT}/objects.png
                 RESULT_VARIABLE status ERROR_VARIABLE log)
 if(NOT status EQUAL 0)
     message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
@@ -68,6 +70,22 @@ foreach(needle "two-lights,preview," "two-lights,final," "two-lights,drag-previe
         message(FATAL_ERROR "no '${needle}' row in the glass CSV")
     endif()
 endforeach()
+file(STRINGS ${OUT}/objects.csv objects)
+list(GET objects 0 header)
+if(NOT header STREQUAL "kind,light,objects,quality,width,height,ms_median,ratio_to_one,process_ms,process_peak_mib,rsvg_ms,rsvg_peak_mib")
+    message(FATAL_ERROR "unexpected objects CSV header: ${header}")
+endif()
+foreach(needle "city,sun,1,draft,320,200," "city,sun,100,final,320,200," "shapes,lamp,10,preview,"
+               "shapes,sun,100,drag-preview,")
+    string(FIND "${objects}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the objects CSV")
+    endif()
+endforeach()
+file(READ ${OUT}/objects.png magic LIMIT 8 HEX)
+if(NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "the objects plot is not a PNG")
+endif()
 file(READ ${OUT}/bench.png magic LIMIT 8 HEX)
 if(NOT magic STREQUAL "89504e470d0a1a0a")
     message(FATAL_ERROR "the plot is not a PNG")
