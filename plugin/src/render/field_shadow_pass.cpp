@@ -22,12 +22,25 @@ struct RunOfOccluder {
     bool shortRun = false;  // shorter than a cell: the cell nearest its middle
 };
 
-// Per thread: the line's difference arrays and each object's coverage so far on it.
-struct LineScratch {
-    std::vector<double> pos;           // the line's receivers: position along it
+constexpr int kBundle = 32;  // lines walked side by side
+
+// One line of a bundle: its receivers, difference arrays, the run of cells being gathered and
+// the other occluders' samples met.
+struct LineWalk {
+    int k = 0, from = 1, to = 0;       // the line, and the cells it walks
+    std::vector<double> pos;           // its receivers: position along it
     std::vector<uint32_t> receivers;  // and pixel index
-    std::vector<int32_t> opaque;
-    std::vector<int64_t> partial;
+    std::vector<int32_t> opaque;       // counts of opaque cover (difference array)
+    std::vector<int64_t> partial;      // sums of quantized -log transmittance (likewise)
+    uint32_t runObject = 0;
+    int runLo = 0, runHi = 0;
+    bool any = false;
+    std::vector<std::pair<int, uint32_t>> others;  // (cell, occluder), in walk order
+};
+
+// Per thread: a bundle's lines, and each object's coverage so far on the line being finished.
+struct LineScratch {
+    std::vector<LineWalk> bundle;
     std::vector<uint64_t> line;  // per occluder: the last line it touched
     std::vector<int32_t> edge;   // per occluder: where its coverage on that line ends (begins)
     uint64_t lines = 0;
@@ -135,14 +148,6 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
         }
     const double minorStep = (minorAt.size() > 1 ? minorAt[1] - minorAt[0] : fs / grid.scale);
     const double majorStep = (majorAt.size() > 1 ? majorAt[1] - majorAt[0] : fs / grid.scale);
-    // Receivers of line k at major index a: minor indices [b0, b1] (maybe empty).
-    auto minorRange = [&](int k, int a, int &b0, int &b1) {
-        const double lo = k + rho * majorAt[size_t(a - ra0)] - minorAt[0];
-        b0 = std::max(rb0, rb0 + floorToInt(lo / minorStep) - 1);
-        b1 = std::min(rb1 - 1, rb0 + floorToInt((lo + 1) / minorStep) + 1);
-        while (b0 <= b1 && lineOf(a, b0) < k) ++b0;
-        while (b1 >= b0 && lineOf(a, b1) > k) --b1;
-    };
     // The major indices whose minor range can hold receivers of line k (a superset).
     auto majorRange = [&](int k, int &a0, int &a1) {
         a0 = ra0;
@@ -160,8 +165,11 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
     shift.resize(size_t(fa1 - fa0));
     for (int a = fa0; a < fa1; ++a) shift[size_t(a - fa0)] = floorToInt(0.5 + rho * (a + 0.5));
 
+    // Lines go in bundles of kBundle neighbours walked side by side, cell column by cell
+    // column: their cells share cache lines of the field (one line alone would touch a new
+    // cache line at nearly every step).
     parallelTiles(
-        {0, kMin, 1, kMax + 1}, 16, threads,
+        {0, kMin, 1, kMax + 1}, kBundle, threads,
         [&](const TileWindow &t) {
             thread_local LineScratch scratch;
             LineScratch &s = scratch;
@@ -169,124 +177,154 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                 s.line.assign(occluders.size(), 0);
                 s.edge.assign(occluders.size(), 0);
             }
-            std::vector<double> &pos = s.pos;
-            std::vector<uint32_t> &receivers = s.receivers;
-            for (int k = t.y0; k < t.y1; ++k) {
-                pos.clear();
-                receivers.clear();
-                int a0, a1;
-                majorRange(k, a0, a1);
-                for (int a = a0; a <= a1; ++a) {
-                    int b0, b1;
-                    minorRange(k, a, b0, b1);
-                    for (int b = b0; b <= b1; ++b) {
-                        const int i = xMajor ? a : b, j = xMajor ? b : a;
-                        pos.push_back(majorAt[size_t(a - ra0)]);
-                        receivers.push_back(uint32_t(size_t(j - region.y0) * size_t(width) +
-                                                     size_t(i - region.x0)));
-                    }
+            const int lines = t.y1 - t.y0;
+            if (s.bundle.size() < size_t(lines)) s.bundle.resize(size_t(lines));
+            for (int l = 0; l < lines; ++l) {
+                LineWalk &w = s.bundle[size_t(l)];
+                w.k = t.y0 + l;
+                w.pos.clear();
+                w.receivers.clear();
+                w.others.clear();
+                w.runObject = OccluderField::kNone;
+                w.any = false;
+            }
+            // The bundle's receivers, major index by major index (so each line's come in order
+            // along it): the minor indices whose line falls in the bundle.
+            int a0, a1, c0, c1;
+            majorRange(t.y0, a0, a1);
+            majorRange(t.y1 - 1, c0, c1);
+            a0 = std::min(a0, c0), a1 = std::max(a1, c1);
+            for (int a = a0; a <= a1; ++a) {
+                const double at = rho * majorAt[size_t(a - ra0)] - minorAt[0];
+                const int b0 = std::max(rb0, rb0 + floorToInt((t.y0 + at) / minorStep) - 1);
+                const int b1 = std::min(rb1 - 1, rb0 + floorToInt((t.y1 + at) / minorStep) + 1);
+                for (int b = b0; b <= b1; ++b) {
+                    const int k = lineOf(a, b);
+                    if (k < t.y0 || k >= t.y1) continue;
+                    LineWalk &w = s.bundle[size_t(k - t.y0)];
+                    const int i = xMajor ? a : b, j = xMajor ? b : a;
+                    w.pos.push_back(majorAt[size_t(a - ra0)]);
+                    w.receivers.push_back(
+                        uint32_t(size_t(j - region.y0) * size_t(width) + size_t(i - region.x0)));
                 }
-                const int n = int(pos.size());
+            }
+            int walkFrom = INT32_MAX, walkTo = INT32_MIN;
+            for (int l = 0; l < lines; ++l) {
+                LineWalk &w = s.bundle[size_t(l)];
+                const int n = int(w.pos.size());
+                if (n == 0) {
+                    w.from = 1, w.to = 0;
+                    continue;
+                }
+                w.opaque.assign(size_t(n) + 1, 0);
+                w.partial.assign(size_t(n) + 1, 0);
+                // The field's cells from the receivers toward the light, to the tallest reach.
+                const int first = floorToInt(w.pos.front()), last = floorToInt(w.pos.back());
+                w.from = std::max(fa0, forward ? first - 2 : first - reachCells);
+                w.to = std::min(fa1 - 1, forward ? last + reachCells : last + 2);
+                walkFrom = std::min(walkFrom, w.from);
+                walkTo = std::max(walkTo, w.to);
+            }
+            // Receivers of w with position in [lo, hi] (closed) or [lo, hi) (open).
+            auto range = [](const LineWalk &w, double lo, double hi, bool open, int &r0, int &r1) {
+                r0 = int(std::lower_bound(w.pos.begin(), w.pos.end(), lo) - w.pos.begin());
+                r1 = int((open ? std::lower_bound(w.pos.begin(), w.pos.end(), hi)
+                               : std::upper_bound(w.pos.begin(), w.pos.end(), hi)) -
+                         w.pos.begin()) -
+                     1;
+            };
+            // The receivers occluder o's cells [lo, hi] (one cell, or a run of them) hide.
+            auto hidden = [&](const LineWalk &w, const RunOfOccluder &r, int lo, int hi, int &r0,
+                              int &r1) {
+                if (r.shortRun)
+                    range(w, lo - r.middle, hi + 1 - r.middle, true, r0, r1);
+                else
+                    range(w, lo + 0.5 - r.far, hi + 0.5 - r.near, false, r0, r1);
+            };
+            // Consecutive cells of one opaque resting object hide one interval together: cast
+            // once per such run rather than once per cell.
+            auto flush = [&](LineWalk &w) {
+                if (w.runObject == OccluderField::kNone) return;
+                const RunOfOccluder &r = runs[w.runObject];
+                w.runObject = OccluderField::kNone;
+                if (!r.casts) return;
+                int r0, r1;
+                hidden(w, r, w.runLo, w.runHi, r0, r1);
+                if (r0 > r1) return;
+                w.any = true;
+                ++w.opaque[size_t(r0)];
+                --w.opaque[size_t(r1) + 1];
+            };
+            const bool anyOthers = field.hasOthers();
+            for (int step = 0; step <= walkTo - walkFrom; ++step) {
+                const int cell = forward ? walkFrom + step : walkTo - step;
+                const int offset = shift[size_t(cell - fa0)];
+                for (int l = 0; l < lines; ++l) {
+                    LineWalk &w = s.bundle[size_t(l)];
+                    if (cell < w.from || cell > w.to) continue;
+                    const int b = w.k + offset;
+                    if (b < fb0 || b >= fb1) {
+                        flush(w);
+                        continue;
+                    }
+                    const int i = xMajor ? cell : b, j = xMajor ? b : cell;
+                    const uint32_t tallest = field.tallestOpaque(i, j);
+                    if (tallest != w.runObject || tallest == OccluderField::kNone) {
+                        flush(w);
+                        w.runObject = tallest;
+                        w.runLo = w.runHi = cell;
+                    } else {
+                        w.runLo = std::min(w.runLo, cell);
+                        w.runHi = std::max(w.runHi, cell);
+                    }
+                    if (anyOthers)
+                        for (const uint32_t o : field.others(i, j)) w.others.push_back({cell, o});
+                }
+            }
+            for (int l = 0; l < lines; ++l) {
+                LineWalk &w = s.bundle[size_t(l)];
+                const int n = int(w.pos.size());
                 if (n == 0) continue;
-                if (s.opaque.size() < size_t(n) + 1) {
-                    s.opaque.resize(size_t(n) + 1);
-                    s.partial.resize(size_t(n) + 1);
-                }
-                std::fill(s.opaque.begin(), s.opaque.begin() + n + 1, 0);
-                std::fill(s.partial.begin(), s.partial.begin() + n + 1, 0);
+                flush(w);
+                // The other occluders' samples, in walk order, one line at a time: each object
+                // once per ray (walked toward the light, its intervals move one way).
                 const uint64_t line = ++s.lines;
-                bool any = false;
-                // Receivers with position in [lo, hi] (closed) or [lo, hi) (open).
-                auto range = [&](double lo, double hi, bool open, int &r0, int &r1) {
-                    r0 = int(std::lower_bound(pos.begin(), pos.end(), lo) - pos.begin());
-                    r1 = int((open ? std::lower_bound(pos.begin(), pos.end(), hi)
-                                   : std::upper_bound(pos.begin(), pos.end(), hi)) -
-                             pos.begin()) -
-                         1;
-                };
-                auto cast = [&](uint32_t o, int cell) {
+                for (const auto &[cell, o] : w.others) {
                     const RunOfOccluder &r = runs[o];
-                    if (!r.casts) return;
+                    if (!r.casts) continue;
                     int r0, r1;
-                    if (r.shortRun)
-                        range(cell - r.middle, cell + 1 - r.middle, true, r0, r1);
-                    else
-                        range(cell + 0.5 - r.far, cell + 0.5 - r.near, false, r0, r1);
-                    if (r0 > r1) return;
-                    any = true;
+                    hidden(w, r, cell, cell, r0, r1);
+                    if (r0 > r1) continue;
+                    w.any = true;
                     if (r.opaque) {
-                        ++s.opaque[size_t(r0)];
-                        --s.opaque[size_t(r1) + 1];
-                        return;
+                        ++w.opaque[size_t(r0)];
+                        --w.opaque[size_t(r1) + 1];
+                        continue;
                     }
-                    // Each object once per ray: only what extends its coverage on this line
-                    // (walked toward the light, its intervals move one way).
                     if (s.line[o] != line) {
                         s.line[o] = line;
                         s.edge[o] = forward ? r1 + 1 : r0;
                     } else if (forward) {
                         r0 = std::max(r0, s.edge[o]);
-                        if (r0 > r1) return;
+                        if (r0 > r1) continue;
                         s.edge[o] = std::max(s.edge[o], r1 + 1);
                     } else {
                         r1 = std::min(r1, s.edge[o] - 1);
-                        if (r0 > r1) return;
+                        if (r0 > r1) continue;
                         s.edge[o] = std::min(s.edge[o], r0);
                     }
-                    s.partial[size_t(r0)] += r.log;
-                    s.partial[size_t(r1) + 1] -= r.log;
-                };
-                // Consecutive cells of one opaque resting object hide one interval together:
-                // cast once per such run (cells [runLo, runHi]) rather than once per cell.
-                uint32_t runObject = OccluderField::kNone;
-                int runLo = 0, runHi = 0;
-                auto flush = [&] {
-                    if (runObject == OccluderField::kNone) return;
-                    const RunOfOccluder &r = runs[runObject];
-                    runObject = OccluderField::kNone;
-                    if (!r.casts) return;
-                    int r0, r1;
-                    if (r.shortRun)
-                        range(runLo - r.middle, runHi + 1 - r.middle, true, r0, r1);
-                    else
-                        range(runLo + 0.5 - r.far, runHi + 0.5 - r.near, false, r0, r1);
-                    if (r0 > r1) return;
-                    any = true;
-                    ++s.opaque[size_t(r0)];
-                    --s.opaque[size_t(r1) + 1];
-                };
-                // The field's cells from the receivers toward the light, up to the tallest reach.
-                const int first = floorToInt(pos.front()), last = floorToInt(pos.back());
-                const int from = std::max(fa0, forward ? first - 2 : first - reachCells);
-                const int to = std::min(fa1 - 1, forward ? last + reachCells : last + 2);
-                for (int step = 0; step <= to - from; ++step) {
-                    const int cell = forward ? from + step : to - step;
-                    const int b = k + shift[size_t(cell - fa0)];
-                    if (b < fb0 || b >= fb1) {
-                        flush();
-                        continue;
-                    }
-                    const int i = xMajor ? cell : b, j = xMajor ? b : cell;
-                    const uint32_t tallest = field.tallestOpaque(i, j);
-                    if (tallest != runObject || tallest == OccluderField::kNone) {
-                        flush();
-                        runObject = tallest;
-                        runLo = runHi = cell;
-                    } else {
-                        runLo = std::min(runLo, cell);
-                        runHi = std::max(runHi, cell);
-                    }
-                    for (const uint32_t o : field.others(i, j)) cast(o, cell);
+                    w.partial[size_t(r0)] += r.log;
+                    w.partial[size_t(r1) + 1] -= r.log;
                 }
-                flush();
-                if (!any) continue;
+                if (!w.any) continue;
                 int32_t covered = 0;
                 int64_t log = 0;
                 for (int r = 0; r < n; ++r) {
-                    covered += s.opaque[size_t(r)];
-                    log += s.partial[size_t(r)];
+                    covered += w.opaque[size_t(r)];
+                    log += w.partial[size_t(r)];
                     if (covered == 0 && log == 0) continue;
-                    v[receivers[r]] = covered > 0 ? 0.0f : float(std::exp(-double(log) / kLogUnit));
+                    v[w.receivers[size_t(r)]] =
+                        covered > 0 ? 0.0f : float(std::exp(-double(log) / kLogUnit));
                 }
             }
         },

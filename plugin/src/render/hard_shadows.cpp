@@ -164,7 +164,17 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
                        field_->box().y0 <= box.y0 && field_->box().x1 >= box.x1 &&
                        field_->box().y1 >= box.y1;
     if (!reuse && !emptyWindow(box)) {
-        field_ = std::make_shared<const OccluderField>(occluders, fieldGrid, box, threads);
+        // Built for shadows of this length in any direction when that fits: a drag that turns
+        // the shadows reuses it frame after frame.
+        double longest = 0;
+        for (const Vector2 &slope : slopes) longest = std::max(longest, length(slope));
+        const TileWindow anyDirection = fieldBoxFor(occluders, fieldGrid, grid, region_,
+                                                    {{longest, longest}, {-longest, -longest}});
+        const bool fits = double(anyDirection.x1 - anyDirection.x0) *
+                              double(anyDirection.y1 - anyDirection.y0) <=
+                          double(maxFieldPixels(region_)) * std::max(1.0, density * density);
+        field_ = std::make_shared<const OccluderField>(occluders, fieldGrid,
+                                                       fits ? anyDirection : box, threads);
         fieldSet_ = occluders.id();
         fieldGrid_ = fieldGrid;
         ++work.shadowSweeps;

@@ -38,6 +38,7 @@ class OccluderField {
         const size_t k = index(i, j);
         return {entries_.data() + first_[k], entries_.data() + first_[k + 1]};
     }
+    bool hasOthers() const { return !entries_.empty(); }
     size_t bytes() const {
         return tallest_.size() * 4 + first_.size() * 4 + entries_.size() * 4;
     }
