@@ -27,6 +27,7 @@ add_library(dlls_core STATIC
     src/render/field_shadow_pass.cpp
     src/render/hard_shadows.cpp
     src/render/occluder_field.cpp
+    src/render/radial_field_pass.cpp
     src/render/irradiance.cpp
     src/render/light_set.cpp
     src/render/reference_level.cpp

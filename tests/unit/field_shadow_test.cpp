@@ -42,8 +42,10 @@ std::string mixedObjects() {
     return svg.str();
 }
 
-Light sun(const Scene &scene, Vector2 direction, double alphaS, double blur = 0) {
+Light sun(const Scene &scene, Vector2 direction, double alphaS, double blur = 0,
+          double alphaE = 0) {
     LightParams p;
+    p.alphaE = alphaE;
     p.shadowDir = direction;
     p.alphaS = alphaS;
     p.blurA = blur;
@@ -99,26 +101,29 @@ TEST(FieldShadows, OnePassMissesTheExactTestNoMoreThanTheSweepsDo) {
     const OccluderSet binary(*scene, 2.0, false), exact(*scene, 2.0, true);
     const PixelGrid grid{{0, 0}, 2.0};
     const TileWindow region{0, 0, 600, 400};
+    for (const double alphaE : {0.0, 0.4})
     for (const Vector2 direction : kDirections)
         for (const double alphaS : {0.9, 0.5}) {
-            const Light light = sun(*scene, direction, alphaS);
-            const Vector2 slope = light.slope({0, 0}, {0, 0});
+            const Light light = sun(*scene, direction, alphaS, 0, alphaE);
             std::vector<double> truth(size_t(600) * 400);
             for (int j = 0; j < 400; ++j)
-                for (int i = 0; i < 600; ++i)
-                    truth[size_t(j) * 600 + i] =
-                        exact.transmittance(grid.canvasFromPixel(i + 0.5, j + 0.5), slope);
+                for (int i = 0; i < 600; ++i) {
+                    const Point2 p = grid.canvasFromPixel(i + 0.5, j + 0.5);
+                    truth[size_t(j) * 600 + i] = exact.transmittance(p, light.slope(p, {0, 0}));
+                }
             const Misses field =
                 missesOf(visibility(light, binary, grid, region, 1, true, 2), truth, 600, 400);
             const Misses sweeps =
                 missesOf(visibility(light, binary, grid, region, 1, false, 2), truth, 600, 400);
             SCOPED_TRACE(::testing::Message() << direction.x << "," << direction.y << " alpha_s "
-                                            << alphaS << ": field " << field.all << " ("
+                                            << alphaS << " alpha_e " << alphaE << ": field " << field.all << " ("
                                             << field.inside << " inside), sweeps " << sweeps.all
                                             << " (" << sweeps.inside << ")");
             EXPECT_GT(field.shadowed, 20000);
             EXPECT_LT(field.all, field.shadowed / 8);
-            EXPECT_LE(field.all, sweeps.all + sweeps.all / 10 + 20);
+            // (Converging rays: the field's lines fan from the centre, the sweeps' faces are
+            // resampled; within a fifth of each other.)
+            EXPECT_LE(field.all, sweeps.all + sweeps.all / (alphaE > 0 ? 5 : 10) + 20);
             EXPECT_LE(field.inside, sweeps.inside + 8);
         }
 }
@@ -128,8 +133,9 @@ TEST(FieldShadows, AgreeWithThePerObjectSweeps) {
     const OccluderSet set(*scene, 1.0, false);
     const PixelGrid grid{{0, 0}, 1.0};
     const TileWindow region{0, 0, 300, 200};
+    for (const double alphaE : {0.0, 0.4})
     for (const Vector2 direction : kDirections) {
-        const Light light = sun(*scene, direction, 0.6, 2.5);
+        const Light light = sun(*scene, direction, 0.6, 2.5, alphaE);
         const std::vector<float> field = visibility(light, set, grid, region, 16, true, 2);
         const std::vector<float> sweeps = visibility(light, set, grid, region, 16, false, 2);
         double sumField = 0, sumSweeps = 0;
@@ -140,9 +146,13 @@ TEST(FieldShadows, AgreeWithThePerObjectSweeps) {
             far += std::abs(field[q] - sweeps[q]) > 0.25f;
         }
         const double n = double(field.size());
-        EXPECT_NEAR(sumField / n, sumSweeps / n, 0.004)
-            << direction.x << "," << direction.y;
-        EXPECT_LT(far, int(field.size()) / 100) << direction.x << "," << direction.y;
+        // (Converging rays: the sweeps resample each object on faces around the centre, the
+        // field walks lines through it; their digital errors differ more.)
+        const bool lamp = alphaE > 0;
+        EXPECT_NEAR(sumField / n, sumSweeps / n, lamp ? 0.008 : 0.004)
+            << direction.x << "," << direction.y << " alpha_e " << alphaE;
+        EXPECT_LT(far, int(field.size()) / (lamp ? 55 : 100))
+            << direction.x << "," << direction.y << " alpha_e " << alphaE;
     }
 }
 
@@ -151,8 +161,9 @@ TEST(FieldShadows, TheSameBitsWhateverTheWindowSplitAndThreads) {
     const OccluderSet set(*scene, 1.0, false);
     const PixelGrid grid{{-3.25, 1.5}, 1.0};
     const TileWindow whole{0, 0, 300, 200};
+    for (const double alphaE : {0.0, 0.5})
     for (const Vector2 direction : {Vector2{1, 0.7}, Vector2{-0.3, -1}}) {
-        const Light light = sun(*scene, direction, 0.5, 2);
+        const Light light = sun(*scene, direction, 0.5, 2, alphaE);
         const std::vector<float> one = visibility(light, set, grid, whole, 16, true, 1);
         EXPECT_EQ(visibility(light, set, grid, whole, 16, true, 2), one);
         for (const TileWindow tile : {TileWindow{0, 0, 137, 91}, TileWindow{137, 91, 300, 200},

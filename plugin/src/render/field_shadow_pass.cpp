@@ -4,56 +4,19 @@
 #include <cmath>
 #include <cstdint>
 
+#include "render/field_lines.h"
 #include "render/footprint.h"
 
 namespace dlls {
-namespace {
 
-// -log transmittance in integer units of 2^-40; below e^-40 an object counts as opaque.
-constexpr double kLogUnit = 1099511627776.0;
-constexpr double kOpaqueLog = 40;
-
-// What one occluder does to a ray in this pass.
-struct RunOfOccluder {
-    double near = 0, far = 0;  // its heights' run along the line: min and max of z D
-    double middle = 0;         // the run's middle
-    int64_t log = 0;           // quantized -log transmittance (partial occluders)
-    bool opaque = false, casts = false;
-    bool shortRun = false;  // shorter than a cell: the cell nearest its middle
-};
-
-constexpr int kBundle = 32;  // lines walked side by side
-
-// One line of a bundle: its receivers, difference arrays, the run of cells being gathered and
-// the other occluders' samples met.
-struct LineWalk {
-    int k = 0, from = 1, to = 0;       // the line, and the cells it walks
-    std::vector<double> pos;           // its receivers: position along it
-    std::vector<uint32_t> receivers;  // and pixel index
-    std::vector<int32_t> opaque;       // counts of opaque cover (difference array)
-    std::vector<int64_t> partial;      // sums of quantized -log transmittance (likewise)
-    uint32_t runObject = 0;
-    int runLo = 0, runHi = 0;
-    bool any = false;
-    std::vector<std::pair<int, uint32_t>> others;  // (cell, occluder), in walk order
-};
-
-// Per thread: a bundle's lines, and each object's coverage so far on the line being finished.
-struct LineScratch {
-    std::vector<LineWalk> bundle;
-    std::vector<uint64_t> line;  // per occluder: the last line it touched
-    std::vector<int32_t> edge;   // per occluder: where its coverage on that line ends (begins)
-    uint64_t lines = 0;
-};
-
-}  // namespace
+using namespace field_lines;
 
 PixelGrid fieldGridFor(const OccluderSet &set, const PixelGrid &grid) {
     return {{0, 0}, std::min(set.maskScale(), 2 * grid.scale)};
 }
 
 TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const PixelGrid &grid,
-                       const TileWindow &region, const std::vector<Vector2> &slopes) {
+                       const TileWindow &region, const std::vector<PassRays> &passes) {
     const TileWindow none{0, 0, 0, 0};
     if (set.empty() || region.x0 >= region.x1 || region.y0 >= region.y1) return none;
     double top = 0, bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
@@ -68,11 +31,25 @@ TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const
     const Point2 p0 = grid.canvasFromPixel(region.x0, region.y0);
     const Point2 p1 = grid.canvasFromPixel(region.x1, region.y1);
     double x0 = p0.x, y0 = p0.y, x1 = p1.x, y1 = p1.y;
-    for (const Vector2 &s : slopes) {
-        x0 = std::min(x0, p0.x + top * s.x);
-        y0 = std::min(y0, p0.y + top * s.y);
-        x1 = std::max(x1, p1.x + top * s.x);
-        y1 = std::max(y1, p1.y + top * s.y);
+    for (const PassRays &pass : passes) {
+        const Vector2 s = pass.slope;
+        if (pass.convergence == 0) {
+            x0 = std::min(x0, p0.x + top * s.x);
+            y0 = std::min(y0, p0.y + top * s.y);
+            x1 = std::max(x1, p1.x + top * s.x);
+            y1 = std::max(y1, p1.y + top * s.y);
+            continue;
+        }
+        // Converging on c: the region scaled about c by 1 - top a.
+        const Point2 c{s.x / pass.convergence, s.y / pass.convergence};
+        const double f = 1 - top * pass.convergence;
+        for (const Point2 p : {p0, p1}) {
+            const Point2 q = c + (p - c) * f;
+            x0 = std::min(x0, q.x);
+            y0 = std::min(y0, q.y);
+            x1 = std::max(x1, q.x);
+            y1 = std::max(y1, q.y);
+        }
     }
     x0 = std::max(x0, bx0), y0 = std::max(y0, by0), x1 = std::min(x1, bx1), y1 = std::min(y1, by1);
     if (!(x0 < x1 && y0 < y1)) return none;
@@ -84,8 +61,11 @@ TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const
 
 void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
-                     const ParallelPassRays &rays, int threads, FieldPassBuffers &buffers,
-                     float *v) {
+                     const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v) {
+    if (rays.convergence > 0) {
+        radialFieldPass(field, fieldGrid, set, grid, region, rays, threads, buffers, v);
+        return;
+    }
     const int width = region.x1 - region.x0, height = region.y1 - region.y0;
     if (width <= 0 || height <= 0) return;
     const size_t pixels = size_t(width) * size_t(height);
@@ -103,24 +83,10 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
     const int fa0 = xMajor ? box.x0 : box.y0, fa1 = xMajor ? box.x1 : box.y1;
     const int fb0 = xMajor ? box.y0 : box.x0, fb1 = xMajor ? box.y1 : box.x1;
 
-    std::vector<RunOfOccluder> runs(occluders.size());
+    const std::vector<RunOfOccluder> runs = runsOf(set, d, 0);
     double reach = 0;
-    for (size_t o = 0; o < occluders.size(); ++o) {
-        const Occluder &oc = occluders[o];
-        RunOfOccluder &r = runs[o];
-        const double bottom = std::max(oc.bottom, 0.0), top = oc.top;
-        if (!(top > 0) || oc.transmittance >= 1) continue;
-        const double log = oc.transmittance > 0 ? -std::log(oc.transmittance) : kOpaqueLog + 1;
-        r.opaque = log > kOpaqueLog;
-        r.log = r.opaque ? 0 : std::llround(log * kLogUnit);
-        if (!r.opaque && r.log == 0) continue;  // (transmits all but 2^-40)
-        r.casts = true;
-        r.near = std::min(bottom * d, top * d);
-        r.far = std::max(bottom * d, top * d);
-        r.middle = 0.5 * (bottom + top) * d;
-        r.shortRun = r.far - r.near < 1;
-        reach = std::max({reach, std::abs(r.near), std::abs(r.far)});
-    }
+    for (const RunOfOccluder &r : runs)
+        if (r.casts) reach = std::max({reach, std::abs(r.near), std::abs(r.far)});
     const int reachCells = int(std::min(std::ceil(reach), 5e8)) + 2;
 
     // The receivers: pixel (i, j) sits at field coordinates (A, B), A from its major-axis index
@@ -173,21 +139,9 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
         [&](const TileWindow &t) {
             thread_local LineScratch scratch;
             LineScratch &s = scratch;
-            if (s.line.size() < occluders.size()) {
-                s.line.assign(occluders.size(), 0);
-                s.edge.assign(occluders.size(), 0);
-            }
             const int lines = t.y1 - t.y0;
-            if (s.bundle.size() < size_t(lines)) s.bundle.resize(size_t(lines));
-            for (int l = 0; l < lines; ++l) {
-                LineWalk &w = s.bundle[size_t(l)];
-                w.k = t.y0 + l;
-                w.pos.clear();
-                w.receivers.clear();
-                w.others.clear();
-                w.runObject = OccluderField::kNone;
-                w.any = false;
-            }
+            prepare(s, occluders.size(), lines);
+            for (int l = 0; l < lines; ++l) s.bundle[size_t(l)].clear(t.y0 + l);
             // The bundle's receivers, major index by major index (so each line's come in order
             // along it): the minor indices whose line falls in the bundle.
             int a0, a1, c0, c1;
@@ -211,13 +165,8 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
             int walkFrom = INT32_MAX, walkTo = INT32_MIN;
             for (int l = 0; l < lines; ++l) {
                 LineWalk &w = s.bundle[size_t(l)];
-                const int n = int(w.pos.size());
-                if (n == 0) {
-                    w.from = 1, w.to = 0;
-                    continue;
-                }
-                w.opaque.assign(size_t(n) + 1, 0);
-                w.partial.assign(size_t(n) + 1, 0);
+                if (w.pos.empty()) continue;
+                startLine(w);
                 // The field's cells from the receivers toward the light, to the tallest reach.
                 const int first = floorToInt(w.pos.front()), last = floorToInt(w.pos.back());
                 w.from = std::max(fa0, forward ? first - 2 : first - reachCells);
@@ -225,35 +174,13 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                 walkFrom = std::min(walkFrom, w.from);
                 walkTo = std::max(walkTo, w.to);
             }
-            // Receivers of w with position in [lo, hi] (closed) or [lo, hi) (open).
-            auto range = [](const LineWalk &w, double lo, double hi, bool open, int &r0, int &r1) {
-                r0 = int(std::lower_bound(w.pos.begin(), w.pos.end(), lo) - w.pos.begin());
-                r1 = int((open ? std::lower_bound(w.pos.begin(), w.pos.end(), hi)
-                               : std::upper_bound(w.pos.begin(), w.pos.end(), hi)) -
-                         w.pos.begin()) -
-                     1;
-            };
-            // The receivers occluder o's cells [lo, hi] (one cell, or a run of them) hide.
-            auto hidden = [&](const LineWalk &w, const RunOfOccluder &r, int lo, int hi, int &r0,
-                              int &r1) {
+            // The receivers occluder r's cells [lo, hi] (one, or a run of them) hide.
+            auto hidden = [](const LineWalk &w, const RunOfOccluder &r, int lo, int hi, int &r0,
+                             int &r1) {
                 if (r.shortRun)
-                    range(w, lo - r.middle, hi + 1 - r.middle, true, r0, r1);
+                    w.range(lo - r.middle, hi + 1 - r.middle, true, r0, r1);
                 else
-                    range(w, lo + 0.5 - r.far, hi + 0.5 - r.near, false, r0, r1);
-            };
-            // Consecutive cells of one opaque resting object hide one interval together: cast
-            // once per such run rather than once per cell.
-            auto flush = [&](LineWalk &w) {
-                if (w.runObject == OccluderField::kNone) return;
-                const RunOfOccluder &r = runs[w.runObject];
-                w.runObject = OccluderField::kNone;
-                if (!r.casts) return;
-                int r0, r1;
-                hidden(w, r, w.runLo, w.runHi, r0, r1);
-                if (r0 > r1) return;
-                w.any = true;
-                ++w.opaque[size_t(r0)];
-                --w.opaque[size_t(r1) + 1];
+                    w.range(lo + 0.5 - r.far, hi + 0.5 - r.near, false, r0, r1);
             };
             const bool anyOthers = field.hasOthers();
             for (int step = 0; step <= walkTo - walkFrom; ++step) {
@@ -264,69 +191,17 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                     if (cell < w.from || cell > w.to) continue;
                     const int b = w.k + offset;
                     if (b < fb0 || b >= fb1) {
-                        flush(w);
+                        flushRun(w, runs, hidden);
                         continue;
                     }
                     const int i = xMajor ? cell : b, j = xMajor ? b : cell;
-                    const uint32_t tallest = field.tallestOpaque(i, j);
-                    if (tallest != w.runObject || tallest == OccluderField::kNone) {
-                        flush(w);
-                        w.runObject = tallest;
-                        w.runLo = w.runHi = cell;
-                    } else {
-                        w.runLo = std::min(w.runLo, cell);
-                        w.runHi = std::max(w.runHi, cell);
-                    }
+                    gather(w, runs, field.tallestOpaque(i, j), cell, hidden);
                     if (anyOthers)
                         for (const uint32_t o : field.others(i, j)) w.others.push_back({cell, o});
                 }
             }
-            for (int l = 0; l < lines; ++l) {
-                LineWalk &w = s.bundle[size_t(l)];
-                const int n = int(w.pos.size());
-                if (n == 0) continue;
-                flush(w);
-                // The other occluders' samples, in walk order, one line at a time: each object
-                // once per ray (walked toward the light, its intervals move one way).
-                const uint64_t line = ++s.lines;
-                for (const auto &[cell, o] : w.others) {
-                    const RunOfOccluder &r = runs[o];
-                    if (!r.casts) continue;
-                    int r0, r1;
-                    hidden(w, r, cell, cell, r0, r1);
-                    if (r0 > r1) continue;
-                    w.any = true;
-                    if (r.opaque) {
-                        ++w.opaque[size_t(r0)];
-                        --w.opaque[size_t(r1) + 1];
-                        continue;
-                    }
-                    if (s.line[o] != line) {
-                        s.line[o] = line;
-                        s.edge[o] = forward ? r1 + 1 : r0;
-                    } else if (forward) {
-                        r0 = std::max(r0, s.edge[o]);
-                        if (r0 > r1) continue;
-                        s.edge[o] = std::max(s.edge[o], r1 + 1);
-                    } else {
-                        r1 = std::min(r1, s.edge[o] - 1);
-                        if (r0 > r1) continue;
-                        s.edge[o] = std::min(s.edge[o], r0);
-                    }
-                    w.partial[size_t(r0)] += r.log;
-                    w.partial[size_t(r1) + 1] -= r.log;
-                }
-                if (!w.any) continue;
-                int32_t covered = 0;
-                int64_t log = 0;
-                for (int r = 0; r < n; ++r) {
-                    covered += w.opaque[size_t(r)];
-                    log += w.partial[size_t(r)];
-                    if (covered == 0 && log == 0) continue;
-                    v[w.receivers[size_t(r)]] =
-                        covered > 0 ? 0.0f : float(std::exp(-double(log) / kLogUnit));
-                }
-            }
+            for (int l = 0; l < lines; ++l)
+                finishLine(s.bundle[size_t(l)], runs, s, forward, hidden, v);
         },
         nullptr);
 }

@@ -16,6 +16,13 @@
 // interval, never doubles it). Integer sums make every receiver's value independent of where
 // the region starts or how lines are split among threads.
 //
+// Rays converging on a point c (a lamp's emitter point, at finite height) are walked the same
+// way along digital lines through c: in each of the four faces around c (where x - c.x or
+// y - c.y dominates) a line holds the cells at one ratio u = minor / major (lines 1/T apart, T
+// the face's farthest receiver: within half a cell of each other there), and a ray at height z
+// from a receiver at distance t (along the major axis) is at t (1 - z a): a sample's centre at
+// t_c hides the receivers t in [t_c / (1 - bottom a), t_c / (1 - top a)], walked from c out.
+//
 // Cost: the region's receivers plus the field's cells between them and the light (up to the
 // tallest top's reach), whatever the number of objects.
 #pragma once
@@ -31,8 +38,12 @@
 
 namespace dlls {
 
-struct ParallelPassRays {
-    Vector2 slope;        // sigma, canvas units per unit height
+// A pass's rays: slope(p) = slope - convergence p (canvas units per unit height); parallel when
+// convergence is 0, else converging on the canvas point slope / convergence (a lamp's emitter
+// point overhead).
+struct PassRays {
+    Vector2 slope;
+    double convergence = 0;
     double ox = 0.5, oy = 0.5;  // the receivers' sample point in each pixel
 };
 
@@ -41,16 +52,21 @@ struct ParallelPassRays {
 // the receivers' pixels.
 PixelGrid fieldGridFor(const OccluderSet &set, const PixelGrid &grid);
 
-// The cells of `fieldGrid` a field needs for passes of `slopes` over `region` (pixels of
-// `grid`): the region swept toward the light to the tallest top, within the occluders' bounds
-// (empty when none reach).
+// The cells of `fieldGrid` a field needs for `passes` over `region` (pixels of `grid`): the
+// region swept toward the light to the tallest top, within the occluders' bounds (empty when
+// none reach).
 TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const PixelGrid &grid,
-                       const TileWindow &region, const std::vector<Vector2> &slopes);
+                       const TileWindow &region, const std::vector<PassRays> &passes);
 
 // A pass's receiver coordinates (reused pass after pass).
 struct FieldPassBuffers {
     std::vector<double> major, minor;
     std::vector<int32_t> shift;
+    // Converging rays: each receiver's face, line and distance, and the receivers by line.
+    std::vector<uint8_t> face;
+    std::vector<int32_t> line;
+    std::vector<double> distance;
+    std::vector<uint32_t> order, lineStart;
 };
 
 // v[(j - region.y0) * width + (i - region.x0)] = the transmittance along the pass's ray from
@@ -58,7 +74,10 @@ struct FieldPassBuffers {
 // slope (cells beyond it cast nothing).
 void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
-                     const ParallelPassRays &rays, int threads, FieldPassBuffers &buffers,
-                     float *v);
+                     const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v);
+// The converging case of fieldShadowPass (render/radial_field_pass.cpp).
+void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
+                     const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
+                     const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v);
 
 }  // namespace dlls

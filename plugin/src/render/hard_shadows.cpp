@@ -111,7 +111,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     // Parallel rays over many objects walk one field; a few objects sweep their own shadow
     // boxes, which is less work (the choice depends on the scene alone, never on the window,
     // so tiles agree).
-    if (light.alphaE == 0 && fieldPasses_ && occluders.occluders().size() >= fieldFrom_) {
+    if (fieldPasses_ && occluders.occluders().size() >= fieldFrom_) {
         bool cancelled = false;
         if (addFieldPasses(light, occluders, grid, count, threads, work, progress, cancelled))
             return true;
@@ -140,21 +140,23 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
     if (count <= 0 || emptyWindow(region_)) return true;
     struct FieldPass {
         bool inMean = true;
-        ParallelPassRays rays;
+        PassRays rays;
         TileWindow span{0, 0, 0, 0};  // the pixels some object may shadow in this pass
     };
     std::vector<FieldPass> passes(static_cast<size_t>(count));
-    std::vector<Vector2> slopes;
+    std::vector<PassRays> rays;
+    const double convergence = light.alphaE / light.gelHeight;
     for (int k = 0; k < count; ++k) {
         FieldPass &pass = passes[size_t(k)];
         Vector2 disk;
         passPoint(light, passes_ + k, pass.rays.ox, pass.rays.oy, disk);
         pass.inMean = !isRimPass(light, passes_ + k);
         pass.rays.slope = light.slope({0, 0}, light.kappaFromDisk(disk));
-        slopes.push_back(pass.rays.slope);
+        pass.rays.convergence = convergence;
+        rays.push_back(pass.rays);
     }
     const PixelGrid fieldGrid = fieldGridFor(occluders, grid);
-    const TileWindow box = fieldBoxFor(occluders, fieldGrid, grid, region_, slopes);
+    const TileWindow box = fieldBoxFor(occluders, fieldGrid, grid, region_, rays);
     const double density = fieldGrid.scale / grid.scale;  // field cells per pixel, per axis
     if (double(box.x1 - box.x0) * double(box.y1 - box.y0) >
         double(maxFieldPixels(region_)) * std::max(1.0, density * density))
@@ -167,12 +169,16 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
         // Built for shadows of this length in any direction when that fits: a drag that turns
         // the shadows reuses it frame after frame.
         double longest = 0;
-        for (const Vector2 &slope : slopes) longest = std::max(longest, length(slope));
-        const TileWindow anyDirection = fieldBoxFor(occluders, fieldGrid, grid, region_,
-                                                    {{longest, longest}, {-longest, -longest}});
-        const bool fits = double(anyDirection.x1 - anyDirection.x0) *
-                              double(anyDirection.y1 - anyDirection.y0) <=
-                          double(maxFieldPixels(region_)) * std::max(1.0, density * density);
+        for (const PassRays &r : rays) longest = std::max(longest, length(r.slope));
+        PassRays turned[2];
+        turned[0].slope = {longest, longest};
+        turned[1].slope = {-longest, -longest};
+        const TileWindow anyDirection =
+            fieldBoxFor(occluders, fieldGrid, grid, region_, {turned[0], turned[1]});
+        const bool fits = convergence == 0 &&
+                          double(anyDirection.x1 - anyDirection.x0) *
+                                  double(anyDirection.y1 - anyDirection.y0) <=
+                              double(maxFieldPixels(region_)) * std::max(1.0, density * density);
         field_ = std::make_shared<const OccluderField>(occluders, fieldGrid,
                                                        fits ? anyDirection : box, threads);
         fieldSet_ = occluders.id();
@@ -188,7 +194,8 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
         TileWindow &own = pass.span;
         own = {region_.x1, region_.y1, region_.x0, region_.y0};
         for (const Occluder &o : occluders.occluders()) {
-            const Rect shadow = shadowBox(o.mask->bounds(), pass.rays.slope, 0, o.bottom, o.top);
+            const Rect shadow = shadowBox(o.mask->bounds(), pass.rays.slope, pass.rays.convergence, o.bottom,
+                                         o.top);
             const TileWindow b = pixelsCovering(shadow, grid, region_);
             if (emptyWindow(b)) continue;
             own = {std::min(own.x0, b.x0), std::min(own.y0, b.y0), std::max(own.x1, b.x1),

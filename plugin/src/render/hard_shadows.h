@@ -41,9 +41,9 @@ class HardShadows {
                    int count, int threads, WorkCounters &work,
                    const std::function<bool(double)> &progress = nullptr);
 
-    // Whether parallel-ray passes over kFieldObjects objects or more walk one occluder field
-    // (the default) or sweep each object (the path lamps and smaller scenes take; tests
-    // compare the two). fieldFrom: the object count from which the field is walked.
+    // Whether passes over kFieldObjects objects or more walk one occluder field (the default)
+    // or sweep each object (the path smaller scenes take; tests compare the two). fieldFrom:
+    // the object count from which the field is walked.
     static constexpr size_t kFieldObjects = 64;
     void setFieldPasses(bool on, size_t fieldFrom = kFieldObjects) {
         fieldPasses_ = on;
@@ -89,8 +89,8 @@ class HardShadows {
     static int64_t maxFieldPixels(const TileWindow &region);
 
   private:
-    // Passes [passes(), passes() + count) of parallel rays through one occluder field over the
-    // region (render/field_shadow_pass.h), whatever the number of objects. False when the field
+    // Passes [passes(), passes() + count) through one occluder field over the region
+    // (render/field_shadow_pass.h), whatever the number of objects. False when the field
     // would exceed maxFieldPixels (nothing is added then) or progress() cancelled.
     bool addFieldPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
                         int count, int threads, WorkCounters &work,
