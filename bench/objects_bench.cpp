@@ -194,14 +194,11 @@ void runObjects(const dlls::Instance &instance, const ObjectsBenchOptions &o) {
                          0};
     const char *names[] = {"draft", "preview", "final"};
     std::map<std::string, std::vector<std::pair<double, double>>> curves;
-    // The sun (parallel rays: one occluder field per pass) and a lamp (alpha_e 0.3: rays fan
-    // out, each object swept on its own).
+    // A sun (parallel rays) and a lamp (alpha_e 0.3: rays fan out from below the emitter).
     for (const Light &light : {Light{"sun", 0.0}, Light{"lamp", 0.3}})
         for (const std::string kind : {"city", "shapes"}) {
             std::map<std::string, double> one;  // ms at N = 1, per quality
             for (const int n : o.counts) {
-                // A lamp's per-object sweeps grow with the objects: measured up to 10 000.
-                if (light.alphaE > 0 && n > 10000) continue;
                 const std::string svg = generatedDocument(kind, n, o.width, o.height);
                 const std::string file = o.scratchDir + "/objects-" + kind + ".svg";
                 std::ofstream(file) << svg;

@@ -4,7 +4,7 @@
 // ratios to N = 1 within the run), a shadow drag at preview (an accumulator, the direction
 // turning by 2 degrees a frame), and each level as a whole dlls-demo process (wall time and
 // peak RSS) beside rsvg-convert drawing the same SVG; under a sun (parallel rays) and a lamp
-// (alpha_e 0.3, measured up to 10 000 objects: its passes still sweep each object).
+// (alpha_e 0.3).
 #pragma once
 
 #include <dlls/cpp/dlls.hpp>

@@ -2,7 +2,8 @@
 """Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
 Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]
        [docs/bench-process.csv] [docs/bench-lights.csv]   (the optional files are told apart by
-       their columns)"""
+       their columns)
+       bench/readme_tables.py --objects docs/bench-objects.csv   (the cost of raised objects)"""
 import csv
 import sys
 
@@ -25,7 +26,33 @@ def pct(v):
     return "—" if v in ("", None) else f"{100 * float(v):.2f} %"
 
 
+def objects_table(table):
+    """One row per document and object count: each level's time (and its ratio to one object),
+    the drag frame, and the whole process at final beside rsvg-convert of the same SVG."""
+    print("| document | light | objects | draft ms | preview ms | final ms | drag ms (preview) "
+          "| process final ms | peak MiB | rsvg-convert ms |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    keys = list(dict.fromkeys((r["kind"], r["light"], r["objects"]) for r in table))
+    for kind, light, n in keys:
+        mine = {r["quality"]: r for r in table
+                if (r["kind"], r["light"], r["objects"]) == (kind, light, n)}
+
+        def cell(q):
+            r = mine.get(q)
+            if not r:
+                return "—"
+            return f"{fmt_ms(r['ms_median'])} (×{float(r['ratio_to_one']):.2f})"
+        final = mine.get("final", {})
+        print(f"| {kind} | {light} | {int(n):,} | {cell('draft')} | {cell('preview')} | "
+              f"{cell('final')} | {cell('drag-preview')} | "
+              f"{fmt_ms(final['process_ms']) if final else '—'} | "
+              f"{float(final['process_peak_mib']):.0f} | {fmt_ms(final['rsvg_ms'])} |")
+
+
 def main():
+    if sys.argv[1] == "--objects":
+        objects_table(load(sys.argv[2]))
+        return
     rows = load(sys.argv[1])
     regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in load(sys.argv[2])}
     scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))

@@ -7,6 +7,7 @@
 #include <dlls/cpp/dlls.hpp>
 
 #include <array>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -296,11 +297,21 @@ int RenderOptions::run(const std::string &pluginPath) const {
                         lights[0].color[0] == 1 && lights[0].color[1] == 1 &&
                         lights[0].color[2] == 1 && lights.ambient[1] == lights.ambient[0] &&
                         lights.ambient[2] == lights.ambient[0];
+    // The most samples any pixel took and the largest error estimate, over the tiles.
+    uint32_t mostSamples = 0;
+    double largestError = 0;
     auto renderCall = [&](const dlls_render_request &r) {
-        if (api.hasLightSets() || !single) return api.render(sceneHandle, lights, r);
-        dlls_light_params params = sceneLights.lights[0].params;
-        params.ambient = lights.ambient[0];
-        return api.render(sceneHandle, params, gels[0].get() ? &gels[0] : nullptr, r);
+        dlls_render_stats stats;
+        if (api.hasLightSets() || !single) {
+            stats = api.render(sceneHandle, lights, r);
+        } else {
+            dlls_light_params params = sceneLights.lights[0].params;
+            params.ambient = lights.ambient[0];
+            stats = api.render(sceneHandle, params, gels[0].get() ? &gels[0] : nullptr, r);
+        }
+        mostSamples = std::max(mostSamples, stats.samples);
+        largestError = std::max(largestError, stats.estimated_error);
+        return stats;
     };
 
     const int w = std::max(1, int(widthPx)), h = std::max(1, int(heightPx));
@@ -390,6 +401,11 @@ int RenderOptions::run(const std::string &pluginPath) const {
             tileCount, tileCount == 1 ? "" : "s",
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
             peakRssMiB());
+    if (report && request.quality == DLLS_QUALITY_REFERENCE)
+        std::fprintf(stderr,
+                     "dlls-demo: reference: up to %u samples per pixel, largest standard error "
+                     "estimate %.3g (irradiance units)\n",
+                     mostSamples, largestError);
     return 0;
 }
 

@@ -8,6 +8,7 @@
 #   overhead-spot  a soft overhead spot: a large anisotropic emitter close behind the gel
 #   business-card  a document in millimetres (Inkscape's form), rendered at 150 dpi
 #   two-lights     a warm key and a cool fill: two lights of different colours, two shadows each
+#   city-map       a city map with hundreds of raised buildings (samples/city-map/generate.py)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -18,6 +19,9 @@ docs="$(cd "$docs" && pwd)"
 for name in still-life poster low-sun overhead-spot two-lights; do
     "$build/bin/dlls-demo" render "$here/$name/scene.svg" -o "$docs/$name.png" --quality "$quality"
 done
+# (At half its size: a 1600 x 1000 map, pictured small.)
+"$build/bin/dlls-demo" render "$here/city-map/scene.svg" -o "$docs/city-map.png" \
+    --quality "$quality" --scale 0.5
 "$build/bin/dlls-demo" render "$here/business-card/scene.svg" -o "$docs/business-card.png" \
     --quality "$quality" --dpi 150
-echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,two-lights,business-card}.png"
+echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,two-lights,city-map,business-card}.png"

@@ -191,6 +191,45 @@ TEST(ExactShadows, EveryLevelWithinItsBoundOfTheExactShadows) {
     }
 }
 
+// The reference level refines each pixel until its estimated standard error is within 0.3 % of
+// its mean: on the blurred cases it lands closer to the exact shadows than the fixed 256
+// samples per pixel it starts from, and reports how far it went.
+TEST(ExactShadows, TheReferenceRefinesToItsStatedError) {
+    for (const Case &c : cases()) {
+        if (c.blurA == 0 && c.blurB == 0) continue;
+        const std::vector<double> truth = exactOf(c);
+        const std::vector<double> fixed = render(c, Quality::Reference);
+        const auto scene = testing::sceneFrom(c.svg, kW, kH);
+        RenderInputs in;
+        in.light = Light::derive(paramsOf(c));
+        in.occluders = std::make_shared<OccluderSet>(*scene, maskScaleFor(*scene, 1.0));
+        in.grid = {{0, 0}, 1.0};
+        in.window = {0, 0, kW, kH};
+        in.threads = 2;
+        std::vector<float> rgb(size_t(kW) * kH * 3);
+        RenderState state;
+        WorkCounters work;
+        const PassReport report = state.renderLevel(in, Quality::Reference, rgb.data(), kW * 3, work);
+        std::vector<double> refined(size_t(kW) * kH);
+        double brightest = 0;
+        for (size_t k = 0; k < refined.size(); ++k) {
+            refined[k] = rgb[k * 3];
+            brightest = std::max(brightest, refined[k]);
+        }
+        const double before = relRmse(fixed, truth), after = relRmse(refined, truth);
+        std::printf("[exact] %-28s reference fixed %.3f %% -> refined %.3f %% (up to %d spp, "
+                    "largest standard error %.2e)\n",
+                    c.name.c_str(), 100 * before, 100 * after, report.pixelSamples,
+                    report.estimatedError);
+        EXPECT_LT(after, before) << c.name;
+        EXPECT_LT(after, 0.003) << c.name;
+        EXPECT_GT(report.pixelSamples, 256) << c.name;  // the penumbrae asked for more
+        EXPECT_GT(report.estimatedError, 0) << c.name;
+        EXPECT_LE(report.estimatedError, 0.003 * brightest) << c.name;
+        EXPECT_GT(work.shadowRays, uint64_t(256) * kW * kH) << c.name;
+    }
+}
+
 // The outline stays within 0.05 px at other render scales: magnified (the mask follows the
 // output resolution) and reduced (the mask keeps one cell per unit, two per pixel).
 TEST(ExactShadows, EdgeOffsetAtOtherScales) {

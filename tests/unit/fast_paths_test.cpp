@@ -14,6 +14,7 @@
 #include "render/gel_filter.h"
 #include "render/hard_shadows.h"
 #include "render/irradiance.h"
+#include "render/reference_level.h"
 #include "render/radial_sweep.h"
 #include "render/render_state.h"
 #include "render/shadow_sweep.h"
@@ -480,10 +481,28 @@ TEST_F(FastPathsNoReference, OneShotBandsAreTheSameBitsAsTheKeptFilter) {
 TEST_F(FastPathsNoReference, RenderLevelReachesEveryLevelTheReferenceIncluded) {
     RenderInputs in = in_;
     in.window = {100, 60, 180, 120};
+    // Uncapped, the reference is the estimator refining each pixel to its target; capped, the
+    // estimator at that count; both bit for bit.
     const Images reference = renderLevel(in, Quality::Reference);
-    const Images estimator =
+    Images refined{std::vector<float>(reference.e.size()), reference.w, reference.h};
+    const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
+    const IrradianceEstimator::Refinement target = referenceRefinement(in);
+    EXPECT_TRUE(renderIrradiance(estimator, in.grid, in.window.x0, in.window.y0, in.window.x1,
+                                 in.window.y1, refined.e.data(), int64_t(refined.w) * 3, 3, 2,
+                                 nullptr, &target));
+    ASSERT_EQ(std::memcmp(reference.e.data(), refined.e.data(), reference.e.size() * 4), 0);
+    RenderInputs capped = in;
+    capped.sampleCap = 96;
+    ASSERT_EQ(std::memcmp(renderLevel(capped, Quality::Reference).e.data(),
+                          renderReference(capped, 96).e.data(), reference.e.size() * 4),
+              0);
+    // (A pixel the default count already settles is the estimator at that count.)
+    const Images fixedCount =
         renderReference(in, defaultSamples(Quality::Reference, in.light.hasBlur()));
-    ASSERT_EQ(std::memcmp(reference.e.data(), estimator.e.data(), reference.e.size() * 4), 0);
+    size_t same = 0;
+    for (size_t k = 0; k < reference.e.size(); ++k) same += reference.e[k] == fixedCount.e[k];
+    EXPECT_GT(same, reference.e.size() / 4);
+    EXPECT_LT(same, reference.e.size());
     const Images draft = renderLevel(in, Quality::Draft),
                  preview = renderLevel(in, Quality::Preview),
                  final = renderLevel(in, Quality::Final);

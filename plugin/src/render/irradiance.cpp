@@ -1,6 +1,8 @@
 #include "render/irradiance.h"
 
 #include <algorithm>
+#include <cmath>
+#include <mutex>
 #include <type_traits>
 
 #include "core/parallel.h"
@@ -109,22 +111,86 @@ Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
     return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
 }
 
+IrradianceEstimator::Refined IrradianceEstimator::refinedPixel(const PixelGrid &grid, int64_t i,
+                                                              int64_t j,
+                                                              const Refinement &target) const {
+    const PixelSampler sampler = samplerFor(i, j);
+    double sum[3] = {0, 0, 0};
+    double batchSum = 0, batchSquares = 0;  // of the batches' means (mean of the channels)
+    int batches = 0, n = 0;
+    const int batch = std::max(SampleBatch::kSize, target.batch / SampleBatch::kSize *
+                                                       SampleBatch::kSize);
+    const double floor = target.floor * scale_;
+    SampleBatch samples;
+    Refined r;
+    while (n < target.maxSamples) {
+        double mine[3] = {0, 0, 0};
+        for (int n0 = n; n0 < n + batch; n0 += SampleBatch::kSize) {
+            this->samples(grid, sampler, i, j, n0, n + batch - n0, 0, samples);
+            for (int k = 0; k < samples.count; ++k) {
+                if (!samples.onGel[k] || samples.v[k] == 0) continue;
+                // (Summed sample by sample as pixel() does: the same bits at the same count.)
+                for (int c = 0; c < 3; ++c) {
+                    const double x = double(samples.fg[k][c]) * samples.v[k];
+                    sum[c] += x;
+                    mine[c] += x;
+                }
+            }
+        }
+        n += batch;
+        const double mean = scale_ * (mine[0] + mine[1] + mine[2]) / (3.0 * batch);
+        batchSum += mean;
+        batchSquares += mean * mean;
+        ++batches;
+        if (batches < 4) continue;
+        const double average = batchSum / batches;
+        const double variance =
+            std::max(0.0, (batchSquares - batches * average * average) / (batches - 1));
+        r.standardError = std::sqrt(variance / batches);
+        if (r.standardError <= target.relative * std::max(std::abs(average), floor)) break;
+    }
+    const double k = scale_ / n;
+    r.value = {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
+    r.samples = n;
+    return r;
+}
+
 bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid, int x0, int y0,
                       int x1, int y1, float *out, int64_t rowFloats, int channels, int threads,
-                      const std::function<bool(double)> &progress) {
+                      const std::function<bool(double)> &progress,
+                      const IrradianceEstimator::Refinement *refinement,
+                      RefinementReport *report) {
+    std::mutex mutex;
     return parallelTiles(
         {x0, y0, x1, y1}, 32, threads,
         [&](const TileWindow &t) {
+            RefinementReport tile;
             for (int j = t.y0; j < t.y1; ++j) {
                 float *row = out + int64_t(j - y0) * rowFloats;
                 for (int i = t.x0; i < t.x1; ++i) {
-                    const Rgb e = estimator.pixel(grid, i, j);
+                    Rgb e;
+                    if (refinement) {
+                        const IrradianceEstimator::Refined r =
+                            estimator.refinedPixel(grid, i, j, *refinement);
+                        e = r.value;
+                        tile.samples = std::max(tile.samples, r.samples);
+                        tile.totalSamples += uint64_t(r.samples);
+                        tile.standardError = std::max(tile.standardError, r.standardError);
+                    } else {
+                        e = estimator.pixel(grid, i, j);
+                    }
                     float *px = row + int64_t(i - x0) * channels;
                     px[0] = e[0];
                     px[1] = e[1];
                     px[2] = e[2];
                     if (channels == 4) px[3] = 1;
                 }
+            }
+            if (report) {
+                std::lock_guard lock(mutex);
+                report->samples = std::max(report->samples, tile.samples);
+                report->standardError = std::max(report->standardError, tile.standardError);
+                report->totalSamples += tile.totalSamples;
             }
         },
         progress);

@@ -43,6 +43,24 @@ class IrradianceEstimator {
     // Irradiance of pixel (i, j) of `grid` for a receiver at height `receiverHeight`.
     Rgb pixel(const PixelGrid &grid, int64_t i, int64_t j, double receiverHeight = 0) const;
 
+    // The same, refined until the estimate's standard error is at most target.relative of the
+    // pixel's mean (of its channels; below target.floor of the light's centre irradiance, of
+    // that instead), or target.maxSamples. The error is estimated from the spread of the means
+    // of successive batches of target.batch samples (at least four batches): each batch is a
+    // stretch of the pixel's low-discrepancy sequence, so the batches are nearly independent
+    // estimates and the estimate errs on the safe side.
+    struct Refinement {
+        double relative = 0.003, floor = 0.01;
+        int batch = 64, maxSamples = 16384;
+    };
+    struct Refined {
+        Rgb value;
+        int samples = 0;
+        double standardError = 0;  // irradiance units
+    };
+    Refined refinedPixel(const PixelGrid &grid, int64_t i, int64_t j,
+                         const Refinement &target) const;
+
     // Samples n0 .. n0 + count - 1 (count <= SampleBatch::kSize) of pixel (i, j) for a
     // receiver at height receiverHeight: per sample, the gel transmission times the geometry
     // ratio in fg and the ray's visibility in v, unless the ray misses the gel. The per-pixel
@@ -64,9 +82,18 @@ class IrradianceEstimator {
 };
 
 // Renders the window of `grid` into out (channels 3 or 4; alpha set to 1), row r of the window
-// at out + r * rowFloats. Returns false when progress() asked to cancel.
+// at out + r * rowFloats. With `refinement`, each pixel refines to its target (refinedPixel)
+// and `samples` / `standardError` get the most any pixel took and the largest error estimate.
+// Returns false when progress() asked to cancel.
+struct RefinementReport {
+    int samples = 0;
+    double standardError = 0;
+    uint64_t totalSamples = 0;
+};
 bool renderIrradiance(const IrradianceEstimator &estimator, const PixelGrid &grid, int x0, int y0,
                       int x1, int y1, float *out, int64_t rowFloats, int channels, int threads,
-                      const std::function<bool(double)> &progress);
+                      const std::function<bool(double)> &progress,
+                      const IrradianceEstimator::Refinement *refinement = nullptr,
+                      RefinementReport *report = nullptr);
 
 }  // namespace dlls

@@ -26,8 +26,12 @@ DLLS_EXTERN_C_BEGIN
  *   final      16 full-resolution hard-shadow passes (8 with the emitter point on its rim), plus
  *              per-pixel samples (64 / 16 without blur) of the exact shadow ratio wherever the
  *              passes disagree (penumbrae, edges)
- *   reference  the per-pixel Monte Carlo estimator everywhere, 256 / 64 samples per pixel
- * `samples` overrides the per-pixel count of final (penumbra) and reference (every pixel). */
+ *   reference  the per-pixel Monte Carlo estimator everywhere: from 256 / 64 samples per pixel,
+ *              refined until each pixel's estimated standard error is at most
+ *              0.3 % of its mean (of 1 % of the centre irradiance in the dark) or 16384
+ *              samples; stats report the most samples a pixel took and the largest estimate
+ * `samples` overrides the per-pixel count of final (penumbra) and reference (every pixel, then
+ * fixed: no refinement). */
 enum {
     DLLS_QUALITY_DRAFT = 0,
     DLLS_QUALITY_PREVIEW = 1,
@@ -81,7 +85,7 @@ typedef struct dlls_work_counters {
 
 typedef struct dlls_render_stats {
     uint32_t struct_size; /* sizeof(dlls_render_stats) */
-    uint32_t samples;     /* reference: samples per pixel; final: per penumbra pixel */
+    uint32_t samples;     /* reference: most samples per pixel; final: per penumbra pixel */
     uint64_t pixels;      /* pixels rendered */
     double gel_height;    /* z_g used */
     /* since 1.1 */
@@ -89,7 +93,8 @@ typedef struct dlls_render_stats {
     uint32_t hard_passes;      /* hard-shadow passes in the estimate */
     uint32_t penumbra_samples; /* most per-pixel penumbra samples in the estimate */
     dlls_bool converged;       /* progressive: further passes would change nothing */
-    double estimated_error;    /* largest per-tile RMS error estimate in penumbrae (E units) */
+    double estimated_error;    /* largest per-tile RMS error estimate in penumbrae (E units);
+                                  reference: the largest per-pixel standard error estimate */
     dlls_work_counters work;
 } dlls_render_stats;
 
