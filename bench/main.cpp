@@ -24,12 +24,14 @@
 #include "peers.h"
 #include "plot.h"
 #include "plugin_path.h"
+#include "format.h"
 #include "process_bench.h"
 #include "timing.h"
 
 namespace {
 
 using bench::BenchScene;
+using bench::number;
 using bench::View;
 
 struct Row {
@@ -382,12 +384,6 @@ void runScaling(const dlls::Instance &instance, const BenchScene &s, const Optio
     }
 }
 
-std::string number(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
 
 // A drag frame's shadow direction: `base`'s turned by +-2 degrees, alternately.
 void turnShadowForFrame(dlls_light_params &params, const dlls_light_params &base, int frame) {

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "bench_scene.h"
+#include "format.h"
 #include "process_bench.h"
 #include "timing.h"
 
@@ -24,12 +25,6 @@ std::string fixed(double v) {
     return text;
 }
 
-std::string number(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
 
 // A city map: blocks on a grid, each a building footprint (a rectangle, now and then an L),
 // heights of 2 to 11 twentieths of a block.

@@ -133,6 +133,20 @@ void gather(LineWalk &w, const std::vector<RunOfOccluder> &runs, uint32_t talles
     }
 }
 
+// One step of w's walk: the cell (i, j) of the field, the `cell`-th of the walk (outside the
+// field's box when !inside): its resting opaque occluder joins the run, the others are noted.
+template <class Hidden>
+void visitCell(LineWalk &w, const std::vector<RunOfOccluder> &runs, const OccluderField &field,
+               bool inside, int i, int j, int cell, bool anyOthers, Hidden &&hidden) {
+    if (!inside) {
+        flushRun(w, runs, hidden);
+        return;
+    }
+    gather(w, runs, field.tallestOpaque(i, j), cell, hidden);
+    if (anyOthers)
+        for (const uint32_t o : field.others(i, j)) w.others.push_back({cell, o});
+}
+
 // Casts w's other samples (each object once per ray: walked toward the light, an object's
 // intervals move one way, `forward` in receiver order or against it), then writes the
 // transmittance of every covered receiver into v.

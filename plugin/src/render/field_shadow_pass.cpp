@@ -190,14 +190,8 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                     LineWalk &w = s.bundle[size_t(l)];
                     if (cell < w.from || cell > w.to) continue;
                     const int b = w.k + offset;
-                    if (b < fb0 || b >= fb1) {
-                        flushRun(w, runs, hidden);
-                        continue;
-                    }
-                    const int i = xMajor ? cell : b, j = xMajor ? b : cell;
-                    gather(w, runs, field.tallestOpaque(i, j), cell, hidden);
-                    if (anyOthers)
-                        for (const uint32_t o : field.others(i, j)) w.others.push_back({cell, o});
+                    visitCell(w, runs, field, b >= fb0 && b < fb1, xMajor ? cell : b,
+                              xMajor ? b : cell, cell, anyOthers, hidden);
                 }
             }
             for (int l = 0; l < lines; ++l)

@@ -128,6 +128,20 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     return true;
 }
 
+void HardShadows::accumulate(const float *v, size_t base, int n, bool inMean) {
+    // A lit pass changes nothing (the sums start lit), so only shadowed pixels are written.
+    for (int q = 0; q < n; ++q) {
+        const float vi = v[q];
+        if (vi == 1) continue;
+        const size_t k = base + size_t(q);
+        if (inMean) occlusion_[k] += 1 - vi;
+        const uint8_t level = uint8_t(vi * 255 + 0.5f);
+        low_[k] = std::min(low_[k], level);
+        high_[k] = std::max(high_[k], level);
+        ++shadowed_[k];
+    }
+}
+
 int64_t HardShadows::maxFieldPixels(const TileWindow &region) {
     const int64_t pixels =
         int64_t(std::max(0, region.x1 - region.x0)) * int64_t(std::max(0, region.y1 - region.y0));
@@ -227,22 +241,12 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
         passVisibility_.resize(size_t(width) * size_t(receivers.y1 - receivers.y0));
         fieldShadowPass(*field_, fieldGrid_, occluders, grid, receivers, pass.rays, threads,
                         fieldPassBuffers_, passVisibility_.data());
-        // A lit pass changes nothing (the sums start lit), so only shadowed pixels are written.
         parallelTiles(
             {0, receivers.y0, 1, receivers.y1}, 16, threads,
             [&](const TileWindow &t) {
                 for (int j = t.y0; j < t.y1; ++j) {
-                    const float *row = &passVisibility_[size_t(j - receivers.y0) * size_t(width)];
-                    const size_t base = index(receivers.x0, j);
-                    for (int q = 0; q < width; ++q) {
-                        const float vi = row[q];
-                        if (vi == 1) continue;
-                        if (pass.inMean) occlusion_[base + q] += 1 - vi;
-                        const uint8_t level = uint8_t(vi * 255 + 0.5f);
-                        low_[base + q] = std::min(low_[base + q], level);
-                        high_[base + q] = std::max(high_[base + q], level);
-                        ++shadowed_[base + q];
-                    }
+                    accumulate(&passVisibility_[size_t(j - receivers.y0) * size_t(width)],
+                               index(receivers.x0, j), width, pass.inMean);
                 }
             },
             nullptr);
@@ -385,18 +389,7 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
                             po.radial->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
                                               float(o.transmittance), row);
                     }
-                    // A lit pass changes nothing (the sums start lit), so only shadowed pixels
-                    // are written.
-                    const size_t base = index(span.x0, j);
-                    for (int q = lo - span.x0; q < hi - span.x0; ++q) {
-                        const float vi = v[size_t(q)];
-                        if (vi == 1) continue;
-                        if (pass.inMean) occlusion_[base + q] += 1 - vi;
-                        const uint8_t level = uint8_t(vi * 255 + 0.5f);
-                        low_[base + q] = std::min(low_[base + q], level);
-                        high_[base + q] = std::max(high_[base + q], level);
-                        ++shadowed_[base + q];
-                    }
+                    accumulate(&v[size_t(lo - span.x0)], index(lo, j), hi - lo, pass.inMean);
                 }
             }
         },

@@ -184,14 +184,8 @@ void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
                         LineWalk &w = s.bundle[size_t(l)];
                         if (step < w.from || step > w.to) continue;
                         const int b = floorToInt(cMinor + w.k * spacing * tc);
-                        if (tc <= 0 || b < fb0 || b >= fb1) {
-                            flushRun(w, runs, hidden);
-                            continue;
-                        }
-                        const int i = xMajor ? index : b, j = xMajor ? b : index;
-                        gather(w, runs, field.tallestOpaque(i, j), step, hidden);
-                        if (anyOthers)
-                            for (const uint32_t o : field.others(i, j)) w.others.push_back({step, o});
+                        visitCell(w, runs, field, tc > 0 && b >= fb0 && b < fb1,
+                                  xMajor ? index : b, xMajor ? b : index, step, anyOthers, hidden);
                     }
                 }
                 for (int l = 0; l < lines; ++l)
