@@ -111,7 +111,8 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     // Parallel rays over many objects walk one field; a few objects sweep their own shadow
     // boxes, which is less work (the choice depends on the scene alone, never on the window,
     // so tiles agree).
-    if (fieldPasses_ && occluders.occluders().size() >= fieldFrom_) {
+    const size_t objects = occluders.occluders().size();
+    if (fieldPasses_ && objects >= (light.alphaE > 0 ? radialFieldFrom_ : fieldFrom_)) {
         bool cancelled = false;
         if (addFieldPasses(light, occluders, grid, count, threads, work, progress, cancelled))
             return true;
@@ -159,13 +160,31 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
     };
     std::vector<FieldPass> passes(static_cast<size_t>(count));
     std::vector<PassRays> rays;
-    const double convergence = light.alphaE / light.gelHeight;
+    // A fan whose rays over the objects' whole extent stay within a twentieth of a field cell
+    // of parallel is walked as parallel, with its slope at the extent's centre (so alpha_e -> 0
+    // is continuous; the extent, not the window, decides, so tiles agree).
+    double convergence = light.alphaE / light.gelHeight;
+    Point2 middle{0, 0};
+    if (convergence > 0) {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, top = 0;
+        for (const Occluder &o : occluders.occluders()) {
+            const Rect &b = o.mask->bounds();
+            x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
+            x1 = std::max(x1, b.x + b.width), y1 = std::max(y1, b.y + b.height);
+            top = std::max(top, o.top);
+        }
+        middle = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+        const double extent = std::hypot(x1 - x0, y1 - y0);
+        if (top * convergence * extent * fieldGridFor(occluders, grid).scale < 0.05)
+            convergence = 0;
+    }
     for (int k = 0; k < count; ++k) {
         FieldPass &pass = passes[size_t(k)];
         Vector2 disk;
         passPoint(light, passes_ + k, pass.rays.ox, pass.rays.oy, disk);
         pass.inMean = !isRimPass(light, passes_ + k);
-        pass.rays.slope = light.slope({0, 0}, light.kappaFromDisk(disk));
+        const Point2 at = convergence > 0 ? Point2{0, 0} : middle;
+        pass.rays.slope = light.slope(at, light.kappaFromDisk(disk));
         pass.rays.convergence = convergence;
         rays.push_back(pass.rays);
     }

@@ -41,14 +41,18 @@ class HardShadows {
                    int count, int threads, WorkCounters &work,
                    const std::function<bool(double)> &progress = nullptr);
 
-    // Whether passes over kFieldObjects objects or more walk one occluder field (the default)
-    // or sweep each object (the path smaller scenes take; tests compare the two). fieldFrom:
-    // the object count from which the field is walked.
-    static constexpr size_t kFieldObjects = 64;
-    void setFieldPasses(bool on, size_t fieldFrom = kFieldObjects) {
+    // Whether passes over many objects walk one occluder field (the default) or sweep each
+    // object (the path smaller scenes take; tests compare the two): parallel rays from
+    // kFieldObjects objects on, converging rays (a lamp) from kRadialFieldObjects on (their
+    // field's lines agree among passes more than the sweeps do, so final's classification finds
+    // fewer edges: they serve only where sweeping every object would cost too much).
+    // fieldFrom: the object count from which both walk the field.
+    static constexpr size_t kFieldObjects = 64, kRadialFieldObjects = 4096;
+    void setFieldPasses(bool on, size_t fieldFrom) {
         fieldPasses_ = on;
-        fieldFrom_ = fieldFrom;
+        fieldFrom_ = radialFieldFrom_ = fieldFrom;
     }
+    void setFieldPasses(bool on) { fieldPasses_ = on; }
 
     int passes() const { return passes_; }
     // Passes in the mean visibility: all but the rim passes of a blurred light (those find
@@ -122,7 +126,7 @@ class HardShadows {
     std::vector<float> passVisibility_;  // one pass's transmittance over the region
     FieldPassBuffers fieldPassBuffers_;
     bool fieldPasses_ = true;
-    size_t fieldFrom_ = kFieldObjects;
+    size_t fieldFrom_ = kFieldObjects, radialFieldFrom_ = kRadialFieldObjects;
 };
 
 }  // namespace dlls
