@@ -62,16 +62,15 @@ TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const
 void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
                      const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v) {
+    const int width = region.x1 - region.x0, height = region.y1 - region.y0;
+    if (width <= 0 || height <= 0) return;
+    std::fill(v, v + size_t(width) * size_t(height), 1.0f);
+    const TileWindow &box = field.box();
+    if (box.x0 >= box.x1 || box.y0 >= box.y1) return;
     if (rays.convergence > 0) {
         radialFieldPass(field, fieldGrid, set, grid, region, rays, threads, buffers, v);
         return;
     }
-    const int width = region.x1 - region.x0, height = region.y1 - region.y0;
-    if (width <= 0 || height <= 0) return;
-    const size_t pixels = size_t(width) * size_t(height);
-    std::fill(v, v + pixels, 1.0f);
-    const TileWindow &box = field.box();
-    if (box.x0 >= box.x1 || box.y0 >= box.y1) return;
     const std::vector<Occluder> &occluders = set.occluders();
     // Major axis a, minor axis b (field cells): the line moves at most one b per a.
     const double fs = fieldGrid.scale;

@@ -75,7 +75,8 @@ struct FieldPassBuffers {
 void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
                      const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v);
-// The converging case of fieldShadowPass (render/radial_field_pass.cpp).
+// The converging case of fieldShadowPass (render/radial_field_pass.cpp), called with v set to 1
+// and a non-empty region and field.
 void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
                      const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v);

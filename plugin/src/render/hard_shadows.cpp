@@ -99,7 +99,27 @@ Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
     return {x0, y0, x1 - x0, y1 - y0};
 }
 
+// The smallest window holding both (an empty one: x0 >= x1, holds nothing).
+TileWindow unite(const TileWindow &a, const TileWindow &b) {
+    if (a.x0 >= a.x1) return b;
+    if (b.x0 >= b.x1) return a;
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
+            std::max(a.y1, b.y1)};
+}
+
 }  // namespace
+
+void HardShadows::markShadowTiles(const TileWindow &box, int tilesX) {
+    for (int ty = (box.y0 - region_.y0) / tileSize_; ty <= (box.y1 - 1 - region_.y0) / tileSize_;
+         ++ty)
+        for (int tx = (box.x0 - region_.x0) / tileSize_;
+             tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
+            shadowTiles_[size_t(ty) * tilesX + tx] = 1;
+}
+
+void HardShadows::touch(const TileWindow &span) {
+    touched_ = emptyWindow(touched_) ? span : unite(touched_, span);
+}
 
 bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
                             int count, int threads, WorkCounters &work,
@@ -231,26 +251,16 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
                                          o.top);
             const TileWindow b = pixelsCovering(shadow, grid, region_);
             if (emptyWindow(b)) continue;
-            own = {std::min(own.x0, b.x0), std::min(own.y0, b.y0), std::max(own.x1, b.x1),
-                   std::max(own.y1, b.y1)};
-            for (int ty = (b.y0 - region_.y0) / tileSize_; ty <= (b.y1 - 1 - region_.y0) / tileSize_;
-                 ++ty)
-                for (int tx = (b.x0 - region_.x0) / tileSize_;
-                     tx <= (b.x1 - 1 - region_.x0) / tileSize_; ++tx)
-                    shadowTiles_[size_t(ty) * tilesX + tx] = 1;
+            own = unite(own, b);
+            markShadowTiles(b, tilesX);
         }
-        if (own.x0 < own.x1)
-            span = {std::min(span.x0, own.x0), std::min(span.y0, own.y0),
-                    std::max(span.x1, own.x1), std::max(span.y1, own.y1)};
+        span = unite(span, own);
     }
     for (const FieldPass &pass : passes) meanPasses_ += pass.inMean;
     passes_ += count;
     work.hardPasses += uint64_t(count);
     if (span.x0 >= span.x1) return true;  // no pass casts anything here
-    touched_ = emptyWindow(touched_)
-                   ? span
-                   : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
-                                std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    touch(span);
     for (int k = 0; k < count; ++k) {
         const FieldPass &pass = passes[size_t(k)];
         if (pass.span.x0 >= pass.span.x1 || !field_) continue;
@@ -309,23 +319,15 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
             const TileWindow box = pixelsCovering(shadow, grid, region_);
             if (emptyWindow(box)) continue;
             pass.objects.push_back({&o, shadow, box, nullptr, nullptr});
-            span = {std::min(span.x0, box.x0), std::min(span.y0, box.y0), std::max(span.x1, box.x1),
-                    std::max(span.y1, box.y1)};
-            for (int ty = (box.y0 - region_.y0) / tileSize_;
-                 ty <= (box.y1 - 1 - region_.y0) / tileSize_; ++ty)
-                for (int tx = (box.x0 - region_.x0) / tileSize_;
-                     tx <= (box.x1 - 1 - region_.x0) / tileSize_; ++tx)
-                    shadowTiles_[size_t(ty) * tilesX + tx] = 1;
+            span = unite(span, box);
+            markShadowTiles(box, tilesX);
         }
         for (PassObject &po : pass.objects) builds.push_back({&po, w});
     }
     passes_ += count;
     work.hardPasses += uint64_t(count);
     if (span.x0 >= span.x1) return true;  // no pass casts anything here
-    touched_ = emptyWindow(touched_)
-                   ? span
-                   : TileWindow{std::min(touched_.x0, span.x0), std::min(touched_.y0, span.y0),
-                                std::max(touched_.x1, span.x1), std::max(touched_.y1, span.y1)};
+    touch(span);
     if (sweepBuffers_.size() < builds.size()) sweepBuffers_.resize(builds.size());
     parallelTiles(
         {0, 0, 1, int(builds.size())}, 1, threads,

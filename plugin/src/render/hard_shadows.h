@@ -99,6 +99,9 @@ class HardShadows {
     bool addFieldPasses(const Light &light, const OccluderSet &occluders, const PixelGrid &grid,
                         int count, int threads, WorkCounters &work,
                         const std::function<bool(double)> &progress, bool &cancelled);
+    // Marks the shadow tiles `box` (region pixels) meets; grows touched() to hold `span`.
+    void markShadowTiles(const TileWindow &box, int tilesX);
+    void touch(const TileWindow &span);
     // Adds one pass's transmittances v[0, n) of the region pixels from index `base` on.
     void accumulate(const float *v, size_t base, int n, bool inMean);
     // Passes [passes(), passes() + count) with all their sweeps built at once.

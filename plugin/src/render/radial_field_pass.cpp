@@ -21,12 +21,10 @@ constexpr int kFaces = 4;
 void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
                      const OccluderSet &set, const PixelGrid &grid, const TileWindow &region,
                      const PassRays &rays, int threads, FieldPassBuffers &buffers, float *v) {
-    const int width = region.x1 - region.x0, height = region.y1 - region.y0;
-    if (width <= 0 || height <= 0) return;
-    const size_t pixels = size_t(width) * size_t(height);
-    std::fill(v, v + pixels, 1.0f);
+    // (fieldShadowPass has set v to 1 and seen the region and the field's box non-empty.)
+    const int width = region.x1 - region.x0;
+    const size_t pixels = size_t(width) * size_t(region.y1 - region.y0);
     const TileWindow &box = field.box();
-    if (box.x0 >= box.x1 || box.y0 >= box.y1) return;
     const double fs = fieldGrid.scale, a = rays.convergence;
     // c in field units (the rays' slope is zero there).
     const double cx = rays.slope.x / a * fs, cy = rays.slope.y / a * fs;
