@@ -49,9 +49,31 @@ def objects_table(table):
               f"{float(final['process_peak_mib']):.0f} | {fmt_ms(final['rsvg_ms'])} |")
 
 
+def objects_memory_table(table):
+    """Peak RSS of the whole dlls-demo process per level, and per output pixel."""
+    print()
+    print("| document | light | objects | draft MiB (B/px) | preview MiB (B/px) | final MiB (B/px) |")
+    print("|---|---|---|---|---|---|")
+    keys = list(dict.fromkeys((r["kind"], r["light"], r["objects"]) for r in table))
+    for kind, light, n in keys:
+        mine = {r["quality"]: r for r in table
+                if (r["kind"], r["light"], r["objects"]) == (kind, light, n)}
+        cells = []
+        for q in ("draft", "preview", "final"):
+            r = mine.get(q)
+            if not r or not r["process_peak_mib"]:
+                cells.append("—")
+                continue
+            mib = float(r["process_peak_mib"])
+            per = mib * 1048576 / (int(r["width"]) * int(r["height"]))
+            cells.append(f"{mib:.0f} ({per:.0f})")
+        print(f"| {kind} | {light} | {int(n):,} | " + " | ".join(cells) + " |")
+
+
 def main():
     if sys.argv[1] == "--objects":
         objects_table(load(sys.argv[2]))
+        objects_memory_table(load(sys.argv[2]))
         return
     rows = load(sys.argv[1])
     regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in load(sys.argv[2])}
