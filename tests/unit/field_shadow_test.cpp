@@ -200,6 +200,33 @@ TEST(FieldShadows, PartialObjectsMultiplyOncePerObject) {
     EXPECT_EQ(at(190, 45), 1.0f);  // past the shadow's end
 }
 
+TEST(FieldShadows, ALampFarFromItsObjectsSweepsThemInstead) {
+    // The lamp's centre is over the view; one object lies 4.5 million cells away, which would
+    // space the field's lines for that distance: the passes sweep each object instead (the
+    // sweeps' bits exactly). Without the far object the field is walked (other bits).
+    const std::string near = "<rect x='100' y='60' width='40' height='30' data-height='12'/>"
+                             "<circle cx='200' cy='120' r='20' data-height='8'/>";
+    const std::string far = "<rect x='4500000' y='50' width='10' height='10' data-height='3'/>";
+    const PixelGrid grid{{0, 0}, 1.0};
+    const TileWindow region{0, 0, 300, 200};
+    for (const bool withFar : {true, false}) {
+        const auto scene = sceneFrom(near + (withFar ? far : ""), 4600000, 200);
+        const OccluderSet set(*scene, 1.0, false);
+        LightParams p;
+        p.shadowDir = {1, 0.5};
+        p.alphaS = 0.95;
+        p.alphaE = 0.5;
+        p.textureRect = {0, 0, 300, 200};
+        const Light light = deriveForScene(p, *scene);
+        const std::vector<float> field = visibility(light, set, grid, region, 4, true, 2);
+        const std::vector<float> sweeps = visibility(light, set, grid, region, 4, false, 2);
+        if (withFar)
+            EXPECT_EQ(field, sweeps);
+        else
+            EXPECT_NE(field, sweeps);
+    }
+}
+
 TEST(FieldShadows, RestingObjectsAddNoMemory) {
     // 2000 opaque resting objects, stacked and side by side: the field keeps one occluder per
     // cell for all of them; floating and partial ones are listed.

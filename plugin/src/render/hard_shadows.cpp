@@ -185,8 +185,8 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
     // is continuous; the extent, not the window, decides, so tiles agree).
     double convergence = light.alphaE / light.gelHeight;
     Point2 middle{0, 0};
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, top = 0;
     if (convergence > 0) {
-        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, top = 0;
         for (const Occluder &o : occluders.occluders()) {
             const Rect &b = o.mask->bounds();
             x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
@@ -207,6 +207,17 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
         pass.rays.slope = light.slope(at, light.kappaFromDisk(disk));
         pass.rays.convergence = convergence;
         rays.push_back(pass.rays);
+        // Converging lines are spaced by the farthest an object lies from their centre: a
+        // centre near the view with objects far beyond it would ask for more lines than the
+        // window has pixels; such a pass sweeps each object instead.
+        if (convergence > 0) {
+            const Point2 c{pass.rays.slope.x / convergence, pass.rays.slope.y / convergence};
+            const double far = std::max({std::abs(x0 - c.x), std::abs(x1 - c.x),
+                                         std::abs(y0 - c.y), std::abs(y1 - c.y)});
+            if (far * fieldGridFor(occluders, grid).scale / (1 - top * convergence) >
+                kMaxRadialLineSpan)
+                return false;
+        }
     }
     const PixelGrid fieldGrid = fieldGridFor(occluders, grid);
     const TileWindow box = fieldBoxFor(occluders, fieldGrid, grid, region_, rays);

@@ -48,6 +48,9 @@ class HardShadows {
     // fewer edges: they serve only where sweeping every object would cost too much).
     // fieldFrom: the object count from which both walk the field.
     static constexpr size_t kFieldObjects = 64, kRadialFieldObjects = 4096;
+    // The farthest, in field cells, an object may lie from a lamp pass's centre for the field
+    // (its lines are spaced by that distance: about eight lines per cell of it in all).
+    static constexpr double kMaxRadialLineSpan = double(1 << 22);
     void setFieldPasses(bool on, size_t fieldFrom) {
         fieldPasses_ = on;
         fieldFrom_ = radialFieldFrom_ = fieldFrom;
