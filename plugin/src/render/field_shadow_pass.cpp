@@ -19,15 +19,9 @@ TileWindow fieldBoxFor(const OccluderSet &set, const PixelGrid &fieldGrid, const
                        const TileWindow &region, const std::vector<PassRays> &passes) {
     const TileWindow none{0, 0, 0, 0};
     if (set.empty() || region.x0 >= region.x1 || region.y0 >= region.y1) return none;
-    double top = 0, bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
-    for (const Occluder &o : set.occluders()) {
-        top = std::max(top, o.top);
-        const Rect &b = o.mask->bounds();
-        bx0 = std::min(bx0, b.x);
-        by0 = std::min(by0, b.y);
-        bx1 = std::max(bx1, b.x + b.width);
-        by1 = std::max(by1, b.y + b.height);
-    }
+    const double top = set.tallestTop();
+    const Rect &e = set.extent();
+    const double bx0 = e.x, by0 = e.y, bx1 = e.x + e.width, by1 = e.y + e.height;
     const Point2 p0 = grid.canvasFromPixel(region.x0, region.y0);
     const Point2 p1 = grid.canvasFromPixel(region.x1, region.y1);
     double x0 = p0.x, y0 = p0.y, x1 = p1.x, y1 = p1.y;

@@ -65,7 +65,7 @@ struct FieldPassBuffers {
     // Converging rays: each receiver's face, line and distance, and the receivers by line.
     std::vector<uint8_t> face;
     std::vector<int32_t> line;
-    std::vector<double> distance;
+    std::vector<double> distance, ratio;
     std::vector<uint32_t> order, lineStart;
 };
 

@@ -59,10 +59,8 @@ void HardShadows::passPoint(const Light &light, int n, double &ox, double &oy, V
 double HardShadows::penumbraWidthPixels(const Light &light, const OccluderSet &occluders,
                                         double scale) {
     if (!light.hasBlur()) return 0;
-    double top = 0;
-    for (const Occluder &o : occluders.occluders()) top = std::max(top, o.top);
     const double k = std::max(light.params.blurA, light.params.blurB);
-    return 2 * k * light.oneMinusAlphaE * top / light.gelHeight * scale;
+    return 2 * k * light.oneMinusAlphaE * occluders.tallestTop() / light.gelHeight * scale;
 }
 
 namespace {
@@ -125,12 +123,8 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
                             int count, int threads, WorkCounters &work,
                             const std::function<bool(double)> &progress) {
     count = std::min(count, kMaxPasses - passes_);
-    // In groups: a group's sweeps are alive together, and a lamp's radial tables can take
-    // several MB per object and pass. Each pixel still sums its passes in order, so the
-    // grouping changes no bit.
-    // Parallel rays over many objects walk one field; a few objects sweep their own shadow
-    // boxes, which is less work (the choice depends on the scene alone, never on the window,
-    // so tiles agree).
+    // Many objects walk one field (setFieldPasses); fewer sweep their own shadow boxes, which is
+    // less work (the choice depends on the scene alone, never on the window, so tiles agree).
     const size_t objects = occluders.occluders().size();
     if (fieldPasses_ && objects >= (light.alphaE > 0 ? radialFieldFrom_ : fieldFrom_)) {
         bool cancelled = false;
@@ -138,6 +132,9 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
             return true;
         if (cancelled) return false;
     }
+    // In groups: a group's sweeps are alive together, and a lamp's radial tables can take
+    // several MB per object and pass. Each pixel still sums its passes in order, so the
+    // grouping changes no bit.
     constexpr int kGroup = 4;
     for (int done = 0; done < count; done += kGroup) {
         const int n = std::min(kGroup, count - done);
@@ -183,27 +180,19 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
     // A fan whose rays over the objects' whole extent stay within a twentieth of a field cell
     // of parallel is walked as parallel, with its slope at the extent's centre (so alpha_e -> 0
     // is continuous; the extent, not the window, decides, so tiles agree).
+    const PixelGrid fieldGrid = fieldGridFor(occluders, grid);
+    const Rect &extent = occluders.extent();
+    const double top = occluders.tallestTop();
+    const Point2 middle = extent.center();
     double convergence = light.alphaE / light.gelHeight;
-    Point2 middle{0, 0};
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, top = 0;
-    if (convergence > 0) {
-        for (const Occluder &o : occluders.occluders()) {
-            const Rect &b = o.mask->bounds();
-            x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
-            x1 = std::max(x1, b.x + b.width), y1 = std::max(y1, b.y + b.height);
-            top = std::max(top, o.top);
-        }
-        middle = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
-        const double extent = std::hypot(x1 - x0, y1 - y0);
-        if (top * convergence * extent * fieldGridFor(occluders, grid).scale < 0.05)
-            convergence = 0;
-    }
+    if (top * convergence * std::hypot(extent.width, extent.height) * fieldGrid.scale < 0.05)
+        convergence = 0;
     for (int k = 0; k < count; ++k) {
         FieldPass &pass = passes[size_t(k)];
         Vector2 disk;
         passPoint(light, passes_ + k, pass.rays.ox, pass.rays.oy, disk);
         pass.inMean = !isRimPass(light, passes_ + k);
-        const Point2 at = convergence > 0 ? Point2{0, 0} : middle;
+        const Point2 at = convergence > 0 || light.alphaE == 0 ? Point2{0, 0} : middle;
         pass.rays.slope = light.slope(at, light.kappaFromDisk(disk));
         pass.rays.convergence = convergence;
         rays.push_back(pass.rays);
@@ -212,14 +201,13 @@ bool HardShadows::addFieldPasses(const Light &light, const OccluderSet &occluder
         // window has pixels; such a pass sweeps each object instead.
         if (convergence > 0) {
             const Point2 c{pass.rays.slope.x / convergence, pass.rays.slope.y / convergence};
-            const double far = std::max({std::abs(x0 - c.x), std::abs(x1 - c.x),
-                                         std::abs(y0 - c.y), std::abs(y1 - c.y)});
-            if (far * fieldGridFor(occluders, grid).scale / (1 - top * convergence) >
-                kMaxRadialLineSpan)
+            const double far = std::max(
+                {std::abs(extent.x - c.x), std::abs(extent.x + extent.width - c.x),
+                 std::abs(extent.y - c.y), std::abs(extent.y + extent.height - c.y)});
+            if (far * fieldGrid.scale / (1 - top * convergence) > kMaxRadialLineSpan)
                 return false;
         }
     }
-    const PixelGrid fieldGrid = fieldGridFor(occluders, grid);
     const TileWindow box = fieldBoxFor(occluders, fieldGrid, grid, region_, rays);
     const double density = fieldGrid.scale / grid.scale;  // field cells per pixel, per axis
     if (double(box.x1 - box.x0) * double(box.y1 - box.y0) >

@@ -90,7 +90,7 @@ class HardShadows {
     }
     static void passPoint(const Light &light, int n, double &ox, double &oy, Vector2 &disk);
 
-    // Cells of occluder field a parallel-ray pass may sample, at most, at one cell per pixel
+    // Cells of occluder field a pass may sample, at most, at one cell per pixel
     // (times the cells per pixel of a finer field; beyond it, a pass falls back to one sweep
     // per object): the region's pixels four times over, and 4 M more.
     static int64_t maxFieldPixels(const TileWindow &region);
@@ -124,7 +124,7 @@ class HardShadows {
     std::vector<uint8_t> shadowTiles_;
     // The last call's sweep tables, one set per sweep it built (render/sweep_buffers.h).
     std::vector<SweepBuffers> sweepBuffers_;
-    // The occluder field of the last parallel-ray passes, kept while the objects and the grid
+    // The occluder field of the last field passes, kept while the objects and the grid
     // stay (the passes of a drag's frames reuse it while it covers what they need).
     std::shared_ptr<const OccluderField> field_;
     uint64_t fieldSet_ = 0;

@@ -95,18 +95,23 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
     }
 }
 
-Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
-                               double receiverHeight) const {
-    const PixelSampler sampler = samplerFor(i, j);
-    double sum[3] = {0, 0, 0};
+void IrradianceEstimator::addSamples(const PixelGrid &grid, const PixelSampler &sampler,
+                                     int64_t i, int64_t j, int from, int to, double receiverHeight,
+                                     double sum[3]) const {
     SampleBatch batch;
-    for (int n0 = 0; n0 < samples_; n0 += SampleBatch::kSize) {
-        samples(grid, sampler, i, j, n0, samples_ - n0, receiverHeight, batch);
+    for (int n0 = from; n0 < to; n0 += SampleBatch::kSize) {
+        samples(grid, sampler, i, j, n0, to - n0, receiverHeight, batch);
         for (int k = 0; k < batch.count; ++k) {
             if (!batch.onGel[k] || batch.v[k] == 0) continue;
             for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[k];
         }
     }
+}
+
+Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
+                               double receiverHeight) const {
+    double sum[3] = {0, 0, 0};
+    addSamples(grid, samplerFor(i, j), i, j, 0, samples_, receiverHeight, sum);
     const double k = scale_ / samples_;
     return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
 }
@@ -121,24 +126,14 @@ IrradianceEstimator::Refined IrradianceEstimator::refinedPixel(const PixelGrid &
     const int batch = std::max(SampleBatch::kSize, target.batch / SampleBatch::kSize *
                                                        SampleBatch::kSize);
     const double floor = target.floor * scale_;
-    SampleBatch samples;
     Refined r;
     while (n < target.maxSamples) {
-        double mine[3] = {0, 0, 0};
-        for (int n0 = n; n0 < n + batch; n0 += SampleBatch::kSize) {
-            this->samples(grid, sampler, i, j, n0, n + batch - n0, 0, samples);
-            for (int k = 0; k < samples.count; ++k) {
-                if (!samples.onGel[k] || samples.v[k] == 0) continue;
-                // (Summed sample by sample as pixel() does: the same bits at the same count.)
-                for (int c = 0; c < 3; ++c) {
-                    const double x = double(samples.fg[k][c]) * samples.v[k];
-                    sum[c] += x;
-                    mine[c] += x;
-                }
-            }
-        }
+        // (Summed sample by sample into one total, as pixel() does: the same bits at the same
+        // count; the batch's own sum, for the error estimate only, is the total's growth.)
+        const double before = sum[0] + sum[1] + sum[2];
+        addSamples(grid, sampler, i, j, n, n + batch, 0, sum);
         n += batch;
-        const double mean = scale_ * (mine[0] + mine[1] + mine[2]) / (3.0 * batch);
+        const double mean = scale_ * (sum[0] + sum[1] + sum[2] - before) / (3.0 * batch);
         batchSum += mean;
         batchSquares += mean * mean;
         ++batches;

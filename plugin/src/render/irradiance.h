@@ -73,6 +73,9 @@ class IrradianceEstimator {
     double scale() const { return scale_; }
 
   private:
+    // Adds samples [from, to) of pixel (i, j) into sum, in order.
+    void addSamples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j,
+                    int from, int to, double receiverHeight, double sum[3]) const;
     const Light &light_;
     const Gel *gel_;
     const OccluderSet *occluders_;

@@ -36,13 +36,11 @@ void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
     // Lines 1/T apart in ratio, T the farthest a shadowed receiver can be from c (the objects'
     // farthest corner, over the nearest a sample hides a receiver): within half a cell of each
     // other wherever a shadow can fall, and the same lines whatever the region.
+    const Rect &e = set.extent();
     double reach = 1;
-    for (const Occluder &o : set.occluders()) {
-        const Rect &b = o.mask->bounds();
-        for (const double x : {b.x, b.x + b.width})
-            for (const double y : {b.y, b.y + b.height})
-                reach = std::max({reach, std::abs(x * fs - cx), std::abs(y * fs - cy)});
-    }
+    for (const double x : {e.x, e.x + e.width})
+        for (const double y : {e.y, e.y + e.height})
+            reach = std::max({reach, std::abs(x * fs - cx), std::abs(y * fs - cy)});
     reach /= nearest;
     // Each receiver's face, its distance t from c along the face's major axis and its ratio u
     // = minor / major offset.
@@ -52,7 +50,8 @@ void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
     face.resize(pixels);
     distance.resize(pixels);
     line.resize(pixels);
-    std::vector<double> ratio(pixels);
+    std::vector<double> &ratio = buffers.ratio;
+    ratio.resize(pixels);
     for (int j = region.y0; j < region.y1; ++j)
         for (int i = region.x0; i < region.x1; ++i) {
             const size_t q = size_t(j - region.y0) * size_t(width) + size_t(i - region.x0);

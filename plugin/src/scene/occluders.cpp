@@ -305,10 +305,15 @@ void OccluderSet::buildIndex() {
     std::vector<Rect> bounds;
     bounds.reserve(occluders_.size());
     tallestTop_ = 0;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const Occluder &o : occluders_) {
-        bounds.push_back(o.mask->bounds());
+        const Rect &b = o.mask->bounds();
+        bounds.push_back(b);
         tallestTop_ = std::max(tallestTop_, o.top);
+        x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
+        x1 = std::max(x1, b.x + b.width), y1 = std::max(y1, b.y + b.height);
     }
+    extent_ = occluders_.empty() ? Rect{} : Rect{x0, y0, x1 - x0, y1 - y0};
     index_ = OccluderIndex(bounds);
 }
 

@@ -147,12 +147,16 @@ class OccluderSet {
     uint64_t id() const { return id_; }
     const std::vector<Occluder> &occluders() const { return occluders_; }
     double maskScale() const { return maskScale_; }
+    // The union of the masks' bounds (empty when there are no objects) and the tallest top.
+    const Rect &extent() const { return extent_; }
+    double tallestTop() const { return tallestTop_; }
 
   private:
     void buildIndex();
     std::vector<Occluder> occluders_;
     double maskScale_;
     double tallestTop_ = 0;
+    Rect extent_;
     OccluderIndex index_;  // over the masks' bounds
     uint64_t id_;
 };

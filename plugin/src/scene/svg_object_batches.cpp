@@ -59,13 +59,8 @@ void collectReferences(xmlNode *node, std::unordered_set<std::string> &ids) {
     }
 }
 
-struct Outline {
-    std::unordered_map<const xmlNode *, size_t> order;  // preorder index of every element
-    std::vector<xmlNode *> shared;                      // outermost shared elements, in order
-};
-
 void outline(xmlNode *node, bool insideShared, const std::unordered_set<std::string> &referenced,
-             Outline &out) {
+             SvgBatchPlan &out) {
     for (xmlNode *n = node; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE) continue;
         out.order[n] = out.order.size();
@@ -92,7 +87,7 @@ struct DocDeleter {
 // One batch: objects [begin, end) and the shared elements outside them, in document order,
 // each under empty shells of its ancestors.
 std::string batchDocument(xmlDoc *doc, const std::vector<xmlNode *> &objects, size_t begin,
-                          size_t end, const Outline &plan) {
+                          size_t end, const SvgBatchPlan &plan) {
     const std::unordered_set<const xmlNode *> mine(objects.begin() + std::ptrdiff_t(begin),
                                                    objects.begin() + std::ptrdiff_t(end));
     auto insideMine = [&](const xmlNode *n) {
@@ -138,21 +133,27 @@ std::string batchDocument(xmlDoc *doc, const std::vector<xmlNode *> &objects, si
 
 }  // namespace
 
-SvgObjectBatches batchObjects(xmlDoc *doc, const std::vector<xmlNode *> &objects) {
-    SvgObjectBatches out;
-    if (objects.empty()) return out;
+SvgBatchPlan planObjectBatches(xmlDoc *doc, const std::vector<xmlNode *> &objects) {
+    SvgBatchPlan plan;
+    if (objects.empty()) return plan;
     xmlNode *root = xmlDocGetRootElement(doc);
     std::unordered_set<std::string> referenced;
     collectReferences(root, referenced);
     referenced.erase("");
-    Outline plan;
     plan.order[root] = 0;  // the root is every batch's own, never shared
     outline(root->children, false, referenced, plan);
     size_t sharedBytes = 0;
     for (xmlNode *n : plan.shared) sharedBytes += serializedSize(n);
     size_t batches = (objects.size() + kObjectsPerBatch - 1) / kObjectsPerBatch;
     if (sharedBytes > 0) batches = std::clamp<size_t>(kSharedBytesBudget / sharedBytes, 1, batches);
-    out.objectsPerBatch = (objects.size() + batches - 1) / batches;
+    plan.objectsPerBatch = (objects.size() + batches - 1) / batches;
+    return plan;
+}
+
+SvgObjectBatches batchObjects(xmlDoc *doc, const std::vector<xmlNode *> &objects,
+                              const SvgBatchPlan &plan) {
+    SvgObjectBatches out;
+    out.objectsPerBatch = plan.objectsPerBatch;
     for (size_t begin = 0; begin < objects.size(); begin += out.objectsPerBatch)
         out.documents.push_back(batchDocument(
             doc, objects, begin, std::min(objects.size(), begin + out.objectsPerBatch), plan));

@@ -15,17 +15,29 @@
 
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace dlls {
 
+// How `objects` (raised elements of a document, in document order) are batched: what every batch
+// shares and how many objects each holds. One plan serves every variant of the document (the
+// art and the shapes), so an object is in the same batch in each.
+struct SvgBatchPlan {
+    std::unordered_map<const xmlNode *, size_t> order;  // preorder index of every element
+    std::vector<xmlNode *> shared;                      // outermost shared elements, in order
+    size_t objectsPerBatch = 1;                         // object k is in batch k / this
+};
+SvgBatchPlan planObjectBatches(xmlDoc *doc, const std::vector<xmlNode *> &objects);
+
 struct SvgObjectBatches {
-    size_t objectsPerBatch = 1;       // object k is in batch k / objectsPerBatch
+    size_t objectsPerBatch = 1;  // object k is in batch k / objectsPerBatch
     std::vector<std::string> documents;
 };
 
-// Batches of `objects` (raised elements of `doc`, in document order), serialized.
-// Throws Error(OutOfMemory).
-SvgObjectBatches batchObjects(xmlDoc *doc, const std::vector<xmlNode *> &objects);
+// The batches of `plan`, serialized from `doc` as it is now (its elements those the plan was
+// made from). Throws Error(OutOfMemory).
+SvgObjectBatches batchObjects(xmlDoc *doc, const std::vector<xmlNode *> &objects,
+                              const SvgBatchPlan &plan);
 
 }  // namespace dlls

@@ -280,7 +280,8 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     out.regions = walker.regions;
     out.preserveAspectRatio = trimSpace(xmlAttribute(root, "preserveAspectRatio"));
     out.full = serializeXml(doc.get());
-    out.objectBatches = batchObjects(doc.get(), walker.nodes);
+    const SvgBatchPlan batches = planObjectBatches(doc.get(), walker.nodes);
+    out.objectBatches = batchObjects(doc.get(), walker.nodes, batches);
     // Each ancestor once: the objects of one group share it (a root with thousands of raised
     // children would otherwise collect thousands of copies of the same declaration).
     std::unordered_set<const xmlNode *> opaqueAncestors;
@@ -294,7 +295,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
                        reinterpret_cast<const xmlChar *>(forced.c_str()));
         }
     }
-    out.shapeBatches = batchObjects(doc.get(), walker.nodes);
+    out.shapeBatches = batchObjects(doc.get(), walker.nodes, batches);
     for (xmlNode *n : walker.nodes) {
         xmlUnlinkNode(n);
         xmlFreeNode(n);
