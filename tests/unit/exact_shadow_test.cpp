@@ -22,9 +22,11 @@ constexpr int kW = 320, kH = 240;
 
 struct Case {
     std::string name, svg;
-    exact::Prism prism;
+    std::vector<exact::Prism> prisms;
     double alphaS = 0.7, blurA = 0, blurB = 0, blurDeg = 0, alphaE = 0, gelHeight = 100;
     Vector2 dir{1, 0.5};
+    // Relative RMSE bounds of the levels (reference, final, preview, draft).
+    double bounds[4] = {0.005, 0.01, 0.05, 0.10};
 };
 
 std::vector<Case> cases() {
@@ -33,35 +35,51 @@ std::vector<Case> cases() {
     c.push_back({"rotated rect, sun",
                  "<rect x='120' y='90' width='70' height='40' transform='rotate(25 155 110)' "
                  "data-height='20'/>",
-                 {{rotatedRect(155, 110, 70, 40, 25)}, 0, 20}});
+                 {{{rotatedRect(155, 110, 70, 40, 25)}, 0, 20}}});
     c.push_back({"circle, sun",
                  "<circle cx='140' cy='110' r='30' data-height='40'/>",
-                 {{ellipse(140, 110, 30, 30, 0)}, 0, 40}});
+                 {{{ellipse(140, 110, 30, 30, 0)}, 0, 40}}});
     c.back().dir = {1, -0.3};
     c.push_back({"ellipse, blurred sun",
                  "<ellipse cx='150' cy='120' rx='40' ry='18' transform='rotate(30 150 120)' "
                  "data-height='15'/>",
-                 {{ellipse(150, 120, 40, 18, 30)}, 0, 15}});
+                 {{{ellipse(150, 120, 40, 18, 30)}, 0, 15}}});
     c.back().blurA = 4, c.back().blurB = 2, c.back().blurDeg = 30;
     c.push_back({"triangle, lamp",
                  "<polygon points='120,70 200,95 140,160' data-height='30'/>",
-                 {{{{120, 70}, {140, 160}, {200, 95}}}, 0, 30}});
+                 {{{{{120, 70}, {140, 160}, {200, 95}}}, 0, 30}}});
     c.back().alphaE = 0.5, c.back().dir = {-0.6, 1};
     // A chevron: the union of two triangles meeting along the notch's axis.
     c.push_back(
         {"concave polygon, blurred sun",
          "<polygon points='100,60 200,100 100,140 130,100' data-height='20'/>",
-         {{{{100, 60}, {130, 100}, {200, 100}}, {{130, 100}, {100, 140}, {200, 100}}}, 0, 20}});
+         {{{{{100, 60}, {130, 100}, {200, 100}}, {{130, 100}, {100, 140}, {200, 100}}}, 0, 20}}});
     c.back().blurA = 3, c.back().blurB = 3, c.back().dir = {1, 0.2};
     c.push_back({"floating slab, blurred lamp",
                  "<rect x='110' y='80' width='90' height='50' transform='rotate(-15 155 105)' "
                  "data-height='8' data-elevation='20'/>",
-                 {{rotatedRect(155, 105, 90, 50, -15)}, 20, 28}});
+                 {{{rotatedRect(155, 105, 90, 50, -15)}, 20, 28}}});
     c.back().alphaE = 0.3, c.back().blurA = 5, c.back().blurB = 3, c.back().blurDeg = 60;
     c.push_back({"tall circle, blurred lamp",
                  "<circle cx='150' cy='110' r='22' data-height='80'/>",
-                 {{ellipse(150, 110, 22, 22, 0)}, 0, 80}});
+                 {{{ellipse(150, 110, 22, 22, 0)}, 0, 80}}});
     c.back().alphaE = 0.5, c.back().blurA = 3, c.back().blurB = 3, c.back().alphaS = 0.85;
+    // Many small blocks under a hard sun: most of the shadow is edge (their shadows stay apart,
+    // so the exact pieces multiply exactly). Edges are where every level errs: final's 32
+    // samples an edge pixel leave 1.1 %, draft's one coarse pass 10 %; preview stays within 5 %.
+    c.push_back({"96 small blocks, sun", "", {}});
+    c.back().bounds[1] = 0.015, c.back().bounds[3] = 0.12;
+    for (int k = 0; k < 96; ++k) {
+        const double cx = 22 + 25 * (k % 12) + 0.37 * (k % 5), cy = 24 + 26 * (k / 12) + 0.21 * (k % 3),
+                     deg = 17.0 * k, height = 4 + k % 5;
+        char element[200];
+        std::snprintf(element, sizeof element,
+                      "<rect x='%.2f' y='%.2f' width='9' height='5' transform='rotate(%.1f %.2f "
+                      "%.2f)' data-height='%.0f'/>",
+                      cx - 4.5, cy - 2.5, deg, cx, cy, height);
+        c.back().svg += element;
+        c.back().prisms.push_back({{rotatedRect(cx, cy, 9, 5, deg)}, 0, height});
+    }
     return c;
 }
 
@@ -89,11 +107,13 @@ struct View {
 std::vector<double> exactOf(const Case &c, const View &view = {}) {
     const double k = view.scale;
     auto map = [&](exact::Vec v) { return (v - view.origin) * k; };
-    exact::Prism prism = c.prism;
-    for (exact::Polygon &piece : prism.pieces)
-        for (exact::Vec &v : piece) v = map(v);
-    prism.bottom *= k;
-    prism.top *= k;
+    std::vector<exact::Prism> prisms = c.prisms;
+    for (exact::Prism &prism : prisms) {
+        for (exact::Polygon &piece : prism.pieces)
+            for (exact::Vec &v : piece) v = map(v);
+        prism.bottom *= k;
+        prism.top *= k;
+    }
     exact::ExactLight l;
     l.shadowDir = {c.dir.x, c.dir.y};
     l.alphaS = c.alphaS;
@@ -103,7 +123,7 @@ std::vector<double> exactOf(const Case &c, const View &view = {}) {
     l.alphaE = c.alphaE;
     l.gelHeight = c.gelHeight * k;
     l.textureCenter = map({160, 120});
-    return exact::exactIrradiance(l, {prism}, kW, kH);
+    return exact::exactIrradiance(l, prisms, kW, kH);
 }
 
 std::vector<double> render(const Case &c, Quality q, const View &view = {}) {
@@ -166,14 +186,14 @@ TEST(ExactShadows, EveryLevelWithinItsBoundOfTheExactShadows) {
         const char *name;
         double rel;
     };
-    const Bound bounds[] = {{Quality::Reference, "reference", 0.005},
-                            {Quality::Final, "final", 0.01},
-                            {Quality::Preview, "preview", 0.05},
-                            {Quality::Draft, "draft", 0.10}};
     for (const Case &c : cases()) {
+        const Bound bounds[] = {{Quality::Reference, "reference", c.bounds[0]},
+                                {Quality::Final, "final", c.bounds[1]},
+                                {Quality::Preview, "preview", c.bounds[2]},
+                                {Quality::Draft, "draft", c.bounds[3]}};
         const std::vector<double> truth = exactOf(c);
         Case flat = c;
-        flat.prism.pieces.clear();
+        flat.prisms.clear();
         const std::vector<double> unshadowed = exactOf(flat);
         for (const Bound &b : bounds) {
             const std::vector<double> e = render(c, b.q);
@@ -184,7 +204,8 @@ TEST(ExactShadows, EveryLevelWithinItsBoundOfTheExactShadows) {
                         100 * rel,
                         hard ? (", edge offset " + std::to_string(offset) + " px").c_str() : "");
             EXPECT_LT(rel, b.rel) << c.name << " at " << b.name;
-            if (hard && (b.q == Quality::Reference || b.q == Quality::Final)) {
+            // Sharp shadows' preview samples its edges as final does (kSharpPenumbraPixels).
+            if (hard && b.q != Quality::Draft) {
                 EXPECT_LT(std::abs(offset), 0.05) << c.name << " at " << b.name;
             }
         }
@@ -238,7 +259,7 @@ TEST(ExactShadows, EdgeOffsetAtOtherScales) {
         for (const View view : {View{{75, 55}, 2.0}, View{{60, 50}, 3.5}, View{{0, 0}, 0.5}}) {
             const std::vector<double> truth = exactOf(c, view);
             Case flat = c;
-            flat.prism.pieces.clear();
+            flat.prisms.clear();
             const std::vector<double> unshadowed = exactOf(flat, view);
             for (const Quality q : {Quality::Reference, Quality::Final}) {
                 const std::vector<double> e = render(c, q, view);
@@ -258,7 +279,7 @@ TEST(ExactShadows, EdgeOffsetAtOtherScales) {
 TEST(ExactShadows, TheExactShadowsAreSelfConsistent) {
     const Case c = cases()[0];
     Case flat = c;
-    flat.prism.pieces.clear();
+    flat.prisms.clear();
     const std::vector<double> unshadowed = exactOf(flat);
     EXPECT_NEAR(unshadowed[size_t(120) * kW + 160], 1, 1e-9);  // sun: uniform
     const std::vector<double> truth = exactOf(c);

@@ -63,13 +63,16 @@ struct Images {
     int w, h;
 };
 
-Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullptr) {
+Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullptr,
+                   PassReport *report = nullptr) {
     Images out{
         std::vector<float>(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3),
         in.window.x1 - in.window.x0, in.window.y1 - in.window.y0};
     RenderState local;
     WorkCounters work;
-    (state ? *state : local).renderLevel(in, q, out.e.data(), int64_t(out.w) * 3, work);
+    const PassReport r =
+        (state ? *state : local).renderLevel(in, q, out.e.data(), int64_t(out.w) * 3, work);
+    if (report) *report = r;
     return out;
 }
 
@@ -525,14 +528,42 @@ TEST_F(FastPathsNoReference, AStateNeverWritesWorseThanItHolds) {
     EXPECT_NE(std::memcmp(fresh.e.data(), after.e.data(), fresh.e.size() * 4), 0);
 }
 
+// Sharp shadows' preview is a smaller final on the same full-resolution passes: a final after it
+// on the same state adds the passes it lacks, classifies and samples again, and writes the bits a
+// fresh final writes; the preview itself samples the edges (it differs from the coarse passes'
+// interpolation, which a blurred light keeps).
+TEST_F(FastPathsNoReference, ASharpPreviewIsAFinalsFirstPasses) {
+    LightParams p = softLight();
+    p.blurA = p.blurB = 0;
+    RenderInputs in = in_;
+    in.light = Light::derive(p);
+    RenderState state;
+    PassReport report;
+    const Images preview = renderLevel(in, Quality::Preview, &state, &report);
+    EXPECT_EQ(report.hardPasses, kPreviewPasses);
+    EXPECT_GT(report.penumbraPixels, 0u);
+    EXPECT_EQ(report.penumbraSamples, kSharpPreviewSamples);
+    const Images final = renderLevel(in, Quality::Final, &state, &report);
+    EXPECT_EQ(report.hardPasses, kClassifyPasses);
+    const Images fresh = renderLevel(in, Quality::Final);
+    EXPECT_EQ(std::memcmp(final.e.data(), fresh.e.data(), final.e.size() * 4), 0);
+    EXPECT_NE(std::memcmp(final.e.data(), preview.e.data(), final.e.size() * 4), 0);
+    // Blurred by more than kSharpPenumbraPixels, the preview keeps the coarse passes.
+    RenderState blurred;
+    renderLevel(in_, Quality::Preview, &blurred, &report);
+    EXPECT_EQ(report.penumbraPixels, 0u);
+}
+
 // A drag reuses one state: the sweeps' tables and the replaced gel filter's buffers are
 // recycled from frame to frame. Every frame must be the image a fresh state renders.
 TEST_F(FastPathsNoReference, ADragsFramesAreTheImagesOfFreshStates) {
     for (double alphaE : {0.0, 0.3})
+    for (const bool sharp : {false, true})
         for (Quality q : {Quality::Draft, Quality::Preview}) {
             RenderState dragged;
             LightParams p = softLight();
             p.alphaE = alphaE;
+            if (sharp) p.blurA = p.blurB = 0;
             for (int frame = 0; frame < 6; ++frame) {
                 // Shadow turned, rect moved, blur grown: each frame changes what it keys on.
                 const double turn = 0.05 * frame;
@@ -543,23 +574,29 @@ TEST_F(FastPathsNoReference, ADragsFramesAreTheImagesOfFreshStates) {
                 in.light = Light::derive(p);
                 const Images kept = renderLevel(in, q, &dragged), fresh = renderLevel(in, q);
                 ASSERT_EQ(std::memcmp(kept.e.data(), fresh.e.data(), kept.e.size() * 4), 0)
-                    << "alpha_e " << alphaE << " level " << int(q) << " frame " << frame;
+                    << "alpha_e " << alphaE << " sharp " << sharp << " level " << int(q)
+                    << " frame " << frame;
             }
         }
 }
 
 TEST_F(FastPathsNoReference, EachLevelIsThreadInvariantAndWindowSplitInvariant) {
+    LightParams sharp = softLight();
+    sharp.blurA = sharp.blurB = 0;  // (its preview samples edges: kSharpPenumbraPixels)
+    for (const LightParams &light : {softLight(), sharp})
     for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
-        RenderInputs one = in_;
+        RenderInputs whole = in_;
+        whole.light = Light::derive(light);
+        RenderInputs one = whole;
         one.threads = 1;
-        const Images a = renderLevel(in_, q), b = renderLevel(one, q);
+        const Images a = renderLevel(whole, q), b = renderLevel(one, q);
         EXPECT_EQ(std::memcmp(a.e.data(), b.e.data(), a.e.size() * 4), 0) << int(q);
         // Odd windows, stitched.
         Images stitched{std::vector<float>(a.e.size()), a.w, a.h};
         const int xs[] = {0, 77, 203, 320}, ys[] = {0, 61, 240};
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 2; ++j) {
-                RenderInputs part = in_;
+                RenderInputs part = whole;
                 part.window = {xs[i], ys[j], xs[i + 1], ys[j + 1]};
                 const Images piece = renderLevel(part, q);
                 for (int y = 0; y < piece.h; ++y)

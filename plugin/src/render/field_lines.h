@@ -22,14 +22,11 @@ inline constexpr int kBundle = 32;  // lines walked side by side
 
 // What one occluder does to a ray in a pass.
 struct RunOfOccluder {
-    // Parallel rays: its heights' run along the line (min and max of z D), the run's middle,
-    // and whether it is shorter than a cell (then the cell nearest its middle).
-    double near = 0, far = 0, middle = 0;
-    bool shortRun = false;
-    // Converging rays (a ray at height z is at t (1 - z a) from the centre): a cell centre at
-    // t_c lies in the run of receivers t in [t_c low, t_c high]; a run shorter than a cell
-    // (receivers t < shortBelow) takes the cell nearest its middle: t in t_c middleFactor +-.
-    double low = 1, high = 1, middleFactor = 1, shortBelow = 0;
+    // Parallel rays: its heights' run along the line (min and max of z D).
+    double near = 0, far = 0;
+    // Converging rays (a ray at height z is at t (1 - z a) from the centre): the ray of
+    // receiver t meets position t_c at a height in the run iff t in [t_c low, t_c high].
+    double low = 1, high = 1;
     int64_t log = 0;  // quantized -log transmittance (partial occluders)
     bool opaque = false, casts = false;
 };
@@ -50,13 +47,8 @@ inline std::vector<RunOfOccluder> runsOf(const OccluderSet &set, double d, doubl
         r.casts = true;
         r.near = std::min(bottom * d, top * d);
         r.far = std::max(bottom * d, top * d);
-        r.middle = 0.5 * (bottom + top) * d;
-        r.shortRun = r.far - r.near < 1;
         r.low = 1 / (1 - bottom * a);
         r.high = 1 / (1 - top * a);
-        r.middleFactor = 1 / (1 - 0.5 * (bottom + top) * a);
-        r.shortBelow = (top - bottom) * a > 0 ? 1 / ((top - bottom) * a)
-                                              : std::numeric_limits<double>::infinity();
     }
     return runs;
 }

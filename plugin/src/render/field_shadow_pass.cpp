@@ -167,14 +167,10 @@ void fieldShadowPass(const OccluderField &field, const PixelGrid &fieldGrid,
                 walkFrom = std::min(walkFrom, w.from);
                 walkTo = std::max(walkTo, w.to);
             }
-            // The receivers occluder r's cells [lo, hi] (one, or a run of them) hide.
+            // The receivers occluder r's cells [lo, hi] (one, or a run of them) hide: those whose
+            // run [A + near, A + far] meets the cells' span [lo, hi + 1).
             auto hidden = [](const LineWalk &w, const RunOfOccluder &r, int lo, int hi, int &r0,
-                             int &r1) {
-                if (r.shortRun)
-                    w.range(lo - r.middle, hi + 1 - r.middle, true, r0, r1);
-                else
-                    w.range(lo + 0.5 - r.far, hi + 0.5 - r.near, false, r0, r1);
-            };
+                             int &r1) { w.range(lo - r.far, hi + 1 - r.near, true, r0, r1); };
             const bool anyOthers = field.hasOthers();
             for (int step = 0; step <= walkTo - walkFrom; ++step) {
                 const int cell = forward ? walkFrom + step : walkTo - step;

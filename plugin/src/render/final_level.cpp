@@ -10,20 +10,26 @@ namespace dlls {
 
 PassReport renderFinal(RenderState &s, const RenderInputs &in, float *out, int64_t rowFloats,
                        WorkCounters &work) {
-    s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
-    if (!s.hasOccluders(in)) return s.writeLevel(in, Quality::Final, out, rowFloats);
     const int samples =
         in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, in.light.hasBlur());
-    s.addHardPasses(s.fine_, in, *in.occluders, kClassifyPasses, work);
+    return renderSampledEdges(s, in, Quality::Final, kClassifyPasses, samples, out, rowFloats,
+                              work);
+}
+
+PassReport renderSampledEdges(RenderState &s, const RenderInputs &in, Quality level, int passes,
+                              int samples, float *out, int64_t rowFloats, WorkCounters &work) {
+    s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
+    if (!s.hasOccluders(in)) return s.writeLevel(in, level, out, rowFloats);
+    s.addHardPasses(s.fine_, in, *in.occluders, passes, work);
     s.classify(in);
     if (!in.oneShot) {
         s.samplePenumbra(in, samples, 0, false, work);
-        return s.writeLevel(in, Quality::Final, out, rowFloats);
+        return s.writeLevel(in, level, out, rowFloats);
     }
-    // A oneShot final keeps no E0: it writes E0 band by band first, samples with it (E0 weighs
+    // A oneShot call keeps no E0: it writes E0 band by band first, samples with it (E0 weighs
     // the error estimate), then applies the ratio in place.
     s.pass_ = std::max(s.pass_, 1);
-    s.writeBanded(in, Quality::Final, out, rowFloats, false, 0.5, 0.6);
+    s.writeBanded(in, level, out, rowFloats, false, 0.5, 0.6);
     s.samplePenumbra(in, samples, 0, false, work, out, rowFloats, 0.6);
     const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
     s.writeRows(in, s.planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);

@@ -2,7 +2,8 @@
 // that level does, reading top to bottom. RenderState::renderLevel picks one by Quality.
 //
 //   draft_level.cpp      one hard-shadow pass on the coarse grid, interpolated
-//   preview_level.cpp    8 hard-shadow passes on the coarse grid, interpolated
+//   preview_level.cpp    8 hard-shadow passes on the coarse grid, interpolated (sharp
+//                        shadows: a final of 8 passes and 16 samples)
 //   final_level.cpp      16 full-resolution passes classify; penumbra samples where they
 //                        disagree
 //   reference_level.cpp  the per-pixel estimator everywhere (the yardstick; keeps nothing)
@@ -34,5 +35,11 @@ PassReport renderReferenceLevel(RenderState &state, const RenderInputs &in, floa
                                 int64_t rowFloats, WorkCounters &work);
 
 LevelRender levelRender(Quality level);
+
+// Final's procedure with `passes` full-resolution passes and up to `samples` exact samples per
+// pixel where they disagree, written as `level` (final, and a preview of sharp shadows).
+PassReport renderSampledEdges(RenderState &state, const RenderInputs &in, Quality level,
+                              int passes, int samples, float *out, int64_t rowFloats,
+                              WorkCounters &work);
 
 }  // namespace dlls

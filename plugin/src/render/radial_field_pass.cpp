@@ -148,26 +148,11 @@ void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid,
                     w.from = int(std::floor(w.pos.front() * nearest - 2 - t0));
                     w.to = int(std::ceil(w.pos.back() + 2 - t0));
                 }
-                // Cells [lo, hi] (steps) of occluder r hide the receivers whose run holds one
-                // of their centres, or, for runs shorter than a cell, whose run's middle is
-                // nearest one of them.
+                // Cells [lo, hi] (steps) of occluder r hide the receivers whose run [t (1 - top
+                // a), t (1 - bottom a)] meets the cells' span [t_lo - 1/2, t_hi + 1/2).
                 auto hidden = [&](const LineWalk &w, const RunOfOccluder &r, int lo, int hi,
                                   int &r0, int &r1) {
-                    const double tLo = t0 + lo, tHi = t0 + hi;
-                    w.range(tLo * r.low, tHi * r.high, false, r0, r1);
-                    int s0, s1;
-                    w.range((tLo - 0.5) * r.middleFactor, (tHi + 0.5) * r.middleFactor, true, s0,
-                            s1);
-                    int shortEnd, unused;
-                    w.range(r.shortBelow, r.shortBelow, true, shortEnd, unused);
-                    s1 = std::min(s1, shortEnd - 1);
-                    if (s0 > s1) return;
-                    if (r0 > r1) {
-                        r0 = s0, r1 = s1;
-                        return;
-                    }
-                    r0 = std::min(r0, s0);
-                    r1 = std::max(r1, s1);
+                    w.range((t0 + lo - 0.5) * r.low, (t0 + hi + 0.5) * r.high, true, r0, r1);
                 };
                 const bool anyOthers = field.hasOthers();
                 for (int step = 0; step <= steps; ++step) {

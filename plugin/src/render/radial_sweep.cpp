@@ -59,12 +59,10 @@ void RadialSweep::hitRow(double x0, double dx, double y, int n, double z0, doubl
     const double ry = y - center_.y, ary = std::abs(ry);
     auto rxAt = [&](int q) { return x0 + q * dx - center_.x; };
     // The table cells [c0, c1] a run [lo, hi] (in lattice columns: column n spans [n, n + 1))
-    // covers: those whose centres it contains, or the nearest one when it is shorter than a
-    // cell. False when it misses the table.
+    // meets. False when it misses the table.
     auto cellRange = [](const Face &face, double lo, double hi, int &c0, int &c1) {
-        c0 = -floorToInt(0.5 - lo);
-        c1 = floorToInt(hi - 0.5);
-        if (c0 > c1) c0 = c1 = floorToInt(0.5 * (lo + hi));
+        c0 = floorToInt(lo);
+        c1 = floorToInt(hi);
         c0 = std::max(c0 - face.colLo, 0);
         c1 = std::min(c1 - face.colLo, face.cols - 1);
         return c0 <= c1;

@@ -115,6 +115,7 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
         layer.stale = false;
     }
     if (layer.shadows->passes() >= total) return;
+    if (&layer == &fine_) classified_ = false;  // the passes it classified change
     const bool done =
         layer.shadows->addPasses(in.light, occluders, layer.grid, total - layer.shadows->passes(),
                                  in.threads, work, stage(in, 0.1, 0.5));

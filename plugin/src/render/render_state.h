@@ -89,6 +89,13 @@ inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 // Draft and preview take their hard-shadow passes on a grid this many times coarser and
 // interpolate the visibility bilinearly (shadow edges soften by about one output pixel).
 inline constexpr int kCoarseFactor = 2;
+// Shadows whose penumbra is narrower than this many output pixels are previewed as a final with
+// fewer passes and samples (kPreviewPasses full-resolution passes classify, the edge pixels take
+// kSharpPreviewSamples exact samples): their edges are sharp, and the coarse grid would spread
+// each over two pixels and misplace it by up to a mask cell (10 % relative RMSE on small blocks
+// under a hard sun, against 5 %).
+inline constexpr double kSharpPenumbraPixels = 1;
+inline constexpr int kSharpPreviewSamples = 16;
 
 // What a light's unshadowed irradiance E0 is made of in one view: the gel filter (or its
 // coarser stand-in while the full one is built), the geometry field, and E0 itself. The
@@ -133,8 +140,8 @@ class RenderState {
                                   WorkCounters &);
     friend PassReport renderPreview(RenderState &, const RenderInputs &, float *, int64_t,
                                     WorkCounters &);
-    friend PassReport renderFinal(RenderState &, const RenderInputs &, float *, int64_t,
-                                  WorkCounters &);
+    friend PassReport renderSampledEdges(RenderState &, const RenderInputs &, Quality, int, int,
+                                         float *, int64_t, WorkCounters &);
 
     struct PenumbraTile {
         std::vector<uint32_t> pixels;  // indices into the hard-shadow region
@@ -222,6 +229,12 @@ class RenderState {
     bool hasOccluders(const RenderInputs &in) const {
         return in.occluders && !in.occluders->empty();
     }
+    // The preview's passes go to the full-resolution layer (sharp shadows, above).
+    bool sharpShadows(const RenderInputs &in) const {
+        return hasOccluders(in) && HardShadows::penumbraWidthPixels(in.light, *in.occluders,
+                                                                    in.grid.scale) <
+                                       kSharpPenumbraPixels;
+    }
 
     mutable WritePlan plan_;
     // E0's parts, this state's or shared with the states of the same light's other channels.
@@ -229,7 +242,7 @@ class RenderState {
     // The gel this state's samples were taken under (a sharing state may have changed it).
     std::optional<GelKey> gelSeen_;
     ShadowLayer fine_, coarse_;
-    bool classified_ = false;
+    bool classified_ = false;  // (by fine_'s passes as they are: a pass added clears it)
     // The pixels classify() looked at: the passes' touched window grown by its dilation (a
     // grown pixel may lie beyond every pass's shadow work, and still be sampled).
     TileWindow classifiedWindow_{0, 0, 0, 0};

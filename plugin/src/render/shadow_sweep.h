@@ -76,8 +76,8 @@ class ShadowSweep {
             const int k = floorToInt(line) - kMin_;
             if (unsigned(k) >= unsigned(lines_)) continue;
             const double lo = a0 + q * dqx, hi = b0 + q * dqx;
-            int c0 = -floorToInt(0.5 - lo), c1 = floorToInt(hi - 0.5);
-            if (c0 > c1) c0 = c1 = floorToInt(0.5 * (lo + hi));
+            // The columns the run meets (column c spans [c, c + 1)).
+            int c0 = floorToInt(lo), c1 = floorToInt(hi);
             c0 = std::max(c0 - columnOffset_, 0);
             c1 = std::min(c1 - columnOffset_, columns_ - 1);
             if (c0 > c1) continue;
