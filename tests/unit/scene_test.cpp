@@ -1,6 +1,9 @@
 // The SVG scene: heights, overrides, ids, and refusal of hostile documents.
 #include <gtest/gtest.h>
 
+#include <cairo.h>
+
+#include <functional>
 #include <string>
 
 #include "core/error.h"
@@ -55,6 +58,40 @@ TEST(Scene, HeightsElevationsGroupsAndOverrides) {
     EXPECT_EQ(overridden->objects()[0].id, "a");
     EXPECT_EQ(overridden->objects()[0].top(), 8);
     EXPECT_THROW(load(std::string(kHead) + "</svg>", {{"missing", 1, 0}}), Error);
+}
+
+// A raised object's shape is drawn at full opacity through its ancestors (its coverage is its
+// mask); the flat art beside it in a translucent group keeps the group's opacity.
+TEST(Scene, FlatArtKeepsTheOpacityOfGroupsWithRaisedObjects) {
+    const auto scene = load(std::string(kHead) +
+                            "<g opacity='0.5' style='fill:#000000'><rect x='10' y='20' width='20' "
+                            "height='20'/><rect x='60' y='20' width='20' height='20' "
+                            "data-height='3'/></g><g opacity='0.5'><rect x='110' y='20' "
+                            "width='20' height='20'/><rect x='160' y='20' width='20' height='20' "
+                            "data-height='3'/></g></svg>");
+    ASSERT_EQ(scene->objects().size(), 2u);
+    auto alphaAt = [](const std::function<void(cairo_t *)> &draw, int x, int y) {
+        cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 300, 200);
+        cairo_t *cr = cairo_create(s);
+        draw(cr);
+        cairo_destroy(cr);
+        cairo_surface_flush(s);
+        const uint32_t pixel = reinterpret_cast<const uint32_t *>(
+            cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s))[x];
+        cairo_surface_destroy(s);
+        return int(pixel >> 24);
+    };
+    const PixelGrid grid{{10, 20}, 1};
+    for (const int x : {10, 110}) {  // (canvas x + 10, y + 10 in the window)
+        EXPECT_NEAR(alphaAt([&](cairo_t *cr) { scene->drawFlat(cr, grid, 0, 0); }, x, 10), 128, 1)
+            << x;
+        EXPECT_EQ(alphaAt([&](cairo_t *cr) { scene->drawFlat(cr, grid, 0, 0); }, x + 50, 10), 0);
+    }
+    for (size_t k = 0; k < 2; ++k)
+        EXPECT_EQ(alphaAt([&](cairo_t *cr) { scene->drawObjectShape(k, cr, grid, 0, 0); },
+                          60 + 100 * int(k), 10),
+                  255)
+            << k;
 }
 
 TEST(Scene, IdsLibrsvgCannotLookUpStillCastShadows) {

@@ -285,17 +285,31 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     // Each ancestor once: the objects of one group share it (a root with thousands of raised
     // children would otherwise collect thousands of copies of the same declaration).
     std::unordered_set<const xmlNode *> opaqueAncestors;
+    struct OwnStyle {
+        xmlNode *node;
+        bool had;
+        std::string style;
+    };
+    std::vector<OwnStyle> ownStyles;
+    const auto *styleName = reinterpret_cast<const xmlChar *>("style");
     for (xmlNode *n : walker.nodes) {
         forceOpaque(n, false);
         for (xmlNode *a = n->parent; a && a->type == XML_ELEMENT_NODE; a = a->parent) {
             if (!opaqueAncestors.insert(a).second) break;  // it and its ancestors are done
             const std::string style = xmlAttribute(a, "style");
+            ownStyles.push_back({a, xmlHasProp(a, styleName) != nullptr, style});
             const std::string forced = style + (style.empty() ? "" : ";") + "opacity:1";
-            xmlSetProp(a, reinterpret_cast<const xmlChar *>("style"),
-                       reinterpret_cast<const xmlChar *>(forced.c_str()));
+            xmlSetProp(a, styleName, reinterpret_cast<const xmlChar *>(forced.c_str()));
         }
     }
     out.shapeBatches = batchObjects(doc.get(), walker.nodes, batches);
+    // Only the shapes draw their ancestors opaque: the flat art keeps the groups' own opacity.
+    for (const OwnStyle &own : ownStyles) {
+        if (own.had)
+            xmlSetProp(own.node, styleName, reinterpret_cast<const xmlChar *>(own.style.c_str()));
+        else
+            xmlUnsetProp(own.node, styleName);
+    }
     for (xmlNode *n : walker.nodes) {
         xmlUnlinkNode(n);
         xmlFreeNode(n);
