@@ -45,6 +45,7 @@ add_library(dlls_core STATIC
     src/render/radial_sweep.cpp
     src/render/unshadowed_image.cpp
     src/scene/edge_cells.cpp
+    src/scene/packed_edge_cells.cpp
     src/scene/occluder_index.cpp
     src/scene/occluders.cpp
     src/scene/scene.cpp

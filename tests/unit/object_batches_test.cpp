@@ -65,10 +65,12 @@ TEST(ObjectBatches, AnObjectDrawsAsFromTheWholeDocument) {
     const std::string &first = docs.objectBatches.documents[0];
     EXPECT_NE(first.find("id=\"o0\""), std::string::npos);
     EXPECT_EQ(first.find("id=\"o" + std::to_string(n - 1) + "\""), std::string::npos);
-    EXPECT_LT(first.size(), docs.full.size() / 2);
+    EXPECT_LT(first.size(), svg.size() / 2);
+    EXPECT_TRUE(docs.full.empty());  // (no data-receives region to draw from it)
 
+    // (Every object has its own id, so librsvg finds it in the document as written.)
     RsvgHandle *whole = rsvg_handle_new_from_data(
-        reinterpret_cast<const guint8 *>(docs.full.data()), docs.full.size(), nullptr);
+        reinterpret_cast<const guint8 *>(svg.data()), svg.size(), nullptr);
     ASSERT_NE(whole, nullptr);
     const auto scene = Scene::load(bytes, "", {});
     ASSERT_EQ(scene->objects().size(), size_t(n));

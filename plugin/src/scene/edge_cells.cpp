@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scene/packed_edge_cells.h"
+
 namespace dlls {
 
 HalfPlane halfPlaneFromCoverage(double alpha, double gx, double gy) {
@@ -179,7 +181,7 @@ bool pieceMeets(const SubcellShape &shape, double px, double py, double qx, doub
 
 }  // namespace
 
-bool segmentMeetsEdgeCell(const EdgeCell &cell, const CellRay &ray, int i, int j, double ta,
+bool segmentMeetsEdgeCell(const EdgeCellView &cell, const CellRay &ray, int i, int j, double ta,
                           double tb) {
     constexpr int k = kSubcells;
     // In sub-cell units: x(t) = ox + t dx.

@@ -76,8 +76,10 @@ struct CellRay {
     double ax, ay, dx, dy, invDx, invDy;
 };
 
+struct EdgeCellView;  // scene/packed_edge_cells.h: a stored EdgeCell
+
 // True when the piece t in [ta, tb] of `ray`, inside cell (i, j), meets the inside of `cell`.
-bool segmentMeetsEdgeCell(const EdgeCell &cell, const CellRay &ray, int i, int j, double ta,
+bool segmentMeetsEdgeCell(const EdgeCellView &cell, const CellRay &ray, int i, int j, double ta,
                           double tb);
 
 }  // namespace dlls

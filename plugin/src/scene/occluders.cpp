@@ -107,17 +107,20 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
                             for (int v = 0; v < k; ++v)
                                 for (int u = 0; u < k; ++u)
                                     cell[size_t(v) * k + u] = raster.fit(i * k + u, ry + v);
-                            edges_.push_back(cell);
+                            edges_.add(cell);
                             edgeBits_[b] |= uint64_t(1) << ((j % kBlock) * kBlock + i % kBlock);
                         }
                     }
                 blocks_[b] = empty == total ? kEmpty : full == total ? kFull : kMixed;
             }
     }
-    if (!overflow) return;
+    if (!overflow) {
+        edges_.shrinkToFit();
+        return;
+    }
     // More outline than the budget: whole cells throughout (as without outlines), so the
     // shape is one consistent view.
-    edges_ = {};
+    edges_.clear();
     std::fill(edgeBits_.begin(), edgeBits_.end(), 0);
     for (int bj = 0; bj < blocksY_; ++bj)
         for (int bi = 0; bi < blocksX_; ++bi) {
@@ -134,19 +137,24 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
 }
 
 bool OccluderMask::insideCell(int i, int j, double x, double y) const {
-    if (const EdgeCell *e = edgeCell(i, j)) {
+    if (EdgeCellView e; edgeCell(i, j, e)) {
         constexpr int k = kSubcells;
         const double u = std::clamp((x - i) * k, 0.0, double(k)),
                      v = std::clamp((y - j) * k, 0.0, double(k));
         const int si = std::min(int(u), k - 1), sj = std::min(int(v), k - 1);
-        return (*e)[size_t(sj) * k + si].contains(u - si, v - sj);
+        return e[size_t(sj) * k + si].contains(u - si, v - sj);
     }
     return cellAt(i, j);
 }
 
 bool OccluderMask::cellMeets(int i, int j, const CellRay &ray, double ta, double tb) const {
-    if (const EdgeCell *e = edgeCell(i, j)) return segmentMeetsEdgeCell(*e, ray, i, j, ta, tb);
+    if (EdgeCellView e; edgeCell(i, j, e)) return segmentMeetsEdgeCell(e, ray, i, j, ta, tb);
     return cellAt(i, j);
+}
+
+size_t OccluderMask::bytes() const {
+    return cells_.capacity() + blocks_.capacity() + edgeBits_.capacity() * sizeof(uint64_t) +
+           edgeBase_.capacity() * sizeof(uint32_t) + edges_.bytes();
 }
 
 bool OccluderMask::cellMeetsSegment(int i, int j, Point2 a, Point2 b) const {

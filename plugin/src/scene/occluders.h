@@ -28,6 +28,7 @@
 #include "core/geometry.h"
 #include "scene/edge_cells.h"
 #include "scene/occluder_index.h"
+#include "scene/packed_edge_cells.h"
 #include "scene/scene.h"
 
 namespace dlls {
@@ -66,19 +67,21 @@ class OccluderMask {
     int width() const { return width_; }
     int height() const { return height_; }
     size_t edgeCells() const { return edges_.size(); }  // cells kept with their outline
+    size_t bytes() const;  // what the mask holds
 
   private:
     enum Block : uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
     static constexpr int kBlock = 8;
 
-    // The outline's sub-cells of cell (i, j), or null when the cell is empty or full.
-    const EdgeCell *edgeCell(int i, int j) const {
+    // The outline's sub-cells of cell (i, j); false when the cell is empty or full.
+    bool edgeCell(int i, int j, EdgeCellView &view) const {
         const size_t b = size_t(j / kBlock) * blocksX_ + size_t(i / kBlock);
         const uint64_t bits = edgeBits_[b];
         const int bit = (j % kBlock) * kBlock + i % kBlock;
-        if (!((bits >> bit) & 1)) return nullptr;
+        if (!((bits >> bit) & 1)) return false;
         const uint64_t below = bit ? bits & (~uint64_t(0) >> (64 - bit)) : 0;
-        return &edges_[edgeBase_[b] + size_t(__builtin_popcountll(below))];
+        view = {&edges_, edgeBase_[b] + size_t(__builtin_popcountll(below))};
+        return true;
     }
     // Whether the piece t in [ta, tb] of `ray` meets cell (i, j).
     bool cellMeets(int i, int j, const CellRay &ray, double ta, double tb) const;
@@ -92,7 +95,7 @@ class OccluderMask {
     std::vector<uint8_t> blocks_;     // Block per 8x8 block (exact states)
     std::vector<uint64_t> edgeBits_;  // per block: which of its cells the outline crosses
     std::vector<uint32_t> edgeBase_;  // per block: its first cell in edges_
-    std::vector<EdgeCell> edges_;     // block by block, cells row-major within a block
+    PackedEdgeCells edges_;           // block by block, cells row-major within a block
 };
 
 struct Occluder {

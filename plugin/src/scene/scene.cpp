@@ -113,14 +113,16 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
                                          const std::vector<HeightOverride> &overrides) {
     const SvgDocuments docs = prepareSvg(svg, overrides, files);
     std::shared_ptr<Scene> scene(new Scene());
-    scene->full_ = loadHandle(docs.full);
+    // The full document draws only data-receives regions (which may hold raised objects); the
+    // flat one has the same root, so the same canvas.
+    if (!docs.regions.empty()) scene->full_ = loadHandle(docs.full);
     scene->flat_ = loadHandle(docs.flat);
     for (const std::string &batch : docs.objectBatches.documents)
         scene->objectBatches_.push_back(loadHandle(batch));
     for (const std::string &batch : docs.shapeBatches.documents)
         scene->shapeBatches_.push_back(loadHandle(batch));
-    scene->canvas_ = canvasOf(scene->full_);
-    scene->pxPerUnit_ = pxPerUnitOf(scene->full_, scene->canvas_, docs.preserveAspectRatio);
+    scene->canvas_ = canvasOf(scene->flat_);
+    scene->pxPerUnit_ = pxPerUnitOf(scene->flat_, scene->canvas_, docs.preserveAspectRatio);
 
     // (One move onto librsvg's deep stack for all objects, not one per object.)
     runOnDeepStack([&] {

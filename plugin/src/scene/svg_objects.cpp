@@ -279,7 +279,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     out.objects = walker.objects;
     out.regions = walker.regions;
     out.preserveAspectRatio = trimSpace(xmlAttribute(root, "preserveAspectRatio"));
-    out.full = serializeXml(doc.get());
+    if (!out.regions.empty()) out.full = serializeXml(doc.get());
     const SvgBatchPlan batches = planObjectBatches(doc.get(), walker.nodes);
     out.objectBatches = batchObjects(doc.get(), walker.nodes, batches);
     // Each ancestor once: the objects of one group share it (a root with thousands of raised

@@ -56,7 +56,7 @@ struct SvgRegion {
 };
 
 struct SvgDocuments {
-    std::string full;    // every element, raised objects carrying ids
+    std::string full;    // every element, raised objects carrying ids (only with regions)
     std::string flat;    // raised objects removed
     // The objects in small documents (scene/svg_object_batches.h), to draw one at a time: as
     // they are (their art) and at full opacity with their ancestors (their shapes: occluder
