@@ -48,6 +48,7 @@ add_library(dlls_core STATIC
     src/scene/packed_edge_cells.cpp
     src/scene/occluder_index.cpp
     src/scene/occluders.cpp
+    src/scene/parsed_batches.cpp
     src/scene/scene.cpp
     src/scene/svg_object_batches.cpp
     src/scene/svg_objects.cpp

@@ -8,27 +8,10 @@
 
 #include "core/deep_stack.h"
 #include "core/error.h"
+#include "scene/parsed_batches.h"
 
 namespace dlls {
 namespace {
-
-// The documents are self-contained (scene/svg_safety.h inlined every image they name), so
-// librsvg gets no base file: it cannot open a file or follow a reference out of them.
-RsvgHandle *loadHandle(const std::string &data) {
-    RsvgHandle *handle = rsvg_handle_new_with_flags(RSVG_HANDLE_FLAGS_NONE);  // never UNLIMITED
-    GInputStream *stream =
-        g_memory_input_stream_new_from_data(data.data(), static_cast<gssize>(data.size()), nullptr);
-    GError *error = nullptr;
-    const gboolean ok = rsvg_handle_read_stream_sync(handle, stream, nullptr, &error);
-    g_object_unref(stream);
-    if (!ok) {
-        const std::string message = error ? error->message : "unknown error";
-        if (error) g_error_free(error);
-        g_object_unref(handle);
-        throw Error(ErrorCode::Parse, "librsvg cannot load the SVG: " + message);
-    }
-    return handle;
-}
 
 Rect canvasOf(RsvgHandle *handle) {
     gboolean hasWidth, hasHeight, hasViewBox;
@@ -111,16 +94,19 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
 
 std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Confinement &files,
                                          const std::vector<HeightOverride> &overrides) {
-    const SvgDocuments docs = prepareSvg(svg, overrides, files);
+    SvgDocuments docs = prepareSvg(svg, overrides, files);
     std::shared_ptr<Scene> scene(new Scene());
     // The full document draws only data-receives regions (which may hold raised objects); the
     // flat one has the same root, so the same canvas.
-    if (!docs.regions.empty()) scene->full_ = loadHandle(docs.full);
-    scene->flat_ = loadHandle(docs.flat);
-    for (const std::string &batch : docs.objectBatches.documents)
-        scene->objectBatches_.push_back(loadHandle(batch));
-    for (const std::string &batch : docs.shapeBatches.documents)
-        scene->shapeBatches_.push_back(loadHandle(batch));
+    if (!docs.regions.empty()) scene->full_ = parseSvgHandle(docs.full);
+    scene->flat_ = parseSvgHandle(docs.flat);
+    scene->objectBatches_ = std::make_unique<ParsedBatches>(
+        std::move(docs.objectBatches.documents), kParsedBatchBytes);
+    scene->shapeBatches_ = std::make_unique<ParsedBatches>(
+        std::move(docs.shapeBatches.documents), kParsedBatchBytes);
+    // Every batch parsed once now, so a document librsvg refuses fails here, not in a render
+    // (the shapes' below, for their ink bounds; those that fit stay parsed).
+    for (size_t b = 0; b < scene->objectBatches_->size(); ++b) scene->objectBatches_->handle(b);
     scene->canvas_ = canvasOf(scene->flat_);
     scene->pxPerUnit_ = pxPerUnitOf(scene->flat_, scene->canvas_, docs.preserveAspectRatio);
 
@@ -148,7 +134,7 @@ Rect Scene::inkBounds(size_t batch, const std::string &id) const {
     cairo_surface_t *recording = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
     cairo_t *cr = cairo_create(recording);
     try {
-        draw(shapeBatches_.at(batch), ("#" + id).c_str(), cr, PixelGrid{{0, 0}, 1}, 0, 0);
+        draw(*shapeBatches_, batch, ("#" + id).c_str(), cr, PixelGrid{{0, 0}, 1}, 0, 0);
     } catch (...) {
         cairo_destroy(cr);
         cairo_surface_destroy(recording);
@@ -164,8 +150,6 @@ Rect Scene::inkBounds(size_t batch, const std::string &id) const {
 Scene::~Scene() {
     for (RsvgHandle *h : {full_, flat_})
         if (h) g_object_unref(h);
-    for (const auto *batches : {&objectBatches_, &shapeBatches_})
-        for (RsvgHandle *h : *batches) g_object_unref(h);
 }
 
 double Scene::tallestTop() const {
@@ -174,12 +158,23 @@ double Scene::tallestTop() const {
     return top;
 }
 
+void Scene::draw(ParsedBatches &batches, size_t batch, const char *id, cairo_t *cr,
+                 const PixelGrid &grid, int x0, int y0) const {
+    std::lock_guard lock(rsvgMutex_);
+    drawLocked(batches.handle(batch), id, cr, grid, x0, y0);
+}
+
 void Scene::draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
                  int y0) const {
+    std::lock_guard lock(rsvgMutex_);
+    drawLocked(handle, id, cr, grid, x0, y0);
+}
+
+void Scene::drawLocked(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid,
+                       int x0, int y0) const {
     const RsvgRectangle viewport{(canvas_.x - grid.origin.x) * grid.scale - x0,
                                  (canvas_.y - grid.origin.y) * grid.scale - y0,
                                  canvas_.width * grid.scale, canvas_.height * grid.scale};
-    std::lock_guard lock(rsvgMutex_);
     GError *error = nullptr;
     gboolean ok = false;
     runOnDeepStack([&] {
@@ -199,13 +194,13 @@ void Scene::drawFlat(cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
 
 void Scene::drawObject(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {
     const SceneObject &o = objects_.at(index);
-    draw(objectBatches_.at(o.batch), ("#" + o.layerId).c_str(), cr, grid, x0, y0);
+    draw(*objectBatches_, o.batch, ("#" + o.layerId).c_str(), cr, grid, x0, y0);
 }
 
 void Scene::drawObjectShape(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
                             int y0) const {
     const SceneObject &o = objects_.at(index);
-    draw(shapeBatches_.at(o.batch), ("#" + o.layerId).c_str(), cr, grid, x0, y0);
+    draw(*shapeBatches_, o.batch, ("#" + o.layerId).c_str(), cr, grid, x0, y0);
 }
 
 void Scene::drawRegion(size_t index, cairo_t *cr, const PixelGrid &grid, int x0, int y0) const {

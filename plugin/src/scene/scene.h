@@ -19,6 +19,12 @@ typedef struct _RsvgHandle RsvgHandle;
 
 namespace dlls {
 
+class ParsedBatches;
+
+// Bytes of batch documents a scene keeps parsed at a time, per kind (art, shapes): librsvg's
+// parse of 2 MiB of elements is some 40 MiB (a map of 10 000 buildings stays parsed whole).
+inline constexpr size_t kParsedBatchBytes = size_t(2) << 20;
+
 struct SceneObject {
     std::string id;                                // as the document names it
     std::string layerId;                           // what librsvg draws it by
@@ -82,14 +88,19 @@ class Scene {
     Rect inkBounds(size_t batch, const std::string &id) const;
     void draw(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
               int y0) const;
+    void draw(ParsedBatches &batches, size_t batch, const char *id, cairo_t *cr,
+              const PixelGrid &grid, int x0, int y0) const;
+    void drawLocked(RsvgHandle *handle, const char *id, cairo_t *cr, const PixelGrid &grid, int x0,
+                    int y0) const;  // (rsvgMutex_ held)
 
     Rect canvas_;
     double pxPerUnit_ = 1;
     std::vector<SceneObject> objects_;
     std::vector<SvgRegion> regions_;
     RsvgHandle *full_ = nullptr, *flat_ = nullptr;
-    // Per batch of objects (scene/svg_object_batches.h): their art, their shapes.
-    std::vector<RsvgHandle *> objectBatches_, shapeBatches_;
+    // Per batch of objects (scene/svg_object_batches.h): their art, their shapes, parsed on
+    // demand (scene/parsed_batches.h; guarded by rsvgMutex_).
+    std::unique_ptr<ParsedBatches> objectBatches_, shapeBatches_;
     mutable std::mutex rsvgMutex_;
 };
 
