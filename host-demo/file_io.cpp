@@ -1,5 +1,6 @@
 #include "file_io.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -64,6 +65,14 @@ void writeFileAtomically(const std::string &path, const std::vector<char> &bytes
     std::string name = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    // The target's mode when it exists, else a new file's under the umask (mkstemp gives 0600).
+    if (fs::exists(status)) {
+        ::fchmod(fd, mode_t(status.permissions()) & 07777);
+    } else {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        ::fchmod(fd, 0666 & ~mask);
+    }
     size_t done = 0;
     while (done < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);

@@ -96,6 +96,40 @@ std::string unknownOption(const CLI::App &app, int argc, char **argv) {
     return "";
 }
 
+// What each option takes, as --help shows it (the values are parsed as text, with their own
+// messages, so CLI11 would otherwise show every one as TEXT).
+void nameOptionTypes(CLI::App &app) {
+    static const std::pair<const char *, const char *> kTypes[] = {
+        {"scene", "FILE"},           {"output", "FILE"},
+        {"light-map", "FILE"},       {"irradiance", "FILE"},
+        {"gel", "FILE"},             {"light", "FILE"},
+        {"save-to", "FILE"},         {"export", "FILE"},
+        {"plugin", "FILE"},          {"base-dir", "DIR"},
+        {"allow-dir", "DIR"},        {"depth", "8|16"},
+        {"tile", "INT"},             {"samples", "INT"},
+        {"seed", "INT"},             {"threads", "INT"},
+        {"width", "INT"},            {"height", "INT"},
+        {"scale", "NUMBER"},         {"dpi", "NUMBER"},
+        {"alpha-s", "NUMBER"},       {"alpha-e", "NUMBER"},
+        {"gel-height", "NUMBER"},    {"intensity", "NUMBER"},
+        {"gel-rotation", "DEGREES"}, {"region", "X,Y,W,H"},
+        {"rect", "X,Y,W,H"},         {"shadow-dir", "DX,DY"},
+        {"blur", "KA,KB[,DEG]"},     {"ambient", "A|R,G,B"},
+        {"color", "R,G,B"},          {"quality", "draft|preview|final|reference"},
+        {"normalize", "exact|paper"}, {"select", "N|NAME"},
+        {"size", "WxH"},             {"name", "NAME"}};
+    auto name = [](CLI::App &scope) {
+        for (CLI::Option *o : scope.get_options()) {
+            const std::string key =
+                o->get_lnames().empty() ? o->get_name(true) : o->get_lnames().front();
+            for (const auto &[option, type] : kTypes)
+                if (key == option && o->get_type_size() != 0) o->type_name(type);
+        }
+    };
+    name(app);
+    for (CLI::App *sub : app.get_subcommands({})) name(*sub);
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -147,6 +181,8 @@ int main(int argc, char **argv) {
     bool json = false;
     lightCommand->add_flag("--json", json, "print JSON");
 
+    nameOptionTypes(app);
+
     // Name an unknown command instead of CLI11's "A subcommand is required".
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -158,10 +194,16 @@ int main(int argc, char **argv) {
         const auto commands =
             app.get_subcommands([&](const CLI::App *c) { return c->get_name() == arg; });
         if (commands.empty()) {
-            std::fprintf(
-                stderr,
-                "dlls-demo: error: unknown command '%s' (expected: render, store, edit or light)\n",
-                arg.c_str());
+            std::string best;
+            size_t distance = 3;  // near misses only (two edits at most)
+            for (const CLI::App *c : app.get_subcommands({}))
+                if (const size_t d = editDistance(arg, c->get_name()); d < distance) {
+                    distance = d;
+                    best = c->get_name();
+                }
+            std::fprintf(stderr, "dlls-demo: error: unknown command '%s' (%s)\n", arg.c_str(),
+                         best.empty() ? "expected: render, store, edit or light"
+                                      : ("did you mean '" + best + "'?").c_str());
             return kExitUsage;
         }
         break;

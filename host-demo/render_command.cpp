@@ -82,7 +82,8 @@ struct ProgressBar {
 
 void RenderOptions::addTo(CLI::App &command) {
     command_ = &command;
-    command.add_option("scene", scene, "the SVG scene")->required();
+    command.add_option("scene", scene, "the SVG scene (- reads it from standard input)")
+        ->required();
     command
         .add_option("-o,--output", output,
                     "the lit design (PNG or EXR; tiled: EXR or TIFF; - writes PNG to stdout)")
@@ -109,6 +110,11 @@ void RenderOptions::addTo(CLI::App &command) {
                        "dots per inch for documents with a physical width/height (mm, cm, in, pt, "
                        "pc, px at 96 per inch; without them a user unit is one CSS pixel); "
                        "instead of --scale");
+    command.add_option("--width", width,
+                       "output width in pixels, instead of --scale (with --height too: the "
+                       "largest size within both, the aspect kept)");
+    command.add_option("--height", height,
+                       "output height in pixels, instead of --scale (alone: the width follows)");
     command.add_option("--threads", threads, "worker threads (default: one per core)");
     command.add_flag("--light-art", lightArt, "light raised objects at their own height");
     folders.addTo(command);
@@ -180,15 +186,27 @@ struct TiledProgress {
 
 int RenderOptions::run(const std::string &pluginPath) const {
     // Everything that can be checked before the render is checked first.
-    if (!scale.empty() && !dpi.empty())
-        throw std::invalid_argument("--scale and --dpi are alternatives: give one");
-    // --scale (pixels per user unit) or --dpi, resolved against the document below.
+    const bool bySize = !width.empty() || !height.empty();
+    if (int(!scale.empty()) + int(!dpi.empty()) + int(bySize) > 1)
+        throw std::invalid_argument(
+            "--scale, --dpi and --width/--height are alternatives: give one");
+    // --scale (pixels per user unit), --dpi or --width/--height, resolved against the
+    // document below.
     const bool byDpi = !dpi.empty();
     const std::string &sizeText = byDpi ? dpi : scale, sizeOption = byDpi ? "--dpi" : "--scale";
     const double given = sizeText.empty() ? 1 : parseNumber(sizeText, sizeOption);
     if (!(std::isfinite(given) && given > 0))
         throw std::invalid_argument(sizeOption + " must be a finite number > 0, got '" + sizeText +
                                     "'");
+    const double widthGiven = width.empty() ? 0 : double(parseCount(width, "--width", 1 << 20));
+    const double heightGiven =
+        height.empty() ? 0 : double(parseCount(height, "--height", 1 << 20));
+    if ((!width.empty() && widthGiven < 1) || (!height.empty() && heightGiven < 1))
+        throw std::invalid_argument("--width and --height must be at least 1 pixel");
+    if (scene == "-" && std::find(light.lightFiles.begin(), light.lightFiles.end(), "-") !=
+                            light.lightFiles.end())
+        throw std::invalid_argument(
+            "the scene and --light cannot both read standard input (-)");
     int tileSize = 0;
     if (!tile.empty()) {
         tileSize = int(parseCount(tile, "--tile", 4096));
@@ -212,7 +230,9 @@ int RenderOptions::run(const std::string &pluginPath) const {
         throw std::invalid_argument("--depth must be 8 or 16, got '" + depth + "'");
     const uint32_t bits = depth == "16" ? 16 : 8;
 
-    const std::vector<char> svg = readFile(scene);
+    // (A scene on standard input resolves its relative references in --base-dir, else the
+    // current folder, as a file there would.)
+    const std::vector<char> svg = readFileOrStdin(scene, size_t(64) << 20);
     const dlls::Plugin plugin(findPlugin(pluginPath));
     const dlls::Instance instance(plugin);
     const dlls::LightApi lightApi(instance);
@@ -221,12 +241,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls::Scene sceneHandle =
         api.loadScene(svg.data(), svg.size(), baseDir.c_str(), nullptr, 0, folders.allowed);
     const dlls_scene_info info = api.info(sceneHandle);
-    // Pixels per canvas unit: given, or from the DPI and the document's physical size.
     const double pxPerUnit = info.px_per_unit > 0 ? info.px_per_unit : 1;
-    const double s = byDpi ? given / 96 * pxPerUnit : given;
-    if (!(std::isfinite(s) && s > 0))
-        throw std::invalid_argument("--dpi " + dpi + " gives no usable scale");
-
     dlls_rect_d area = info.canvas;
     if (!region.empty()) {
         const auto v = parseList(region, "--region", 4, 4);
@@ -240,6 +255,17 @@ int RenderOptions::run(const std::string &pluginPath) const {
             throw std::invalid_argument("--region " + region + " lies outside the canvas " +
                                         formatRect(c));
     }
+    // Pixels per canvas unit: given, from the DPI and the document's physical size, or the
+    // largest that fits the size asked for.
+    double s = byDpi ? given / 96 * pxPerUnit : given;
+    if (bySize) {
+        const double sw = widthGiven > 0 ? widthGiven / area.width : INFINITY,
+                     sh = heightGiven > 0 ? heightGiven / area.height : INFINITY;
+        s = std::min(sw, sh);
+    }
+    if (!(std::isfinite(s) && s > 0))
+        throw std::invalid_argument(byDpi ? "--dpi " + dpi + " gives no usable scale"
+                                          : std::string("the size asked for gives no usable scale"));
     const double widthPx = std::ceil(area.width * s - 1e-9);
     const double heightPx = std::ceil(area.height * s - 1e-9);
     // Bounded before anything is allocated or written: a tiled render streams to disk, but its

@@ -14,7 +14,7 @@ namespace demo {
 
 struct RenderOptions {
     std::string scene, output, irradiance, lightMap, depth = "8";
-    std::string quality = "final", samples, seed, scale, dpi, threads, tile, region;
+    std::string quality = "final", samples, seed, scale, dpi, width, height, threads, tile, region;
     DocumentFolders folders;
     bool lightArt = false, report = false;
     LightOptions light;

@@ -1,6 +1,7 @@
 // The command-line contract of dlls-demo (DESIGN.md section 5).
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -177,7 +178,7 @@ TEST(CliRender, DpiRendersPhysicalDocumentsAtTheirSize) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(imageSize(dir / "s.png").first, 200u);  // 800 units at a quarter
     expectOneLineError({"render", card, "-o", dir / "x.png", "--dpi", "96", "--scale", "2"},
-                       "--scale and --dpi are alternatives");
+                       "--scale, --dpi and --width/--height are alternatives");
     expectOneLineError({"render", card, "-o", dir / "x.png", "--dpi", "-3"},
                        "--dpi must be a finite number > 0");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
@@ -744,6 +745,92 @@ TEST(CliLights, StoreAddsListsAndRemovesLightsAndRenderSumsThem) {
 
 // The light options' domains and defaults come from the plugin's description of the light
 // (dlls.light_fields/1), not from a copy in the demo.
+// As rsvg-convert and resvg take them: the scene on standard input, a size in pixels.
+TEST(CliRender, ReadsTheSceneFromStandardInputAndTakesASizeInPixels) {
+    TempDir dir;
+    const std::string scene = kSceneDir + "/scene.svg";
+    const std::vector<std::string> common{"--quality", "draft", "--base-dir", kSceneDir};
+    auto render = [&](const std::string &input, const std::string &out,
+                      std::vector<std::string> size, const std::string &stdinFile = "/dev/null") {
+        std::vector<std::string> args{"render", input, "-o", out};
+        args.insert(args.end(), common.begin(), common.end());
+        args.insert(args.end(), size.begin(), size.end());
+        return runDemo(args, stdinFile);
+    };
+    ASSERT_EQ(render(scene, dir / "file.png", {"--scale", "0.25"}).status, 0);
+    const DemoResult piped = render("-", dir / "piped.png", {"--scale", "0.25"}, scene);
+    ASSERT_EQ(piped.status, 0) << piped.err;
+    EXPECT_EQ(readFile(dir / "piped.png"), readFile(dir / "file.png"));
+
+    const auto [w, h] = imageSize(dir / "file.png");
+    ASSERT_GT(w, 0u);
+    ASSERT_EQ(render(scene, dir / "w.png", {"--width", std::to_string(2 * w)}).status, 0);
+    EXPECT_EQ(imageSize(dir / "w.png"), std::make_pair(2 * w, 2 * h));
+    ASSERT_EQ(render(scene, dir / "h.png", {"--height", std::to_string(h)}).status, 0);
+    EXPECT_EQ(readFile(dir / "h.png"), readFile(dir / "file.png"));  // the same scale: 0.25
+    // Both: the largest size within them, the aspect kept.
+    ASSERT_EQ(render(scene, dir / "wh.png",
+                     {"--width", std::to_string(4 * w), "--height", std::to_string(h)})
+                  .status,
+              0);
+    EXPECT_EQ(imageSize(dir / "wh.png"), std::make_pair(w, h));
+
+    expectOneLineError({"render", scene, "-o", dir / "x.png", "--width", "100", "--scale", "2"},
+                       "alternatives");
+    expectOneLineError({"render", scene, "-o", dir / "x.png", "--height", "0"},
+                       "at least 1 pixel");
+    expectOneLineError({"render", scene, "-o", dir / "x.png", "--width", "12.5"}, "--width");
+    expectOneLineError({"render", "-", "-o", dir / "x.png", "--light", "-"},
+                       "cannot both read standard input");
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
+// Written files get the mode any program writing them would give: a new one 0666 under the
+// umask (not mkstemp's 0600), a replaced one its own.
+TEST(CliRender, OutputsHonourTheUmaskAndKeepAReplacedFilesMode) {
+    TempDir dir;
+    namespace fs = std::filesystem;
+    auto mode = [](const std::string &path) {
+        return fs::status(path).permissions() & fs::perms::mask;
+    };
+    const mode_t before = ::umask(027);
+    const DemoResult r = runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "out.png",
+                                  "--quality", "draft", "--scale", "0.1"});
+    ::umask(022);
+    const DemoResult again = runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "new.png",
+                                      "--quality", "draft", "--scale", "0.1"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_EQ(mode(dir / "out.png"), fs::perms(0640));
+    EXPECT_EQ(mode(dir / "new.png"), fs::perms(0644));
+    fs::permissions(dir / "new.png", fs::perms(0604));
+    ASSERT_EQ(runDemo({"render", kSceneDir + "/scene.svg", "-o", dir / "new.png", "--quality",
+                       "draft", "--scale", "0.1"})
+                  .status,
+              0);
+    EXPECT_EQ(mode(dir / "new.png"), fs::perms(0604));
+    // The store command's SVG too.
+    fs::copy_file(kSceneDir + "/scene.svg", dir / "scene.svg");
+    fs::copy_file(kSceneDir + "/blinds.svg", dir / "blinds.svg");  // (its stored gel)
+    fs::permissions(dir / "scene.svg", fs::perms(0664));
+    const DemoResult stored = runDemo({"store", dir / "scene.svg", "--alpha-s", "0.6"});
+    ASSERT_EQ(stored.status, 0) << stored.err;
+    EXPECT_EQ(mode(dir / "scene.svg"), fs::perms(0664));
+    ::umask(before);
+}
+
+TEST(CliHelp, OptionsShowWhatTheyTakeAndAMistypedCommandIsNamed) {
+    const DemoResult r = runDemo({"render", "--help"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char *shown : {"--scale NUMBER", "--width INT", "--region X,Y,W,H",
+                              "--shadow-dir DX,DY", "--quality draft|preview|final|reference",
+                              "-o,--output FILE", "--blur KA,KB[,DEG]"})
+        EXPECT_NE(r.out.find(shown), std::string::npos) << shown;
+    EXPECT_EQ(r.out.find(" TEXT"), std::string::npos) << r.out;
+    expectOneLineError({"rendr", "x.svg"}, "unknown command 'rendr' (did you mean 'render'?)");
+    expectOneLineError({"paint", "x.svg"}, "expected: render, store, edit or light");
+}
+
 TEST(CliHelp, LightOptionsShowThePluginsDomainsAndDefaults) {
     const DemoResult r = runDemo({"render", "--help"});
     ASSERT_EQ(r.status, 0) << r.err;

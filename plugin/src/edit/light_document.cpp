@@ -211,7 +211,11 @@ bool StoredLight::operator==(const StoredLight &o) const {
 }
 
 bool StoredSetLight::operator==(const StoredSetLight &o) const {
-    return light == o.light && name == o.name && color == o.color;
+    // A set light's own ambient is not part of it (the set's is), nor written: left out, so a
+    // one-light document's ambient carried into its set still reads back as the same light.
+    LightParams a = light.params, b = o.light.params;
+    a.ambient = b.ambient = 0;
+    return light.gel == o.light.gel && a == b && name == o.name && color == o.color;
 }
 
 std::string lightToJson(const StoredLight &light) {
