@@ -201,7 +201,7 @@ set(DLLS_INKEX_DIR /usr/share/inkscape/extensions)
 add_test(NAME inkscape.extension_through_inkex
     COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/test_extension.py -v)
 set_tests_properties(inkscape.extension_through_inkex PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${DLLS_INKEX_DIR};DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${DLLS_INKEX_DIR};DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_DEMO=$<TARGET_FILE:dlls-demo>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 find_program(DLLS_INKSCAPE inkscape)
 if(DLLS_INKSCAPE)
     add_test(NAME inkscape.inside_inkscape_under_xvfb

@@ -28,6 +28,9 @@ import dlls  # noqa: E402
 from dlls import abi  # noqa: E402
 
 LAYER_ID = "dlls-light-layer"
+# What this extension adds from a render carries this attribute: every host's scene loading
+# (the plugin's) skips it, so a saved document is lit once, and the next run replaces it.
+OUTPUT_MARKER = "data-dlls-output"
 GEL_ID = "dlls-gel"
 METADATA_ID = "dlls-light"
 LIGHT_NS = "urn:dlls:light:1"
@@ -71,9 +74,11 @@ class DllsLight(inkex.EffectExtension):
 
     def effect(self):
         svg = self.svg
-        old = svg.getElementById(LAYER_ID)
-        if old is not None:  # our last result is not part of the scene
-            old.getparent().remove(old)
+        # Our last result is not part of the scene (the plugin skips it too; removed here so
+        # that this run's replaces it).
+        for old in svg.xpath("//*[@%s or @id='%s']" % (OUTPUT_MARKER, LAYER_ID)):
+            if old.getparent() is not None:
+                old.getparent().remove(old)
         path = self.document_path() or ""
         folder = os.path.dirname(os.path.abspath(path)) if path else None
         data = svg.tostring()
@@ -251,6 +256,7 @@ class DllsLight(inkex.EffectExtension):
     def insert_layer(self, png, canvas):
         layer = inkex.Layer.new("DLLS light")
         layer.set("id", LAYER_ID)
+        layer.set(OUTPUT_MARKER, "light-layer")
         layer.set("sodipodi:insensitive", "true")
         if self.options.mode == "lightmap":
             layer.style["mix-blend-mode"] = "multiply"

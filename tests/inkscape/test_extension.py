@@ -123,6 +123,35 @@ class LightEffect(unittest.TestCase):
         self.assertIn('"texture_rect":[0.0,0.0,100.0,60.0]', stored)
         self.assertIn('"alpha_s":0.6', stored)
 
+    def test_a_saved_result_is_replaced_and_never_lit_again(self):
+        args = ["--source=dialog", "--alpha_s=0.6", "--quality=draft", "--dpi=48"]
+        status, first, err = run("dlls_light.py", MM_DOCUMENT.encode(), args)
+        self.assertEqual(status, 0, err)
+        # (Another light: inkex writes nothing for a document that did not change.)
+        status, second, err = run("dlls_light.py", first, args + ["--alpha_s=0.5"])
+        self.assertEqual(status, 0, err)
+        tree = etree.fromstring(second)
+        (layer,) = layers(tree)  # one layer: the first run's was replaced
+        self.assertEqual(layer.get("data-dlls-output"), "light-layer")
+        # The same light map as a first run at 0.5 on the design alone: the old layer was not
+        # part of the scene.
+        status, alone, err = run("dlls_light.py", MM_DOCUMENT.encode(), args + ["--alpha_s=0.5"])
+        self.assertEqual(layer_png(etree.fromstring(alone))[2], layer_png(tree)[2])
+        # Another host (the CLI) rendering the saved document lights the design once: as if
+        # the layer were not there (the stored light is the same in both).
+        layer.getparent().remove(layer)
+        without = etree.tostring(tree)
+        with tempfile.TemporaryDirectory() as work:
+            outputs = []
+            for name, document in (("plain", without), ("saved", second)):
+                svg, png = os.path.join(work, name + ".svg"), os.path.join(work, name + ".png")
+                with open(svg, "wb") as f:
+                    f.write(document)
+                subprocess.run([os.environ["DLLS_DEMO"], "render", svg, "-o", png, "--quality",
+                                "draft", "--dpi", "48"], check=True, timeout=120)
+                outputs.append(read_png(open(png, "rb").read()))
+            self.assertEqual(outputs[0], outputs[1])
+
     def test_a_document_with_several_lights_renders_them_all(self):
         document = RED_AND_BLUE
         status, out, err = run("dlls_light.py", document.encode(),

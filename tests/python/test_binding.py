@@ -69,6 +69,18 @@ class Binding(unittest.TestCase):
         e = self.plugin.render(flat, light, quality="draft").array()
         self.assertAlmostEqual(float(e[14, 14, 0]), 1.0, delta=1e-3)
 
+    def test_a_saved_renders_output_is_not_lit_again(self):
+        # What a host added from a render (data-dlls-output) is not part of the scene.
+        saved = SCENE.replace("</svg>", "<g data-dlls-output='light-layer'><rect width='40' "
+                              "height='30' fill='#000'/><rect x='30' y='2' width='4' height='4' "
+                              "data-height='9'/></g></svg>")
+        plain, marked = (self.plugin.load_scene(data=d) for d in (SCENE, saved))
+        self.assertEqual(marked.object_count, 1)
+        light = self.plugin.default_light(texture_rect=plain.canvas, alpha_s=0.7)
+        a, b = (self.plugin.render(s, light, quality="draft", composite=True).array()
+                for s in (plain, marked))
+        self.assertTrue(numpy.array_equal(a, b))
+
     def test_the_flagship_sample_with_its_stored_light_and_gel(self):
         path = os.path.join(SAMPLES, "still-life", "scene.svg")
         with open(path, "rb") as f:

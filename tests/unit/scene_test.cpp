@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "scene/scene.h"
@@ -92,6 +93,36 @@ TEST(Scene, FlatArtKeepsTheOpacityOfGroupsWithRaisedObjects) {
                           60 + 100 * int(k), 10),
                   255)
             << k;
+}
+
+// A render's output saved into the document (the marker, or the older layer's id) is not part
+// of the scene: not an object, not drawn, its images not read.
+TEST(Scene, AHostsRenderOutputInTheDocumentIsSkipped) {
+    const std::string design = "<rect x='10' y='20' width='20' height='20' fill='#000'/>"
+                               "<rect id='raised' x='60' y='20' width='20' height='20' "
+                               "data-height='3'/>";
+    const std::string output =
+        "<g data-dlls-output='light-layer'><image x='10' y='20' width='300' height='200' "
+        "href='missing.png'/><rect x='100' y='20' width='20' height='20' data-height='9'/></g>"
+        "<defs><clipPath data-dlls-output='clip' id='c'><rect width='5' height='5'/></clipPath>"
+        "</defs><g id='dlls-light-layer'><rect x='150' y='20' width='20' height='20' "
+        "fill='#000'/></g>";
+    const auto plain = load(std::string(kHead) + design + "</svg>");
+    const auto saved = load(std::string(kHead) + design + output + "</svg>");
+    ASSERT_EQ(saved->objects().size(), 1u);
+    EXPECT_EQ(saved->objects()[0].id, "raised");
+    auto flat = [](const Scene &scene) {
+        cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 300, 200);
+        cairo_t *cr = cairo_create(s);
+        scene.drawFlat(cr, PixelGrid{{10, 20}, 1}, 0, 0);
+        cairo_destroy(cr);
+        cairo_surface_flush(s);
+        const auto *data = cairo_image_surface_get_data(s);
+        std::vector<uint8_t> pixels(data, data + cairo_image_surface_get_stride(s) * 200);
+        cairo_surface_destroy(s);
+        return pixels;
+    };
+    EXPECT_EQ(flat(*saved), flat(*plain));
 }
 
 TEST(Scene, IdsLibrsvgCannotLookUpStillCastShadows) {

@@ -267,6 +267,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
 
     XmlDocPtr doc = parseSvgXml(svg);
     xmlNode *root = xmlDocGetRootElement(doc.get());
+    removeRenderOutput(root);  // a saved render's light is not part of the scene
 
     SvgBudget budget;
     secureSvgDocument(doc.get(), files, budget);

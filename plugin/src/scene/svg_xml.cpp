@@ -3,6 +3,7 @@
 #include <cstring>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "scene/svg_objects.h"
@@ -84,6 +85,28 @@ XmlDocPtr parseSvgXml(std::span<const uint8_t> svg) {
     if (!root || std::strcmp(reinterpret_cast<const char *>(root->name), "svg") != 0)
         throw Error(ErrorCode::Parse, "the document's root element is not <svg>");
     return doc;
+}
+
+size_t removeRenderOutput(xmlNode *root) {
+    std::vector<xmlNode *> output;
+    // (Iterative: the document's depth is bounded later, by the walker, not yet here.)
+    std::vector<xmlNode *> pending{root};
+    while (!pending.empty()) {
+        xmlNode *n = pending.back();
+        pending.pop_back();
+        if (n->type != XML_ELEMENT_NODE) continue;
+        if (n != root && (xmlHasProp(n, reinterpret_cast<const xmlChar *>(kOutputMarker)) ||
+                          xmlAttribute(n, "id") == kLegacyOutputLayerId)) {
+            output.push_back(n);
+            continue;  // (its subtree goes with it)
+        }
+        for (xmlNode *c = n->children; c; c = c->next) pending.push_back(c);
+    }
+    for (xmlNode *n : output) {
+        xmlUnlinkNode(n);
+        xmlFreeNode(n);
+    }
+    return output.size();
 }
 
 }  // namespace dlls

@@ -32,4 +32,13 @@ std::string trimSpace(const std::string &s);
 // Elements whose subtree is not rendered where it stands (defs, clipPath, style...).
 bool isNonRenderingElement(const std::string &name);
 
+// What a host adds to a document from a render (a light layer, its images and clip paths)
+// carries this attribute, so that the document's next load skips it: a saved document is
+// lit once, whoever renders it. (Before the marker, the Inkscape extension's layer was known
+// by its id alone: that id counts too.)
+inline constexpr const char *kOutputMarker = "data-dlls-output";
+inline constexpr const char *kLegacyOutputLayerId = "dlls-light-layer";
+// Unlinks and frees every element under root that is a host's render output; returns how many.
+size_t removeRenderOutput(xmlNode *root);
+
 }  // namespace dlls
