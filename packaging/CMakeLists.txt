@@ -28,3 +28,10 @@ file(RELATIVE_PATH DLLS_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_DATADIR}/pkgconfig
 configure_file(dlls.pc.in ${CMAKE_CURRENT_BINARY_DIR}/dlls.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dlls.pc
         DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig COMPONENT sdk)
+
+# The plugin folder as a header, written when the SDK is installed (the prefix is known only
+# then): what a pkg-config host's loader reads (dlls.pc's DLLS_HAVE_PLUGIN_DIR_H).
+install(CODE "set(DLLS_INSTALLED_PLUGIN_DIR \"\${CMAKE_INSTALL_PREFIX}/${DLLS_PLUGIN_INSTALL_DIR}\")
+configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/dlls_plugin_dir.h.in\"
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/dlls/dlls_plugin_dir.h\" @ONLY)"
+    COMPONENT sdk)

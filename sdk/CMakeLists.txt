@@ -8,6 +8,9 @@ target_include_directories(dlls_sdk INTERFACE
 target_link_libraries(dlls_sdk INTERFACE ${CMAKE_DL_LIBS})
 
 install(DIRECTORY include/dlls DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
+# A complete host (load a scene, render, write a PNG), built by the downstream test both ways.
+install(FILES examples/render_png.c examples/CMakeLists.txt
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/examples COMPONENT sdk)
 install(TARGETS dlls_sdk EXPORT dllsTargets)
 
 # The Python binding, with the plugin folder relative to it (the tree stays relocatable).

@@ -72,6 +72,20 @@ set_target_properties(dlls_c_host_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUI
 target_compile_options(dlls_c_host_test PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_dependencies(dlls_c_host_test dlls)
 add_test(NAME abi.c_host COMMAND dlls_c_host_test $<TARGET_FILE:dlls>)
+# The SDK's example host (sdk/examples), strict C99, finding the plugin by dlls_loader.h's search.
+add_executable(dlls_example_render_png ${PROJECT_SOURCE_DIR}/sdk/examples/render_png.c)
+target_link_libraries(dlls_example_render_png PRIVATE dlls::sdk)
+set_target_properties(dlls_example_render_png PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                      C_EXTENSIONS OFF)
+target_compile_options(dlls_example_render_png PRIVATE -pedantic -Wall -Wextra -Werror)
+add_dependencies(dlls_example_render_png dlls)
+add_test(NAME abi.example_render_png
+    COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:dlls_example_render_png>
+            -DSCENE=${PROJECT_SOURCE_DIR}/samples/still-life/scene.svg
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example-render.png
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/run_example.cmake)
+set_tests_properties(abi.example_render_png PROPERTIES
+    ENVIRONMENT "DLLS_PLUGIN_PATH=$<TARGET_FILE_DIR:dlls>")
 # Under UBSan the module needs the sanitizer's C++ runtime, which only a C++ link brings.
 if(CMAKE_C_FLAGS MATCHES "-fsanitize")
     set_target_properties(dlls_c_host_test PROPERTIES LINKER_LANGUAGE CXX)
@@ -153,6 +167,9 @@ add_test(NAME sdk.installed_tree_find_package_and_pkg_config
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
             -DC_HOST=${CMAKE_CURRENT_SOURCE_DIR}/abi/c_host_test.c -DPYTHON=${DLLS_PYTHON}
+            -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DSCENE=${PROJECT_SOURCE_DIR}/samples/still-life/scene.svg
+            -DRUN_EXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/abi/run_example.cmake
             -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(sdk.installed_tree_find_package_and_pkg_config PROPERTIES TIMEOUT 300)
 

@@ -1,6 +1,7 @@
 # Installs the build tree into a fresh prefix, then builds and runs hosts against that prefix
 # only: with find_package(dlls) (C and C++), with pkg-config (C), and the installed dlls-demo.
 # -DBUILD=<build tree> -DWORK=<scratch folder> -DSOURCE=<this folder> -DC_HOST=<c_host_test.c>
+# -DREADME=<README.md> -DSCENE=<a sample scene> -DRUN_EXAMPLE=<tests/abi/run_example.cmake>
 # [-DPYTHON=<python3>]
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
@@ -47,6 +48,41 @@ run(${WORK}/pc_host ${pc_plugin})
 run(${PKG_CONFIG} --modversion dlls)
 if(NOT last_output MATCHES "^1\\.")
     message(FATAL_ERROR "pkg-config reports version ${last_output}")
+endif()
+
+# The installed example host, built with CMake and with pkg-config, finds the installed plugin
+# with no environment variable (dlls_loader.h: the package's DLLS_PLUGIN_DIR, the installed
+# dlls_plugin_dir.h) and renders a scene to a PNG.
+run(${CMAKE_COMMAND} -S ${prefix}/share/dlls/examples -B ${WORK}/example -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK}/example)
+run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${prefix}/share/dlls/examples/render_png.c
+    -o ${WORK}/pc_render_png ${libs})
+foreach(example ${WORK}/example/render_png ${WORK}/pc_render_png)
+    run(${CMAKE_COMMAND} -DEXAMPLE=${example} -DSCENE=${SCENE} -DOUT=${WORK}/example.png
+        -P ${RUN_EXAMPLE})
+    if(NOT last_output MATCHES "with ${prefix}/lib/dlls/libdlls.so")
+        message(FATAL_ERROR "${example} did not use the installed plugin: ${last_output}")
+    endif()
+endforeach()
+
+# The README's C host, as written there, compiled with pkg-config and run.
+file(READ ${README} readme)
+string(FIND "${readme}" "<!-- readme-c-host:" at)
+if(at LESS 0)
+    message(FATAL_ERROR "no readme-c-host block in ${README}")
+endif()
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```c\n" begin)
+string(FIND "${readme}" "\n```\n" end)
+math(EXPR begin "${begin} + 5")
+math(EXPR length "${end} - ${begin} + 1")
+string(SUBSTRING "${readme}" ${begin} ${length} snippet)
+file(WRITE ${WORK}/readme_host.c "${snippet}")
+run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${WORK}/readme_host.c
+    -o ${WORK}/readme_host ${libs})
+run(${WORK}/readme_host)
+if(NOT last_output MATCHES "^${prefix}/lib/dlls/libdlls.so: gel [0-9.]+ x [0-9.]+ at height")
+    message(FATAL_ERROR "the README's host printed: ${last_output}")
 endif()
 
 # The installed dlls-demo finds the installed plugin from its own folder.

@@ -12,6 +12,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(DLLS_HAVE_PLUGIN_DIR_H) && !defined(DLLS_PLUGIN_DIR)
+#include <dlls/dlls_plugin_dir.h>  // (installed with the SDK: pkg-config's Cflags ask for it)
+#endif
+
 namespace dlls {
 
 // A failed plugin call or load, with the result code and the plugin's message. Thrown only on
