@@ -17,12 +17,18 @@ install(TARGETS dlls_sdk EXPORT dllsTargets)
 set(DLLS_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/dlls/python)
 install(DIRECTORY python/dlls DESTINATION ${DLLS_PYTHON_INSTALL_DIR} COMPONENT python
         PATTERN __pycache__ EXCLUDE)
+install(FILES python/pyproject.toml DESTINATION ${DLLS_PYTHON_INSTALL_DIR} COMPONENT python)
+install(FILES python/_build/dlls_build.py DESTINATION ${DLLS_PYTHON_INSTALL_DIR}/_build
+        COMPONENT python)
 file(RELATIVE_PATH DLLS_PYTHON_TO_PLUGIN ${CMAKE_INSTALL_PREFIX}/${DLLS_PYTHON_INSTALL_DIR}/dlls
      ${CMAKE_INSTALL_PREFIX}/${DLLS_PLUGIN_INSTALL_DIR})
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/_install.py
-     "# Written by cmake --install: the plugin folder, relative to this package.\nPLUGIN_DIR = \"${DLLS_PYTHON_TO_PLUGIN}\"\n")
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_install.py
-        DESTINATION ${DLLS_PYTHON_INSTALL_DIR}/dlls COMPONENT python)
+# Written at install time: the plugin folder relative to the package (the tree may move) and as
+# installed (a copy pip-installs elsewhere; the prefix is known only then).
+install(CODE "file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${DLLS_PYTHON_INSTALL_DIR}/dlls/_install.py\"
+\"# Written by cmake --install: the plugin folder, relative to this package, and as installed.
+PLUGIN_DIR = \\\"${DLLS_PYTHON_TO_PLUGIN}\\\"
+PLUGIN_DIR_INSTALLED = \\\"\${CMAKE_INSTALL_PREFIX}/${DLLS_PLUGIN_INSTALL_DIR}\\\"
+\")" COMPONENT python)
 
 # The Inkscape extension; its install.sh puts it in a user's Inkscape, with the binding above.
 install(FILES ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.inx

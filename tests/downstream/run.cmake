@@ -100,6 +100,32 @@ if(PYTHON)
     endif()
 endif()
 
+# pip installs the binding into fresh virtual environments, without network: from the installed
+# tree (which then finds the installed plugin by itself) and from the source tree (which finds
+# it through pkg-config's dlls package).
+if(PYTHON)
+    foreach(from installed source)
+        set(venv ${WORK}/venv-${from})
+        run(${PYTHON} -m venv ${venv})
+        if(from STREQUAL installed)
+            set(package ${prefix}/share/dlls/python)
+        else()
+            set(package ${SOURCE}/../../sdk/python)
+        endif()
+        run(${venv}/bin/pip install --no-index --no-cache-dir ${package})
+        set(ENV{PKG_CONFIG_PATH} ${prefix}/share/pkgconfig)
+        # (A script: a semicolon in an argument would split it in CMake's lists.)
+        file(WRITE ${WORK}/pip_check.py "import dlls\nprint(dlls.__version__, dlls.Plugin().path)\n")
+        run(${venv}/bin/python ${WORK}/pip_check.py)
+        if(NOT last_output MATCHES "^[0-9.]+ ${prefix}/lib/dlls/libdlls.so")
+            message(FATAL_ERROR "pip-installed from the ${from} tree: ${last_output}")
+        endif()
+    endforeach()
+    if(NOT EXISTS ${WORK}/venv-source/lib)
+        message(FATAL_ERROR "no virtual environment")
+    endif()
+endif()
+
 # The installed Inkscape extension installs itself with the installed binding and plugin.
 set(ENV{INKSCAPE_EXTENSIONS_DIR} ${WORK}/inkscape-extensions)
 run(bash ${prefix}/share/dlls/inkscape/install.sh)

@@ -3,6 +3,8 @@ numpy and bytes, progressive passes, documents, and errors as exceptions with th
 
 Environment: DLLS_PLUGIN (the module), DLLS_SAMPLES (samples/), PYTHONPATH with the binding."""
 import os
+import pathlib
+import re
 import tempfile
 import unittest
 
@@ -68,6 +70,58 @@ class Binding(unittest.TestCase):
         self.assertEqual(flat.object_count, 0)
         e = self.plugin.render(flat, light, quality="draft").array()
         self.assertAlmostEqual(float(e[14, 14, 0]), 1.0, delta=1e-3)
+
+    def test_a_pythonic_surface(self):
+        root = pathlib.Path(__file__).resolve().parents[2]
+        pyproject = (root / "sdk" / "python" / "pyproject.toml").read_text()
+        cmake = (root / "CMakeLists.txt").read_text()
+        self.assertEqual(dlls.__version__, re.search(r'^version = "([^"]+)"', pyproject, re.M)[1])
+        self.assertEqual(dlls.__version__, re.search(r"project\(dlls VERSION (\S+)", cmake)[1])
+        self.assertIn("org.dlls.reference", repr(self.plugin))
+        light = self.plugin.default_light(alpha_s=0.5)
+        self.assertIn("alpha_s=0.5", repr(light))
+        self.assertIn("texture_rect=(0.0, 0.0, 100.0, 100.0)", repr(light))
+        with self.assertRaisesRegex(AttributeError, "no field 'alpah_s' .*'alpha_s'"):
+            light.alpah_s = 0.3
+        with self.assertRaises(AttributeError):
+            self.plugin.default_light(alpah_s=0.3)
+        with tempfile.TemporaryDirectory() as work:
+            path = pathlib.Path(work) / "scene.svg"
+            path.write_text(SCENE)
+            scene = self.plugin.load_scene(path)  # os.PathLike wherever a path is taken
+            self.assertIn("1 raised objects", repr(scene))
+            light = self.plugin.default_light(texture_rect=scene.canvas)
+            with self.assertRaisesRegex(ValueError, "quality must be one of draft, preview, "
+                                                    "final, reference, got 'best'"):
+                self.plugin.render(scene, light, quality="best")
+            with self.assertRaises(ValueError):
+                self.plugin.render(scene, light, composite="png")
+            image = self.plugin.render(scene, light, quality="draft")
+            self.assertEqual(repr(image), "<dlls.Image 40 x 30, RGB float (linear)>")
+            a = numpy.asarray(image)
+            self.assertEqual((a.dtype, a.shape), (numpy.float32, (30, 40, 3)))
+            self.assertEqual(image._repr_png_()[:8], b"\x89PNG\r\n\x1a\n")
+            self.plugin.write_image(pathlib.Path(work) / "e.png", image)
+            self.assertTrue((pathlib.Path(work) / "e.png").exists())
+
+            # A callback's exception reaches the caller (the render cancelled underneath).
+            class Stop(Exception):
+                pass
+
+            def progress(fraction):
+                raise Stop("from the callback")
+            with self.assertRaisesRegex(Stop, "from the callback"):
+                self.plugin.render(scene, light, quality="final", progress=progress)
+            # Too large for one call: the plugin's limit, before any allocation.
+            with self.assertRaises(dlls.Error) as e:
+                self.plugin.render(scene, light, scale=1000)
+            self.assertEqual(e.exception.name, "DLLS_ERR_LIMIT")
+        # Every public method says what it does.
+        for cls in (dlls.Plugin, dlls.Scene, dlls.Image, dlls.Gel, dlls.Accumulator):
+            self.assertTrue(cls.__doc__, cls)
+            for name, member in vars(cls).items():
+                if callable(member) and not name.startswith("_"):
+                    self.assertTrue(member.__doc__, "%s.%s" % (cls.__name__, name))
 
     def test_a_saved_renders_output_is_not_lit_again(self):
         # What a host added from a render (data-dlls-output) is not part of the scene.

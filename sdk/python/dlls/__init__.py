@@ -7,16 +7,24 @@
     image = plugin.render(scene, light, scale=2, quality="preview", composite=True)
     plugin.write_image("lit.png", image)
 
-Failures raise dlls.Error carrying the result code, its name and the plugin's message.
+Failures raise dlls.Error carrying the result code, its name and the plugin's message; a bad
+keyword value (quality="best") is a ValueError, a misspelt light field an AttributeError.
 """
 import ctypes as C
 import os
+import shutil
+import subprocess
+import tempfile
 
 from . import abi
 
-__all__ = ["Error", "Plugin", "Scene", "Gel", "Image", "find_plugin"]
+__all__ = ["Error", "Plugin", "Scene", "Gel", "Image", "Accumulator", "find_plugin",
+           "__version__"]
+__version__ = "0.1.0"  # the project's (CMakeLists.txt, pyproject.toml: tested to agree)
 
 PLUGIN_FILE = "libdlls.so"
+# One render call's budget (dlls_render.h: DLLS_MAX_RENDER_SIDE, DLLS_MAX_RENDER_PIXELS).
+MAX_RENDER_SIDE, MAX_RENDER_PIXELS = 16384, 1 << 26
 
 
 class Error(Exception):
@@ -26,28 +34,59 @@ class Error(Exception):
         super().__init__(message)
         self.code, self.name, self.message = code, name, message
 
+    def __repr__(self):
+        return "dlls.Error(%s: %s)" % (self.name, self.message)
 
-def _install_plugin_dir():
+
+def _choice(value, choices, what):
+    """choices[value], or a ValueError naming the choices."""
+    if isinstance(value, str):
+        if value not in choices:
+            raise ValueError("%s must be one of %s, got %r" % (what, ", ".join(choices), value))
+        return choices[value]
+    return value
+
+
+def _install_plugin_dirs():
+    """The installed plugin folder: relative to this package (the tree as installed, moved or
+    not), then as installed (this package pip-installed elsewhere from the installed tree)."""
     try:
-        from . import _install  # written by `cmake --install`: the plugin folder, relative
-        return os.path.normpath(os.path.join(os.path.dirname(__file__), _install.PLUGIN_DIR))
+        from . import _install  # written by `cmake --install`
     except ImportError:
+        return []
+    return [os.path.normpath(os.path.join(os.path.dirname(__file__), _install.PLUGIN_DIR)),
+            getattr(_install, "PLUGIN_DIR_INSTALLED", None)]
+
+
+def _pkg_config_plugin_dir():
+    """The installed SDK's plugin folder as pkg-config reports it, or None."""
+    tool = shutil.which("pkg-config")
+    if not tool:
         return None
+    try:
+        out = subprocess.run([tool, "--variable=plugindir", "dlls"], capture_output=True,
+                             text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    folder = out.stdout.strip() if out.returncode == 0 else ""
+    return os.path.normpath(folder) if folder else None
 
 
 def find_plugin(path=None):
     """The plugin module's path: `path`, else $DLLS_PLUGIN, else each folder of
-    $DLLS_PLUGIN_PATH, else the installed plugin folder, else the source tree's build/bin."""
+    $DLLS_PLUGIN_PATH, else the installed plugin folder, else the source tree's build/bin,
+    else the folder pkg-config's dlls package names."""
     if path:
-        return path
+        return os.fspath(path)
     if os.environ.get("DLLS_PLUGIN"):
         return os.environ["DLLS_PLUGIN"]
     folders = [f for f in os.environ.get("DLLS_PLUGIN_PATH", "").split(":") if f]
-    installed = _install_plugin_dir()
-    if installed:
-        folders.append(installed)
+    folders += [f for f in _install_plugin_dirs() if f]
     here = os.path.dirname(os.path.abspath(__file__))
     folders.append(os.path.normpath(os.path.join(here, "..", "..", "..", "build", "bin")))
+    pkg_config = _pkg_config_plugin_dir()
+    if pkg_config:
+        folders.append(pkg_config)
     for folder in folders:
         candidate = os.path.join(folder, PLUGIN_FILE)
         if os.access(candidate, os.R_OK):
@@ -57,25 +96,46 @@ def find_plugin(path=None):
 
 
 def _bytes(text):
+    """UTF-8 bytes of a str or path (os.PathLike); bytes as they are."""
+    if isinstance(text, os.PathLike):
+        text = os.fspath(text)
     return text.encode("utf-8") if isinstance(text, str) else text
 
 
-class Image:
-    """Pixels a render wrote: format abi.PIXEL_*, width x height, tightly packed rows."""
+_FORMAT_NAMES = {abi.PIXEL_RGB_F32: "RGB float (linear)", abi.PIXEL_RGBA_F32:
+                 "RGBA float (linear)", abi.PIXEL_RGBA8_SRGB: "RGBA 8-bit sRGB"}
 
-    def __init__(self, width, height, pixel_format):
+
+class Image:
+    """Pixels a render wrote: format abi.PIXEL_*, width x height, tightly packed rows.
+    numpy.asarray(image) is its (height, width, channels) array; in a notebook it shows as
+    a PNG."""
+
+    def __init__(self, width, height, pixel_format, plugin=None):
+        if not (0 < width <= MAX_RENDER_SIDE and 0 < height <= MAX_RENDER_SIDE and
+                width * height <= MAX_RENDER_PIXELS):
+            raise Error(11, "DLLS_ERR_LIMIT", "a %d x %d image is beyond one render call's "
+                        "budget (%d per side, %d pixels; render it in windows)"
+                        % (width, height, MAX_RENDER_SIDE, MAX_RENDER_PIXELS))
         self.width, self.height, self.format = width, height, pixel_format
         self.channels = 3 if pixel_format == abi.PIXEL_RGB_F32 else 4
         self.item = 1 if pixel_format == abi.PIXEL_RGBA8_SRGB else 4
         self.row_bytes = width * self.channels * self.item
         self.buffer = (C.c_uint8 * (self.row_bytes * height))()
+        self._plugin = plugin  # (to encode _repr_png_)
+
+    def __repr__(self):
+        return "<dlls.Image %d x %d, %s>" % (self.width, self.height,
+                                             _FORMAT_NAMES.get(self.format, self.format))
 
     def view(self):
+        """The dlls_image_view over the pixels (for the C calls)."""
         return abi.dlls_image_view(C.cast(self.buffer, C.c_void_p), self.row_bytes, self.width,
                                    self.height, self.format, 0)
 
     @property
     def data(self):
+        """The pixels' bytes, a copy."""
         return bytes(self.buffer)
 
     def array(self):
@@ -84,6 +144,23 @@ class Image:
         dtype = numpy.uint8 if self.item == 1 else numpy.float32
         return numpy.frombuffer(self.buffer, dtype=dtype).reshape(
             self.height, self.width, self.channels)
+
+    def __array__(self, dtype=None, copy=None):
+        a = self.array()
+        return a.astype(dtype) if dtype is not None else a
+
+    def png(self, bits=8):
+        """The image encoded as PNG bytes (float pixels are encoded to sRGB)."""
+        if self._plugin is None:
+            raise Error(13, "DLLS_ERR_UNSUPPORTED", "this image has no plugin to encode it")
+        with tempfile.TemporaryDirectory() as work:
+            path = os.path.join(work, "image.png")
+            self._plugin.write_image(path, self, bits=bits)
+            with open(path, "rb") as f:
+                return f.read()
+
+    def _repr_png_(self):
+        return self.png() if self._plugin is not None else None
 
 
 class _Handle:
@@ -111,6 +188,11 @@ class _Handle:
 class Scene(_Handle):
     """An SVG scene: canvas, px_per_unit, object_count, tallest_top, auto_gel_height."""
 
+    def __repr__(self):
+        x, y, w, h = self.canvas
+        return "<dlls.Scene canvas %gx%g at (%g, %g), %d raised objects%s>" % (
+            w, h, x, y, self.object_count, "" if self._handle else ", closed")
+
     def __init__(self, plugin, handle):
         super().__init__(plugin, handle, plugin._scene.destroy)
         info = abi.dlls_scene_info(struct_size=C.sizeof(abi.dlls_scene_info))
@@ -137,8 +219,13 @@ class Scene(_Handle):
 
 
 class Gel(_Handle):
+    """A gel image loaded by the plugin (Plugin.load_gel and the like)."""
+
     def __init__(self, plugin, handle):
         super().__init__(plugin, handle, plugin._gel.destroy)
+
+    def __repr__(self):
+        return "<dlls.Gel%s>" % ("" if self._handle else " closed")
 
 
 class Accumulator(_Handle):
@@ -147,7 +234,12 @@ class Accumulator(_Handle):
     def __init__(self, plugin, handle):
         super().__init__(plugin, handle, plugin._progressive.accumulator_destroy)
 
+    def __repr__(self):
+        return "<dlls.Accumulator%s>" % ("" if self._handle else " closed")
+
     def render_pass(self, scene, light, gel=None, **request):
+        """One bounded pass over the view; keywords and result as Plugin.render (pass
+        stats={} to read "pass" and "converged")."""
         return self._plugin._render(scene, light, gel, self._handle, **request)
 
     def render_lights_pass(self, scene, lights, ambient=(0.2, 0.2, 0.2), **request):
@@ -170,6 +262,11 @@ def _table(entry, id, struct):
 
 class Plugin:
     """A loaded, initialized plugin module with one instance."""
+
+    def __repr__(self):
+        return "<dlls.Plugin %s %s (ABI %d.%d.%d) at %s>" % (
+            getattr(self, "plugin_id", "?"), getattr(self, "plugin_version", "?"),
+            *getattr(self, "abi_version", (0, 0, 0)), self.path)
 
     def __init__(self, path=None):
         self.path = find_plugin(path)
@@ -215,6 +312,7 @@ class Plugin:
         self._inst = inst
 
     def close(self):
+        """Destroys the instance and deinitializes the module (scenes and gels first)."""
         if getattr(self, "_inst", None):
             self._core.instance_destroy(self._inst)
             self._inst = None
@@ -243,9 +341,7 @@ class Plugin:
         light = abi.dlls_light_params(struct_size=C.sizeof(abi.dlls_light_params))
         self._check(self._light.params_default(self._inst, C.byref(light)))
         for name, value in fields.items():
-            if name not in dict(abi.dlls_light_params._fields_):
-                raise Error(1, "DLLS_ERR_INVALID_ARGUMENT", "no light field " + name)
-            setattr(light, name, value)
+            setattr(light, name, value)  # (an unknown name: AttributeError, the nearest named)
         return light
 
     def light_fields(self):
@@ -269,6 +365,8 @@ class Plugin:
         return rows
 
     def validate(self, light):
+        """Raises Error (DLLS_ERR_INVALID_ARGUMENT, naming the field) for a light out of its
+        domain."""
         self._check(self._light.validate(self._inst, C.byref(light)))
 
     def derive(self, light):
@@ -283,6 +381,7 @@ class Plugin:
         """A scene from an SVG file (its folder is base_dir unless given) or bytes. heights:
         {element id: height or (height, elevation)} overriding data-height."""
         if data is None:
+            path = os.fspath(path)
             with open(path, "rb") as f:
                 data = f.read()
             if base_dir is None:
@@ -308,6 +407,7 @@ class Plugin:
         return Scene(self, handle)
 
     def load_gel(self, path):
+        """A gel from an image file (PNG, JPEG, EXR or SVG)."""
         handle = abi.gel()
         self._check(self._gel.load_file(self._inst, _bytes(path), C.byref(handle)))
         return Gel(self, handle)
@@ -389,6 +489,7 @@ class Plugin:
         return s
 
     def accumulator(self):
+        """A progressive accumulator (render_pass refines one view's estimate)."""
         handle = abi.accumulator()
         self._check(self._progressive.accumulator_create(self._inst, C.byref(handle)))
         return Accumulator(self, handle)
@@ -408,7 +509,10 @@ class Plugin:
         if irradiance is None:
             irradiance = not composite
         r = abi.dlls_render_request(struct_size=C.sizeof(abi.dlls_render_request))
-        r.quality = abi.QUALITY[quality] if isinstance(quality, str) else quality
+        r.quality = _choice(quality, abi.QUALITY, "quality")
+        if composite not in (False, None, True, "srgb8", "float"):
+            raise ValueError("composite must be False, True, \"srgb8\" or \"float\", got %r"
+                             % (composite,))
         r.origin = tuple(origin)
         r.scale = scale
         r.window = abi.dlls_rect_i(*window)
@@ -417,15 +521,23 @@ class Plugin:
         keep = []
         e = c = None
         if irradiance:
-            e = Image(w, h, abi.PIXEL_RGB_F32)
+            e = Image(w, h, abi.PIXEL_RGB_F32, self)
             keep.append(e.view())
             r.irradiance = C.pointer(keep[-1])
         if composite:
-            c = Image(w, h, abi.PIXEL_RGBA_F32 if composite == "float" else abi.PIXEL_RGBA8_SRGB)
+            c = Image(w, h, abi.PIXEL_RGBA_F32 if composite == "float" else abi.PIXEL_RGBA8_SRGB,
+                      self)
             keep.append(c.view())
             r.composite = C.pointer(keep[-1])
+        raised = []  # an exception in `progress`: the render is cancelled, then it is re-raised
         if progress:
-            callback = abi.progress_fn(lambda user, fraction: 1 if progress(fraction) else 0)
+            def report(user, fraction):
+                try:
+                    return 1 if progress(fraction) else 0
+                except BaseException as error:  # (not across the C boundary)
+                    raised.append(error)
+                    return 1
+            callback = abi.progress_fn(report)
             r.progress = callback
         s = abi.dlls_render_stats(struct_size=C.sizeof(abi.dlls_render_stats))
         gel_handle = gel._handle if gel else None
@@ -443,6 +555,8 @@ class Plugin:
             code = self._progressive.render_pass(self._inst, accumulator, scene._handle,
                                                  C.byref(light), gel_handle, C.byref(r),
                                                  C.byref(s))
+        if raised:
+            raise raised[0]
         self._check(code)
         if stats is not None:
             stats.update({"pass": getattr(s, "pass"), "converged": bool(s.converged),
@@ -478,6 +592,7 @@ class Plugin:
         return buffer.raw[:n.value]
 
     def light_to_json(self, light, gel=""):
+        """The light (and its gel path) as the stored-light JSON (dlls.light)."""
         stored = self._stored(light, gel)
         return self._two_calls(lambda b, cap, n: self._document.light_to_json(
             self._inst, C.byref(stored), b, cap, n)).decode("utf-8")
@@ -547,6 +662,7 @@ class Plugin:
         return self._lights_of(stored) if found.value else None
 
     def lights_to_json(self, lights, ambient):
+        """Several lights and the set's ambient as the stored-set JSON (dlls.lights)."""
         table = self._need(self._document2, abi.DOCUMENT_V2_ID)
         stored = self._stored_set(lights, ambient)
         return self._two_calls(lambda b, cap, n: table.light_set_to_json(

@@ -5,6 +5,7 @@ tests/python/test_layout.py (it compiles a C program from these declarations). N
 the headers: dlls_light_params here is `struct dlls_light_params` there.
 """
 import ctypes as C
+import difflib
 
 result = C.c_int32
 bool32 = C.c_uint32
@@ -80,7 +81,33 @@ class dlls_core_v1(C.Structure):
                 ("result_name", fn(C.c_char_p, result))]
 
 
-class dlls_light_params(C.Structure):
+def _value(v):
+    if isinstance(v, C.Structure):
+        return tuple(getattr(v, name) for name, _ in v._fields_)
+    if isinstance(v, C.Array):
+        return tuple(v)
+    return v
+
+
+class _Fields(C.Structure):
+    """A struct a user fills: a readable repr, and a misspelt field is an AttributeError
+    naming the nearest (ctypes would otherwise keep it as a new, unread attribute)."""
+
+    def __setattr__(self, name, value):
+        names = [n for n, _ in self._fields_]
+        if not name.startswith("_") and name not in names:
+            near = difflib.get_close_matches(name, names, 1)
+            raise AttributeError("%s has no field %r%s" % (
+                type(self).__name__, name, " (did you mean %r?)" % near[0] if near else ""))
+        super().__setattr__(name, value)
+
+    def __repr__(self):
+        return "%s(%s)" % (type(self).__name__, ", ".join(
+            "%s=%r" % (n, _value(getattr(self, n))) for n, _ in self._fields_
+            if n != "struct_size"))
+
+
+class dlls_light_params(_Fields):
     _fields_ = [("struct_size", C.c_uint32), ("normalization", C.c_uint32),
                 ("texture_rect", dlls_rect_d), ("shadow_dir", C.c_double * 2),
                 ("alpha_s", C.c_double), ("blur_a", C.c_double), ("blur_b", C.c_double),
@@ -88,7 +115,7 @@ class dlls_light_params(C.Structure):
                 ("gel_height", C.c_double), ("intensity", C.c_double), ("ambient", C.c_double)]
 
 
-class dlls_light_derived(C.Structure):
+class dlls_light_derived(_Fields):
     _fields_ = [("struct_size", C.c_uint32), ("flags", C.c_uint32),
                 ("omega_l", C.c_double * 3), ("shadow_dir", C.c_double * 2),
                 ("tan_theta", C.c_double), ("gel_height", C.c_double),
