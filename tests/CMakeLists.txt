@@ -224,5 +224,5 @@ if(DLLS_INKSCAPE)
     add_test(NAME inkscape.inside_inkscape_under_xvfb
         COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inkscape/test_inside_inkscape.py -v)
     set_tests_properties(inkscape.inside_inkscape_under_xvfb PROPERTIES TIMEOUT 300
-        ENVIRONMENT "DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+        ENVIRONMENT "DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_DEMO=$<TARGET_FILE:dlls-demo>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

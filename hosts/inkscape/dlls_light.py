@@ -10,7 +10,6 @@ document's metadata (a gel is stored relative to the document's folder). A dialo
 replaces the stored light the dialog chooses (or is added after the last) and keeps the others;
 the layer then shows the set as stored."""
 import base64
-import ctypes
 import os
 import sys
 import tempfile
@@ -25,7 +24,6 @@ import inkex  # noqa: E402
 from lxml import etree  # noqa: E402
 
 import dlls  # noqa: E402
-from dlls import abi  # noqa: E402
 
 LAYER_ID = "dlls-light-layer"
 # What this extension adds from a render carries this attribute: every host's scene loading
@@ -64,7 +62,7 @@ class DllsLight(inkex.EffectExtension):
                               ("gel_rotation", 0.0),
                               ("ambient", 0.2), ("dpi", 96.0)):
             pars.add_argument("--" + name, type=float, default=default)
-        pars.add_argument("--mode", default="lit", choices=["lit", "lightmap"])
+        pars.add_argument("--mode", default="lightmap", choices=["lit", "lightmap"])
         pars.add_argument("--quality", default="preview", choices=["draft", "preview", "final"])
         pars.add_argument("--store", type=inkex.Boolean, default=True)
         pars.add_argument("--embed_gel", type=inkex.Boolean, default=False)
@@ -103,7 +101,7 @@ class DllsLight(inkex.EffectExtension):
                     self.store(plugin, lights, ambient)
         except dlls.Error as e:
             raise inkex.AbortExtension("DLLS: %s" % e.message)
-        self.insert_layer(png, scene.canvas)
+        self.insert_layers(png, scene.canvas)
 
     def with_dialog_light(self, plugin, data, folder, stored, light, gel, reference):
         """(lights, gels): the stored set with the dialog's light in the chosen place."""
@@ -214,25 +212,23 @@ class DllsLight(inkex.EffectExtension):
             scene, ambient)
 
     def rendered(self, render, plugin, scene, ambient):
-        """The layer's PNG bytes: the lit design, or the light map (ambient + (1 - ambient) E
-        per channel, to multiply over the art)."""
+        """The layers' PNG bytes, as [(png, blend mode)]: the light map (the default: the
+        light alone, on the canvas and on each raised object at its own top, as the factor a
+        multiply of the design needs; the design stays as it is) and, where the light is
+        brighter than the design, what a color-dodge over it adds; or a picture of the lit
+        design."""
         o = self.options
         scale = scene.px_per_unit * o.dpi / 96.0
         if o.mode == "lit":
-            image = render(scale=scale, quality=o.quality, composite=True)
-        else:
-            import numpy
-            e = render(scale=scale, quality=o.quality).array()
-            a = numpy.array(ambient, numpy.float32)
-            rgba = numpy.ones((e.shape[0], e.shape[1], 4), numpy.float32)
-            rgba[..., :3] = numpy.clip(a + (1 - a) * e, 0, 1)
-            image = dlls.Image(e.shape[1], e.shape[0], abi.PIXEL_RGBA_F32)
-            ctypes.memmove(image.buffer, rgba.tobytes(), len(image.buffer))
-        with tempfile.TemporaryDirectory() as work:
-            out = os.path.join(work, "light.png")
-            plugin.write_image(out, image)
-            with open(out, "rb") as f:
-                return f.read()
+            return [(render(scale=scale, quality=o.quality, composite=True).png(), None)]
+        layers = [(render(scale=scale, quality=o.quality, light_map=True,
+                          composite="srgb8").png(), "multiply")]
+        brighten = render(scale=scale, quality=o.quality, light_map="brighten",
+                          composite="srgb8")
+        data = brighten.data  # (alpha is 255 throughout: any other non-zero byte brightens)
+        if len(data) - data.count(0) > brighten.width * brighten.height:
+            layers.append((brighten.png(), "color-dodge"))
+        return layers
 
     def store(self, plugin, lights, ambient):
         # In the document tree (Inkscape re-serializes it: the namespace moves to the root,
@@ -253,13 +249,19 @@ class DllsLight(inkex.EffectExtension):
         etree.SubElement(metadata, "{%s}light" % LIGHT_NS, nsmap={"dlls": LIGHT_NS}).text = text
         self.svg.insert(0, metadata)
 
-    def insert_layer(self, png, canvas):
-        layer = inkex.Layer.new("DLLS light")
-        layer.set("id", LAYER_ID)
+    def insert_layers(self, layers, canvas):
+        for k, (png, blend) in enumerate(layers):
+            self.insert_layer(png, canvas, blend, LAYER_ID if k == 0 else LAYER_ID + "-brighten")
+
+    def insert_layer(self, png, canvas, blend, layer_id):
+        layer = inkex.Layer.new("DLLS light" if layer_id == LAYER_ID else "DLLS light (brighter)")
+        layer.set("id", layer_id)
         layer.set(OUTPUT_MARKER, "light-layer")
         layer.set("sodipodi:insensitive", "true")
-        if self.options.mode == "lightmap":
-            layer.style["mix-blend-mode"] = "multiply"
+        if blend:
+            # Blended with everything beneath: the design's own elements stay vectors, lit as
+            # the plugin's factors say for an sRGB blend (SVG's).
+            layer.style["mix-blend-mode"] = blend
         image = inkex.Image()
         x, y, w, h = canvas
         image.set("x", "%.10g" % x)

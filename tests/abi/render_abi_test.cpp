@@ -273,4 +273,83 @@ TEST_F(RenderAbi, CompositeAndErrors) {
     EXPECT_NE(instance_.lastError().find("\"card\""), std::string::npos) << instance_.lastError();
 }
 
+// The light alone for a host that keeps the design as vectors (ABI 1.8): in float the linear
+// light of a white design (1 on the lit canvas and on the card's unshadowed top, less in the
+// card's shadow: the raised art is not darkened by the canvas's light); in sRGB bytes the
+// factor an sRGB multiply of the design as drawn needs to give the lit design (light-art).
+TEST_F(RenderAbi, ALightMapToMultiplyOverTheDesign) {
+    const int w = 160, h = 120;
+    dlls_render_request r{};
+    r.struct_size = sizeof r;
+    r.scale = 1;
+    r.window = {0, 0, w, h};
+    r.quality = DLLS_QUALITY_FINAL;
+    auto render = [&](uint32_t mode, uint32_t format, void *pixels, int bytes) {
+        dlls_image_view view{pixels, w * bytes, w, h, format, 0};
+        dlls_render_request q = r;
+        q.composite = &view;
+        q.composite_mode = mode;
+        api_.render(scene_, params_, nullptr, q);
+    };
+    std::vector<float> map(size_t(w) * h * 4);
+    render(DLLS_COMPOSITE_LIGHT_MAP, DLLS_PIXEL_RGBA_F32, map.data(), 16);
+    std::vector<float> e(size_t(w) * h * 3);
+    dlls_image_view irradiance{e.data(), w * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
+    dlls_render_request q = r;
+    q.irradiance = &irradiance;
+    api_.render(scene_, params_, nullptr, q);
+    auto at = [&](int x, int y) { return map[(size_t(y) * w + x) * 4]; };
+    const double a = params_.ambient;
+    // The canvas: exactly ambient + (1 - ambient) E.
+    for (const auto &[x, y] : {std::pair{10, 100}, {80, 50}})
+        EXPECT_NEAR(at(x, y), a + (1 - a) * e[(size_t(y) * w + x) * 3], 1e-5) << x << "," << y;
+    EXPECT_LT(at(80, 50), at(10, 100) - 0.1f);  // the card's shadow
+    // The card's top: lit at its own height, brighter than the canvas in its shadow.
+    EXPECT_GT(at(55, 50), at(80, 50) + 0.1f);
+    EXPECT_EQ(map[(size_t(50) * w + 55) * 4 + 3], 1.0f);
+
+    std::vector<uint8_t> factor(size_t(w) * h * 4), lit(factor.size()), design(factor.size());
+    render(DLLS_COMPOSITE_LIGHT_MAP, DLLS_PIXEL_RGBA8_SRGB, factor.data(), 4);
+    render(DLLS_COMPOSITE_LIGHT_ART, DLLS_PIXEL_RGBA8_SRGB, lit.data(), 4);
+    dlls_light_params unlit = params_;
+    unlit.ambient = 1;  // every light factor 1: the design as drawn
+    {
+        dlls_image_view view{design.data(), w * 4, w, h, DLLS_PIXEL_RGBA8_SRGB, 0};
+        dlls_render_request d = r;
+        d.composite = &view;
+        api_.render(scene_, unlit, nullptr, d);
+    }
+    // A multiply only darkens: where the light is above 1 (this lamp's, off the texture centre)
+    // the factor stops at 1, and the brightening map's color-dodge, d / (1 - b), does the rest.
+    std::vector<uint8_t> dodge(factor.size());
+    render(DLLS_COMPOSITE_LIGHT_BRIGHTEN, DLLS_PIXEL_RGBA8_SRGB, dodge.data(), 4);
+    int worst = 0, brighter = 0;
+    for (size_t k = 0; k < factor.size(); ++k) {
+        if (k % 4 == 3) continue;
+        const double multiplied = design[k] * factor[k] / 255.0;
+        const double dodged = dodge[k] < 255 ? multiplied / (1 - dodge[k] / 255.0) : 255;
+        if (lit[k] > design[k] + 1) {
+            ++brighter;
+            EXPECT_EQ(factor[k], 255);
+        } else {
+            EXPECT_LE(dodge[k], 3);  // (brighter by at most a level)
+        }
+        // (8-bit roundings of the factors, amplified by 1 / (1 - b) where it brightens)
+        worst = std::max(worst, std::abs(int(std::min(255.0, dodged) + 0.5) - int(lit[k])));
+    }
+    EXPECT_GT(brighter, 0);
+    EXPECT_LE(worst, 3);
+
+    const auto &table = plugin_.require<dlls_render_v1>(DLLS_RENDER_ID);
+    dlls_render_request bad = r;
+    bad.composite_mode = DLLS_COMPOSITE_LIGHT_MAP;
+    bad.irradiance = &irradiance;
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+    EXPECT_NE(instance_.lastError().find("composite buffer"), std::string::npos);
+    bad.composite_mode = 3;
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &params_, nullptr, &bad, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+}
+
 }  // namespace

@@ -2,7 +2,7 @@
 home's extensions folder, run by `inkscape --batch-process --actions=org.dlls.light.noprefs`
 under Xvfb on a copy of the flagship sample, the result exported as SVG and PNG.
 
-Environment: DLLS_PLUGIN, DLLS_SOURCE_DIR."""
+Environment: DLLS_PLUGIN, DLLS_DEMO, DLLS_SOURCE_DIR."""
 import os
 import shutil
 import subprocess
@@ -16,9 +16,86 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from png_pixels import read_png  # noqa: E402
 
 SOURCE = os.environ["DLLS_SOURCE_DIR"]
+DEMO = os.environ["DLLS_DEMO"]
+# A card with text, a path and a raised tile (mm, Inkscape's default document units).
+CARD = ("<svg xmlns='http://www.w3.org/2000/svg' width='90mm' height='50mm' viewBox='0 0 90 50'>"
+        "<rect width='90' height='50' fill='#f2ede4'/>"
+        "<path d='M5 40 C 20 30, 40 48, 60 38' stroke='#335' stroke-width='1.5' fill='none'/>"
+        "<text x='8' y='14' font-family='sans-serif' font-size='8' fill='#222'>Lit card</text>"
+        "<rect id='tile' x='55' y='12' width='20' height='14' fill='#c04030' data-height='6'/>"
+        "</svg>")
+
+
+def install(home, env):
+    subprocess.run(["bash", os.path.join(SOURCE, "hosts", "inkscape", "install.sh"),
+                    os.environ["DLLS_PLUGIN"]], check=True, env=env)
+
+
+def inkscape(env, document, actions):
+    return subprocess.run(["xvfb-run", "-a", "inkscape", "--batch-process",
+                           "--actions=" + actions, document], env=env, capture_output=True,
+                          timeout=240)
 
 
 class InsideInkscape(unittest.TestCase):
+    def test_the_light_stays_vector_and_matches_the_demo(self):
+        """The default output multiplies the light over the design: Inkscape's own rendering
+        of the result matches dlls-demo render --light-art at the same dpi, and its PDF keeps
+        the text as text and the art as paths (the light map is the one image)."""
+        with tempfile.TemporaryDirectory() as home:
+            env = dict(os.environ, HOME=home, PATH="/usr/bin:/bin")
+            env.pop("DOCUMENT_PATH", None)
+            install(home, env)
+            for name in ("scene.svg", "blinds.svg"):
+                shutil.copy(os.path.join(SOURCE, "samples", "still-life", name), home)
+            lit_svg = os.path.join(home, "lit.svg")
+            ours, theirs = os.path.join(home, "inkscape.png"), os.path.join(home, "demo.png")
+            p = inkscape(env, os.path.join(home, "scene.svg"),
+                         "org.dlls.light.noprefs;export-filename:%s;export-do;"
+                         "export-filename:%s;export-dpi:96;export-do" % (lit_svg, ours))
+            self.assertTrue(os.path.exists(ours), p.stderr.decode("utf-8", "replace"))
+            subprocess.run([DEMO, "render", os.path.join(home, "scene.svg"), "-o", theirs,
+                            "--light-art", "--quality", "preview", "--dpi", "96"], check=True,
+                           env=env)
+            with open(ours, "rb") as f:
+                w, h, ch, a = read_png(f.read())
+            with open(theirs, "rb") as f:
+                w2, h2, ch2, b = read_png(f.read())
+            self.assertEqual((w, h), (w2, h2))
+            close = total = 0
+            for y in range(h):
+                for x in range(w):
+                    total += 1
+                    close += all(abs(a[y][x * ch + c] - b[y][x * ch2 + c]) <= 3 for c in range(3))
+            print("within 3/255: %.2f %% of %d pixels" % (100.0 * close / total, total))
+            self.assertGreaterEqual(close / total, 0.98)
+            # The design's elements are all still there; what was added is the light's layers
+            # (a multiply, and a color-dodge where the light is above 1), marked as output.
+            tree = etree.parse(lit_svg)
+            ns = {"svg": "http://www.w3.org/2000/svg"}
+            original = etree.parse(os.path.join(home, "scene.svg"))
+            added = tree.xpath("//*[@data-dlls-output]//svg:image", namespaces=ns)
+            self.assertIn(len(added), (1, 2))
+            self.assertEqual(len(tree.xpath("//svg:image", namespaces=ns)),
+                             len(original.xpath("//svg:image", namespaces=ns)) + len(added))
+            blends = [g.get("style") for g in tree.xpath("//*[@data-dlls-output]")]
+            self.assertIn("mix-blend-mode:multiply", blends[0].replace(" ", ""))
+
+            # PDF: text stays text, paths stay paths; the light's layers are the only images.
+            card = os.path.join(home, "card.svg")
+            with open(card, "w") as f:
+                f.write(CARD)
+            pdf = os.path.join(home, "card.pdf")
+            p = inkscape(env, card, "org.dlls.light.noprefs;export-filename:%s;export-do" % pdf)
+            self.assertTrue(os.path.exists(pdf), p.stderr.decode("utf-8", "replace"))
+            text = subprocess.run(["pdftotext", pdf, "-"], capture_output=True, text=True,
+                                  check=True).stdout
+            self.assertIn("Lit card", text)
+            images = subprocess.run(["pdfimages", "-list", pdf], capture_output=True, text=True,
+                                    check=True).stdout.strip().splitlines()[2:]
+            self.assertIn(len(images), (1, 2), images)
+
+
     def test_light_from_the_effects_menu_action(self):
         with tempfile.TemporaryDirectory() as home:
             # Debian's python3 for the extension (not a pyenv shim earlier on PATH).

@@ -35,8 +35,15 @@ void validateRequest(const dlls_render_request &r) {
         throw Error(ErrorCode::Limit,
                     "a " + std::to_string(w) + " x " + std::to_string(h) +
                         " window exceeds the pixel budget (16384 per side, 67 Mpx per call)");
-    if (r.composite_mode > DLLS_COMPOSITE_LIGHT_ART)
-        throwInvalid("composite_mode must be 0 or 1, got " + std::to_string(r.composite_mode));
+    if (r.composite_mode > DLLS_COMPOSITE_LIGHT_BRIGHTEN)
+        throwInvalid("composite_mode must be 0, 1, 2 or 3, got " +
+                     std::to_string(r.composite_mode));
+    if (r.composite_mode >= DLLS_COMPOSITE_LIGHT_MAP && !r.composite)
+        throwInvalid("composite_mode " + std::to_string(r.composite_mode) +
+                     " (a light map) writes the composite buffer: give one");
+    if (r.composite_mode == DLLS_COMPOSITE_LIGHT_BRIGHTEN &&
+        r.composite->format != DLLS_PIXEL_RGBA8_SRGB)
+        throwInvalid("composite_mode 3 (the brightening map) is written as RGBA8_SRGB only");
     if (r.reserved != 0) throwInvalid("reserved must be 0");
     if (!r.irradiance && !r.composite)
         throwInvalid("the request has no output buffer (irradiance or composite)");
@@ -83,7 +90,7 @@ Prepared prepare(dlls_scene sceneHandle, LightsFor &&lightsFor, const dlls_rende
     in.grid = PixelGrid{{r.origin[0], r.origin[1]}, r.scale};
     in.window = {r.window.x0, r.window.y0, r.window.x1, r.window.y1};
     attachOccluders(in, sceneObject.caches, Quality(r.quality), progressive,
-                    r.composite_mode == DLLS_COMPOSITE_LIGHT_ART, p.work);
+                    r.composite_mode != DLLS_COMPOSITE_UNDER_ART, p.work);
     prepareLights(p.lights, sceneObject.caches, in);
     in.threads = r.threads > 0 ? int(std::min<uint32_t>(r.threads, 256)) : defaultThreadCount();
     in.seed = r.seed;
@@ -144,9 +151,37 @@ void deliver(const Prepared &p, const dlls_scene_t &sceneObject, const PassRepor
                 row[i * 4 + 3] = 255;
             }
         };
-        if (r.composite_mode == DLLS_COMPOSITE_LIGHT_ART) {
-            const std::vector<float> rgba = compositeLitArt(sceneObject.caches, p.lights, p.inputs,
-                                                            Quality(r.quality), p.target, work);
+        if (r.composite_mode >= DLLS_COMPOSITE_LIGHT_MAP && srgb8) {
+            // For a multiply in sRGB (SVG's): per channel sRGB(lit design) / sRGB(design), the
+            // factor that turns the design as drawn into the lit one (a linear light map,
+            // sRGB-encoded, would be up to 4/255 light in mid shadows). Under black art any
+            // factor does: 1. Above 1 it is the brightening map's, for a color-dodge:
+            // d / (1 - b) = l for b = 1 - d / l.
+            const bool brighten = r.composite_mode == DLLS_COMPOSITE_LIGHT_BRIGHTEN;
+            const std::vector<float> lit = compositeLitArt(
+                sceneObject.caches, p.lights, p.inputs, Quality(r.quality), p.target, work);
+            const std::vector<float> design =
+                compositeDesign(sceneObject.caches, p.inputs, p.target, work);
+            reportProgress(0.97);
+            for (int j = 0; j < h; ++j) {
+                uint8_t *row = static_cast<uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
+                for (int i = 0; i < w; ++i) {
+                    const size_t k = (size_t(j) * w + i) * 4;
+                    for (int c = 0; c < 3; ++c) {
+                        const float drawn = linearToSrgb(design[k + c]);
+                        const float wanted = linearToSrgb(lit[k + c]);
+                        const float factor =
+                            brighten ? (wanted > drawn ? 1 - drawn / wanted : 0.0f)
+                                     : (drawn > 0.5f / 255 ? wanted / drawn : 1.0f);
+                        row[i * 4 + c] = uint8_t(std::clamp(factor, 0.0f, 1.0f) * 255 + 0.5f);
+                    }
+                    row[i * 4 + 3] = 255;
+                }
+            }
+        } else if (r.composite_mode != DLLS_COMPOSITE_UNDER_ART) {
+            const std::vector<float> rgba =
+                compositeLitArt(sceneObject.caches, p.lights, p.inputs, Quality(r.quality),
+                                p.target, work, r.composite_mode == DLLS_COMPOSITE_LIGHT_MAP);
             reportProgress(0.97);
             for (int j = 0; j < h; ++j) storeRow(j, &rgba[size_t(j) * w * 4]);
         } else {

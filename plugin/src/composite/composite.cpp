@@ -112,16 +112,20 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
                      const CompositeOptions &options, float *out, int threads) {
     const int w = x1 - x0, h = y1 - y0;
     const RgbFactor &ambient = options.ambient;
+    // (A light map lights a white canvas: no flat art to draw.)
     const std::vector<float> flat =
-        rasterizeLinearRgba(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
+        options.lightMap
+            ? std::vector<float>()
+            : rasterizeLinearRgba(w, h, [&](cairo_t *cr) { scene.drawFlat(cr, grid, x0, y0); });
     // E on the visible canvas: E / (1 - c) under the resting objects' edges (the objects'
     // "over" below then keeps 1 - alpha of it).
     const std::vector<float> resting = restingCoverage(scene, grid, x0, y0, w, h);
     for (size_t p = 0; p < size_t(w) * h; ++p) {
-        const float a = flat[p * 4 + 3];
+        const float a = options.lightMap ? 1 : flat[p * 4 + 3];
         const float unhidden = visibleFactor(resting[p]);
         for (int c = 0; c < 3; ++c) {
-            const float backdrop = flat[p * 4 + c] + (1 - a) * options.background[c];
+            const float backdrop =
+                options.lightMap ? 1 : flat[p * 4 + c] + (1 - a) * options.background[c];
             const float m = float(ambient[c] + (1 - ambient[c]) * irradiance[p * 3 + c] * unhidden);
             out[p * 4 + c] = backdrop * m;
         }
@@ -160,7 +164,8 @@ void compositeWindow(const Scene &scene, const PixelGrid &grid, int x0, int y0, 
                                 m[c] = float(ambient[c] + (1 - ambient[c]) * e[c]);
                         }
                         float *o = &out[(size_t(j - y0) * w + (i - x0)) * 4];
-                        for (int c = 0; c < 3; ++c) o[c] = a[c] * m[c] + (1 - a[3]) * o[c];
+                        for (int c = 0; c < 3; ++c)
+                            o[c] = (options.lightMap ? a[3] : a[c]) * m[c] + (1 - a[3]) * o[c];
                     }
                 }
             },

@@ -29,6 +29,10 @@ using TopIrradiance =
 struct CompositeOptions {
     RgbFactor ambient{0.2, 0.2, 0.2};
     bool lightArt = false;
+    // The light alone, to multiply over the design as a host draws it: the composite of a
+    // white canvas and of every raised object painted white at its own coverage (its art's
+    // alpha), lit as lightArt lights them.
+    bool lightMap = false;
     Rgb background{1, 1, 1};  // linear
 };
 

@@ -106,11 +106,12 @@ void prepareLights(RenderLights &lights, const SceneCaches &caches, const Render
 
 std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights &lights,
                                    const RenderInputs &in, Quality level, const float *e,
-                                   WorkCounters &work) {
+                                   WorkCounters &work, bool lightMap) {
     const Scene &scene = caches.scene();
     CompositeOptions options;
     options.ambient = lights.ambient;
     options.lightArt = true;
+    options.lightMap = lightMap;
     // The art's tops are few pixels: per-pixel samples (at least 4 with blur) are cheap.
     std::vector<IrradianceEstimator> estimators;
     estimators.reserve(lights.lights.size());
@@ -144,6 +145,18 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
     compositeWindow(scene, in.grid, w.x0, w.y0, w.x1, w.y1, e, tops, options, rgba.data(),
                     in.threads);
     work.rasterizations += 1 + scene.objects().size();
+    return rgba;
+}
+
+std::vector<float> compositeDesign(const SceneCaches &caches, const RenderInputs &in,
+                                   const float *e, WorkCounters &work) {
+    CompositeOptions options;
+    options.ambient = {1, 1, 1};  // every light factor 1: the design as drawn
+    const TileWindow &w = in.window;
+    std::vector<float> rgba(size_t(w.x1 - w.x0) * (w.y1 - w.y0) * 4);
+    compositeWindow(caches.scene(), in.grid, w.x0, w.y0, w.x1, w.y1, e, nullptr, options,
+                    rgba.data(), in.threads);
+    work.rasterizations += 1 + caches.scene().objects().size();
     return rgba;
 }
 

@@ -37,9 +37,14 @@ void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level,
 void prepareLights(RenderLights &lights, const SceneCaches &caches, const RenderInputs &in);
 
 // The lit art (the art's objects lit at their own tops by the lights each receives) composited
-// over E (in.window, tight rows): linear RGBA, tight.
+// over E (in.window, tight rows): linear RGBA, tight. lightMap: the light alone instead, as
+// the art would be lit were it white (CompositeOptions::lightMap).
 std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights &lights,
                                    const RenderInputs &in, Quality level, const float *e,
-                                   WorkCounters &work);
+                                   WorkCounters &work, bool lightMap = false);
+// The design unlit (the flat art over the white canvas, the raised art over it), as librsvg
+// draws it: linear RGBA, tight. (What a light map for an sRGB multiply is divided by.)
+std::vector<float> compositeDesign(const SceneCaches &caches, const RenderInputs &in,
+                                   const float *e, WorkCounters &work);
 
 }  // namespace dlls

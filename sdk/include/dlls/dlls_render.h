@@ -41,7 +41,21 @@ enum {
 
 enum {
     DLLS_COMPOSITE_UNDER_ART = 0, /* raised objects painted unlit over the lit backdrop */
-    DLLS_COMPOSITE_LIGHT_ART = 1  /* raised objects lit at their own top */
+    DLLS_COMPOSITE_LIGHT_ART = 1, /* raised objects lit at their own top */
+    /* Since 1.8: the light alone, for a host that keeps the design as vectors and multiplies
+     * this over it as it draws it (the composite buffer holds it, alpha 1). As
+     * DLLS_PIXEL_RGBA_F32: the linear light, ambient + (1 - ambient) E on the canvas and the
+     * same at each raised object's own top, blended by the objects' coverage in document
+     * order (the design lit as if it were white). As DLLS_PIXEL_RGBA8_SRGB: per channel
+     * sRGB(lit design) / sRGB(design as drawn), the factor a multiply in sRGB (SVG's
+     * mix-blend-mode) needs to give the lit design (1 under black art), at most 1: a multiply
+     * only darkens. */
+    DLLS_COMPOSITE_LIGHT_MAP = 2,
+    /* Since 1.8, DLLS_PIXEL_RGBA8_SRGB only: what the light map cannot say, where the light is
+     * brighter than the design as drawn (E above 1: a lamp off the texture centre, an intensity
+     * above 1): per channel 1 - sRGB(design) / sRGB(lit design) there, 0 elsewhere, so that a
+     * color-dodge of it over the multiplied design gives the lit design. */
+    DLLS_COMPOSITE_LIGHT_BRIGHTEN = 3
 };
 
 /* The pixel budget of one render call. */

@@ -40,7 +40,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 7u
+#define DLLS_ABI_VERSION_MINOR 8u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

@@ -448,8 +448,11 @@ class Plugin:
         """Renders a window of the pixel grid. Keywords: scale (pixels per canvas unit, 1),
         origin ((x, y), the canvas top-left), size ((w, h) pixels: the canvas at that scale),
         window ((x0, y0, x1, y1), instead of size), quality ("draft"|"preview"|"final"|
-        "reference"), samples, seed, threads, light_art, irradiance (True), composite
-        (False | "srgb8" | "float"), progress (f(fraction) -> True to cancel).
+        "reference"), samples, seed, threads, light_art, light_map (the composite is then the
+        light alone, to multiply over the design as a host draws it: ABI 1.8; "brighten":
+        what a color-dodge over that adds where the light is above 1), irradiance
+        (True), composite (False | "srgb8" | "float"), progress (f(fraction) -> True to
+        cancel).
         Returns the irradiance Image, the composite, or (irradiance, composite) when both."""
         return self._render(scene, light, gel, None, **request)
 
@@ -496,7 +499,8 @@ class Plugin:
 
     def _render(self, scene, light, gel, accumulator, scale=1.0, origin=None, size=None,
                 window=None, quality="final", samples=0, seed=0, threads=0, light_art=False,
-                irradiance=None, composite=False, progress=None, stats=None, light_set=None):
+                light_map=False, irradiance=None, composite=False, progress=None, stats=None,
+                light_set=None):
         canvas = scene.canvas
         if origin is None:
             origin = (canvas[0], canvas[1])
@@ -506,6 +510,8 @@ class Plugin:
                         max(1, int(-(-canvas[3] * scale // 1))))
             window = (0, 0, size[0], size[1])
         w, h = window[2] - window[0], window[3] - window[1]
+        if light_map and not composite:
+            composite = True
         if irradiance is None:
             irradiance = not composite
         r = abi.dlls_render_request(struct_size=C.sizeof(abi.dlls_render_request))
@@ -517,7 +523,9 @@ class Plugin:
         r.scale = scale
         r.window = abi.dlls_rect_i(*window)
         r.samples, r.seed, r.threads = samples, seed, threads
-        r.composite_mode = abi.COMPOSITE_LIGHT_ART if light_art else abi.COMPOSITE_UNDER_ART
+        r.composite_mode = (abi.COMPOSITE_LIGHT_BRIGHTEN if light_map == "brighten" else
+                            abi.COMPOSITE_LIGHT_MAP if light_map else
+                            abi.COMPOSITE_LIGHT_ART if light_art else abi.COMPOSITE_UNDER_ART)
         keep = []
         e = c = None
         if irradiance:
