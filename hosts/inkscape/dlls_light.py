@@ -11,6 +11,7 @@ replaces the stored light the dialog chooses (or is added after the last) and ke
 the layer then shows the set as stored."""
 import base64
 import os
+import re
 import sys
 import tempfile
 
@@ -42,11 +43,29 @@ def linear_from_srgb(color):
     return tuple(channel(v) for v in list(color)[:3])
 
 
+# The plugin's names for the light's fields, as the dialog labels them (its messages name them).
+LABELS = {"texture_rect": "Texture rectangle", "shadow_dir": "Shadow direction",
+          "alpha_s": "Shadow length α_s", "blur_a": "Blur semi-axis a",
+          "blur_b": "Blur semi-axis b", "blur_angle_deg": "Blur angle",
+          "alpha_e": "Emitter ratio α_e", "gel_height": "Gel height", "intensity": "Intensity",
+          "ambient": "Ambient", "gel_rotation_deg": "Gel rotation", "gel_rotation": "Gel rotation"}
+
+
+def in_dialog_terms(message):
+    """A plugin message with the light's field names replaced by the dialog's labels."""
+    for name in sorted(LABELS, key=len, reverse=True):
+        message = re.sub(r"\b%s\b" % name, "\u201c%s\u201d" % LABELS[name], message)
+    return message
+
+
 def parse_rect(text):
-    values = [float(v) for v in text.replace(" ", ",").split(",") if v]
+    try:
+        values = [float(v) for v in text.replace(" ", ",").split(",") if v]
+    except ValueError:
+        values = []
     if len(values) != 4 or not (values[2] > 0 and values[3] > 0):
-        raise inkex.AbortExtension("The texture rectangle is x,y,w,h with w, h > 0, got '%s'."
-                                   % text)
+        raise inkex.AbortExtension("Texture rectangle: four numbers x,y,w,h with w and h above "
+                                   "0, got '%s'." % text)
     return tuple(values)
 
 
@@ -89,7 +108,7 @@ class DllsLight(inkex.EffectExtension):
                 gels = [self.stored_gel(plugin, data, folder, l["gel"]) for l in lights]
                 png = self.render_set(plugin, scene, lights, gels, ambient)
             else:
-                light, gel, reference = self.light(plugin, scene, data, folder)
+                light, gel, reference = self.light(plugin, scene, data, folder, stored)
                 lights, gels = self.with_dialog_light(plugin, data, folder, stored, light, gel,
                                                       reference)
                 ambient = (light.ambient,) * 3
@@ -100,7 +119,7 @@ class DllsLight(inkex.EffectExtension):
                 if self.options.store:
                     self.store(plugin, lights, ambient)
         except dlls.Error as e:
-            raise inkex.AbortExtension("DLLS: %s" % e.message)
+            raise inkex.AbortExtension("DLLS: %s" % in_dialog_terms(e.message))
         self.insert_layers(png, scene.canvas)
 
     def with_dialog_light(self, plugin, data, folder, stored, light, gel, reference):
@@ -113,9 +132,15 @@ class DllsLight(inkex.EffectExtension):
                                        % (o.light_index, len(lights), len(lights) + 1))
         gels = [self.stored_gel(plugin, data, folder, l["gel"]) if k != index else None
                 for k, l in enumerate(lights)]
-        name = o.name or (lights[index].get("name", "") if index < len(lights) else "")
-        entry = {"light": light, "gel": reference, "gel_rotation": o.gel_rotation,
-                 "color": linear_from_srgb(o.color), "name": name}
+        old = lights[index] if index < len(lights) else {}
+        name = o.name or old.get("name", "")
+        # Unchanged, the stored light's turn and colour stay.
+        rotation = o.gel_rotation if self.changed("gel_rotation") or not old else \
+            old.get("gel_rotation", 0.0)
+        white = list(o.color)[:3] == [255, 255, 255]
+        color = old.get("color", (1.0, 1.0, 1.0)) if old and white else linear_from_srgb(o.color)
+        entry = {"light": light, "gel": reference, "gel_rotation": rotation, "color": color,
+                 "name": name}
         if index == len(lights):
             lights.append(entry)
             gels.append(gel)
@@ -154,16 +179,37 @@ class DllsLight(inkex.EffectExtension):
                                        "relative to the document's folder." % reference)
         return plugin.load_stored_gel(folder, reference) if reference else None
 
-    def light(self, plugin, scene, data, folder):
-        """(light params, gel handle or None, the gel reference to store): the dialog's."""
+    def changed(self, name):
+        """Whether the dialog's field differs from its default (an unchanged field keeps the
+        stored light's value, as dlls-demo store's options do)."""
+        return getattr(self.options, name) != self.arg_parser.get_default(name)
+
+    def light(self, plugin, scene, data, folder, stored=None):
+        """(light params, gel handle or None, the gel reference to store): the stored light
+        being set (the chosen one), with the fields the dialog changes; else the defaults over
+        the page, with the dialog's."""
         o = self.options
-        light = plugin.default_light(
-            texture_rect=parse_rect(o.rect) if o.rect else scene.canvas,
-            shadow_dir=(o.shadow_dx, o.shadow_dy), alpha_s=o.alpha_s, blur_a=o.blur_a,
-            blur_b=o.blur_b, blur_angle_deg=o.blur_angle, alpha_e=o.alpha_e,
-            gel_height=o.gel_height, intensity=o.intensity, ambient=o.ambient)
+        index = o.light_index - 1
+        base = stored[0][index] if stored and 0 <= index < len(stored[0]) else None
+        light = plugin.default_light(texture_rect=scene.canvas)
+        if base:
+            light = base["light"]
+            light.ambient = stored[1][0]
+        fields = {"shadow_dx": None, "shadow_dy": None, "alpha_s": "alpha_s",
+                  "blur_a": "blur_a", "blur_b": "blur_b", "blur_angle": "blur_angle_deg",
+                  "alpha_e": "alpha_e", "gel_height": "gel_height", "intensity": "intensity",
+                  "ambient": "ambient"}
+        for option, field in fields.items():
+            if field and (not base or self.changed(option)):
+                setattr(light, field, getattr(o, option))
+        if not base or self.changed("shadow_dx") or self.changed("shadow_dy"):
+            light.shadow_dir = (o.shadow_dx, o.shadow_dy)
+        if o.rect:
+            light.texture_rect = parse_rect(o.rect)
         plugin.validate(light)
         if not o.gel:
+            if base and base.get("gel"):  # the stored gel stays
+                return light, self.stored_gel(plugin, data, folder, base["gel"]), base["gel"]
             return light, None, ""
         gel_path = os.path.abspath(o.gel)
         reference = ""

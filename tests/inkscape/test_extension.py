@@ -123,6 +123,30 @@ class LightEffect(unittest.TestCase):
         self.assertIn('"texture_rect":[0.0,0.0,100.0,60.0]', stored)
         self.assertIn('"alpha_s":0.6', stored)
 
+    def test_the_dialog_edits_the_stored_light_and_speaks_its_own_labels(self):
+        with open(SAMPLE, "rb") as f:
+            document = f.read()
+        folder = os.path.dirname(SAMPLE)
+        # Only the shadow length changed: the stored gel, blur and rectangle stay.
+        status, out, err = run("dlls_light.py", document,
+                               ["--source=dialog", "--alpha_s=0.5", "--quality=draft",
+                                "--dpi=24"], document_path=SAMPLE)
+        self.assertEqual(status, 0, err)
+        stored = etree.fromstring(out).xpath("//dlls:light", namespaces=NS)[0].text
+        self.assertIn('"alpha_s":0.5', stored)
+        self.assertIn('"blur":[3.0,1.5,20.0]', stored)
+        self.assertIn('"gel":"blinds.svg"', stored)
+        self.assertIn('"texture_rect":[60.0,20.0,680.0,460.0]', stored)
+        # A bad rectangle, a light the plugin refuses: one message in the dialog's words.
+        for args, words in ((["--rect=abc"], "Texture rectangle: four numbers"),
+                            (["--gel_height=1"], "\u201cGel height\u201d")):
+            status, out, err = run("dlls_light.py", document, ["--source=dialog"] + args,
+                                   document_path=os.path.join(folder, "scene.svg"))
+            self.assertNotEqual(status, 0)
+            self.assertIn(words, err)
+            self.assertNotIn("Traceback", err)
+            self.assertNotIn("gel_height", err)
+
     def test_a_saved_result_is_replaced_and_never_lit_again(self):
         args = ["--source=dialog", "--alpha_s=0.6", "--quality=draft", "--dpi=48"]
         status, first, err = run("dlls_light.py", MM_DOCUMENT.encode(), args)
