@@ -12,6 +12,8 @@ the layer then shows the set as stored."""
 import base64
 import os
 import re
+import struct
+import zlib
 import sys
 import tempfile
 
@@ -56,6 +58,37 @@ def in_dialog_terms(message):
     for name in sorted(LABELS, key=len, reverse=True):
         message = re.sub(r"\b%s\b" % name, "\u201c%s\u201d" % LABELS[name], message)
     return message
+
+
+# Renders above this many pixels go band by band (print sizes: an A4 page at 600 dpi is 35 Mpx),
+# each band's rows encoded into the PNG as it comes, so memory follows a band, not the page.
+BAND_PIXELS = int(os.environ.get("DLLS_INKSCAPE_BAND_PIXELS", str(1 << 20)))
+
+
+class PngStream:
+    """An RGBA 8-bit PNG written row band by row band (zlib's stream: no whole image)."""
+
+    def __init__(self, width, height):
+        self.width, self.parts = width, [b"\x89PNG\r\n\x1a\n"]
+        self.chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+        self.deflate = zlib.compressobj(6)
+
+    def chunk(self, kind, data):
+        self.parts.append(struct.pack(">I", len(data)) + kind + data +
+                          struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff))
+
+    def add(self, rgba):
+        """Rows of RGBA bytes, width * 4 each."""
+        stride = self.width * 4
+        rows = b"".join(b"\x00" + rgba[k:k + stride] for k in range(0, len(rgba), stride))
+        out = self.deflate.compress(rows)
+        if out:
+            self.chunk(b"IDAT", out)
+
+    def finish(self):
+        self.chunk(b"IDAT", self.deflate.flush())
+        self.chunk(b"IEND", b"")
+        return b"".join(self.parts)
 
 
 def parse_rect(text):
@@ -265,15 +298,26 @@ class DllsLight(inkex.EffectExtension):
         design."""
         o = self.options
         scale = scene.px_per_unit * o.dpi / 96.0
+        width = max(1, int(-(-scene.canvas[2] * scale // 1)))
+        height = max(1, int(-(-scene.canvas[3] * scale // 1)))
+        kinds = [dict(composite="srgb8")] if o.mode == "lit" else \
+            [dict(light_map=True, composite="srgb8"),
+             dict(light_map="brighten", composite="srgb8")]
+        streams = [PngStream(width, height) for _ in kinds]
+        brightens = False
+        rows = max(1, min(height, BAND_PIXELS // width))
+        for y0 in range(0, height, rows):
+            window = (0, y0, width, min(height, y0 + rows))
+            for k, (kind, stream) in enumerate(zip(kinds, streams)):
+                band = render(scale=scale, quality=o.quality, window=window, **kind).data
+                if k == 1:  # (alpha is 255 throughout: another non-zero byte brightens)
+                    brightens |= len(band) - band.count(0) > len(band) // 4
+                stream.add(band)
         if o.mode == "lit":
-            return [(render(scale=scale, quality=o.quality, composite=True).png(), None)]
-        layers = [(render(scale=scale, quality=o.quality, light_map=True,
-                          composite="srgb8").png(), "multiply")]
-        brighten = render(scale=scale, quality=o.quality, light_map="brighten",
-                          composite="srgb8")
-        data = brighten.data  # (alpha is 255 throughout: any other non-zero byte brightens)
-        if len(data) - data.count(0) > brighten.width * brighten.height:
-            layers.append((brighten.png(), "color-dodge"))
+            return [(streams[0].finish(), None)]
+        layers = [(streams[0].finish(), "multiply")]
+        if brightens:
+            layers.append((streams[1].finish(), "color-dodge"))
         return layers
 
     def store(self, plugin, lights, ambient):

@@ -147,6 +147,25 @@ class LightEffect(unittest.TestCase):
             self.assertNotIn("Traceback", err)
             self.assertNotIn("gel_height", err)
 
+    def test_large_renders_go_band_by_band_with_the_same_pixels(self):
+        args = ["--source=dialog", "--alpha_s=0.6", "--blur_a=2", "--blur_b=1", "--alpha_e=0.3",
+                "--quality=preview", "--dpi=96"]
+        layers = {}
+        for bands in ("%d" % (1 << 20), "7000"):  # one band; bands of 18 rows of 378 pixels
+            os.environ["DLLS_INKSCAPE_BAND_PIXELS"] = bands
+            try:
+                status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(), args)
+            finally:
+                del os.environ["DLLS_INKSCAPE_BAND_PIXELS"]
+            self.assertEqual(status, 0, err)
+            tree = etree.fromstring(out)
+            layers[bands] = [read_png(base64.b64decode(
+                (i.get("{http://www.w3.org/1999/xlink}href") or i.get("href")).split(",", 1)[1]))
+                for i in tree.xpath("//*[@data-dlls-output]//svg:image", namespaces=NS)]
+        whole, banded = layers.values()
+        self.assertEqual(len(whole), len(banded))
+        self.assertEqual(whole, banded)
+
     def test_a_saved_result_is_replaced_and_never_lit_again(self):
         args = ["--source=dialog", "--alpha_s=0.6", "--quality=draft", "--dpi=48"]
         status, first, err = run("dlls_light.py", MM_DOCUMENT.encode(), args)
