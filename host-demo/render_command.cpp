@@ -89,8 +89,9 @@ void RenderOptions::addTo(CLI::App &command) {
                     "the lit design (PNG or EXR; tiled: EXR or TIFF; - writes PNG to stdout)")
         ->required();
     command.add_option("--light-map", lightMap,
-                       "also write the light alone, to multiply over the art: RGB = ambient + "
-                       "(1 - ambient) E, clamped to 1 (PNG, sRGB; or EXR, linear)");
+                       "also write the light alone, to multiply over the design: EXR the linear "
+                       "light, ambient + (1 - ambient) E on the canvas and at each raised "
+                       "object's top, clamped to 1; PNG the factor an sRGB multiply needs");
     command.add_option("--depth", depth, "PNG bits per channel: 8 or 16 (default 8)");
     command.add_option("--irradiance", irradiance,
                        "also write E(p) as linear float EXR (tiled: or TIFF)");
@@ -139,17 +140,6 @@ std::string formatRect(const dlls_rect_d &r) {
     char text[128];
     std::snprintf(text, sizeof text, "%g,%g,%g,%g", r.x, r.y, r.width, r.height);
     return text;
-}
-
-// The light alone as a layer to multiply over the art: ambient + (1 - ambient) E, at most 1.
-std::vector<float> lightMapOf(const std::vector<float> &irradiance,
-                              const std::array<double, 3> &ambient) {
-    std::vector<float> map(irradiance.size());
-    for (size_t k = 0; k < map.size(); ++k) {
-        const float a = float(ambient[k % 3]);
-        map[k] = std::min(1.0f, a + (1 - a) * irradiance[k]);
-    }
-    return map;
 }
 
 // A PNG on standard output: written (atomically, by the plugin) into a private folder, then
@@ -362,7 +352,7 @@ int RenderOptions::run(const std::string &pluginPath) const {
             request.composite = &compositeView;
             std::vector<float> irradianceBuffer;
             dlls_image_view irradianceView{};
-            if (!irradiance.empty() || !lightMap.empty()) {
+            if (!irradiance.empty()) {
                 irradianceBuffer.resize(size_t(w) * h * 3);
                 irradianceView = {
                     irradianceBuffer.data(), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
@@ -373,11 +363,24 @@ int RenderOptions::run(const std::string &pluginPath) const {
             renderCall(request);
             if (!irradiance.empty()) api.writeImage(irradiance, irradianceView, 0, dotsPerInch);
             if (!lightMap.empty()) {
-                const std::vector<float> map = lightMapOf(irradianceBuffer, sceneLights.ambient);
-                const dlls_image_view mapView{
-                    const_cast<float *>(map.data()), int64_t(w) * 12, w, h, DLLS_PIXEL_RGB_F32, 0};
-                api.writeImage(lightMap, mapView, extensionOf(lightMap) == ".png" ? bits : 0,
-                               dotsPerInch);
+                // The plugin's light map (a second call): EXR the linear light, at most 1; PNG
+                // the factor a multiply of the design in sRGB needs.
+                const bool exr = extensionOf(lightMap) == ".exr";
+                const uint32_t format = exr ? DLLS_PIXEL_RGBA_F32 : DLLS_PIXEL_RGBA8_SRGB;
+                const int bytes = exr ? 16 : 4;
+                std::vector<uint8_t> map(size_t(w) * h * bytes);
+                const dlls_image_view mapView{map.data(), int64_t(w) * bytes, w, h, format, 0};
+                dlls_render_request mapRequest = request;
+                mapRequest.irradiance = nullptr;
+                mapRequest.composite = &mapView;
+                mapRequest.composite_mode = DLLS_COMPOSITE_LIGHT_MAP;
+                renderCall(mapRequest);
+                if (exr)
+                    for (size_t k = 0; k < size_t(w) * h * 4; ++k) {
+                        float &v = reinterpret_cast<float *>(map.data())[k];
+                        v = std::min(v, 1.0f);
+                    }
+                api.writeImage(lightMap, mapView, exr ? 0 : bits, dotsPerInch);
             }
             if (output == "-")
                 writePngToStdout(api, compositeView, bits, dotsPerInch);

@@ -599,6 +599,14 @@ TEST(CliHosts, OutputsAndMessagesForHostsThatDriveIt) {
     for (float v : m) lo = std::min(lo, v), hi = std::max(hi, v);
     EXPECT_NEAR(lo, 0.25f, 0.02f);
     EXPECT_NEAR(hi, 1.0f, 1e-6f);
+    // On a raised object it is the light on its top (the book, 150..270 x 270..330: stripes of
+    // the blinds), not the canvas's under it (ambient alone: the map would darken the book).
+    float onBook = 0;
+    const size_t channels = m.size() / (size_t(w) * h);
+    for (int y = 56; y < 65; ++y)
+        for (int x = 32; x < 52; ++x)
+            onBook = std::max(onBook, m[(size_t(y) * w + x) * channels]);
+    EXPECT_GT(onBook, 0.9f);
     r = runDemo({"--version"});
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(r.out.rfind("dlls-demo ", 0), 0u) << r.out;
