@@ -1,4 +1,4 @@
-// dlls-demo: the demo host. Its command line is a contract (DESIGN.md section 5):
+// dlls-demo: the demo host. Its command line is a contract (other projects' tests drive it):
 //
 //   dlls-demo render SCENE.svg -o OUT.png [--irradiance OUT.exr] [light] [quality] [--scale S |
 //   --dpi D] dlls-demo light [light] --json       prints the derived 3-D light as JSON dlls-demo
