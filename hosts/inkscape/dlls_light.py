@@ -108,6 +108,8 @@ class DllsLight(inkex.EffectExtension):
         pars.add_argument("--source", default="document", choices=["document", "dialog"])
         pars.add_argument("--gel", default="")
         pars.add_argument("--rect", default="")
+        pars.add_argument("--units", default="document",
+                          choices=["document", "mm", "px", "in", "pt", "cm"])
         for name, default in (("shadow_dx", 1.0), ("shadow_dy", 1.0), ("alpha_s", 0.8),
                               ("blur_a", 0.0), ("blur_b", 0.0), ("blur_angle", 0.0),
                               ("alpha_e", 0.0), ("gel_height", 0.0), ("intensity", 1.0),
@@ -212,6 +214,11 @@ class DllsLight(inkex.EffectExtension):
                                        "relative to the document's folder." % reference)
         return plugin.load_stored_gel(folder, reference) if reference else None
 
+    def length(self, value):
+        """A dialog length in the document's user units (from the unit the dialog says)."""
+        unit = self.options.units
+        return value if unit == "document" else self.svg.unittouu("%r%s" % (value, unit))
+
     def changed(self, name):
         """Whether the dialog's field differs from its default (an unchanged field keeps the
         stored light's value, as dlls-demo store's options do)."""
@@ -232,13 +239,15 @@ class DllsLight(inkex.EffectExtension):
                   "blur_a": "blur_a", "blur_b": "blur_b", "blur_angle": "blur_angle_deg",
                   "alpha_e": "alpha_e", "gel_height": "gel_height", "intensity": "intensity",
                   "ambient": "ambient"}
+        lengths = ("blur_a", "blur_b", "gel_height")
         for option, field in fields.items():
             if field and (not base or self.changed(option)):
-                setattr(light, field, getattr(o, option))
+                value = getattr(o, option)
+                setattr(light, field, self.length(value) if option in lengths else value)
         if not base or self.changed("shadow_dx") or self.changed("shadow_dy"):
             light.shadow_dir = (o.shadow_dx, o.shadow_dy)
         if o.rect:
-            light.texture_rect = parse_rect(o.rect)
+            light.texture_rect = tuple(self.length(v) for v in parse_rect(o.rect))
         plugin.validate(light)
         if not o.gel:
             if base and base.get("gel"):  # the stored gel stays

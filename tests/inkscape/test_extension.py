@@ -4,6 +4,7 @@ runs it: the document on stdin or as a temporary copy, DOCUMENT_PATH naming the 
 Environment: DLLS_PLUGIN, DLLS_SOURCE_DIR, PYTHONPATH with /usr/share/inkscape/extensions."""
 import base64
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -146,6 +147,32 @@ class LightEffect(unittest.TestCase):
             self.assertIn(words, err)
             self.assertNotIn("Traceback", err)
             self.assertNotIn("gel_height", err)
+
+    def test_lengths_in_the_units_the_dialog_says_and_pages_that_fit(self):
+        # The mm document: 1 user unit = 1 mm; a blur of 0.5 cm is 5 user units.
+        base = ["--source=dialog", "--quality=draft", "--dpi=24"]
+        stored = {}
+        for units, blur in (("document", "5"), ("cm", "0.5"), ("in", "%r" % (5 / 25.4))):
+            status, out, err = run("dlls_light.py", MM_DOCUMENT.encode(),
+                                   base + ["--units=" + units, "--blur_a=" + blur,
+                                           "--blur_b=" + blur, "--rect=0,0,10,6"])
+            self.assertEqual(status, 0, err)
+            text = etree.fromstring(out).xpath("//dlls:light", namespaces=NS)[0].text
+            stored[units] = (re.search(r'"blur":\[([0-9.]+)', text).group(1),
+                             re.search(r'"texture_rect":\[([^\]]+)\]', text).group(1))
+        self.assertEqual(float(stored["document"][0]), 5.0)
+        self.assertAlmostEqual(float(stored["cm"][0]), 5.0, places=9)
+        self.assertAlmostEqual(float(stored["in"][0]), 5.0, places=9)
+        self.assertAlmostEqual(float(stored["cm"][1].split(",")[2]), 100.0, places=9)  # 10 cm
+        # Each page of the dialog holds at most ten fields (about 40 px a row: the dialog
+        # with its preview and buttons fits 800 px of height).
+        with open(os.path.join(EXTENSION, "dlls_light.inx")) as f:
+            inx = f.read()
+        pages = re.findall(r'<page name="(\w+)"(.*?)</page>', inx, re.S)
+        self.assertGreaterEqual(len(pages), 3)
+        for name, body in pages:
+            self.assertLessEqual(len(re.findall(r"<param ", body)), 10, name)
+        self.assertIn("<name>Light</name>", inx)
 
     def test_large_renders_go_band_by_band_with_the_same_pixels(self):
         args = ["--source=dialog", "--alpha_s=0.6", "--blur_a=2", "--blur_b=1", "--alpha_e=0.3",
