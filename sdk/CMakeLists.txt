@@ -33,6 +33,7 @@ PLUGIN_DIR_INSTALLED = \\\"\${CMAKE_INSTALL_PREFIX}/${DLLS_PLUGIN_INSTALL_DIR}\\
 # The Inkscape extension; its install.sh puts it in a user's Inkscape, with the binding above.
 install(FILES ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.inx
               ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.py
+              ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_progress.py
               ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_height.inx
               ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_height.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/inkscape COMPONENT inkscape)

@@ -27,6 +27,7 @@ import inkex  # noqa: E402
 from lxml import etree  # noqa: E402
 
 import dlls  # noqa: E402
+from dlls_progress import Progress  # noqa: E402
 
 LAYER_ID = "dlls-light-layer"
 # What this extension adds from a render carries this attribute: every host's scene loading
@@ -61,8 +62,14 @@ def in_dialog_terms(message):
 
 
 # Renders above this many pixels go band by band (print sizes: an A4 page at 600 dpi is 35 Mpx),
-# each band's rows encoded into the PNG as it comes, so memory follows a band, not the page.
-BAND_PIXELS = int(os.environ.get("DLLS_INKSCAPE_BAND_PIXELS", str(1 << 20)))
+# each band's rows encoded into the PNG as it comes, so memory follows a band, not the page
+# (a quarter of a megapixel: the A4 page at final peaks at 274 MiB, against 412 with 1 Mpx bands,
+# in the same time).
+BAND_PIXELS = int(os.environ.get("DLLS_INKSCAPE_BAND_PIXELS", str(1 << 18)))
+
+
+class Cancelled(Exception):
+    """The progress window's Cancel."""
 
 
 class PngStream:
@@ -117,7 +124,7 @@ class DllsLight(inkex.EffectExtension):
                               ("ambient", 0.2), ("dpi", 96.0)):
             pars.add_argument("--" + name, type=float, default=default)
         pars.add_argument("--mode", default="lightmap", choices=["lit", "lightmap"])
-        pars.add_argument("--quality", default="preview", choices=["draft", "preview", "final"])
+        pars.add_argument("--quality", default="final", choices=["final", "preview", "draft"])
         pars.add_argument("--store", type=inkex.Boolean, default=True)
         pars.add_argument("--embed_gel", type=inkex.Boolean, default=False)
         pars.add_argument("--light_index", type=int, default=1)
@@ -315,13 +322,26 @@ class DllsLight(inkex.EffectExtension):
         streams = [PngStream(width, height) for _ in kinds]
         brightens = False
         rows = max(1, min(height, BAND_PIXELS // width))
-        for y0 in range(0, height, rows):
-            window = (0, y0, width, min(height, y0 + rows))
-            for k, (kind, stream) in enumerate(zip(kinds, streams)):
-                band = render(scale=scale, quality=o.quality, window=window, **kind).data
-                if k == 1:  # (alpha is 255 throughout: another non-zero byte brightens)
-                    brightens |= len(band) - band.count(0) > len(band) // 4
-                stream.add(band)
+        calls = len(kinds) * -(-height // rows)
+        progress = Progress("%d x %d px at %s" % (width, height, o.quality))
+        try:
+            for y0 in range(0, height, rows):
+                window = (0, y0, width, min(height, y0 + rows))
+                for k, (kind, stream) in enumerate(zip(kinds, streams)):
+                    done = (y0 // rows) * len(kinds) + k
+
+                    def report(fraction, done=done):
+                        if progress((done + fraction) / calls):
+                            raise Cancelled()
+                    band = render(scale=scale, quality=o.quality, window=window,
+                                  progress=report, **kind).data
+                    if k == 1:  # (alpha is 255 throughout: another non-zero byte brightens)
+                        brightens |= len(band) - band.count(0) > len(band) // 4
+                    stream.add(band)
+        except Cancelled:
+            raise inkex.AbortExtension("DLLS: cancelled; the document is unchanged.")
+        finally:
+            progress.close()
         if o.mode == "lit":
             return [(streams[0].finish(), None)]
         layers = [(streams[0].finish(), "multiply")]

@@ -20,7 +20,7 @@ done
 dest=${INKSCAPE_EXTENSIONS_DIR:-$HOME/.config/inkscape/extensions}/dlls
 rm -rf "$dest"
 mkdir -p "$dest/python"
-cp "$here"/dlls_light.inx "$here"/dlls_light.py "$here"/dlls_height.inx "$here"/dlls_height.py "$dest/"
+cp "$here"/dlls_light.inx "$here"/dlls_light.py "$here"/dlls_progress.py "$here"/dlls_height.inx "$here"/dlls_height.py "$dest/"
 cp -r "$binding" "$dest/python/dlls"
 rm -rf "$dest/python/dlls/__pycache__"
 plugin_dir=$(cd "$(dirname "$plugin")" && pwd)

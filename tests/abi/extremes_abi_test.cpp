@@ -117,6 +117,33 @@ TEST_F(Extremes, TheLengthDomainsCornersRenderFiniteAtEveryLevelAndBounded) {
         }
 }
 
+TEST_F(Extremes, BandsMaskAsOneCallWhereTheMaskBudgetBinds) {
+    // A raised object larger than a band's share of the mask budget (16 cells a pixel, at least
+    // 2^22): the masks follow the canvas at the render's scale, so 40-row bands of a print-sized
+    // render give the bits of one call (they had been masked more coarsely: up to 3/255 off).
+    const std::string big =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4000 3000'>"
+        "<rect width='4000' height='3000' fill='#d0c8b0'/>"
+        "<path d='M200 200 H3800 V2800 H200 Z M900 900 V2100 H3100 V900 Z' fill='#405070' "
+        "data-height='60'/></svg>";
+    scene_ = api_.loadScene(big.data(), big.size());
+    params_.texture_rect = {0, 0, 4000, 3000};
+    params_.blur_a = params_.blur_b = 0;
+    const int w = 1000, h = 750, rows = 40;
+    for (uint32_t level : {DLLS_QUALITY_DRAFT, DLLS_QUALITY_PREVIEW}) {
+        std::vector<float> whole, band, banded(size_t(w) * h * 3, -1.0f);
+        ASSERT_EQ(render(level, 0.25, 0, 0, {0, 0, w, h}, whole), DLLS_OK);
+        for (int y = 0; y < h; y += rows) {
+            const int y1 = std::min(h, y + rows);
+            ASSERT_EQ(render(level, 0.25, 0, 0, {0, y, w, y1}, band), DLLS_OK);
+            std::memcpy(&banded[size_t(y) * w * 3], band.data(), band.size() * 4);
+        }
+        size_t differing = 0;
+        for (size_t k = 0; k < whole.size(); ++k) differing += whole[k] != banded[k];
+        EXPECT_EQ(differing, 0u) << "level " << level;
+    }
+}
+
 TEST_F(Extremes, EveryLevelIsTheSameUnderRandomWindowSplitsAndBitIdenticalInThreads) {
     // Suns and lamps, hard and blurred; each image rendered whole and as random 3 x 3 splits
     // (their rows and columns cross shadows, penumbrae and the light's edge; windows far from

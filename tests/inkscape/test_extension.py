@@ -319,6 +319,53 @@ class LightEffect(unittest.TestCase):
         self.assertLess(g, 150)
 
 
+class DialogDefaults(unittest.TestCase):
+    """What Inkscape's dialog starts from is what the script assumes when an option is absent
+    (a default field keeps the stored light's value only if the two agree)."""
+
+    def inx_defaults(self, inx):
+        ns = {"i": "http://www.inkscape.org/namespace/inkscape/extension"}
+        defaults = {}
+        for param in etree.parse(os.path.join(EXTENSION, inx)).iterfind(".//i:param", ns):
+            kind, text = param.get("type"), (param.text or "").strip()
+            if kind == "notebook":
+                continue
+            if kind == "optiongroup":  # Inkscape starts from the first option
+                text = param.find("i:option", ns).get("value")
+            defaults[param.get("name")] = (kind, text)
+        return defaults
+
+    def script_defaults(self, module):
+        sys.path.insert(0, EXTENSION)
+        try:
+            script = __import__(module)
+        finally:
+            sys.path.remove(EXTENSION)
+        effect = next(v for v in vars(script).values()
+                      if isinstance(v, type) and v.__module__ == module and
+                      hasattr(v, "add_arguments"))()
+        return vars(effect.arg_parser.parse_args([]))
+
+    def test_every_field_starts_where_the_script_does(self):
+        for inx, module in (("dlls_light.inx", "dlls_light"), ("dlls_height.inx", "dlls_height")):
+            script = self.script_defaults(module)
+            for name, (kind, text) in self.inx_defaults(inx).items():
+                self.assertIn(name, script, inx)
+                value = script[name]
+                if kind in ("float", "int"):
+                    self.assertEqual(float(text), float(value), (inx, name))
+                elif kind == "bool":
+                    self.assertEqual(text == "true", bool(value), (inx, name))
+                elif kind == "color":
+                    rgba = int(text, 16)
+                    self.assertEqual([rgba >> 24, rgba >> 16 & 255, rgba >> 8 & 255],
+                                     list(value), (inx, name))
+                else:
+                    self.assertEqual(text, value, (inx, name))
+        # Apply renders at final: live preview keeps what it shows (so the dialog says so).
+        self.assertEqual(self.script_defaults("dlls_light")["quality"], "final")
+
+
 class SetHeight(unittest.TestCase):
     def test_raises_and_flattens_the_selection_only(self):
         doc = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"

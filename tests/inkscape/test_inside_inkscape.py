@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 from lxml import etree
@@ -126,6 +127,65 @@ class InsideInkscape(unittest.TestCase):
             changes = sum(1 for a, b in zip(column, column[1:]) if (a > 200) != (b > 200))
             self.assertGreaterEqual(changes, 6, column)
             self.assertLess(min(column), 140)
+
+
+def private_display():
+    """(Xvfb process, DISPLAY) of a fresh X server of our own."""
+    read, write = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24",
+                               "-nolisten", "tcp"], pass_fds=(write,), stderr=subprocess.DEVNULL)
+    os.close(write)
+    number = os.read(read, 16).decode().strip()
+    os.close(read)
+    return server, ":" + number
+
+
+class ProgressWindow(unittest.TestCase):
+    """A long render shows a progress window with a working Cancel (Inkscape shows an effect
+    none); headless, or quick, it shows nothing and renders the same document."""
+
+    def run_extension(self, display, cancel):
+        sample = os.path.join(SOURCE, "samples", "still-life", "scene.svg")
+        env = dict(os.environ, DLLS_INKSCAPE_PROGRESS_AFTER="0", DOCUMENT_PATH=sample,
+                   DLLS_INKSCAPE_BAND_PIXELS="8000",
+                   PYTHONPATH="/usr/share/inkscape/extensions")
+        env.pop("DISPLAY", None)
+        if display:
+            env["DISPLAY"] = display
+        script = os.path.join(SOURCE, "hosts", "inkscape", "dlls_light.py")
+        p = subprocess.Popen(["/usr/bin/python3", script, "--quality=final", "--dpi=96", sample],
+                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        seen = []
+        while display and p.poll() is None and not seen:
+            seen = subprocess.run(["xdotool", "search", "--name", "DLLS: rendering"], env=env,
+                                  capture_output=True, text=True).stdout.split()
+            time.sleep(0.05)
+        if seen and cancel:
+            geometry = subprocess.run(["xdotool", "getwindowgeometry", seen[0]], env=env,
+                                      capture_output=True, text=True, check=True).stdout
+            w, h = (int(v) for v in geometry.split("Geometry:")[1].split()[0].split("x"))
+            subprocess.run(["xdotool", "mousemove", "--window", seen[0], str(w // 2),
+                            str(h - 20), "click", "1"], env=env, check=True)
+        out, err = p.communicate(timeout=240)
+        return p.returncode, out, err.decode("utf-8", "replace"), bool(seen)
+
+    def test_a_long_render_shows_its_progress_and_can_be_cancelled(self):
+        server, display = private_display()
+        try:
+            status, shown, err, seen = self.run_extension(display, cancel=False)
+            self.assertEqual(status, 0, err)
+            self.assertTrue(seen)
+            status, _, err, seen = self.run_extension(display, cancel=True)
+            self.assertTrue(seen)
+            self.assertNotEqual(status, 0)
+            self.assertIn("DLLS: cancelled; the document is unchanged.", err)
+            self.assertNotIn("Traceback", err)
+        finally:
+            server.terminate()
+            server.wait()
+        status, headless, err, seen = self.run_extension(None, cancel=False)
+        self.assertEqual(status, 0, err)
+        self.assertEqual(shown, headless)  # the window changes nothing in the document
 
 
 if __name__ == "__main__":

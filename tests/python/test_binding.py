@@ -5,6 +5,7 @@ Environment: DLLS_PLUGIN (the module), DLLS_SAMPLES (samples/), PYTHONPATH with 
 import os
 import pathlib
 import re
+import struct
 import tempfile
 import unittest
 
@@ -16,6 +17,28 @@ SAMPLES = os.environ.get("DLLS_SAMPLES", "samples")
 SCENE = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
          "<rect width='40' height='30' fill='#fff'/>"
          "<rect id='block' x='10' y='10' width='8' height='8' data-height='6'/></svg>")
+
+
+class ReadmeSnippet(unittest.TestCase):
+    def test_the_readmes_python_example_runs_as_written(self):
+        """The README's Python block, unchanged, in a folder holding the samples (its paths are
+        relative to the source tree), writes its lit PNG."""
+        readme = pathlib.Path(SAMPLES).resolve().parent / "README.md"
+        text = readme.read_text(encoding="utf-8")
+        section = text[text.index("\n## Python\n"):]
+        block = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+        with tempfile.TemporaryDirectory() as work:
+            os.symlink(os.path.abspath(SAMPLES), os.path.join(work, "samples"))
+            cwd = os.getcwd()
+            os.chdir(work)
+            try:
+                exec(compile(block, "README.md (## Python)", "exec"), {})
+            finally:
+                os.chdir(cwd)
+            with open(os.path.join(work, "lit.png"), "rb") as f:
+                png = f.read()
+        self.assertEqual(png[:8], b"\x89PNG\r\n\x1a\n")
+        self.assertEqual(struct.unpack(">II", png[16:24]), (400, 250))  # the still life at 0.5
 
 
 class Binding(unittest.TestCase):

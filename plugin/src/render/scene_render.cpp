@@ -89,9 +89,16 @@ void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level,
     // Outlines only where exact segment tests run; draft and preview read the sweeps' binary
     // view.
     const bool exact = level >= Quality::Final || progressive || litArt;
-    const int64_t pixels =
-        int64_t(in.window.x1 - in.window.x0) * int64_t(in.window.y1 - in.window.y0);
+    // The masks' budget follows the whole canvas at this scale, not the window, so that a
+    // render split into bands or tiles masks exactly as one call does (a band's smaller budget
+    // had coarsened the masks of a print page: off by up to 3/255 at 600 dpi). A window wider
+    // than the canvas counts its own pixels.
     const double scale = in.grid.scale;
+    const Rect &canvas = scene.canvas();
+    const double canvasPixels = std::min(canvas.width * scale * canvas.height * scale, 0x1p60);
+    const int64_t pixels = std::max(
+        int64_t(in.window.x1 - in.window.x0) * int64_t(in.window.y1 - in.window.y0),
+        int64_t(std::max(canvasPixels, 0.0)));
     in.occluders = caches.occluders(maskScaleFor(scene, scale, pixels), exact, work);
     // Draft and preview work on a coarser grid; reference and final never ask for these.
     if (level <= Quality::Preview || progressive)

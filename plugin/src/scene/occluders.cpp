@@ -458,18 +458,17 @@ void OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2
     c.index.resize(kept);
 }
 
-double maskScaleFor(const Scene &scene, double outputScale, int64_t windowPixels) {
+double maskScaleFor(const Scene &scene, double outputScale, int64_t outputPixels) {
     double scale = std::max(outputScale, 1.0), area = 0;
     for (const auto &o : scene.objects()) {
         const double side = std::max(o.bounds.width, o.bounds.height);
         scale = std::min(scale, (kMaxMaskSide - 2) / side);
         area += o.bounds.width * o.bounds.height;
     }
-    // All masks share one budget, which follows the output (a 16 x 12 window at a huge zoom
-    // does not mask whole objects at 8000 cells a side): many large objects, or objects far
-    // larger than the window, are masked more coarsely, never beyond it.
+    // All masks share one budget, which follows the output: many large objects, or objects
+    // far larger than the output, are masked more coarsely, never beyond it.
     const double budget = std::min(double(kMaxMaskCells),
-                                   std::max(double(kMinMaskBudget), 16.0 * double(windowPixels)));
+                                   std::max(double(kMinMaskBudget), 16.0 * double(outputPixels)));
     if (area > 0) scale = std::min(scale, std::sqrt(budget / area));
     return scale;
 }

@@ -164,13 +164,14 @@ class OccluderSet {
     uint64_t id_;
 };
 
-// The mask resolution for a render at `outputScale` of a window of windowPixels: at least the
-// output resolution, capped so that no mask exceeds kMaxMaskSide pixels per side and all masks
-// together 16 cells per window pixel (at least kMinMaskBudget, at most kMaxMaskCells).
+// The mask resolution for a render at `outputScale` of an output of outputPixels (the canvas at
+// that scale, so that every window of it masks alike): at least the output resolution, capped so
+// that no mask exceeds kMaxMaskSide pixels per side and all masks together 16 cells per output
+// pixel (at least kMinMaskBudget, at most kMaxMaskCells).
 inline constexpr int kMaxMaskSide = 8000;  // x kSubcells fits a Cairo surface
 inline constexpr int64_t kMaxMaskCells = int64_t(1) << 27;
 inline constexpr int64_t kMinMaskBudget = int64_t(1) << 22;
 double maskScaleFor(const Scene &scene, double outputScale,
-                    int64_t windowPixels = int64_t(1) << 30);
+                    int64_t outputPixels = int64_t(1) << 30);
 
 }  // namespace dlls
