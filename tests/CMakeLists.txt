@@ -7,6 +7,7 @@ add_executable(dlls_unit_tests
     unit/exact_shadow_test.cpp
     unit/fast_paths_test.cpp
     unit/field_shadow_test.cpp
+    unit/cache_identity_test.cpp
     unit/color_test.cpp
     unit/gel_test.cpp
     unit/light_geometry_test.cpp

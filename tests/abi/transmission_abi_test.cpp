@@ -212,4 +212,39 @@ TEST_F(Transmission, ALightNoTintedObjectShadowsIsRenderedOnce) {
     }
 }
 
+// An accumulator keeps one state per light and channel: a light named "a/1", which no tinted
+// object shadows (one render, no channel), is not light "a"'s channel 1 (their keys had been
+// the same string). After the lights swap places, the converged image is a fresh
+// accumulator's.
+TEST_F(Transmission, ALightNamedLikeAnotherLightsChannelKeepsItsOwnState) {
+    const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 60'>"
+        "<rect width='100' height='60' fill='#fff'/>"
+        "<rect id='pane' x='20' y='20' width='20' height='20' fill='#f94' data-height='10'"
+        " data-casts='a' data-transmittance='#ff9040'/>"
+        "<rect id='post' x='60' y='20' width='10' height='10' data-height='6'/></svg>";
+    const dlls::Scene scene = api_.loadScene(svg.data(), svg.size());
+    dlls_light_params key = params_, fill = params_;
+    key.alpha_s = 0.8;
+    key.blur_a = key.blur_b = 2;
+    fill.alpha_s = 0.6;
+    fill.shadow_dir[0] = -1;
+    dlls::LightSet forward, swapped;
+    forward.add(key, nullptr, {1, 1, 1}, "a");
+    forward.add(fill, nullptr, {0.3, 0.5, 1}, "a/1");
+    swapped.add(fill, nullptr, {0.3, 0.5, 1}, "a/1");
+    swapped.add(key, nullptr, {1, 1, 1}, "a");
+    std::vector<float> kept, fresh;
+    dlls_image_view keptView, freshView;
+    const dlls_render_request keptRequest =
+        dlls_test::irradianceRequest(kept, keptView, 100, 60, DLLS_QUALITY_FINAL);
+    const dlls_render_request freshRequest =
+        dlls_test::irradianceRequest(fresh, freshView, 100, 60, DLLS_QUALITY_FINAL);
+    const dlls::Accumulator reused(instance_), first(instance_);
+    dlls_test::passAfterConvergence(reused, scene, forward, keptRequest);
+    dlls_test::passAfterConvergence(reused, scene, swapped, keptRequest);
+    dlls_test::passAfterConvergence(first, scene, swapped, freshRequest);
+    EXPECT_EQ(kept, fresh);
+}
+
 }  // namespace

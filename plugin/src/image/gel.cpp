@@ -10,6 +10,7 @@
 
 #include "core/deep_stack.h"
 #include "core/error.h"
+#include "core/generation.h"
 #include "core/vector_clones.h"
 #include "image/color.h"
 #include "image/image_codecs.h"
@@ -21,7 +22,7 @@
 namespace dlls {
 
 Gel::Gel(int width, int height, std::vector<float> rgb)
-    : width_(width), height_(height), rgb_(std::move(rgb)) {
+    : width_(width), height_(height), rgb_(std::move(rgb)), id_(nextGeneration()) {
     if (width <= 0 || height <= 0 || rgb_.size() != size_t(width) * height * 3)
         throw Error(ErrorCode::InvalidArgument, "gel: inconsistent image size");
     // A transmission is finite, non-negative and at most kMaxGelValue (an HDR cookie may

@@ -50,11 +50,14 @@ class Gel {
     const std::vector<float> &texels() const { return rgb_; }
     Rgb mean() const;
     float peak() const { return peak_; }  // the largest texel value (0 for a black gel)
+    // What caches key this gel by (core/generation.h): never another gel's, even at its address.
+    uint64_t id() const { return id_; }
 
   private:
     int width_, height_;
     std::vector<float> rgb_;
     float peak_ = 0;
+    uint64_t id_;
 };
 
 // Limits for untrusted gels (a gel is filtered to the canvas; 16 Mpx is beyond any view).

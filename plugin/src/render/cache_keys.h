@@ -20,14 +20,14 @@
 namespace dlls {
 
 struct GelKey {
-    const Gel *gel;
+    uint64_t gel;  // Gel::id(), 0: white
     double cx, cy, w, h, rotation, blurA, blurB, angle, ox, oy, scale;
     int x0, y0, x1, y1;
     bool operator==(const GelKey &) const = default;
 };
 
 struct ShadowKey {
-    const OccluderSet *occluders;
+    uint64_t occluders;  // OccluderSet::id()
     double sx, sy, alphaS, blurA, blurB, angle, alphaE, gelHeight, cx, cy, ox, oy, scale;
     int x0, y0, x1, y1;
     uint64_t seed;
@@ -43,7 +43,7 @@ struct GeometryKey {
 inline GelKey gelKeyFor(const Light &l, const Gel *gel, const PixelGrid &grid,
                         const TileWindow &footprint) {
     const LightParams &p = l.params;
-    return {gel,
+    return {gel ? gel->id() : 0,
             l.textureCenter.x,
             l.textureCenter.y,
             l.textureSize.x,
@@ -66,7 +66,7 @@ inline ShadowKey shadowKeyFor(const Light &l, const OccluderSet &occluders, cons
                               const TileWindow &grown, uint64_t seed) {
     const LightParams &p = l.params;
     const bool fan = l.alphaE > 0;  // the rect moves the fan's apex only then
-    return {&occluders,
+    return {occluders.id(),
             l.shadowDir.x,
             l.shadowDir.y,
             p.alphaS,

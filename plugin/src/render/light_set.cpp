@@ -197,12 +197,8 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
     std::vector<Slot> slots;
     slots.reserve(lights.size());
     for (size_t k = 0; k < lights.size(); ++k) {
-        std::string key(1, lights[k].name.empty() ? '#' : '=');
-        key += lights[k].name.empty() ? std::to_string(k) : lights[k].name;
-        if (lights[k].channel >= 0) {
-            key += '/';
-            key += std::to_string(lights[k].channel);
-        }
+        const bool named = !lights[k].name.empty();
+        const SlotKey key{named, lights[k].name, named ? 0 : k, lights[k].channel};
         auto it = std::find_if(slots_.begin(), slots_.end(),
                                [&](const Slot &s) { return s.state && s.key == key; });
         if (it != slots_.end()) {
@@ -221,7 +217,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
         }
     }
     slots_ = std::move(slots);
-    const View view{common.occluders.get(),
+    const View view{common.occluders ? common.occluders->id() : 0,
                     common.grid.origin.x,
                     common.grid.origin.y,
                     common.grid.scale,
@@ -278,7 +274,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
         return sumLights(common, lights, allOf(lights.size()), false, out, rowFloats, scratch_,
                          work, perLight, renderOne);
     }
-    std::vector<std::string> keys;
+    std::vector<SlotKey> keys;
     for (size_t k : resting) keys.push_back(slots_[k].key);
     PassReport total;
     total.converged = true;

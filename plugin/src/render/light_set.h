@@ -61,8 +61,17 @@ class LightSetAccumulator {
                           std::vector<WorkCounters> *perLight = nullptr);
 
   private:
+    // Which light a kept state belongs to: its name (or, unnamed, its position) and channel,
+    // as separate fields (a light named "a/1" is not light "a"'s channel 1).
+    struct SlotKey {
+        bool named;
+        std::string name;
+        size_t position;
+        int channel;
+        bool operator==(const SlotKey &) const = default;
+    };
     struct Slot {
-        std::string key;
+        SlotKey key;
         std::unique_ptr<RenderState> state;
         bool converged = false;        // at its last pass
         std::optional<SetLight> last;  // the light of its last pass
@@ -70,7 +79,7 @@ class LightSetAccumulator {
     };
     // What a resting light's image depends on besides the light.
     struct View {
-        const OccluderSet *occluders;
+        uint64_t occluders;  // OccluderSet::id(), 0: none
         double ox, oy, scale;
         int x0, y0, x1, y1;
         uint64_t seed;
@@ -82,7 +91,7 @@ class LightSetAccumulator {
     std::optional<View> view_;
     // The sum of the resting lights (restingKeys_, in order), while others refine.
     UninitializedVector<float> restingSum_, scratch_;
-    std::vector<std::string> restingKeys_;
+    std::vector<SlotKey> restingKeys_;
 };
 
 }  // namespace dlls

@@ -1,5 +1,7 @@
 #include "render/scene_caches.h"
 
+#include <algorithm>
+
 #include "image/color.h"
 
 namespace dlls {
@@ -8,20 +10,26 @@ std::shared_ptr<const OccluderSet> SceneCaches::occluders(double maskScale, bool
                                                           WorkCounters &work) const {
     std::lock_guard lock(mutex_);
     // Masks with outlines serve a caller that needs only the binary view too.
-    if (const auto it = occluders_.find({maskScale, true}); it != occluders_.end())
-        return it->second;
-    auto &slot = occluders_[{maskScale, outlines}];
-    if (!slot) {
-        slot = std::make_shared<OccluderSet>(*scene_, maskScale, outlines);
-        work.rasterizations += scene_->objects().size();
+    for (const MaskKey key : {MaskKey{maskScale, true}, MaskKey{maskScale, outlines}})
+        for (auto it = occluders_.begin(); it != occluders_.end(); ++it)
+            if (it->first == key) {
+                occluders_.splice(occluders_.begin(), occluders_, it);
+                return occluders_.front().second;
+            }
+    auto set = std::make_shared<const OccluderSet>(*scene_, maskScale, outlines);
+    work.rasterizations += scene_->objects().size();
+    occluders_.emplace_front(MaskKey{maskScale, outlines}, set);
+    if (occluders_.size() > kMaskSets) {
+        occluders_.pop_back();  // (a render still using it holds its own reference)
+        pruneDerived();
     }
-    return slot;
+    return set;
 }
 
 std::shared_ptr<const OccluderSet> SceneCaches::channelOccluders(
     const std::shared_ptr<const OccluderSet> &set, int channel) const {
     std::lock_guard lock(mutex_);
-    auto &slot = channels_[{set.get(), channel}];
+    auto &slot = channels_[{set->id(), channel}];
     if (!slot) slot = set->forChannel(*scene_, channel);
     return slot;
 }
@@ -31,14 +39,31 @@ std::shared_ptr<const OccluderSet> SceneCaches::subsetOccluders(
     std::lock_guard lock(mutex_);
     // Bounded: a host cycling through exclusions would otherwise grow the scene without end (a
     // render holds its own references; a later one rebuilds what it needs).
-    constexpr size_t kMaxSubsets = 256;
-    if (subsets_.size() >= kMaxSubsets && !subsets_.count({set.get(), casts})) {
-        subsets_.clear();
-        channels_.clear();
+    const std::pair<uint64_t, std::vector<bool>> key{set->id(), casts};
+    for (auto it = subsets_.begin(); it != subsets_.end(); ++it)
+        if (it->first == key) {
+            subsets_.splice(subsets_.begin(), subsets_, it);
+            return subsets_.front().second;
+        }
+    auto subset = set->subset(casts);
+    subsets_.emplace_front(key, subset);
+    if (subsets_.size() > kMaxSubsets) {
+        subsets_.pop_back();
+        pruneDerived();
     }
-    auto &slot = subsets_[{set.get(), casts}];
-    if (!slot) slot = set->subset(casts);
-    return slot;
+    return subset;
+}
+
+void SceneCaches::pruneDerived() const {
+    std::vector<uint64_t> sources;
+    for (const auto &[key, set] : occluders_) sources.push_back(set->id());
+    std::erase_if(subsets_, [&](const auto &entry) {
+        return std::find(sources.begin(), sources.end(), entry.first.first) == sources.end();
+    });
+    for (const auto &[key, set] : subsets_) sources.push_back(set->id());
+    std::erase_if(channels_, [&](const auto &entry) {
+        return std::find(sources.begin(), sources.end(), entry.first.first) == sources.end();
+    });
 }
 
 std::shared_ptr<const std::vector<float>> SceneCaches::coverage(

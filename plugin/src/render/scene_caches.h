@@ -24,15 +24,18 @@ class SceneCaches {
     const Scene &scene() const { return *scene_; }
 
     // Occluder masks per mask scale (with or without sub-pixel outlines), built on first use and
-    // shared by later renders (a light gesture never re-rasterizes the SVG). Counts a rasterization
-    // per object built.
+    // shared by later renders (a light gesture never re-rasterizes the SVG); the kMaskSets most
+    // recently used scales are kept (a zooming host would otherwise keep every zoom's masks).
+    // Counts a rasterization per object built.
     std::shared_ptr<const OccluderSet> occluders(double maskScale, bool outlines,
                                                  WorkCounters &work) const;
-    // `set` (one of occluders()') with its tinted objects transmitting one channel, kept as
-    // long as the scene (so accumulators see the same set pass after pass).
+    static constexpr size_t kMaskSets = 4;
+    // `set` (one of occluders()') with its tinted objects transmitting one channel, kept while
+    // `set` is (so accumulators see the same set pass after pass).
     std::shared_ptr<const OccluderSet> channelOccluders(
         const std::shared_ptr<const OccluderSet> &set, int channel) const;
-    // `set` with only the objects `casts` marks, kept as long as the scene.
+    // `set` with only the objects `casts` marks; the kMaxSubsets most recent are kept.
+    static constexpr size_t kMaxSubsets = 256;
     std::shared_ptr<const OccluderSet> subsetOccluders(
         const std::shared_ptr<const OccluderSet> &set, const std::vector<bool> &casts) const;
     // The coverage of the marked objects and data-receives regions over a window (row-major,
@@ -53,14 +56,22 @@ class SceneCaches {
         bool operator==(const ArtKey &) const = default;
     };
     mutable std::mutex mutex_;
-    // By mask scale and whether the masks keep sub-pixel outlines.
-    mutable std::map<std::pair<double, bool>, std::shared_ptr<const OccluderSet>> occluders_;
+    // By mask scale and whether the masks keep sub-pixel outlines, most recent first.
+    struct MaskKey {
+        double scale;
+        bool outlines;
+        bool operator==(const MaskKey &) const = default;
+    };
+    mutable std::list<std::pair<MaskKey, std::shared_ptr<const OccluderSet>>> occluders_;
     mutable std::list<std::pair<ArtKey, std::shared_ptr<const ArtLayers>>> art_;
-    mutable std::map<std::pair<const OccluderSet *, int>, std::shared_ptr<const OccluderSet>>
-        channels_;
-    mutable std::map<std::pair<const OccluderSet *, std::vector<bool>>,
-                     std::shared_ptr<const OccluderSet>>
+    // Derived sets by their source's OccluderSet::id() (never its address: a freed set's
+    // address is soon another's).
+    mutable std::map<std::pair<uint64_t, int>, std::shared_ptr<const OccluderSet>> channels_;
+    mutable std::list<std::pair<std::pair<uint64_t, std::vector<bool>>,
+                                std::shared_ptr<const OccluderSet>>>
         subsets_;
+    // Drops the derived sets whose source is no longer kept.
+    void pruneDerived() const;
     struct CoverageKey {
         double ox, oy, scale;
         int x0, y0, x1, y1;

@@ -1,13 +1,13 @@
 #include "scene/occluders.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <tuple>
 
 #include "core/deep_stack.h"
 #include "core/error.h"
+#include "core/generation.h"
 #include "image/cairo_image.h"
 
 namespace dlls {
@@ -282,17 +282,8 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
     return false;
 }
 
-namespace {
-
-uint64_t nextSetId() {
-    static std::atomic<uint64_t> last{0};
-    return ++last;
-}
-
-}  // namespace
-
 OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
-    : maskScale_(maskScale), id_(nextSetId()) {
+    : maskScale_(maskScale), id_(nextGeneration()) {
     // (One move onto librsvg's deep stack for all objects, not one per object and band.)
     runOnDeepStack([&] {
         for (size_t i = 0; i < scene.objects().size(); ++i) {
@@ -327,7 +318,7 @@ void OccluderSet::buildIndex() {
 
 std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
     auto set = std::make_shared<OccluderSet>(*this);
-    set->id_ = nextSetId();
+    set->id_ = nextGeneration();
     for (Occluder &occluder : set->occluders_) {
         const SceneObject &o = scene.objects()[occluder.object];
         if (o.tinted) occluder.transmittance = o.transmittance[size_t(c)];
@@ -337,7 +328,7 @@ std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, i
 
 std::shared_ptr<const OccluderSet> OccluderSet::subset(const std::vector<bool> &casts) const {
     auto set = std::make_shared<OccluderSet>(*this);
-    set->id_ = nextSetId();
+    set->id_ = nextGeneration();
     std::erase_if(set->occluders_,
                   [&](const Occluder &o) { return o.object >= casts.size() || !casts[o.object]; });
     set->buildIndex();
