@@ -153,7 +153,8 @@ class ProgressWindow(unittest.TestCase):
         if display:
             env["DISPLAY"] = display
         script = os.path.join(SOURCE, "hosts", "inkscape", "dlls_light.py")
-        p = subprocess.Popen(["/usr/bin/python3", script, "--quality=final", "--dpi=96", sample],
+        # (Long enough, 1.6 Mpx at final in 200 bands, that a loaded machine still sees it.)
+        p = subprocess.Popen(["/usr/bin/python3", script, "--quality=final", "--dpi=192", sample],
                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         seen = []
         while display and p.poll() is None and not seen:
