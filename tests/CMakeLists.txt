@@ -55,7 +55,8 @@ gtest_discover_tests(dlls_abi_tests DISCOVERY_TIMEOUT 60)
 # What a buffer render loads (not OpenImageIO): its own executable, linking nothing that would.
 add_executable(dlls_lazy_codecs_tests abi/lazy_codecs_test.cpp)
 target_link_libraries(dlls_lazy_codecs_tests PRIVATE dlls::sdk GTest::gtest_main Threads::Threads)
-target_compile_definitions(dlls_lazy_codecs_tests PRIVATE DLLS_PLUGIN_PATH="$<TARGET_FILE:dlls>")
+target_compile_definitions(dlls_lazy_codecs_tests PRIVATE DLLS_PLUGIN_PATH="$<TARGET_FILE:dlls>"
+    DLLS_CODECS_PATH="$<TARGET_FILE:dlls_codecs>")
 target_compile_options(dlls_lazy_codecs_tests PRIVATE ${DLLS_WARNINGS})
 add_dependencies(dlls_lazy_codecs_tests dlls dlls_codecs)
 gtest_discover_tests(dlls_lazy_codecs_tests DISCOVERY_TIMEOUT 60)

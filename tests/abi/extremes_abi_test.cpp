@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <dlls/cpp/dlls.hpp>
 
+#include "irradiance_request.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -115,6 +117,45 @@ TEST_F(Extremes, TheLengthDomainsCornersRenderFiniteAtEveryLevelAndBounded) {
             EXPECT_EQ(render(level, 1, 0, 0, {0, 0, 64, 48}, out), DLLS_OK)
                 << "blur " << c.blurA << " x " << c.blurB << " level " << level;
         }
+}
+
+TEST_F(Extremes, ColourTimesIntensityStaysFiniteOrIsRefused) {
+    // Each within its documented range, their product may not be: colour x intensity beyond
+    // 1e30 is refused naming both; at 1e30, under the brightest gel a texel may hold, every
+    // level gives finite values (8652 were +inf at 1e60).
+    std::vector<float> bright(size_t(4) * 3 * 4, 65504.0f);
+    const dlls_image_view brightView{bright.data(), 4 * 16, 4, 3, DLLS_PIXEL_RGBA_F32, 0};
+    const auto &gels = plugin_.require<dlls_gel_v1>(DLLS_GEL_ID);
+    dlls_gel handle = nullptr;
+    ASSERT_EQ(gels.create(instance_.get(), &brightView, &handle), DLLS_OK);
+    const dlls::Gel gel(&gels, handle);
+    const dlls::RenderApi api(instance_);
+    params_.intensity = 1e30;
+    dlls::LightSet refused;
+    refused.add(params_, nullptr, {1, 1e30, 1});
+    std::vector<float> out;
+    dlls_image_view view;
+    try {
+        api.render(scene_, refused, dlls_test::irradianceRequest(out, view, 64, 48,
+                                                                 DLLS_QUALITY_PREVIEW));
+        ADD_FAILURE() << "colour 1e30 x intensity 1e30 was accepted";
+    } catch (const dlls::Failure &f) {
+        EXPECT_EQ(f.code(), DLLS_ERR_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(f.what()).find("color[1] x intensity must be at most 1e+30"),
+                  std::string::npos)
+            << f.what();
+    }
+    params_.intensity = 1;
+    for (int lights = 1; lights <= 16; lights += 15) {
+        dlls::LightSet brightest;
+        for (int k = 0; k < lights; ++k) brightest.add(params_, handle, {1e30, 1e30, 1e30});
+        for (uint32_t level : kLevels) {
+            api.render(scene_, brightest,
+                       dlls_test::irradianceRequest(out, view, 64, 48, level,
+                                                    level >= DLLS_QUALITY_FINAL ? 8 : 0));
+            for (float v : out) ASSERT_TRUE(std::isfinite(v)) << "level " << level;
+        }
+    }
 }
 
 TEST_F(Extremes, BandsMaskAsOneCallWhereTheMaskBudgetBinds) {

@@ -136,4 +136,32 @@ TEST(LazyCodecs, AMissingCodecsModuleIsAClearError) {
     std::filesystem::remove_all(dir.parent_path());
 }
 
+// The codecs module comes only from the plugin's own folder, resolved when the plugin was
+// loaded: a host that loads "./libdlls.so" and then changes into a document's folder, which
+// holds a libdlls-codecs.so of its own, still gets the plugin's (it had looked in the current
+// folder, running the document's module).
+TEST(LazyCodecs, TheCodecsComeFromThePluginsFolderWhateverTheCurrentOne) {
+    const auto home = scratch("installed"), document = scratch("document");
+    std::filesystem::create_directories(home);
+    std::filesystem::create_directories(document);
+    std::filesystem::copy_file(DLLS_PLUGIN_PATH, home / "libdlls.so");
+    std::filesystem::copy_file(DLLS_CODECS_PATH, home / "libdlls-codecs.so");
+    std::filesystem::copy_file(DLLS_CODECS_PATH, document / "libdlls-codecs.so");
+    const auto before = std::filesystem::current_path();
+    std::filesystem::current_path(home);
+    {
+        dlls::Plugin plugin("./libdlls.so");
+        dlls::Instance instance(plugin);
+        dlls::RenderApi api(instance);
+        std::filesystem::current_path(document);
+        std::vector<float> rgb(8 * 4 * 3, 0.5f);
+        dlls_image_view e{rgb.data(), 8 * 12, 8, 4, DLLS_PIXEL_RGB_F32, 0};
+        api.writeImage((document / "e.exr").string(), e);
+        EXPECT_TRUE(loaded((home / "libdlls-codecs.so").string()));
+        EXPECT_FALSE(loaded((document / "libdlls-codecs.so").string()));
+    }
+    std::filesystem::current_path(before);
+    std::filesystem::remove_all(home.parent_path());
+}
+
 }  // namespace

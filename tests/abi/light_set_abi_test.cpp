@@ -188,6 +188,15 @@ TEST_F(LightSetAbi, BadSetsAreClearErrors) {
     EXPECT_NE(message().find("lights[1]"), std::string::npos) << message();
     set[1].struct_size = sizeof(dlls_set_light);
 
+    // An embedded params' struct_size is its frozen size: a larger one would name the bytes
+    // after it (the plugin had read past its own copy of the set light).
+    set[1].params.struct_size = sizeof(dlls_light_params) + 64;
+    c = set.view();
+    EXPECT_EQ(call(&c), DLLS_ERR_STRUCT_SIZE);
+    EXPECT_NE(message().find("lights[1]"), std::string::npos) << message();
+    EXPECT_NE(message().find("embedded by value"), std::string::npos) << message();
+    set[1].params.struct_size = sizeof(dlls_light_params);
+
     set[1].reserved = 1;
     c = set.view();
     EXPECT_EQ(call(&c), DLLS_ERR_INVALID_ARGUMENT);

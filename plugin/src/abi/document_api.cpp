@@ -13,7 +13,7 @@ StoredLight storedFromC(const dlls_stored_light *c) {
     const dlls_stored_light s = readVersionedInput(c, "light");
     requireReserved(s.reserved, "light->reserved");
     StoredLight light;
-    light.params = lightParamsFromC(readVersionedInput(&s.params, "light->params"));
+    light.params = lightParamsFromC(readEmbeddedInput(&s.params, "light->params"));
     const void *nul = std::memchr(s.gel, '\0', sizeof s.gel);
     if (!nul) throwInvalid("light->gel is not NUL-terminated");
     light.gel = s.gel;

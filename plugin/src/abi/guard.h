@@ -87,6 +87,22 @@ T readVersionedInput(const T *input, const char *name, size_t minSize = sizeof(T
     return value;
 }
 
+// Reads a versioned struct embedded by value in another (dlls_set_light's params): its layout is
+// frozen with the struct that holds it, so its struct_size is exactly sizeof(T). A larger one
+// would name bytes that belong to the fields after it, or lie past the host's struct.
+template <class T>
+T readEmbeddedInput(const T *input, const char *name) {
+    const uint32_t size = requireStructSize(input, name, sizeof(T));
+    if (size != sizeof(T))
+        throw Error(ErrorCode::StructSize, std::string(name) + ".struct_size is " +
+                                               std::to_string(size) + ", expected " +
+                                               std::to_string(sizeof(T)) +
+                                               " (it is embedded by value)");
+    T value;
+    std::memcpy(&value, input, sizeof(T));
+    return value;
+}
+
 // Checks an output struct's struct_size before anything is computed.
 template <class T>
 void checkVersionedOutput(const T *output, const char *name, size_t minSize = sizeof(T)) {

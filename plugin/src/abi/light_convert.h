@@ -19,7 +19,7 @@ dlls_light_derived lightDerivedToC(const Light &light);
 // messages) and the members beside it.
 template <class CLight>
 LightParams lightParamsFromCLight(const CLight &c, const char *paramsName) {
-    LightParams p = lightParamsFromC(readVersionedInput(&c.params, paramsName));
+    LightParams p = lightParamsFromC(readEmbeddedInput(&c.params, paramsName));
 #define DLLS_LIGHT_FIELD(...)
 #define DLLS_LIGHT_FIELD_BESIDE(name, member, cMember, ...) p.member = c.cMember;
 #include "light/light_fields.def"

@@ -36,7 +36,7 @@ SetLight setLightFromC(const dlls_set_light &c, const Scene &scene) {
     light.light = deriveForScene(lightParamsFromCLight(c, "params"), scene);
     light.gel = gelOf(c.gel);
     for (int k = 0; k < 3; ++k) light.color[size_t(k)] = c.color[k];
-    requireLightColor(light.color);
+    requireLightColor(light.color, light.light.params.intensity);
     light.name = nameOf(c.name);
     return light;
 }

@@ -251,7 +251,7 @@ void validateLightSet(const StoredLightSet &set) {
                 throwInvalid("name is longer than " + std::to_string(kMaxLightNameBytes) +
                              " bytes");
             if (l.name.find('\0') != std::string::npos) throwInvalid("name contains a NUL");
-            requireLightColor(l.color);
+            requireLightColor(l.color, l.light.params.intensity);
             requireUniqueName(k,
                               [&](size_t j) -> const std::string & { return set.lights[j].name; });
         } catch (const Error &e) {

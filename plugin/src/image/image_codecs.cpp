@@ -13,17 +13,26 @@ namespace {
 
 std::atomic<const ImageCodecs *> loaded{nullptr};
 
-// The folder of the object this code is linked into (libdlls.so, or a test executable).
+// The folder of the object this code is linked into (libdlls.so, or a test executable), made
+// absolute when that object is loaded: a host that loads "./libdlls.so" and later changes into a
+// document's folder must not have the codecs module looked up there (its constructor would run).
 std::filesystem::path ownFolder() {
     Dl_info info{};
     if (!dladdr(reinterpret_cast<const void *>(&imageCodecs), &info) || !info.dli_fname) return {};
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::canonical(info.dli_fname, ec);
-    return ec ? std::filesystem::path(info.dli_fname).parent_path() : self.parent_path();
+    if (!ec) return self.parent_path();
+    const std::filesystem::path absolute = std::filesystem::absolute(info.dli_fname, ec);
+    return ec ? std::filesystem::path() : absolute.parent_path();
 }
+// (A dynamic initializer: it runs while the plugin is being loaded, before any host call.)
+const std::filesystem::path kOwnFolder = ownFolder();
 
 const ImageCodecs *load() {
-    const std::filesystem::path path = ownFolder() / kImageCodecsModule;
+    if (kOwnFolder.empty() || !kOwnFolder.is_absolute())
+        throw Error(ErrorCode::Unsupported, "cannot load the image codecs: the plugin's own "
+                                            "folder was not known when it was loaded");
+    const std::filesystem::path path = kOwnFolder / kImageCodecsModule;
     // RTLD_LOCAL: OpenImageIO's symbols stay out of the host's namespace. Never closed:
     // its libraries keep static state until exit.
     void *module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -17,11 +17,16 @@ void requireAmbient(const RgbFactor &ambient) {
                          formatNumber(ambient[c]));
 }
 
-void requireLightColor(const RgbFactor &color) {
-    for (size_t c = 0; c < 3; ++c)
+void requireLightColor(const RgbFactor &color, double intensity) {
+    for (size_t c = 0; c < 3; ++c) {
         if (!(std::isfinite(color[c]) && color[c] >= 0 && color[c] <= kMaxLightColor))
             throwInvalid("color[" + std::to_string(c) + "] must be in [0, " +
                          formatNumber(kMaxLightColor) + "], got " + formatNumber(color[c]));
+        if (!(color[c] * intensity <= kMaxLightPower))
+            throwInvalid("color[" + std::to_string(c) + "] x intensity must be at most " +
+                         formatNumber(kMaxLightPower) + " (so that the irradiance stays finite), "
+                         "got " + formatNumber(color[c]) + " x " + formatNumber(intensity));
+    }
 }
 
 }  // namespace dlls

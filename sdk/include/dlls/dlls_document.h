@@ -30,7 +30,7 @@ DLLS_EXTERN_C_BEGIN
 typedef struct dlls_stored_light {
     uint32_t struct_size;     /* sizeof(dlls_stored_light) */
     uint32_t reserved;        /* 0 */
-    dlls_light_params params; /* params.struct_size must be set too */
+    dlls_light_params params; /* params.struct_size must be sizeof params (embedded) */
     /* The gel file, UTF-8, as written in the document (usually relative to the SVG's folder);
      * empty for a white gel. NUL-terminated. */
     char gel[DLLS_MAX_GEL_PATH_BYTES];
@@ -78,7 +78,7 @@ typedef struct dlls_document_v1 {
 typedef struct dlls_stored_set_light {
     uint32_t struct_size;     /* sizeof(dlls_stored_set_light) */
     uint32_t reserved;        /* 0 */
-    dlls_light_params params; /* params.struct_size must be set; params.ambient is not used */
+    dlls_light_params params; /* params.struct_size = sizeof params; params.ambient unused */
     double color[3];          /* linear RGB factor, as dlls_set_light's */
     double gel_rotation_deg;  /* as dlls_set_light's */
     char name[DLLS_MAX_LIGHT_NAME_BYTES + 1]; /* UTF-8, NUL-terminated; "" unnamed */

@@ -167,7 +167,7 @@ enum {
 typedef struct dlls_edit_light {
     uint32_t struct_size;     /* sizeof(dlls_edit_light) */
     uint32_t reserved;        /* 0 */
-    dlls_light_params params; /* params.struct_size must be set */
+    dlls_light_params params; /* params.struct_size must be sizeof params (embedded) */
     double gel_rotation_deg;  /* as dlls_set_light's */
 } dlls_edit_light;
 

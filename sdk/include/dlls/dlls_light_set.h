@@ -32,7 +32,7 @@ DLLS_EXTERN_C_BEGIN
 typedef struct dlls_set_light {
     uint32_t struct_size;     /* sizeof(dlls_set_light) */
     uint32_t reserved;        /* must be 0 */
-    dlls_light_params params; /* params.struct_size must be set; params.ambient is not used */
+    dlls_light_params params; /* params.struct_size = sizeof params; params.ambient unused */
     dlls_gel gel;             /* [optional] NULL: white */
     double color[3];          /* linear RGB factor of this light's irradiance, each in [0,
                                * DLLS_MAX_LIGHT_COLOR]; 1,1,1 leaves it as rendered alone */
