@@ -1,5 +1,7 @@
 #include "file_io.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -88,6 +90,52 @@ void writeFileAtomically(const std::string &path, const std::vector<char> &bytes
         throw std::runtime_error("cannot write " + path + ": " +
                                  (ok ? ec.message() : std::string(std::strerror(errno))));
     }
+}
+
+std::string fileBehind(const std::string &path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(path, ec))) return path;
+    const fs::path target = fs::canonical(path, ec);
+    if (ec) throw std::runtime_error("cannot write " + path + ": a link to nothing");
+    return target.string();
+}
+
+DocumentLock::DocumentLock(const std::string &path, size_t maxBytes) {
+    // Lock the file, then check the path still names it: a writer that replaced it meanwhile
+    // (a rename over the path) leaves us a lock on the old file, so take the new one's.
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd_ < 0) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+        while (::flock(fd_, LOCK_EX) != 0)
+            if (errno != EINTR)
+                throw std::runtime_error("cannot lock " + path + ": " + std::strerror(errno));
+        struct stat held {}, named {};
+        if (::fstat(fd_, &held) == 0 && ::stat(path.c_str(), &named) == 0 &&
+            held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
+            if (!S_ISREG(held.st_mode)) throw std::runtime_error("cannot read " + path + ": not a file");
+            if (uintmax_t(held.st_size) > maxBytes)
+                throw std::runtime_error(path + " is " + std::to_string(held.st_size >> 20) +
+                                         " MiB; the limit is " + std::to_string(maxBytes >> 20) +
+                                         " MiB");
+            char chunk[65536];
+            for (ssize_t n; (n = ::read(fd_, chunk, sizeof chunk)) != 0;) {
+                if (n < 0 && errno == EINTR) continue;
+                if (n < 0) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+                if (bytes_.size() + size_t(n) > maxBytes)
+                    throw std::runtime_error("cannot read " + path + ": it grew while read");
+                bytes_.insert(bytes_.end(), chunk, chunk + n);
+            }
+            return;
+        }
+        ::close(fd_);
+        fd_ = -1;
+    }
+    throw std::runtime_error("cannot lock " + path + ": it keeps being replaced");
+}
+
+DocumentLock::~DocumentLock() {
+    if (fd_ >= 0) ::close(fd_);  // (closing releases the lock)
 }
 
 }  // namespace demo

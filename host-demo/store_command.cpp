@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "file_io.h"
 #include "plugin_path.h"
@@ -66,7 +67,13 @@ int StoreOptions::run(const std::string &pluginPath) const {
     if ((print || list) && !output.empty())
         throw std::invalid_argument(std::string(print ? "--print" : "--list") +
                                     " writes no file: drop -o");
-    const std::vector<char> svg = readFile(scene);
+    // In place, the document is locked from its read to its replacement (concurrent stores
+    // take turns) and a link is followed to the file it names.
+    const bool inPlace = !print && !list && output.empty();
+    const std::string target = print || list ? std::string() : fileBehind(output.empty() ? scene : output);
+    std::optional<DocumentLock> lock;
+    if (inPlace) lock.emplace(target);
+    const std::vector<char> svg = inPlace ? lock->bytes() : readFile(scene);
     const dlls::Plugin plugin(findPlugin(pluginPath));
     const dlls::Instance instance(plugin);
     const dlls::RenderApi api(instance);
@@ -127,7 +134,7 @@ int StoreOptions::run(const std::string &pluginPath) const {
         }
         result = documents.writeSvgLights(svg, &stored);
     }
-    writeFileAtomically(output.empty() ? scene : output, result);
+    writeFileAtomically(target, result);
     return 0;
 }
 

@@ -506,6 +506,37 @@ TEST(CliRender, BaseAndAllowedFoldersForADocumentsCopy) {
 // Outputs: a read-only target is refused and kept; a missing folder is named; no temporary
 // is left behind; the temporary's name is random (a link planted beside the target is never
 // followed, checked by planting links under every name the old scheme would have used).
+// store edits a document in place the way an editor saves: through a symbolic link to the
+// file it names (the link stays a link), keeping the file's mode, and concurrent stores take
+// turns (each of eight adds its light; seven had been lost).
+TEST(CliStore, KeepsLinksAndModesAndConcurrentStoresTakeTurns) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dlls-store-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string real = (dir / "real.svg").string(), link = (dir / "link.svg").string();
+    std::ofstream(real) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                           "<rect width='40' height='30' fill='#fff'/></svg>";
+    fs::permissions(real, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    fs::create_symlink("real.svg", link);
+    DemoResult r = runDemo({"store", link, "--alpha-s", "0.5"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+    EXPECT_NE(readFile(real).find("dlls:light"), std::string::npos);
+    EXPECT_EQ(fs::status(real).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    std::string command;
+    for (int k = 1; k <= 8; ++k)
+        command += shellQuote(DLLS_DEMO_PATH) + " store " + shellQuote(link) +
+                   " --add --name light" + std::to_string(k) + " >/dev/null 2>&1 & ";
+    ASSERT_EQ(std::system((command + "wait").c_str()), 0);
+    r = runDemo({"store", real, "--list"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (int k = 1; k <= 8; ++k)
+        EXPECT_NE(r.out.find(" light" + std::to_string(k) + " "), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+    fs::remove_all(dir);
+}
+
 TEST(CliStore, OutputsAreNeverWrittenThroughLinksOrOverReadOnlyFiles) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("dlls-out-" + std::to_string(::getpid()));

@@ -338,6 +338,30 @@ TEST(SvgLight, StoresReadsReplacesAndRemovesLeavingTheRestUntouched) {
     EXPECT_EQ(writeSvgLight(bytes(foreign), nullptr), foreign);
 }
 
+// A copy of the stored block inside a comment, a CDATA section or a processing instruction is
+// text, not the block: storing, replacing and removing keep it byte for byte (it had been cut).
+TEST(SvgLight, CopiesOfTheBlockInCommentsAndCdataAreKept) {
+    const StoredLight a = storedLight();
+    const std::string plain = writeSvgLight(bytes("<svg xmlns='http://www.w3.org/2000/svg'>\n</svg>"), &a);
+    const size_t from = plain.find("<metadata"), to = plain.find("</metadata>") + 11;
+    ASSERT_NE(from, std::string::npos);
+    const std::string block = plain.substr(from, to - from);
+    const std::string svg = "<svg xmlns='http://www.w3.org/2000/svg'>\n<!-- " + block +
+                            " -->\n<style><![CDATA[" + block + "]]></style>\n<?note " + block +
+                            " ?>\n<rect width='4' height='4'/>\n</svg>\n";
+    EXPECT_FALSE(readSvgLight(bytes(svg)));
+    StoredLight b = a;
+    b.params.alphaS = 0.5;
+    const std::string with = writeSvgLight(bytes(svg), &b);
+    EXPECT_TRUE(*readSvgLight(bytes(with)) == b);
+    EXPECT_NE(with.find("<!-- " + block + " -->"), std::string::npos);
+    EXPECT_NE(with.find("<![CDATA[" + block + "]]>"), std::string::npos);
+    EXPECT_NE(with.find("<?note " + block + " ?>"), std::string::npos);
+    const std::string replaced = writeSvgLight(bytes(with), &a);
+    EXPECT_TRUE(*readSvgLight(bytes(replaced)) == a);
+    EXPECT_EQ(writeSvgLight(bytes(replaced), nullptr), svg);
+}
+
 // A document another writer re-serialized (Inkscape: the namespace on the root, the tags
 // broken across lines, quotes as entities): storing replaces its light, removing removes it
 // with the metadata block that held only it.

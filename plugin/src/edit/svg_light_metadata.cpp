@@ -1,7 +1,10 @@
 #include "edit/svg_light_metadata.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -100,6 +103,31 @@ std::string rootName(std::string_view s, size_t tagEnd) {
     return std::string(s.substr(open + 1, e - open - 1));
 }
 
+// Where comments, CDATA sections and processing instructions lie: text that only looks like
+// markup (a commented-out copy of the light's block must stay as it is).
+std::vector<std::pair<size_t, size_t>> opaqueRanges(std::string_view s) {
+    std::vector<std::pair<size_t, size_t>> ranges;
+    for (size_t at = s.find('<'); at != std::string_view::npos; at = s.find('<', at + 1)) {
+        for (const auto &[open, close] : {std::pair<std::string_view, std::string_view>{
+                                              "<!--", "-->"},
+                                          {"<![CDATA[", "]]>"},
+                                          {"<?", "?>"}}) {
+            if (s.compare(at, open.size(), open) != 0) continue;
+            const size_t end = s.find(close, at + open.size());
+            const size_t stop = end == std::string_view::npos ? s.size() : end + close.size();
+            ranges.emplace_back(at, stop);
+            at = stop - 1;
+            break;
+        }
+    }
+    return ranges;
+}
+
+bool insideOpaque(const std::vector<std::pair<size_t, size_t>> &ranges, size_t at) {
+    const auto it = std::upper_bound(ranges.begin(), ranges.end(), std::pair{at, SIZE_MAX});
+    return it != ranges.begin() && at < std::prev(it)->second;
+}
+
 // The light element's qualified name as the document spells it ("dlls:light", "light").
 std::string lightQualifiedName(std::span<const uint8_t> svg) {
     XmlDocPtr doc = parseSvgXml(svg);
@@ -111,16 +139,17 @@ std::string lightQualifiedName(std::span<const uint8_t> svg) {
                             : std::string("light");
 }
 
-// Removes the one light element (by its qualified name, outside comments and CDATA is not
-// checked: the read-back after writing catches a wrong cut), and its <metadata> parent when
-// that holds nothing else but whitespace.
+// Removes the one light element (by its qualified name, outside comments, CDATA and processing
+// instructions), and its <metadata> parent when that holds nothing else but whitespace.
 void removeForeignLight(std::string &text) {
     const std::string name =
         lightQualifiedName({reinterpret_cast<const uint8_t *>(text.data()), text.size()});
     if (name.empty()) return;
     size_t start = std::string::npos;
+    const auto opaque = opaqueRanges(text);
     for (size_t at = text.find("<" + name); at != std::string::npos;
          at = text.find("<" + name, at + 1)) {
+        if (insideOpaque(opaque, at)) continue;
         const char next = at + 1 + name.size() < text.size() ? text[at + 1 + name.size()] : 0;
         if (next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' ||
             next == '\r') {
@@ -192,6 +221,10 @@ std::string replaceStoredJson(std::span<const uint8_t> svg, const std::string *j
     const std::string lightClose = "</dlls:light>" + std::string(kBlockClose);
     for (size_t search = 0, at; (at = text.find(kBlockOpen, search)) != std::string::npos;) {
         const size_t inner = at + kBlockOpen.size();
+        if (insideOpaque(opaqueRanges(text), at)) {  // a comment's or CDATA's copy stays
+            search = inner;
+            continue;
+        }
         const size_t close = text.find(lightClose, inner);
         if (text.compare(inner, lightOpen.size(), lightOpen) != 0 || close == std::string::npos ||
             text.find('<', inner + lightOpen.size()) != close) {
