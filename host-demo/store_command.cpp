@@ -30,6 +30,28 @@ void StoreOptions::addTo(CLI::App &command) {
 
 namespace {
 
+// A stored name or path as one line shows it: control characters (C0, DEL, C1) as \xNN, so a
+// name cannot forge a line or send a terminal escape. (The plugin's JSON reader has already
+// refused invalid UTF-8.)
+std::string printable(const std::string &s) {
+    std::string out;
+    char hex[8];
+    for (size_t k = 0; k < s.size(); ++k) {
+        const auto b = static_cast<unsigned char>(s[k]);
+        const bool c1 = b == 0xc2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) < 0xa0;
+        if (b < 0x20 || b == 0x7f || c1) {
+            for (size_t n = 0; n < (c1 ? 2u : 1u); ++n) {
+                std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(s[k + n]));
+                out += hex;
+            }
+            k += c1;
+        } else {
+            out += s[k];
+        }
+    }
+    return out;
+}
+
 // One line per light: index, name, colour, rect, shadow and blur.
 void printList(const SceneLights &set) {
     std::printf("ambient %g,%g,%g\n", set.ambient[0], set.ambient[1], set.ambient[2]);
@@ -39,10 +61,11 @@ void printList(const SceneLights &set) {
         std::printf(
             "%zu %s color %g,%g,%g rect %g,%g,%g,%g shadow-dir %g,%g alpha-s %g "
             "blur %g,%g,%g gel-rotation %g gel %s\n",
-            k + 1, l.name.empty() ? "-" : l.name.c_str(), l.color[0], l.color[1], l.color[2],
+            k + 1, l.name.empty() ? "-" : printable(l.name).c_str(), l.color[0], l.color[1],
+            l.color[2],
             p.texture_rect.x, p.texture_rect.y, p.texture_rect.width, p.texture_rect.height,
             p.shadow_dir[0], p.shadow_dir[1], p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg,
-            l.gelRotationDeg, l.storedGel.empty() ? "-" : l.storedGel.c_str());
+            l.gelRotationDeg, l.storedGel.empty() ? "-" : printable(l.storedGel).c_str());
     }
 }
 

@@ -5,6 +5,7 @@ add_library(dlls_core STATIC
     src/core/deep_stack.cpp
     src/core/error.cpp
     src/core/parallel.cpp
+    src/core/printable.cpp
     src/core/require.cpp
     src/edit/gestures.cpp
     src/edit/handles.cpp

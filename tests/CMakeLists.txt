@@ -15,6 +15,7 @@ add_executable(dlls_unit_tests
     unit/normalization_test.cpp
     unit/object_batches_test.cpp
     unit/parsed_batches_test.cpp
+    unit/printable_test.cpp
     unit/occluder_index_test.cpp
     unit/quadrature_test.cpp
     unit/ray_batch_test.cpp

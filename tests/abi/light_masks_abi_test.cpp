@@ -90,6 +90,22 @@ TEST_F(LightMasks, TheHostExcludesObjectsPerLight) {
                                          "id \"nope\""),
               std::string::npos)
         << instance_.lastError();
+    // A host's bytes quoted in a message come back valid UTF-8, with no control character (a
+    // terminal escape, a forged line), and a small buffer ends on a character's boundary.
+    const char *hostile[] = {"\xff\x1b[2J\nforged: \xe2\x82\xac"};
+    set[1].no_shadow_ids = hostile;
+    const dlls_light_set h = set.view();
+    EXPECT_EQ(table.render(instance_.get(), scene_.get(), &h, &r, nullptr),
+              DLLS_ERR_INVALID_ARGUMENT);
+    const std::string message = instance_.lastError();
+    EXPECT_NE(message.find("\"\\xff\\x1b[2J\\x0aforged: \xe2\x82\xac\""), std::string::npos)
+        << message;
+    for (unsigned char c : message) EXPECT_TRUE(c >= 0x20 && c != 0x7f) << message;
+    const auto &core = plugin_.require<dlls_core_v1>(DLLS_CORE_ID);
+    const size_t euro = message.find("\xe2\x82\xac");
+    std::vector<char> small(euro + 2);  // room for the euro sign's first byte only
+    core.last_error(instance_.get(), small.data(), small.size());
+    EXPECT_EQ(std::string(small.data()), message.substr(0, euro));
 }
 
 TEST_F(LightMasks, AConvergedAccumulatorBuildsNothingMore) {

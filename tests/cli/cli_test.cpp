@@ -509,6 +509,25 @@ TEST(CliRender, BaseAndAllowedFoldersForADocumentsCopy) {
 // store edits a document in place the way an editor saves: through a symbolic link to the
 // file it names (the link stays a link), keeping the file's mode, and concurrent stores take
 // turns (each of eight adds its light; seven had been lost).
+// A stored name with control characters lists as one line, the characters escaped (a
+// terminal escape and a newline had reached the terminal raw, forging a line).
+TEST(CliStore, ListingEscapesControlCharactersInNames) {
+    namespace fs = std::filesystem;
+    const fs::path svg = fs::temp_directory_path() / ("dlls-list-" + std::to_string(::getpid()) + ".svg");
+    std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                          "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
+                          "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"
+                          "\"lights\":[{\"name\":\"a\\u001b[31m\\nb\\u0085\","
+                          "\"texture_rect\":[0,0,40,30]}]}</dlls:light></metadata>"
+                          "<rect width='40' height='30' fill='#fff'/></svg>";
+    const DemoResult r = runDemo({"store", svg.string(), "--list"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("1 a\\x1b[31m\\x0ab\\xc2\\x85 color"), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;  // ambient, the light
+    for (unsigned char c : r.out) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c != 0x7f)) << r.out;
+    fs::remove(svg);
+}
+
 TEST(CliStore, KeepsLinksAndModesAndConcurrentStoresTakeTurns) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("dlls-store-" + std::to_string(::getpid()));

@@ -46,6 +46,15 @@ class Binding(unittest.TestCase):
     def setUpClass(cls):
         cls.plugin = dlls.Plugin()
 
+    def test_a_long_id_is_cut_between_characters(self):
+        """An id longer than the plugin's 255 bytes comes back cut before the character that
+        would not fit (a cut inside it had raised UnicodeDecodeError)."""
+        long_id = "a" * 254 + "\u20ac" + "tail"
+        svg = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'><rect id='%s' "
+               "width='4' height='4' data-height='2'/></svg>" % long_id).encode("utf-8")
+        (obj,) = self.plugin.load_scene(data=svg).objects()
+        self.assertEqual(obj["id"], "a" * 254)
+
     def test_identity_and_search_path(self):
         self.assertEqual(self.plugin.abi_version[0], 1)
         self.assertGreaterEqual(self.plugin.abi_version[1], 5)

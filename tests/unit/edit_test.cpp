@@ -261,6 +261,24 @@ TEST(LightJson, RoundTripsExactly) {
     EXPECT_TRUE(minimal == StoredLight{});
 }
 
+// What the writer writes, the reader reads: the largest set there is (16 lights, each with the
+// longest gel path and name, of characters JSON escapes six bytes long) round-trips (a
+// 101 901-byte set had been written and then refused).
+TEST(LightJson, TheLargestSetReadsBack) {
+    StoredLightSet set;
+    for (int k = 0; k < 16; ++k) {
+        StoredSetLight l;
+        l.light.params.textureRect = {0, 0, 10, 10};
+        l.light.gel = std::string(kMaxGelPathBytes - 2, '\x01') + std::to_string(k % 10) + "x";
+        l.name = std::string(kMaxLightNameBytes - 2, '\x1f') + char('a' + k) + "z";
+        set.lights.push_back(l);
+    }
+    const std::string json = lightSetToJson(set);
+    EXPECT_GT(json.size(), size_t(65536));
+    EXPECT_LE(json.size(), kMaxLightJsonBytes);
+    EXPECT_TRUE(lightSetFromJson(json) == set);
+}
+
 TEST(LightJson, RejectsMalformedAndHostileInputNamingTheField) {
     auto message = [](const std::string &json) {
         try {

@@ -7,6 +7,7 @@
 
 #include "abi/guard.h"
 #include "abi/interfaces.h"
+#include "core/printable.h"
 
 namespace dlls::abi {
 namespace {
@@ -55,6 +56,8 @@ bool moduleInitialized() {
 }
 
 dlls_result fail(dlls_instance inst, dlls_result code, std::string message) {
+    // Messages quote names, ids and paths from documents: valid UTF-8, no control characters.
+    message = printableUtf8(message);
     if (dlls_instance_t *instance = liveInstance(inst))
         instance->setError(std::move(message));
     else

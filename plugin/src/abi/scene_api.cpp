@@ -6,6 +6,7 @@
 #include "abi/guard.h"
 #include "abi/interfaces.h"
 #include "abi/objects.h"
+#include "core/printable.h"
 #include "image/color.h"
 #include "light/light_params.h"
 #include "scene/svg_safety.h"
@@ -125,7 +126,8 @@ dlls_result DLLS_ABI sceneGetObject(dlls_instance inst, dlls_scene handle, uint3
         const SceneObject &o = scene.objects()[index];
         dlls_object_info info{};
         info.struct_size = sizeof info;
-        std::strncpy(info.id, o.id.c_str(), DLLS_ID_CAPACITY - 1);
+        // (Cut at a character's boundary: a host decoding it as UTF-8 gets whole characters.)
+        std::memcpy(info.id, o.id.data(), utf8Prefix(o.id, DLLS_ID_CAPACITY - 1));
         info.height = o.height;
         info.elevation = o.elevation;
         info.opacity = o.opacity;

@@ -181,11 +181,17 @@ void validateStored(const LightParams &p, const std::string &where) {
 
 std::string dump(const Json &j) {
     // Invalid UTF-8 in a gel path or name is an error, not replaced.
+    std::string text;
     try {
-        return j.dump();
+        text = j.dump();
     } catch (const Json::exception &e) {
         throwInvalid(std::string("light gel path or name is not valid UTF-8: ") + e.what());
     }
+    if (text.size() > kMaxLightJsonBytes)  // (cannot happen for a valid set: see the header)
+        throw Error(ErrorCode::Limit, "light JSON would be " + std::to_string(text.size()) +
+                                          " bytes; readers take at most " +
+                                          std::to_string(kMaxLightJsonBytes));
+    return text;
 }
 
 StoredLight singleFromJson(const Json &j) {

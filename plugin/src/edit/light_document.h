@@ -47,8 +47,11 @@ struct StoredLightSet {
     bool operator==(const StoredLightSet &) const = default;
 };
 
-inline constexpr size_t kMaxLightJsonBytes = 65536;
 inline constexpr size_t kMaxGelPathBytes = 1023;
+// What the readers accept, and more than any valid set writes: 16 lights, each a 1023-byte gel
+// path and a 63-byte name of characters JSON escapes six bytes long, and about 1 KiB of fields
+// (under 128 KiB; the writers check that what they write reads back).
+inline constexpr size_t kMaxLightJsonBytes = 256 << 10;
 
 // Throws Error(InvalidArgument) for an invalid light.
 std::string lightToJson(const StoredLight &light);

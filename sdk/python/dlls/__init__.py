@@ -212,7 +212,7 @@ class Scene(_Handle):
             self._plugin._check(self._plugin._scene.get_object(
                 self._plugin._inst, self._handle, k, C.byref(o)))
             b = o.bounds
-            out.append({"id": o.id.decode("utf-8"), "height": o.height,
+            out.append({"id": o.id.decode("utf-8", "replace"), "height": o.height,
                         "elevation": o.elevation, "opacity": o.opacity,
                         "bounds": (b.x, b.y, b.width, b.height)})
         return out
