@@ -120,6 +120,44 @@ TEST_F(SvgSafety, UseChainsCyclesAndFanOutAreBoundedBeforeLibrsvgRecurses) {
     EXPECT_EQ(flatPixel(*scene, 20, 15), 0xFFFF0000u);
 }
 
+// librsvg draws an SVG image into a surface of the inner document's declared size: that size is
+// counted in the document's one pixel budget, as a PNG's header is, before librsvg sees it (a
+// 500-byte scene had taken 6.9 GB; an inner width of 16000, 2 GB; eight distinct ones, 2.9 GB).
+TEST_F(SvgSafety, SvgImagesCountTheirDeclaredSizeInThePixelBudget) {
+    auto inner = [](const std::string &size) {
+        return base64("<svg xmlns='http://www.w3.org/2000/svg' " + size +
+                      "><rect width='10' height='10'/></svg>");
+    };
+    auto image = [&](const std::string &scheme, const std::string &size) {
+        return "<image href='" + scheme + ";base64," + inner(size) + "' width='9' height='9'/>";
+    };
+    expectRejected(kHead + image("data:image/svg+xml", "width='16000' height='16000'") + "</svg>",
+                   "more than 64 Mpx");
+    expectRejected(kHead + image("DATA:IMAGE/SVG+XML", "width='20000' height='10'") + "</svg>",
+                   "declares 20000 x 10 px");
+    expectRejected(kHead + image("data:image/svg+xml", "width='1000em' height='1000em'") + "</svg>",
+                   "more than 64 Mpx");
+    expectRejected(kHead + image("data:image/svg+xml", "viewBox='0 0 16000 16000'") + "</svg>",
+                   "more than 64 Mpx");
+    std::string eight = kHead;
+    for (int k = 0; k < 8; ++k)
+        eight += image("data:image/svg+xml", "width='3000' height='" + std::to_string(3000 + k) + "'");
+    expectRejected(eight + "</svg>", "more than 64 Mpx");
+    expectRejected(kHead + "<filter id='f'><feImage href='data:image/svg+xml;base64," +
+                       inner("width='9000' height='9000'") +
+                       "'/></filter><rect width='9' height='9' filter='url(#f)'/></svg>",
+                   "more than 64 Mpx");
+    // An image inside an image counts too; small ones, and relative sizes without a viewBox,
+    // pass.
+    const std::string nested = base64("<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
+                                      "<image href='data:image/svg+xml;base64," +
+                                      inner("width='9000' height='9000'") + "'/></svg>");
+    expectRejected(kHead + "<image href='data:image/svg+xml;base64," + nested + "'/></svg>",
+                   "more than 64 Mpx");
+    EXPECT_NO_THROW(load(kHead + image("data:image/svg+xml", "width='300mm' height='2in'") +
+                         image("data:image/svg+xml", "width='100%'") + "</svg>"));
+}
+
 TEST_F(SvgSafety, EmbeddedImagesOfAnyCaseAndKindPassTheSameChecks) {
     const std::string turbulence =
         "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'><filter id='f'>"

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -41,6 +43,40 @@ std::string base64(const std::vector<uint8_t> &bytes) {
     std::string s(encoded);
     g_free(encoded);
     return s;
+}
+
+// A length attribute in CSS pixels: absolute units, and em and ex as librsvg's default font
+// size (16 px, the larger reading of ex); 0 when relative (%) or unreadable.
+double declaredLength(const std::string &text) {
+    const std::string t = lower(text);
+    char *end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || !std::isfinite(v) || v <= 0) return 0;
+    std::string unit(end);
+    unit.erase(std::remove_if(unit.begin(), unit.end(),
+                              [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
+               unit.end());
+    const std::map<std::string, double> perUnit{{"", 1},       {"px", 1},         {"in", 96},
+                                                {"cm", 96 / 2.54}, {"mm", 96 / 25.4}, {"pt", 96.0 / 72},
+                                                {"pc", 16},     {"em", 16},        {"ex", 16}};
+    const auto it = perUnit.find(unit);
+    return it == perUnit.end() ? 0 : v * it->second;
+}
+
+// The size librsvg draws an SVG image at before placing it: its root's width and height, else
+// (relative or absent) its viewBox's; 0 for a side neither says.
+std::pair<double, double> declaredPixels(xmlDoc *doc) {
+    xmlNode *root = xmlDocGetRootElement(doc);
+    double w = declaredLength(xmlAttribute(root, "width")),
+           h = declaredLength(xmlAttribute(root, "height"));
+    std::string box = xmlAttribute(root, "viewBox");
+    std::replace(box.begin(), box.end(), ',', ' ');
+    double x = 0, y = 0, bw = 0, bh = 0;
+    if (std::sscanf(box.c_str(), "%lf %lf %lf %lf", &x, &y, &bw, &bh) == 4) {
+        if (w <= 0 && std::isfinite(bw) && bw > 0) w = bw;
+        if (h <= 0 && std::isfinite(bh) && bh > 0) h = bh;
+    }
+    return {w, h};
 }
 
 }  // namespace
@@ -299,6 +335,19 @@ class Checker {
         if (!file.empty() && !budget_.openFiles.insert(file).second)
             throw Error(ErrorCode::Parse, what + ": " + file + " includes itself");
         XmlDocPtr doc = parseSvgXml(bytes);
+        // librsvg draws an SVG image into a surface of its declared size: that size counts in
+        // the document's pixel budget like a PNG's (a 500-byte scene had taken 6.9 GB).
+        const auto [w, h] = declaredPixels(doc.get());
+        if (w > double(kMaxEmbeddedImageSide) || h > double(kMaxEmbeddedImageSide))
+            throw Error(ErrorCode::Limit, what + " declares " + formatNumber(w) + " x " +
+                                              formatNumber(h) + " px; the most is " +
+                                              std::to_string(kMaxEmbeddedImageSide) +
+                                              " px a side");
+        budget_.embeddedPixels += int64_t(std::ceil(w)) * int64_t(std::ceil(h));
+        if (budget_.embeddedPixels > kMaxEmbeddedPixels)
+            throw Error(ErrorCode::Limit, "the SVG's images hold more than " +
+                                              std::to_string(kMaxEmbeddedPixels >> 20) +
+                                              " Mpx in all");
         ++budget_.nesting;
         secureSvgDocument(doc.get(), inner, budget_);
         --budget_.nesting;
