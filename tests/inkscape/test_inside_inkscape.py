@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
@@ -130,14 +131,28 @@ class InsideInkscape(unittest.TestCase):
 
 
 def private_display():
-    """(Xvfb process, DISPLAY) of a fresh X server of our own."""
-    read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24",
-                               "-nolisten", "tcp"], pass_fds=(write,), stderr=subprocess.DEVNULL)
-    os.close(write)
-    number = os.read(read, 16).decode().strip()
-    os.close(read)
-    return server, ":" + number
+    """(Xvfb process, DISPLAY) of a fresh X server of our own, once it accepts clients (servers
+    started at once may race for a number, and a loaded machine's may be slow: a server that
+    accepts no client within 10 s is replaced)."""
+    for attempt in range(3):
+        read, write = os.pipe()
+        server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
+                                   "1024x768x24", "-nolisten", "tcp"], pass_fds=(write,),
+                                  stderr=subprocess.DEVNULL)
+        os.close(write)
+        number = os.read(read, 16).decode().strip()
+        os.close(read)
+        display = ":" + number
+        env = dict(os.environ, DISPLAY=display)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            if subprocess.run(["xdotool", "getdisplaygeometry"], env=env,
+                              capture_output=True).returncode == 0:
+                return server, display
+            time.sleep(0.1)
+        server.terminate()
+        server.wait()
+    raise RuntimeError("no Xvfb server accepted a client")
 
 
 class ProgressWindow(unittest.TestCase):
@@ -156,6 +171,11 @@ class ProgressWindow(unittest.TestCase):
         # (Long enough, 1.6 Mpx at final in 200 bands, that a loaded machine still sees it.)
         p = subprocess.Popen(["/usr/bin/python3", script, "--quality=final", "--dpi=192", sample],
                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        # Its output is read meanwhile (a full pipe would stop it before it ends).
+        output = {}
+        reader = threading.Thread(target=lambda: output.update(
+            zip(("out", "err"), p.communicate(timeout=240))))
+        reader.start()
         seen = []
         while display and p.poll() is None and not seen:
             seen = subprocess.run(["xdotool", "search", "--name", "DLLS: rendering"], env=env,
@@ -167,8 +187,8 @@ class ProgressWindow(unittest.TestCase):
             w, h = (int(v) for v in geometry.split("Geometry:")[1].split()[0].split("x"))
             subprocess.run(["xdotool", "mousemove", "--window", seen[0], str(w // 2),
                             str(h - 20), "click", "1"], env=env, check=True)
-        out, err = p.communicate(timeout=240)
-        return p.returncode, out, err.decode("utf-8", "replace"), bool(seen)
+        reader.join()
+        return p.returncode, output["out"], output["err"].decode("utf-8", "replace"), bool(seen)
 
     def test_a_long_render_shows_its_progress_and_can_be_cancelled(self):
         server, display = private_display()

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -123,6 +124,35 @@ TEST_F(SvgSafety, UseChainsCyclesAndFanOutAreBoundedBeforeLibrsvgRecurses) {
 // librsvg draws an SVG image into a surface of the inner document's declared size: that size is
 // counted in the document's one pixel budget, as a PNG's header is, before librsvg sees it (a
 // 500-byte scene had taken 6.9 GB; an inner width of 16000, 2 GB; eight distinct ones, 2.9 GB).
+// librsvg computes a filter over its whole region for every draw: a filtered raised object's
+// mask is drawn once, at cell resolution (it had been drawn at 16 times the cells, in bands of
+// 64 rows, each computing the whole 9-octave turbulence: over 150 s). Filtered objects: their
+// own filter, an ancestor's, a descendant's, a style property's, a style sheet's.
+TEST_F(SvgSafety, FilteredRaisedObjectsAreMaskedInOneDraw) {
+    const std::string turbulence =
+        "<filter id='t'><feTurbulence baseFrequency='0.05' numOctaves='9'/></filter>";
+    const auto scene = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'><defs>" + turbulence +
+        "</defs><rect id='own' x='10' y='10' width='300' height='200' filter='url(#t)' "
+        "data-height='5'/><g filter='url(#t)'><rect id='inside' x='20' y='20' width='9' "
+        "height='9' data-height='5'/></g><g id='holder' data-height='5'><rect x='40' y='40' "
+        "width='9' height='9' style='fill:red;filter: url(#t)'/></g><rect id='plain' x='60.3' "
+        "y='60.3' width='9' height='9' style='filter:none' data-height='5'/></svg>");
+    std::map<std::string, bool> filtered;
+    for (const SceneObject &o : scene->objects()) filtered[o.id] = o.filtered;
+    EXPECT_EQ(filtered, (std::map<std::string, bool>{
+                            {"own", true}, {"inside", true}, {"holder", true}, {"plain", false}}));
+    const OccluderSet masks(*scene, 4.0, true);
+    for (size_t k = 0; k < scene->objects().size(); ++k)
+        if (scene->objects()[k].filtered) EXPECT_EQ(masks.occluders()[k].mask->edgeCells(), 0u);
+    EXPECT_GT(masks.occluders()[3].mask->edgeCells(), 0u);  // the plain one keeps its outline
+    // A style sheet that names a filter may apply it to anything.
+    const auto sheet = load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><style>"
+                            ".f { filter: url(#t) }</style><defs>" + turbulence +
+                            "</defs><rect class='f' width='9' height='9' data-height='5'/></svg>");
+    EXPECT_TRUE(sheet->objects().at(0).filtered);
+}
+
 TEST_F(SvgSafety, SvgImagesCountTheirDeclaredSizeInThePixelBudget) {
     auto inner = [](const std::string &size) {
         return base64("<svg xmlns='http://www.w3.org/2000/svg' " + size +

@@ -14,12 +14,16 @@ namespace dlls {
 
 OccluderMask::OccluderMask(const Scene &scene, size_t index, double maskScale, bool outlines)
     : scale_(maskScale) {
+    // A filtered object is drawn once, at cell resolution: librsvg computes the whole filter
+    // for every band and at every sub-cell resolution (a raised turbulence took 150 s, flat
+    // 0.6 s). Its exact tests then read whole cells.
+    const SceneObject &o = scene.objects().at(index);
     build(
-        scene.objects().at(index).bounds,
+        o.bounds,
         [&](cairo_t *cr, const PixelGrid &grid, int x0, int y0) {
             scene.drawObjectShape(index, cr, grid, x0, y0);
         },
-        outlines);
+        outlines && !o.filtered, o.filtered);
 }
 
 OccluderMask::OccluderMask(const Rect &inkBounds, double maskScale, const DrawShape &draw,
@@ -35,7 +39,8 @@ constexpr int kBandRows = 64;
 
 }  // namespace
 
-void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outlines) {
+void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outlines,
+                         bool oneBand) {
     const double s = scale_;
     // One empty cell of margin: the outline never meets the raster's border.
     const double x0 = std::floor(inkBounds.x * s) - 1, y0 = std::floor(inkBounds.y * s) - 1;
@@ -59,8 +64,9 @@ void OccluderMask::build(const Rect &inkBounds, const DrawShape &draw, bool outl
     bool overflow = false;
     const int rasterWidth = width_ * k;
     const PixelGrid fine{{0, 0}, s * k};
-    for (int band = 0; band < height_; band += kBandRows) {
-        const int rows = std::min(kBandRows, height_ - band);
+    const int bandRows = oneBand ? height_ : kBandRows;
+    for (int band = 0; band < height_; band += bandRows) {
+        const int rows = std::min(bandRows, height_ - band);
         // The band's sub-cell rows and one more above and below (the gradients look there).
         CairoImage a8(CAIRO_FORMAT_A8, rasterWidth, rows * k + 2);
         a8.draw([&](cairo_t *cr) {

@@ -86,7 +86,8 @@ class OccluderMask {
     // Whether the piece t in [ta, tb] of `ray` meets cell (i, j).
     bool cellMeets(int i, int j, const CellRay &ray, double ta, double tb) const;
     bool insideCell(int i, int j, double x, double y) const;  // (x, y) in cell units
-    void build(const Rect &inkBounds, const DrawShape &draw, bool outlines);
+    // oneBand: the whole mask in one raster (one draw), instead of bands of rows.
+    void build(const Rect &inkBounds, const DrawShape &draw, bool outlines, bool oneBand = false);
 
     Rect bounds_;       // canvas-space rectangle the mask covers
     double scale_ = 1;  // mask cells per canvas unit

@@ -115,7 +115,8 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
         for (size_t k = 0; k < docs.objects.size(); ++k) {
             const SvgObject &o = docs.objects[k];
             SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
-                               o.tinted, o.transmittance, o.casts,     o.receives, {}};
+                               o.tinted, o.transmittance, o.casts,     o.receives, o.filtered,
+                               {}};
             object.batch = k / docs.shapeBatches.objectsPerBatch;
             object.bounds = scene->inkBounds(object.batch, o.layerId);
             if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing

@@ -33,6 +33,7 @@ struct SceneObject {
     bool tinted = false;                           // transmits `transmittance` per channel instead
     std::array<double, 3> transmittance{0, 0, 0};  // linear
     LightList casts, receives;  // the lights it casts for / receives (data-casts, data-receives)
+    bool filtered = false;      // a filter applies to it (svg_objects.h)
     Rect bounds;                // ink bounds in canvas units
     size_t batch = 0;           // the batch documents that draw it
     double top() const { return elevation + height; }

@@ -118,6 +118,21 @@ bool isPlainId(const std::string &id) {
     return true;
 }
 
+// Whether any <style> element's text mentions `word`.
+bool styleSheetsMention(xmlNode *n, const char *word) {
+    for (; n; n = n->next) {
+        if (n->type != XML_ELEMENT_NODE) continue;
+        if (xmlName(n) == "style") {
+            xmlChar *text = xmlNodeGetContent(n);
+            const bool found = text && std::strstr(reinterpret_cast<const char *>(text), word);
+            if (text) xmlFree(text);
+            if (found) return true;
+        }
+        if (n->children && styleSheetsMention(n->children, word)) return true;
+    }
+    return false;
+}
+
 class Walker {
   public:
     Walker(const std::vector<HeightOverride> &overrides) {
@@ -132,6 +147,35 @@ class Walker {
             if (n->children) collectIds(n->children);
         }
     }
+
+    // Whether a filter applies at n: its filter attribute or style property (not "none").
+    static bool hasFilter(xmlNode *n) {
+        const std::string attribute = trimSpace(xmlAttribute(n, "filter"));
+        if (!attribute.empty() && attribute != "none") return true;
+        const std::string style = xmlAttribute(n, "style");
+        for (size_t at = style.find("filter"); at != std::string::npos;
+             at = style.find("filter", at + 1)) {
+            const size_t colon = style.find_first_not_of(" \t\r\n", at + 6);
+            if (colon == std::string::npos || style[colon] != ':') continue;
+            const size_t value = style.find_first_not_of(" \t\r\n", colon + 1);
+            if (value != std::string::npos && style.compare(value, 4, "none") != 0) return true;
+        }
+        return false;
+    }
+    static bool filterWithin(xmlNode *n) {
+        if (hasFilter(n)) return true;
+        for (xmlNode *c = n->children; c; c = c->next)
+            if (c->type == XML_ELEMENT_NODE && filterWithin(c)) return true;
+        return false;
+    }
+    static bool filterAround(xmlNode *n) {
+        for (xmlNode *a = n->parent; a && a->type == XML_ELEMENT_NODE; a = a->parent)
+            if (hasFilter(a)) return true;
+        return false;
+    }
+
+    // A style sheet that names filters may apply one to anything.
+    bool styleSheetFilters = false;
 
     // Finds raised objects (outermost element with a height), document order.
     void findObjects(xmlNode *node, double inheritedOpacity) {
@@ -179,6 +223,7 @@ class Walker {
                                         " must be a colour #rrggbb or #rgb, got '" + text + "'");
                     object.tinted = true;
                 }
+                object.filtered = styleSheetFilters || filterAround(n) || filterWithin(n);
                 object.casts = lightList(n, "data-casts");
                 object.receives = lightList(n, "data-receives");
                 if (objects.size() >= kMaxRaisedObjects)
@@ -273,6 +318,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
     secureSvgDocument(doc.get(), files, budget);
     Walker walker(overrides);
     walker.collectIds(root);
+    walker.styleSheetFilters = styleSheetsMention(root, "filter");
     walker.findObjects(root, 1.0);
     walker.checkOverridesUsed();
 

@@ -46,6 +46,10 @@ struct SvgObject {
     // data-casts / data-receives: the lights (by name) it casts shadows for / receives light
     // from ("none": no light); allLights when the attribute is absent.
     LightList casts, receives;
+    // A filter applies to it (its own, an ancestor's, a descendant's, or a style sheet's):
+    // librsvg computes a filter over its whole region for every draw, however little of it
+    // is asked for.
+    bool filtered = false;
 };
 
 // A flat element that receives only the lights its data-receives names (a region of the
