@@ -1,7 +1,7 @@
 # Fuzz targets over the public C ABI. Each builds twice over: as a corpus-replay program that
 # ctest runs in every build (the committed corpora and past findings, on each change), and,
 # with -DDLLS_FUZZ=ON under clang, as a libFuzzer binary (fuzz/run.sh runs them).
-set(DLLS_FUZZ_TARGETS scene light_json svg_metadata gel render_params)
+set(DLLS_FUZZ_TARGETS scene light_json svg_metadata gel render_params light_set)
 
 foreach(name ${DLLS_FUZZ_TARGETS})
     add_executable(dlls_replay_${name} fuzz_${name}.cpp replay_main.cpp)

@@ -9,6 +9,7 @@
 #include "irradiance_request.h"
 
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -37,6 +38,63 @@ float red(const std::vector<float> &e, int i, int j) {
 }
 float blue(const std::vector<float> &e, int i, int j) {
     return e[(size_t(j) * 100 + i) * 3 + 2];
+}
+
+// Four threads render one scene with coloured glass under 300 distinct no_shadow_ids sets,
+// more than the scene keeps (256): each image is the one rendered alone for its set. (The
+// scene's channel sets had been keyed by their source's address: after the subset cache was
+// cleared, a freed subset's address, reused, handed out another subset's channels, up to 1.0
+// off.)
+TEST(LightMasksThreads, ManyExclusionSetsFromFourThreadsEachRenderTheirOwn) {
+    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                      "<rect width='40' height='30' fill='#fff'/>"
+                      "<rect id='glass' x='3' y='3' width='30' height='20' fill='#f94' "
+                      "fill-opacity='0.5' data-height='9' data-transmittance='#ff9040'/>";
+    constexpr int kObjects = 9;
+    for (int k = 0; k < kObjects; ++k)
+        svg += "<rect id='o" + std::to_string(k) + "' x='" + std::to_string(2 + 4 * k) +
+               "' y='12' width='3' height='3' data-height='4'/>";
+    svg += "</svg>";
+    const dlls::Plugin plugin(DLLS_PLUGIN_PATH);
+    const dlls::Instance instance(plugin);
+    const dlls::RenderApi api(instance);
+    const dlls::Scene scene = api.loadScene(svg.data(), svg.size());
+    dlls_light_params params = dlls::LightApi(instance).defaults();
+    params.texture_rect = {0, 0, 40, 30};
+    params.shadow_dir[0] = 1;
+    params.shadow_dir[1] = 0.5;
+    params.alpha_s = 0.7;
+    const char *const names[kObjects] = {"o0", "o1", "o2", "o3", "o4", "o5", "o6", "o7", "o8"};
+    constexpr int kSets = 300;
+    auto renderSet = [&](int set, const dlls::Instance &inst, const dlls::RenderApi &with) {
+        std::vector<const char *> ids;
+        for (int k = 0; k < kObjects; ++k)
+            if ((set + 1) >> k & 1) ids.push_back(names[k]);
+        dlls::LightSet lights;
+        dlls_set_light &l = lights.add(params, nullptr, {1, 1, 1}, "key");
+        l.no_shadow_ids = ids.data();
+        l.no_shadow_count = uint32_t(ids.size());
+        std::vector<float> out;
+        dlls_image_view view;
+        (void)inst;
+        with.render(scene, lights, dlls_test::irradianceRequest(out, view, 40, 30,
+                                                                DLLS_QUALITY_DRAFT));
+        return out;
+    };
+    std::vector<std::vector<float>> alone(kSets);
+    for (int set = 0; set < kSets; ++set) alone[size_t(set)] = renderSet(set, instance, api);
+    std::vector<int> wrong(4, 0);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&, t] {
+            const dlls::Instance mine(plugin);  // (an instance per thread: its error slot)
+            const dlls::RenderApi with(mine);
+            for (int pass = 0; pass < 2; ++pass)
+                for (int set = t; set < kSets; set += 4)
+                    wrong[size_t(t)] += renderSet(set, mine, with) != alone[size_t(set)];
+        });
+    for (std::thread &t : threads) t.join();
+    for (int t = 0; t < 4; ++t) EXPECT_EQ(wrong[size_t(t)], 0) << "thread " << t;
 }
 
 TEST_F(LightMasks, ObjectsCastAndReceiveOnlyForTheLightsTheyName) {
@@ -100,7 +158,7 @@ TEST_F(LightMasks, TheHostExcludesObjectsPerLight) {
     const std::string message = instance_.lastError();
     EXPECT_NE(message.find("\"\\xff\\x1b[2J\\x0aforged: \xe2\x82\xac\""), std::string::npos)
         << message;
-    for (unsigned char c : message) EXPECT_TRUE(c >= 0x20 && c != 0x7f) << message;
+    for (unsigned char byte : message) EXPECT_TRUE(byte >= 0x20 && byte != 0x7f) << message;
     const auto &core = plugin_.require<dlls_core_v1>(DLLS_CORE_ID);
     const size_t euro = message.find("\xe2\x82\xac");
     std::vector<char> small(euro + 2);  // room for the euro sign's first byte only
