@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -301,11 +302,20 @@ int RenderOptions::run(const std::string &pluginPath) const {
     // The --light files, else the lights stored in the SVG, else the defaults; changed by
     // the light options.
     const SceneLights sceneLights = resolveSceneLights(instance, svg, baseDir, info.canvas, light);
+    // Each gel once, however many lights name it (16 lights under one 16 Mpx gel had held 16
+    // copies: 3.1 GB).
     std::vector<dlls::Gel> gels;
-    for (const SceneLight &l : sceneLights.lights)
-        gels.push_back(loadSceneGel(api, l, svg, baseDir, folders.allowed));
     std::vector<dlls_gel> gelHandles;
-    for (const dlls::Gel &g : gels) gelHandles.push_back(g.get());
+    std::map<std::string, dlls_gel> loaded;
+    for (const SceneLight &l : sceneLights.lights) {
+        const std::string key = l.fromDocument ? "stored:" + l.storedGel : "file:" + l.gelPath;
+        auto it = loaded.find(key);
+        if (it == loaded.end()) {
+            gels.push_back(loadSceneGel(api, l, svg, baseDir, folders.allowed));
+            it = loaded.emplace(key, gels.back().get()).first;
+        }
+        gelHandles.push_back(it->second);
+    }
     const dlls::LightSet lights = renderSetOf(sceneLights, gelHandles);
     // One white light under a grey ambient is what dlls.render/1 renders too (same bits): a
     // plugin older than ABI 1.6 still serves it.

@@ -162,6 +162,36 @@ std::pair<uint32_t, uint32_t> imageSize(const std::string &path) {
     return {uint32_t(in->spec().width), uint32_t(in->spec().height)};
 }
 
+// Lights naming the same gel share one copy of it: sixteen lights under one gel hold about what
+// one light does (sixteen 16 Mpx copies had taken 3.1 GB). The gel is an SVG, rasterized at
+// 1024 texels a side (12 MiB as floats): sixteen copies would add some 180 MiB.
+TEST(CliRender, LightsNamingOneGelShareIt) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dlls-gels-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "gel.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 8 8'>"
+                                      "<rect width='8' height='4' fill='#fc8'/></svg>";
+    std::ofstream(dir / "scene.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+                                        "<rect width='40' height='30' fill='#fff'/></svg>";
+    auto peakMiB = [&](int lights) {
+        std::string set = "{\"format\":\"dlls.lights\",\"version\":1,\"lights\":[";
+        for (int k = 0; k < lights; ++k)
+            set += std::string(k ? "," : "") + "{\"name\":\"l" + std::to_string(k) +
+                    "\",\"gel\":\"" + (dir / "gel.svg").string() +
+                    "\",\"texture_rect\":[0,0,40,30]}";
+        std::ofstream(dir / "lights.json") << set << "]}";
+        const DemoResult r = runDemo({"render", (dir / "scene.svg").string(), "--light",
+                                      (dir / "lights.json").string(), "-o",
+                                      (dir / "lit.png").string(), "--quality", "draft", "--report"});
+        EXPECT_EQ(r.status, 0) << r.err;
+        const size_t at = r.err.find("peak RSS ");
+        return at == std::string::npos ? 1e9 : std::stod(r.err.substr(at + 9));
+    };
+    const double one = peakMiB(1), sixteen = peakMiB(16);
+    EXPECT_LT(sixteen - one, 60) << one << " MiB with one light, " << sixteen << " with sixteen";
+    fs::remove_all(dir);
+}
+
 TEST(CliRender, DpiRendersPhysicalDocumentsAtTheirSize) {
     TempDir dir;
     const std::string card = std::string(DLLS_SOURCE_DIR) + "/samples/business-card/scene.svg";
