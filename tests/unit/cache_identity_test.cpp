@@ -3,14 +3,20 @@
 // may not hand the address back; these tests do not hope for it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <optional>
 #include <vector>
 
 #include "render/render_state.h"
 #include "render/scene_caches.h"
 #include "test_scene.h"
+
+// (GCC 12 reports the optional's payload as maybe uninitialized where it is constructed.)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 namespace dlls {
 namespace {
@@ -131,6 +137,48 @@ TEST(CacheIdentity, MaskSetsPerZoomAreBoundedAndEvicted) {
     EXPECT_EQ(again.rasterizations, 0u);
     caches.occluders(1.0, false, again);
     EXPECT_EQ(again.rasterizations, scene->objects().size());
+}
+
+}  // namespace
+}  // namespace dlls
+
+namespace dlls {
+namespace {
+
+// A view's regions are drawn once for all the masks its lights need (from its second mask on)
+// and composited as Cairo draws them: the same coverage as drawing them again, within Cairo's
+// rounding of an antialiased edge.
+TEST(RegionCoverage, ComposedRegionsCoverAsDrawnOnes) {
+    std::string body = "<rect width='160' height='120' fill='#fff'/>";
+    for (int k = 0; k < 40; ++k)
+        body += "<circle cx='" + std::to_string(8 + 3.7 * k) + "' cy='" +
+                std::to_string(20 + (k % 7) * 13.3) + "' r='" + std::to_string(4 + k % 5) +
+                "' fill='#8a8' data-receives='l" + std::to_string(k % 3) + "'/>";
+    body += "<rect x='50.5' y='40.25' width='30' height='20' data-height='4'/>";
+    const auto scene = testing::sceneFrom(body);
+    const PixelGrid grid{{0, 0}, 1.5};
+    const TileWindow window{7, 5, 230, 170};
+    const std::vector<bool> objects{true};
+    auto mask = [](int skip) {
+        std::vector<bool> r(40);
+        for (int k = 0; k < 40; ++k) r[size_t(k)] = k % 3 != skip;
+        return r;
+    };
+    const SceneCaches shared(scene);
+    shared.coverage(grid, window, objects, mask(0));  // the view's first mask: drawn
+    for (int skip : {1, 2}) {
+        const auto composed = shared.coverage(grid, window, objects, mask(skip));
+        const SceneCaches fresh(scene);
+        const auto drawn = fresh.coverage(grid, window, objects, mask(skip));
+        ASSERT_EQ(composed->size(), drawn->size());
+        double worst = 0, total = 0;
+        for (size_t p = 0; p < drawn->size(); ++p) {
+            worst = std::max(worst, double(std::abs((*composed)[p] - (*drawn)[p])));
+            total += (*drawn)[p];
+        }
+        EXPECT_LE(worst, 6 / 255.0) << skip;
+        EXPECT_GT(total, 1000) << skip;  // (the regions do cover something)
+    }
 }
 
 }  // namespace

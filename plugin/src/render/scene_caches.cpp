@@ -1,7 +1,11 @@
 #include "render/scene_caches.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
+#include "core/deep_stack.h"
+#include "image/cairo_image.h"
 #include "image/color.h"
 
 namespace dlls {
@@ -66,6 +70,73 @@ void SceneCaches::pruneDerived() const {
     });
 }
 
+namespace {
+
+// Cairo's OVER of an opaque source under coverage a onto an A8 pixel d, in its 8-bit arithmetic
+// (pixman's un8 multiply): what drawing the region onto the pixel would give.
+uint8_t over(uint8_t a, uint8_t d) {
+    const uint32_t t = uint32_t(d) * (255u - a) + 128u;
+    return uint8_t(a + ((t + (t >> 8)) >> 8));
+}
+
+}  // namespace
+
+std::shared_ptr<const std::vector<SceneCaches::RegionCoverage>> SceneCaches::regionCoverage(
+    const PixelGrid &grid, const TileWindow &window) const {
+    constexpr size_t kViews = 2;
+    const ViewKey key{grid.origin.x, grid.origin.y, grid.scale,
+                      window.x0,     window.y0,     window.x1, window.y1};
+    {
+        std::lock_guard lock(mutex_);
+        for (auto it = regionCoverage_.begin(); it != regionCoverage_.end(); ++it)
+            if (it->first == key) {
+                regionCoverage_.splice(regionCoverage_.begin(), regionCoverage_, it);
+                return regionCoverage_.front().second;
+            }
+    }
+    const int w = window.x1 - window.x0, h = window.y1 - window.y0;
+    const int64_t budget = kRegionCoverageCells * int64_t(w) * h;
+    auto regions = std::make_shared<std::vector<RegionCoverage>>();
+    int64_t cells = 0;
+    bool fits = true;
+    runOnDeepStack([&] {  // (one move onto librsvg's deep stack for all regions)
+        for (size_t r = 0; r < scene_->regions().size() && fits; ++r) {
+            // Recorded once, then replayed into a raster of its ink box only.
+            cairo_surface_t *record = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
+            cairo_t *cr = cairo_create(record);
+            scene_->drawRegion(r, cr, grid, window.x0, window.y0);
+            cairo_destroy(cr);
+            double bx, by, bw, bh;
+            cairo_recording_surface_ink_extents(record, &bx, &by, &bw, &bh);
+            const int x0 = std::max(0, int(std::floor(bx))), y0 = std::max(0, int(std::floor(by)));
+            const int x1 = std::min(w, int(std::ceil(bx + bw))),
+                      y1 = std::min(h, int(std::ceil(by + bh)));
+            RegionCoverage region{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0), {}};
+            cells += int64_t(region.width) * region.height;
+            fits = cells <= budget;
+            if (fits && region.width > 0 && region.height > 0) {
+                CairoImage a8(CAIRO_FORMAT_A8, region.width, region.height);
+                a8.draw([&](cairo_t *c) {
+                    cairo_set_source_surface(c, record, -x0, -y0);
+                    cairo_paint(c);
+                });
+                region.a8.resize(size_t(region.width) * region.height);
+                for (int j = 0; j < region.height; ++j)
+                    std::memcpy(&region.a8[size_t(j) * region.width],
+                                a8.data() + size_t(j) * a8.stride(), size_t(region.width));
+            }
+            cairo_surface_destroy(record);
+            regions->push_back(std::move(region));
+        }
+    });
+    std::shared_ptr<const std::vector<RegionCoverage>> result;
+    if (fits) result = std::move(regions);
+    std::lock_guard lock(mutex_);
+    regionCoverage_.emplace_front(key, result);
+    if (regionCoverage_.size() > kViews) regionCoverage_.pop_back();
+    return result;
+}
+
 std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
     const PixelGrid &grid, const TileWindow &window, const std::vector<bool> &objects,
     const std::vector<bool> &regions) const {
@@ -80,17 +151,51 @@ std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
                 return coverage_.front().second;
             }
     }
-    auto cover = std::make_shared<const std::vector<float>>(
-        rasterizeCoverage(window.x1 - window.x0, window.y1 - window.y0, [&](cairo_t *cr) {
-            for (size_t o = 0; o < objects.size(); ++o)
-                if (objects[o]) scene_->drawObjectShape(o, cr, grid, window.x0, window.y0);
+    // Regions are drawn per light the first time a view needs them (one light skipping a few of
+    // many regions draws those few); from a view's second mask on, each region once.
+    const bool anyRegion = std::find(regions.begin(), regions.end(), true) != regions.end();
+    bool again = false;
+    if (anyRegion) {
+        const ViewKey view{grid.origin.x, grid.origin.y, grid.scale,
+                           window.x0,     window.y0,     window.x1, window.y1};
+        std::lock_guard lock(mutex_);
+        again = std::find(regionViews_.begin(), regionViews_.end(), view) != regionViews_.end();
+        if (!again) {
+            regionViews_.push_front(view);
+            if (regionViews_.size() > 4) regionViews_.pop_back();
+        }
+    }
+    const auto drawn = again ? regionCoverage(grid, window) : nullptr;
+    const int w = window.x1 - window.x0, h = window.y1 - window.y0;
+    CairoImage a8(CAIRO_FORMAT_A8, w, h);
+    a8.draw([&](cairo_t *cr) {
+        for (size_t o = 0; o < objects.size(); ++o)
+            if (objects[o]) scene_->drawObjectShape(o, cr, grid, window.x0, window.y0);
+        if (anyRegion && !drawn)  // (first use of the view, or regions too large to keep)
             for (size_t r = 0; r < regions.size(); ++r)
                 if (regions[r]) scene_->drawRegion(r, cr, grid, window.x0, window.y0);
-        }));
+    });
+    unsigned char *pixels = cairo_image_surface_get_data(a8.surface());
+    const int stride = a8.stride();
+    if (drawn)
+        for (size_t r = 0; r < regions.size(); ++r) {
+            if (!regions[r]) continue;
+            const RegionCoverage &c = (*drawn)[r];
+            for (int j = 0; j < c.height; ++j) {
+                unsigned char *row = pixels + size_t(c.y0 + j) * stride + size_t(c.x0);
+                const uint8_t *from = &c.a8[size_t(j) * c.width];
+                for (int i = 0; i < c.width; ++i) row[i] = over(from[i], row[i]);
+            }
+        }
+    auto cover = std::make_shared<std::vector<float>>(size_t(w) * h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            (*cover)[size_t(j) * w + i] = pixels[size_t(j) * stride + i] / 255.0f;
+    std::shared_ptr<const std::vector<float>> result = std::move(cover);
     std::lock_guard lock(mutex_);
-    coverage_.emplace_front(std::move(key), cover);
+    coverage_.emplace_front(std::move(key), result);
     if (coverage_.size() > kViews) coverage_.pop_back();
-    return cover;
+    return result;
 }
 
 std::shared_ptr<const ArtLayers> SceneCaches::artLayers(const PixelGrid &grid, int x0, int y0,

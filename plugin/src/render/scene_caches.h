@@ -44,6 +44,18 @@ class SceneCaches {
                                                        const TileWindow &window,
                                                        const std::vector<bool> &objects,
                                                        const std::vector<bool> &regions) const;
+    // Each data-receives region's own coverage over a view's window (the two most recent views),
+    // drawn once: the lights of a set skip different regions, and from a view's second mask on
+    // each composites the ones it skips from these instead of drawing them again from the full
+    // document (4096 regions under 16 lights had been 16 x 3840 librsvg draws). Null when the regions' boxes together exceed
+    // kRegionCoverageCells per window pixel (coverage() then draws them per light).
+    struct RegionCoverage {
+        int x0, y0, width, height;  // within the window
+        std::vector<uint8_t> a8;    // row-major, tight
+    };
+    static constexpr int64_t kRegionCoverageCells = 8;
+    std::shared_ptr<const std::vector<RegionCoverage>> regionCoverage(
+        const PixelGrid &grid, const TileWindow &window) const;
     // The art layers of the most recently composited views (a few), for the same reason.
     std::shared_ptr<const ArtLayers> artLayers(const PixelGrid &grid, int x0, int y0, int x1,
                                                int y1, WorkCounters &work) const;
@@ -79,6 +91,14 @@ class SceneCaches {
         bool operator==(const CoverageKey &) const = default;
     };
     mutable std::list<std::pair<CoverageKey, std::shared_ptr<const std::vector<float>>>> coverage_;
+    struct ViewKey {
+        double ox, oy, scale;
+        int x0, y0, x1, y1;
+        bool operator==(const ViewKey &) const = default;
+    };
+    mutable std::list<std::pair<ViewKey, std::shared_ptr<const std::vector<RegionCoverage>>>>
+        regionCoverage_;
+    mutable std::list<ViewKey> regionViews_;  // views whose regions coverage() has drawn
 };
 
 }  // namespace dlls
