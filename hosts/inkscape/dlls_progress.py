@@ -7,6 +7,7 @@ which Inkscape's own extensions use); without them it is silent. Its Cancel butt
 render, and the document is left as it was."""
 import os
 import time
+import warnings
 
 PROGRESS_AFTER = float(os.environ.get("DLLS_INKSCAPE_PROGRESS_AFTER", "1"))
 TITLE = "DLLS: rendering the light"
@@ -15,12 +16,18 @@ TITLE = "DLLS: rendering the light"
 def _gtk():
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         return None
+    # Nothing may reach stderr: Inkscape shows an effect's stderr in a dialog (and, running in
+    # batch, waits on it), and importing gi under inkex's warning filters prints an
+    # ImportWarning. GTK's own messages go the same way, so they are silenced too.
     try:
-        import gi
-        gi.require_version("Gtk", "3.0")
-        from gi.repository import Gtk
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            import gi
+            gi.require_version("Gtk", "3.0")
+            from gi.repository import GLib, Gtk
     except (ImportError, ValueError):
         return None
+    GLib.log_set_writer_func(lambda *_: GLib.LogWriterOutput.HANDLED, None)
     return Gtk if Gtk.init_check(None)[0] else None
 
 

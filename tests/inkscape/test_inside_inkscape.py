@@ -110,9 +110,11 @@ class InsideInkscape(unittest.TestCase):
             out_svg, out_png = os.path.join(home, "lit.svg"), os.path.join(home, "lit.png")
             actions = ("org.dlls.light.noprefs;export-filename:%s;export-do;"
                        "export-filename:%s;export-dpi:48;export-do" % (out_svg, out_png))
+            # The progress window opens at once, inside Inkscape (it must not stop it).
             p = subprocess.run(["xvfb-run", "-a", "inkscape", "--batch-process",
                                 "--actions=" + actions, os.path.join(home, "scene.svg")],
-                               env=env, capture_output=True, timeout=240)
+                               env=dict(env, DLLS_INKSCAPE_PROGRESS_AFTER="0"),
+                               capture_output=True, timeout=240)
             self.assertTrue(os.path.exists(out_svg), p.stderr.decode("utf-8", "replace"))
             tree = etree.parse(out_svg)
             ns = {"svg": "http://www.w3.org/2000/svg"}
@@ -196,6 +198,9 @@ class ProgressWindow(unittest.TestCase):
             status, shown, err, seen = self.run_extension(display, cancel=False)
             self.assertEqual(status, 0, err)
             self.assertTrue(seen)
+            # Nothing on stderr: Inkscape shows it in a dialog, and in batch waits on it (the
+            # gi import's ImportWarning had hung the menu action below).
+            self.assertEqual(err, "")
             status, _, err, seen = self.run_extension(display, cancel=True)
             self.assertTrue(seen)
             self.assertNotEqual(status, 0)
