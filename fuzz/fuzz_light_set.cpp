@@ -100,8 +100,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         l.no_light_ids = masks[size_t(k) * 2 + 1].data();
         l.no_light_count = uint32_t(masks[size_t(k) * 2 + 1].size());
     }
-    dlls_light_set set{};
-    set.struct_size = sizing == 2 ? sizeof set + 16 : sizeof set;
+    // (A host that says its set is larger than this plugin's must hand over those bytes: a zero
+    // tail, which a newer field reads as "not given".)
+    struct {
+        dlls_light_set set;
+        unsigned char tail[16];
+    } padded{};
+    dlls_light_set &set = padded.set;
+    set.struct_size = sizing == 2 ? sizeof padded : sizeof set;
     set.count = count;
     set.lights = lights.data();
     for (double &a : set.ambient) a = in.value(1);

@@ -91,7 +91,7 @@ set_tests_properties(abi.example_render_png PROPERTIES
     ENVIRONMENT "DLLS_PLUGIN_PATH=$<TARGET_FILE_DIR:dlls>")
 # Under UBSan the module needs the sanitizer's C++ runtime, which only a C++ link brings.
 if(CMAKE_C_FLAGS MATCHES "-fsanitize")
-    set_target_properties(dlls_c_host_test PROPERTIES LINKER_LANGUAGE CXX)
+    set_target_properties(dlls_c_host_test dlls_example_render_png PROPERTIES LINKER_LANGUAGE CXX)
 endif()
 
 # Every public header compiles alone, -pedantic -Werror: the C headers (and the Cairo helper)
