@@ -13,17 +13,7 @@
 
 namespace {
 
-struct Reader {
-    const uint8_t *data;
-    size_t size, at = 0;
-    template <class T>
-    T next() {
-        T v{};
-        const size_t n = std::min(sizeof v, size - std::min(size, at));
-        if (n > 0) std::memcpy(&v, data + at, n);
-        at += sizeof v;
-        return v;
-    }
+struct Reader : dlls::fuzz::Reader {
     // A double that is mostly in a useful range, sometimes anything at all.
     double value(double scale) {
         const uint8_t kind = next<uint8_t>();
@@ -45,7 +35,6 @@ const char *const kIds[] = {"block", "pane", "nope", "", "block\xff", "pane\x1b[
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     auto &m = dlls::fuzz::module();
     const auto &light = m.plugin.require<dlls_light_v1>(DLLS_LIGHT_ID);
-    const auto &scenes = m.plugin.require<dlls_scene_v1>(DLLS_SCENE_ID);
     const auto &render = m.plugin.require<dlls_render_v2>(DLLS_RENDER_V2_ID);
     const auto &progressive = m.plugin.require<dlls_progressive_v2>(DLLS_PROGRESSIVE_V2_ID);
     const auto &progressive1 = m.plugin.require<dlls_progressive_v1>(DLLS_PROGRESSIVE_ID);
@@ -56,17 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         "<rect id='block' x='12' y='9' width='8' height='8' data-height='5'/>"
         "<rect id='pane' x='22' y='12' width='9' height='7' data-height='3' data-elevation='2' "
         "data-transmittance='#ff9040' data-casts='a'/></svg>";
-    static dlls_scene scene = [&] {
-        dlls_scene_desc desc{};
-        desc.struct_size = sizeof desc;
-        desc.svg_data = reinterpret_cast<const uint8_t *>(svg);
-        desc.svg_size = sizeof svg - 1;
-        dlls_scene s = nullptr;
-        if (scenes.create(m.instance.get(), &desc, &s) != DLLS_OK) dlls::fuzz::finding("scene");
-        return s;
-    }();
+    static const dlls_scene scene = dlls::fuzz::ownScene(svg);
 
-    Reader in{data, size};
+    Reader in{{data, size}};
     const uint32_t count = in.next<uint8_t>() % (DLLS_MAX_LIGHTS + 2);  // one too many, too
     std::vector<dlls_set_light> lights(count);
     std::vector<std::string> names(count);

@@ -7,42 +7,18 @@
 
 #include "harness.h"
 
-namespace {
-
-struct Reader {
-    const uint8_t *data;
-    size_t size, at = 0;
-    template <class T>
-    T next() {
-        T v{};
-        const size_t n = std::min(sizeof v, size - std::min(size, at));
-        if (n > 0) std::memcpy(&v, data + at, n);
-        at += sizeof v;
-        return v;
-    }
-};
-
-}  // namespace
+using dlls::fuzz::Reader;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     auto &m = dlls::fuzz::module();
     const auto &light = m.plugin.require<dlls_light_v1>(DLLS_LIGHT_ID);
-    const auto &scenes = m.plugin.require<dlls_scene_v1>(DLLS_SCENE_ID);
     const auto &render = m.plugin.require<dlls_render_v1>(DLLS_RENDER_ID);
     static const char svg[] =
         "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
         "<rect x='12' y='9' width='8' height='8' data-height='5'/>"
         "<circle cx='28' cy='18' r='4' data-height='2' data-elevation='3' "
         "opacity='0.5'/></svg>";
-    static dlls_scene scene = [&] {
-        dlls_scene_desc desc{};
-        desc.struct_size = sizeof desc;
-        desc.svg_data = reinterpret_cast<const uint8_t *>(svg);
-        desc.svg_size = sizeof svg - 1;
-        dlls_scene s = nullptr;
-        if (scenes.create(m.instance.get(), &desc, &s) != DLLS_OK) dlls::fuzz::finding("scene");
-        return s;
-    }();
+    static const dlls_scene scene = dlls::fuzz::ownScene(svg);
     Reader in{data, size};
     dlls_light_params p{};
     p.struct_size = sizeof p;

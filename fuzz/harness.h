@@ -7,7 +7,9 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 namespace dlls::fuzz {
@@ -31,6 +33,34 @@ inline Module &module() {
 inline void expectDocumented(dlls_result r) {
     if (r < DLLS_OK || r > DLLS_ERR_INTERNAL || r == DLLS_ERR_INTERNAL)
         finding("an undocumented or internal result code");
+}
+
+// Fixed-size values from the input in turn (zero bytes past its end).
+struct Reader {
+    const uint8_t *data;
+    size_t size, at = 0;
+    template <class T>
+    T next() {
+        T v{};
+        const size_t n = std::min(sizeof v, size - std::min(size, at));
+        if (n > 0) std::memcpy(&v, data + at, n);
+        at += sizeof v;
+        return v;
+    }
+};
+
+// A scene of a target's own (svg: a string literal), loaded once; a refusal is a finding.
+template <size_t N>
+dlls_scene ownScene(const char (&svg)[N]) {
+    auto &m = module();
+    const auto &scenes = m.plugin.require<dlls_scene_v1>(DLLS_SCENE_ID);
+    dlls_scene_desc desc{};
+    desc.struct_size = sizeof desc;
+    desc.svg_data = reinterpret_cast<const uint8_t *>(svg);
+    desc.svg_size = N - 1;
+    dlls_scene s = nullptr;
+    if (scenes.create(m.instance.get(), &desc, &s) != DLLS_OK) finding("the target's own scene");
+    return s;
 }
 
 }  // namespace dlls::fuzz
