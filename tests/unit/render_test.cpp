@@ -256,3 +256,24 @@ TEST(Render, EdgePixelsAreLitOnTheirUncoveredPart) {
 
 }  // namespace
 }  // namespace dlls
+
+namespace dlls {
+namespace {
+
+// A channel's objects leave out glass that passes that channel whole (#ff9040 in red): it hides
+// nothing there, and its rays need not be traced.
+TEST(Render, GlassThatPassesAChannelWholeIsLeftOutOfIt) {
+    const auto scene = testing::sceneFrom(
+        "<rect x='10' y='10' width='30' height='20' data-height='5' "
+        "data-transmittance='#ff9040'/><rect x='60' y='10' width='20' height='20' "
+        "data-height='5'/>");
+    const OccluderSet all(*scene, 1.0, false);
+    const auto red = all.forChannel(*scene, 0), green = all.forChannel(*scene, 1);
+    ASSERT_EQ(red->occluders().size(), 1u);
+    EXPECT_EQ(red->occluders()[0].object, 1u);  // the opaque block stays
+    EXPECT_EQ(green->occluders().size(), 2u);
+    EXPECT_NEAR(green->occluders()[0].transmittance, 0.2789, 1e-3);  // 0x90 decoded
+}
+
+}  // namespace
+}  // namespace dlls

@@ -329,6 +329,11 @@ std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, i
         const SceneObject &o = scene.objects()[occluder.object];
         if (o.tinted) occluder.transmittance = o.transmittance[size_t(c)];
     }
+    // Glass that passes this channel whole (#ff9040's red) hides nothing in it: left out, its
+    // rays are not traced (the same values: it multiplied them by 1).
+    const size_t before = set->occluders_.size();
+    std::erase_if(set->occluders_, [](const Occluder &o) { return o.transmittance >= 1; });
+    if (set->occluders_.size() != before) set->buildIndex();
     return set;
 }
 
