@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 minutes=${1:-2}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene light_json svg_metadata gel render_params)
+[ ${#targets[@]} -gt 0 ] || targets=(scene light_json svg_metadata gel render_params light_set)
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j"$(nproc)" --target dlls $(printf 'dlls_fuzz_%s ' "${targets[@]}")
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
