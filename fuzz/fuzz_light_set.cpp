@@ -135,7 +135,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         std::strncpy(s.gel, gel.c_str(), sizeof s.gel - 1);
     }
     size_t length = 0;
-    const dlls_result sized = documents.light_set_to_json(m.instance.get(), &stored, nullptr, 0, &length);
+    const dlls_result sized =
+        documents.light_set_to_json(m.instance.get(), &stored, nullptr, 0, &length);
     dlls::fuzz::expectDocumented(sized);
     if (sized == DLLS_ERR_LIMIT && length > 0) {  // (the length asked for)
         std::vector<char> json(length + 1);
@@ -151,8 +152,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     std::vector<uint8_t> out(1 << 20);
     size_t written = 0;
-    dlls::fuzz::expectDocumented(documents.svg_write_lights(
-        m.instance.get(), reinterpret_cast<const uint8_t *>(svg), sizeof svg - 1, &stored,
-        out.data(), out.size(), &written));
+    dlls::fuzz::expectDocumented(
+        documents.svg_write_lights(m.instance.get(), reinterpret_cast<const uint8_t *>(svg),
+                                   sizeof svg - 1, &stored, out.data(), out.size(), &written));
     return 0;
 }

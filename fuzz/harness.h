@@ -5,9 +5,9 @@
 
 #include <dlls/cpp/dlls.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <memory>

@@ -110,10 +110,12 @@ DocumentLock::DocumentLock(const std::string &path, size_t maxBytes) {
         while (::flock(fd_, LOCK_EX) != 0)
             if (errno != EINTR)
                 throw std::runtime_error("cannot lock " + path + ": " + std::strerror(errno));
-        struct stat held {}, named {};
+        struct stat held {
+        }, named{};
         if (::fstat(fd_, &held) == 0 && ::stat(path.c_str(), &named) == 0 &&
             held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
-            if (!S_ISREG(held.st_mode)) throw std::runtime_error("cannot read " + path + ": not a file");
+            if (!S_ISREG(held.st_mode))
+                throw std::runtime_error("cannot read " + path + ": not a file");
             if (uintmax_t(held.st_size) > maxBytes)
                 throw std::runtime_error(path + " is " + std::to_string(held.st_size >> 20) +
                                          " MiB; the limit is " + std::to_string(maxBytes >> 20) +
@@ -121,7 +123,8 @@ DocumentLock::DocumentLock(const std::string &path, size_t maxBytes) {
             char chunk[65536];
             for (ssize_t n; (n = ::read(fd_, chunk, sizeof chunk)) != 0;) {
                 if (n < 0 && errno == EINTR) continue;
-                if (n < 0) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+                if (n < 0)
+                    throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
                 if (bytes_.size() + size_t(n) > maxBytes)
                     throw std::runtime_error("cannot read " + path + ": it grew while read");
                 bytes_.insert(bytes_.end(), chunk, chunk + n);

@@ -38,7 +38,8 @@ std::string printable(const std::string &s) {
     char hex[8];
     for (size_t k = 0; k < s.size(); ++k) {
         const auto b = static_cast<unsigned char>(s[k]);
-        const bool c1 = b == 0xc2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) < 0xa0;
+        const bool c1 =
+            b == 0xc2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) < 0xa0;
         if (b < 0x20 || b == 0x7f || c1) {
             for (size_t n = 0; n < (c1 ? 2u : 1u); ++n) {
                 std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(s[k + n]));
@@ -62,10 +63,10 @@ void printList(const SceneLights &set) {
             "%zu %s color %g,%g,%g rect %g,%g,%g,%g shadow-dir %g,%g alpha-s %g "
             "blur %g,%g,%g gel-rotation %g gel %s\n",
             k + 1, l.name.empty() ? "-" : printable(l.name).c_str(), l.color[0], l.color[1],
-            l.color[2],
-            p.texture_rect.x, p.texture_rect.y, p.texture_rect.width, p.texture_rect.height,
-            p.shadow_dir[0], p.shadow_dir[1], p.alpha_s, p.blur_a, p.blur_b, p.blur_angle_deg,
-            l.gelRotationDeg, l.storedGel.empty() ? "-" : printable(l.storedGel).c_str());
+            l.color[2], p.texture_rect.x, p.texture_rect.y, p.texture_rect.width,
+            p.texture_rect.height, p.shadow_dir[0], p.shadow_dir[1], p.alpha_s, p.blur_a, p.blur_b,
+            p.blur_angle_deg, l.gelRotationDeg,
+            l.storedGel.empty() ? "-" : printable(l.storedGel).c_str());
     }
 }
 
@@ -93,7 +94,8 @@ int StoreOptions::run(const std::string &pluginPath) const {
     // In place, the document is locked from its read to its replacement (concurrent stores
     // take turns) and a link is followed to the file it names.
     const bool inPlace = !print && !list && output.empty();
-    const std::string target = print || list ? std::string() : fileBehind(output.empty() ? scene : output);
+    const std::string target =
+        print || list ? std::string() : fileBehind(output.empty() ? scene : output);
     std::optional<DocumentLock> lock;
     if (inPlace) lock.emplace(target);
     const std::vector<char> svg = inPlace ? lock->bytes() : readFile(scene);

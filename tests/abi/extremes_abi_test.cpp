@@ -136,8 +136,8 @@ TEST_F(Extremes, ColourTimesIntensityStaysFiniteOrIsRefused) {
     std::vector<float> out;
     dlls_image_view view;
     try {
-        api.render(scene_, refused, dlls_test::irradianceRequest(out, view, 64, 48,
-                                                                 DLLS_QUALITY_PREVIEW));
+        api.render(scene_, refused,
+                   dlls_test::irradianceRequest(out, view, 64, 48, DLLS_QUALITY_PREVIEW));
         ADD_FAILURE() << "colour 1e30 x intensity 1e30 was accepted";
     } catch (const dlls::Failure &f) {
         EXPECT_EQ(f.code(), DLLS_ERR_INVALID_ARGUMENT);

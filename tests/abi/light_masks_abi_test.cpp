@@ -46,10 +46,11 @@ float blue(const std::vector<float> &e, int i, int j) {
 // cleared, a freed subset's address, reused, handed out another subset's channels, up to 1.0
 // off.)
 TEST(LightMasksThreads, ManyExclusionSetsFromFourThreadsEachRenderTheirOwn) {
-    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
-                      "<rect width='40' height='30' fill='#fff'/>"
-                      "<rect id='glass' x='3' y='3' width='30' height='20' fill='#f94' "
-                      "fill-opacity='0.5' data-height='9' data-transmittance='#ff9040'/>";
+    std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+        "<rect width='40' height='30' fill='#fff'/>"
+        "<rect id='glass' x='3' y='3' width='30' height='20' fill='#f94' "
+        "fill-opacity='0.5' data-height='9' data-transmittance='#ff9040'/>";
     constexpr int kObjects = 9;
     for (int k = 0; k < kObjects; ++k)
         svg += "<rect id='o" + std::to_string(k) + "' x='" + std::to_string(2 + 4 * k) +
@@ -77,8 +78,8 @@ TEST(LightMasksThreads, ManyExclusionSetsFromFourThreadsEachRenderTheirOwn) {
         std::vector<float> out;
         dlls_image_view view;
         (void)inst;
-        with.render(scene, lights, dlls_test::irradianceRequest(out, view, 40, 30,
-                                                                DLLS_QUALITY_DRAFT));
+        with.render(scene, lights,
+                    dlls_test::irradianceRequest(out, view, 40, 30, DLLS_QUALITY_DRAFT));
         return out;
     };
     std::vector<std::vector<float>> alone(kSets);

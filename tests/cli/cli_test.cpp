@@ -171,18 +171,19 @@ TEST(CliRender, LightsNamingOneGelShareIt) {
     fs::create_directories(dir);
     std::ofstream(dir / "gel.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 8 8'>"
                                       "<rect width='8' height='4' fill='#fc8'/></svg>";
-    std::ofstream(dir / "scene.svg") << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
-                                        "<rect width='40' height='30' fill='#fff'/></svg>";
+    std::ofstream(dir / "scene.svg")
+        << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+           "<rect width='40' height='30' fill='#fff'/></svg>";
     auto peakMiB = [&](int lights) {
         std::string set = "{\"format\":\"dlls.lights\",\"version\":1,\"lights\":[";
         for (int k = 0; k < lights; ++k)
             set += std::string(k ? "," : "") + "{\"name\":\"l" + std::to_string(k) +
-                    "\",\"gel\":\"" + (dir / "gel.svg").string() +
-                    "\",\"texture_rect\":[0,0,40,30]}";
+                   "\",\"gel\":\"" + (dir / "gel.svg").string() +
+                   "\",\"texture_rect\":[0,0,40,30]}";
         std::ofstream(dir / "lights.json") << set << "]}";
-        const DemoResult r = runDemo({"render", (dir / "scene.svg").string(), "--light",
-                                      (dir / "lights.json").string(), "-o",
-                                      (dir / "lit.png").string(), "--quality", "draft", "--report"});
+        const DemoResult r = runDemo(
+            {"render", (dir / "scene.svg").string(), "--light", (dir / "lights.json").string(),
+             "-o", (dir / "lit.png").string(), "--quality", "draft", "--report"});
         EXPECT_EQ(r.status, 0) << r.err;
         const size_t at = r.err.find("peak RSS ");
         return at == std::string::npos ? 1e9 : std::stod(r.err.substr(at + 9));
@@ -543,7 +544,8 @@ TEST(CliRender, BaseAndAllowedFoldersForADocumentsCopy) {
 // terminal escape and a newline had reached the terminal raw, forging a line).
 TEST(CliStore, ListingEscapesControlCharactersInNames) {
     namespace fs = std::filesystem;
-    const fs::path svg = fs::temp_directory_path() / ("dlls-list-" + std::to_string(::getpid()) + ".svg");
+    const fs::path svg =
+        fs::temp_directory_path() / ("dlls-list-" + std::to_string(::getpid()) + ".svg");
     std::ofstream(svg) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
                           "<metadata id=\"dlls-light\"><dlls:light xmlns:dlls=\"urn:dlls:light:1\">"
                           "{\"format\":\"dlls.lights\",\"version\":1,\"ambient\":[0,0,0],"

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "render/render_state.h"
@@ -23,9 +23,11 @@ namespace {
 
 // One slot whose object is replaced in place: make() destroys the last one and builds the next
 // at the same address, handing out non-owning pointers to it.
-template <class T> class Recycled {
+template <class T>
+class Recycled {
   public:
-    template <class... Args> std::shared_ptr<const T> make(Args &&...args) {
+    template <class... Args>
+    std::shared_ptr<const T> make(Args &&...args) {
         slot_.reset();
         slot_.emplace(std::forward<Args>(args)...);
         return std::shared_ptr<const T>(&*slot_, [](const T *) {});
@@ -65,8 +67,10 @@ RenderInputs view() {
 TEST(CacheIdentity, AStateSeesTheObjectsBuiltAtAFreedSetsAddress) {
     // Scene A is rendered and freed; scene B's objects land at the same address. The kept
     // state must render B, as a fresh one does (keyed by address it kept A's shadows).
-    const auto a = testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
-    const auto b = testing::sceneFrom("<rect x='90' y='50' width='20' height='40' data-height='9'/>");
+    const auto a =
+        testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
+    const auto b =
+        testing::sceneFrom("<rect x='90' y='50' width='20' height='40' data-height='9'/>");
     for (Quality q : {Quality::Draft, Quality::Preview, Quality::Final}) {
         Recycled<OccluderSet> fine, coarse;
         RenderInputs in = view();
@@ -85,7 +89,8 @@ TEST(CacheIdentity, AStateSeesTheObjectsBuiltAtAFreedSetsAddress) {
 }
 
 TEST(CacheIdentity, AStateSeesTheGelBuiltAtAFreedGelsAddress) {
-    const auto scene = testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
+    const auto scene =
+        testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
     Recycled<Gel> gels;
     RenderInputs in = view();
     in.occluders = std::make_shared<OccluderSet>(*scene, 1.0);
@@ -122,7 +127,8 @@ TEST(CacheIdentity, DerivedSetsFollowTheirSourceNotItsAddress) {
 TEST(CacheIdentity, MaskSetsPerZoomAreBoundedAndEvicted) {
     // A zooming host asks for masks at ever new scales: the caches keep the most recent few
     // (each a full set of masks), not every zoom's (1800 frames had grown a host to 3.7 GB).
-    const auto scene = testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
+    const auto scene =
+        testing::sceneFrom("<rect x='30' y='30' width='40' height='30' data-height='20'/>");
     const SceneCaches caches(scene);
     WorkCounters work;
     std::weak_ptr<const OccluderSet> first = caches.occluders(1.0, false, work);

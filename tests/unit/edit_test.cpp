@@ -360,7 +360,8 @@ TEST(SvgLight, StoresReadsReplacesAndRemovesLeavingTheRestUntouched) {
 // text, not the block: storing, replacing and removing keep it byte for byte (it had been cut).
 TEST(SvgLight, CopiesOfTheBlockInCommentsAndCdataAreKept) {
     const StoredLight a = storedLight();
-    const std::string plain = writeSvgLight(bytes("<svg xmlns='http://www.w3.org/2000/svg'>\n</svg>"), &a);
+    const std::string plain =
+        writeSvgLight(bytes("<svg xmlns='http://www.w3.org/2000/svg'>\n</svg>"), &a);
     const size_t from = plain.find("<metadata"), to = plain.find("</metadata>") + 11;
     ASSERT_NE(from, std::string::npos);
     const std::string block = plain.substr(from, to - from);

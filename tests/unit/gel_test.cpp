@@ -3,11 +3,11 @@
 #include "image/gel.h"
 
 #include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
 #include <glib.h>
+#include <gtest/gtest.h>
 
-#include <memory>
 #include <png.h>
+#include <memory>
 
 #include <cstdio>
 #include <filesystem>
@@ -259,19 +259,22 @@ TEST(Gel, OnlyPngJpegExrAndSvgAreDecodedWhateverTheName) {
 // libpng allocate for them (a 969-byte EXR claiming 2^30 lines cost 2 GB inside OpenEXR).
 // An SVG gel's own SVG images count their declared size too (librsvg draws them at it).
 TEST(Gel, AnSvgGelsImagesCountTheirDeclaredSize) {
-    const std::string inner = "%3Csvg xmlns='http://www.w3.org/2000/svg' width='16000' "
-                              "height='16000'%3E%3C/svg%3E";
-    const std::string gel = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 4'>"
-                            "<image href=\"data:image/svg+xml," + inner +
-                            "\" width='4' height='4'/></svg>";
+    const std::string inner =
+        "%3Csvg xmlns='http://www.w3.org/2000/svg' width='16000' "
+        "height='16000'%3E%3C/svg%3E";
+    const std::string gel =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 4 4'>"
+        "<image href=\"data:image/svg+xml," +
+        inner + "\" width='4' height='4'/></svg>";
     const std::unique_ptr<gchar, decltype(&g_free)> encoded(
         g_base64_encode(reinterpret_cast<const guchar *>(gel.data()), gel.size()), &g_free);
-    const std::string document = "<svg xmlns='http://www.w3.org/2000/svg'><defs><image id='g' "
-                                 "href=\"data:image/svg+xml;base64," +
-                                 std::string(encoded.get()) +
-                                 "\"/></defs></svg>";
+    const std::string document =
+        "<svg xmlns='http://www.w3.org/2000/svg'><defs><image id='g' "
+        "href=\"data:image/svg+xml;base64," +
+        std::string(encoded.get()) + "\"/></defs></svg>";
     try {
-        Gel::loadEmbedded({reinterpret_cast<const uint8_t *>(document.data()), document.size()}, "g", 8);
+        Gel::loadEmbedded({reinterpret_cast<const uint8_t *>(document.data()), document.size()},
+                          "g", 8);
         ADD_FAILURE() << "a gel drawing a 16000 x 16000 SVG image was accepted";
     } catch (const Error &e) {
         EXPECT_EQ(e.code(), ErrorCode::Limit);

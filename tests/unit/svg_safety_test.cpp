@@ -131,13 +131,13 @@ TEST_F(SvgSafety, UseChainsCyclesAndFanOutAreBoundedBeforeLibrsvgRecurses) {
 TEST_F(SvgSafety, FilteredRaisedObjectsAreMaskedInOneDraw) {
     const std::string turbulence =
         "<filter id='t'><feTurbulence baseFrequency='0.05' numOctaves='9'/></filter>";
-    const auto scene = load(
-        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'><defs>" + turbulence +
-        "</defs><rect id='own' x='10' y='10' width='300' height='200' filter='url(#t)' "
-        "data-height='5'/><g filter='url(#t)'><rect id='inside' x='20' y='20' width='9' "
-        "height='9' data-height='5'/></g><g id='holder' data-height='5'><rect x='40' y='40' "
-        "width='9' height='9' style='fill:red;filter: url(#t)'/></g><rect id='plain' x='60.3' "
-        "y='60.3' width='9' height='9' style='filter:none' data-height='5'/></svg>");
+    const auto scene =
+        load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'><defs>" + turbulence +
+             "</defs><rect id='own' x='10' y='10' width='300' height='200' filter='url(#t)' "
+             "data-height='5'/><g filter='url(#t)'><rect id='inside' x='20' y='20' width='9' "
+             "height='9' data-height='5'/></g><g id='holder' data-height='5'><rect x='40' y='40' "
+             "width='9' height='9' style='fill:red;filter: url(#t)'/></g><rect id='plain' x='60.3' "
+             "y='60.3' width='9' height='9' style='filter:none' data-height='5'/></svg>");
     std::map<std::string, bool> filtered;
     for (const SceneObject &o : scene->objects()) filtered[o.id] = o.filtered;
     EXPECT_EQ(filtered, (std::map<std::string, bool>{
@@ -147,9 +147,10 @@ TEST_F(SvgSafety, FilteredRaisedObjectsAreMaskedInOneDraw) {
         if (scene->objects()[k].filtered) EXPECT_EQ(masks.occluders()[k].mask->edgeCells(), 0u);
     EXPECT_GT(masks.occluders()[3].mask->edgeCells(), 0u);  // the plain one keeps its outline
     // A style sheet that names a filter may apply it to anything.
-    const auto sheet = load("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><style>"
-                            ".f { filter: url(#t) }</style><defs>" + turbulence +
-                            "</defs><rect class='f' width='9' height='9' data-height='5'/></svg>");
+    const auto sheet = load(
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'><style>"
+        ".f { filter: url(#t) }</style><defs>" +
+        turbulence + "</defs><rect class='f' width='9' height='9' data-height='5'/></svg>");
     EXPECT_TRUE(sheet->objects().at(0).filtered);
 }
 
@@ -171,7 +172,8 @@ TEST_F(SvgSafety, SvgImagesCountTheirDeclaredSizeInThePixelBudget) {
                    "more than 64 Mpx");
     std::string eight = kHead;
     for (int k = 0; k < 8; ++k)
-        eight += image("data:image/svg+xml", "width='3000' height='" + std::to_string(3000 + k) + "'");
+        eight +=
+            image("data:image/svg+xml", "width='3000' height='" + std::to_string(3000 + k) + "'");
     expectRejected(eight + "</svg>", "more than 64 Mpx");
     expectRejected(kHead + "<filter id='f'><feImage href='data:image/svg+xml;base64," +
                        inner("width='9000' height='9000'") +
@@ -179,9 +181,10 @@ TEST_F(SvgSafety, SvgImagesCountTheirDeclaredSizeInThePixelBudget) {
                    "more than 64 Mpx");
     // An image inside an image counts too; small ones, and relative sizes without a viewBox,
     // pass.
-    const std::string nested = base64("<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
-                                      "<image href='data:image/svg+xml;base64," +
-                                      inner("width='9000' height='9000'") + "'/></svg>");
+    const std::string nested = base64(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
+        "<image href='data:image/svg+xml;base64," +
+        inner("width='9000' height='9000'") + "'/></svg>");
     expectRejected(kHead + "<image href='data:image/svg+xml;base64," + nested + "'/></svg>",
                    "more than 64 Mpx");
     EXPECT_NO_THROW(load(kHead + image("data:image/svg+xml", "width='300mm' height='2in'") +

@@ -42,7 +42,8 @@ uint64_t DLLS_ABI lastError(dlls_instance inst, char *buffer, uint64_t capacity)
         const dlls_instance_t *instance = liveInstance(inst);
         const std::string message = instance ? instance->error() : orphanError();
         if (buffer && capacity > 0) {
-            const size_t n = utf8Prefix(message, size_t(std::min<uint64_t>(message.size(), capacity - 1)));
+            const size_t n =
+                utf8Prefix(message, size_t(std::min<uint64_t>(message.size(), capacity - 1)));
             std::memcpy(buffer, message.data(), n);
             buffer[n] = '\0';
         }

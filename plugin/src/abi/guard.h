@@ -94,10 +94,9 @@ template <class T>
 T readEmbeddedInput(const T *input, const char *name) {
     const uint32_t size = requireStructSize(input, name, sizeof(T));
     if (size != sizeof(T))
-        throw Error(ErrorCode::StructSize, std::string(name) + ".struct_size is " +
-                                               std::to_string(size) + ", expected " +
-                                               std::to_string(sizeof(T)) +
-                                               " (it is embedded by value)");
+        throw Error(ErrorCode::StructSize,
+                    std::string(name) + ".struct_size is " + std::to_string(size) + ", expected " +
+                        std::to_string(sizeof(T)) + " (it is embedded by value)");
     T value;
     std::memcpy(&value, input, sizeof(T));
     return value;

@@ -10,7 +10,10 @@ size_t sequenceAt(std::string_view s, size_t at) {
     const auto byte = [&](size_t k) { return uint8_t(s[k]); };
     const uint8_t b = byte(at);
     if (b < 0x80) return 1;
-    const size_t n = b >= 0xc2 && b <= 0xdf ? 2 : b >= 0xe0 && b <= 0xef ? 3 : b >= 0xf0 && b <= 0xf4 ? 4 : 0;
+    const size_t n = b >= 0xc2 && b <= 0xdf   ? 2
+                     : b >= 0xe0 && b <= 0xef ? 3
+                     : b >= 0xf0 && b <= 0xf4 ? 4
+                                              : 0;
     if (n == 0 || at + n > s.size()) return 0;
     for (size_t k = 1; k < n; ++k)
         if ((byte(at + k) & 0xc0) != 0x80) return 0;

@@ -108,10 +108,10 @@ std::string rootName(std::string_view s, size_t tagEnd) {
 std::vector<std::pair<size_t, size_t>> opaqueRanges(std::string_view s) {
     std::vector<std::pair<size_t, size_t>> ranges;
     for (size_t at = s.find('<'); at != std::string_view::npos; at = s.find('<', at + 1)) {
-        for (const auto &[open, close] : {std::pair<std::string_view, std::string_view>{
-                                              "<!--", "-->"},
-                                          {"<![CDATA[", "]]>"},
-                                          {"<?", "?>"}}) {
+        for (const auto &[open, close] :
+             {std::pair<std::string_view, std::string_view>{"<!--", "-->"},
+              {"<![CDATA[", "]]>"},
+              {"<?", "?>"}}) {
             if (s.compare(at, open.size(), open) != 0) continue;
             const size_t end = s.find(close, at + open.size());
             const size_t stop = end == std::string_view::npos ? s.size() : end + close.size();

@@ -30,8 +30,9 @@ const std::filesystem::path kOwnFolder = ownFolder();
 
 const ImageCodecs *load() {
     if (kOwnFolder.empty() || !kOwnFolder.is_absolute())
-        throw Error(ErrorCode::Unsupported, "cannot load the image codecs: the plugin's own "
-                                            "folder was not known when it was loaded");
+        throw Error(ErrorCode::Unsupported,
+                    "cannot load the image codecs: the plugin's own "
+                    "folder was not known when it was loaded");
     const std::filesystem::path path = kOwnFolder / kImageCodecsModule;
     // RTLD_LOCAL: OpenImageIO's symbols stay out of the host's namespace. Never closed:
     // its libraries keep static state until exit.

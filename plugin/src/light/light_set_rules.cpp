@@ -24,8 +24,10 @@ void requireLightColor(const RgbFactor &color, double intensity) {
                          formatNumber(kMaxLightColor) + "], got " + formatNumber(color[c]));
         if (!(color[c] * intensity <= kMaxLightPower))
             throwInvalid("color[" + std::to_string(c) + "] x intensity must be at most " +
-                         formatNumber(kMaxLightPower) + " (so that the irradiance stays finite), "
-                         "got " + formatNumber(color[c]) + " x " + formatNumber(intensity));
+                         formatNumber(kMaxLightPower) +
+                         " (so that the irradiance stays finite), "
+                         "got " +
+                         formatNumber(color[c]) + " x " + formatNumber(intensity));
     }
 }
 

@@ -1,7 +1,8 @@
 // light_set_rules.h: what every set of lights obeys, however it arrives (a render call's
 // dlls_light_set, a stored set read from JSON or written): at most kMaxLights lights, names
 // unique and at most kMaxLightNameBytes bytes, colours in [0, kMaxLightColor] and at most
-// kMaxLightPower times the intensity, the ambient a fraction per channel. Each check throws Error naming the value.
+// kMaxLightPower times the intensity, the ambient a fraction per channel. Each check throws Error
+// naming the value.
 #pragma once
 
 #include <cstddef>

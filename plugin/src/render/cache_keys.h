@@ -43,22 +43,10 @@ struct GeometryKey {
 inline GelKey gelKeyFor(const Light &l, const Gel *gel, const PixelGrid &grid,
                         const TileWindow &footprint) {
     const LightParams &p = l.params;
-    return {gel ? gel->id() : 0,
-            l.textureCenter.x,
-            l.textureCenter.y,
-            l.textureSize.x,
-            l.textureSize.y,
-            p.gelRotationDeg,
-            p.blurA,
-            p.blurB,
-            p.blurAngleDeg,
-            grid.origin.x,
-            grid.origin.y,
-            grid.scale,
-            footprint.x0,
-            footprint.y0,
-            footprint.x1,
-            footprint.y1};
+    return {gel ? gel->id() : 0, l.textureCenter.x, l.textureCenter.y, l.textureSize.x,
+            l.textureSize.y,     p.gelRotationDeg,  p.blurA,           p.blurB,
+            p.blurAngleDeg,      grid.origin.x,     grid.origin.y,     grid.scale,
+            footprint.x0,        footprint.y0,      footprint.x1,      footprint.y1};
 }
 
 // grid: the layer's (the output grid or a coarser one); grown: the window it covers.

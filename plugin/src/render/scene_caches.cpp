@@ -84,8 +84,8 @@ uint8_t over(uint8_t a, uint8_t d) {
 std::shared_ptr<const std::vector<SceneCaches::RegionCoverage>> SceneCaches::regionCoverage(
     const PixelGrid &grid, const TileWindow &window) const {
     constexpr size_t kViews = 2;
-    const ViewKey key{grid.origin.x, grid.origin.y, grid.scale,
-                      window.x0,     window.y0,     window.x1, window.y1};
+    const ViewKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0,
+                      window.y0,     window.x1,     window.y1};
     {
         std::lock_guard lock(mutex_);
         for (auto it = regionCoverage_.begin(); it != regionCoverage_.end(); ++it)
@@ -156,8 +156,8 @@ std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
     const bool anyRegion = std::find(regions.begin(), regions.end(), true) != regions.end();
     bool again = false;
     if (anyRegion) {
-        const ViewKey view{grid.origin.x, grid.origin.y, grid.scale,
-                           window.x0,     window.y0,     window.x1, window.y1};
+        const ViewKey view{grid.origin.x, grid.origin.y, grid.scale, window.x0,
+                           window.y0,     window.x1,     window.y1};
         std::lock_guard lock(mutex_);
         again = std::find(regionViews_.begin(), regionViews_.end(), view) != regionViews_.end();
         if (!again) {

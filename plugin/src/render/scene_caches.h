@@ -47,8 +47,9 @@ class SceneCaches {
     // Each data-receives region's own coverage over a view's window (the two most recent views),
     // drawn once: the lights of a set skip different regions, and from a view's second mask on
     // each composites the ones it skips from these instead of drawing them again from the full
-    // document (4096 regions under 16 lights had been 16 x 3840 librsvg draws). Null when the regions' boxes together exceed
-    // kRegionCoverageCells per window pixel (coverage() then draws them per light).
+    // document (4096 regions under 16 lights had been 16 x 3840 librsvg draws). Null when the
+    // regions' boxes together exceed kRegionCoverageCells per window pixel (coverage() then draws
+    // them per light).
     struct RegionCoverage {
         int x0, y0, width, height;  // within the window
         std::vector<uint8_t> a8;    // row-major, tight
@@ -79,8 +80,8 @@ class SceneCaches {
     // Derived sets by their source's OccluderSet::id() (never its address: a freed set's
     // address is soon another's).
     mutable std::map<std::pair<uint64_t, int>, std::shared_ptr<const OccluderSet>> channels_;
-    mutable std::list<std::pair<std::pair<uint64_t, std::vector<bool>>,
-                                std::shared_ptr<const OccluderSet>>>
+    mutable std::list<
+        std::pair<std::pair<uint64_t, std::vector<bool>>, std::shared_ptr<const OccluderSet>>>
         subsets_;
     // Drops the derived sets whose source is no longer kept.
     void pruneDerived() const;

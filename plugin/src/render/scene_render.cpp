@@ -96,9 +96,9 @@ void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level,
     const double scale = in.grid.scale;
     const Rect &canvas = scene.canvas();
     const double canvasPixels = std::min(canvas.width * scale * canvas.height * scale, 0x1p60);
-    const int64_t pixels = std::max(
-        int64_t(in.window.x1 - in.window.x0) * int64_t(in.window.y1 - in.window.y0),
-        int64_t(std::max(canvasPixels, 0.0)));
+    const int64_t pixels =
+        std::max(int64_t(in.window.x1 - in.window.x0) * int64_t(in.window.y1 - in.window.y0),
+                 int64_t(std::max(canvasPixels, 0.0)));
     in.occluders = caches.occluders(maskScaleFor(scene, scale, pixels), exact, work);
     // Draft and preview work on a coarser grid; reference and final never ask for these.
     if (level <= Quality::Preview || progressive)

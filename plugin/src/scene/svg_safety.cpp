@@ -56,9 +56,9 @@ double declaredLength(const std::string &text) {
     unit.erase(std::remove_if(unit.begin(), unit.end(),
                               [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
                unit.end());
-    const std::map<std::string, double> perUnit{{"", 1},       {"px", 1},         {"in", 96},
-                                                {"cm", 96 / 2.54}, {"mm", 96 / 25.4}, {"pt", 96.0 / 72},
-                                                {"pc", 16},     {"em", 16},        {"ex", 16}};
+    const std::map<std::string, double> perUnit{
+        {"", 1},           {"px", 1},  {"in", 96}, {"cm", 96 / 2.54}, {"mm", 96 / 25.4},
+        {"pt", 96.0 / 72}, {"pc", 16}, {"em", 16}, {"ex", 16}};
     const auto it = perUnit.find(unit);
     return it == perUnit.end() ? 0 : v * it->second;
 }
@@ -341,8 +341,7 @@ class Checker {
         if (w > double(kMaxEmbeddedImageSide) || h > double(kMaxEmbeddedImageSide))
             throw Error(ErrorCode::Limit, what + " declares " + formatNumber(w) + " x " +
                                               formatNumber(h) + " px; the most is " +
-                                              std::to_string(kMaxEmbeddedImageSide) +
-                                              " px a side");
+                                              std::to_string(kMaxEmbeddedImageSide) + " px a side");
         budget_.embeddedPixels += int64_t(std::ceil(w)) * int64_t(std::ceil(h));
         if (budget_.embeddedPixels > kMaxEmbeddedPixels)
             throw Error(ErrorCode::Limit, "the SVG's images hold more than " +
