@@ -143,8 +143,11 @@ TEST_F(SvgSafety, FilteredRaisedObjectsAreMaskedInOneDraw) {
     EXPECT_EQ(filtered, (std::map<std::string, bool>{
                             {"own", true}, {"inside", true}, {"holder", true}, {"plain", false}}));
     const OccluderSet masks(*scene, 4.0, true);
-    for (size_t k = 0; k < scene->objects().size(); ++k)
-        if (scene->objects()[k].filtered) EXPECT_EQ(masks.occluders()[k].mask->edgeCells(), 0u);
+    for (size_t k = 0; k < scene->objects().size(); ++k) {
+        if (scene->objects()[k].filtered) {
+            EXPECT_EQ(masks.occluders()[k].mask->edgeCells(), 0u);
+        }
+    }
     EXPECT_GT(masks.occluders()[3].mask->edgeCells(), 0u);  // the plain one keeps its outline
     // A style sheet that names a filter may apply it to anything.
     const auto sheet = load(
