@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "bench_scene.h"
+#include "many_lights_bench.h"
 #include "metrics.h"
 #include "objects_bench.h"
 #include "peers.h"
@@ -476,6 +477,7 @@ void runGlass(const dlls::Instance &instance, const Options &o, int width, int h
                  b, a / b);
     csv << "two-lights,drag-preview," << view.width << ',' << view.height << ',' << number(a) << ','
         << number(b) << ',' << number(a / b) << '\n';
+    bench::runManyLights(instance, o.quick, o.quick ? 1 : 3, o.threads, csv);
 }
 
 // The cost of several lights (dlls.render/2) on the first scene: its light and copies of it
