@@ -444,9 +444,7 @@ void runGlass(const dlls::Instance &instance, const Options &o, int width, int h
                 bench::medianMilliseconds(1, [&] { api.render(tintedScene, set, r); }));
             greyMs.push_back(bench::medianMilliseconds(1, [&] { api.render(greyScene, set, r); }));
         }
-        std::nth_element(tintedMs.begin(), tintedMs.begin() + runs / 2, tintedMs.end());
-        std::nth_element(greyMs.begin(), greyMs.begin() + runs / 2, greyMs.end());
-        const double a = tintedMs[size_t(runs / 2)], b = greyMs[size_t(runs / 2)];
+        const double a = bench::median(tintedMs), b = bench::median(greyMs);
         const char *name = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
         std::fprintf(stderr, "glass two-lights %s: tinted %.1f ms, grey %.1f ms (x%.2f)\n", name, a,
                      b, a / b);

@@ -93,9 +93,7 @@ void runManyLights(const dlls::Instance &instance, bool quick, int runs, uint32_
                 withoutMs.push_back(
                     medianMilliseconds(1, [&] { api.render(withoutScene, set, r); }));
             }
-            std::nth_element(withMs.begin(), withMs.begin() + runs / 2, withMs.end());
-            std::nth_element(withoutMs.begin(), withoutMs.begin() + runs / 2, withoutMs.end());
-            const double ms = withMs[size_t(runs / 2)], base = withoutMs[size_t(runs / 2)];
+            const double ms = median(withMs), base = median(withoutMs);
             const char *quality = q == DLLS_QUALITY_PREVIEW ? "preview" : "final";
             std::fprintf(stderr, "many lights, %d %s objects, %s: %.1f ms against %.1f ms (x%.2f)\n",
                          count, name, quality, ms, base, ms / base);

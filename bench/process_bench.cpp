@@ -35,11 +35,6 @@ bool onPath(const std::string &program) {
     return false;
 }
 
-double median(std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
-
 }  // namespace
 
 namespace {

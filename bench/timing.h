@@ -3,9 +3,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 #include <vector>
 
 namespace bench {
+
+// The median of values (taken by value: reordered).
+inline double median(std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
+    return values[values.size() / 2];
+}
 
 template <class F>
 double medianMilliseconds(int runs, F &&f) {
@@ -17,8 +24,7 @@ double medianMilliseconds(int runs, F &&f) {
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());
     }
-    std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-    return ms[ms.size() / 2];
+    return median(std::move(ms));
 }
 
 }  // namespace bench

@@ -14,23 +14,45 @@
 
 namespace demo {
 
-std::vector<char> readFile(const std::string &path, size_t maxBytes) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
+namespace {
+
+// The bytes of the regular file open at fd, refused beyond maxBytes (by its size first, before a
+// byte is read, and again if it grows while read).
+std::vector<char> readOpenFile(int fd, const std::string &path, size_t maxBytes) {
+    struct stat info {};
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
         throw std::runtime_error("cannot read " + path + ": no such file");
-    // The size first: a huge file is refused before a byte of it is read.
-    const uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw std::runtime_error("cannot read " + path + ": " + ec.message());
-    if (size > maxBytes)
-        throw std::runtime_error(path + " is " + std::to_string(size >> 20) +
+    if (uintmax_t(info.st_size) > maxBytes)
+        throw std::runtime_error(path + " is " + std::to_string(info.st_size >> 20) +
                                  " MiB; the limit is " + std::to_string(maxBytes >> 20) + " MiB");
-    std::ifstream in(path, std::ios::binary);
-    std::vector<char> bytes(size_t(size) + 1);
-    in.read(bytes.data(), std::streamsize(bytes.size()));
-    if (in.bad() || size_t(in.gcount()) > size)
-        throw std::runtime_error("cannot read " + path + (in.bad() ? "" : ": it grew while read"));
-    bytes.resize(size_t(in.gcount()));
+    std::vector<char> bytes;
+    bytes.reserve(size_t(info.st_size));
+    char chunk[65536];
+    for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) != 0;) {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+        if (bytes.size() + size_t(n) > maxBytes)
+            throw std::runtime_error("cannot read " + path + ": it grew while read");
+        bytes.insert(bytes.end(), chunk, chunk + n);
+    }
     return bytes;
+}
+
+}  // namespace
+
+std::vector<char> readFile(const std::string &path, size_t maxBytes) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw std::runtime_error("cannot read " + path + ": " +
+                                 (errno == ENOENT ? "no such file" : std::strerror(errno)));
+    try {
+        std::vector<char> bytes = readOpenFile(fd, path, maxBytes);
+        ::close(fd);
+        return bytes;
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
 }
 
 std::vector<char> readFileOrStdin(const std::string &path, size_t maxBytes) {
@@ -64,7 +86,10 @@ void writeFileAtomically(const std::string &path, const std::vector<char> &bytes
         throw std::runtime_error("cannot write " + path + ": it is read-only (not replaced)");
     // Created exclusively under a random name: a link planted beside the target is never
     // followed.
-    std::string name = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    std::string leaf(1, '.');  // (GCC 12 warns, wrongly, on "." + a string)
+    leaf += target.filename().string();
+    leaf += ".tmp-XXXXXX";
+    std::string name = (folder / leaf).string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
     // The target's mode when it exists, else a new file's under the umask (mkstemp gives 0600).
@@ -114,20 +139,11 @@ DocumentLock::DocumentLock(const std::string &path, size_t maxBytes) {
         }, named{};
         if (::fstat(fd_, &held) == 0 && ::stat(path.c_str(), &named) == 0 &&
             held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
-            if (!S_ISREG(held.st_mode))
-                throw std::runtime_error("cannot read " + path + ": not a file");
-            if (uintmax_t(held.st_size) > maxBytes)
-                throw std::runtime_error(path + " is " + std::to_string(held.st_size >> 20) +
-                                         " MiB; the limit is " + std::to_string(maxBytes >> 20) +
-                                         " MiB");
-            char chunk[65536];
-            for (ssize_t n; (n = ::read(fd_, chunk, sizeof chunk)) != 0;) {
-                if (n < 0 && errno == EINTR) continue;
-                if (n < 0)
-                    throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-                if (bytes_.size() + size_t(n) > maxBytes)
-                    throw std::runtime_error("cannot read " + path + ": it grew while read");
-                bytes_.insert(bytes_.end(), chunk, chunk + n);
+            try {
+                bytes_ = readOpenFile(fd_, path, maxBytes);
+            } catch (...) {
+                ::close(fd_);  // (a constructor that throws runs no destructor)
+                throw;
             }
             return;
         }

@@ -340,8 +340,9 @@ TEST_F(SvgSafety, RaisedObjectsAreCappedAndMasksShareOneBudget) {
     EXPECT_LT(scale, 4);
     EXPECT_LE(cells, kMaxMaskCells + kMaxMaskCells / 50);  // (plus each mask's margin)
     EXPECT_GT(cells, kMaxMaskCells / 2);                   // and not needlessly coarse
-    // The budget follows the output: a 16 x 12 window at a huge zoom (a fuzzer's 36 s timeout)
-    // masks with at most kMinMaskBudget cells, not 8000 a side per object.
+    // The budget follows the output's pixels: an output of 16 x 12 pixels at a huge zoom masks
+    // with at most kMinMaskBudget cells, not 8000 a side per object. (Renders pass the canvas at
+    // their scale as the output, so that bands and tiles mask alike.)
     const double tiny = maskScaleFor(*scene, 1e248, 16 * 12);
     const OccluderSet small(*scene, tiny, false);
     int64_t smallCells = 0;

@@ -219,9 +219,12 @@ std::string replaceStoredJson(std::span<const uint8_t> svg, const std::string *j
     const std::string lightOpen =
         "<dlls:light xmlns:dlls=\"" + std::string(kLightNamespace) + "\">";
     const std::string lightClose = "</dlls:light>" + std::string(kBlockClose);
+    // (Found once, and again only after the text changes: a document of many commented copies
+    // costs one scan per block removed, not per copy.)
+    auto opaque = opaqueRanges(text);
     for (size_t search = 0, at; (at = text.find(kBlockOpen, search)) != std::string::npos;) {
         const size_t inner = at + kBlockOpen.size();
-        if (insideOpaque(opaqueRanges(text), at)) {  // a comment's or CDATA's copy stays
+        if (insideOpaque(opaque, at)) {  // a comment's or CDATA's copy stays
             search = inner;
             continue;
         }
@@ -243,6 +246,7 @@ std::string replaceStoredJson(std::span<const uint8_t> svg, const std::string *j
         while (from > 0 && (text[from - 1] == ' ' || text[from - 1] == '\t')) --from;
         if (from > 0 && text[from - 1] == '\n') --from;
         text.erase(from, end - from);
+        opaque = opaqueRanges(text);
         search = from;
     }
     // A light some other writer re-serialized (Inkscape moves the namespace to the root and

@@ -47,16 +47,21 @@ std::vector<float> rasterizeLinearRgba(int w, int h, Draw &&draw) {
     return linearRgbaFromCairo(image.surface());
 }
 
-// Rasterizes with draw(cairo_t *) into a w x h A8 surface; returns its coverage in [0, 1].
-template <class Draw>
-std::vector<float> rasterizeCoverage(int w, int h, Draw &&draw) {
-    CairoImage image(CAIRO_FORMAT_A8, w, h);
-    image.draw(draw);
+// The coverage in [0, 1] of a w x h A8 image, row-major and tight.
+inline std::vector<float> coverageOf(const CairoImage &image, int w, int h) {
     std::vector<float> coverage(size_t(w) * h);
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i)
             coverage[size_t(j) * w + i] = image.data()[size_t(j) * image.stride() + i] / 255.0f;
     return coverage;
+}
+
+// Rasterizes with draw(cairo_t *) into a w x h A8 surface; returns its coverage in [0, 1].
+template <class Draw>
+std::vector<float> rasterizeCoverage(int w, int h, Draw &&draw) {
+    CairoImage image(CAIRO_FORMAT_A8, w, h);
+    image.draw(draw);
+    return coverageOf(image, w, h);
 }
 
 }  // namespace dlls

@@ -9,24 +9,40 @@
 #include "image/color.h"
 
 namespace dlls {
+namespace {
+
+// The value `recent` keeps for `key`, moved to the front; null when it keeps none.
+template <class Key, class Value>
+const Value *findRecent(std::list<std::pair<Key, Value>> &recent, const Key &key) {
+    for (auto it = recent.begin(); it != recent.end(); ++it)
+        if (it->first == key) {
+            recent.splice(recent.begin(), recent, it);
+            return &recent.front().second;
+        }
+    return nullptr;
+}
+
+// Keeps `value` for `key` as the most recent of at most `most`; true when the oldest went.
+template <class Key, class Value>
+bool keepRecent(std::list<std::pair<Key, Value>> &recent, Key key, Value value, size_t most) {
+    recent.emplace_front(std::move(key), std::move(value));
+    if (recent.size() <= most) return false;
+    recent.pop_back();
+    return true;
+}
+
+}  // namespace
 
 std::shared_ptr<const OccluderSet> SceneCaches::occluders(double maskScale, bool outlines,
                                                           WorkCounters &work) const {
     std::lock_guard lock(mutex_);
     // Masks with outlines serve a caller that needs only the binary view too.
     for (const MaskKey key : {MaskKey{maskScale, true}, MaskKey{maskScale, outlines}})
-        for (auto it = occluders_.begin(); it != occluders_.end(); ++it)
-            if (it->first == key) {
-                occluders_.splice(occluders_.begin(), occluders_, it);
-                return occluders_.front().second;
-            }
+        if (const auto *kept = findRecent(occluders_, key)) return *kept;
     auto set = std::make_shared<const OccluderSet>(*scene_, maskScale, outlines);
     work.rasterizations += scene_->objects().size();
-    occluders_.emplace_front(MaskKey{maskScale, outlines}, set);
-    if (occluders_.size() > kMaskSets) {
-        occluders_.pop_back();  // (a render still using it holds its own reference)
-        pruneDerived();
-    }
+    // (A render still using an evicted set holds its own reference.)
+    if (keepRecent(occluders_, MaskKey{maskScale, outlines}, set, kMaskSets)) pruneDerived();
     return set;
 }
 
@@ -43,18 +59,10 @@ std::shared_ptr<const OccluderSet> SceneCaches::subsetOccluders(
     std::lock_guard lock(mutex_);
     // Bounded: a host cycling through exclusions would otherwise grow the scene without end (a
     // render holds its own references; a later one rebuilds what it needs).
-    const std::pair<uint64_t, std::vector<bool>> key{set->id(), casts};
-    for (auto it = subsets_.begin(); it != subsets_.end(); ++it)
-        if (it->first == key) {
-            subsets_.splice(subsets_.begin(), subsets_, it);
-            return subsets_.front().second;
-        }
+    std::pair<uint64_t, std::vector<bool>> key{set->id(), casts};
+    if (const auto *kept = findRecent(subsets_, key)) return *kept;
     auto subset = set->subset(casts);
-    subsets_.emplace_front(key, subset);
-    if (subsets_.size() > kMaxSubsets) {
-        subsets_.pop_back();
-        pruneDerived();
-    }
+    if (keepRecent(subsets_, std::move(key), subset, kMaxSubsets)) pruneDerived();
     return subset;
 }
 
@@ -84,15 +92,10 @@ uint8_t over(uint8_t a, uint8_t d) {
 std::shared_ptr<const std::vector<SceneCaches::RegionCoverage>> SceneCaches::regionCoverage(
     const PixelGrid &grid, const TileWindow &window) const {
     constexpr size_t kViews = 2;
-    const ViewKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0,
-                      window.y0,     window.x1,     window.y1};
+    const ViewKey key = viewKey(grid, window.x0, window.y0, window.x1, window.y1);
     {
         std::lock_guard lock(mutex_);
-        for (auto it = regionCoverage_.begin(); it != regionCoverage_.end(); ++it)
-            if (it->first == key) {
-                regionCoverage_.splice(regionCoverage_.begin(), regionCoverage_, it);
-                return regionCoverage_.front().second;
-            }
+        if (const auto *kept = findRecent(regionCoverage_, key)) return *kept;
     }
     const int w = window.x1 - window.x0, h = window.y1 - window.y0;
     const int64_t budget = kRegionCoverageCells * int64_t(w) * h;
@@ -132,8 +135,7 @@ std::shared_ptr<const std::vector<SceneCaches::RegionCoverage>> SceneCaches::reg
     std::shared_ptr<const std::vector<RegionCoverage>> result;
     if (fits) result = std::move(regions);
     std::lock_guard lock(mutex_);
-    regionCoverage_.emplace_front(key, result);
-    if (regionCoverage_.size() > kViews) regionCoverage_.pop_back();
+    keepRecent(regionCoverage_, key, result, kViews);
     return result;
 }
 
@@ -141,29 +143,20 @@ std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
     const PixelGrid &grid, const TileWindow &window, const std::vector<bool> &objects,
     const std::vector<bool> &regions) const {
     constexpr size_t kViews = 8;  // a few views of a few lights
-    CoverageKey key{grid.origin.x, grid.origin.y, grid.scale, window.x0, window.y0,
-                    window.x1,     window.y1,     objects,    regions};
+    const ViewKey view = viewKey(grid, window.x0, window.y0, window.x1, window.y1);
+    CoverageKey key{view, objects, regions};
     {
         std::lock_guard lock(mutex_);
-        for (auto it = coverage_.begin(); it != coverage_.end(); ++it)
-            if (it->first == key) {
-                coverage_.splice(coverage_.begin(), coverage_, it);
-                return coverage_.front().second;
-            }
+        if (const auto *kept = findRecent(coverage_, key)) return *kept;
     }
     // Regions are drawn per light the first time a view needs them (one light skipping a few of
     // many regions draws those few); from a view's second mask on, each region once.
     const bool anyRegion = std::find(regions.begin(), regions.end(), true) != regions.end();
     bool again = false;
     if (anyRegion) {
-        const ViewKey view{grid.origin.x, grid.origin.y, grid.scale, window.x0,
-                           window.y0,     window.x1,     window.y1};
         std::lock_guard lock(mutex_);
-        again = std::find(regionViews_.begin(), regionViews_.end(), view) != regionViews_.end();
-        if (!again) {
-            regionViews_.push_front(view);
-            if (regionViews_.size() > 4) regionViews_.pop_back();
-        }
+        again = findRecent(regionViews_, view) != nullptr;
+        if (!again) keepRecent(regionViews_, view, true, 4);
     }
     const auto drawn = again ? regionCoverage(grid, window) : nullptr;
     const int w = window.x1 - window.x0, h = window.y1 - window.y0;
@@ -187,36 +180,26 @@ std::shared_ptr<const std::vector<float>> SceneCaches::coverage(
                 for (int i = 0; i < c.width; ++i) row[i] = over(from[i], row[i]);
             }
         }
-    auto cover = std::make_shared<std::vector<float>>(size_t(w) * h);
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i)
-            (*cover)[size_t(j) * w + i] = pixels[size_t(j) * stride + i] / 255.0f;
-    std::shared_ptr<const std::vector<float>> result = std::move(cover);
+    auto result = std::make_shared<const std::vector<float>>(coverageOf(a8, w, h));
     std::lock_guard lock(mutex_);
-    coverage_.emplace_front(std::move(key), result);
-    if (coverage_.size() > kViews) coverage_.pop_back();
+    keepRecent(coverage_, std::move(key), result, kViews);
     return result;
 }
 
 std::shared_ptr<const ArtLayers> SceneCaches::artLayers(const PixelGrid &grid, int x0, int y0,
                                                         int x1, int y1, WorkCounters &work) const {
     constexpr size_t kViews = 2;  // an editor's view and one export, say
-    const ArtKey key{grid.origin.x, grid.origin.y, grid.scale, x0, y0, x1, y1};
+    const ViewKey key = viewKey(grid, x0, y0, x1, y1);
     {
         std::lock_guard lock(mutex_);
-        for (auto it = art_.begin(); it != art_.end(); ++it)
-            if (it->first == key) {
-                art_.splice(art_.begin(), art_, it);
-                return art_.front().second;
-            }
+        if (const auto *kept = findRecent(art_, key)) return *kept;
     }
     // Rasterized outside the lock (the Scene serializes librsvg itself).
     auto layers = std::make_shared<const ArtLayers>(
         rasterizeArtLayers(*scene_, grid, x0, y0, x1, y1, {1, 1, 1}));
     work.rasterizations += 2;
     std::lock_guard lock(mutex_);
-    art_.emplace_front(key, layers);
-    if (art_.size() > kViews) art_.pop_back();
+    keepRecent(art_, key, layers, kViews);
     return layers;
 }
 

@@ -63,43 +63,42 @@ class SceneCaches {
 
   private:
     std::shared_ptr<const Scene> scene_;
-    struct ArtKey {
-        double ox, oy, scale;
-        int x0, y0, x1, y1;
-        bool operator==(const ArtKey &) const = default;
-    };
-    mutable std::mutex mutex_;
-    // By mask scale and whether the masks keep sub-pixel outlines, most recent first.
-    struct MaskKey {
-        double scale;
-        bool outlines;
-        bool operator==(const MaskKey &) const = default;
-    };
-    mutable std::list<std::pair<MaskKey, std::shared_ptr<const OccluderSet>>> occluders_;
-    mutable std::list<std::pair<ArtKey, std::shared_ptr<const ArtLayers>>> art_;
-    // Derived sets by their source's OccluderSet::id() (never its address: a freed set's
-    // address is soon another's).
-    mutable std::map<std::pair<uint64_t, int>, std::shared_ptr<const OccluderSet>> channels_;
-    mutable std::list<
-        std::pair<std::pair<uint64_t, std::vector<bool>>, std::shared_ptr<const OccluderSet>>>
-        subsets_;
-    // Drops the derived sets whose source is no longer kept.
-    void pruneDerived() const;
-    struct CoverageKey {
-        double ox, oy, scale;
-        int x0, y0, x1, y1;
-        std::vector<bool> objects, regions;
-        bool operator==(const CoverageKey &) const = default;
-    };
-    mutable std::list<std::pair<CoverageKey, std::shared_ptr<const std::vector<float>>>> coverage_;
+    // A view: the pixel grid and the window of it.
     struct ViewKey {
         double ox, oy, scale;
         int x0, y0, x1, y1;
         bool operator==(const ViewKey &) const = default;
     };
-    mutable std::list<std::pair<ViewKey, std::shared_ptr<const std::vector<RegionCoverage>>>>
-        regionCoverage_;
-    mutable std::list<ViewKey> regionViews_;  // views whose regions coverage() has drawn
+    static ViewKey viewKey(const PixelGrid &grid, int x0, int y0, int x1, int y1) {
+        return {grid.origin.x, grid.origin.y, grid.scale, x0, y0, x1, y1};
+    }
+    // Entries most recent first (a few each: a linear search is the cheapest lookup).
+    template <class Key, class Value>
+    using Recent = std::list<std::pair<Key, Value>>;
+    mutable std::mutex mutex_;
+    // By mask scale and whether the masks keep sub-pixel outlines.
+    struct MaskKey {
+        double scale;
+        bool outlines;
+        bool operator==(const MaskKey &) const = default;
+    };
+    mutable Recent<MaskKey, std::shared_ptr<const OccluderSet>> occluders_;
+    mutable Recent<ViewKey, std::shared_ptr<const ArtLayers>> art_;
+    // Derived sets by their source's OccluderSet::id() (never its address: a freed set's
+    // address is soon another's).
+    mutable std::map<std::pair<uint64_t, int>, std::shared_ptr<const OccluderSet>> channels_;
+    mutable Recent<std::pair<uint64_t, std::vector<bool>>, std::shared_ptr<const OccluderSet>>
+        subsets_;
+    // Drops the derived sets whose source is no longer kept.
+    void pruneDerived() const;
+    struct CoverageKey {
+        ViewKey view;
+        std::vector<bool> objects, regions;
+        bool operator==(const CoverageKey &) const = default;
+    };
+    mutable Recent<CoverageKey, std::shared_ptr<const std::vector<float>>> coverage_;
+    mutable Recent<ViewKey, std::shared_ptr<const std::vector<RegionCoverage>>> regionCoverage_;
+    mutable Recent<ViewKey, bool> regionViews_;  // views whose regions coverage() has drawn
 };
 
 }  // namespace dlls

@@ -168,17 +168,12 @@ class Walker {
             if (c->type == XML_ELEMENT_NODE && filterWithin(c)) return true;
         return false;
     }
-    static bool filterAround(xmlNode *n) {
-        for (xmlNode *a = n->parent; a && a->type == XML_ELEMENT_NODE; a = a->parent)
-            if (hasFilter(a)) return true;
-        return false;
-    }
-
     // A style sheet that names filters may apply one to anything.
     bool styleSheetFilters = false;
 
     // Finds raised objects (outermost element with a height), document order.
-    void findObjects(xmlNode *node, double inheritedOpacity) {
+    // filteredAbove: an ancestor of node has a filter.
+    void findObjects(xmlNode *node, double inheritedOpacity, bool filteredAbove = false) {
         for (xmlNode *n = node; n; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
             const std::string nm = xmlName(n);
@@ -223,7 +218,7 @@ class Walker {
                                         " must be a colour #rrggbb or #rgb, got '" + text + "'");
                     object.tinted = true;
                 }
-                object.filtered = styleSheetFilters || filterAround(n) || filterWithin(n);
+                object.filtered = styleSheetFilters || filteredAbove || filterWithin(n);
                 object.casts = lightList(n, "data-casts");
                 object.receives = lightList(n, "data-receives");
                 if (objects.size() >= kMaxRaisedObjects)
@@ -246,7 +241,7 @@ class Walker {
                                                       " data-receives regions");
                 regions.push_back(std::move(region));
             }
-            if (n->children) findObjects(n->children, opacity);
+            if (n->children) findObjects(n->children, opacity, filteredAbove || hasFilter(n));
         }
     }
 

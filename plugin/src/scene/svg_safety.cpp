@@ -291,6 +291,16 @@ class Checker {
         }
     }
 
+    // Counts an image's pixels in the document's one budget (PNG and JPEG by their headers, SVG
+    // by the size librsvg draws it at).
+    void countImagePixels(int64_t pixels) {
+        budget_.embeddedPixels += pixels;
+        if (budget_.embeddedPixels > kMaxEmbeddedPixels)
+            throw Error(ErrorCode::Limit, "the SVG's images hold more than " +
+                                              std::to_string(kMaxEmbeddedPixels >> 20) +
+                                              " Mpx in all");
+    }
+
     // The image as a data: URL of checked bytes.
     std::string inlinedImage(const std::string &href, xmlNode *n) {
         const std::string what = "the image of " + describeElement(n);
@@ -317,11 +327,7 @@ class Checker {
         if (format == ImageFormat::Png || format == ImageFormat::Jpeg) {
             const ImageHeader header = readImageHeader(bytes, format, what);
             checkImageSize(header, kMaxEmbeddedImageSide, kMaxEmbeddedPixels, what);
-            budget_.embeddedPixels += header.width * header.height;
-            if (budget_.embeddedPixels > kMaxEmbeddedPixels)
-                throw Error(ErrorCode::Limit, "the SVG's images hold more than " +
-                                                  std::to_string(kMaxEmbeddedPixels >> 20) +
-                                                  " Mpx in all");
+            countImagePixels(header.width * header.height);
             return std::string(format == ImageFormat::Png ? "data:image/png;base64,"
                                                           : "data:image/jpeg;base64,") +
                    base64(bytes);
@@ -342,11 +348,7 @@ class Checker {
             throw Error(ErrorCode::Limit, what + " declares " + formatNumber(w) + " x " +
                                               formatNumber(h) + " px; the most is " +
                                               std::to_string(kMaxEmbeddedImageSide) + " px a side");
-        budget_.embeddedPixels += int64_t(std::ceil(w)) * int64_t(std::ceil(h));
-        if (budget_.embeddedPixels > kMaxEmbeddedPixels)
-            throw Error(ErrorCode::Limit, "the SVG's images hold more than " +
-                                              std::to_string(kMaxEmbeddedPixels >> 20) +
-                                              " Mpx in all");
+        countImagePixels(int64_t(std::ceil(w)) * int64_t(std::ceil(h)));
         ++budget_.nesting;
         secureSvgDocument(doc.get(), inner, budget_);
         --budget_.nesting;
