@@ -7,6 +7,8 @@
 #include "irradiance_request.h"
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -99,8 +101,8 @@ TEST_F(Transmission, AProgressiveGestureKeepsTheChannelsCached) {
     EXPECT_EQ(s.work.penumbra_samples, 0u);
 }
 
-// A tinted scene renders each light once per channel, but the gel filter, geometry and E0
-// are the light's, not the channel's: filtered once per light, at every level.
+// A tinted scene renders each light once, its hard-shadow passes per channel: the gel
+// filter, geometry and E0 are the light's, filtered once per light at every level.
 TEST_F(Transmission, TheChannelsOfALightFilterItsGelOnce) {
     dlls::LightSet set;
     params_.alpha_s = 0.7;
@@ -118,12 +120,22 @@ TEST_F(Transmission, TheChannelsOfALightFilterItsGelOnce) {
         EXPECT_EQ(s.work.gel_filterings, 2u) << "q " << q;
         EXPECT_EQ(s.work.blur_filterings, 2u) << "q " << q;
         EXPECT_GT(s.work.hard_passes, 0u);
-        // An accumulator's channel states share the light's filter too (its first pass at
-        // preview; the first progressive pass filters a first look, then the full filter).
+        // Final: sixteen passes per channel and light.
+        if (q == DLLS_QUALITY_FINAL) {
+            EXPECT_EQ(s.work.hard_passes, 2u * 3 * 16);
+        }
+        // An accumulator's too: one filter per light at draft and preview (its pass is the
+        // level); at final the first pass filters a first look and, as its time allows, the
+        // full filter (three states per light would filter three times as often).
         const dlls::Accumulator acc(instance_);
         const dlls_render_stats first =
             acc.renderPass(scene_, set, dlls_test::irradianceRequest(out, view, 100, 60, q));
-        EXPECT_EQ(first.work.gel_filterings, 2u) << "q " << q;
+        if (q == DLLS_QUALITY_FINAL) {
+            EXPECT_GE(first.work.gel_filterings, 2u);
+            EXPECT_LE(first.work.gel_filterings, 4u);
+        } else {
+            EXPECT_EQ(first.work.gel_filterings, 2u) << "q " << q;
+        }
     }
 }
 
@@ -203,7 +215,7 @@ TEST_F(Transmission, ALightNoTintedObjectShadowsIsRenderedOnce) {
             api_.render(greyScene, fill, dlls_test::irradianceRequest(b, vb, 100, 60, q));
         EXPECT_EQ(tintedFill.work.hard_passes, greyFill.work.hard_passes) << "q " << q;
         EXPECT_EQ(a, b) << "q " << q;
-        // The key, which the pane does shadow, is still rendered per channel.
+        // The key, which the pane does shadow, takes its hard-shadow passes per channel.
         const dlls_render_stats tintedKey =
             api_.render(tintedScene, key, dlls_test::irradianceRequest(c, vc, 100, 60, q));
         const dlls_render_stats greyKey =
@@ -212,10 +224,9 @@ TEST_F(Transmission, ALightNoTintedObjectShadowsIsRenderedOnce) {
     }
 }
 
-// An accumulator keeps one state per light and channel: a light named "a/1", which no tinted
-// object shadows (one render, no channel), is not light "a"'s channel 1 (their keys had been
-// the same string). After the lights swap places, the converged image is a fresh
-// accumulator's.
+// An accumulator keeps one state per light: a light named "a/1" is not light "a"'s channel 1
+// (when tinted lights were split into a state per channel, their keys had been the same
+// string). After the lights swap places, the converged image is a fresh accumulator's.
 TEST_F(Transmission, ALightNamedLikeAnotherLightsChannelKeepsItsOwnState) {
     const std::string svg =
         "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 60'>"
@@ -245,6 +256,82 @@ TEST_F(Transmission, ALightNamedLikeAnotherLightsChannelKeepsItsOwnState) {
     dlls_test::passAfterConvergence(reused, scene, swapped, keptRequest);
     dlls_test::passAfterConvergence(first, scene, swapped, freshRequest);
     EXPECT_EQ(kept, fresh);
+}
+
+// Many small panes of coloured glass under a soft lamp, the scene drawn with its glass tinted,
+// or grey with one channel's transmittance: "#rrggbb" per pane, or "#rrrrrr" for channel 0.
+std::string glassDocument(int channel) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> x(0, 60), y(0, 44), h(1, 5);
+    std::uniform_int_distribution<int> byte(0, 255);
+    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 64 48'>"
+                      "<rect width='64' height='48' fill='#fff'/>";
+    char pane[160];
+    for (int k = 0; k < 150; ++k) {
+        const double px = x(random), py = y(random), height = h(random);
+        int rgb[3];
+        for (int &c : rgb) c = byte(random);
+        if (channel >= 0) rgb[0] = rgb[1] = rgb[2] = rgb[channel];
+        std::snprintf(pane, sizeof pane,
+                      "<rect x='%.2f' y='%.2f' width='3' height='3' data-height='%.2f'"
+                      " data-transmittance='#%02x%02x%02x'/>",
+                      px, py, height, rgb[0], rgb[1], rgb[2]);
+        svg += pane;
+    }
+    return svg + "</svg>";
+}
+
+// A tinted light traces each sample's ray once for the three channels, and its penumbra
+// pixels are sampled once for all three: each channel of the tinted scene is, at the
+// reference (the same samples), the grey scene of that channel's transmittances bit for bit;
+// final samples no pixel more than once (a light split into three channel renders sampled
+// almost every pixel three times here) and stays within its error of the reference.
+TEST(TintedLight, OneTraversalServesTheThreeChannels) {
+    const dlls::Plugin plugin(DLLS_PLUGIN_PATH);
+    const dlls::Instance instance(plugin);
+    const dlls::RenderApi api(instance);
+    dlls_light_params lamp = dlls::LightApi(instance).defaults();
+    lamp.texture_rect = {0, 0, 64, 48};
+    lamp.shadow_dir[0] = 1;
+    lamp.shadow_dir[1] = 0.5;
+    lamp.alpha_s = 0.7;
+    lamp.blur_a = 2;
+    lamp.blur_b = 1;
+    lamp.alpha_e = 0.2;
+    dlls::LightSet set;
+    set.add(lamp);
+    const std::string tintedSvg = glassDocument(-1);
+    const dlls::Scene tinted = api.loadScene(tintedSvg.data(), tintedSvg.size());
+    auto render = [&](const dlls::Scene &scene, uint32_t q, uint32_t samples,
+                      dlls_render_stats *stats = nullptr) {
+        std::vector<float> out;
+        dlls_image_view view;
+        const dlls_render_stats s =
+            api.render(scene, set, dlls_test::irradianceRequest(out, view, 64, 48, q, samples));
+        if (stats) *stats = s;
+        return out;
+    };
+    const std::vector<float> reference = render(tinted, DLLS_QUALITY_REFERENCE, 256);
+    for (int c = 0; c < 3; ++c) {
+        const std::string greySvg = glassDocument(c);
+        const dlls::Scene grey = api.loadScene(greySvg.data(), greySvg.size());
+        const std::vector<float> one = render(grey, DLLS_QUALITY_REFERENCE, 256);
+        size_t differ = 0;
+        for (size_t k = size_t(c); k < one.size(); k += 3) differ += one[k] != reference[k];
+        EXPECT_EQ(differ, 0u) << "channel " << c;
+    }
+    dlls_render_stats stats;
+    const std::vector<float> final = render(tinted, DLLS_QUALITY_FINAL, 0, &stats);
+    EXPECT_EQ(stats.work.hard_passes, 3u * 16);
+    EXPECT_GT(stats.work.penumbra_pixels, 64u * 48 / 2);
+    EXPECT_LE(stats.work.penumbra_pixels, 64u * 48);
+    double squares = 0, sum = 0;
+    for (size_t k = 0; k < final.size(); ++k) {
+        squares += (final[k] - reference[k]) * (final[k] - reference[k]);
+        sum += reference[k];
+    }
+    const double rms = std::sqrt(squares / double(final.size()));
+    EXPECT_LT(rms / (sum / double(final.size())), 0.03);
 }
 
 }  // namespace

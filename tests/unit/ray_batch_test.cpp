@@ -142,6 +142,80 @@ TEST(RayBatch, BatchedTransmittanceIsTheSingleRayOneBitForBit) {
     }
 }
 
+// The per-channel form traces each ray once for the three channels: channel c is what the
+// channel's own set (forChannel, a scalar test per object) gives, bit for bit, and a grey set
+// gives its scalar transmittance three times.
+TEST(RayBatch, PerChannelTransmittanceIsEachChannelsOwnSetBitForBit) {
+    const auto scene = sceneFrom(
+        "<rect x='30' y='30' width='30' height='40' data-height='12' "
+        "data-transmittance='#ff9040'/>"
+        "<circle cx='70' cy='60' r='18' data-height='20' data-transmittance='#3070ff'/>"
+        "<rect x='50' y='20' width='30' height='25' data-height='6' data-elevation='8' "
+        "opacity='0.5'/>"
+        "<rect x='90' y='40' width='20' height='20' data-height='9' data-transmittance='#888'/>"
+        "<rect x='40' y='75' width='12' height='12' data-height='4'/>");
+    const OccluderSet set(*scene, 1.3);
+    ASSERT_TRUE(set.tinted());
+    const std::shared_ptr<const OccluderSet> channels[3] = {set.forChannel(0), set.forChannel(1),
+                                                            set.forChannel(2)};
+    for (const auto &c : channels) EXPECT_FALSE(c->tinted());
+    // #ff9040 passes red whole: the red set leaves it out (and takes the same path).
+    EXPECT_EQ(channels[0]->occluders().size(), 4u);
+    EXPECT_EQ(channels[0]->sourceSize(), 5u);
+    std::mt19937_64 random(9);
+    std::uniform_real_distribution<double> px(20, 120), py(10, 100), slope(-2.5, 2.5);
+    constexpr int n = 64;
+    int coloured = 0;
+    for (const double receiverHeight : {0.0, 7.0}) {
+        for (int round = 0; round < 30; ++round) {
+            std::vector<double> x(n), y(n), sx(n), sy(n);
+            std::array<bool, n> active{};
+            for (int k = 0; k < n; ++k) {
+                x[size_t(k)] = px(random);
+                y[size_t(k)] = py(random);
+                sx[size_t(k)] = slope(random);
+                sy[size_t(k)] = slope(random);
+                active[size_t(k)] = k % 5 != 2;
+            }
+            const RayColumns rays{x.data(), y.data(), sx.data(), sy.data(), active.data()};
+            std::vector<double> r(n, -1), g(n, -1), b(n, -1);
+            double *const v[3] = {r.data(), g.data(), b.data()};
+            set.transmittance(n, rays, receiverHeight, OccluderCandidates{}, v);
+            for (size_t k = 0; k < size_t(n); ++k) {
+                if (!active[k]) {
+                    EXPECT_EQ(r[k], -1.0);
+                    continue;
+                }
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_EQ(v[c][k], channels[c]->transmittance({x[k], y[k]}, {sx[k], sy[k]},
+                                                                  receiverHeight))
+                        << "ray " << k << " channel " << c;
+                coloured += r[k] != g[k] || g[k] != b[k];
+            }
+        }
+    }
+    EXPECT_GT(coloured, 100);  // the rays do meet the glass
+    // A grey set (data-transmittance #888 is one transmittance, like an opacity).
+    const auto greyScene =
+        sceneFrom("<rect x='30' y='30' width='30' height='40' data-height='12' "
+                  "data-transmittance='#888'/><rect x='50' y='20' width='30' height='25' "
+                  "data-height='6'/>");
+    const OccluderSet grey(*greyScene, 1.3);
+    EXPECT_FALSE(grey.tinted());
+    EXPECT_NEAR(grey.occluders()[0].transmittance, 0.2462, 1e-4);  // 0x88 decoded
+    std::vector<double> x(n, 45), y(n), sx(n, 0.3), sy(n, -0.2), r(n), g(n), b(n), scalar(n);
+    for (int k = 0; k < n; ++k) y[size_t(k)] = 15 + k;
+    std::array<bool, n> active;
+    active.fill(true);
+    const RayColumns rays{x.data(), y.data(), sx.data(), sy.data(), active.data()};
+    double *const v[3] = {r.data(), g.data(), b.data()};
+    grey.transmittance(n, rays, 0, OccluderCandidates{}, v);
+    grey.transmittance(n, rays, 0, OccluderCandidates{}, scalar.data());
+    EXPECT_EQ(r, scalar);
+    EXPECT_EQ(g, scalar);
+    EXPECT_EQ(b, scalar);
+}
+
 TEST(RayBatch, GelColumnsAreTheSingleLookupBitForBit) {
     std::mt19937_64 random(3);
     std::uniform_real_distribution<float> texel(0, 1);
@@ -208,10 +282,10 @@ TEST(RayBatch, SamplesDoNotDependOnHowThePixelSequenceIsCut) {
             const int kb = n < 5 ? n : n < 21 ? n - 5 : n - 21;
             ASSERT_EQ(a.onGel[ka], b.onGel[kb]);
             if (!a.onGel[ka]) continue;
-            EXPECT_EQ(a.v[ka], b.v[kb]);
+            for (int c = 0; c < 3; ++c) EXPECT_EQ(a.v[c][ka], b.v[c][kb]);
             EXPECT_EQ(a.fg[ka], b.fg[kb]);
-            shadowed += a.v[ka] < 1;
-            for (int c = 0; c < 3; ++c) sum[c] += double(a.fg[ka][c]) * a.v[ka];
+            shadowed += a.v[0][ka] < 1;
+            for (int c = 0; c < 3; ++c) sum[c] += double(a.fg[ka][c]) * a.v[c][ka];
         }
         // pixel() is the same sum, scaled.
         const Rgb e = estimator.pixel(grid, i, j);

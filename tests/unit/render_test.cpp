@@ -268,7 +268,7 @@ TEST(Render, GlassThatPassesAChannelWholeIsLeftOutOfIt) {
         "data-transmittance='#ff9040'/><rect x='60' y='10' width='20' height='20' "
         "data-height='5'/>");
     const OccluderSet all(*scene, 1.0, false);
-    const auto red = all.forChannel(*scene, 0), green = all.forChannel(*scene, 1);
+    const auto red = all.forChannel(0), green = all.forChannel(1);
     ASSERT_EQ(red->occluders().size(), 1u);
     EXPECT_EQ(red->occluders()[0].object, 1u);  // the opaque block stays
     EXPECT_EQ(green->occluders().size(), 2u);

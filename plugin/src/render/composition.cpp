@@ -30,21 +30,31 @@ const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const
     plan.rowLit.clear();
     const HeldRatio held = heldRatio();
     plan.fine = held == HeldRatio::Fine ? fine_.shadows.get() : nullptr;
+    plan.fineLayer = &fine_;
     plan.coarse = held == HeldRatio::Coarse ? coarse_.shadows.get() : nullptr;
     const HardShadows *fine = plan.fine, *coarse = plan.coarse;
     TileWindow &cv = plan.cv;
     std::vector<float> &coarseRows = plan.coarseRows;
     int &cw = plan.cw;
+    plan.planes = coarse_.tinted() ? 3 : 1;
+    TileWindow touched = coarse ? coarse->touched() : TileWindow{0, 0, 0, 0};
+    for (int c = 1; coarse && c < plan.planes; ++c)
+        touched = unite(touched, coarse_.channel(c).touched());
     // The coarse visibility over its touched window, padded by one cell of edge values.
-    if (!fine && coarse && !emptyWindow(coarse->touched())) {
-        const TileWindow &t = coarse->touched(), &r = coarse->region();
+    if (!fine && coarse && !emptyWindow(touched)) {
+        const TileWindow &t = touched, &r = coarse->region();
         cv = {t.x0 - 1, t.y0 - 1, t.x1 + 1, t.y1 + 1};
         cw = cv.x1 - cv.x0;
-        coarseRows.resize(size_t(cw) * (cv.y1 - cv.y0));
-        for (int b = cv.y0; b < cv.y1; ++b)
-            for (int a = cv.x0; a < cv.x1; ++a)
-                coarseRows[size_t(b - cv.y0) * cw + (a - cv.x0)] = coarse->visibility(
-                    std::clamp(a, r.x0, r.x1 - 1), std::clamp(b, r.y0, r.y1 - 1));
+        const size_t plane = size_t(cw) * (cv.y1 - cv.y0);
+        coarseRows.resize(plane * plan.planes);
+        for (int c = 0; c < plan.planes; ++c) {
+            const HardShadows &passes = coarse_.channel(c);
+            for (int b = cv.y0; b < cv.y1; ++b)
+                for (int a = cv.x0; a < cv.x1; ++a)
+                    coarseRows[c * plane + size_t(b - cv.y0) * cw + (a - cv.x0)] =
+                        passes.visibility(std::clamp(a, r.x0, r.x1 - 1),
+                                          std::clamp(b, r.y0, r.y1 - 1));
+        }
     } else {
         plan.coarse = coarse = nullptr;
     }
@@ -58,9 +68,14 @@ const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const
         ci0 = std::max(fp.x0, cv.x0 * f + f / 2);
         ci1 = std::max(ci0, std::min(fp.x1, (cv.x1 - 1) * f + f / 2));
         taps = coarseTaps(ci0, ci1, f, cv.x0, cv.x1);
+        const size_t plane = size_t(cw) * (cv.y1 - cv.y0);
         for (int b = cv.y0; b < cv.y1; ++b) {
-            const float *row = &coarseRows[size_t(b - cv.y0) * cw];
-            rowLit.push_back(std::all_of(row, row + cw, [](float v) { return v == 1; }));
+            bool lit = true;
+            for (int c = 0; c < plan.planes && lit; ++c) {
+                const float *row = &coarseRows[c * plane + size_t(b - cv.y0) * cw];
+                lit = std::all_of(row, row + cw, [](float v) { return v == 1; });
+            }
+            rowLit.push_back(lit);
         }
     }
     return plan;
@@ -96,6 +111,15 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                 }
                 if (fine) {
                     const TileWindow &r = fine->region();
+                    // A tinted light's passes per channel (else the three are `fine`).
+                    const HardShadows *channel[3] = {fine, &plan.fineLayer->channel(1),
+                                                     &plan.fineLayer->channel(2)};
+                    const bool tinted = plan.fineLayer->tinted();
+                    auto hardAt = [&](int i, float hard[3]) {
+                        hard[0] = fine->visibility(i, j);
+                        hard[1] = tinted ? channel[1]->visibility(i, j) : hard[0];
+                        hard[2] = tinted ? channel[2]->visibility(i, j) : hard[0];
+                    };
                     const TileWindow &touched = classifiedWindow_;
                     if (j < touched.y0 || j >= touched.y1) continue;
                     // Only where some pass found a shadow, or a penumbra was sampled, does the
@@ -112,10 +136,11 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         // the passes' visibility.
                         const int32_t slot = slots ? slots[i - r.x0] : -1;
                         const double taken = slot >= 0 ? slotSamples_[size_t(slot)] : 0;
+                        float hard[3];
+                        hardAt(i, hard);
                         if (taken < 8) {
-                            const float hard = fine->visibility(i, j);
-                            if (hard != 1)
-                                for (int c = 0; c < 3; ++c) p[c] *= hard;
+                            for (int c = 0; c < 3; ++c)
+                                if (hard[c] != 1) p[c] *= hard[c];
                             continue;
                         }
                         // The sampled ratio, with the K hard passes as a prior worth K samples
@@ -126,18 +151,16 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s.weight(c);
-                                p[c] *= float(den > 0 ? s.visibleWeight(c) / den
-                                                      : fine->visibility(i, j));
+                                p[c] *= float(den > 0 ? s.visibleWeight(c) / den : hard[c]);
                             }
                             continue;
                         }
-                        const double hard = fine->visibility(i, j);
                         const double prior = passes - taken / 2;
                         const double norm = 1 / (prior + taken);
                         for (int c = 0; c < 3; ++c) {
                             const double den = s.weight(c);
-                            const double mc = den > 0 ? s.visibleWeight(c) / den : hard;
-                            p[c] *= float((prior * hard + taken * mc) * norm);
+                            const double mc = den > 0 ? s.visibleWeight(c) / den : hard[c];
+                            p[c] *= float((prior * double(hard[c]) + taken * mc) * norm);
                         }
                     }
                 } else if (coarse) {
@@ -149,15 +172,21 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                     if (b < cv.y0 || b + 1 >= cv.y1) continue;
                     const float fy = float(y - b);
                     if (rowLit[size_t(b - cv.y0)] && rowLit[size_t(b + 1 - cv.y0)]) continue;
-                    const float *r0 = &coarseRows[size_t(b - cv.y0) * cw], *r1 = r0 + cw;
-                    for (int i = ci0; i < ci1; ++i) {
-                        const int a = taps.cell[size_t(i - ci0)];
-                        const float fx = taps.weight[size_t(i - ci0)];
-                        const float top = r0[a] + (r0[a + 1] - r0[a]) * fx;
-                        const float v = top + (r1[a] + (r1[a + 1] - r1[a]) * fx - top) * fy;
-                        if (v == 1) continue;
-                        float *p = px + int64_t(i - fp.x0) * 3;
-                        for (int c = 0; c < 3; ++c) p[c] *= v;
+                    const size_t plane = size_t(cw) * (cv.y1 - cv.y0);
+                    for (int q = 0; q < plan.planes; ++q) {
+                        // One plane multiplies every channel, or (tinted) plane q channel q.
+                        const int c0 = plan.planes == 1 ? 0 : q, c1 = plan.planes == 1 ? 3 : q + 1;
+                        const float *r0 = &coarseRows[q * plane + size_t(b - cv.y0) * cw];
+                        const float *r1 = r0 + cw;
+                        for (int i = ci0; i < ci1; ++i) {
+                            const int a = taps.cell[size_t(i - ci0)];
+                            const float fx = taps.weight[size_t(i - ci0)];
+                            const float top = r0[a] + (r0[a + 1] - r0[a]) * fx;
+                            const float v = top + (r1[a] + (r1[a + 1] - r1[a]) * fx - top) * fy;
+                            if (v == 1) continue;
+                            float *p = px + int64_t(i - fp.x0) * 3;
+                            for (int c = c0; c < c1; ++c) p[c] *= v;
+                        }
                     }
                 }
             }

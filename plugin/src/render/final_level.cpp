@@ -20,7 +20,7 @@ PassReport renderSampledEdges(RenderState &s, const RenderInputs &in, Quality le
                               int samples, float *out, int64_t rowFloats, WorkCounters &work) {
     s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
     if (!s.hasOccluders(in)) return s.writeLevel(in, level, out, rowFloats);
-    s.addHardPasses(s.fine_, in, *in.occluders, passes, work);
+    s.addHardPasses(s.fine_, in, passes, work);
     s.classify(in);
     if (!in.oneShot) {
         s.samplePenumbra(in, samples, 0, false, work);

@@ -97,13 +97,6 @@ Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
     return {x0, y0, x1 - x0, y1 - y0};
 }
 
-// The smallest window holding both (an empty one: x0 >= x1, holds nothing).
-TileWindow unite(const TileWindow &a, const TileWindow &b) {
-    if (a.x0 >= a.x1) return b;
-    if (b.x0 >= b.x1) return a;
-    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
-            std::max(a.y1, b.y1)};
-}
 
 }  // namespace
 
@@ -125,7 +118,7 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     count = std::min(count, kMaxPasses - passes_);
     // Many objects walk one field (setFieldPasses); fewer sweep their own shadow boxes, which is
     // less work (the choice depends on the scene alone, never on the window, so tiles agree).
-    const size_t objects = occluders.occluders().size();
+    const size_t objects = occluders.sourceSize();
     if (fieldPasses_ && objects >= (light.alphaE > 0 ? radialFieldFrom_ : fieldFrom_)) {
         bool cancelled = false;
         if (addFieldPasses(light, occluders, grid, count, threads, work, progress, cancelled))

@@ -64,7 +64,7 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
     for (int k = 0; k < batch.count; ++k) {
         const double u = batch.gelU[k], v = batch.gelV[k];
         batch.onGel[k] = u >= 0 && u <= 1 && v >= 0 && v <= 1;  // else beside the gel
-        batch.v[k] = 1;
+        batch.v[0][k] = batch.v[1][k] = batch.v[2][k] = 1;
     }
     if (occluders_) {
         // The objects any of these rays can reach, then the rays against those.
@@ -78,10 +78,11 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
         }
         // (Per thread: its storage is reused batch after batch.)
         thread_local OccluderCandidates reach;
+        double *const visibility[3] = {batch.v[0], batch.v[1], batch.v[2]};
         occluders_->candidates(pMin, pMax, sMin, sMax, receiverHeight, reach);
         occluders_->transmittance(batch.count,
                                   {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
-                                  receiverHeight, reach, batch.v);
+                                  receiverHeight, reach, visibility);
     }
     if (gel_) gel_->sample(batch.count, batch.gelU, batch.gelV, batch.onGel, batch.fg);
     for (int k = 0; k < batch.count; ++k) {
@@ -102,8 +103,8 @@ void IrradianceEstimator::addSamples(const PixelGrid &grid, const PixelSampler &
     for (int n0 = from; n0 < to; n0 += SampleBatch::kSize) {
         samples(grid, sampler, i, j, n0, to - n0, receiverHeight, batch);
         for (int k = 0; k < batch.count; ++k) {
-            if (!batch.onGel[k] || batch.v[k] == 0) continue;
-            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[k];
+            if (!batch.onGel[k]) continue;
+            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[c][k];
         }
     }
 }

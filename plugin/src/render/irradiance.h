@@ -26,7 +26,7 @@ struct SampleBatch {
     int count = 0;
     bool onGel[kSize];  // false: the ray passes beside the gel (no light; fg and v unset)
     Rgb fg[kSize];      // gel transmission times G / G_c
-    double v[kSize];    // visibility
+    double v[3][kSize];  // visibility per channel (the three equal unless objects are tinted)
     // The rays.
     double qx[kSize], qy[kSize];  // canvas point
     double slopeX[kSize], slopeY[kSize];
@@ -63,7 +63,7 @@ class IrradianceEstimator {
 
     // Samples n0 .. n0 + count - 1 (count <= SampleBatch::kSize) of pixel (i, j) for a
     // receiver at height receiverHeight: per sample, the gel transmission times the geometry
-    // ratio in fg and the ray's visibility in v, unless the ray misses the gel. The per-pixel
+    // ratio in fg and the ray's visibility in each channel in v, unless the ray misses the gel. The per-pixel
     // sequence does not depend on how it is cut into batches.
     void samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n0,
                  int count, double receiverHeight, SampleBatch &batch) const;

@@ -61,12 +61,9 @@ void unlightRows(float *out, int64_t rowFloats, const std::vector<float> &covera
         nullptr);
 }
 
-// channel >= 0: that channel alone is added.
 void addRows(float *out, int64_t rowFloats, const float *e, int w, int h, const RgbFactor &c,
-             int threads, int channel = -1) {
-    const float cr = channel < 0 || channel == 0 ? float(c[0]) : 0.0f;
-    const float cg = channel < 0 || channel == 1 ? float(c[1]) : 0.0f;
-    const float cb = channel < 0 || channel == 2 ? float(c[2]) : 0.0f;
+             int threads) {
+    const float cr = float(c[0]), cg = float(c[1]), cb = float(c[2]);
     parallelTiles(
         {0, 0, 1, h}, 32, threads,
         [&](const TileWindow &t) {
@@ -103,11 +100,6 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
                 std::fill_n(out + int64_t(j) * rowFloats, size_t(w) * 3, 0.0f);
         return total;
     }
-    // A first light of one channel only starts from zero (its other channels are not its).
-    if (!accumulate && lights[order[0]].channel >= 0) {
-        for (int j = 0; j < h; ++j) std::fill_n(out + int64_t(j) * rowFloats, size_t(w) * 3, 0.0f);
-        accumulate = true;
-    }
     const double share = 1.0 / double(order.size());
     for (size_t n = 0; n < order.size(); ++n) {
         const size_t k = order[n];
@@ -118,6 +110,8 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
             in.occluders = lights[k].occluders;
             in.coarseOccluders = lights[k].coarseOccluders;
         }
+        in.channelOccluders = lights[k].channelOccluders;
+        in.channelCoarseOccluders = lights[k].channelCoarseOccluders;
         if (common.progress) {
             const double lo = double(n) * share;
             in.progress = [&common, lo, share](double f) {
@@ -138,7 +132,7 @@ PassReport sumLights(const RenderInputs &common, std::span<const SetLight> light
         if (direct) {
             if (!isWhite(c)) scaleRows(out, rowFloats, w, h, c, common.threads);
         } else {
-            addRows(out, rowFloats, scratch.data(), w, h, c, common.threads, lights[k].channel);
+            addRows(out, rowFloats, scratch.data(), w, h, c, common.threads);
         }
     }
     return total;
@@ -152,9 +146,10 @@ std::vector<size_t> allOf(size_t n) {
 
 bool sameLight(const SetLight &a, const SetLight &b) {
     return a.light.params == b.light.params && a.light.gelHeight == b.light.gelHeight &&
-           a.gel == b.gel && a.color == b.color && a.name == b.name && a.channel == b.channel &&
+           a.gel == b.gel && a.color == b.color && a.name == b.name &&
            a.occluders == b.occluders && a.coarseOccluders == b.coarseOccluders &&
-           a.unlit == b.unlit;
+           a.channelOccluders == b.channelOccluders &&
+           a.channelCoarseOccluders == b.channelCoarseOccluders && a.unlit == b.unlit;
 }
 
 }  // namespace
@@ -164,20 +159,11 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
                           std::vector<WorkCounters> *perLight) {
     if (perLight) perLight->assign(lights.size(), WorkCounters{});
     UninitializedVector<float> scratch;
-    std::shared_ptr<UnshadowedParts> channelParts;  // the split light's, while its channels run
     return sumLights(
         common, lights, allOf(lights.size()), false, out, rowFloats, scratch, work, perLight,
-        [&](size_t k, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
-            // A light split by channel (a scene with tinted objects) renders its channels with
-            // states that share its E0 parts (the gel filter, geometry and E0 are the light's;
-            // only the objects' transmittances differ), kept between them (the kept path writes
-            // the oneShot path's bits).
-            RenderInputs mine = in;
-            if (lights[k].channel == 0) channelParts = std::make_shared<UnshadowedParts>();
-            if (lights[k].channel >= 0) mine.oneShot = false;
-            RenderState state(lights[k].channel >= 0 ? channelParts : nullptr);
-            PassReport report = state.renderLevel(mine, level, target, row, counters);
-            if (lights[k].channel == 2) channelParts.reset();
+        [&](size_t, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
+            RenderState state;
+            PassReport report = state.renderLevel(in, level, target, row, counters);
             report.converged = true;
             return report;
         });
@@ -198,7 +184,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
     slots.reserve(lights.size());
     for (size_t k = 0; k < lights.size(); ++k) {
         const bool named = !lights[k].name.empty();
-        const SlotKey key{named, lights[k].name, named ? 0 : k, lights[k].channel};
+        const SlotKey key{named, lights[k].name, named ? 0 : k};
         auto it = std::find_if(slots_.begin(), slots_.end(),
                                [&](const Slot &s) { return s.state && s.key == key; });
         if (it != slots_.end()) {
@@ -206,13 +192,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
         } else {
             Slot slot;
             slot.key = key;
-            // A light's later channels share its first channel's E0 parts (gel filter,
-            // geometry, E0): only the objects' transmittances differ between them.
-            const bool sibling = lights[k].channel > 0 && !slots.empty() &&
-                                 lights[k - 1].channel == lights[k].channel - 1 &&
-                                 lights[k - 1].name == lights[k].name;
-            slot.state = std::make_unique<RenderState>(
-                sibling ? slots.back().state->unshadowedParts() : nullptr);
+            slot.state = std::make_unique<RenderState>();
             slots.push_back(std::move(slot));
         }
     }

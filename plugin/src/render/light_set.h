@@ -26,11 +26,11 @@ struct SetLight {
     std::shared_ptr<const Gel> gel;  // null: white
     RgbFactor color{1, 1, 1};        // linear; multiplies E_i
     std::string name;                // unique within the set, or empty
-    // Coloured shadows (tinted objects): the light rendered once per channel, each render with
-    // that channel's transmittances, contributing that channel only. -1: every channel.
-    int channel = -1;
     // [optional] The objects this light sees (instead of the call's).
     std::shared_ptr<const OccluderSet> occluders, coarseOccluders;
+    // Coloured shadows (the light's objects are tinted): those objects transmitting each
+    // channel alone, fine and coarse (RenderInputs::channelOccluders). Null: grey shadows.
+    std::array<std::shared_ptr<const OccluderSet>, 3> channelOccluders, channelCoarseOccluders;
     // [optional] Per window pixel (row-major, tight): the coverage of the objects that receive
     // none of this light; its E is multiplied by 1 - coverage there.
     std::shared_ptr<const std::vector<float>> unlit;
@@ -61,13 +61,11 @@ class LightSetAccumulator {
                           std::vector<WorkCounters> *perLight = nullptr);
 
   private:
-    // Which light a kept state belongs to: its name (or, unnamed, its position) and channel,
-    // as separate fields (a light named "a/1" is not light "a"'s channel 1).
+    // Which light a kept state belongs to: its name, or (unnamed) its position.
     struct SlotKey {
         bool named;
         std::string name;
         size_t position;
-        int channel;
         bool operator==(const SlotKey &) const = default;
     };
     struct Slot {

@@ -26,7 +26,10 @@ void RenderState::classify(const RenderInputs &in) {
     const TileWindow &r = fine.region();
     const int w = r.x1 - r.x0, h = r.y1 - r.y0;
     slot_.assign(size_t(std::max(0, w)) * std::max(0, h), -1);
-    const TileWindow &t = fine.touched();
+    // A tinted light's channels: a pixel is mixed where any channel's passes disagree.
+    const int channels = fine_.tinted() ? 3 : 1;
+    TileWindow t = fine.touched();
+    for (int c = 1; c < channels; ++c) t = unite(t, fine_.channel(c).touched());
     classifiedWindow_ = t;
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
@@ -51,8 +54,11 @@ void RenderState::classify(const RenderInputs &in) {
                 for (int j = tile.y0; j < tile.y1; ++j) {
                     std::fill(mixed.begin(), mixed.end(), uint8_t(0));
                     if (j + y0 >= t.y0 && j + y0 < t.y1)
-                        for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
-                            mixed[size_t(i - x0)] = fine.mixed(i, j + y0);
+                        for (int c = 0; c < channels; ++c) {
+                            const HardShadows &passes = fine_.channel(c);
+                            for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
+                                mixed[size_t(i - x0)] |= uint8_t(passes.mixed(i, j + y0));
+                        }
                     int run = 0;
                     for (int i = -radius; i < bw; ++i) {
                         if (i + radius < bw) run += mixed[size_t(i + radius)];
@@ -210,7 +216,9 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     for (int n0 = tile.samples; n0 < reached; n0 += SampleBatch::kSize) {
                         estimator.samples(in.grid, sampler, i, j, n0, reached - n0, 0, samples);
                         for (int k = 0; k < samples.count; ++k) {
-                            if (samples.onGel[k]) s.add(n0 + k, samples.fg[k], samples.v[k]);
+                            if (samples.onGel[k])
+                                s.add(n0 + k, samples.fg[k],
+                                      {samples.v[0][k], samples.v[1][k], samples.v[2][k]});
                         }
                     }
                     // At each power of two: the change of the ratio since the last one.

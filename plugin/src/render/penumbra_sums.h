@@ -7,6 +7,8 @@
 // from its change (render_state.cpp).
 #pragma once
 
+#include <array>
+
 #include "image/gel.h"
 
 namespace dlls {
@@ -20,11 +22,11 @@ struct PenumbraSums {
     double lastRatio[3];  // the ratio at the last power of two (16, 32, 64, ...)
 
     void clear() { *this = PenumbraSums{}; }
-    // Sample n with gel-geometry weight fg and visibility v.
-    void add(int n, const Rgb &fg, double v) {
+    // Sample n with gel-geometry weight fg and visibility v per channel.
+    void add(int n, const Rgb &fg, const std::array<double, 3> &v) {
         Half &h = half[n & 1];
         for (int c = 0; c < 3; ++c) {
-            h.fgv[c] += fg[c] * v;
+            h.fgv[c] += fg[c] * v[size_t(c)];
             h.fg[c] += fg[c];
         }
     }

@@ -65,7 +65,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             const int target = have == 0 && overruns ? 1 : kPreviewPasses;
             if (have == 0 || fits(rest)) {
                 double micros = 0;
-                timed(micros, [&] { addHardPasses(coarse_, in, coarseSetOf(in), target, work); });
+                timed(micros, [&] { addHardPasses(coarse_, in, target, work); });
                 coarsePassMicros_ = micros / (target - have);
             }
             first = false;
@@ -94,8 +94,8 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                     const bool firstOfSet = !fine_.active();
                     double micros = 0;
                     timed(micros, [&] {
-                        addHardPasses(fine_, in, *in.occluders,
-                                      fine_.active() ? fine_.shadows->passes() + 1 : 1, work);
+                        addHardPasses(fine_, in, fine_.active() ? fine_.shadows->passes() + 1 : 1,
+                                      work);
                     });
                     hardPassMicros_ = firstOfSet ? micros : std::max(hardPassMicros_, micros);
                 }

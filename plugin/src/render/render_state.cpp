@@ -30,7 +30,6 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         e0.fullGel.reset();
         e0.gelKey.reset();
         e0.unshadowedKey.reset();
-        gelSeen_.reset();
         if (!emptyWindow(footprint)) countGelFiltering(l, work);
     } else if (!e0.gelKey || !(*e0.gelKey == gelKey)) {
         const FilteredGel::Mode mode = gelStart == GelStart::Preview ? FilteredGel::Mode::Preview
@@ -47,11 +46,8 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         ++e0.gelBuilds;
         if (!emptyWindow(footprint)) countGelFiltering(l, work);
         e0.gelKey = gelKey;
+        resetSamples = true;  // (samples were taken under the old gel)
         checkpoint(in, 0.1);
-    }
-    if (gelStart != GelStart::None && (!gelSeen_ || !(*gelSeen_ == gelKey))) {
-        gelSeen_ = gelKey;
-        resetSamples = true;
     }
     while (gelStart == GelStart::Full && gelIsStandIn()) refineGel(in, work);
 
@@ -104,26 +100,44 @@ bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
     layer.stale = true;
     if (!layer.shadows)
         layer.shadows = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
+    if (!in.channelOccluders[0]) {
+        layer.green.reset();
+        layer.blue.reset();
+    } else if (!layer.green) {
+        layer.green = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
+        layer.blue = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
+    }
     return true;
 }
 
-void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in,
-                                const OccluderSet &occluders, int total, WorkCounters &work) {
+void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in, int total,
+                                WorkCounters &work) {
     if (!layer.shadows) return;
+    HardShadows *channels[3] = {layer.shadows.get(), layer.green.get(), layer.blue.get()};
+    const int count = layer.tinted() ? 3 : 1;
     if (layer.stale) {
-        layer.shadows->reset(layer.region);
+        for (int c = 0; c < count; ++c) channels[c]->reset(layer.region);
         layer.stale = false;
     }
     if (layer.shadows->passes() >= total) return;
     if (&layer == &fine_) classified_ = false;  // the passes it classified change
-    const bool done =
-        layer.shadows->addPasses(in.light, occluders, layer.grid, total - layer.shadows->passes(),
-                                 in.threads, work, stage(in, 0.1, 0.5));
-    work.shadowTiles = layer.shadows->shadowTileCount();
-    if (!done) {
-        layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
-        throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    const bool coarse = &layer == &coarse_;
+    uint64_t shadowTiles = 0;
+    for (int c = 0; c < count; ++c) {
+        const OccluderSet &objects = layer.tinted() ? channelSetOf(in, coarse, c)
+                                     : coarse       ? coarseSetOf(in)
+                                                    : *in.occluders;
+        const double from = 0.1 + 0.4 * c / count, to = 0.1 + 0.4 * (c + 1) / count;
+        const bool done =
+            channels[c]->addPasses(in.light, objects, layer.grid, total - channels[c]->passes(),
+                                   in.threads, work, stage(in, from, to));
+        if (!done) {
+            layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
+            throw Error(ErrorCode::Cancelled, "the render was cancelled");
+        }
+        shadowTiles += channels[c]->shadowTileCount();
     }
+    work.shadowTiles = shadowTiles;
 }
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {

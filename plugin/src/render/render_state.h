@@ -27,6 +27,7 @@
 // Cache keys: render/cache_keys.h.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -54,6 +55,10 @@ struct RenderInputs {
     // The same objects with masks at kCoarseFactor times coarser resolution (draft, preview);
     // null: use `occluders`.
     std::shared_ptr<const OccluderSet> coarseOccluders;
+    // When `occluders` is tinted: its objects transmitting each channel alone
+    // (OccluderSet::forChannel), fine and coarse. The hard-shadow passes run once per channel
+    // on these; the per-pixel samples trace each ray once for the three (render/irradiance.h).
+    std::array<std::shared_ptr<const OccluderSet>, 3> channelOccluders, channelCoarseOccluders;
     Light light;
     std::shared_ptr<const Gel> gel;  // null: white
     PixelGrid grid;
@@ -98,9 +103,7 @@ inline constexpr double kSharpPenumbraPixels = 1;
 inline constexpr int kSharpPreviewSamples = 16;
 
 // What a light's unshadowed irradiance E0 is made of in one view: the gel filter (or its
-// coarser stand-in while the full one is built), the geometry field, and E0 itself. The
-// states that render one light under different objects (a tinted scene's channels) share
-// one, used one state at a time.
+// coarser stand-in while the full one is built), the geometry field, and E0 itself.
 struct UnshadowedParts {
     std::optional<GelKey> gelKey;
     // The buffers of the filter a gesture replaces, for the next (declared before gel: the
@@ -124,9 +127,7 @@ struct UnshadowedParts {
 class RenderState {
   public:
     // shared: the E0 parts of another state rendering the same light (null: its own).
-    explicit RenderState(std::shared_ptr<UnshadowedParts> shared = nullptr)
-        : e0_(shared ? std::move(shared) : std::make_shared<UnshadowedParts>()) {}
-    const std::shared_ptr<UnshadowedParts> &unshadowedParts() const { return e0_; }
+    RenderState() : e0_(std::make_unique<UnshadowedParts>()) {}
 
     // Renders the level in one call (render/quality_levels.h: each level's own function).
     PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
@@ -154,7 +155,13 @@ class RenderState {
     // Hard-shadow passes on one grid (the output grid, or kCoarseFactor times coarser).
     struct ShadowLayer {
         std::optional<ShadowKey> key;
-        std::unique_ptr<HardShadows> shadows;
+        std::unique_ptr<HardShadows> shadows;  // every channel's, or a tinted light's red
+        std::unique_ptr<HardShadows> green, blue;  // a tinted light's (else null)
+        // Channel c's passes (0, 1, 2).
+        const HardShadows &channel(int c) const {
+            return c == 1 && green ? *green : c == 2 && blue ? *blue : *shadows;
+        }
+        bool tinted() const { return bool(green); }
         PixelGrid grid;
         TileWindow region{0, 0, 0, 0};
         int factor = 1;
@@ -173,8 +180,9 @@ class RenderState {
     void refineGel(const RenderInputs &in, WorkCounters &work);
     bool syncLayer(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
                    int factor, int halo);
-    void addHardPasses(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
-                       int total, WorkCounters &work);
+    // Brings the layer to `total` passes, each channel's on its own objects when the light's
+    // objects are tinted.
+    void addHardPasses(ShadowLayer &layer, const RenderInputs &in, int total, WorkCounters &work);
     void classify(const RenderInputs &in);
     // e0Image: [oneShot final] the window's E0, already written (rowFloats apart), weighting
     // the error estimate when no gel filter is kept.
@@ -198,8 +206,10 @@ class RenderState {
     // once per write, then used by every band of rows.
     struct WritePlan {
         const HardShadows *fine = nullptr, *coarse = nullptr;
+        const ShadowLayer *fineLayer = nullptr;  // fine's channels
+        int planes = 1;                          // coarseRows' channels: 1, or 3 (tinted)
         TileWindow cv{0, 0, 0, 0};  // the padded coarse window coarseRows holds
-        std::vector<float> coarseRows;
+        std::vector<float> coarseRows;  // plane by plane
         int cw = 0, ci0 = 0, ci1 = 0;
         CoarseTaps taps;
         std::vector<uint8_t> rowLit;
@@ -224,6 +234,11 @@ class RenderState {
     const OccluderSet &coarseSetOf(const RenderInputs &in) const {
         return in.coarseOccluders ? *in.coarseOccluders : *in.occluders;
     }
+    // A tinted light's objects transmitting channel c, of the fine or the coarse grid.
+    const OccluderSet &channelSetOf(const RenderInputs &in, bool coarse, int c) const {
+        const auto &set = in.channelCoarseOccluders[size_t(c)];
+        return coarse && set ? *set : *in.channelOccluders[size_t(c)];
+    }
     // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
     bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
     bool hasOccluders(const RenderInputs &in) const {
@@ -237,10 +252,7 @@ class RenderState {
     }
 
     mutable WritePlan plan_;
-    // E0's parts, this state's or shared with the states of the same light's other channels.
-    std::shared_ptr<UnshadowedParts> e0_;
-    // The gel this state's samples were taken under (a sharing state may have changed it).
-    std::optional<GelKey> gelSeen_;
+    std::unique_ptr<UnshadowedParts> e0_;  // E0's parts
     ShadowLayer fine_, coarse_;
     bool classified_ = false;  // (by fine_'s passes as they are: a pass added clears it)
     // The pixels classify() looked at: the passes' touched window grown by its dilation (a

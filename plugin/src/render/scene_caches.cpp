@@ -50,7 +50,7 @@ std::shared_ptr<const OccluderSet> SceneCaches::channelOccluders(
     const std::shared_ptr<const OccluderSet> &set, int channel) const {
     std::lock_guard lock(mutex_);
     auto &slot = channels_[{set->id(), channel}];
-    if (!slot) slot = set->forChannel(*scene_, channel);
+    if (!slot) slot = set->forChannel(channel);
     return slot;
 }
 

@@ -41,32 +41,18 @@ void applyLightMasks(RenderLights &set, const SceneCaches &caches, const RenderI
     }
 }
 
-// Whether any object of `set` is tinted (transmits per channel).
-bool castsTinted(const OccluderSet &set, const Scene &scene) {
-    for (const Occluder &o : set.occluders())
-        if (scene.objects()[o.object].tinted) return true;
-    return false;
-}
-
-void splitTintedByChannel(RenderLights &set, const SceneCaches &caches, const RenderInputs &in) {
-    std::vector<SetLight> split;
-    for (const SetLight &l : set.lights) {
-        // A light that no tinted object shadows (its data-casts leave them out) needs no split:
-        // its three channels would be the same render.
-        if (!castsTinted(l.occluders ? *l.occluders : *in.occluders, caches.scene())) {
-            split.push_back(l);
-            continue;
-        }
+// Each light whose objects are tinted gets their sets per channel, for its hard-shadow passes.
+// (A light that no tinted object shadows, its data-casts leaving them out, needs none.)
+void attachChannelSets(RenderLights &set, const SceneCaches &caches, const RenderInputs &in) {
+    for (SetLight &l : set.lights) {
+        const auto &objects = l.occluders ? l.occluders : in.occluders;
+        if (!objects->tinted()) continue;
+        const auto &coarse = l.occluders ? l.coarseOccluders : in.coarseOccluders;
         for (int c = 0; c < 3; ++c) {
-            SetLight one = l;
-            one.channel = c;
-            one.occluders = caches.channelOccluders(l.occluders ? l.occluders : in.occluders, c);
-            const auto &coarse = l.occluders ? l.coarseOccluders : in.coarseOccluders;
-            one.coarseOccluders = coarse ? caches.channelOccluders(coarse, c) : nullptr;
-            split.push_back(std::move(one));
+            l.channelOccluders[size_t(c)] = caches.channelOccluders(objects, c);
+            if (coarse) l.channelCoarseOccluders[size_t(c)] = caches.channelOccluders(coarse, c);
         }
     }
-    set.lights = std::move(split);
 }
 
 }  // namespace
@@ -108,7 +94,7 @@ void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level,
 
 void prepareLights(RenderLights &lights, const SceneCaches &caches, const RenderInputs &in) {
     applyLightMasks(lights, caches, in);
-    if (in.occluders && caches.scene().hasTintedObjects()) splitTintedByChannel(lights, caches, in);
+    if (in.occluders) attachChannelSets(lights, caches, in);
 }
 
 std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights &lights,
@@ -126,12 +112,12 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
         const bool blur = l.light.hasBlur();
         const int samples =
             std::max(blur ? 4 : 1, defaultSamples(std::min(level, Quality::Final), blur));
-        // The light's own objects: its data-casts subset, its channel's transmittances.
+        // The light's own objects (its data-casts subset), transmitting per channel.
         const OccluderSet *objects = l.occluders ? l.occluders.get() : in.occluders.get();
         estimators.emplace_back(l.light, l.gel.get(), objects, samples, in.seed);
     }
-    // Each light's share of an object's top: its colour, its channel (tinted scenes), none
-    // when the object receives none of it.
+    // Each light's share of an object's top: its colour, none when the object receives none of
+    // it.
     const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j, double height,
                                    size_t object) {
         Rgb sum{0, 0, 0};
@@ -141,9 +127,7 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
             const Rgb irradiance = estimators[k].pixel(grid, i, j, height);
             const RgbFactor &c = l.color;
             if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return irradiance;
-            for (int q = 0; q < 3; ++q)
-                if (l.channel < 0 || l.channel == q)
-                    sum[size_t(q)] += float(c[size_t(q)]) * irradiance[size_t(q)];
+            for (int q = 0; q < 3; ++q) sum[size_t(q)] += float(c[size_t(q)]) * irradiance[size_t(q)];
         }
         return sum;
     };

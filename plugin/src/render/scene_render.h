@@ -1,7 +1,7 @@
 // scene_render.h: a render of a loaded scene, between the ABI's validated call and the
 // levels: the lights derived for the scene, the occluders the level reads, each light's masks
-// (data-casts, data-receives, the host's exclusions), the per-channel split of a scene with
-// tinted objects, and the art lit at its tops. The ABI validates and converts a call into
+// (data-casts, data-receives, the host's exclusions) and their sets per channel where they are
+// tinted, and the art lit at its tops. The ABI validates and converts a call into
 // these, and delivers what they produce into the host's buffers.
 #pragma once
 
@@ -31,9 +31,9 @@ void attachOccluders(RenderInputs &in, const SceneCaches &caches, Quality level,
                      bool litArt, WorkCounters &work);
 
 // Each light's own objects and unlit coverage, from the scene's data-casts / data-receives
-// and the host's exclusions; then, in a scene with tinted objects, every light once per
-// channel with that channel's transmittances. Sets come from `caches`, so an accumulator sees
-// the same sets pass after pass.
+// and the host's exclusions; then, for each light whose objects are tinted, those objects
+// transmitting each channel alone (its hard-shadow passes run per channel). Sets come from
+// `caches`, so an accumulator sees the same sets pass after pass.
 void prepareLights(RenderLights &lights, const SceneCaches &caches, const RenderInputs &in);
 
 // The lit art (the art's objects lit at their own tops by the lights each receives) composited

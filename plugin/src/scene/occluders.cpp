@@ -298,7 +298,11 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
             occluder.object = uint32_t(i);
             occluder.bottom = o.elevation;
             occluder.top = o.top();
-            occluder.transmittance = 1 - o.opacity;
+            // (A grey data-transmittance is one transmittance, like an opacity.)
+            for (int c = 0; c < 3; ++c)
+                occluder.channels[size_t(c)] = o.tinted ? o.transmittance[size_t(c)] : 1 - o.opacity;
+            const auto &t = occluder.channels;
+            occluder.transmittance = (t[0] + t[1] + t[2]) / 3;
             occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
             occluders_.push_back(std::move(occluder));
         }
@@ -310,11 +314,13 @@ void OccluderSet::buildIndex() {
     std::vector<Rect> bounds;
     bounds.reserve(occluders_.size());
     tallestTop_ = 0;
+    tinted_ = false;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const Occluder &o : occluders_) {
         const Rect &b = o.mask->bounds();
         bounds.push_back(b);
         tallestTop_ = std::max(tallestTop_, o.top);
+        tinted_ = tinted_ || o.channels[0] != o.channels[1] || o.channels[1] != o.channels[2];
         x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
         x1 = std::max(x1, b.x + b.width), y1 = std::max(y1, b.y + b.height);
     }
@@ -322,18 +328,18 @@ void OccluderSet::buildIndex() {
     index_ = OccluderIndex(bounds);
 }
 
-std::shared_ptr<const OccluderSet> OccluderSet::forChannel(const Scene &scene, int c) const {
+std::shared_ptr<const OccluderSet> OccluderSet::forChannel(int c) const {
     auto set = std::make_shared<OccluderSet>(*this);
     set->id_ = nextGeneration();
+    set->sourceSize_ = sourceSize();
     for (Occluder &occluder : set->occluders_) {
-        const SceneObject &o = scene.objects()[occluder.object];
-        if (o.tinted) occluder.transmittance = o.transmittance[size_t(c)];
+        occluder.transmittance = occluder.channels[size_t(c)];
+        occluder.channels.fill(occluder.transmittance);
     }
     // Glass that passes this channel whole (#ff9040's red) hides nothing in it: left out, its
     // rays are not traced (the same values: it multiplied them by 1).
-    const size_t before = set->occluders_.size();
     std::erase_if(set->occluders_, [](const Occluder &o) { return o.transmittance >= 1; });
-    if (set->occluders_.size() != before) set->buildIndex();
+    set->buildIndex();
     return set;
 }
 
@@ -342,6 +348,7 @@ std::shared_ptr<const OccluderSet> OccluderSet::subset(const std::vector<bool> &
     set->id_ = nextGeneration();
     std::erase_if(set->occluders_,
                   [&](const Occluder &o) { return o.object >= casts.size() || !casts[o.object]; });
+    set->sourceSize_ = 0;
     set->buildIndex();
     return set;
 }
@@ -390,10 +397,13 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
     return v;
 }
 
-void OccluderSet::transmittance(int count, const RayColumns &rays, double receiverHeight,
-                                const OccluderCandidates &candidates, double *v) const {
+template <typename Passes, typename Multiply>
+void OccluderSet::forEachHit(int count, const RayColumns &rays, double receiverHeight,
+                             const OccluderCandidates &candidates, Passes &&passes,
+                             Multiply &&multiply) const {
     // Object by object (the scene order of the single-ray form, so the products agree): the
-    // segments and the bounds test for all rays in one loop, then the walks.
+    // segments and the bounds test for all rays in one loop, then the walks of the rays that
+    // still pass some light.
     constexpr int kMax = 64;
     double ax[kMax], ay[kMax], bx[kMax], by[kMax];
     bool near[kMax];
@@ -402,9 +412,6 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
         const double *x = rays.x + k0, *y = rays.y + k0;
         const double *sx = rays.slopeX + k0, *sy = rays.slopeY + k0;
         const bool *active = rays.active + k0;
-        double *out = v + k0;
-        for (int k = 0; k < n; ++k)
-            if (active[k]) out[k] = 1;
         const bool all = candidates.all;
         const size_t objects = all ? occluders_.size() : candidates.index.size();
         for (size_t m = 0; m < objects; ++m) {
@@ -421,11 +428,41 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
                                       std::min(ay[k], by[k]), std::max(ay[k], by[k]));
             }
             for (int k = 0; k < n; ++k)
-                if (near[k] && active[k] && out[k] != 0 &&
+                if (near[k] && active[k] && passes(k0 + k) &&
                     o.mask->segmentHits({ax[k], ay[k]}, {bx[k], by[k]}))
-                    out[k] *= o.transmittance;
+                    multiply(k0 + k, o);
         }
     }
+}
+
+void OccluderSet::transmittance(int count, const RayColumns &rays, double receiverHeight,
+                                const OccluderCandidates &candidates, double *v) const {
+    for (int k = 0; k < count; ++k)
+        if (rays.active[k]) v[k] = 1;
+    forEachHit(
+        count, rays, receiverHeight, candidates, [&](int k) { return v[k] != 0; },
+        [&](int k, const Occluder &o) { v[k] *= o.transmittance; });
+}
+
+void OccluderSet::transmittance(int count, const RayColumns &rays, double receiverHeight,
+                                const OccluderCandidates &candidates, double *const v[3]) const {
+    double *r = v[0], *g = v[1], *b = v[2];
+    if (!tinted_) {
+        transmittance(count, rays, receiverHeight, candidates, r);
+        for (int k = 0; k < count; ++k)
+            if (rays.active[k]) g[k] = b[k] = r[k];
+        return;
+    }
+    for (int k = 0; k < count; ++k)
+        if (rays.active[k]) r[k] = g[k] = b[k] = 1;
+    forEachHit(
+        count, rays, receiverHeight, candidates,
+        [&](int k) { return r[k] != 0 || g[k] != 0 || b[k] != 0; },
+        [&](int k, const Occluder &o) {
+            r[k] *= o.channels[0];
+            g[k] *= o.channels[1];
+            b[k] *= o.channels[2];
+        });
 }
 
 OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin,

@@ -102,7 +102,11 @@ class OccluderMask {
 struct Occluder {
     uint32_t object = 0;  // index in the scene's objects
     double bottom = 0, top = 0;
-    double transmittance = 0;  // 1 - opacity, or (a tinted object) one channel's
+    // What a scalar test multiplies by: 1 - opacity, data-transmittance's grey, or (a tinted
+    // object in a channel's set, forChannel) that channel's.
+    double transmittance = 0;
+    // Per channel (linear RGB): the three equal unless the object is tinted.
+    std::array<double, 3> channels{0, 0, 0};
     std::shared_ptr<const OccluderMask> mask;
 };
 
@@ -131,6 +135,10 @@ class OccluderSet {
     // the single-ray one bit for bit); v[k] is set for the active rays.
     void transmittance(int count, const RayColumns &rays, double receiverHeight,
                        const OccluderCandidates &candidates, double *v) const;
+    // The same per channel, v[c][k] (the three equal in a set that is not tinted): one walk
+    // of each ray for the three, ended once no channel passes.
+    void transmittance(int count, const RayColumns &rays, double receiverHeight,
+                       const OccluderCandidates &candidates, double *const v[3]) const;
     // The objects rays from points in [pMin, pMax] with slopes in [sigmaMin, sigmaMax] (per
     // axis) can reach.
     OccluderCandidates candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
@@ -139,13 +147,19 @@ class OccluderSet {
     void candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
                     double receiverHeight, OccluderCandidates &out) const;
 
+    // Whether some object transmits the three channels differently (coloured shadows: the
+    // hard-shadow passes then run per channel, on forChannel's sets).
+    bool tinted() const { return tinted_; }
     // The same objects (the same masks) with every tinted object transmitting its channel c
     // (0, 1, 2): renders of each channel alone give coloured shadows exactly.
-    std::shared_ptr<const OccluderSet> forChannel(const Scene &scene, int c) const;
+    std::shared_ptr<const OccluderSet> forChannel(int c) const;
     // The objects whose scene index `casts` marks (the same masks): a light's own shadows.
     std::shared_ptr<const OccluderSet> subset(const std::vector<bool> &casts) const;
 
     bool empty() const { return occluders_.empty(); }
+    // The objects of the set forChannel made this one from (else this set's): a tinted light's
+    // three channels take the same path through the passes, whatever glass each leaves out.
+    size_t sourceSize() const { return sourceSize_ ? sourceSize_ : occluders_.size(); }
     // Unique to this set's contents in the process (a derived set gets its own): what caches
     // of things made from the set are keyed by, never its address.
     uint64_t id() const { return id_; }
@@ -157,10 +171,17 @@ class OccluderSet {
 
   private:
     void buildIndex();
+    // Calls multiply(k, o) for each object o that ray k meets while passes(k), in scene order.
+    template <typename Passes, typename Multiply>
+    void forEachHit(int count, const RayColumns &rays, double receiverHeight,
+                    const OccluderCandidates &candidates, Passes &&passes,
+                    Multiply &&multiply) const;
     std::vector<Occluder> occluders_;
     double maskScale_;
     double tallestTop_ = 0;
     Rect extent_;
+    bool tinted_ = false;
+    size_t sourceSize_ = 0;  // forChannel's source's size (0: none)
     OccluderIndex index_;  // over the masks' bounds
     uint64_t id_;
 };

@@ -208,10 +208,4 @@ void Scene::drawRegion(size_t index, cairo_t *cr, const PixelGrid &grid, int x0,
     draw(full_, ("#" + regions_.at(index).layerId).c_str(), cr, grid, x0, y0);
 }
 
-bool Scene::hasTintedObjects() const {
-    for (const SceneObject &o : objects_)
-        if (o.tinted) return true;
-    return false;
-}
-
 }  // namespace dlls

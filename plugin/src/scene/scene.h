@@ -64,8 +64,6 @@ class Scene {
     Scene &operator=(const Scene &) = delete;
 
     const Rect &canvas() const { return canvas_; }
-    // Whether any raised object transmits a colour (data-transmittance).
-    bool hasTintedObjects() const;
     // CSS pixels (1/96 inch) per canvas unit, from the root's width and height (mm, cm, in,
     // pt, pc, px) against its viewBox, as preserveAspectRatio fits one into the other (meet:
     // the smaller ratio, slice: the larger, none: the horizontal one); 1 when the document

@@ -569,7 +569,9 @@ class Plugin:
         if stats is not None:
             stats.update({"pass": getattr(s, "pass"), "converged": bool(s.converged),
                           "samples": s.samples, "pixels": s.pixels, "gel_height": s.gel_height,
-                          "estimated_error": s.estimated_error})
+                          "estimated_error": s.estimated_error,
+                          "work": {name: getattr(s.work, name)
+                                   for name, _ in abi.dlls_work_counters._fields_}})
         if e and c:
             return e, c
         return e or c
