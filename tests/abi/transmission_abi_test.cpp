@@ -264,8 +264,9 @@ std::string glassDocument(int channel) {
     std::mt19937 random(11);
     std::uniform_real_distribution<double> x(0, 60), y(0, 44), h(1, 5);
     std::uniform_int_distribution<int> byte(0, 255);
-    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 64 48'>"
-                      "<rect width='64' height='48' fill='#fff'/>";
+    std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 64 48'>"
+        "<rect width='64' height='48' fill='#fff'/>";
     char pane[160];
     for (int k = 0; k < 150; ++k) {
         const double px = x(random), py = y(random), height = h(random);

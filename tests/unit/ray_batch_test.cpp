@@ -196,10 +196,10 @@ TEST(RayBatch, PerChannelTransmittanceIsEachChannelsOwnSetBitForBit) {
     }
     EXPECT_GT(coloured, 100);  // the rays do meet the glass
     // A grey set (data-transmittance #888 is one transmittance, like an opacity).
-    const auto greyScene =
-        sceneFrom("<rect x='30' y='30' width='30' height='40' data-height='12' "
-                  "data-transmittance='#888'/><rect x='50' y='20' width='30' height='25' "
-                  "data-height='6'/>");
+    const auto greyScene = sceneFrom(
+        "<rect x='30' y='30' width='30' height='40' data-height='12' "
+        "data-transmittance='#888'/><rect x='50' y='20' width='30' height='25' "
+        "data-height='6'/>");
     const OccluderSet grey(*greyScene, 1.3);
     EXPECT_FALSE(grey.tinted());
     EXPECT_NEAR(grey.occluders()[0].transmittance, 0.2462, 1e-4);  // 0x88 decoded

@@ -51,8 +51,7 @@ inline bool emptyWindow(const TileWindow &w) {
 inline TileWindow unite(const TileWindow &a, const TileWindow &b) {
     if (a.x0 >= a.x1) return b;
     if (b.x0 >= b.x1) return a;
-    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
-            std::max(a.y1, b.y1)};
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
 }  // namespace dlls

@@ -97,7 +97,6 @@ Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
     return {x0, y0, x1 - x0, y1 - y0};
 }
 
-
 }  // namespace
 
 void HardShadows::markShadowTiles(const TileWindow &box, int tilesX) {

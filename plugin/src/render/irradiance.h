@@ -63,8 +63,8 @@ class IrradianceEstimator {
 
     // Samples n0 .. n0 + count - 1 (count <= SampleBatch::kSize) of pixel (i, j) for a
     // receiver at height receiverHeight: per sample, the gel transmission times the geometry
-    // ratio in fg and the ray's visibility in each channel in v, unless the ray misses the gel. The per-pixel
-    // sequence does not depend on how it is cut into batches.
+    // ratio in fg and the ray's visibility in each channel in v, unless the ray misses the gel. The
+    // per-pixel sequence does not depend on how it is cut into batches.
     void samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n0,
                  int count, double receiverHeight, SampleBatch &batch) const;
     PixelSampler samplerFor(int64_t i, int64_t j) const {

@@ -146,9 +146,8 @@ std::vector<size_t> allOf(size_t n) {
 
 bool sameLight(const SetLight &a, const SetLight &b) {
     return a.light.params == b.light.params && a.light.gelHeight == b.light.gelHeight &&
-           a.gel == b.gel && a.color == b.color && a.name == b.name &&
-           a.occluders == b.occluders && a.coarseOccluders == b.coarseOccluders &&
-           a.channelOccluders == b.channelOccluders &&
+           a.gel == b.gel && a.color == b.color && a.name == b.name && a.occluders == b.occluders &&
+           a.coarseOccluders == b.coarseOccluders && a.channelOccluders == b.channelOccluders &&
            a.channelCoarseOccluders == b.channelCoarseOccluders && a.unlit == b.unlit;
 }
 

@@ -155,7 +155,7 @@ class RenderState {
     // Hard-shadow passes on one grid (the output grid, or kCoarseFactor times coarser).
     struct ShadowLayer {
         std::optional<ShadowKey> key;
-        std::unique_ptr<HardShadows> shadows;  // every channel's, or a tinted light's red
+        std::unique_ptr<HardShadows> shadows;      // every channel's, or a tinted light's red
         std::unique_ptr<HardShadows> green, blue;  // a tinted light's (else null)
         // Channel c's passes (0, 1, 2).
         const HardShadows &channel(int c) const {

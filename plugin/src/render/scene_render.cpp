@@ -127,7 +127,8 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
             const Rgb irradiance = estimators[k].pixel(grid, i, j, height);
             const RgbFactor &c = l.color;
             if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return irradiance;
-            for (int q = 0; q < 3; ++q) sum[size_t(q)] += float(c[size_t(q)]) * irradiance[size_t(q)];
+            for (int q = 0; q < 3; ++q)
+                sum[size_t(q)] += float(c[size_t(q)]) * irradiance[size_t(q)];
         }
         return sum;
     };

@@ -300,7 +300,8 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
             occluder.top = o.top();
             // (A grey data-transmittance is one transmittance, like an opacity.)
             for (int c = 0; c < 3; ++c)
-                occluder.channels[size_t(c)] = o.tinted ? o.transmittance[size_t(c)] : 1 - o.opacity;
+                occluder.channels[size_t(c)] =
+                    o.tinted ? o.transmittance[size_t(c)] : 1 - o.opacity;
             const auto &t = occluder.channels;
             occluder.transmittance = (t[0] + t[1] + t[2]) / 3;
             occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
