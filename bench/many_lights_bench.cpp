@@ -16,7 +16,9 @@ namespace {
 
 constexpr int kWidth = 256, kHeight = 192, kLights = 16;
 
-enum class Kind { Tinted, Grey, Regions, Flat };
+// Tinted glass, glass of one grey (#808080), opaque squares; regions receiving one lamp each,
+// the same squares flat.
+enum class Kind { Tinted, GreyGlass, Grey, Regions, Flat };
 
 std::string document(Kind kind, int count) {
     std::mt19937 random(3);
@@ -32,9 +34,10 @@ std::string document(Kind kind, int count) {
         char extra[64] = "";
         if (kind == Kind::Tinted)
             std::snprintf(extra, sizeof extra, " data-transmittance='#%02x%02x%02x'", r, g, b);
+        if (kind == Kind::GreyGlass) std::snprintf(extra, sizeof extra, " data-transmittance='#808080'");
         if (kind == Kind::Regions)
             std::snprintf(extra, sizeof extra, " data-receives='l%d'", k % kLights);
-        if (kind == Kind::Tinted || kind == Kind::Grey)
+        if (kind == Kind::Tinted || kind == Kind::GreyGlass || kind == Kind::Grey)
             std::snprintf(element, sizeof element,
                           "<rect x='%.2f' y='%.2f' width='3' height='3' data-height='%.2f'%s/>", px,
                           py, height, extra);
@@ -80,6 +83,8 @@ void runManyLights(const dlls::Instance &instance, bool quick, int runs, uint32_
     dlls_image_view v{out.data(), int64_t(kWidth) * 12, kWidth, kHeight, DLLS_PIXEL_RGB_F32, 0};
     for (const auto &[name, with, without] :
          {std::tuple{"tinted", Kind::Tinted, Kind::Grey},
+          std::tuple{"grey-glass", Kind::GreyGlass, Kind::Grey},
+          std::tuple{"tinted-vs-grey-glass", Kind::Tinted, Kind::GreyGlass},
           std::tuple{"regions", Kind::Regions, Kind::Flat}}) {
         const std::string a = document(with, count), b = document(without, count);
         const dlls::Scene withScene = api.loadScene(a.data(), a.size());

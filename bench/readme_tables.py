@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
 Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]
-       [docs/bench-process.csv] [docs/bench-lights.csv]   (the optional files are told apart by
-       their columns)
+       [docs/bench-process.csv] [docs/bench-lights.csv] [docs/bench-glass.csv]   (the optional
+       files are told apart by their columns)
        bench/readme_tables.py --objects docs/bench-objects.csv   (the cost of raised objects)"""
 import csv
 import sys
@@ -127,8 +127,37 @@ def main():
             processes(table)
         elif table and "ratio_to_alone" in table[0]:
             lights_table(table)
+        elif table and "ms_tinted" in table[0]:
+            glass_table(table)
         elif table:
             scaling_table(table)
+
+
+GLASS_ROWS = {
+    "two-lights": ("stained-glass sample, 1920 × 1080, 2 lights", "tinted panes", "grey panes"),
+    "many-lights-tinted": ("16 lamps, 256 × 192", "tinted squares", "opaque squares"),
+    "many-lights-grey-glass": ("16 lamps, 256 × 192", "glass of one grey", "opaque squares"),
+    "many-lights-tinted-vs-grey-glass": ("16 lamps, 256 × 192", "tinted squares",
+                                         "glass of one grey"),
+    "many-lights-regions": ("16 lamps, 256 × 192", "data-receives regions", "flat squares"),
+}
+
+
+def glass_table(table):
+    """Coloured glass and per-light regions against their plain twins (dlls-bench --parts
+    glass): each row's document, what it measures against what, and the ratio."""
+    print()
+    print("| scene | quality | measured | against | ms | ms | × |")
+    print("|---|---|---|---|---|---|---|")
+    for r in table:
+        name = r["scene"].rsplit("-", 1)[0] if r["scene"][-1].isdigit() else r["scene"]
+        count = r["scene"].rsplit("-", 1)[1] if name != r["scene"] else ""
+        scene, measured, against = GLASS_ROWS.get(name, (name, "with", "without"))
+        if count:
+            measured, against = f"{count} {measured}", f"{count} {against}"
+        quality = "drag frame (preview)" if r["quality"] == "drag-preview" else r["quality"]
+        print(f"| {scene} | {quality} | {measured} | {against} | {fmt_ms(r['ms_tinted'])} | "
+              f"{fmt_ms(r['ms_grey'])} | {float(r['ratio']):.2f} |")
 
 
 def lights_table(table):

@@ -65,7 +65,8 @@ if(NOT header STREQUAL "scene,quality,width,height,ms_tinted,ms_grey,ratio")
     message(FATAL_ERROR "unexpected glass CSV header: ${header}")
 endif()
 foreach(needle "two-lights,preview," "two-lights,final," "two-lights,drag-preview,"
-               "many-lights-tinted-256,final," "many-lights-regions-256,final,")
+               "many-lights-tinted-256,final," "many-lights-tinted-vs-grey-glass-256,final,"
+               "many-lights-regions-256,final,")
     string(FIND "${glass}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the glass CSV")

@@ -135,26 +135,30 @@ class InsideInkscape(unittest.TestCase):
 def private_display():
     """(Xvfb process, DISPLAY) of a fresh X server of our own, once it accepts clients (servers
     started at once may race for a number, and a loaded machine's may be slow: a server that
-    accepts no client within 10 s is replaced)."""
-    for attempt in range(3):
+    accepts no client within 20 s is replaced; what the last one said is in the error)."""
+    said = ""
+    for attempt in range(4):
         read, write = os.pipe()
-        server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
-                                   "1024x768x24", "-nolisten", "tcp"], pass_fds=(write,),
-                                  stderr=subprocess.DEVNULL)
-        os.close(write)
-        number = os.read(read, 16).decode().strip()
-        os.close(read)
-        display = ":" + number
-        env = dict(os.environ, DISPLAY=display)
-        deadline = time.monotonic() + 10
-        while time.monotonic() < deadline:
-            if subprocess.run(["xdotool", "getdisplaygeometry"], env=env,
-                              capture_output=True).returncode == 0:
-                return server, display
-            time.sleep(0.1)
-        server.terminate()
-        server.wait()
-    raise RuntimeError("no Xvfb server accepted a client")
+        with tempfile.TemporaryFile() as log:
+            server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
+                                       "1024x768x24", "-nolisten", "tcp"], pass_fds=(write,),
+                                      stderr=log)
+            os.close(write)
+            number = os.read(read, 16).decode().strip()
+            os.close(read)
+            display = ":" + number
+            env = dict(os.environ, DISPLAY=display)
+            deadline = time.monotonic() + 20
+            while number and server.poll() is None and time.monotonic() < deadline:
+                if subprocess.run(["xdotool", "getdisplaygeometry"], env=env,
+                                  capture_output=True).returncode == 0:
+                    return server, display
+                time.sleep(0.1)
+            server.terminate()
+            server.wait()
+            log.seek(0)
+            said = log.read().decode(errors="replace").strip()[-400:]
+    raise RuntimeError("no Xvfb server accepted a client (the last said: %r)" % said)
 
 
 class ProgressWindow(unittest.TestCase):
