@@ -1,4 +1,4 @@
-# dlls-bench: the speed-for-accuracy measurements (README "Performance"). A host like any
+# dlls-bench: the speed-for-accuracy measurements (docs/performance.md). A host like any
 # other: it loads libdlls through the public ABI only.
 add_executable(dlls-bench main.cpp bench_scene.cpp many_lights_bench.cpp metrics.cpp objects_bench.cpp peers.cpp plot.cpp
     process_bench.cpp)

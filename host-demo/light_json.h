@@ -1,4 +1,4 @@
-// light_json.h: the derived light as the JSON of `dlls-demo light --json` (DESIGN.md 5).
+// light_json.h: the derived light as the JSON of `dlls-demo light --json` (docs/cli.md).
 #pragma once
 
 #include <dlls/dlls.h>

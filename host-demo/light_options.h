@@ -1,4 +1,4 @@
-// light_options.h: the light options of the command-line contract (DESIGN.md section 5).
+// light_options.h: the light options of the command-line contract (docs/cli.md).
 #pragma once
 
 #include <dlls/dlls.h>

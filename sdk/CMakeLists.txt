@@ -39,3 +39,29 @@ install(FILES ${PROJECT_SOURCE_DIR}/hosts/inkscape/dlls_light.inx
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/inkscape COMPONENT inkscape)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/hosts/inkscape/install.sh
         DESTINATION ${CMAKE_INSTALL_DATADIR}/dlls/inkscape COMPONENT inkscape)
+
+# The API reference, generated from the public headers (`cmake --build build --target
+# dlls-api-docs`: build/sdk/api/html/index.html). A warning fails it; the test suite builds it.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+    set(DOXYGEN_PROJECT_NAME "DLLS SDK")
+    set(DOXYGEN_PROJECT_NUMBER ${PROJECT_VERSION})
+    set(DOXYGEN_PROJECT_BRIEF "the Dual-Layer Light Source: a lighting plugin's C ABI")
+    set(DOXYGEN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/api)
+    set(DOXYGEN_OPTIMIZE_OUTPUT_FOR_C YES)
+    set(DOXYGEN_JAVADOC_AUTOBRIEF YES)
+    set(DOXYGEN_EXTRACT_ALL YES)
+    set(DOXYGEN_EXTRACT_STATIC YES)
+    set(DOXYGEN_FULL_PATH_NAMES YES)
+    set(DOXYGEN_STRIP_FROM_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    set(DOXYGEN_STRIP_FROM_INC_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    set(DOXYGEN_MACRO_EXPANSION YES)
+    set(DOXYGEN_PREDEFINED "DLLS_EXTERN_C_BEGIN=" "DLLS_EXTERN_C_END=")
+    set(DOXYGEN_GENERATE_LATEX NO)
+    set(DOXYGEN_MARKDOWN_SUPPORT NO)
+    set(DOXYGEN_AUTOLINK_SUPPORT NO)
+    set(DOXYGEN_WARN_AS_ERROR FAIL_ON_WARNINGS)
+    set(DOXYGEN_QUIET YES)
+    doxygen_add_docs(dlls-api-docs ${CMAKE_CURRENT_SOURCE_DIR}/include/dlls
+                     COMMENT "the API reference from the public headers")
+endif()

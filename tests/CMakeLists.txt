@@ -165,12 +165,25 @@ if(NOT DLLS_PYTHON)
     find_program(DLLS_PYTHON python3 REQUIRED)
 endif()
 
+# The documentation as a reader meets it: links that lead somewhere, a README that is a front
+# page, nothing pointing outside the repository, and tables that are what their CSVs give.
+add_test(NAME docs.links_front_page_self_contained
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} -v)
+add_test(NAME docs.tables_are_their_csvs
+    COMMAND ${DLLS_PYTHON} ${PROJECT_SOURCE_DIR}/bench/doc_tables.py --check)
+# The API reference builds from the headers without a warning (Doxygen: .ci/install-deps).
+if(NOT TARGET dlls-api-docs)
+    message(FATAL_ERROR "the tests build the API reference: doxygen is needed (.ci/install-deps)")
+endif()
+add_test(NAME docs.api_reference_builds_without_warnings
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dlls-api-docs)
+
 # The installed SDK from another project: find_package(dlls) and pkg-config, hosts in C and C++.
 add_test(NAME sdk.installed_tree_find_package_and_pkg_config
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream
             -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
             -DC_HOST=${CMAKE_CURRENT_SOURCE_DIR}/abi/c_host_test.c -DPYTHON=${DLLS_PYTHON}
-            -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/sdk.md
             -DSCENE=${PROJECT_SOURCE_DIR}/samples/still-life/scene.svg
             -DRUN_EXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/abi/run_example.cmake
             -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
@@ -186,7 +199,7 @@ if(TARGET dlls-demo)
     add_dependencies(dlls_cli_tests dlls-demo dlls)
     gtest_discover_tests(dlls_cli_tests DISCOVERY_TIMEOUT 60)
 
-    # The benchmark tool runs and writes what the README documents (numbers are not asserted).
+    # The benchmark tool runs and writes what docs/performance.md documents (numbers are not asserted).
     add_test(NAME bench.quick_smoke
         COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:dlls-bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.cmake)

@@ -1,4 +1,4 @@
-# Runs dlls-bench --quick and checks what it writes: the CSV columns the README documents, a row
+# Runs dlls-bench --quick and checks what it writes: the CSV columns docs/performance.md documents, a row
 # for every level, the drags and the write-limit probe, the progressive curve, the passes after
 # gestures, both peers, the whole-process rows and the plugin's load time, the cost of 1, 2 and
 # 4 lights, of coloured glass, of the number of raised objects, and PNG plots. Nothing is

@@ -1,4 +1,4 @@
-// The command-line contract of dlls-demo (DESIGN.md section 5).
+// The command-line contract of dlls-demo (docs/cli.md).
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,7 +1,7 @@
 # Installs the build tree into a fresh prefix, then builds and runs hosts against that prefix
 # only: with find_package(dlls) (C and C++), with pkg-config (C), and the installed dlls-demo.
 # -DBUILD=<build tree> -DWORK=<scratch folder> -DSOURCE=<this folder> -DC_HOST=<c_host_test.c>
-# -DREADME=<README.md> -DSCENE=<a sample scene> -DRUN_EXAMPLE=<tests/abi/run_example.cmake>
+# -DDOC=<docs/sdk.md> -DSCENE=<a sample scene> -DRUN_EXAMPLE=<tests/abi/run_example.cmake>
 # [-DPYTHON=<python3>]
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
@@ -65,54 +65,54 @@ foreach(example ${WORK}/example/render_png ${WORK}/pc_render_png)
     endif()
 endforeach()
 
-# The README's code block after the comment `marker` (its text, as written there).
-function(readme_block marker out)
-    file(READ ${README} readme)
-    string(FIND "${readme}" "<!-- ${marker}:" at)
+# The SDK page's code block after the comment `marker` (its text, as written there).
+function(doc_block marker out)
+    file(READ ${DOC} page)
+    string(FIND "${page}" "<!-- ${marker}:" at)
     if(at LESS 0)
-        message(FATAL_ERROR "no ${marker} block in ${README}")
+        message(FATAL_ERROR "no ${marker} block in ${DOC}")
     endif()
-    string(SUBSTRING "${readme}" ${at} -1 readme)
-    string(FIND "${readme}" "```" begin)
-    string(SUBSTRING "${readme}" ${begin} -1 readme)
-    string(FIND "${readme}" "\n" begin)
+    string(SUBSTRING "${page}" ${at} -1 page)
+    string(FIND "${page}" "```" begin)
+    string(SUBSTRING "${page}" ${begin} -1 page)
+    string(FIND "${page}" "\n" begin)
     math(EXPR begin "${begin} + 1")
-    string(SUBSTRING "${readme}" ${begin} -1 readme)
-    string(FIND "${readme}" "\n```\n" end)
+    string(SUBSTRING "${page}" ${begin} -1 page)
+    string(FIND "${page}" "\n```\n" end)
     math(EXPR end "${end} + 1")
-    string(SUBSTRING "${readme}" 0 ${end} block)
+    string(SUBSTRING "${page}" 0 ${end} block)
     set(${out} "${block}" PARENT_SCOPE)
 endfunction()
 
-# The README's C host, as written there, compiled with pkg-config and run.
-readme_block(readme-c-host snippet)
-file(WRITE ${WORK}/readme_host.c "${snippet}")
-run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${WORK}/readme_host.c
-    -o ${WORK}/readme_host ${libs})
-run(${WORK}/readme_host)
+# The SDK page's C host, as written there, compiled with pkg-config and run.
+doc_block(doc-c-host snippet)
+file(WRITE ${WORK}/doc_host.c "${snippet}")
+run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${WORK}/doc_host.c
+    -o ${WORK}/doc_host ${libs})
+run(${WORK}/doc_host)
 if(NOT last_output MATCHES "^${prefix}/lib/dlls/libdlls.so: gel [0-9.]+ x [0-9.]+ at height")
-    message(FATAL_ERROR "the README's host printed: ${last_output}")
+    message(FATAL_ERROR "the SDK page's host printed: ${last_output}")
 endif()
 
-# The README's fragments, as written there, inside hosts that give them what they name: the
+# The SDK page's fragments, as written there, inside hosts that give them what they name: the
 # light's parameter table (C) and the interactive view's loop (C++).
-readme_block(readme-c-fragment README_FRAGMENT)
-configure_file(${SOURCE}/readme_fragment.c.in ${WORK}/readme_fragment.c @ONLY)
-run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${WORK}/readme_fragment.c
-    -o ${WORK}/readme_fragment_c ${libs})
-run(${WORK}/readme_fragment_c)
+doc_block(doc-c-fragment DOC_FRAGMENT)
+configure_file(${SOURCE}/doc_fragment.c.in ${WORK}/doc_fragment.c @ONLY)
+run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror ${cflags} ${WORK}/doc_fragment.c
+    -o ${WORK}/doc_fragment_c ${libs})
+run(${WORK}/doc_fragment_c)
 if(NOT last_output MATCHES "fields; row 6: alpha_s default 0.8 key alpha_s")
-    message(FATAL_ERROR "the README's C fragment printed: ${last_output}")
+    message(FATAL_ERROR "the SDK page's C fragment printed: ${last_output}")
 endif()
 find_program(CXX NAMES c++ g++ REQUIRED)
-readme_block(readme-cpp-fragment README_FRAGMENT)
-configure_file(${SOURCE}/readme_fragment.cpp.in ${WORK}/readme_fragment.cpp @ONLY)
-run(${CXX} -std=c++20 -Wall -Wextra -Werror ${cflags} ${WORK}/readme_fragment.cpp
-    -o ${WORK}/readme_fragment_cpp ${libs})
-execute_process(COMMAND ${WORK}/readme_fragment_cpp WORKING_DIRECTORY ${WORK}
+doc_block(doc-cpp-fragment DOC_FRAGMENT)
+configure_file(${SOURCE}/doc_fragment.cpp.in ${WORK}/doc_fragment.cpp @ONLY)
+run(${CXX} -std=c++20 -Wall -Wextra -Werror ${cflags} ${WORK}/doc_fragment.cpp
+    -o ${WORK}/doc_fragment_cpp ${libs})
+execute_process(COMMAND ${WORK}/doc_fragment_cpp WORKING_DIRECTORY ${WORK}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0 OR NOT out MATCHES "^shown [0-9]+ frames")
-    message(FATAL_ERROR "the README's C++ fragment failed (${status}): ${out}${err}")
+    message(FATAL_ERROR "the SDK page's C++ fragment failed (${status}): ${out}${err}")
 endif()
 
 # The installed dlls-demo finds the installed plugin from its own folder.

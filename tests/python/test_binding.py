@@ -19,20 +19,20 @@ SCENE = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
          "<rect id='block' x='10' y='10' width='8' height='8' data-height='6'/></svg>")
 
 
-class ReadmeSnippet(unittest.TestCase):
-    def test_the_readmes_python_example_runs_as_written(self):
-        """The README's Python block, unchanged, in a folder holding the samples (its paths are
+class DocSnippet(unittest.TestCase):
+    def test_the_docs_python_example_runs_as_written(self):
+        """docs/python.md's example, unchanged, in a folder holding the samples (its paths are
         relative to the source tree), writes its lit PNG."""
-        readme = pathlib.Path(SAMPLES).resolve().parent / "README.md"
-        text = readme.read_text(encoding="utf-8")
-        section = text[text.index("\n## Python\n"):]
+        page = pathlib.Path(SAMPLES).resolve().parent / "docs" / "python.md"
+        text = page.read_text(encoding="utf-8")
+        section = text[text.index("<!-- doc-python:"):]
         block = re.search(r"```python\n(.*?)```", section, re.S).group(1)
         with tempfile.TemporaryDirectory() as work:
             os.symlink(os.path.abspath(SAMPLES), os.path.join(work, "samples"))
             cwd = os.getcwd()
             os.chdir(work)
             try:
-                exec(compile(block, "README.md (## Python)", "exec"), {})
+                exec(compile(block, "docs/python.md", "exec"), {})
             finally:
                 os.chdir(cwd)
             with open(os.path.join(work, "lit.png"), "rb") as f:

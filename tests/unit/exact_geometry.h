@@ -1,5 +1,5 @@
 // exact_geometry.h: exact shadows of analytic prisms, sharing no code with the renderer's
-// occluders or light (the formulas are DESIGN.md section 3's, written out again here).
+// occluders or light (the formulas are docs/design.md's ("The maths"), written out again here).
 //
 // For one emitter point the rays from the canvas are either parallel (sun) or converge on one
 // canvas point (lamp); the shadow of a convex prism is then the convex hull of its outline's
@@ -141,7 +141,7 @@ struct Prism {
     double bottom = 0, top = 0;
 };
 
-// The light of DESIGN.md section 3 for a white gel whose rectangle holds every ray.
+// The light of docs/design.md ("The maths") for a white gel whose rectangle holds every ray.
 struct ExactLight {
     Vec shadowDir{1, 1};
     double alphaS = 0.8, blurA = 0, blurB = 0, blurDegrees = 0, alphaE = 0, gelHeight = 100;

@@ -1,4 +1,4 @@
-// composite.h: the lit design, in linear light (DESIGN.md section 4).
+// composite.h: the lit design, in linear light (docs/design.md, "Conventions").
 //
 //   backdrop = flat art over the canvas background
 //   lit      = backdrop * (ambient + (1 - ambient) E)   per channel (ambient is an RGB fraction)

@@ -51,7 +51,7 @@ constexpr double lengthSquared(Vector2 v) {
 inline double length(Vector2 v) {
     return std::hypot(v.x, v.y);
 }
-// Component-wise division (the ⊘ of DESIGN.md).
+// Component-wise division (the ⊘ of docs/design.md).
 constexpr Vector2 divide(Vector2 a, Vector2 b) {
     return {a.x / b.x, a.y / b.y};
 }

@@ -3,9 +3,9 @@
 // All handles derive from the light parameters and the host's view: the rectangle's corners
 // and edges (turned with the gel), a rotation handle beyond its top edge (dlls.edit/2), the shadow
 // handle at the end of the shadow an object of the reference height casts from the texture centre
-// (length h_ref tan(theta), DESIGN.md section 2), the blur ellipse's axis ends (kept a few screen
-// pixels out so a zero blur stays grabbable), an alpha_e slider under the rectangle and a
-// gel-height stem pointing up the screen.
+// (length h_ref tan(theta), docs/design.md, "The light, from canvas gestures"), the blur ellipse's
+// axis ends (kept a few screen pixels out so a zero blur stays grabbable), an alpha_e slider under
+// the rectangle and a gel-height stem pointing up the screen.
 #pragma once
 
 #include <array>

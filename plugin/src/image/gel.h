@@ -1,6 +1,6 @@
 // gel.h: the lighting gel's transmission, linear RGB with alpha already multiplied in.
 //
-// Lookup convention (DESIGN.md section 3): texel (i, j) of a W x H image covers
+// Lookup convention (docs/design.md, "Conventions"): texel (i, j) of a W x H image covers
 // u in [i/W, (i+1)/W] x [j/H, (j+1)/H]; row 0 is the top of the rectangle (toward -y).
 // Values are bilinear between texel centres, clamped to the edge texels inside the unit
 // square, and exactly 0 outside it (no light passes beside the gel).

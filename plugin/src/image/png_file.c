@@ -54,7 +54,7 @@ int dlls_png_write(const char *path, int32_t width, int32_t height, int32_t chan
     png_init_io(png, file);
     /* zlib level 6 with the Up filter alone: renders are smooth down their columns, and
      * libpng's default of trying every filter per row costs far more time than it saves bytes
-     * (README: what a command line pays). */
+     * (docs/performance.md, "What a command line, a host and a drag pay"). */
     png_set_compression_level(png, 6);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, bits,

@@ -1,5 +1,5 @@
-// light.h: the derived Dual-Layer Light Source (DESIGN.md section 2) and the slope form of
-// section 3 that every renderer evaluates.
+// light.h: the derived Dual-Layer Light Source (docs/design.md, "The light, from canvas gestures")
+// and the slope form of section 3 that every renderer evaluates.
 //
 // Rendering never materializes L_e, z_e or the emitter centre: they overflow as k -> 0,
 // alpha_e -> 0 or alpha_s -> 0. An emitter sample is identified by kappa, its image in the
@@ -108,7 +108,7 @@ class Light {
     Vector2 emitterSemiAxes;
     double lePaper = 0, leExact = 0;   // 0 without emitter area; may be +inf
     double centerIrradiancePaper = 1;  // exact centre irradiance under lePaper, / intensity
-    double normalizationFactor = 1;    // N of DESIGN.md section 3
+    double normalizationFactor = 1;    // N of docs/design.md, "The maths"
 };
 
 }  // namespace dlls

@@ -1,4 +1,5 @@
-// light_params.h: the designer's gestures, in canvas units (DESIGN.md section 2).
+// light_params.h: the designer's gestures, in canvas units (docs/design.md, "The light, from canvas
+// gestures").
 #pragma once
 
 #include "core/geometry.h"

@@ -1,7 +1,7 @@
 // footprint.h: where a light can reach on the canvas, in canvas units and in pixels.
 //
 // A ground point p sees the gel at u = (p - c_t + kappa) / (w_t, h_t) + 1/2 for kappa in the
-// blur ellipse (DESIGN.md section 3), whatever alpha_s and alpha_e: the footprint is the
+// blur ellipse (docs/design.md, "The maths"), whatever alpha_s and alpha_e: the footprint is the
 // (rotated) texture rectangle's bounds grown by the ellipse's half extents. Outside it E = 0
 // exactly.
 #pragma once

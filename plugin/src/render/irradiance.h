@@ -1,4 +1,4 @@
-// irradiance.h: the reference estimator of DESIGN.md section 3, in the stable slope form.
+// irradiance.h: the reference estimator of docs/design.md ("The maths"), in the stable slope form.
 //
 //   E(p) = I_c N mean over (pixel area x kernel) of [ f_t(u) V (cos(theta) / alpha_s)^4 ]
 //

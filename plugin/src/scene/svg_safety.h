@@ -28,7 +28,8 @@
 
 namespace dlls {
 
-// Caps for untrusted SVG (README "Limits"); counts include nested SVG images.
+// Caps for untrusted SVG (docs/scenes.md, "Limits and confinement"); counts include nested SVG
+// images.
 inline constexpr size_t kMaxSvgBytes = 64u << 20;
 inline constexpr size_t kMaxSvgElements = 200000;
 inline constexpr size_t kMaxSvgAttributesPerElement = 1024;

@@ -1,4 +1,5 @@
-/* dlls.h: the Dual-Layer Light Source plugin ABI (umbrella header). Compiles as C99 and C++. */
+/** @file
+ * dlls.h: the Dual-Layer Light Source plugin ABI (umbrella header). Compiles as C99 and C++. */
 #ifndef DLLS_H
 #define DLLS_H
 

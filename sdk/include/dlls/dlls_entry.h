@@ -1,4 +1,5 @@
-/* dlls_entry.h: the one symbol a DLLS plugin module exports.
+/** @file
+ * dlls_entry.h: the one symbol a DLLS plugin module exports.
  *
  * A host does:
  *   1. dlopen(path, RTLD_NOW | RTLD_LOCAL); dlsym(module, "dlls_entry");
@@ -18,12 +19,12 @@
 DLLS_EXTERN_C_BEGIN
 
 typedef struct dlls_plugin_entry {
-    dlls_version abi_version;   /* first member, never moves */
-    const char *plugin_id;      /* reverse-DNS identity, e.g. "org.dlls.reference" */
-    const char *plugin_version; /* the plugin's own version string, e.g. "0.1.0" */
+    dlls_version abi_version;   /**< first member, never moves */
+    const char *plugin_id;      /**< reverse-DNS identity, e.g. "org.dlls.reference" */
+    const char *plugin_version; /**< the plugin's own version string, e.g. "0.1.0" */
     dlls_result(DLLS_ABI *init)(void);
     void(DLLS_ABI *deinit)(void);
-    /* Returns the plugin's function table for `id` ("dlls.core/1", ...) or NULL when the id is
+    /** Returns the plugin's function table for `id` ("dlls.core/1", ...) or NULL when the id is
      * unknown or the module is not initialized. The table is [borrowed: valid until the last
      * deinit] and the same pointer is returned every time. */
     const void *(DLLS_ABI *get_interface)(const char *id);

@@ -1,4 +1,5 @@
-/* dlls_loader.h: finding and loading the plugin module from C (header-only; link -ldl).
+/** @file
+ * dlls_loader.h: finding and loading the plugin module from C (header-only; link -ldl).
  *
  * The search is dlls/cpp/loader.hpp's: $DLLS_PLUGIN (a file); each folder of $DLLS_PLUGIN_PATH
  * (colon-separated); DLLS_PLUGIN_DIR, the installed SDK's plugin folder (find_package(dlls)
@@ -16,7 +17,7 @@
 #ifndef DLLS_LOADER_H
 #define DLLS_LOADER_H
 
-/* (readlink is POSIX: a strict C99 or C11 host without feature macros gets it from here when
+/** (readlink is POSIX: a strict C99 or C11 host without feature macros gets it from here when
  * this header comes first; otherwise define _POSIX_C_SOURCE 200809L yourself.) */
 #if !defined(_POSIX_C_SOURCE) && !defined(_GNU_SOURCE) && !defined(_DEFAULT_SOURCE)
 #define _POSIX_C_SOURCE 200809L
@@ -36,7 +37,7 @@
 
 DLLS_EXTERN_C_BEGIN
 
-/* Appends "folder/libdlls.so" to the search's log and tries it: 1 when readable (then path). */
+/** Appends "folder/libdlls.so" to the search's log and tries it: 1 when readable (then path). */
 static inline int dlls_loader_try_folder_(const char *folder, size_t length, char *path,
                                           size_t size, char *looked, size_t looked_size) {
     if (length == 0) return 0;
@@ -53,7 +54,7 @@ static inline int dlls_loader_try_folder_(const char *folder, size_t length, cha
     return access(path, R_OK) == 0;
 }
 
-/* Finds the plugin module: 1 with its path in `path`; 0 with a message naming every folder
+/** Finds the plugin module: 1 with its path in `path`; 0 with a message naming every folder
  * looked in, in `why` ([optional]). */
 static inline int dlls_find_plugin(char *path, size_t size, char *why, size_t why_size) {
     char looked[2048] = "";
@@ -97,7 +98,7 @@ static inline int dlls_find_plugin(char *path, size_t size, char *why, size_t wh
     return 0;
 }
 
-/* Loads the module at `path` (RTLD_NOW | RTLD_LOCAL: its dependencies stay out of the host's
+/** Loads the module at `path` (RTLD_NOW | RTLD_LOCAL: its dependencies stay out of the host's
  * namespace), checks its ABI and initializes it. NULL with a message in `why` ([optional]). */
 static inline const dlls_plugin_entry *dlls_load_plugin(const char *path, void **module,
                                                         char *why, size_t why_size) {

@@ -1,4 +1,5 @@
-/* dlls_platform.h: calling convention, export and linkage macros for the DLLS C ABI.
+/** @file
+ * dlls_platform.h: calling convention, export and linkage macros for the DLLS C ABI.
  *
  * Every function pointer in the ABI carries DLLS_ABI so that the calling convention is fixed on
  * every platform (it is __cdecl on 32-bit Windows and empty elsewhere).
@@ -28,7 +29,7 @@
 #define DLLS_EXTERN_C_END
 #endif
 
-/* Booleans cross the ABI as uint32_t: 0 is false, anything else is true. */
+/** Booleans cross the ABI as uint32_t: 0 is false, anything else is true. */
 typedef uint32_t dlls_bool;
 #define DLLS_FALSE 0u
 #define DLLS_TRUE 1u

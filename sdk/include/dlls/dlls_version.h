@@ -1,4 +1,5 @@
-/* dlls_version.h: ABI version and compatibility policy.
+/** @file
+ * dlls_version.h: ABI version and compatibility policy.
  *
  * Policy: the ABI version is major.minor.patch.
  *   major: a breaking change. A host refuses a plugin whose major differs from its own.
@@ -22,7 +23,7 @@
  *          renders at a DPI); occluder outlines kept to a sub-pixel at every level.
  *   1.4.0  dlls.gel/2 (load_stored: a document's gel, confined to its folder); gels are PNG,
  *          JPEG, EXR or SVG by their bytes (TIFF gels no longer read); scenes never let
- *          librsvg open a file (README "Limits and confinement").
+ *          librsvg open a file (docs/scenes.md, "Limits and confinement").
  *   1.5.0  dlls_scene_desc gains allowed_dirs, allowed_count (trailing fields: folders a
  *          document's files may come from besides base_dir); dlls.image-io/2 (write_with:
  *          16-bit PNG, the resolution recorded); dlls.gel/3 (load_embedded: a stored light's
@@ -49,7 +50,7 @@ typedef struct dlls_version {
     uint32_t patch;
 } dlls_version;
 
-/* True when a plugin reporting `plugin` can be used by a host built against these headers.
+/** True when a plugin reporting `plugin` can be used by a host built against these headers.
  * Minor mismatches are allowed in both directions (see the policy above); interfaces the
  * plugin lacks are reported as NULL by get_interface. */
 static inline dlls_bool dlls_version_is_compatible(dlls_version plugin) {

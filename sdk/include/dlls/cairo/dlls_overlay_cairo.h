@@ -1,4 +1,5 @@
-/* dlls_overlay_cairo.h: draws a dlls_overlay (dlls_edit.h) with Cairo, in screen pixels.
+/** @file
+ * dlls_overlay_cairo.h: draws a dlls_overlay (dlls_edit.h) with Cairo, in screen pixels.
  *
  * Header-only C (static inline); include after cairo.h. The context's transform should be
  * the identity in screen pixels (the overlay is already on screen). Handles are drawn as
@@ -18,9 +19,9 @@
 #define DLLS_OVERLAY_PI_ 3.14159265358979323846
 
 typedef struct dlls_overlay_style {
-    double line_width;  /* px */
-    double handle_size; /* px: side of a handle's box */
-    double color[3];    /* outlines and handles (sRGB 0..1) */
+    double line_width;  /**< px */
+    double handle_size; /**< px: side of a handle's box */
+    double color[3];    /**< outlines and handles (sRGB 0..1) */
     double hot_color[3];
 } dlls_overlay_style;
 
@@ -29,7 +30,7 @@ static inline dlls_overlay_style dlls_overlay_style_default(void) {
     return s;
 }
 
-/* A segment clipped to a generous box, so far-away handles (a very long shadow) do not
+/** A segment clipped to a generous box, so far-away handles (a very long shadow) do not
  * overflow Cairo's fixed-point coordinates. */
 static inline void dlls_overlay_line_(cairo_t *cr, const double a[2], const double b[2]) {
     const double limit = 1e6;
@@ -73,7 +74,7 @@ static inline void dlls_overlay_handle_(cairo_t *cr, const dlls_handle_info *h, 
     }
 }
 
-/* Draws the overlay. view: the screen_from_canvas used to make it (for the blur ellipse). */
+/** Draws the overlay. view: the screen_from_canvas used to make it (for the blur ellipse). */
 static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
                                            const dlls_affine *view, uint32_t hot,
                                            const dlls_overlay_style *style) {
@@ -82,7 +83,7 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
     cairo_save(cr);
     cairo_set_line_width(cr, style->line_width);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    /* Lines: a dark halo under a light stroke reads on any background. */
+    /** Lines: a dark halo under a light stroke reads on any background. */
     for (k = 0; k < 2; ++k) {
         const double w = style->line_width * (k == 0 ? 3 : 1);
         cairo_new_path(cr);
@@ -94,7 +95,7 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
         dlls_overlay_line_(cr, o->shadow_guide_screen[0], o->shadow_guide_screen[1]);
         dlls_overlay_line_(cr, o->slider_screen[0], o->slider_screen[1]);
         dlls_overlay_line_(cr, o->stem_screen[0], o->stem_screen[1]);
-        /* The blur ellipse at its true size: the unit circle through the view and the axes. */
+        /** The blur ellipse at its true size: the unit circle through the view and the axes. */
         if (o->blur_semi_axes[0] > 0 || o->blur_semi_axes[1] > 0) {
             const double a = o->blur_angle_deg * DLLS_OVERLAY_PI_ / 180;
             cairo_matrix_t m;
@@ -117,7 +118,7 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
             cairo_set_source_rgb(cr, style->color[0], style->color[1], style->color[2]);
         cairo_stroke(cr);
     }
-    /* The shadow guide's meaning: the reference height and the length of its shadow. */
+    /** The shadow guide's meaning: the reference height and the length of its shadow. */
     {
         const double *end = o->shadow_guide_screen[1];
         if (o->handles[DLLS_HANDLE_SHADOW].visible && isfinite(end[0]) && isfinite(end[1]) &&
@@ -135,7 +136,7 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
             cairo_fill(cr);
         }
     }
-    /* Handles on top. */
+    /** Handles on top. */
     for (h = DLLS_HANDLE_RECT_TOP_LEFT; h < DLLS_HANDLE_COUNT; ++h) {
         const double *c = h == hot ? style->hot_color : style->color;
         cairo_new_path(cr);
@@ -149,7 +150,7 @@ static inline void dlls_overlay_draw_cairo(cairo_t *cr, const dlls_overlay *o,
     cairo_restore(cr);
 }
 
-/* Draws a dlls.edit/2 overlay: the one above, plus the rotation handle (a round knob on a
+/** Draws a dlls.edit/2 overlay: the one above, plus the rotation handle (a round knob on a
  * stem from the top edge's middle). */
 static inline void dlls_overlay_v2_draw_cairo(cairo_t *cr, const dlls_overlay_v2 *o,
                                               const dlls_affine *view, uint32_t hot,

@@ -1,5 +1,6 @@
-// dlls.hpp: a header-only C++ wrapper over the DLLS C ABI for hosts: RAII handles and calls
-// that throw dlls::Failure (with the plugin's message) on the host side of the boundary.
+/// @file
+/// dlls.hpp: a header-only C++ wrapper over the DLLS C ABI for hosts: RAII handles and calls
+/// that throw dlls::Failure (with the plugin's message) on the host side of the boundary.
 #pragma once
 
 #include <dlls/cpp/loader.hpp>
@@ -10,7 +11,7 @@
 
 namespace dlls {
 
-// A dlls_instance: the plugin's per-host context. Must not outlive its Plugin.
+/// A dlls_instance: the plugin's per-host context. Must not outlive its Plugin.
 class Instance {
   public:
     explicit Instance(const Plugin &plugin, const dlls_host *host = nullptr) : plugin_(&plugin) {
@@ -24,14 +25,14 @@ class Instance {
     dlls_instance get() const { return handle_; }
     const Plugin &plugin() const { return *plugin_; }
 
-    // The message of this thread's last failed call on this instance.
+    /// The message of this thread's last failed call on this instance.
     std::string lastError() const {
         const dlls_core_v1 &core = plugin_->core();
         std::string message(core.last_error(handle_, nullptr, 0), '\0');
         if (!message.empty()) core.last_error(handle_, message.data(), message.size() + 1);
         return message;
     }
-    // Throws Failure(r, message) unless r is DLLS_OK.
+    /// Throws Failure(r, message) unless r is DLLS_OK.
     void check(dlls_result r) const {
         if (r != DLLS_OK) throw Failure(r, lastError());
     }
@@ -41,7 +42,7 @@ class Instance {
     dlls_instance handle_ = nullptr;
 };
 
-// "dlls.light/1" with typed, throwing calls.
+/// "dlls.light/1" with typed, throwing calls.
 class LightApi {
   public:
     explicit LightApi(const Instance &instance)
@@ -88,7 +89,7 @@ class LightApi {
     const dlls_light_v1 &table_;
 };
 
-// "dlls.light_fields/1": the light's parameters described (ABI 1.7).
+/// "dlls.light_fields/1": the light's parameters described (ABI 1.7).
 class LightFieldsApi {
   public:
     explicit LightFieldsApi(const Instance &instance)
@@ -112,7 +113,7 @@ class LightFieldsApi {
     const dlls_light_fields_v1 &table_;
 };
 
-// An owned dlls_scene / dlls_gel (move-only).
+/// An owned dlls_scene / dlls_gel (move-only).
 template <class Handle, class Table>
 class Owned {
   public:
@@ -138,9 +139,9 @@ class Owned {
 using Scene = Owned<dlls_scene, dlls_scene_v1>;
 using Gel = Owned<dlls_gel, dlls_gel_v1>;
 
-// "dlls.scene/1", "dlls.gel/1", "dlls.render/1", "dlls.image-io/1" with typed, throwing calls.
-// The lights of one render for dlls.render/2 and dlls.progressive/2 (ABI 1.6). Holds the
-// names the C structs point to; the gels must outlive the renders that use them.
+/// "dlls.scene/1", "dlls.gel/1", "dlls.render/1", "dlls.image-io/1" with typed, throwing calls.
+/// The lights of one render for dlls.render/2 and dlls.progressive/2 (ABI 1.6). Holds the
+/// names the C structs point to; the gels must outlive the renders that use them.
 class LightSet {
   public:
     std::array<double, 3> ambient{0.2, 0.2, 0.2};
@@ -164,7 +165,7 @@ class LightSet {
     dlls_set_light &operator[](size_t index) { return lights_[index]; }
     const dlls_set_light &operator[](size_t index) const { return lights_[index]; }
     std::string &name(size_t index) { return names_[index]; }
-    // The C view (valid until the set changes).
+    /// The C view (valid until the set changes).
     dlls_light_set view() const {
         for (size_t k = 0; k < lights_.size(); ++k)
             lights_[k].name = names_[k].empty() ? nullptr : names_[k].c_str();
@@ -194,7 +195,7 @@ class RenderApi {
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)),
           io2_(instance.plugin().interface<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID)) {}
 
-    // allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5).
+    /// allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5).
     Scene loadScene(const void *svg, size_t size, const char *baseDir = nullptr,
                     const dlls_height_override *overrides = nullptr, uint32_t count = 0,
                     const std::vector<std::string> &allowedDirs = {}) const {
@@ -223,8 +224,8 @@ class RenderApi {
         instance_.check(gel_.load_file(instance_.get(), path.c_str(), &gel));
         return Gel(&gel_, gel);
     }
-    // The gel a document in documentDir names (dlls.gel/2: confined to that folder and
-    // allowedDirs).
+    /// The gel a document in documentDir names (dlls.gel/2: confined to that folder and
+    /// allowedDirs).
     Gel loadStoredGel(const std::string &documentDir, const std::string &reference,
                       const std::vector<std::string> &allowedDirs = {}) const {
         if (!gel2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_GEL_V2_ID);
@@ -235,7 +236,7 @@ class RenderApi {
                                            uint32_t(dirs.size()), &gel));
         return Gel(&gel_, gel);
     }
-    // The gel a document embeds (a stored light's gel "#id"; dlls.gel/3).
+    /// The gel a document embeds (a stored light's gel "#id"; dlls.gel/3).
     Gel loadEmbeddedGel(const void *svg, size_t size, const std::string &id) const {
         if (!gel3_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_GEL_V3_ID);
         dlls_gel gel = nullptr;
@@ -251,7 +252,7 @@ class RenderApi {
                                        gel ? gel->get() : nullptr, &request, &stats));
         return stats;
     }
-    // Several lights (dlls.render/2, ABI 1.6).
+    /// Several lights (dlls.render/2, ABI 1.6).
     dlls_render_stats render(const Scene &scene, const LightSet &lights,
                              const dlls_render_request &request) const {
         if (!render2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_RENDER_V2_ID);
@@ -265,8 +266,8 @@ class RenderApi {
     void writeImage(const std::string &path, const dlls_image_view &view) const {
         instance_.check(io_.write(instance_.get(), path.c_str(), &view));
     }
-    // With a bit depth (PNG 8 or 16; 0: the format's) and a recorded resolution (0: none);
-    // needs dlls.image-io/2 (ABI 1.5) unless both are 0.
+    /// With a bit depth (PNG 8 or 16; 0: the format's) and a recorded resolution (0: none);
+    /// needs dlls.image-io/2 (ABI 1.5) unless both are 0.
     void writeImage(const std::string &path, const dlls_image_view &view, uint32_t bits,
                     double dotsPerInch) const {
         if (!io2_) {
@@ -297,7 +298,7 @@ class RenderApi {
     const dlls_image_io_v2 *io2_;
 };
 
-// "dlls.progressive/1": an owned accumulator and its passes.
+/// "dlls.progressive/1": an owned accumulator and its passes.
 class Accumulator {
   public:
     explicit Accumulator(const Instance &instance)
@@ -318,7 +319,7 @@ class Accumulator {
                                            gel ? gel->get() : nullptr, &request, &stats));
         return stats;
     }
-    // Several lights (dlls.progressive/2, ABI 1.6).
+    /// Several lights (dlls.progressive/2, ABI 1.6).
     dlls_render_stats renderPass(const Scene &scene, const LightSet &lights,
                                  const dlls_render_request &request) const {
         if (!table2_)
@@ -339,7 +340,7 @@ class Accumulator {
     dlls_accumulator handle_ = nullptr;
 };
 
-// "dlls.image-stream/1": a tiled image file; discarded unless commit() succeeds.
+/// "dlls.image-stream/1": a tiled image file; discarded unless commit() succeeds.
 class ImageStream {
   public:
     ImageStream(const Instance &instance, const std::string &path, int32_t width, int32_t height,

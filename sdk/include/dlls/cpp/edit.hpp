@@ -1,4 +1,5 @@
-// edit.hpp: "dlls.edit/1" and "dlls.document/1" with typed, throwing calls (header-only).
+/// @file
+/// edit.hpp: "dlls.edit/1" and "dlls.document/1" with typed, throwing calls (header-only).
 #pragma once
 
 #include <dlls/cpp/dlls.hpp>
@@ -10,7 +11,7 @@
 
 namespace dlls {
 
-// On-canvas handles: overlay, hit-testing and drags. Every call is pure.
+/// On-canvas handles: overlay, hit-testing and drags. Every call is pure.
 class EditApi {
   public:
     explicit EditApi(const Instance &instance)
@@ -24,8 +25,8 @@ class EditApi {
         instance_.check(table_.options_default(instance_.get(), &o));
         return o;
     }
-    // Defaults sized for a scene: the reference height is its tallest object (20 without
-    // one), the gel may not sink to the objects' tops.
+    /// Defaults sized for a scene: the reference height is its tallest object (20 without
+    /// one), the gel may not sink to the objects' tops.
     dlls_edit_options defaultsFor(const dlls_scene_info &scene) const {
         dlls_edit_options o = defaults();
         if (scene.tallest_top > 0) {
@@ -66,7 +67,7 @@ class EditApi {
         return call(table_.drag_end, drag, x, y, modifiers);
     }
 
-    // A light with a turned gel (dlls.edit/2, ABI 1.6).
+    /// A light with a turned gel (dlls.edit/2, ABI 1.6).
     bool hasRotation() const { return table2_ != nullptr; }
     static dlls_edit_light light(const dlls_light_params &params, double gelRotationDeg) {
         dlls_edit_light l{};
@@ -135,7 +136,7 @@ class EditApi {
     const dlls_edit_v2 *table2_;
 };
 
-// The light as JSON and stored in an SVG.
+/// The light as JSON and stored in an SVG.
 class DocumentApi {
   public:
     explicit DocumentApi(const Instance &instance)
@@ -178,7 +179,7 @@ class DocumentApi {
         if (!found) return std::nullopt;
         return out;
     }
-    // The SVG with `light` stored (nullptr: removed).
+    /// The SVG with `light` stored (nullptr: removed).
     std::vector<char> writeSvg(const std::vector<char> &svg, const dlls_stored_light *light) const {
         const auto *bytes = reinterpret_cast<const uint8_t *>(svg.data());
         size_t size = 0;
@@ -192,7 +193,7 @@ class DocumentApi {
         return out;
     }
 
-    // Sets of lights (dlls.document/2, ABI 1.6).
+    /// Sets of lights (dlls.document/2, ABI 1.6).
     bool hasLightSets() const { return table2_ != nullptr; }
     static dlls_stored_light_set emptySet() {
         dlls_stored_light_set s{};
@@ -200,7 +201,7 @@ class DocumentApi {
         s.ambient[0] = s.ambient[1] = s.ambient[2] = 0.2;
         return s;
     }
-    // Appends a light (Failure(LIMIT) when the set is full or a string too long).
+    /// Appends a light (Failure(LIMIT) when the set is full or a string too long).
     static dlls_stored_set_light &add(dlls_stored_light_set &set, const dlls_light_params &params,
                                       const std::string &gel, const std::string &name = {}) {
         if (set.count >= DLLS_MAX_LIGHTS)
@@ -242,7 +243,7 @@ class DocumentApi {
         if (!found) return std::nullopt;
         return out;
     }
-    // The SVG with `set` stored (nullptr: removed); unchanged when it stores this set.
+    /// The SVG with `set` stored (nullptr: removed); unchanged when it stores this set.
     std::vector<char> writeSvgLights(const std::vector<char> &svg,
                                      const dlls_stored_light_set *set) const {
         const dlls_document_v2 &t = require2();

@@ -1,5 +1,6 @@
-// loader.hpp: loads a DLLS plugin module with dlopen and checks its ABI version before
-// anything else is touched. Header-only; a host links only libc (and libdl).
+/// @file
+/// loader.hpp: loads a DLLS plugin module with dlopen and checks its ABI version before
+/// anything else is touched. Header-only; a host links only libc (and libdl).
 #pragma once
 
 #include <dlfcn.h>
@@ -18,8 +19,8 @@
 
 namespace dlls {
 
-// A failed plugin call or load, with the result code and the plugin's message. Thrown only on
-// the host side of the boundary; the plugin itself never throws through the ABI.
+/// A failed plugin call or load, with the result code and the plugin's message. Thrown only on
+/// the host side of the boundary; the plugin itself never throws through the ABI.
 class Failure : public std::runtime_error {
   public:
     Failure(dlls_result code, const std::string &message)
@@ -34,15 +35,15 @@ inline std::string versionString(dlls_version v) {
     return std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.patch);
 }
 
-// The module file name a plugin folder holds.
+/// The module file name a plugin folder holds.
 inline constexpr const char *kPluginFileName = "libdlls.so";
 
-// Where a host finds the plugin module, in order: `explicitPath` when given; $DLLS_PLUGIN (a
-// file); each folder of $DLLS_PLUGIN_PATH (colon-separated); DLLS_PLUGIN_DIR when the build
-// defines it (the installed package's plugin folder: find_package(dlls) defines it, pkg-config
-// gives it as `--variable=plugindir`); beside the executable; ../lib/dlls from the
-// executable's folder (an installed tree). The first that exists; else Failure naming every
-// place looked at.
+/// Where a host finds the plugin module, in order: `explicitPath` when given; $DLLS_PLUGIN (a
+/// file); each folder of $DLLS_PLUGIN_PATH (colon-separated); DLLS_PLUGIN_DIR when the build
+/// defines it (the installed package's plugin folder: find_package(dlls) defines it, pkg-config
+/// gives it as `--variable=plugindir`); beside the executable; ../lib/dlls from the
+/// executable's folder (an installed tree). The first that exists; else Failure naming every
+/// place looked at.
 inline std::string findPluginModule(const std::string &explicitPath = {}) {
     if (!explicitPath.empty()) return explicitPath;
     if (const char *file = std::getenv("DLLS_PLUGIN"); file && *file) return file;
@@ -77,11 +78,11 @@ inline std::string findPluginModule(const std::string &explicitPath = {}) {
                                    " (set DLLS_PLUGIN_PATH or DLLS_PLUGIN)");
 }
 
-// An initialized plugin module. Move-only; deinitializes and unloads on destruction.
+/// An initialized plugin module. Move-only; deinitializes and unloads on destruction.
 class Plugin {
   public:
-    // Loads `path` with RTLD_NOW | RTLD_LOCAL (so the plugin's dependencies never leak into the
-    // host's symbol namespace) and calls init. Throws Failure.
+    /// Loads `path` with RTLD_NOW | RTLD_LOCAL (so the plugin's dependencies never leak into the
+    /// host's symbol namespace) and calls init. Throws Failure.
     explicit Plugin(const std::string &path) {
         dlerror();
         module_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -133,12 +134,12 @@ class Plugin {
     const dlls_plugin_entry &entry() const { return *entry_; }
     const dlls_core_v1 &core() const { return *core_; }
 
-    // The plugin's table for `id`, or nullptr when it does not offer it.
+    /// The plugin's table for `id`, or nullptr when it does not offer it.
     template <class Table>
     const Table *interface(const char *id) const {
         return static_cast<const Table *>(entry_->get_interface(id));
     }
-    // Like interface(), but throws Failure when the plugin lacks it.
+    /// Like interface(), but throws Failure when the plugin lacks it.
     template <class Table>
     const Table &require(const char *id) const {
         if (const Table *table = interface<Table>(id)) return *table;

@@ -1,10 +1,16 @@
 #!/usr/bin/env python3
-"""Prints the README's benchmark tables (Markdown) from dlls-bench's CSV files.
-Usage: bench/readme_tables.py docs/bench.csv docs/bench-regions.csv [docs/bench-scaling.csv]
-       [docs/bench-process.csv] [docs/bench-lights.csv] [docs/bench-glass.csv]   (the optional
-       files are told apart by their columns)
-       bench/readme_tables.py --objects docs/bench-objects.csv   (the cost of raised objects)"""
+"""The docs' benchmark tables (Markdown), generated from dlls-bench's CSV files.
+Usage: bench/doc_tables.py --update   regenerates every table marked in docs/*.md
+       bench/doc_tables.py --check    fails when a marked table differs from its CSVs
+       bench/doc_tables.py --NAME CSV...   prints one table (NAME: levels bench.csv regions.csv;
+                                           gestures, drags bench.csv; process, lights, glass,
+                                           scaling, objects, objects-memory: their CSV)
+A marked table in a page:  <!-- table: NAME docs/a.csv [docs/b.csv] -->...<!-- /table -->"""
+import contextlib
 import csv
+import io
+import pathlib
+import re
 import sys
 
 
@@ -70,13 +76,10 @@ def objects_memory_table(table):
         print(f"| {kind} | {light} | {int(n):,} | " + " | ".join(cells) + " |")
 
 
-def main():
-    if sys.argv[1] == "--objects":
-        objects_table(load(sys.argv[2]))
-        objects_memory_table(load(sys.argv[2]))
-        return
-    rows = load(sys.argv[1])
-    regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in load(sys.argv[2])}
+def levels_table(rows, regions):
+    """Each level's time and error per scene, the progressive curve's first pass, the first
+    at or below 1 % penumbra error and its last."""
+    regions = {(r["scene"], r["method"], r["quality"], r["samples"]): r for r in regions}
     scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))
     print("| scene | method | quality | spp | ms (median) | rel. RMSE | p99 abs | penumbra rel. RMSE | p99 lit | p99 umbra |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -110,27 +113,85 @@ def main():
                      pct(r["rel_rmse"]), num(r["p99_err"]), pct(reg.get("penumbra_rel_rmse", "")),
                      num(reg.get("p99_err_lit", "")), num(reg.get("p99_err_umbra", ""))]
             print("| " + " | ".join(cells) + " |")
+
+
+def gestures_table(rows):
+    """A gesture's frame per scene and kind of gesture."""
+    scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))
     gestures = [r for r in rows if r["method"] == "dlls-gesture"]
-    if gestures:
-        kinds = list(dict.fromkeys(r["quality"] for r in gestures))
-        print()
-        print("| scene | " + " | ".join(kinds) + " |")
-        print("|---|" + "---|" * len(kinds))
-        for scene in scenes:
-            cells = [next((fmt_ms(r["ms_median"]) for r in gestures
-                           if r["scene"] == scene and r["quality"] == k), "—") for k in kinds]
-            print(f"| {scene} | " + " | ".join(cells) + " |")
-    drags(rows, scenes)
-    for extra in sys.argv[3:]:
-        table = load(extra)
-        if table and "dlls_peak_mib" in table[0]:
-            processes(table)
-        elif table and "ratio_to_alone" in table[0]:
-            lights_table(table)
-        elif table and "ms_tinted" in table[0]:
-            glass_table(table)
-        elif table:
-            scaling_table(table)
+    kinds = list(dict.fromkeys(r["quality"] for r in gestures))
+    print("| scene | " + " | ".join(kinds) + " |")
+    print("|---|" + "---|" * len(kinds))
+    for scene in scenes:
+        cells = [next((fmt_ms(r["ms_median"]) for r in gestures
+                       if r["scene"] == scene and r["quality"] == k), "—") for k in kinds]
+        print(f"| {scene} | " + " | ".join(cells) + " |")
+
+
+def drags_table(rows):
+    drags(rows, list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-")))
+
+
+# Each table the docs show: its name in a docs marker, what it prints, from which CSVs.
+TABLES = {
+    "levels": (levels_table, 2),
+    "gestures": (gestures_table, 1),
+    "drags": (drags_table, 1),
+    "process": (lambda t: processes(t), 1),
+    "lights": (lambda t: lights_table(t), 1),
+    "glass": (lambda t: glass_table(t), 1),
+    "scaling": (lambda t: scaling_table(t), 1),
+    "objects": (lambda t: objects_table(t), 1),
+    "objects-memory": (lambda t: objects_memory_table(t), 1),
+}
+
+
+def render(name, paths):
+    """The Markdown of table `name` from the CSVs at `paths`."""
+    function, count = TABLES[name]
+    if len(paths) != count:
+        raise SystemExit(f"table {name} takes {count} CSV file(s), got {paths}")
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        function(*[load(p) for p in paths])
+    return out.getvalue().strip("\n") + "\n"
+
+
+MARKER = re.compile(r"<!-- table: ([\w-]+) ([^>]*?) -->\n(.*?)<!-- /table -->", re.S)
+
+
+def refresh(page, root):
+    """The page with every marked table generated afresh from its CSVs (paths relative to the
+    repository root)."""
+    def one(m):
+        name, paths = m.group(1), m.group(2).split()
+        return (f"<!-- table: {name} {m.group(2)} -->\n" +
+                render(name, [str(root / p) for p in paths]) + "<!-- /table -->")
+    return MARKER.sub(one, page)
+
+
+def main():
+    args = sys.argv[1:]
+    if args and args[0] in ("--update", "--check"):
+        # Every marked table in the docs, regenerated (--update) or compared (--check: fails
+        # naming the pages whose tables differ from what their CSVs give).
+        root = pathlib.Path(__file__).resolve().parent.parent
+        stale = []
+        for page in sorted((root / "docs").glob("*.md")):
+            text = page.read_text(encoding="utf-8")
+            fresh = refresh(text, root)
+            if fresh != text:
+                stale.append(page.name)
+                if args[0] == "--update":
+                    page.write_text(fresh, encoding="utf-8")
+        if args[0] == "--check" and stale:
+            raise SystemExit("tables differ from their CSVs in " + ", ".join(stale) +
+                             " (bench/doc_tables.py --update regenerates them)")
+        return
+    if len(args) >= 2 and args[0].lstrip("-") in TABLES:
+        print(render(args[0].lstrip("-"), args[1:]), end="")
+        return
+    raise SystemExit(__doc__)
 
 
 GLASS_ROWS = {
