@@ -9,12 +9,12 @@ add_library(dlls_core STATIC
     src/core/require.cpp
     src/edit/gestures.cpp
     src/edit/handles.cpp
-    src/edit/light_document.cpp
-    src/edit/svg_light_metadata.cpp
+    src/document/light_document.cpp
+    src/document/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp
     src/image/image_codecs.cpp
-    src/image/image_header.cpp
+    src/io/image_header.cpp
     src/image/png_file.c
     src/io/confined_file.cpp
     src/io/temporary_file.cpp
@@ -53,8 +53,8 @@ add_library(dlls_core STATIC
     src/scene/scene.cpp
     src/scene/svg_object_batches.cpp
     src/scene/svg_objects.cpp
-    src/scene/svg_safety.cpp
-    src/scene/svg_xml.cpp
+    src/svg/svg_safety.cpp
+    src/svg/svg_xml.cpp
 )
 target_include_directories(dlls_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public: what the core's own headers include (Cairo, libxml2). The rest is the core's business.

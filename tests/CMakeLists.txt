@@ -171,6 +171,9 @@ add_test(NAME docs.links_front_page_self_contained
     COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} -v)
 add_test(NAME docs.tables_are_their_csvs
     COMMAND ${DLLS_PYTHON} ${PROJECT_SOURCE_DIR}/bench/doc_tables.py --check)
+# The plugin's rooms point down, in the order docs/layout.md gives.
+add_test(NAME layout.rooms_point_down
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_rooms.py ${PROJECT_SOURCE_DIR})
 # The API reference builds from the headers without a warning (Doxygen: .ci/install-deps).
 if(NOT TARGET dlls-api-docs)
     message(FATAL_ERROR "the tests build the API reference: doxygen is needed (.ci/install-deps)")

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "core/error.h"
+#include "document/svg_light_metadata.h"
 #include "edit/gestures.h"
-#include "edit/svg_light_metadata.h"
 
 namespace dlls {
 namespace {

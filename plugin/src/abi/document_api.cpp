@@ -4,7 +4,7 @@
 #include "abi/guard.h"
 #include "abi/interfaces.h"
 #include "abi/light_convert.h"
-#include "edit/svg_light_metadata.h"
+#include "document/svg_light_metadata.h"
 
 namespace dlls::abi {
 namespace {

@@ -9,7 +9,7 @@
 #include "core/printable.h"
 #include "image/color.h"
 #include "light/light_params.h"
-#include "scene/svg_safety.h"
+#include "svg/svg_safety.h"
 
 namespace dlls::abi {
 

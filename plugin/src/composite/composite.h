@@ -15,8 +15,9 @@
 #include <memory>
 #include <vector>
 
+#include "core/pixel_grid.h"
+#include "core/rgb.h"
 #include "image/cairo_image.h"
-#include "render/irradiance.h"
 #include "scene/scene.h"
 
 namespace dlls {

@@ -1,7 +1,7 @@
 // deep_stack.h: running a recursive library call on a stack of known size.
 //
 // librsvg renders by recursion (groups, filters, masks, <use>); the safety pass bounds the
-// depth (scene/svg_safety.h), but what that depth needs depends on the stack it runs on, and a
+// depth (svg/svg_safety.h), but what that depth needs depends on the stack it runs on, and a
 // host's worker threads may have small ones (musl: 128 KiB; measured: a depth-128 document
 // needs between 512 KiB and 1 MiB). So each render call runs on a thread with kDeepStackBytes
 // of stack, while the caller waits: the same result, on any host thread. The threads are kept

@@ -6,9 +6,6 @@
 
 namespace dlls {
 
-// A linear RGB colour or factor in double precision (ambient light, a light's colour).
-using RgbFactor = std::array<double, 3>;
-
 // floor(a / b) for b > 0 (C++ division truncates toward zero).
 constexpr int floorDiv(int a, int b) {
     return a >= 0 ? a / b : -((-a + b - 1) / b);

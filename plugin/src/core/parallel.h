@@ -7,11 +7,9 @@
 
 #include <functional>
 
-namespace dlls {
+#include "core/pixel_grid.h"
 
-struct TileWindow {
-    int x0, y0, x1, y1;
-};
+namespace dlls {
 
 // progress(fraction) returns true to cancel. Returns false when cancelled.
 bool parallelTiles(const TileWindow &window, int tileSize, int threads,

@@ -14,10 +14,10 @@
 #include "core/vector_clones.h"
 #include "image/color.h"
 #include "image/image_codecs.h"
-#include "image/image_header.h"
 #include "image/png_file.h"
-#include "scene/svg_safety.h"
-#include "scene/svg_xml.h"
+#include "io/image_header.h"
+#include "svg/svg_safety.h"
+#include "svg/svg_xml.h"
 
 namespace dlls {
 

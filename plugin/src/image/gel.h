@@ -14,11 +14,10 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/rgb.h"
 #include "io/confined_file.h"
 
 namespace dlls {
-
-using Rgb = std::array<float, 3>;
 
 class Gel {
   public:
@@ -26,7 +25,7 @@ class Gel {
     Gel(int width, int height, std::vector<float> rgb);
 
     // Reads a gel file the host names: PNG, JPEG, EXR (OpenImageIO's reader for the format the
-    // magic bytes say, after image/image_header.h checked the header; 8/16-bit files are
+    // magic bytes say, after io/image_header.h checked the header; 8/16-bit files are
     // sRGB-decoded) or SVG (the scene's safety pass, then librsvg, rasterized at
     // svgResolution texels on the long side). Other formats are refused. Throws Error.
     static std::shared_ptr<const Gel> load(const std::string &path, int svgResolution = 1024);

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/geometry.h"
+#include "core/rgb.h"
 
 namespace dlls {
 

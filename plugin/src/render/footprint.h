@@ -43,15 +43,4 @@ inline TileWindow pixelsCovering(const Rect &r, const PixelGrid &grid, const Til
     return p;
 }
 
-inline bool emptyWindow(const TileWindow &w) {
-    return w.x0 >= w.x1 || w.y0 >= w.y1;
-}
-
-// The smallest window holding both (an empty one, x0 >= x1, holds nothing).
-inline TileWindow unite(const TileWindow &a, const TileWindow &b) {
-    if (a.x0 >= a.x1) return b;
-    if (b.x0 >= b.x1) return a;
-    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-}
-
 }  // namespace dlls

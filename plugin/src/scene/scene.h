@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/pixel_grid.h"
 #include "io/confined_file.h"
 #include "scene/svg_objects.h"
 
@@ -37,16 +38,6 @@ struct SceneObject {
     Rect bounds;                // ink bounds in canvas units
     size_t batch = 0;           // the batch documents that draw it
     double top() const { return elevation + height; }
-};
-
-// Maps canvas units to a pixel grid: pixel (i, j) covers canvas
-// [origin.x + i/scale, origin.x + (i+1)/scale] x [origin.y + j/scale, ...].
-struct PixelGrid {
-    Point2 origin;
-    double scale = 1;
-    Point2 canvasFromPixel(double i, double j) const {
-        return {origin.x + i / scale, origin.y + j / scale};
-    }
 };
 
 class Scene {

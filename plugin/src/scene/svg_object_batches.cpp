@@ -7,7 +7,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
-#include "scene/svg_xml.h"
+#include "svg/svg_xml.h"
 
 namespace dlls {
 namespace {

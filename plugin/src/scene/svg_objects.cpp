@@ -16,8 +16,8 @@
 #include "core/error.h"
 #include "image/color.h"
 #include "light/light_params.h"
-#include "scene/svg_safety.h"
-#include "scene/svg_xml.h"
+#include "svg/svg_safety.h"
+#include "svg/svg_xml.h"
 
 namespace dlls {
 namespace {

@@ -1,6 +1,6 @@
 // svg_objects.h: the XML pass over an untrusted SVG (libxml2, never hand-written parsing).
 //
-// It refuses what librsvg 2.54 does not protect against (scene/svg_safety.h), finds the raised
+// It refuses what librsvg 2.54 does not protect against (svg/svg_safety.h), finds the raised
 // objects (data-height / data-elevation, or host overrides by id), gives every object an id, and
 // serializes two documents for librsvg: the full one and the flat one (raised objects removed).
 #pragma once
@@ -76,7 +76,7 @@ struct SvgDocuments {
 inline constexpr size_t kMaxRaisedObjects = 100000;
 inline constexpr size_t kMaxReceiveRegions = 4096;
 
-// Runs the safety pass (scene/svg_safety.h; files: where the document's references resolve),
+// Runs the safety pass (svg/svg_safety.h; files: where the document's references resolve),
 // then finds the objects. Throws Error(Parse | Limit | InvalidArgument | ...) naming what was
 // wrong.
 SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides,

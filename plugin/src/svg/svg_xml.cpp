@@ -1,4 +1,4 @@
-#include "scene/svg_xml.h"
+#include "svg/svg_xml.h"
 
 #include <cstring>
 #include <set>
@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scene/svg_objects.h"
-#include "scene/svg_safety.h"
+#include "svg/svg_safety.h"
 
 namespace dlls {
 namespace {

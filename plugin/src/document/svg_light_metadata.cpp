@@ -1,4 +1,4 @@
-#include "edit/svg_light_metadata.h"
+#include "document/svg_light_metadata.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scene/svg_xml.h"
+#include "svg/svg_xml.h"
 
 namespace dlls {
 

@@ -1,4 +1,4 @@
-#include "scene/svg_safety.h"
+#include "svg/svg_safety.h"
 
 #include <glib.h>
 
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/error.h"
-#include "image/image_header.h"
-#include "scene/svg_xml.h"
+#include "io/image_header.h"
+#include "svg/svg_xml.h"
 
 namespace dlls {
 namespace {

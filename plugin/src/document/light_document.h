@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/rgb.h"
 #include "light/light_params.h"
 #include "light/light_set_rules.h"
 

@@ -1,4 +1,4 @@
-#include "image/image_header.h"
+#include "io/image_header.h"
 
 #include <cstring>
 

@@ -3,8 +3,8 @@
 //   <metadata id="dlls-light"><dlls:light
 //   xmlns:dlls="urn:dlls:light:1">JSON</dlls:light></metadata>
 //
-// first in the root element (the JSON is either form of edit/light_document.h). Reading finds the
-// one element {urn:dlls:light:1}light anywhere (two are an error); writing removes the block it
+// first in the root element (the JSON is either form of document/light_document.h). Reading finds
+// the one element {urn:dlls:light:1}light anywhere (two are an error); writing removes the block it
 // wrote before, inserts the new one after the root's start tag and leaves every other byte of the
 // document as it was, then reads the result back to check it.
 #pragma once
@@ -14,7 +14,7 @@
 #include <span>
 #include <string>
 
-#include "edit/light_document.h"
+#include "document/light_document.h"
 
 namespace dlls {
 

@@ -1,4 +1,4 @@
-#include "edit/light_document.h"
+#include "document/light_document.h"
 
 #include <nlohmann/json.hpp>
 
