@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # Unit tests of the C++ core (linked statically, no ABI involved).
 add_executable(dlls_unit_tests
+    unit/cache_keys_test.cpp
     unit/document_units_test.cpp
     unit/edit_test.cpp
     unit/exact_shadow_test.cpp
@@ -228,6 +229,10 @@ add_test(NAME python.struct_layout_matches_the_headers
     COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_layout.py)
 add_test(NAME python.binding
     COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_binding.py -v)
+add_test(NAME python.light_table_crosses_the_boundary
+    COMMAND ${DLLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_light_table.py -v)
+set_tests_properties(python.light_table_crosses_the_boundary PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/sdk/python;DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_DEMO=$<TARGET_FILE:dlls-demo>;DLLS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 set_tests_properties(python.struct_layout_matches_the_headers python.binding PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/sdk/python;DLLS_PLUGIN=$<TARGET_FILE:dlls>;DLLS_SAMPLES=${PROJECT_SOURCE_DIR}/samples;DLLS_SDK_INCLUDE=${PROJECT_SOURCE_DIR}/sdk/include;CC=${CMAKE_C_COMPILER}")
 

@@ -10,7 +10,8 @@
 namespace dlls {
 namespace {
 
-#define DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, frozen, summary) \
+#define DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, frozen, summary, \
+                       feeds)                                                                  \
     LightField{#name,                                                                          \
                unit,                                                                           \
                FieldDomain::domain,                                                            \
@@ -20,13 +21,16 @@ namespace {
                JsonForms::forms,                                                               \
                frozen,                                                                         \
                summary,                                                                        \
+               unsigned(feeds),                                                                \
                [](const LightParams &p) { return fieldNumber(p.member); },                     \
                [](LightParams &p, double v) { assignField(p.member, v); }},
-#define DLLS_LIGHT_FIELD(name, member, c, unit, domain, value, json, index, forms, summary) \
-    DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, true, summary)
-#define DLLS_LIGHT_FIELD_BESIDE(name, member, c, unit, domain, value, json, index, forms, summary) \
-    DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, false, summary)
+#define DLLS_LIGHT_FIELD(name, member, c, unit, domain, value, json, index, forms, summary, feeds) \
+    DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, true, summary, feeds)
+#define DLLS_LIGHT_FIELD_BESIDE(name, member, c, unit, domain, value, json, index, forms, summary, \
+                                feeds)                                                             \
+    DLLS_FIELD_ROW(name, member, unit, domain, value, json, index, forms, false, summary, feeds)
 
+using namespace field_feeds;
 constexpr LightField kFields[] = {
 #include "light/light_fields.def"
 };

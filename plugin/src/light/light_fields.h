@@ -32,6 +32,18 @@ enum class FieldDomain {
 // The JSON forms a parameter is written in: the one-light "dlls.light" and the set's entries.
 enum class JsonForms { Both, Single, Set };
 
+// The caches a field feeds (light_fields.def's `feeds`), as flags.
+namespace field_feeds {
+enum FieldFeed : unsigned {
+    None = 0,
+    GelFilter = 1,    // the filtered gel F0
+    Geometry = 2,     // the geometry field (Gbar, g) and E0's normalization
+    Shadows = 4,      // the hard-shadow passes and penumbra samples
+    LampShadows = 8,  // those only when alpha_e > 0 (the rect's centre is the fan's apex)
+    Scale = 16,       // E0's scale alone (intensity times the normalization factor)
+};
+}  // namespace field_feeds
+
 struct FieldBounds {
     double minimum, maximum;
     bool minimumExclusive = false, maximumExclusive = false;
@@ -48,6 +60,7 @@ struct LightField {
     JsonForms forms;
     bool inFrozenParams;  // a member of dlls_light_params (else beside it)
     const char *summary;
+    unsigned feeds;  // field_feeds flags
     double (*get)(const LightParams &);
     void (*set)(LightParams &, double);
 };

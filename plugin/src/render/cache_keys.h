@@ -7,6 +7,8 @@
 //                             the rect only when alpha_e > 0 (the fan's apex), grid, seed
 //   Gbar and g (geometry)  <- the central slope, alpha_e, gel height, tau, the blur axes, the
 //                             rect's centre, grid, footprint
+// Per light parameter, the light table says the same (light_fields.def's `feeds`), and
+// CacheKeys.EachFieldFeedsTheCachesTheTableSays holds these keys to it.
 #pragma once
 
 #include <cstdint>

@@ -32,7 +32,7 @@ enum {
     DLLS_LOG_INFO = 1,
     DLLS_LOG_WARNING = 2,
     DLLS_LOG_ERROR = 3,
-    DLLS_LOG_HOST_MISBEHAVING = 4 /* the host broke a contract (wrong struct size, ...) */
+    DLLS_LOG_HOST_MISBEHAVING = 4 /**< the host broke a contract (wrong struct size, ...) */
 };
 typedef struct dlls_host_log_v1 {
     /** [any-thread] message is UTF-8, [borrowed: valid during the call]. */

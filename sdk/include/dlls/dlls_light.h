@@ -152,7 +152,7 @@ enum {
     DLLS_FIELD_CHOICE = 1u << 3,            /**< an integer 0 .. maximum, spelled by choices */
     DLLS_FIELD_IN_PARAMS = 1u << 4,         /**< a member of dlls_light_params */
     DLLS_FIELD_JSON_SINGLE = 1u << 5,       /**< written in the one-light form "dlls.light" */
-    DLLS_FIELD_JSON_SET = 1u << 6           /* written in a set's entries "dlls.lights" */
+    DLLS_FIELD_JSON_SET = 1u << 6           /**< written in a set's entries "dlls.lights" */
 };
 
 /** Strings are UTF-8, NUL-terminated, owned by the module and valid while it is loaded. */
