@@ -13,6 +13,9 @@ add_library(dlls_core STATIC
     src/document/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp
+    src/image/image_file.cpp
+    src/image/pixel_pack.cpp
+    src/image/tiled_image_file.cpp
     src/image/image_codecs.cpp
     src/io/image_header.cpp
     src/image/png_file.c
@@ -94,7 +97,6 @@ add_library(dlls MODULE
     src/abi/light_fields_api.cpp
     src/abi/light_convert.cpp
     src/abi/light_set_convert.cpp
-    src/abi/pixel_pack.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp
 )

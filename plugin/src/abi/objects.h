@@ -9,6 +9,7 @@
 
 #include "abi/handles.h"
 #include "image/gel.h"
+#include "image/pixel_view.h"
 #include "render/light_set.h"
 #include "render/scene_caches.h"
 #include "scene/occluders.h"
@@ -41,5 +42,7 @@ dlls_gel_t *optionalGel(dlls_gel handle);
 void checkView(const dlls_image_view *view, const char *name, int width, int height,
                std::initializer_list<uint32_t> formats);
 int bytesPerPixel(uint32_t format);
+// A checked host view as the core sees it.
+PixelView pixelViewOf(const dlls_image_view &view);
 
 }  // namespace dlls::abi

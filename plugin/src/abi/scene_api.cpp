@@ -66,6 +66,13 @@ void checkView(const dlls_image_view *view, const char *name, int width, int hei
                                                     " is smaller than a row");
 }
 
+PixelView pixelViewOf(const dlls_image_view &view) {
+    const PixelFormat format = view.format == DLLS_PIXEL_RGB_F32    ? PixelFormat::RgbF32
+                               : view.format == DLLS_PIXEL_RGBA_F32 ? PixelFormat::RgbaF32
+                                                                    : PixelFormat::Rgba8Srgb;
+    return {view.pixels, view.row_bytes, view.width, view.height, format};
+}
+
 namespace {
 
 dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc, dlls_scene *out) {

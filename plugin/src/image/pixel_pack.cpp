@@ -1,4 +1,4 @@
-#include "abi/pixel_pack.h"
+#include "image/pixel_pack.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "image/color.h"
 
-namespace dlls::abi {
+namespace dlls {
 namespace {
 
 float unit(float v) {
@@ -18,16 +18,16 @@ uint16_t word(float v) {
 
 }  // namespace
 
-PackedPixels packPixels(const dlls_image_view &view, int bits, int channels) {
+PackedPixels packPixels(const PixelView &view, int bits, int channels) {
     PackedPixels out;
     const bool floatFile = bits == 32;  // else 8 or 16
     const int w = view.width, h = view.height;
-    const bool inputFloat = view.format != DLLS_PIXEL_RGBA8_SRGB;
-    const int inChannels = view.format == DLLS_PIXEL_RGB_F32 ? 3 : 4;
+    const bool inputFloat = view.format != PixelFormat::Rgba8Srgb;
+    const int inChannels = view.format == PixelFormat::RgbF32 ? 3 : 4;
     (floatFile ? out.floats.reserve(size_t(w) * h * channels)
                : out.bytes.reserve(size_t(w) * h * channels));
     for (int j = 0; j < h; ++j) {
-        const auto *row = static_cast<const uint8_t *>(view.pixels) + int64_t(j) * view.row_bytes;
+        const uint8_t *row = view.row(j);
         for (int i = 0; i < w; ++i) {
             float px[4] = {0, 0, 0, 1};
             uint8_t bx[4] = {0, 0, 0, 255};
@@ -57,4 +57,4 @@ PackedPixels packPixels(const dlls_image_view &view, int bits, int channels) {
     return out;
 }
 
-}  // namespace dlls::abi
+}  // namespace dlls

@@ -1,12 +1,12 @@
-// pixel_pack.h: a host image view converted to the packed pixels a file stores.
+// pixel_pack.h: a view of pixels converted to the packed pixels a file stores.
 #pragma once
-
-#include <dlls/dlls.h>
 
 #include <cstdint>
 #include <vector>
 
-namespace dlls::abi {
+#include "image/pixel_view.h"
+
+namespace dlls {
 
 // Float files keep `channels` (3 or 4) linear floats; 8- and 16-bit files sRGB-encoded
 // integers (alpha linear). Float views are encoded for integer files, 8-bit views linearized
@@ -16,6 +16,6 @@ struct PackedPixels {
     std::vector<uint8_t> bytes;
     std::vector<uint16_t> words;
 };
-PackedPixels packPixels(const dlls_image_view &view, int bits, int channels);
+PackedPixels packPixels(const PixelView &view, int bits, int channels);
 
-}  // namespace dlls::abi
+}  // namespace dlls
