@@ -26,6 +26,7 @@ add_library(dlls_core STATIC
     src/light/light_params.cpp
     src/light/light_set_rules.cpp
     src/light/normalization.cpp
+    src/pipeline/scene_pipeline.cpp
     src/render/gel_filter.cpp
     src/render/geometry_field.cpp
     src/render/field_shadow_pass.cpp

@@ -33,10 +33,20 @@ def install(home, env):
                     os.environ["DLLS_PLUGIN"]], check=True, env=env)
 
 
+def with_display(command, env):
+    """command run under an X server of its own (private_display: xvfb-run -a races other
+    tests for a display number, and loses under a parallel ctest)."""
+    server, display = private_display()
+    try:
+        return subprocess.run(command, env=dict(env, DISPLAY=display), capture_output=True,
+                              timeout=240)
+    finally:
+        server.terminate()
+        server.wait()
+
+
 def inkscape(env, document, actions):
-    return subprocess.run(["xvfb-run", "-a", "inkscape", "--batch-process",
-                           "--actions=" + actions, document], env=env, capture_output=True,
-                          timeout=240)
+    return with_display(["inkscape", "--batch-process", "--actions=" + actions, document], env)
 
 
 class InsideInkscape(unittest.TestCase):
@@ -111,10 +121,9 @@ class InsideInkscape(unittest.TestCase):
             actions = ("org.dlls.light.noprefs;export-filename:%s;export-do;"
                        "export-filename:%s;export-dpi:48;export-do" % (out_svg, out_png))
             # The progress window opens at once, inside Inkscape (it must not stop it).
-            p = subprocess.run(["xvfb-run", "-a", "inkscape", "--batch-process",
-                                "--actions=" + actions, os.path.join(home, "scene.svg")],
-                               env=dict(env, DLLS_INKSCAPE_PROGRESS_AFTER="0"),
-                               capture_output=True, timeout=240)
+            p = with_display(["inkscape", "--batch-process", "--actions=" + actions,
+                              os.path.join(home, "scene.svg")],
+                             dict(env, DLLS_INKSCAPE_PROGRESS_AFTER="0"))
             self.assertTrue(os.path.exists(out_svg), p.stderr.decode("utf-8", "replace"))
             tree = etree.parse(out_svg)
             ns = {"svg": "http://www.w3.org/2000/svg"}
