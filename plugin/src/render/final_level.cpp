@@ -10,8 +10,7 @@ namespace dlls {
 
 PassReport renderFinal(RenderState &s, const RenderInputs &in, float *out, int64_t rowFloats,
                        WorkCounters &work) {
-    const int samples =
-        in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Final, in.light.hasBlur());
+    const int samples = levelSamples(Quality::Final, in.light.hasBlur(), in.sampleCap);
     return renderSampledEdges(s, in, Quality::Final, kClassifyPasses, samples, out, rowFloats,
                               work);
 }

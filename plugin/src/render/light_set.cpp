@@ -230,8 +230,8 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
         mine.passBudgetMicros =
             slot.converged ? 1 : std::max(1, budget / std::max<int>(1, int(busy.size())));
         // Final refines to its own level's count (with or without blur).
-        if (ceiling == Quality::Final && mine.sampleCap == 0)
-            mine.sampleCap = defaultSamples(Quality::Final, in.light.hasBlur());
+        if (ceiling == Quality::Final)
+            mine.sampleCap = levelSamples(Quality::Final, in.light.hasBlur(), mine.sampleCap);
         PassReport report;
         if (ceiling <= Quality::Preview) {
             report = slot.state->renderLevel(mine, ceiling, target, row, counters);

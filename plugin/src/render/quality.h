@@ -18,4 +18,10 @@ inline int defaultSamples(Quality q, bool hasBlur) {
     return hasBlur ? blurred[i] : sharp[i];
 }
 
+// The per-pixel samples a level takes: the request's count (sampleCap > 0), else the level's
+// default for a light with or without blur. (The rule every level and the accumulator use.)
+inline int levelSamples(Quality q, bool hasBlur, int sampleCap) {
+    return sampleCap > 0 ? sampleCap : defaultSamples(q, hasBlur);
+}
+
 }  // namespace dlls

@@ -8,7 +8,7 @@
 namespace dlls {
 
 int referenceSamples(const RenderInputs &in) {
-    return in.sampleCap > 0 ? in.sampleCap : defaultSamples(Quality::Reference, in.light.hasBlur());
+    return levelSamples(Quality::Reference, in.light.hasBlur(), in.sampleCap);
 }
 
 IrradianceEstimator::Refinement referenceRefinement(const RenderInputs &in) {

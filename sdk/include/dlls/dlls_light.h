@@ -27,8 +27,8 @@ DLLS_EXTERN_C_BEGIN
 
 /** How the emitted radiance L_e is chosen so that the centre stays at intensity. */
 enum {
-    /** L_e makes the exact unshadowed white-gel irradiance at the texture centre equal intensity.
-     */
+    /** L_e makes the exact unshadowed white-gel irradiance at the texture centre equal
+     * intensity. */
     DLLS_NORMALIZE_EXACT = 0,
     /** The poster's small-emitter formula L_e = I z_g^2 / (pi (1-a_e)^2 a_s^4 k_a k_b). */
     DLLS_NORMALIZE_PAPER = 1

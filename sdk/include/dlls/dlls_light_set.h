@@ -6,8 +6,9 @@
  * Each light has its own gestures, gel and shadows (E_i as dlls.render/1 renders it alone);
  * color_i tints it (linear RGB). An object casts shadows only for the lights its data-casts
  * names ("none": for none; absent: for all) and its area receives only the lights its
- * data-receives names; no_shadow_ids and no_light_ids add exclusions per light. The ambient belongs
- * to the set and is applied once: lit = backdrop * (ambient + (1 - ambient) * E)   per channel.
+ * data-receives names; no_shadow_ids and no_light_ids add exclusions per light. The ambient
+ * belongs to the set and is applied once:
+ *   lit = backdrop * (ambient + (1 - ambient) * E)   per channel.
  * dlls.render/1 and dlls.progressive/1 are the one-light set {params, gel, color 1,1,1,
  * name NULL} with ambient params.ambient on every channel, and give the same bits.
  */

@@ -22,13 +22,16 @@ DLLS_EXTERN_C_BEGIN
 #define DLLS_IMAGE_IO_ID "dlls.image-io/1"
 
 /** Quality levels (docs/rendering.md has the algorithms, docs/performance.md their costs and
- * errors): draft      analytic unshadowed light x 1 hard-shadow pass preview    analytic unshadowed
- * light x the mean of 8 hard-shadow passes (half resolution) final      16 full-resolution
- * hard-shadow passes (8 with the emitter point on its rim), plus per-pixel samples (64 / 16 without
- * blur) of the exact shadow ratio wherever the passes disagree (penumbrae, edges) reference  the
- * per-pixel Monte Carlo estimator everywhere: from 256 / 64 samples per pixel, refined until each
- * pixel's estimated standard error is at most 0.3 % of its mean (of 1 % of the centre irradiance in
- * the dark) or 16384 samples; stats report the most samples a pixel took and the largest estimate
+ * measured errors):
+ *   draft      analytic unshadowed light x 1 hard-shadow pass
+ *   preview    analytic unshadowed light x the mean of 8 hard-shadow passes (half resolution)
+ *   final      16 full-resolution hard-shadow passes (8 with the emitter point on its rim), plus
+ *              per-pixel samples (64 / 32 without blur) of the exact shadow ratio wherever the
+ *              passes disagree (penumbrae, edges)
+ *   reference  the per-pixel Monte Carlo estimator everywhere: from 256 / 64 samples per pixel,
+ *              refined until each pixel's estimated standard error is at most
+ *              0.3 % of its mean (of 1 % of the centre irradiance in the dark) or 16384
+ *              samples; stats report the most samples a pixel took and the largest estimate
  * `samples` overrides the per-pixel count of final (penumbra) and reference (every pixel, then
  * fixed: no refinement). */
 enum {
@@ -132,7 +135,7 @@ typedef struct dlls_render_v1 {
  * keeps the hard-shadow passes.
  *
  * request->quality is the ceiling: DRAFT and PREVIEW converge after one pass; FINAL refines
- * penumbrae to 64 samples per pixel (16 without blur); REFERENCE until every penumbra tile's
+ * penumbrae to 64 samples per pixel (32 without blur); REFERENCE until every penumbra tile's
  * error estimate is below 1/4 of an 8-bit level, or request->samples (default 1024 / 256). */
 #define DLLS_PROGRESSIVE_ID "dlls.progressive/1"
 
