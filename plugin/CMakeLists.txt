@@ -46,6 +46,7 @@ add_library(dlls_core STATIC
     src/render/penumbra_sampling.cpp
     src/render/composition.cpp
     src/render/progressive.cpp
+    src/render/shadow_layer.cpp
     src/render/shadow_sweep.cpp
     src/render/radial_sweep.cpp
     src/render/unshadowed_image.cpp

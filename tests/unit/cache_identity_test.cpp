@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "render/quality_levels.h"
 #include "render/render_state.h"
 #include "render/scene_caches.h"
 #include "test_scene.h"
@@ -50,7 +51,7 @@ LightParams softSun() {
 std::vector<float> render(const RenderInputs &in, Quality q, RenderState &state) {
     std::vector<float> e(size_t(in.window.x1 - in.window.x0) * (in.window.y1 - in.window.y0) * 3);
     WorkCounters work;
-    state.renderLevel(in, q, e.data(), int64_t(in.window.x1 - in.window.x0) * 3, work);
+    renderLevel(state, in, q, e.data(), int64_t(in.window.x1 - in.window.x0) * 3, work);
     return e;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/quality_levels.h"
 #include "render/render_state.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
@@ -33,7 +34,7 @@ std::vector<float> irradiance(const Scene &scene) {
     std::vector<float> e(size_t(in.window.x1) * in.window.y1 * 3);
     RenderState state;
     WorkCounters work;
-    state.renderLevel(in, Quality::Final, e.data(), int64_t(in.window.x1) * 3, work);
+    renderLevel(state, in, Quality::Final, e.data(), int64_t(in.window.x1) * 3, work);
     return e;
 }
 

@@ -11,6 +11,7 @@
 #include "exact_geometry.h"
 #include "render/irradiance.h"
 #include "render/quality.h"
+#include "render/quality_levels.h"
 #include "render/render_state.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
@@ -145,7 +146,7 @@ std::vector<double> render(const Case &c, Quality q, const View &view = {}) {
     } else {
         RenderState state;
         WorkCounters work;
-        state.renderLevel(in, q, rgb.data(), kW * 3, work);
+        renderLevel(state, in, q, rgb.data(), kW * 3, work);
     }
     std::vector<double> e(size_t(kW) * kH);
     for (size_t k = 0; k < e.size(); ++k) e[k] = rgb[k * 3];
@@ -230,7 +231,8 @@ TEST(ExactShadows, TheReferenceRefinesToItsStatedError) {
         std::vector<float> rgb(size_t(kW) * kH * 3);
         RenderState state;
         WorkCounters work;
-        const PassReport report = state.renderLevel(in, Quality::Reference, rgb.data(), kW * 3, work);
+        const PassReport report =
+            renderLevel(state, in, Quality::Reference, rgb.data(), kW * 3, work);
         std::vector<double> refined(size_t(kW) * kH);
         double brightest = 0;
         for (size_t k = 0; k < refined.size(); ++k) {

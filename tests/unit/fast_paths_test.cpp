@@ -14,8 +14,9 @@
 #include "render/gel_filter.h"
 #include "render/hard_shadows.h"
 #include "render/irradiance.h"
-#include "render/reference_level.h"
+#include "render/quality_levels.h"
 #include "render/radial_sweep.h"
+#include "render/reference_level.h"
 #include "render/render_state.h"
 #include "render/shadow_sweep.h"
 #include "scene/occluders.h"
@@ -71,7 +72,7 @@ Images renderLevel(const RenderInputs &in, Quality q, RenderState *state = nullp
     RenderState local;
     WorkCounters work;
     const PassReport r =
-        (state ? *state : local).renderLevel(in, q, out.e.data(), int64_t(out.w) * 3, work);
+        dlls::renderLevel(state ? *state : local, in, q, out.e.data(), int64_t(out.w) * 3, work);
     if (report) *report = r;
     return out;
 }

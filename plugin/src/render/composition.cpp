@@ -29,9 +29,9 @@ const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const
     plan.cw = plan.ci0 = plan.ci1 = 0;
     plan.rowLit.clear();
     const HeldRatio held = heldRatio();
-    plan.fine = held == HeldRatio::Fine ? fine_.shadows.get() : nullptr;
+    plan.fine = held == HeldRatio::Fine ? &fine_.shadows() : nullptr;
     plan.fineLayer = &fine_;
-    plan.coarse = held == HeldRatio::Coarse ? coarse_.shadows.get() : nullptr;
+    plan.coarse = held == HeldRatio::Coarse ? &coarse_.shadows() : nullptr;
     const HardShadows *fine = plan.fine, *coarse = plan.coarse;
     TileWindow &cv = plan.cv;
     std::vector<float> &coarseRows = plan.coarseRows;
@@ -64,7 +64,7 @@ const RenderState::WritePlan &RenderState::planWrite(const TileWindow &fp) const
     std::vector<uint8_t> &rowLit = plan.rowLit;
     int &ci0 = plan.ci0, &ci1 = plan.ci1;
     if (coarse) {
-        const int f = coarse_.factor;
+        const int f = coarse_.factor();
         ci0 = std::max(fp.x0, cv.x0 * f + f / 2);
         ci1 = std::max(ci0, std::min(fp.x1, (cv.x1 - 1) * f + f / 2));
         taps = coarseTaps(ci0, ci1, f, cv.x0, cv.x1);
@@ -164,7 +164,7 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         }
                     }
                 } else if (coarse) {
-                    const int f = coarse_.factor;
+                    const int f = coarse_.factor();
                     // Bilinear from the padded coarse visibility (no clamps in the loop); pixels
                     // whose four cells are not all in it are lit.
                     const double y = (j + 0.5) / f - 0.5;

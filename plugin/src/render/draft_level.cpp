@@ -7,7 +7,7 @@ namespace dlls {
 PassReport renderDraft(RenderState &s, const RenderInputs &in, float *out, int64_t rowFloats,
                        WorkCounters &work) {
     s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Preview);
-    if (s.hasOccluders(in)) s.addHardPasses(s.coarse_, in, 1, work);
+    if (s.hasOccluders(in)) s.addCoarsePasses(in, 1, work);
     return s.writeLevel(in, Quality::Draft, out, rowFloats);
 }
 

@@ -4,8 +4,6 @@
 // elsewhere R is the unanimous passes' value.
 #include "render/quality_levels.h"
 
-#include "render/footprint.h"
-
 namespace dlls {
 
 PassReport renderFinal(RenderState &s, const RenderInputs &in, float *out, int64_t rowFloats,
@@ -19,7 +17,7 @@ PassReport renderSampledEdges(RenderState &s, const RenderInputs &in, Quality le
                               int samples, float *out, int64_t rowFloats, WorkCounters &work) {
     s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
     if (!s.hasOccluders(in)) return s.writeLevel(in, level, out, rowFloats);
-    s.addHardPasses(s.fine_, in, passes, work);
+    s.addFinePasses(in, passes, work);
     s.classify(in);
     if (!in.oneShot) {
         s.samplePenumbra(in, samples, 0, false, work);
@@ -27,12 +25,9 @@ PassReport renderSampledEdges(RenderState &s, const RenderInputs &in, Quality le
     }
     // A oneShot call keeps no E0: it writes E0 band by band first, samples with it (E0 weighs
     // the error estimate), then applies the ratio in place.
-    s.pass_ = std::max(s.pass_, 1);
-    s.writeBanded(in, level, out, rowFloats, false, 0.5, 0.6);
+    s.writeUnshadowed(in, level, out, rowFloats, 0.5, 0.6);
     s.samplePenumbra(in, samples, 0, false, work, out, rowFloats, 0.6);
-    const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
-    s.writeRows(in, s.planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
-    return s.report();
+    return s.applyRatio(in, out, rowFloats);
 }
 
 }  // namespace dlls

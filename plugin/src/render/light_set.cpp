@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "render/quality_levels.h"
 
 namespace dlls {
 namespace {
@@ -162,7 +163,7 @@ PassReport renderLightSet(const RenderInputs &common, std::span<const SetLight> 
         common, lights, allOf(lights.size()), false, out, rowFloats, scratch, work, perLight,
         [&](size_t, const RenderInputs &in, float *target, int64_t row, WorkCounters &counters) {
             RenderState state;
-            PassReport report = state.renderLevel(in, level, target, row, counters);
+            PassReport report = renderLevel(state, in, level, target, row, counters);
             report.converged = true;
             return report;
         });
@@ -234,7 +235,7 @@ PassReport LightSetAccumulator::renderPass(const RenderInputs &common,
             mine.sampleCap = levelSamples(Quality::Final, in.light.hasBlur(), mine.sampleCap);
         PassReport report;
         if (ceiling <= Quality::Preview) {
-            report = slot.state->renderLevel(mine, ceiling, target, row, counters);
+            report = renderLevel(*slot.state, mine, ceiling, target, row, counters);
             report.converged = true;
         } else {
             report = slot.state->advance(mine, target, row, counters);

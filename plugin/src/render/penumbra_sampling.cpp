@@ -18,8 +18,8 @@ namespace dlls {
 using namespace render_state_detail;
 
 void RenderState::classify(const RenderInputs &in) {
-    if (!fine_.shadows || classified_) return;
-    const HardShadows &fine = *fine_.shadows;
+    if (!fine_.exists() || classified_) return;
+    const HardShadows &fine = fine_.shadows();
     classified_ = true;
     tiles_.clear();
     sums_.reset();
@@ -166,7 +166,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     // The error estimate's weight per channel: E0 without its moment terms from the kept
     // filter, or the E0 already written.
     const GeometryField *geometry = e0_->gel ? &geometryFor(in) : nullptr;
-    const TileWindow &r = fine_.shadows->region();
+    const TileWindow &r = fine_.shadows().region();
     const int rw = r.x1 - r.x0;
     // Each tile's samples this batch, then the work in chunks of a tile's pixels (so that the
     // threads share a batch of few, unequal tiles evenly).

@@ -12,7 +12,7 @@ PassReport renderPreview(RenderState &s, const RenderInputs &in, float *out, int
         return renderSampledEdges(s, in, Quality::Preview, kPreviewPasses, kSharpPreviewSamples,
                                   out, rowFloats, work);
     s.sync(in, work, in.oneShot ? RenderState::GelStart::None : RenderState::GelStart::Full);
-    if (s.hasOccluders(in)) s.addHardPasses(s.coarse_, in, kPreviewPasses, work);
+    if (s.hasOccluders(in)) s.addCoarsePasses(in, kPreviewPasses, work);
     return s.writeLevel(in, Quality::Preview, out, rowFloats);
 }
 

@@ -55,11 +55,10 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
         // this pass shows the central one (the draft's) and the next completes the preview.
         // (A pass that has already stored E0 completes the preview only if it fits.)
         auto previewPending = [&] {
-            return fine_.shadows &&
-                   (!coarse_.active() || coarse_.shadows->passes() < kPreviewPasses);
+            return fine_.exists() && (!coarse_.active() || coarse_.passes() < kPreviewPasses);
         };
         if (previewPending()) {
-            const int have = coarse_.active() ? coarse_.shadows->passes() : 0;
+            const int have = coarse_.active() ? coarse_.passes() : 0;
             const double rest = coarsePassMicros_ * (kPreviewPasses - have);
             const bool overruns = coarsePassMicros_ > 0 && now() + double(int64_t(rest)) > deadline;
             const int target = have == 0 && overruns ? 1 : kPreviewPasses;
@@ -76,12 +75,12 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
             // one (before any penumbra sample, whose weights it gives).
             while (gelIsStandIn() && fits(gelUnitMicros_))
                 timed(gelUnitMicros_, [&] { refineGel(in, work); });
-            if (!gelIsStandIn() && !fine_.shadows) converged_ = true;  // E0 is the whole answer
-            if (!gelIsStandIn() && fine_.shadows) {
+            if (!gelIsStandIn() && !fine_.exists()) converged_ = true;  // E0 is the whole answer
+            if (!gelIsStandIn() && fine_.exists()) {
                 // 3. Full-resolution passes to classify penumbrae (shown once all are in), then
                 // the classification, a unit of its own (it dilates and indexes the region).
                 auto classifyReady = [&] {
-                    return fine_.active() && fine_.shadows->passes() >= kClassifyPasses;
+                    return fine_.active() && fine_.passes() >= kClassifyPasses;
                 };
                 while (!classified_ && fits(classifyReady() ? classifyMicros_ : hardPassMicros_)) {
                     if (classifyReady()) {
@@ -94,8 +93,7 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                     const bool firstOfSet = !fine_.active();
                     double micros = 0;
                     timed(micros, [&] {
-                        addHardPasses(fine_, in, fine_.active() ? fine_.shadows->passes() + 1 : 1,
-                                      work);
+                        addHardPasses(fine_, in, fine_.active() ? fine_.passes() + 1 : 1, work);
                     });
                     hardPassMicros_ = firstOfSet ? micros : std::max(hardPassMicros_, micros);
                 }

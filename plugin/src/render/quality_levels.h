@@ -1,5 +1,6 @@
 // quality_levels.h: the quality levels side by side, behind one signature: what one call at
-// that level does, reading top to bottom. RenderState::renderLevel picks one by Quality.
+// that level does, reading top to bottom, from RenderState's public steps; renderLevel picks
+// one by Quality.
 //
 //   draft_level.cpp      one hard-shadow pass on the coarse grid, interpolated
 //   preview_level.cpp    8 hard-shadow passes on the coarse grid, interpolated (sharp
@@ -35,6 +36,11 @@ PassReport renderReferenceLevel(RenderState &state, const RenderInputs &in, floa
                                 int64_t rowFloats, WorkCounters &work);
 
 LevelRender levelRender(Quality level);
+// The level's function, called.
+inline PassReport renderLevel(RenderState &state, const RenderInputs &in, Quality level, float *out,
+                              int64_t rowFloats, WorkCounters &work) {
+    return levelRender(level)(state, in, out, rowFloats, work);
+}
 
 // Final's procedure with `passes` full-resolution passes and up to `samples` exact samples per
 // pixel where they disagree, written as `level` (final, and a preview of sharp shadows).

@@ -9,7 +9,6 @@
 #include "render/footprint.h"
 #include "render/geometry_field.h"
 #include "render/irradiance.h"
-#include "render/quality_levels.h"
 #include "render/render_state_internal.h"
 
 namespace dlls {
@@ -56,15 +55,16 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         // depends on where the window was cut.
         const int radius = classifyRadius(l, *in.occluders, in.grid.scale, kClassifyPasses);
         const int halo = 1 + (radius == kSampleEverywhere ? 0 : radius);
-        if (syncLayer(fine_, in, *in.occluders, 1, halo)) {
+        const bool tinted = bool(in.channelOccluders[0]);
+        if (fine_.sync(in, *in.occluders, halo, tinted)) {
             classified_ = false;
             tiles_.clear();
             resetSamples = true;
         }
-        if (syncLayer(coarse_, in, coarseSetOf(in), kCoarseFactor, 2)) resetSamples = true;
-    } else if (fine_.shadows || coarse_.shadows) {
-        fine_ = {};
-        coarse_ = {};
+        if (coarse_.sync(in, coarseSetOf(in), 2, tinted)) resetSamples = true;
+    } else if (fine_.exists() || coarse_.exists()) {
+        fine_.clear();
+        coarse_.clear();
         classified_ = false;
         tiles_.clear();
         resetSamples = true;
@@ -77,67 +77,20 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
     }
 }
 
-bool RenderState::syncLayer(ShadowLayer &layer, const RenderInputs &in,
-                            const OccluderSet &occluders, int factor, int halo) {
-    const Light &l = in.light;
-    const PixelGrid grid{in.grid.origin, in.grid.scale / factor};
-    const TileWindow grown{floorDiv(in.window.x0, factor) - halo,
-                           floorDiv(in.window.y0, factor) - halo,
-                           floorDiv(in.window.x1 + factor - 1, factor) + halo,
-                           floorDiv(in.window.y1 + factor - 1, factor) + halo};
-    const TileWindow region = pixelsCovering(lightFootprint(l), grid, grown);
-    const ShadowKey key = shadowKeyFor(l, occluders, grid, grown, in.seed);
-    // The passes cover the footprint they were made for; a footprint inside it (a rect drag
-    // that does not grow the light) keeps them.
-    const TileWindow &old = layer.region;
-    const bool covered = emptyWindow(region) || (region.x0 >= old.x0 && region.y0 >= old.y0 &&
-                                                 region.x1 <= old.x1 && region.y1 <= old.y1);
-    if (layer.key && *layer.key == key && covered) return false;
-    layer.key = key;
-    layer.grid = grid;
-    layer.factor = factor;
-    layer.region = region;
-    layer.stale = true;
-    if (!layer.shadows)
-        layer.shadows = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
-    if (!in.channelOccluders[0]) {
-        layer.green.reset();
-        layer.blue.reset();
-    } else if (!layer.green) {
-        layer.green = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
-        layer.blue = std::make_unique<HardShadows>(TileWindow{0, 0, 0, 0}, kTile);
-    }
-    return true;
-}
-
 void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in, int total,
                                 WorkCounters &work) {
-    if (!layer.shadows) return;
-    HardShadows *channels[3] = {layer.shadows.get(), layer.green.get(), layer.blue.get()};
-    const int count = layer.tinted() ? 3 : 1;
-    if (layer.stale) {
-        for (int c = 0; c < count; ++c) channels[c]->reset(layer.region);
-        layer.stale = false;
-    }
-    if (layer.shadows->passes() >= total) return;
-    if (&layer == &fine_) classified_ = false;  // the passes it classified change
     const bool coarse = &layer == &coarse_;
-    uint64_t shadowTiles = 0;
-    for (int c = 0; c < count; ++c) {
-        const OccluderSet &objects = layer.tinted() ? channelSetOf(in, coarse, c)
-                                     : coarse       ? coarseSetOf(in)
-                                                    : *in.occluders;
-        const double from = 0.1 + 0.4 * c / count, to = 0.1 + 0.4 * (c + 1) / count;
-        const bool done =
-            channels[c]->addPasses(in.light, objects, layer.grid, total - channels[c]->passes(),
-                                   in.threads, work, stage(in, from, to));
-        if (!done) {
-            layer.key.reset();  // a cancelled pass leaves partial sums: rebuild next time
-            throw Error(ErrorCode::Cancelled, "the render was cancelled");
-        }
-        shadowTiles += channels[c]->shadowTileCount();
-    }
-    work.shadowTiles = shadowTiles;
+    const int channels = layer.tinted() ? 3 : 1;
+    const bool added = layer.addPasses(
+        in, total,
+        [&](int c) -> const OccluderSet & {
+            return layer.tinted() ? channelSetOf(in, coarse, c)
+                   : coarse       ? coarseSetOf(in)
+                                  : *in.occluders;
+        },
+        [&](int c) { return stage(in, 0.1 + 0.4 * c / channels, 0.1 + 0.4 * (c + 1) / channels); },
+        work);
+    if (added && !coarse) classified_ = false;  // the passes it classified changed
 }
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
@@ -184,9 +137,7 @@ const UnshadowedImage &RenderState::unshadowedFor(const RenderInputs &in, bool s
 PassReport RenderState::report() const {
     PassReport r;
     r.pass = pass_;
-    r.hardPasses = fine_.active()     ? fine_.shadows->passes()
-                   : coarse_.active() ? coarse_.shadows->passes()
-                                      : 0;
+    r.hardPasses = fine_.active() ? fine_.passes() : coarse_.active() ? coarse_.passes() : 0;
     for (const PenumbraTile &t : tiles_) {
         r.penumbraSamples = std::max(r.penumbraSamples, t.samples);
         r.penumbraPixels += t.pixels.size();
@@ -196,11 +147,6 @@ PassReport RenderState::report() const {
     return r;
 }
 
-PassReport RenderState::renderLevel(const RenderInputs &in, Quality level, float *out,
-                                    int64_t rowFloats, WorkCounters &work) {
-    return levelRender(level)(*this, in, out, rowFloats, work);
-}
-
 PassReport RenderState::writeLevel(const RenderInputs &in, Quality level, float *out,
                                    int64_t rowFloats) {
     pass_ = std::max(pass_, 1);
@@ -208,6 +154,18 @@ PassReport RenderState::writeLevel(const RenderInputs &in, Quality level, float 
         writeBanded(in, level, out, rowFloats, true, 0.5, 1.0);
     else
         write(in, unshadowedFor(in, true), out, rowFloats);
+    return report();
+}
+
+void RenderState::writeUnshadowed(const RenderInputs &in, Quality level, float *out,
+                                  int64_t rowFloats, double from, double to) {
+    pass_ = std::max(pass_, 1);
+    writeBanded(in, level, out, rowFloats, false, from, to);
+}
+
+PassReport RenderState::applyRatio(const RenderInputs &in, float *out, int64_t rowFloats) {
+    const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
+    writeRows(in, planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
     return report();
 }
 

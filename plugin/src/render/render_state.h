@@ -1,8 +1,10 @@
 // render_state.h: the state the fast quality levels and progressive refinement build, over
-// caches that each gesture invalidates only as far as it must. One class in four files:
-// render_state.cpp (the caches), penumbra_sampling.cpp, composition.cpp (E0 R, row by row or
-// band by band) and progressive.cpp (the scheduler); the levels themselves are functions side
-// by side (render/quality_levels.h), the reference among them.
+// caches that each gesture invalidates only as far as it must: the unshadowed light's parts,
+// two ShadowLayers of hard-shadow passes (render/shadow_layer.h: full resolution and coarse),
+// the penumbra tiles and their sums. Its public steps are what the levels compose (they are
+// functions side by side, render/quality_levels.h, the reference among them; the state never
+// calls them); its files: render_state.cpp (the caches), penumbra_sampling.cpp,
+// composition.cpp (E0 R, row by row or band by band) and progressive.cpp (the scheduler).
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/geometry_field.h, gel_filter.h)
 //
@@ -43,6 +45,7 @@
 #include "render/hard_shadows.h"
 #include "render/penumbra_sums.h"
 #include "render/quality.h"
+#include "render/shadow_layer.h"
 #include "render/unshadowed_image.h"
 #include "render/work_counters.h"
 #include "scene/occluders.h"
@@ -126,24 +129,57 @@ struct UnshadowedParts {
 
 class RenderState {
   public:
-    // shared: the E0 parts of another state rendering the same light (null: its own).
     RenderState() : e0_(std::make_unique<UnshadowedParts>()) {}
 
-    // Renders the level in one call (render/quality_levels.h: each level's own function).
-    PassReport renderLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
-                           WorkCounters &work);
-    // One bounded progressive pass; writes the current estimate.
+    // One bounded progressive pass; writes the current estimate. (One call at a level is the
+    // level's own function, render/quality_levels.h, composing the steps below.)
     PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
 
-  private:
-    // The levels compose the steps below.
-    friend PassReport renderDraft(RenderState &, const RenderInputs &, float *, int64_t,
-                                  WorkCounters &);
-    friend PassReport renderPreview(RenderState &, const RenderInputs &, float *, int64_t,
-                                    WorkCounters &);
-    friend PassReport renderSampledEdges(RenderState &, const RenderInputs &, Quality, int, int,
-                                         float *, int64_t, WorkCounters &);
+    // The steps the levels compose, in the order a level takes them.
+    //
+    // How a changed gel filter starts: at full resolution now, or with a coarser stand-in
+    // (twice coarser for draft, four times for a progressive pass's first image) until
+    // refineGel() completes the full one.
+    // (None: no filter is kept; a oneShot call filters band by band.)
+    enum class GelStart { Full, Preview, FirstLook, None };
+    // Brings the caches to the light and view of `in` (each only as far as it changed).
+    void sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart);
+    bool hasOccluders(const RenderInputs &in) const {
+        return in.occluders && !in.occluders->empty();
+    }
+    // Shadows whose penumbra is narrower than kSharpPenumbraPixels (a preview takes final's
+    // procedure for them).
+    bool sharpShadows(const RenderInputs &in) const {
+        return hasOccluders(in) &&
+               HardShadows::penumbraWidthPixels(in.light, *in.occluders, in.grid.scale) <
+                   kSharpPenumbraPixels;
+    }
+    // Brings the coarse (draft, preview) or the full-resolution layer to `total` hard-shadow
+    // passes, each channel's on its own objects when the light's objects are tinted.
+    void addCoarsePasses(const RenderInputs &in, int total, WorkCounters &work) {
+        addHardPasses(coarse_, in, total, work);
+    }
+    void addFinePasses(const RenderInputs &in, int total, WorkCounters &work) {
+        addHardPasses(fine_, in, total, work);
+    }
+    // Marks the pixels where the full-resolution passes disagree (once per set of passes).
+    void classify(const RenderInputs &in);
+    // Up to `cap` samples per marked pixel (adaptive: a bounded batch within `budget`, the
+    // tiles with the most error first). e0Image: [oneShot final] the window's E0, already
+    // written (rowFloats apart), weighting the error estimate when no gel filter is kept.
+    void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
+                        WorkCounters &work, const float *e0Image = nullptr, int64_t e0RowFloats = 0,
+                        double progressFrom = 0.5);
+    // A level's last step: E0 times the ratio the state holds, kept or band by band.
+    PassReport writeLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats);
+    // A oneShot final's two writes: E0 band by band first (samples read it), progress from
+    // `from` to `to`; then the held ratio applied to it in place.
+    void writeUnshadowed(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
+                         double from, double to);
+    PassReport applyRatio(const RenderInputs &in, float *out, int64_t rowFloats);
+    PassReport report() const;
 
+  private:
     struct PenumbraTile {
         std::vector<uint32_t> pixels;  // indices into the hard-shadow region
         int samples = 0;
@@ -152,43 +188,12 @@ class RenderState {
         bool converged = false;
     };
 
-    // Hard-shadow passes on one grid (the output grid, or kCoarseFactor times coarser).
-    struct ShadowLayer {
-        std::optional<ShadowKey> key;
-        std::unique_ptr<HardShadows> shadows;      // every channel's, or a tinted light's red
-        std::unique_ptr<HardShadows> green, blue;  // a tinted light's (else null)
-        // Channel c's passes (0, 1, 2).
-        const HardShadows &channel(int c) const {
-            return c == 1 && green ? *green : c == 2 && blue ? *blue : *shadows;
-        }
-        bool tinted() const { return bool(green); }
-        PixelGrid grid;
-        TileWindow region{0, 0, 0, 0};
-        int factor = 1;
-        bool stale = true;  // the key changed; buffers are reset on first use (lazily)
-        bool active() const { return shadows && !stale && shadows->passes() > 0; }
-    };
-
-    // How a changed gel filter starts: at full resolution now, or with a coarser stand-in
-    // (twice coarser for draft, four times for a progressive pass's first image) until
-    // refineGel() completes the full one.
-    // (None: no filter is kept; a oneShot call filters band by band.)
-    enum class GelStart { Full, Preview, FirstLook, None };
-    void sync(const RenderInputs &in, WorkCounters &work, GelStart gelStart);
     // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
     // few bands of the convolution); swaps it in when complete.
     void refineGel(const RenderInputs &in, WorkCounters &work);
-    bool syncLayer(ShadowLayer &layer, const RenderInputs &in, const OccluderSet &occluders,
-                   int factor, int halo);
     // Brings the layer to `total` passes, each channel's on its own objects when the light's
     // objects are tinted.
     void addHardPasses(ShadowLayer &layer, const RenderInputs &in, int total, WorkCounters &work);
-    void classify(const RenderInputs &in);
-    // e0Image: [oneShot final] the window's E0, already written (rowFloats apart), weighting
-    // the error estimate when no gel filter is kept.
-    void samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                        WorkCounters &work, const float *e0Image = nullptr, int64_t e0RowFloats = 0,
-                        double progressFrom = 0.5);
     // Gbar and g for the current light and view, rebuilt only when they change (a progressive
     // pass runs many penumbra batches against the same light).
     const GeometryField &geometryFor(const RenderInputs &in);
@@ -227,9 +232,6 @@ class RenderState {
     // Progress rises from `from` to `to` over the bands.
     void writeBanded(const RenderInputs &in, Quality level, float *out, int64_t rowFloats,
                      bool shadows, double from, double to);
-    // A level's last step: E0 times the ratio the state holds, kept or band by band.
-    PassReport writeLevel(const RenderInputs &in, Quality level, float *out, int64_t rowFloats);
-    PassReport report() const;
     // The objects the coarse grid's passes test (the coarse masks when the caller has them).
     const OccluderSet &coarseSetOf(const RenderInputs &in) const {
         return in.coarseOccluders ? *in.coarseOccluders : *in.occluders;
@@ -241,19 +243,10 @@ class RenderState {
     }
     // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
     bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
-    bool hasOccluders(const RenderInputs &in) const {
-        return in.occluders && !in.occluders->empty();
-    }
-    // The preview's passes go to the full-resolution layer (sharp shadows, above).
-    bool sharpShadows(const RenderInputs &in) const {
-        return hasOccluders(in) && HardShadows::penumbraWidthPixels(in.light, *in.occluders,
-                                                                    in.grid.scale) <
-                                       kSharpPenumbraPixels;
-    }
 
     mutable WritePlan plan_;
     std::unique_ptr<UnshadowedParts> e0_;  // E0's parts
-    ShadowLayer fine_, coarse_;
+    ShadowLayer fine_{1}, coarse_{kCoarseFactor};
     bool classified_ = false;  // (by fine_'s passes as they are: a pass added clears it)
     // The pixels classify() looked at: the passes' touched window grown by its dilation (a
     // grown pixel may lie beyond every pass's shadow work, and still be sampled).
