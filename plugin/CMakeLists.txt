@@ -43,7 +43,7 @@ add_library(dlls_core STATIC
     src/render/render_state.cpp
     src/render/scene_caches.cpp
     src/render/scene_render.cpp
-    src/render/penumbra_sampling.cpp
+    src/render/penumbra_sampler.cpp
     src/render/composition.cpp
     src/render/progressive.cpp
     src/render/shadow_layer.cpp

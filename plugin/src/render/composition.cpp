@@ -19,7 +19,7 @@ using namespace render_state_detail;
 
 RenderState::HeldRatio RenderState::heldRatio() const {
     // The full-resolution passes show once they can classify (16), the coarse ones before.
-    if (fine_.active() && classified_) return HeldRatio::Fine;
+    if (fine_.active() && penumbra_.classified()) return HeldRatio::Fine;
     return coarse_.active() ? HeldRatio::Coarse : HeldRatio::None;
 }
 
@@ -120,22 +120,23 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         hard[1] = tinted ? channel[1]->visibility(i, j) : hard[0];
                         hard[2] = tinted ? channel[2]->visibility(i, j) : hard[0];
                     };
-                    const TileWindow &touched = classifiedWindow_;
+                    const TileWindow &touched = penumbra_.window();
                     if (j < touched.y0 || j >= touched.y1) continue;
                     // Only where some pass found a shadow, or a penumbra was sampled, does the
                     // ratio differ from 1.
                     const int i0 = std::max(fp.x0, touched.x0), i1 = std::min(fp.x1, touched.x1);
                     const double passes = fine->meanPasses();
                     // The row's slots, indexed by i - r.x0 (no pointer before the array).
-                    const int32_t *slots =
-                        classified_ ? &slot_[size_t(j - r.y0) * (r.x1 - r.x0)] : nullptr;
+                    const int32_t *slots = penumbra_.classified()
+                                               ? penumbra_.slots(size_t(j - r.y0) * (r.x1 - r.x0))
+                                               : nullptr;
                     for (int i = i0; i < i1; ++i) {
                         float *p = px + int64_t(i - fp.x0) * 3;
                         // Outside penumbrae, and in penumbra pixels with fewer than 8 samples
                         // (noisier than the passes; their sums start at their first visit),
                         // the passes' visibility.
                         const int32_t slot = slots ? slots[i - r.x0] : -1;
-                        const double taken = slot >= 0 ? slotSamples_[size_t(slot)] : 0;
+                        const double taken = slot >= 0 ? penumbra_.samplesIn(slot) : 0;
                         float hard[3];
                         hardAt(i, hard);
                         if (taken < 8) {
@@ -147,7 +148,7 @@ void RenderState::writeRows(const RenderInputs &in, const WritePlan &plan,
                         // fading to none at 2K samples: the first samples cannot make the
                         // estimate worse than the passes, and from 2K on the estimate is the
                         // sampled ratio alone (unbiased).
-                        const PenumbraSums &s = sums_[size_t(slot)];
+                        const PenumbraSums &s = penumbra_.sums(slot);
                         if (taken >= 2 * passes) {
                             for (int c = 0; c < 3; ++c) {
                                 const double den = s.weight(c);

@@ -82,10 +82,11 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                 auto classifyReady = [&] {
                     return fine_.active() && fine_.passes() >= kClassifyPasses;
                 };
-                while (!classified_ && fits(classifyReady() ? classifyMicros_ : hardPassMicros_)) {
+                while (!penumbra_.classified() &&
+                       fits(classifyReady() ? classifyMicros_ : hardPassMicros_)) {
                     if (classifyReady()) {
                         timed(classifyMicros_, [&] { classify(in); });
-                        converged_ = tiles_.empty();
+                        converged_ = penumbra_.empty();
                         continue;
                     }
                     // Passes differ in cost (their emitter points move the shadows): the
@@ -98,11 +99,10 @@ PassReport RenderState::advance(const RenderInputs &in, float *out, int64_t rowF
                     hardPassMicros_ = firstOfSet ? micros : std::max(hardPassMicros_, micros);
                 }
                 // 4. Penumbra samples in small batches.
-                while (classified_ && !converged_ && fits(batchMicros_))
+                while (penumbra_.classified() && !converged_ && fits(batchMicros_))
                     timed(batchMicros_, [&] {
                         samplePenumbra(in, progressiveCap(in), int(kBatchSampleBudget), true, work);
-                        converged_ = std::all_of(tiles_.begin(), tiles_.end(),
-                                                 [](const PenumbraTile &t) { return t.converged; });
+                        converged_ = penumbra_.converged();
                     });
             }
         }

@@ -57,21 +57,18 @@ void RenderState::sync(const RenderInputs &in, WorkCounters &work, GelStart gelS
         const int halo = 1 + (radius == kSampleEverywhere ? 0 : radius);
         const bool tinted = bool(in.channelOccluders[0]);
         if (fine_.sync(in, *in.occluders, halo, tinted)) {
-            classified_ = false;
-            tiles_.clear();
+            penumbra_.invalidate();
             resetSamples = true;
         }
         if (coarse_.sync(in, coarseSetOf(in), 2, tinted)) resetSamples = true;
     } else if (fine_.exists() || coarse_.exists()) {
         fine_.clear();
         coarse_.clear();
-        classified_ = false;
-        tiles_.clear();
+        penumbra_.invalidate();
         resetSamples = true;
     }
     if (resetSamples) {
-        for (PenumbraTile &t : tiles_) t = {std::move(t.pixels), 0, 0, 0, false};
-        std::fill(slotSamples_.begin(), slotSamples_.end(), 0);
+        penumbra_.restart();
         pass_ = 0;
         converged_ = false;
     }
@@ -90,7 +87,7 @@ void RenderState::addHardPasses(ShadowLayer &layer, const RenderInputs &in, int 
         },
         [&](int c) { return stage(in, 0.1 + 0.4 * c / channels, 0.1 + 0.4 * (c + 1) / channels); },
         work);
-    if (added && !coarse) classified_ = false;  // the passes it classified changed
+    if (added && !coarse) penumbra_.unclassify();  // the passes it classified changed
 }
 
 void RenderState::refineGel(const RenderInputs &in, WorkCounters &work) {
@@ -138,11 +135,7 @@ PassReport RenderState::report() const {
     PassReport r;
     r.pass = pass_;
     r.hardPasses = fine_.active() ? fine_.passes() : coarse_.active() ? coarse_.passes() : 0;
-    for (const PenumbraTile &t : tiles_) {
-        r.penumbraSamples = std::max(r.penumbraSamples, t.samples);
-        r.penumbraPixels += t.pixels.size();
-        r.estimatedError = std::max(r.estimatedError, t.error);
-    }
+    penumbra_.addTo(r);
     r.converged = converged_;
     return r;
 }
@@ -167,6 +160,21 @@ PassReport RenderState::applyRatio(const RenderInputs &in, float *out, int64_t r
     const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
     writeRows(in, planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
     return report();
+}
+
+void RenderState::classify(const RenderInputs &in) {
+    penumbra_.classify(in, fine_);
+}
+
+void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
+                                 WorkCounters &work, const float *e0Image, int64_t e0RowFloats,
+                                 double progressFrom) {
+    PenumbraWeights weights;
+    weights.gel = e0_->gel.get();
+    weights.geometry = [&]() -> const GeometryField & { return geometryFor(in); };
+    weights.e0Image = e0Image;
+    weights.e0RowFloats = e0RowFloats;
+    penumbra_.sample(in, fine_, weights, cap, budget, adaptive, work, progressFrom);
 }
 
 }  // namespace dlls

@@ -1,10 +1,11 @@
 // render_state.h: the state the fast quality levels and progressive refinement build, over
 // caches that each gesture invalidates only as far as it must: the unshadowed light's parts,
-// two ShadowLayers of hard-shadow passes (render/shadow_layer.h: full resolution and coarse),
-// the penumbra tiles and their sums. Its public steps are what the levels compose (they are
-// functions side by side, render/quality_levels.h, the reference among them; the state never
-// calls them); its files: render_state.cpp (the caches), penumbra_sampling.cpp,
-// composition.cpp (E0 R, row by row or band by band) and progressive.cpp (the scheduler).
+// two ShadowLayers of hard-shadow passes (render/shadow_layer.h: full resolution and coarse)
+// and a PenumbraSampler (render/penumbra_sampler.h: the marked pixels and their samples). Its
+// public steps are what the levels compose (they are functions side by side,
+// render/quality_levels.h, the reference among them; the state never calls them); its files:
+// render_state.cpp (the caches), composition.cpp (E0 R, row by row or band by band) and
+// progressive.cpp (the scheduler).
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/geometry_field.h, gel_filter.h)
 //
@@ -43,6 +44,7 @@
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
 #include "render/hard_shadows.h"
+#include "render/penumbra_sampler.h"
 #include "render/penumbra_sums.h"
 #include "render/quality.h"
 #include "render/shadow_layer.h"
@@ -180,14 +182,6 @@ class RenderState {
     PassReport report() const;
 
   private:
-    struct PenumbraTile {
-        std::vector<uint32_t> pixels;  // indices into the hard-shadow region
-        int samples = 0;
-        double error = 0;  // RMS error estimate at errorSamples samples
-        int errorSamples = 0;
-        bool converged = false;
-    };
-
     // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
     // few bands of the convolution); swaps it in when complete.
     void refineGel(const RenderInputs &in, WorkCounters &work);
@@ -247,17 +241,9 @@ class RenderState {
     mutable WritePlan plan_;
     std::unique_ptr<UnshadowedParts> e0_;  // E0's parts
     ShadowLayer fine_{1}, coarse_{kCoarseFactor};
-    bool classified_ = false;  // (by fine_'s passes as they are: a pass added clears it)
-    // The pixels classify() looked at: the passes' touched window grown by its dilation (a
-    // grown pixel may lie beyond every pass's shadow work, and still be sampled).
-    TileWindow classifiedWindow_{0, 0, 0, 0};
-    std::vector<PenumbraTile> tiles_;
-    std::unique_ptr<PenumbraSums[]> sums_;  // per penumbra pixel
-    std::vector<int32_t> slot_;             // region pixel -> sums_ slot, -1 outside penumbrae
-    std::vector<int32_t> slotSamples_;      // samples in each slot's sums
+    PenumbraSampler penumbra_;  // (classified by fine_'s passes as they are)
     int pass_ = 0;
     bool converged_ = false;
-    size_t cursor_ = 0;  // round-robin start among active penumbra tiles
     // Wall time of the last progressive unit of each kind (to keep passes within budget).
     // (A kind not yet timed is assumed to take 10 ms.)
     double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4,

@@ -1,5 +1,6 @@
 // render_state_internal.h: what the files of RenderState share (render_state.cpp: caches and
-// levels; penumbra_sampling.cpp; composition.cpp; progressive.cpp). Not for other code.
+// levels; composition.cpp; progressive.cpp) and the parts it is made of (shadow_layer.cpp,
+// penumbra_sampler.cpp). Not for other code.
 #pragma once
 
 #include <chrono>

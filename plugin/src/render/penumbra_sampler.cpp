@@ -1,6 +1,4 @@
-// penumbra_sampling.cpp: RenderState's penumbra classification and adaptive per-pixel
-// samples (the sums of render/penumbra_sums.h).
-#include "render/render_state.h"
+#include "render/penumbra_sampler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,15 +9,16 @@
 #include "render/footprint.h"
 #include "render/geometry_field.h"
 #include "render/irradiance.h"
+#include "render/render_state.h"
 #include "render/render_state_internal.h"
 
 namespace dlls {
 
 using namespace render_state_detail;
 
-void RenderState::classify(const RenderInputs &in) {
-    if (!fine_.exists() || classified_) return;
-    const HardShadows &fine = fine_.shadows();
+void PenumbraSampler::classify(const RenderInputs &in, const ShadowLayer &layer) {
+    if (!layer.exists() || classified_) return;
+    const HardShadows &fine = layer.shadows();
     classified_ = true;
     tiles_.clear();
     sums_.reset();
@@ -27,10 +26,10 @@ void RenderState::classify(const RenderInputs &in) {
     const int w = r.x1 - r.x0, h = r.y1 - r.y0;
     slot_.assign(size_t(std::max(0, w)) * std::max(0, h), -1);
     // A tinted light's channels: a pixel is mixed where any channel's passes disagree.
-    const int channels = fine_.tinted() ? 3 : 1;
+    const int channels = layer.tinted() ? 3 : 1;
     TileWindow t = fine.touched();
-    for (int c = 1; c < channels; ++c) t = unite(t, fine_.channel(c).touched());
-    classifiedWindow_ = t;
+    for (int c = 1; c < channels; ++c) t = unite(t, layer.channel(c).touched());
+    window_ = t;
     if (emptyWindow(t)) return;
     // Pixels where the passes disagree, grown by the gap a penumbra fringe can hide between
     // neighbouring emitter points (and one pixel for the sweep's digital lines).
@@ -42,7 +41,7 @@ void RenderState::classify(const RenderInputs &in) {
     const int y0 = everywhere ? r.y0 : std::max(r.y0, t.y0 - radius);
     const int y1 = everywhere ? r.y1 : std::min(r.y1, t.y1 + radius);
     const int bw = x1 - x0, bh = y1 - y0;
-    classifiedWindow_ = {x0, y0, x1, y1};
+    window_ = {x0, y0, x1, y1};
     std::vector<uint8_t> grown(size_t(bw) * bh, everywhere ? 1 : 0);
     if (!everywhere) {
         std::vector<int> count(size_t(bw) * bh, 0);
@@ -55,7 +54,7 @@ void RenderState::classify(const RenderInputs &in) {
                     std::fill(mixed.begin(), mixed.end(), uint8_t(0));
                     if (j + y0 >= t.y0 && j + y0 < t.y1)
                         for (int c = 0; c < channels; ++c) {
-                            const HardShadows &passes = fine_.channel(c);
+                            const HardShadows &passes = layer.channel(c);
                             for (int i = std::max(x0, t.x0); i < std::min(x1, t.x1); ++i)
                                 mixed[size_t(i - x0)] |= uint8_t(passes.mixed(i, j + y0));
                         }
@@ -97,7 +96,7 @@ void RenderState::classify(const RenderInputs &in) {
     const int tx0 = floorDiv(cx0, kTile), ty0 = floorDiv(cy0, kTile);
     const int tilesX = floorDiv(cx1 - 1, kTile) - tx0 + 1;
     const int tilesY = floorDiv(cy1 - 1, kTile) - ty0 + 1;
-    std::vector<PenumbraTile> tiles(size_t(tilesX) * tilesY);
+    std::vector<Tile> tiles(size_t(tilesX) * tilesY);
     int32_t slots = 0;
     for (int j = cy0; j < cy1; ++j)
         for (int i = cx0; i < cx1; ++i) {
@@ -107,7 +106,7 @@ void RenderState::classify(const RenderInputs &in) {
             tiles[size_t(floorDiv(j, kTile) - ty0) * tilesX + (floorDiv(i, kTile) - tx0)]
                 .pixels.push_back(uint32_t(index));
         }
-    for (PenumbraTile &tile : tiles)
+    for (Tile &tile : tiles)
         if (!tile.pixels.empty()) tiles_.push_back(std::move(tile));
     // Uninitialized: each tile zeroes its slots on its first visit (in the parallel batches;
     // zeroing 15 doubles per penumbra pixel here took most of the classification's time).
@@ -115,13 +114,13 @@ void RenderState::classify(const RenderInputs &in) {
     slotSamples_.assign(size_t(slots), 0);
 }
 
-void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bool adaptive,
-                                 WorkCounters &work, const float *e0Image, int64_t e0RowFloats,
-                                 double progressFrom) {
+void PenumbraSampler::sample(const RenderInputs &in, const ShadowLayer &layer,
+                             const PenumbraWeights &weights, int cap, int budget, bool adaptive,
+                             WorkCounters &work, double progressFrom) {
     if (tiles_.empty()) return;
-    std::vector<PenumbraTile *> active;
+    std::vector<Tile *> active;
     int64_t activePixels = 0;
-    for (PenumbraTile &t : tiles_)
+    for (Tile &t : tiles_)
         if (!t.converged && t.samples < cap) {
             active.push_back(&t);
             activePixels += int64_t(t.pixels.size());
@@ -137,15 +136,15 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         // equal sample counts against plain round robin: overhead spot penumbra 1.03 -> 0.88 %,
         // poster 0.99 -> 0.86 %.
         std::rotate(active.begin(), active.begin() + long(cursor_ % active.size()), active.end());
-        auto priority = [](const PenumbraTile &t) {
+        auto priority = [](const Tile &t) {
             if (t.errorSamples == 0) return std::numeric_limits<double>::infinity();
             const double e = std::max(t.error, kTileErrorTarget) *
                              std::pow(double(t.errorSamples) / t.samples, 0.75);
             return e * e / t.samples;
         };
-        std::vector<std::pair<double, PenumbraTile *>> ranked;
+        std::vector<std::pair<double, Tile *>> ranked;
         ranked.reserve(active.size());
-        for (PenumbraTile *t : active) ranked.emplace_back(priority(*t), t);
+        for (Tile *t : active) ranked.emplace_back(priority(*t), t);
         std::stable_sort(ranked.begin(), ranked.end(),
                          [](const auto &a, const auto &b) { return a.first > b.first; });
         for (size_t k = 0; k < ranked.size(); ++k) active[k] = ranked[k].second;
@@ -165,8 +164,8 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     const IrradianceEstimator estimator(in.light, in.gel.get(), in.occluders.get(), 1, in.seed);
     // The error estimate's weight per channel: E0 without its moment terms from the kept
     // filter, or the E0 already written.
-    const GeometryField *geometry = e0_->gel ? &geometryFor(in) : nullptr;
-    const TileWindow &r = fine_.shadows().region();
+    const GeometryField *geometry = weights.gel ? &weights.geometry() : nullptr;
+    const TileWindow &r = layer.shadows().region();
     const int rw = r.x1 - r.x0;
     // Each tile's samples this batch, then the work in chunks of a tile's pixels (so that the
     // threads share a batch of few, unequal tiles evenly).
@@ -179,7 +178,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     std::vector<int> batchOf(active.size(), 0);
     std::vector<Chunk> chunks;
     for (size_t a = 0; a < active.size(); ++a) {
-        const PenumbraTile &tile = *active[a];
+        const Tile &tile = *active[a];
         int batch = cap - tile.samples;
         if (adaptive) {
             const int64_t share =
@@ -201,7 +200,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
         [&](const TileWindow &range) {
             for (int c = range.y0; c < range.y1; ++c) {
                 Chunk &chunk = chunks[size_t(c)];
-                const PenumbraTile &tile = *active[chunk.tile];
+                const Tile &tile = *active[chunk.tile];
                 const int batch = batchOf[chunk.tile];
                 const int reached = tile.samples + batch;
                 const bool doubling = estimatesAt(reached);
@@ -227,10 +226,11 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
                     if (geometry) {
                         const double e0 = estimator.scale() * geometry->value(i, j).mean;
                         float f0[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-                        e0_->gel->sample(i, j, f0);
+                        weights.gel->sample(i, j, f0);
                         for (int ch = 0; ch < 3; ++ch) weight[ch] = e0 * f0[ch];
                     } else {
-                        const float *px = e0Image + int64_t(j - in.window.y0) * e0RowFloats +
+                        const float *px = weights.e0Image +
+                                          int64_t(j - in.window.y0) * weights.e0RowFloats +
                                           int64_t(i - in.window.x0) * 3;
                         for (int ch = 0; ch < 3; ++ch) weight[ch] = px[ch];
                     }
@@ -261,7 +261,7 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     // Per tile, its chunks in order (the sums do not depend on the threads).
     uint64_t samples = 0, pixels = 0;
     for (size_t a = 0, c = 0; a < active.size(); ++a) {
-        PenumbraTile &tile = *active[a];
+        Tile &tile = *active[a];
         const int batch = batchOf[a];
         if (batch <= 0) continue;
         double errorSquares = 0;
@@ -286,6 +286,23 @@ void RenderState::samplePenumbra(const RenderInputs &in, int cap, int budget, bo
     work.penumbraSamples += samples;
     work.penumbraPixels += pixels;
     work.shadowRays += samples;
+}
+
+void PenumbraSampler::restart() {
+    for (Tile &t : tiles_) t = {std::move(t.pixels), 0, 0, 0, false};
+    std::fill(slotSamples_.begin(), slotSamples_.end(), 0);
+}
+
+bool PenumbraSampler::converged() const {
+    return std::all_of(tiles_.begin(), tiles_.end(), [](const Tile &t) { return t.converged; });
+}
+
+void PenumbraSampler::addTo(PassReport &r) const {
+    for (const Tile &t : tiles_) {
+        r.penumbraSamples = std::max(r.penumbraSamples, t.samples);
+        r.penumbraPixels += t.pixels.size();
+        r.estimatedError = std::max(r.estimatedError, t.error);
+    }
 }
 
 }  // namespace dlls
