@@ -9,12 +9,30 @@
 #include "render/footprint.h"
 #include "render/geometry_field.h"
 #include "render/irradiance.h"
-#include "render/render_state.h"
-#include "render/render_state_internal.h"
+#include "render/render_inputs.h"
 
 namespace dlls {
 
-using namespace render_state_detail;
+namespace {
+
+inline constexpr double kTileErrorTarget = 0.25 / 255;  // per-tile RMS error estimate to stop at
+inline constexpr int kMinSamplesToStop = 64;
+// Fewest samples a tile takes per visit: setting up a pixel (its sampler, sums, slot, the
+// objects its rays can reach) is paid per visit, and the rays are computed 16 at a time
+// (overhead spot: 8 per visit gave 20.5 M samples in the first second, 32 gave 23.4 M).
+inline constexpr int64_t kSamplesPerVisit = 32;
+// Pixels per unit of parallel work within a batch.
+inline constexpr uint32_t kChunkPixels = 128;
+// QMC error at N from the change since N/2: e(N/2) - e(N) = e(N) (2^0.75 - 1) for the
+// N^-0.75 rate of a discontinuous integrand.
+inline constexpr double kHalvingToError = 1 / (1.6817928305074290 - 1);
+
+// Whether a tile estimates its error on reaching n samples (each doubling from 32 on).
+inline bool estimatesAt(int n) {
+    return n >= 32 && (n & (n - 1)) == 0;
+}
+
+}  // namespace
 
 void PenumbraSampler::classify(const RenderInputs &in, const ShadowLayer &layer) {
     if (!layer.exists() || classified_) return;

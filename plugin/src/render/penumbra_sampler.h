@@ -13,13 +13,30 @@
 #include "render/gel_filter.h"
 #include "render/geometry_field.h"
 #include "render/penumbra_sums.h"
+#include "render/render_inputs.h"
 #include "render/shadow_layer.h"
 #include "render/work_counters.h"
 
 namespace dlls {
 
-struct RenderInputs;
-struct PassReport;
+// How far classification grows the pixels where K passes disagree: over the fringe of a
+// penumbra that no pass's emitter point reached (edges move at most w = penumbraWidthPixels
+// over the emitter, K points leave gaps of about w / K along it; what no point saw hides less
+// than about 1/K of the emitter; the rim passes bound it to a sliver), plus one pixel for the
+// sweeps' digital lines. Measured on the poster with 8 interior passes: growing by w K^(-2/3)
+// instead (24 % more penumbra pixels) changed no error digit.
+// Beyond this, the gap between neighbouring passes' shadows is so wide that the passes say
+// little: every pixel is sampled instead (bounded by the window, and window independent).
+inline constexpr int kMaxClassifyRadius = 64;
+
+// The classification's dilation radius, or kSampleEverywhere.
+inline constexpr int kSampleEverywhere = -1;
+inline int classifyRadius(const Light &light, const OccluderSet &occluders, double scale,
+                          int passes) {
+    const double w = HardShadows::penumbraWidthPixels(light, occluders, scale);
+    const double radius = 1 + std::ceil(w / std::max(1, passes));
+    return radius <= kMaxClassifyRadius ? int(radius) : kSampleEverywhere;
+}
 
 // What weighs a pixel's error estimate: E0 from the kept filter (gel) and geometry (asked only
 // when samples are taken), or the window's E0 a one-shot final already wrote.

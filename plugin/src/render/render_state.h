@@ -47,6 +47,7 @@
 #include "render/penumbra_sampler.h"
 #include "render/penumbra_sums.h"
 #include "render/quality.h"
+#include "render/render_inputs.h"
 #include "render/shadow_layer.h"
 #include "render/unshadowed_image.h"
 #include "render/work_counters.h"
@@ -54,46 +55,6 @@
 #include "scene/scene.h"
 
 namespace dlls {
-
-struct RenderInputs {
-    std::shared_ptr<const OccluderSet> occluders;  // null or empty: nothing raised
-    // The same objects with masks at kCoarseFactor times coarser resolution (draft, preview);
-    // null: use `occluders`.
-    std::shared_ptr<const OccluderSet> coarseOccluders;
-    // When `occluders` is tinted: its objects transmitting each channel alone
-    // (OccluderSet::forChannel), fine and coarse. The hard-shadow passes run once per channel
-    // on these; the per-pixel samples trace each ray once for the three (render/irradiance.h).
-    std::array<std::shared_ptr<const OccluderSet>, 3> channelOccluders, channelCoarseOccluders;
-    Light light;
-    std::shared_ptr<const Gel> gel;  // null: white
-    PixelGrid grid;
-    TileWindow window;
-    int threads = 1;
-    uint64_t seed = 0;
-    int sampleCap = 0;  // penumbra samples per pixel (0: the level's default)
-    // Wall-time target of one progressive pass, writing included (each pass does at least
-    // one unit of work, so a tiny budget means one unit per pass).
-    int passBudgetMicros = 30000;
-    // Microseconds on a monotonic clock, what the budget is measured with; null: the steady
-    // clock. (Tests inject one, so how units group into passes is tested without timing.)
-    std::function<double()> clock;
-    // [optional] fraction done; returns true to cancel (RenderState then throws Cancelled).
-    std::function<bool(double)> progress;
-    // A stateless call that keeps nothing: draft and preview then filter the gel and compose E0
-    // a band of rows at a time into the output (the same values, without the full-window gel
-    // planes: 36 bytes per pixel with blur).
-    bool oneShot = false;
-};
-
-struct PassReport {
-    int pass = 0;  // passes since the state last reset
-    int hardPasses = 0;
-    int penumbraSamples = 0;  // most samples any penumbra pixel has
-    uint64_t penumbraPixels = 0;
-    double estimatedError = 0;  // largest per-tile RMS error estimate, irradiance units
-    bool converged = false;
-    int pixelSamples = 0;  // reference: samples per pixel (every pixel)
-};
 
 inline constexpr int kPreviewPasses = 8, kClassifyPasses = 16;
 // Draft and preview take their hard-shadow passes on a grid this many times coarser and

@@ -2,12 +2,9 @@
 
 #include "core/error.h"
 #include "render/footprint.h"
-#include "render/render_state.h"
-#include "render/render_state_internal.h"
+#include "render/render_inputs.h"
 
 namespace dlls {
-
-using render_state_detail::kTile;
 
 bool ShadowLayer::sync(const RenderInputs &in, const OccluderSet &objects, int halo, bool tinted) {
     const Light &l = in.light;

@@ -9,10 +9,9 @@
 
 #include "render/cache_keys.h"
 #include "render/hard_shadows.h"
+#include "render/render_inputs.h"
 
 namespace dlls {
-
-struct RenderInputs;
 
 class ShadowLayer {
   public:
