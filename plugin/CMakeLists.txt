@@ -27,29 +27,29 @@ add_library(dlls_core STATIC
     src/light/light_set_rules.cpp
     src/light/normalization.cpp
     src/pipeline/scene_pipeline.cpp
-    src/render/gel_filter.cpp
-    src/render/geometry_field.cpp
-    src/render/field_shadow_pass.cpp
-    src/render/hard_shadows.cpp
-    src/render/occluder_field.cpp
-    src/render/radial_field_pass.cpp
-    src/render/irradiance.cpp
+    src/render/unshadowed/gel_filter.cpp
+    src/render/unshadowed/geometry_field.cpp
+    src/render/shadows/field_shadow_pass.cpp
+    src/render/shadows/hard_shadows.cpp
+    src/render/shadows/occluder_field.cpp
+    src/render/shadows/radial_field_pass.cpp
+    src/render/sampling/irradiance.cpp
     src/render/light_set.cpp
-    src/render/reference_level.cpp
-    src/render/quality_levels.cpp
-    src/render/draft_level.cpp
-    src/render/preview_level.cpp
-    src/render/final_level.cpp
-    src/render/render_state.cpp
+    src/render/levels/reference_level.cpp
+    src/render/levels/quality_levels.cpp
+    src/render/levels/draft_level.cpp
+    src/render/levels/preview_level.cpp
+    src/render/levels/final_level.cpp
+    src/render/state/render_state.cpp
     src/render/scene_caches.cpp
     src/render/scene_render.cpp
-    src/render/penumbra_sampler.cpp
-    src/render/composition.cpp
-    src/render/progressive.cpp
-    src/render/shadow_layer.cpp
-    src/render/shadow_sweep.cpp
-    src/render/radial_sweep.cpp
-    src/render/unshadowed_image.cpp
+    src/render/sampling/penumbra_sampler.cpp
+    src/render/state/composition.cpp
+    src/render/state/progressive.cpp
+    src/render/shadows/shadow_layer.cpp
+    src/render/shadows/shadow_sweep.cpp
+    src/render/shadows/radial_sweep.cpp
+    src/render/unshadowed/unshadowed_image.cpp
     src/scene/edge_cells.cpp
     src/scene/packed_edge_cells.cpp
     src/scene/occluder_index.cpp

@@ -4,6 +4,7 @@ under Xvfb on a copy of the flagship sample, the result exported as SVG and PNG.
 
 Environment: DLLS_PLUGIN, DLLS_DEMO, DLLS_SOURCE_DIR."""
 import os
+import random
 import shutil
 import subprocess
 import sys
@@ -142,26 +143,26 @@ class InsideInkscape(unittest.TestCase):
 
 
 def private_display():
-    """(Xvfb process, DISPLAY) of a fresh X server of our own, once it accepts clients (servers
-    started at once may race for a number, and a loaded machine's may be slow: a server that
-    accepts no client within 20 s is replaced; what the last one said is in the error)."""
+    """(Xvfb process, DISPLAY) of a fresh X server of our own, once it accepts clients. The
+    number is drawn at random and a server that cannot have it (another holds its lock) or
+    accepts no client within 20 s is replaced: xvfb-run -a and -displayfd both lost races to
+    servers other tests start at the same time (-displayfd's server wrote its number again
+    while probing, and died of the closed pipe). What the last one said is in the error."""
     said = ""
-    for attempt in range(4):
-        read, write = os.pipe()
+    chooser = random.Random()
+    for attempt in range(12):
+        display = ":%d" % chooser.randrange(1000, 60000)
         with tempfile.TemporaryFile() as log:
-            server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
-                                       "1024x768x24", "-nolisten", "tcp"], pass_fds=(write,),
-                                      stderr=log)
-            os.close(write)
-            number = os.read(read, 16).decode().strip()
-            os.close(read)
-            display = ":" + number
+            server = subprocess.Popen(["Xvfb", display, "-noreset", "-screen", "0",
+                                       "1024x768x24", "-nolisten", "tcp"], stderr=log)
             env = dict(os.environ, DISPLAY=display)
             deadline = time.monotonic() + 20
-            while number and server.poll() is None and time.monotonic() < deadline:
+            while server.poll() is None and time.monotonic() < deadline:
                 if subprocess.run(["xdotool", "getdisplaygeometry"], env=env,
                                   capture_output=True).returncode == 0:
-                    return server, display
+                    time.sleep(0.2)  # (the answer was ours only if our server still runs)
+                    if server.poll() is None:
+                        return server, display
                 time.sleep(0.1)
             server.terminate()
             server.wait()

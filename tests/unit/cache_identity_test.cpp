@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "render/quality_levels.h"
-#include "render/render_state.h"
+#include "render/levels/quality_levels.h"
 #include "render/scene_caches.h"
+#include "render/state/render_state.h"
 #include "test_scene.h"
 
 // (GCC 12 reports the optional's payload as maybe uninitialized where it is constructed.)

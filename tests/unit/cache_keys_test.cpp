@@ -1,12 +1,12 @@
 // The light table's `feeds` column (light/light_fields.def) against the cache keys
-// (render/cache_keys.h): a change of each field changes exactly the keys of the caches the
+// (render/base/cache_keys.h): a change of each field changes exactly the keys of the caches the
 // table says it feeds, for a sun and for a lamp.
 #include <gtest/gtest.h>
 
 #include "light/light.h"
 #include "light/light_fields.h"
-#include "render/cache_keys.h"
-#include "render/footprint.h"
+#include "render/base/cache_keys.h"
+#include "render/base/footprint.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
 

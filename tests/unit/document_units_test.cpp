@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "render/quality_levels.h"
-#include "render/render_state.h"
+#include "render/levels/quality_levels.h"
+#include "render/state/render_state.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "exact_geometry.h"
-#include "render/irradiance.h"
-#include "render/quality.h"
-#include "render/quality_levels.h"
-#include "render/render_state.h"
+#include "render/base/quality.h"
+#include "render/levels/quality_levels.h"
+#include "render/sampling/irradiance.h"
+#include "render/state/render_state.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
 

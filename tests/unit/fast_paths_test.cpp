@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "render/gel_filter.h"
-#include "render/hard_shadows.h"
-#include "render/irradiance.h"
-#include "render/quality_levels.h"
-#include "render/radial_sweep.h"
-#include "render/reference_level.h"
-#include "render/render_state.h"
-#include "render/shadow_sweep.h"
+#include "render/levels/quality_levels.h"
+#include "render/levels/reference_level.h"
+#include "render/sampling/irradiance.h"
+#include "render/shadows/hard_shadows.h"
+#include "render/shadows/radial_sweep.h"
+#include "render/shadows/shadow_sweep.h"
+#include "render/state/render_state.h"
+#include "render/unshadowed/gel_filter.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 #include "test_scene.h"

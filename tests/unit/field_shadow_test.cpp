@@ -1,5 +1,5 @@
-// Hard-shadow passes through one occluder field (render/field_shadow_pass.h) against the exact
-// segment test (a yardstick that shares none of their code), against the per-object sweeps,
+// Hard-shadow passes through one occluder field (render/shadows/field_shadow_pass.h) against the
+// exact segment test (a yardstick that shares none of their code), against the per-object sweeps,
 // under window splits and thread counts (bit for bit), with partial objects multiplying once
 // per object, and with memory that does not grow with the number of resting objects.
 #include <gtest/gtest.h>
@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "light/light_params.h"
-#include "render/field_shadow_pass.h"
-#include "render/hard_shadows.h"
-#include "render/occluder_field.h"
+#include "render/base/work_counters.h"
 #include "render/scene_render.h"
-#include "render/work_counters.h"
+#include "render/shadows/field_shadow_pass.h"
+#include "render/shadows/hard_shadows.h"
+#include "render/shadows/occluder_field.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
 

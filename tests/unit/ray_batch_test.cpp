@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "image/gel.h"
-#include "render/irradiance.h"
+#include "render/sampling/irradiance.h"
 #include "scene/occluders.h"
 #include "test_scene.h"
 

@@ -8,7 +8,7 @@
 
 #include "composite/composite.h"
 #include "light/normalization.h"
-#include "render/irradiance.h"
+#include "render/sampling/irradiance.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 #include "test_scene.h"

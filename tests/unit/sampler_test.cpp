@@ -7,7 +7,7 @@
 #include <set>
 #include <vector>
 
-#include "render/sampler.h"
+#include "render/base/sampler.h"
 
 namespace dlls {
 namespace {

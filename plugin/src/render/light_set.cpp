@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
-#include "render/quality_levels.h"
+#include "render/levels/quality_levels.h"
 
 namespace dlls {
 namespace {

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/uninitialized.h"
-#include "render/render_state.h"
+#include "render/state/render_state.h"
 
 namespace dlls {
 

@@ -12,7 +12,7 @@
 
 #include "composite/composite.h"
 #include "core/parallel.h"
-#include "render/work_counters.h"
+#include "render/base/work_counters.h"
 #include "scene/occluders.h"
 #include "scene/scene.h"
 

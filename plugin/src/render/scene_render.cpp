@@ -4,7 +4,7 @@
 
 #include "composite/composite.h"
 #include "core/error.h"
-#include "render/irradiance.h"
+#include "render/sampling/irradiance.h"
 
 namespace dlls {
 namespace {
