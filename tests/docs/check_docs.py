@@ -2,7 +2,7 @@
 """The documentation as a reader meets it: every relative link in README.md and docs/*.md
 leads to a file of the repository (and, with #anchor, to a heading of that page); nothing in
 the repository points outside it (no ../ beyond its root, no design notes it does not hold);
-the README stays a front page."""
+the README stays a front page; every test a page names exists."""
 import pathlib
 import re
 import sys
@@ -48,6 +48,30 @@ class Links(unittest.TestCase):
         self.assertLessEqual(len(readme), 200)
         commands = [k for k, line in enumerate(readme[:12]) if line == "```sh"]
         self.assertEqual(len(commands), 2, "the README starts with its two commands")
+
+
+class TestNames(unittest.TestCase):
+    def test_every_test_the_docs_name_exists(self):
+        # `Suite.Name` (or `Suite.*`) in a page, for a suite the tests define: a TEST of that
+        # name (or prefix) exists, so a renamed or removed test cannot stay cited.
+        names = set()
+        for path in (ROOT / "tests").rglob("*.cpp"):
+            for m in re.finditer(r"TEST(?:_F|_P)?\(\s*(\w+)\s*,\s*(\w+)\s*\)",
+                                 path.read_text(encoding="utf-8")):
+                names.add(m.group(1) + "." + m.group(2))
+        suites = {n.split(".")[0] for n in names}
+        self.assertGreater(len(names), 100)
+        cited, missing = 0, []
+        for page in PAGES:
+            for m in re.finditer(r"`([A-Z]\w+)\.([A-Z]\w*)", page.read_text(encoding="utf-8")):
+                if m.group(1) not in suites:
+                    continue
+                cited += 1
+                full = m.group(1) + "." + m.group(2)
+                if not any(n.startswith(full) for n in names):
+                    missing.append(f"{page.name}: {full}")
+        self.assertGreater(cited, 30)
+        self.assertEqual(missing, [])
 
 
 class SelfContained(unittest.TestCase):
