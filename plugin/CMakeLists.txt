@@ -45,6 +45,7 @@ add_library(dlls_core STATIC
     src/render/scene_render.cpp
     src/render/sampling/penumbra_sampler.cpp
     src/render/state/composition.cpp
+    src/render/state/ratio_writer.cpp
     src/render/state/progressive.cpp
     src/render/shadows/shadow_layer.cpp
     src/render/shadows/shadow_sweep.cpp

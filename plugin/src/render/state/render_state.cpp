@@ -158,7 +158,7 @@ void RenderState::writeUnshadowed(const RenderInputs &in, Quality level, float *
 
 PassReport RenderState::applyRatio(const RenderInputs &in, float *out, int64_t rowFloats) {
     const TileWindow fp = pixelsCovering(lightFootprint(in.light), in.grid, in.window);
-    writeRows(in, planWrite(fp), nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
+    planWrite(fp).writeRows(in, nullptr, fp, in.window.y0, in.window.y1, out, rowFloats);
     return report();
 }
 

@@ -48,6 +48,7 @@
 #include "render/sampling/penumbra_sums.h"
 #include "render/shadows/hard_shadows.h"
 #include "render/shadows/shadow_layer.h"
+#include "render/state/ratio_writer.h"
 #include "render/unshadowed/coarse_taps.h"
 #include "render/unshadowed/gel_filter.h"
 #include "render/unshadowed/geometry_field.h"
@@ -163,24 +164,9 @@ class RenderState {
     // worse than it holds (a preview after a final of the same light shows the final's).
     enum class HeldRatio { None, Coarse, Fine };
     HeldRatio heldRatio() const;
-    // What writing needs besides E0: the passes that show and the coarse visibility, set up
-    // once per write, then used by every band of rows.
-    struct WritePlan {
-        const HardShadows *fine = nullptr, *coarse = nullptr;
-        const ShadowLayer *fineLayer = nullptr;  // fine's channels
-        int planes = 1;                          // coarseRows' channels: 1, or 3 (tinted)
-        TileWindow cv{0, 0, 0, 0};               // the padded coarse window coarseRows holds
-        std::vector<float> coarseRows;           // plane by plane
-        int cw = 0, ci0 = 0, ci1 = 0;
-        CoarseTaps taps;
-        std::vector<uint8_t> rowLit;
-    };
-    // (Filled into plan_, whose buffers a drag's frames reuse.)
-    const WritePlan &planWrite(const TileWindow &fp) const;
-    // Rows [y0, y1) of the window: E0 (over fp, zero beside it) times the shadow ratio. e0
-    // null: the rows already hold E0 (a oneShot final), only the ratio is applied.
-    void writeRows(const RenderInputs &in, const WritePlan &plan, const UnshadowedImage *e0,
-                   const TileWindow &fp, int y0, int y1, float *out, int64_t rowFloats) const;
+    // The writer of the ratio the state holds, set up for one write (in writer_, whose buffers
+    // a drag's frames reuse).
+    const RatioWriter &planWrite(const TileWindow &fp) const;
     void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
                int64_t rowFloats) const;
     // A oneShot call: E0 band by band (see RenderInputs::oneShot), times the shadow ratio
@@ -200,7 +186,7 @@ class RenderState {
     // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
     bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
 
-    mutable WritePlan plan_;
+    mutable RatioWriter writer_;
     std::unique_ptr<UnshadowedParts> e0_;  // E0's parts
     ShadowLayer fine_{1}, coarse_{kCoarseFactor};
     PenumbraSampler penumbra_;  // (classified by fine_'s passes as they are)
