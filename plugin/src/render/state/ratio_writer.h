@@ -28,15 +28,16 @@ class RatioWriter {
                    int y1, float *out, int64_t rowFloats) const;
 
   private:
-    const HardShadows *fine = nullptr, *coarse = nullptr;
-    const ShadowLayer *fineLayer = nullptr, *coarseLayer = nullptr;
-    const PenumbraSampler *penumbra = nullptr;
-    int planes = 1;                 // coarseRows' channels: 1, or 3 (tinted)
-    TileWindow cv{0, 0, 0, 0};      // the padded coarse window coarseRows holds
-    std::vector<float> coarseRows;  // plane by plane
-    int cw = 0, ci0 = 0, ci1 = 0;
-    CoarseTaps taps;
-    std::vector<uint8_t> rowLit;
+    const HardShadows *fine_ = nullptr, *coarse_ = nullptr;
+    const ShadowLayer *fineLayer_ = nullptr, *coarseLayer_ = nullptr;
+    const PenumbraSampler *penumbra_ = nullptr;
+    int planes_ = 1;                 // coarseRows_' channels: 1, or 3 (tinted)
+    TileWindow cv_{0, 0, 0, 0};      // the padded coarse window coarseRows_ holds
+    std::vector<float> coarseRows_;  // plane by plane
+    // The output columns [ci0_, ci1_) the coarse cells' taps cover, the window's width cw_.
+    int cw_ = 0, ci0_ = 0, ci1_ = 0;
+    CoarseTaps taps_;
+    std::vector<uint8_t> rowLit_;  // per coarse row: lit throughout
 };
 
 }  // namespace dlls

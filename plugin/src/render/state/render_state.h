@@ -1,11 +1,12 @@
 // render_state.h: the state the fast quality levels and progressive refinement build, over
 // caches that each gesture invalidates only as far as it must: the unshadowed light's parts,
 // two ShadowLayers of hard-shadow passes (render/shadows/shadow_layer.h: full resolution and
-// coarse) and a PenumbraSampler (render/sampling/penumbra_sampler.h: the marked pixels and their
-// samples). Its public steps are what the levels compose (they are functions side by side,
-// render/levels/quality_levels.h, the reference among them; the state never calls them); its files:
-// render_state.cpp (the caches), composition.cpp (E0 R, row by row or band by band) and
-// progressive.cpp (the scheduler).
+// coarse), a PenumbraSampler (render/sampling/penumbra_sampler.h: the marked pixels and their
+// samples) and a RatioWriter (ratio_writer.h: the held ratio over E0, row by row). Its public
+// steps are what the levels compose (functions side by side, render/levels/quality_levels.h,
+// the reference among them; the state never calls them); its files: render_state.cpp (the
+// caches), composition.cpp (the writes, kept or band by band) and progressive.cpp (the
+// scheduler).
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/unshadowed/geometry_field.h,
 //   gel_filter.h)
