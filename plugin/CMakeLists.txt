@@ -46,7 +46,7 @@ add_library(dlls_core STATIC
     src/render/sampling/penumbra_sampler.cpp
     src/render/state/composition.cpp
     src/render/state/ratio_writer.cpp
-    src/render/state/progressive.cpp
+    src/render/state/progressive_scheduler.cpp
     src/render/shadows/shadow_layer.cpp
     src/render/shadows/shadow_sweep.cpp
     src/render/shadows/radial_sweep.cpp

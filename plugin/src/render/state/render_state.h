@@ -2,11 +2,12 @@
 // caches that each gesture invalidates only as far as it must: the unshadowed light's parts,
 // two ShadowLayers of hard-shadow passes (render/shadows/shadow_layer.h: full resolution and
 // coarse), a PenumbraSampler (render/sampling/penumbra_sampler.h: the marked pixels and their
-// samples) and a RatioWriter (ratio_writer.h: the held ratio over E0, row by row). Its public
-// steps are what the levels compose (functions side by side, render/levels/quality_levels.h,
-// the reference among them; the state never calls them); its files: render_state.cpp (the
-// caches), composition.cpp (the writes, kept or band by band) and progressive.cpp (the
-// scheduler).
+// samples), a RatioWriter (ratio_writer.h: the held ratio over E0, row by row) and a
+// ProgressiveScheduler (progressive_scheduler.h: advance()'s timed passes). Its public steps
+// are what the levels and the scheduler compose (the levels are functions side by side,
+// render/levels/quality_levels.h, the reference among them; the state never calls them); its
+// own files: render_state.cpp (the caches) and composition.cpp (the writes, kept or band by
+// band).
 //
 //   E(p) = E0(p) R(p),  E0 = I_c N Gbar(p) F0(p)  (render/unshadowed/geometry_field.h,
 //   gel_filter.h)
@@ -49,6 +50,7 @@
 #include "render/sampling/penumbra_sums.h"
 #include "render/shadows/hard_shadows.h"
 #include "render/shadows/shadow_layer.h"
+#include "render/state/progressive_scheduler.h"
 #include "render/state/ratio_writer.h"
 #include "render/unshadowed/coarse_taps.h"
 #include "render/unshadowed/gel_filter.h"
@@ -99,7 +101,9 @@ class RenderState {
 
     // One bounded progressive pass; writes the current estimate. (One call at a level is the
     // level's own function, render/levels/quality_levels.h, composing the steps below.)
-    PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work);
+    PassReport advance(const RenderInputs &in, float *out, int64_t rowFloats, WorkCounters &work) {
+        return scheduler_.pass(*this, in, out, rowFloats, work);
+    }
 
     // The steps the levels compose, in the order a level takes them.
     //
@@ -145,10 +149,33 @@ class RenderState {
     PassReport applyRatio(const RenderInputs &in, float *out, int64_t rowFloats);
     PassReport report() const;
 
-  private:
+    // What the progressive scheduler reads and marks besides the steps above.
+    // The full-resolution and coarse passes, the penumbra sampler.
+    const ShadowLayer &fineLayer() const { return fine_; }
+    const ShadowLayer &coarseLayer() const { return coarse_; }
+    const PenumbraSampler &penumbra() const { return penumbra_; }
     // One bounded unit toward the full-resolution gel filter (the gel-pixel averaging, or a
     // few bands of the convolution); swaps it in when complete.
     void refineGel(const RenderInputs &in, WorkCounters &work);
+    // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
+    bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
+    // E0 kept (materialised); keep it (when it is the same as the last call's), or only bring
+    // it up to date (currentUnshadowed).
+    bool unshadowedStored() const { return e0_->unshadowed.materialised(); }
+    void storeUnshadowed(const RenderInputs &in) { unshadowedFor(in, true); }
+    const UnshadowedImage &currentUnshadowed(const RenderInputs &in) {
+        return unshadowedFor(in, false);
+    }
+    // E0 times the held ratio over the window.
+    void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
+               int64_t rowFloats) const;
+    // Whether the estimate is final; a progressive pass counts itself and says when it
+    // converged.
+    bool converged() const { return converged_; }
+    void beginPass() { ++pass_; }
+    void markConverged(bool converged) { converged_ = converged; }
+
+  private:
     // Brings the layer to `total` passes, each channel's on its own objects when the light's
     // objects are tinted.
     void addHardPasses(ShadowLayer &layer, const RenderInputs &in, int total, WorkCounters &work);
@@ -168,8 +195,6 @@ class RenderState {
     // The writer of the ratio the state holds, set up for one write (in writer_, whose buffers
     // a drag's frames reuse).
     const RatioWriter &planWrite(const TileWindow &fp) const;
-    void write(const RenderInputs &in, const UnshadowedImage &e0, float *out,
-               int64_t rowFloats) const;
     // A oneShot call: E0 band by band (see RenderInputs::oneShot), times the shadow ratio
     // unless `shadows` is false (final applies it after sampling, which reads E0).
     // Progress rises from `from` to `to` over the bands.
@@ -184,8 +209,6 @@ class RenderState {
         const auto &set = in.channelCoarseOccluders[size_t(c)];
         return coarse && set ? *set : *in.channelOccluders[size_t(c)];
     }
-    // The gel filter is a coarser stand-in (draft, first look) for the full-resolution one.
-    bool gelIsStandIn() const { return e0_->gel && e0_->gel->standIn(); }
 
     mutable RatioWriter writer_;
     std::unique_ptr<UnshadowedParts> e0_;  // E0's parts
@@ -193,11 +216,7 @@ class RenderState {
     PenumbraSampler penumbra_;  // (classified by fine_'s passes as they are)
     int pass_ = 0;
     bool converged_ = false;
-    // Wall time of the last progressive unit of each kind (to keep passes within budget).
-    // (A kind not yet timed is assumed to take 10 ms.)
-    double hardPassMicros_ = 1e4, batchMicros_ = 1e4, writeMicros_ = 0, gelUnitMicros_ = 1e4,
-           classifyMicros_ = 1e4;
-    double coarsePassMicros_ = 0;  // per preview pass (0 until timed: the first preview is whole)
+    ProgressiveScheduler scheduler_;  // advance()'s timings
 };
 
 }  // namespace dlls

@@ -1,6 +1,5 @@
-// render_state_internal.h: what the files of RenderState share (render_state.cpp: caches and
-// levels; composition.cpp; progressive.cpp) and the parts it is made of (shadow_layer.cpp,
-// penumbra_sampler.cpp). Not for other code.
+// render_state_internal.h: what RenderState's files share (render_state.cpp, composition.cpp)
+// with its scheduler (progressive_scheduler.cpp). Not for other code.
 #pragma once
 
 #include <chrono>
