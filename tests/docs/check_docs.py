@@ -74,6 +74,25 @@ class TestNames(unittest.TestCase):
         self.assertEqual(missing, [])
 
 
+class Paths(unittest.TestCase):
+    def test_every_source_path_a_page_names_exists(self):
+        # `room/file.cpp` and the like: in the repository (at its root, plugin/src, sdk/include,
+        # sdk/python), or in the installed tree (include/, share/, lib/), or generated at build
+        # time (dlls_plugin_dir.h). A file moved without its mention fails here.
+        path = re.compile(r"`([\w./-]+/[\w.-]+\.(?:h|hpp|c|cpp|py|cmake|def|sh|inx|json|svg|csv|png))`")
+        bases = [ROOT, ROOT / "plugin" / "src", ROOT / "sdk" / "include", ROOT / "sdk" / "python"]
+        missing = []
+        for page in PAGES:
+            for m in path.finditer(page.read_text(encoding="utf-8")):
+                name = m.group(1)
+                if name.startswith(("include/", "share/", "lib/")) or name.endswith(
+                        "dlls_plugin_dir.h"):
+                    continue
+                if not any((base / name).exists() for base in bases):
+                    missing.append(f"{page.name}: {name}")
+        self.assertEqual(missing, [])
+
+
 class SelfContained(unittest.TestCase):
     def test_nothing_points_outside_the_repository(self):
         # Design notes the project started from live outside it; the docs say it in their own
