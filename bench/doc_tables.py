@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The docs' benchmark tables (Markdown), generated from dlls-bench's CSV files.
-Usage: bench/doc_tables.py --update   regenerates every table marked in docs/*.md
+Usage: bench/doc_tables.py --update   regenerates every table marked in README.md and docs/*.md
        bench/doc_tables.py --check    fails when a marked table differs from its CSVs
        bench/doc_tables.py --NAME CSV...   prints one table (NAME: levels bench.csv regions.csv;
                                            gestures, drags bench.csv; process, lights, glass,
@@ -115,6 +115,21 @@ def levels_table(rows, regions):
             print("| " + " | ".join(cells) + " |")
 
 
+def glance_table(rows):
+    """The front page's: each sample's levels, time and error against the converged
+    reference, 1920 x 1080."""
+    print("| sample | draft | preview | final |")
+    print("|---|---|---|---|")
+    scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))
+    for scene in scenes:
+        cells = []
+        for q in ("draft", "preview", "final"):
+            r = next((r for r in rows if r["scene"] == scene and r["method"] == "dlls"
+                      and r["quality"] == q), None)
+            cells.append(f"{fmt_ms(r['ms_median'])} ms, {pct(r['rel_rmse'])}" if r else "—")
+        print(f"| {scene} | " + " | ".join(cells) + " |")
+
+
 def gestures_table(rows):
     """A gesture's frame per scene and kind of gesture."""
     scenes = list(dict.fromkeys(r["scene"] for r in rows if r["scene"] != "-"))
@@ -135,6 +150,7 @@ def drags_table(rows):
 # Each table the docs show: its name in a docs marker, what it prints, from which CSVs.
 TABLES = {
     "levels": (levels_table, 2),
+    "glance": (glance_table, 1),
     "gestures": (gestures_table, 1),
     "drags": (drags_table, 1),
     "process": (lambda t: processes(t), 1),
@@ -177,7 +193,7 @@ def main():
         # naming the pages whose tables differ from what their CSVs give).
         root = pathlib.Path(__file__).resolve().parent.parent
         stale = []
-        for page in sorted((root / "docs").glob("*.md")):
+        for page in [root / "README.md"] + sorted((root / "docs").glob("*.md")):
             text = page.read_text(encoding="utf-8")
             fresh = refresh(text, root)
             if fresh != text:
