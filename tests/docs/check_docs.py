@@ -97,7 +97,7 @@ class SelfContained(unittest.TestCase):
     def test_nothing_points_outside_the_repository(self):
         # Design notes the project started from live outside it; the docs say it in their own
         # words (docs/design.md).
-        outside = re.compile(r"\.\./shared|DESIGN\.md")
+        outside = re.compile(r"\.\./shared|DESIGN\.md|\.library/")
         found = []
         for folder in ("plugin", "sdk", "host-demo", "hosts", "tests", "bench", "fuzz", "docs",
                        "samples", "tools", "packaging", ".ci"):
