@@ -202,7 +202,7 @@ TEST(RayBatch, PerChannelTransmittanceIsEachChannelsOwnSetBitForBit) {
         "data-height='6'/>");
     const OccluderSet grey(*greyScene, 1.3);
     EXPECT_FALSE(grey.tinted());
-    EXPECT_NEAR(grey.occluders()[0].transmittance, 0.2462, 1e-4);  // 0x88 decoded
+    EXPECT_NEAR(grey.occluders()[0].transmittance(), 0.2462, 1e-4);  // 0x88 decoded
     std::vector<double> x(n, 45), y(n), sx(n, 0.3), sy(n, -0.2), r(n), g(n), b(n), scalar(n);
     for (int k = 0; k < n; ++k) y[size_t(k)] = 15 + k;
     std::array<bool, n> active;

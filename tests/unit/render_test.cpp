@@ -272,7 +272,7 @@ TEST(Render, GlassThatPassesAChannelWholeIsLeftOutOfIt) {
     ASSERT_EQ(red->occluders().size(), 1u);
     EXPECT_EQ(red->occluders()[0].object, 1u);  // the opaque block stays
     EXPECT_EQ(green->occluders().size(), 2u);
-    EXPECT_NEAR(green->occluders()[0].transmittance, 0.2789, 1e-3);  // 0x90 decoded
+    EXPECT_NEAR(green->occluders()[0].transmittance(), 0.2789, 1e-3);  // 0x90 decoded
 }
 
 }  // namespace

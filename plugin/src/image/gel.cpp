@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <span>
 
+#include "core/ascii.h"
 #include "core/deep_stack.h"
 #include "core/error.h"
 #include "core/generation.h"
@@ -321,8 +322,7 @@ std::shared_ptr<const Gel> Gel::loadEmbedded(std::span<const uint8_t> svg, const
     if (!found) throw Error(ErrorCode::Parse, "the document has no gel " + name);
     const std::vector<std::string> hrefs = hrefsOf(found);
     const std::string url = hrefs.empty() ? "" : hrefs.front();
-    if (url.size() < 5 || !std::equal(url.begin(), url.begin() + 5,
-                                      "data:", [](char a, char b) { return std::tolower(a) == b; }))
+    if (asciiLower(std::string_view(url).substr(0, 5)) != "data:")
         throw Error(ErrorCode::Unsupported,
                     "gel " + name + " is not an embedded image (its href is not a data: URL)");
     const DataUrl data = decodeDataUrl(url, kMaxGelFileBytes, "gel " + name);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/ascii.h"
 #include "core/error.h"
 #include "image/image_codecs.h"
 #include "image/pixel_pack.h"
@@ -12,9 +13,7 @@
 namespace dlls {
 
 std::string lowerExtension(const std::string &path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    return ext;
+    return asciiLower(std::filesystem::path(path).extension().string());
 }
 
 void writeImageFile(const std::string &path, const PixelView &view, int bitsPerChannel,

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <memory>
 
+#include "core/ascii.h"
 #include "core/error.h"
 
 namespace dlls {
@@ -37,8 +38,7 @@ std::string pathOfReference(const std::string &reference, const std::string &wha
     const size_t colon = r.find(':');
     const size_t slash = r.find('/');
     if (colon != std::string::npos && (slash == std::string::npos || colon < slash)) {
-        std::string scheme = r.substr(0, colon);
-        for (char &c : scheme) c = char(std::tolower(static_cast<unsigned char>(c)));
+        const std::string scheme = asciiLower(r.substr(0, colon));
         if (scheme != "file")
             throw Error(
                 ErrorCode::Unsupported,

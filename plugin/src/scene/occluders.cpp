@@ -302,8 +302,6 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
             for (int c = 0; c < 3; ++c)
                 occluder.channels[size_t(c)] =
                     o.tinted ? o.transmittance[size_t(c)] : 1 - o.opacity;
-            const auto &t = occluder.channels;
-            occluder.transmittance = (t[0] + t[1] + t[2]) / 3;
             occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
             occluders_.push_back(std::move(occluder));
         }
@@ -334,12 +332,11 @@ std::shared_ptr<const OccluderSet> OccluderSet::forChannel(int c) const {
     set->id_ = nextGeneration();
     set->sourceSize_ = sourceSize();
     for (Occluder &occluder : set->occluders_) {
-        occluder.transmittance = occluder.channels[size_t(c)];
-        occluder.channels.fill(occluder.transmittance);
+        occluder.channels.fill(occluder.channels[size_t(c)]);
     }
     // Glass that passes this channel whole (#ff9040's red) hides nothing in it: left out, its
     // rays are not traced (the same values: it multiplied them by 1).
-    std::erase_if(set->occluders_, [](const Occluder &o) { return o.transmittance >= 1; });
+    std::erase_if(set->occluders_, [](const Occluder &o) { return o.transmittance() >= 1; });
     set->buildIndex();
     return set;
 }
@@ -391,7 +388,7 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
                        std::max(a.y, b.y)))
             continue;
         if (o.mask->segmentHits(a, b)) {
-            v *= o.transmittance;
+            v *= o.transmittance();
             if (v == 0) return 0;
         }
     }
@@ -442,7 +439,7 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
         if (rays.active[k]) v[k] = 1;
     forEachHit(
         count, rays, receiverHeight, candidates, [&](int k) { return v[k] != 0; },
-        [&](int k, const Occluder &o) { v[k] *= o.transmittance; });
+        [&](int k, const Occluder &o) { v[k] *= o.transmittance(); });
 }
 
 void OccluderSet::transmittance(int count, const RayColumns &rays, double receiverHeight,

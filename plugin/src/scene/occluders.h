@@ -102,11 +102,11 @@ class OccluderMask {
 struct Occluder {
     uint32_t object = 0;  // index in the scene's objects
     double bottom = 0, top = 0;
-    // What a scalar test multiplies by: 1 - opacity, data-transmittance's grey, or (a tinted
-    // object in a channel's set, forChannel) that channel's.
-    double transmittance = 0;
-    // Per channel (linear RGB): the three equal unless the object is tinted.
+    // Per channel (linear RGB): 1 - opacity, data-transmittance's grey or colour; the three
+    // equal unless the object is tinted (never in a channel's set, forChannel).
     std::array<double, 3> channels{0, 0, 0};
+    // What a scalar test multiplies by (sets that are not tinted: every channel's).
+    double transmittance() const { return channels[0]; }
     std::shared_ptr<const OccluderMask> mask;
 };
 

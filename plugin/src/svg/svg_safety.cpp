@@ -11,6 +11,7 @@
 #include <map>
 #include <vector>
 
+#include "core/ascii.h"
 #include "core/error.h"
 #include "io/image_header.h"
 #include "svg/svg_xml.h"
@@ -19,11 +20,6 @@ namespace dlls {
 namespace {
 
 constexpr const char *kXlink = "http://www.w3.org/1999/xlink";
-
-std::string lower(std::string s) {
-    for (char &c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
 
 bool isXInclude(xmlNode *n) {
     return n->ns && n->ns->href &&
@@ -48,7 +44,7 @@ std::string base64(const std::vector<uint8_t> &bytes) {
 // A length attribute in CSS pixels: absolute units, and em and ex as librsvg's default font
 // size (16 px, the larger reading of ex); 0 when relative (%) or unreadable.
 double declaredLength(const std::string &text) {
-    const std::string t = lower(text);
+    const std::string t = asciiLower(text);
     char *end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (end == t.c_str() || !std::isfinite(v) || v <= 0) return 0;
@@ -85,7 +81,7 @@ DataUrl decodeDataUrl(const std::string &url, size_t maxBytes, const std::string
     const size_t comma = url.find(',');
     if (comma == std::string::npos)
         throw Error(ErrorCode::Parse, what + ": a data: URL without data");
-    const std::string header = lower(url.substr(5, comma - 5));
+    const std::string header = asciiLower(url.substr(5, comma - 5));
     DataUrl out;
     out.mediaType = trimSpace(header.substr(0, header.find(';')));
     const bool isBase64 =
@@ -137,7 +133,7 @@ namespace {
 // The url(...) references in a property value or style sheet: the "#id" targets go to
 // `fragments`; the first reference to anything else is returned as written ("" when none).
 std::string urlReferences(const std::string &value, std::vector<std::string> &fragments) {
-    const std::string low = lower(value);
+    const std::string low = asciiLower(value);
     for (size_t p = low.find("url("); p != std::string::npos; p = low.find("url(", p + 4)) {
         size_t q = p + 4;
         while (q < value.size() && (std::isspace(static_cast<unsigned char>(value[q])) ||
@@ -221,7 +217,7 @@ class Checker {
 
     void checkStyleSheet(xmlNode *text) {
         const std::string css = text->content ? reinterpret_cast<const char *>(text->content) : "";
-        if (lower(css).find("@import") != std::string::npos)
+        if (asciiLower(css).find("@import") != std::string::npos)
             throw Error(ErrorCode::Unsupported, "a style sheet " + describeElement(text->parent) +
                                                     " imports another (@import is not read)");
         std::vector<std::string> targets;
@@ -308,7 +304,7 @@ class Checker {
         std::vector<uint8_t> bytes;
         Confinement inner;  // where an SVG image's own references resolve (data: only)
         std::string file;
-        if (lower(href.substr(0, 5)) == "data:") {
+        if (asciiLower(href.substr(0, 5)) == "data:") {
             DataUrl url = decodeDataUrl(href, room, what);
             bytes = std::move(url.bytes);
         } else {

@@ -39,8 +39,8 @@ inline std::vector<RunOfOccluder> runsOf(const OccluderSet &set, double d, doubl
         const Occluder &oc = set.occluders()[o];
         RunOfOccluder &r = runs[o];
         const double bottom = std::max(oc.bottom, 0.0), top = oc.top;
-        if (!(top > 0) || oc.transmittance >= 1) continue;
-        const double log = oc.transmittance > 0 ? -std::log(oc.transmittance) : kOpaqueLog + 1;
+        if (!(top > 0) || oc.transmittance() >= 1) continue;
+        const double log = oc.transmittance() > 0 ? -std::log(oc.transmittance()) : kOpaqueLog + 1;
         r.opaque = log > kOpaqueLog;
         r.log = r.opaque ? 0 : std::llround(log * kLogUnit);
         if (!r.opaque && r.log == 0) continue;  // (transmits all but 2^-40)

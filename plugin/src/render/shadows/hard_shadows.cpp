@@ -394,10 +394,10 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
                         // |coordinates| < 1e9 holds for any window of the pixel budget.
                         if (po.sweep)
                             po.sweep->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
-                                             float(o.transmittance), row);
+                                             float(o.transmittance()), row);
                         else
                             po.radial->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
-                                              float(o.transmittance), row);
+                                              float(o.transmittance()), row);
                     }
                     accumulate(&v[size_t(lo - span.x0)], index(lo, j), hi - lo, pass.inMean);
                 }

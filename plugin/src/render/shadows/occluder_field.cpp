@@ -23,7 +23,7 @@ OccluderField::OccluderField(const OccluderSet &set, const PixelGrid &grid, cons
     std::vector<TileWindow> pixels(occluders.size());
     for (size_t o = 0; o < occluders.size(); ++o)
         pixels[o] = pixelsCovering(occluders[o].mask->bounds(), grid, box);
-    auto resting = [&](const Occluder &o) { return o.bottom <= 0 && o.transmittance <= 0; };
+    auto resting = [&](const Occluder &o) { return o.bottom <= 0 && o.transmittance() <= 0; };
     // Visits the covered pixel centres of every occluder meeting rows [y0, y1), in scene order.
     auto stamp = [&](int y0, int y1, auto &&visit) {
         for (size_t o = 0; o < occluders.size(); ++o) {
