@@ -35,11 +35,9 @@ dlls_result DLLS_ABI streamOpen(dlls_instance inst, const char *path, int32_t wi
             format != DLLS_PIXEL_RGBA8_SRGB)
             throw Error(ErrorCode::Unsupported,
                         "pixel format " + std::to_string(format) + " is not accepted here");
-        dlls_image_view probe{};
-        probe.format = format;
         auto s = std::make_unique<dlls_image_stream_t>();
-        s->file = std::make_unique<TiledImageFile>(path, width, height, tileSize,
-                                                   pixelViewOf(probe).format);
+        s->file =
+            std::make_unique<TiledImageFile>(path, width, height, tileSize, pixelFormatOf(format));
         s->format = format;
         registerHandle(s.get(), HandleKind::ImageStream);
         *result = s.release();

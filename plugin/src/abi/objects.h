@@ -42,7 +42,8 @@ dlls_gel_t *optionalGel(dlls_gel handle);
 void checkView(const dlls_image_view *view, const char *name, int width, int height,
                std::initializer_list<uint32_t> formats);
 int bytesPerPixel(uint32_t format);
-// A checked host view as the core sees it.
+// A checked host view, and one of the accepted DLLS_PIXEL_* formats, as the core sees them.
 PixelView pixelViewOf(const dlls_image_view &view);
+PixelFormat pixelFormatOf(uint32_t format);
 
 }  // namespace dlls::abi

@@ -1,10 +1,8 @@
 // render_api.cpp: "dlls.render/1" and "/2", "dlls.progressive/1" and "/2": each call validated,
 // converted and rendered by the pipeline (pipeline/scene_pipeline.h).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 
 #include "abi/guard.h"
 #include "abi/interfaces.h"

@@ -66,11 +66,14 @@ void checkView(const dlls_image_view *view, const char *name, int width, int hei
                                                     " is smaller than a row");
 }
 
+PixelFormat pixelFormatOf(uint32_t format) {
+    return format == DLLS_PIXEL_RGB_F32    ? PixelFormat::RgbF32
+           : format == DLLS_PIXEL_RGBA_F32 ? PixelFormat::RgbaF32
+                                           : PixelFormat::Rgba8Srgb;
+}
+
 PixelView pixelViewOf(const dlls_image_view &view) {
-    const PixelFormat format = view.format == DLLS_PIXEL_RGB_F32    ? PixelFormat::RgbF32
-                               : view.format == DLLS_PIXEL_RGBA_F32 ? PixelFormat::RgbaF32
-                                                                    : PixelFormat::Rgba8Srgb;
-    return {view.pixels, view.row_bytes, view.width, view.height, format};
+    return {view.pixels, view.row_bytes, view.width, view.height, pixelFormatOf(view.format)};
 }
 
 namespace {
