@@ -54,7 +54,9 @@ add_library(dlls_core STATIC
     src/scene/edge_cells.cpp
     src/scene/packed_edge_cells.cpp
     src/scene/occluder_index.cpp
+    src/scene/height_profile.cpp
     src/scene/occluders.cpp
+    src/scene/relief.cpp
     src/scene/parsed_batches.cpp
     src/scene/scene.cpp
     src/scene/svg_object_batches.cpp

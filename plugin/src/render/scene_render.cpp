@@ -121,10 +121,14 @@ std::vector<float> compositeLitArt(const SceneCaches &caches, const RenderLights
     const TopIrradiance tops = [&](const PixelGrid &grid, int64_t i, int64_t j, double height,
                                    size_t object) {
         Rgb sum{0, 0, 0};
+        // (The full set holds every object, in scene order.)
+        const Relief *relief =
+            in.occluders ? in.occluders->occluders()[object].relief.get() : nullptr;
         for (size_t k = 0; k < estimators.size(); ++k) {
             const SetLight &l = lights.lights[k];
             if (l.unlitObjects && (*l.unlitObjects)[object]) continue;
-            const Rgb irradiance = estimators[k].pixel(grid, i, j, height);
+            const Rgb irradiance = relief ? estimators[k].pixelOnRelief(grid, i, j, *relief)
+                                          : estimators[k].pixel(grid, i, j, height);
             const RgbFactor &c = l.color;
             if (estimators.size() == 1 && c == RgbFactor{1, 1, 1}) return irradiance;
             for (int q = 0; q < 3; ++q)

@@ -290,6 +290,13 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
 
 OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
     : maskScale_(maskScale), id_(nextGeneration()) {
+    // The height fields share one budget of cells, at most the masks' resolution.
+    double profiledArea = 0;
+    for (const SceneObject &o : scene.objects())
+        if (o.profile.fromDistance()) profiledArea += o.bounds.width * o.bounds.height;
+    const double reliefScale =
+        profiledArea > 0 ? std::min(maskScale, std::sqrt(double(kMaxReliefCells) / profiledArea))
+                         : maskScale;
     // (One move onto librsvg's deep stack for all objects, not one per object and band.)
     runOnDeepStack([&] {
         for (size_t i = 0; i < scene.objects().size(); ++i) {
@@ -303,6 +310,12 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
                 occluder.channels[size_t(c)] =
                     o.tinted ? o.transmittance[size_t(c)] : 1 - o.opacity;
             occluder.mask = std::make_shared<OccluderMask>(scene, i, maskScale, outlines);
+            if (!o.profile.flat()) {
+                const OccluderMask &mask = *occluder.mask;
+                occluder.relief = std::make_shared<const Relief>(
+                    o.profile, o.elevation, o.height, mask.bounds(), reliefScale,
+                    [&](Point2 p) { return mask.binaryAt(p); });
+            }
             occluders_.push_back(std::move(occluder));
         }
     });
@@ -313,13 +326,14 @@ void OccluderSet::buildIndex() {
     std::vector<Rect> bounds;
     bounds.reserve(occluders_.size());
     tallestTop_ = 0;
-    tinted_ = false;
+    tinted_ = profiled_ = false;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const Occluder &o : occluders_) {
         const Rect &b = o.mask->bounds();
         bounds.push_back(b);
         tallestTop_ = std::max(tallestTop_, o.top);
         tinted_ = tinted_ || o.channels[0] != o.channels[1] || o.channels[1] != o.channels[2];
+        profiled_ = profiled_ || o.relief;
         x0 = std::min(x0, b.x), y0 = std::min(y0, b.y);
         x1 = std::max(x1, b.x + b.width), y1 = std::max(y1, b.y + b.height);
     }
@@ -371,12 +385,54 @@ bool segmentThrough(const Occluder &o, Point2 p, Vector2 sigma, double receiverH
     return true;
 }
 
+// How far from its start a ray ignores object o: a receiver on o's own surface (above its
+// bottom) would otherwise meet the surface it lies on.
+double selfSkip(const Occluder &o, double receiverHeight) {
+    return o.relief && receiverHeight > o.bottom ? 1.5 * o.relief->cellSize() : 0.0;
+}
+
+// Whether the ray piece a -> b of object o's span above the receiver meets o.
+bool meets(const Occluder &o, Point2 a, Point2 b, double z0, double z1, double receiverHeight) {
+    if (!o.mask->segmentHits(a, b)) return false;
+    return !o.relief || o.reliefHits(a, b, z0 + receiverHeight, z1 + receiverHeight,
+                                     selfSkip(o, receiverHeight));
+}
+
 // Whether the box [x0, x1] x [y0, y1] lies beside r.
 bool besideRect(const Rect &r, double x0, double x1, double y0, double y1) {
     return x1 < r.x || x0 > r.x + r.width || y1 < r.y || y0 > r.y + r.height;
 }
 
 }  // namespace
+
+bool Occluder::reliefHits(Point2 a, Point2 b, double za, double zb, double skip) const {
+    // Half-cell steps along the piece inside the mask's bounds: below the field's detail.
+    const Rect &r = mask->bounds();
+    const Vector2 d = b - a;
+    double t0 = 0, t1 = 1;
+    for (const auto &[o, dd, lo, hi] :
+         {std::tuple{a.x, d.x, r.x, r.x + r.width}, std::tuple{a.y, d.y, r.y, r.y + r.height}}) {
+        if (dd == 0) {
+            if (o < lo || o > hi) return false;
+            continue;
+        }
+        const double tA = (lo - o) / dd, tB = (hi - o) / dd;
+        t0 = std::max(t0, std::min(tA, tB));
+        t1 = std::min(t1, std::max(tA, tB));
+    }
+    if (!(t0 <= t1)) return false;
+    const double length = std::hypot(d.x, d.y);
+    const double step = relief->cellSize() / 2;
+    const int steps = int(std::min(std::ceil((t1 - t0) * length / step), 65536.0));
+    for (int k = 0; k <= steps; ++k) {
+        const double t = steps ? t0 + (t1 - t0) * k / steps : t1;
+        if (t * length < skip) continue;
+        const Point2 x = a + d * t;
+        const double z = za + (zb - za) * t;
+        if (z <= relief->heightAt(x) && mask->inside(x)) return true;
+    }
+    return false;
+}
 
 double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight) const {
     double v = 1;
@@ -387,7 +443,9 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
         if (besideRect(o.mask->bounds(), std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y),
                        std::max(a.y, b.y)))
             continue;
-        if (o.mask->segmentHits(a, b)) {
+        double z0, z1;
+        spanAbove(o, receiverHeight, z0, z1);
+        if (meets(o, a, b, z0, z1, receiverHeight)) {
             v *= o.transmittance();
             if (v == 0) return 0;
         }
@@ -427,7 +485,7 @@ void OccluderSet::forEachHit(int count, const RayColumns &rays, double receiverH
             }
             for (int k = 0; k < n; ++k)
                 if (near[k] && active[k] && passes(k0 + k) &&
-                    o.mask->segmentHits({ax[k], ay[k]}, {bx[k], by[k]}))
+                    meets(o, {ax[k], ay[k]}, {bx[k], by[k]}, z0, z1, receiverHeight))
                     multiply(k0 + k, o);
         }
     }

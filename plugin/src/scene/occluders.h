@@ -29,6 +29,7 @@
 #include "scene/edge_cells.h"
 #include "scene/occluder_index.h"
 #include "scene/packed_edge_cells.h"
+#include "scene/relief.h"
 #include "scene/scene.h"
 
 namespace dlls {
@@ -101,13 +102,20 @@ class OccluderMask {
 
 struct Occluder {
     uint32_t object = 0;  // index in the scene's objects
-    double bottom = 0, top = 0;
+    double bottom = 0, top = 0;  // top: the highest point (of a profiled top too)
     // Per channel (linear RGB): 1 - opacity, data-transmittance's grey or colour; the three
     // equal unless the object is tinted (never in a channel's set, forChannel).
     std::array<double, 3> channels{0, 0, 0};
     // What a scalar test multiplies by (sets that are not tinted: every channel's).
     double transmittance() const { return channels[0]; }
     std::shared_ptr<const OccluderMask> mask;
+    // A profiled top (scene/relief.h); null for a flat prism. The solid is then the points over
+    // the mask at heights in [bottom, relief->heightAt(x)].
+    std::shared_ptr<const Relief> relief;
+    // Whether the ray piece a -> b (heights za -> zb) meets the solid, given that a -> b meets
+    // the mask; `skip`: the march ignores the first `skip` canvas units from a (a receiver on
+    // this object's own surface does not shadow itself).
+    bool reliefHits(Point2 a, Point2 b, double za, double zb, double skip) const;
 };
 
 // The objects that a bundle of rays can reach (by their masks' bounds), in scene order.
@@ -150,6 +158,9 @@ class OccluderSet {
     // Whether some object transmits the three channels differently (coloured shadows: the
     // hard-shadow passes then run per channel, on forChannel's sets).
     bool tinted() const { return tinted_; }
+    // Whether some object has a profiled top (the hard-shadow passes then walk the field,
+    // which reads each cell's own top).
+    bool profiled() const { return profiled_; }
     // The same objects (the same masks) with every tinted object transmitting its channel c
     // (0, 1, 2): renders of each channel alone give coloured shadows exactly.
     std::shared_ptr<const OccluderSet> forChannel(int c) const;
@@ -180,7 +191,7 @@ class OccluderSet {
     double maskScale_;
     double tallestTop_ = 0;
     Rect extent_;
-    bool tinted_ = false;
+    bool tinted_ = false, profiled_ = false;
     size_t sourceSize_ = 0;  // forChannel's source's size (0: none)
     OccluderIndex index_;  // over the masks' bounds
     uint64_t id_;
@@ -193,6 +204,8 @@ class OccluderSet {
 inline constexpr int kMaxMaskSide = 8000;  // x kSubcells fits a Cairo surface
 inline constexpr int64_t kMaxMaskCells = int64_t(1) << 27;
 inline constexpr int64_t kMinMaskBudget = int64_t(1) << 22;
+// Cells of all profiled objects' height fields together (at most the mask resolution).
+inline constexpr int64_t kMaxReliefCells = int64_t(1) << 24;
 double maskScaleFor(const Scene &scene, double outputScale,
                     int64_t outputPixels = int64_t(1) << 30);
 

@@ -93,8 +93,9 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const std
 }
 
 std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Confinement &files,
-                                         const std::vector<HeightOverride> &overrides) {
-    SvgDocuments docs = prepareSvg(svg, overrides, files);
+                                         const std::vector<HeightOverride> &overrides,
+                                         const std::vector<ProfileOverride> &profiles) {
+    SvgDocuments docs = prepareSvg(svg, overrides, files, profiles);
     std::shared_ptr<Scene> scene(new Scene());
     // The full document draws only data-receives regions (which may hold raised objects); the
     // flat one has the same root, so the same canvas.
@@ -114,12 +115,20 @@ std::shared_ptr<const Scene> Scene::load(std::span<const uint8_t> svg, const Con
     runOnDeepStack([&] {
         for (size_t k = 0; k < docs.objects.size(); ++k) {
             const SvgObject &o = docs.objects[k];
-            SceneObject object{o.id,     o.layerId,       o.elevation, o.height,   o.opacity,
-                               o.tinted, o.transmittance, o.casts,     o.receives, o.filtered,
-                               {}};
+            SceneObject object{
+                o.id,    o.layerId,  o.elevation, o.height, o.opacity, o.tinted, o.transmittance,
+                o.casts, o.receives, o.filtered,  {},       0,         {},       0};
             object.batch = k / docs.shapeBatches.objectsPerBatch;
             object.bounds = scene->inkBounds(object.batch, o.layerId);
             if (!(object.bounds.width > 0 && object.bounds.height > 0)) continue;  // casts nothing
+            object.profile = o.profile;
+            if (o.profile.kind == ProfileKind::Plane) {
+                const Vector2 u = o.profile.riseDirection();
+                object.rise =
+                    o.profile.slope *
+                    (std::abs(u.x) * object.bounds.width + std::abs(u.y) * object.bounds.height) /
+                    2;
+            }
             scene->objects_.push_back(object);
         }
     });

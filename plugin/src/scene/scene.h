@@ -37,7 +37,12 @@ struct SceneObject {
     bool filtered = false;      // a filter applies to it (svg_objects.h)
     Rect bounds;                // ink bounds in canvas units
     size_t batch = 0;           // the batch documents that draw it
-    double top() const { return elevation + height; }
+    // The top's shape (data-profile). A plane's top is elevation + height at the bounds'
+    // centre and rises by `rise` to its highest corner; the other profiles reach
+    // elevation + height at their highest.
+    HeightProfile profile;
+    double rise = 0;
+    double top() const { return elevation + height + rise; }  // the highest point
 };
 
 class Scene {
@@ -47,9 +52,11 @@ class Scene {
     static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg,
                                              const std::string &baseDir,
                                              const std::vector<HeightOverride> &overrides);
-    // The same, with references resolving in files.baseDir and into files.extraRoots.
+    // The same, with references resolving in files.baseDir and into files.extraRoots, and
+    // `profiles` replacing the data-profile of the raised elements they name.
     static std::shared_ptr<const Scene> load(std::span<const uint8_t> svg, const Confinement &files,
-                                             const std::vector<HeightOverride> &overrides);
+                                             const std::vector<HeightOverride> &overrides,
+                                             const std::vector<ProfileOverride> &profiles = {});
     ~Scene();
     Scene(const Scene &) = delete;
     Scene &operator=(const Scene &) = delete;

@@ -135,8 +135,10 @@ bool styleSheetsMention(xmlNode *n, const char *word) {
 
 class Walker {
   public:
-    Walker(const std::vector<HeightOverride> &overrides) {
+    Walker(const std::vector<HeightOverride> &overrides,
+           const std::vector<ProfileOverride> &profiles) {
         for (const auto &o : overrides) overrides_[o.id] = o;
+        for (const auto &p : profiles) profiles_[p.id] = p.profile;
     }
 
     void collectIds(xmlNode *node) {
@@ -182,10 +184,12 @@ class Walker {
             const std::string id = xmlAttribute(n, "id");
             double height = 0, elevation = 0;
             bool raised = false;
+            HeightProfile profile;
             if (const auto it = overrides_.find(id); !id.empty() && it != overrides_.end()) {
                 height = it->second.height;
                 elevation = it->second.elevation;
                 raised = height > 0;
+                if (raised) profile = profileOf(n);
                 overridesUsed_.insert(id);
             } else if (hasAttribute(n, "data-height")) {
                 if (!parseDouble(xmlAttribute(n, "data-height"), height) || height < 0 ||
@@ -200,6 +204,7 @@ class Walker {
                                                       " must be a number in [0, 1e12], got '" +
                                                       xmlAttribute(n, "data-elevation") + "'");
                 raised = height > 0;
+                if (raised) profile = profileOf(n);
             }
             if (raised && nm != "svg") {
                 SvgObject object;
@@ -209,6 +214,7 @@ class Walker {
                 if (object.id.empty()) object.id = object.layerId;
                 object.height = height;
                 object.elevation = elevation;
+                object.profile = profile;
                 object.opacity = opacity * opacityProperty(n, "fill-opacity");
                 if (hasAttribute(n, "data-transmittance")) {
                     const std::string text = xmlAttribute(n, "data-transmittance");
@@ -245,6 +251,23 @@ class Walker {
         }
     }
 
+    // The element's data-profile (flat without one).
+    HeightProfile profileOf(xmlNode *n) {
+        HeightProfile profile;
+        const std::string id = xmlAttribute(n, "id");
+        if (const auto it = profiles_.find(id); !id.empty() && it != profiles_.end()) {
+            profilesUsed_.insert(id);
+            return it->second;
+        }
+        if (!hasAttribute(n, "data-profile")) return profile;
+        const std::string text = xmlAttribute(n, "data-profile");
+        std::string why;
+        if (!parseProfile(text, profile, why))
+            throw Error(ErrorCode::Parse, "data-profile of " + describeElement(n) + ": " + why +
+                                              ", got '" + text + "'");
+        return profile;
+    }
+
     // The id librsvg draws an element by: its own, or one assigned when librsvg cannot look
     // that up (empty, or with spaces, quotes, '#'...).
     std::string layerIdFor(xmlNode *n, const std::string &id) {
@@ -263,6 +286,10 @@ class Walker {
             if (!overridesUsed_.count(id))
                 throw Error(ErrorCode::InvalidArgument,
                             "height override for id \"" + id + "\": no such element");
+        for (const auto &[id, p] : profiles_)
+            if (!profilesUsed_.count(id))
+                throw Error(ErrorCode::InvalidArgument,
+                            "profile override for id \"" + id + "\": no raised element has it");
     }
 
     std::vector<SvgObject> objects;
@@ -272,6 +299,8 @@ class Walker {
   private:
     std::map<std::string, HeightOverride> overrides_;
     std::set<std::string> overridesUsed_;
+    std::map<std::string, HeightProfile> profiles_;
+    std::set<std::string> profilesUsed_;
     std::set<std::string> ids_;
     int nextId_ = 1;
 };
@@ -294,7 +323,9 @@ void forceOpaque(xmlNode *n, bool subtree) {
 }  // namespace
 
 SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides,
-                        const Confinement &files) {
+                        const Confinement &files, const std::vector<ProfileOverride> &profiles) {
+    for (const auto &p : profiles)
+        if (p.id.empty()) throwInvalid("profile override with an empty id");
     for (const auto &o : overrides) {
         if (o.id.empty()) throwInvalid("height override with an empty id");
         if (!(o.height >= 0 && o.height <= kMaxLength))
@@ -311,7 +342,7 @@ SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOv
 
     SvgBudget budget;
     secureSvgDocument(doc.get(), files, budget);
-    Walker walker(overrides);
+    Walker walker(overrides, profiles);
     walker.collectIds(root);
     walker.styleSheetFilters = styleSheetsMention(root, "filter");
     walker.findObjects(root, 1.0);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/confined_file.h"
+#include "scene/height_profile.h"
 #include "scene/svg_object_batches.h"
 
 namespace dlls {
@@ -20,6 +21,12 @@ struct HeightOverride {
     std::string id;
     double height = 0;  // 0 makes the element flat
     double elevation = 0;
+};
+
+// A host's profile for an element by id, replacing its data-profile.
+struct ProfileOverride {
+    std::string id;
+    HeightProfile profile;
 };
 
 // The lights an object's attribute names.
@@ -37,7 +44,8 @@ struct LightList {
 struct SvgObject {
     std::string id;       // as the document names it (or assigned when it has none)
     std::string layerId;  // what librsvg draws it by (id, unless librsvg cannot look that up)
-    double elevation = 0, height = 0;  // occupies z in [elevation, elevation + height]
+    double elevation = 0, height = 0;  // occupies z up to elevation + height (flat top)
+    HeightProfile profile;             // data-profile: the top's shape (flat by default)
     double opacity = 1;                // effective opacity: transmits 1 - opacity
     // data-transmittance="#rrggbb" (or "#rgb"): what the object lets through per channel,
     // linear (after sRGB decoding), in place of 1 - opacity; tinted false without it.
@@ -80,6 +88,7 @@ inline constexpr size_t kMaxReceiveRegions = 4096;
 // then finds the objects. Throws Error(Parse | Limit | InvalidArgument | ...) naming what was
 // wrong.
 SvgDocuments prepareSvg(std::span<const uint8_t> svg, const std::vector<HeightOverride> &overrides,
-                        const Confinement &files);
+                        const Confinement &files,
+                        const std::vector<ProfileOverride> &profiles = {});
 
 }  // namespace dlls

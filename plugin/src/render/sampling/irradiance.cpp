@@ -55,6 +55,32 @@ DLLS_VECTOR_CLONES void prepareRays(const Light &light, const PixelGrid &grid,
 
 }  // namespace
 
+namespace {
+
+// fg: the gel's transmission (white without a gel) times the geometry ratio, for the rays on it.
+void weighByGel(const Gel *gel, SampleBatch &batch) {
+    if (gel) gel->sample(batch.count, batch.gelU, batch.gelV, batch.onGel, batch.fg);
+    for (int k = 0; k < batch.count; ++k) {
+        if (!batch.onGel[k]) continue;
+        const double weight = batch.geometry[k];
+        Rgb &fg = batch.fg[k];
+        if (gel)
+            for (float &c : fg) c = float(c * weight);
+        else
+            fg = {float(weight), float(weight), float(weight)};
+    }
+}
+
+// (n . omega) / omega_z for the surface normal n = normalize(-g, 1) and the direction
+// omega ~ (sigma, 1) toward the light: finite for any gradient, zero where the light grazes
+// or lies behind the surface.
+double surfaceCosineRatio(Vector2 g, Vector2 sigma) {
+    const double facing = 1 - (g.x * sigma.x + g.y * sigma.y);
+    return facing > 0 ? facing / std::sqrt(1 + g.x * g.x + g.y * g.y) : 0.0;
+}
+
+}  // namespace
+
 void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
                                   int64_t j, int n0, int count, double receiverHeight,
                                   SampleBatch &batch) const {
@@ -84,16 +110,67 @@ void IrradianceEstimator::samples(const PixelGrid &grid, const PixelSampler &sam
                                   {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
                                   receiverHeight, reach, visibility);
     }
-    if (gel_) gel_->sample(batch.count, batch.gelU, batch.gelV, batch.onGel, batch.fg);
+    weighByGel(gel_, batch);
+}
+
+void IrradianceEstimator::samplesOnRelief(const PixelGrid &grid, const PixelSampler &sampler,
+                                          int64_t i, int64_t j, int n0, int count,
+                                          const Relief &relief, SampleBatch &batch) const {
+    batch.count = std::clamp(count, 0, SampleBatch::kSize);
+    if (batch.count == 0) return;
+    double u[4][SampleBatch::kSize];
+    sampler.get(n0, batch.count, u);
+    double height[SampleBatch::kSize];
+    const bool blur = light_.hasBlur();
     for (int k = 0; k < batch.count; ++k) {
-        if (!batch.onGel[k]) continue;
-        const double weight = batch.geometry[k];
-        Rgb &fg = batch.fg[k];
-        if (gel_)
-            for (float &c : fg) c = float(c * weight);
-        else
-            fg = {float(weight), float(weight), float(weight)};
+        const Point2 q = grid.canvasFromPixel(double(i) + u[0][k], double(j) + u[1][k]);
+        const Vector2 kappa =
+            blur ? light_.kappaFromDisk(concentricDisk(u[2][k], u[3][k])) : Vector2{0, 0};
+        height[k] = relief.heightAt(q);
+        const Light::ReceiverForms at = light_.receiverFormsAt(q, height[k], kappa);
+        batch.qx[k] = q.x;
+        batch.qy[k] = q.y;
+        batch.slopeX[k] = at.slope.x;
+        batch.slopeY[k] = at.slope.y;
+        batch.gelU[k] = at.gelCoord.x;
+        batch.gelV[k] = at.gelCoord.y;
+        batch.geometry[k] = at.geometryRatio * surfaceCosineRatio(relief.gradientAt(q), at.slope);
+        batch.onGel[k] = at.gelCoord.x >= 0 && at.gelCoord.x <= 1 && at.gelCoord.y >= 0 &&
+                         at.gelCoord.y <= 1 && batch.geometry[k] > 0;
+        batch.v[0][k] = batch.v[1][k] = batch.v[2][k] = 1;
     }
+    if (occluders_) {
+        // Each ray from its own height: one ray per query.
+        thread_local OccluderCandidates reach;
+        for (int k = 0; k < batch.count; ++k) {
+            if (!batch.onGel[k]) continue;
+            const Point2 p{batch.qx[k], batch.qy[k]};
+            const Vector2 s{batch.slopeX[k], batch.slopeY[k]};
+            double *const visibility[3] = {batch.v[0] + k, batch.v[1] + k, batch.v[2] + k};
+            occluders_->candidates(p, p, s, s, height[k], reach);
+            occluders_->transmittance(
+                1,
+                {batch.qx + k, batch.qy + k, batch.slopeX + k, batch.slopeY + k, batch.onGel + k},
+                height[k], reach, visibility);
+        }
+    }
+    weighByGel(gel_, batch);
+}
+
+Rgb IrradianceEstimator::pixelOnRelief(const PixelGrid &grid, int64_t i, int64_t j,
+                                       const Relief &relief) const {
+    const PixelSampler sampler = samplerFor(i, j);
+    double sum[3] = {0, 0, 0};
+    SampleBatch batch;
+    for (int n0 = 0; n0 < samples_; n0 += SampleBatch::kSize) {
+        samplesOnRelief(grid, sampler, i, j, n0, samples_ - n0, relief, batch);
+        for (int k = 0; k < batch.count; ++k) {
+            if (!batch.onGel[k]) continue;
+            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[c][k];
+        }
+    }
+    const double k = scale_ / samples_;
+    return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
 }
 
 void IrradianceEstimator::addSamples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,

@@ -15,6 +15,7 @@
 #include "light/light.h"
 #include "render/base/sampler.h"
 #include "scene/occluders.h"
+#include "scene/relief.h"
 #include "scene/scene.h"
 
 namespace dlls {
@@ -42,6 +43,11 @@ class IrradianceEstimator {
 
     // Irradiance of pixel (i, j) of `grid` for a receiver at height `receiverHeight`.
     Rgb pixel(const PixelGrid &grid, int64_t i, int64_t j, double receiverHeight = 0) const;
+    // The same for a receiver on a profiled top: each sample at the relief's height over its
+    // point, its geometry ratio times (n . omega) / omega_z for the relief's normal n there,
+    // max(0, 1 - grad h . sigma) / sqrt(1 + |grad h|^2), and its ray starting on that surface
+    // (self-shadowing).
+    Rgb pixelOnRelief(const PixelGrid &grid, int64_t i, int64_t j, const Relief &relief) const;
 
     // The same, refined until the estimate's standard error is at most target.relative of the
     // pixel's mean (of its channels; below target.floor of the light's centre irradiance, of
@@ -67,6 +73,9 @@ class IrradianceEstimator {
     // per-pixel sequence does not depend on how it is cut into batches.
     void samples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j, int n0,
                  int count, double receiverHeight, SampleBatch &batch) const;
+    // The same on a profiled top (pixelOnRelief).
+    void samplesOnRelief(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j,
+                         int n0, int count, const Relief &relief, SampleBatch &batch) const;
     PixelSampler samplerFor(int64_t i, int64_t j) const {
         return PixelSampler(i, j, seed_);  // 4-D even without blur: continuous as k -> 0
     }

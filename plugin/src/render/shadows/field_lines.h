@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,17 @@ struct RunOfOccluder {
     double low = 1, high = 1;
     int64_t log = 0;  // quantized -log transmittance (partial occluders)
     bool opaque = false, casts = false;
+    double bottom = 0, d = 0, a = 0;  // what a cell's own top needs (atTop)
+
+    // The run of a profiled occluder's cell whose top is `top`.
+    RunOfOccluder atTop(double top) const {
+        RunOfOccluder r = *this;
+        r.near = std::min(bottom * d, top * d);
+        r.far = std::max(bottom * d, top * d);
+        r.high = 1 / (1 - top * a);
+        r.casts = casts && top > bottom;
+        return r;
+    }
 };
 
 // d: the receivers' position change per unit height (parallel rays); a: the convergence per
@@ -45,6 +57,9 @@ inline std::vector<RunOfOccluder> runsOf(const OccluderSet &set, double d, doubl
         r.log = r.opaque ? 0 : std::llround(log * kLogUnit);
         if (!r.opaque && r.log == 0) continue;  // (transmits all but 2^-40)
         r.casts = true;
+        r.bottom = bottom;
+        r.d = d;
+        r.a = a;
         r.near = std::min(bottom * d, top * d);
         r.far = std::max(bottom * d, top * d);
         r.low = 1 / (1 - bottom * a);
@@ -64,7 +79,12 @@ struct LineWalk {
     uint32_t runObject = OccluderField::kNone;
     int runLo = 0, runHi = 0;
     bool any = false;
-    std::vector<std::pair<int, uint32_t>> others;  // (cell, occluder), in walk order
+    struct Sample {
+        int cell;
+        uint32_t occluder;
+        float top;  // a profiled occluder's top over the cell (NaN: its own top)
+    };
+    std::vector<Sample> others;  // in walk order
 
     void clear(int line) {
         k = line;
@@ -135,8 +155,12 @@ void visitCell(LineWalk &w, const std::vector<RunOfOccluder> &runs, const Occlud
         return;
     }
     gather(w, runs, field.tallestOpaque(i, j), cell, hidden);
-    if (anyOthers)
-        for (const uint32_t o : field.others(i, j)) w.others.push_back({cell, o});
+    if (!anyOthers) return;
+    const std::span<const uint32_t> others = field.others(i, j);
+    const std::span<const float> tops = field.otherTops(i, j);
+    for (size_t k = 0; k < others.size(); ++k)
+        w.others.push_back(
+            {cell, others[k], tops.empty() ? std::numeric_limits<float>::quiet_NaN() : tops[k]});
 }
 
 // Casts w's other samples (each object once per ray: walked toward the light, an object's
@@ -149,8 +173,8 @@ void finishLine(LineWalk &w, const std::vector<RunOfOccluder> &runs, LineScratch
     if (n == 0) return;
     flushRun(w, runs, hidden);
     const uint64_t line = ++s.lines;
-    for (const auto &[cell, o] : w.others) {
-        const RunOfOccluder &r = runs[o];
+    for (const auto &[cell, o, top] : w.others) {
+        const RunOfOccluder r = std::isnan(top) ? runs[o] : runs[o].atTop(top);
         if (!r.casts) continue;
         int r0, r1;
         hidden(w, r, cell, cell, r0, r1);

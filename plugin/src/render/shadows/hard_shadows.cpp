@@ -118,7 +118,9 @@ bool HardShadows::addPasses(const Light &light, const OccluderSet &occluders, co
     // Many objects walk one field (setFieldPasses); fewer sweep their own shadow boxes, which is
     // less work (the choice depends on the scene alone, never on the window, so tiles agree).
     const size_t objects = occluders.sourceSize();
-    if (fieldPasses_ && objects >= (light.alphaE > 0 ? radialFieldFrom_ : fieldFrom_)) {
+    // (A profiled top has a height per cell, which only the field keeps.)
+    if (fieldPasses_ &&
+        (occluders.profiled() || objects >= (light.alphaE > 0 ? radialFieldFrom_ : fieldFrom_))) {
         bool cancelled = false;
         if (addFieldPasses(light, occluders, grid, count, threads, work, progress, cancelled))
             return true;

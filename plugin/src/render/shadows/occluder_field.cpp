@@ -1,6 +1,7 @@
 #include "render/shadows/occluder_field.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "render/base/footprint.h"
 
@@ -23,7 +24,10 @@ OccluderField::OccluderField(const OccluderSet &set, const PixelGrid &grid, cons
     std::vector<TileWindow> pixels(occluders.size());
     for (size_t o = 0; o < occluders.size(); ++o)
         pixels[o] = pixelsCovering(occluders[o].mask->bounds(), grid, box);
-    auto resting = [&](const Occluder &o) { return o.bottom <= 0 && o.transmittance() <= 0; };
+    // (A profiled top differs from pixel to pixel: not one run's height.)
+    auto resting = [&](const Occluder &o) {
+        return o.bottom <= 0 && o.transmittance() <= 0 && !o.relief;
+    };
     // Visits the covered pixel centres of every occluder meeting rows [y0, y1), in scene order.
     auto stamp = [&](int y0, int y1, auto &&visit) {
         for (size_t o = 0; o < occluders.size(); ++o) {
@@ -33,15 +37,16 @@ OccluderField::OccluderField(const OccluderSet &set, const PixelGrid &grid, cons
             const OccluderMask &mask = *occluders[o].mask;
             for (int j = j0; j < j1; ++j)
                 for (int i = p.x0; i < p.x1; ++i)
-                    if (mask.binaryAt(grid.canvasFromPixel(i + 0.5, j + 0.5)))
-                        visit(uint32_t(o), index(i, j));
+                    if (const Point2 centre = grid.canvasFromPixel(i + 0.5, j + 0.5);
+                        mask.binaryAt(centre))
+                        visit(uint32_t(o), index(i, j), centre);
         }
     };
     // Counts (at k + 1), and the tallest resting opaque occluder per pixel.
     parallelTiles(
         {0, box.y0, 1, box.y1}, kBandRows, threads,
         [&](const TileWindow &t) {
-            stamp(t.y0, t.y1, [&](uint32_t o, size_t k) {
+            stamp(t.y0, t.y1, [&](uint32_t o, size_t k, Point2) {
                 if (!resting(occluders[o])) {
                     ++first_[k + 1];
                     return;
@@ -53,12 +58,18 @@ OccluderField::OccluderField(const OccluderSet &set, const PixelGrid &grid, cons
         nullptr);
     for (size_t k = 1; k < first_.size(); ++k) first_[k] += first_[k - 1];
     entries_.resize(first_.back());
+    if (set.profiled()) tops_.resize(first_.back());
     std::vector<uint32_t> cursor(first_.begin(), first_.end() - 1);
     parallelTiles(
         {0, box.y0, 1, box.y1}, kBandRows, threads,
         [&](const TileWindow &t) {
-            stamp(t.y0, t.y1, [&](uint32_t o, size_t k) {
-                if (!resting(occluders[o])) entries_[cursor[k]++] = o;
+            stamp(t.y0, t.y1, [&](uint32_t o, size_t k, Point2 centre) {
+                if (resting(occluders[o])) return;
+                if (!tops_.empty())
+                    tops_[cursor[k]] = occluders[o].relief
+                                           ? float(occluders[o].relief->heightAt(centre))
+                                           : std::numeric_limits<float>::quiet_NaN();
+                entries_[cursor[k]++] = o;
             });
         },
         nullptr);

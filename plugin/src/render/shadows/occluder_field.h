@@ -4,7 +4,8 @@
 // opaque object resting on the canvas, which alone decides what those objects shadow along
 // any ray (a resting object hides the receivers from its foot to its top's reach, so a taller
 // one over the same pixel hides a superset), and then every other object over the pixel
-// (floating or partial ones), in scene order. The hard-shadow passes walk this field along
+// (floating, partial or profiled ones), in scene order, a profiled one with its top over the
+// pixel (its relief sampled there). The hard-shadow passes walk this field along
 // the light's lines (render/shadows/field_shadow_pass.h), so their cost is the pixels of the box,
 // not the number of objects.
 #pragma once
@@ -39,7 +40,16 @@ class OccluderField {
         return {entries_.data() + first_[k], entries_.data() + first_[k + 1]};
     }
     bool hasOthers() const { return !entries_.empty(); }
-    size_t bytes() const { return tallest_.size() * 4 + first_.size() * 4 + entries_.size() * 4; }
+    // (i, j) in box(): the tops of others(i, j) over the pixel, for the profiled ones (NaN for
+    // the flat ones: their own top); empty when no occluder is profiled.
+    std::span<const float> otherTops(int i, int j) const {
+        if (tops_.empty()) return {};
+        const size_t k = index(i, j);
+        return {tops_.data() + first_[k], tops_.data() + first_[k + 1]};
+    }
+    size_t bytes() const {
+        return tallest_.size() * 4 + first_.size() * 4 + entries_.size() * 4 + tops_.size() * 4;
+    }
 
   private:
     size_t index(int i, int j) const {
@@ -49,6 +59,7 @@ class OccluderField {
     std::vector<uint32_t> tallest_;  // per pixel
     std::vector<uint32_t> first_;    // per pixel, its first entry in entries_; one more at the end
     std::vector<uint32_t> entries_;
+    std::vector<float> tops_;  // per entry (profiled sets only)
 };
 
 }  // namespace dlls

@@ -186,8 +186,16 @@ void radialFieldPass(const OccluderField &field, const PixelGrid &fieldGrid, con
             const int ci = floorToInt(p.x * fs), cj = floorToInt(p.y * fs);
             if (!field.contains(ci, cj)) continue;
             const uint32_t o = field.tallestOpaque(ci, cj);
-            if (o != OccluderField::kNone && runs[o].casts)
-                v[size_t(j - region.y0) * size_t(width) + size_t(i - region.x0)] = 0;
+            float &vp = v[size_t(j - region.y0) * size_t(width) + size_t(i - region.x0)];
+            if (o != OccluderField::kNone && runs[o].casts) vp = 0;
+            // (A profiled opaque object resting there hides it as well.)
+            const std::span<const float> tops = field.otherTops(ci, cj);
+            const std::span<const uint32_t> others = field.others(ci, cj);
+            for (size_t k = 0; k < tops.size(); ++k) {
+                const RunOfOccluder &r = runs[others[k]];
+                if (!std::isnan(tops[k]) && r.opaque && r.bottom <= 0 && r.atTop(tops[k]).casts)
+                    vp = 0;
+            }
         }
 }
 
