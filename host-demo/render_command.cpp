@@ -119,6 +119,9 @@ void RenderOptions::addTo(CLI::App &command) {
                        "output height in pixels, instead of --scale (alone: the width follows)");
     command.add_option("--threads", threads, "worker threads (default: one per core)");
     command.add_flag("--light-art", lightArt, "light raised objects at their own height");
+    command.add_option("--profile", profiles,
+                       "ID=SHAPE: the top of raised element ID, instead of its data-profile: "
+                       "flat, 'bevel W', 'round W', dome or 'plane SLOPE ANGLE' (repeatable)");
     folders.addTo(command);
     light.addTo(command);
     light.addSourceTo(command);
@@ -229,8 +232,18 @@ int RenderOptions::run(const std::string &pluginPath) const {
     const dlls::LightApi lightApi(instance);
     const dlls::RenderApi api(instance);
     const std::string baseDir = folders.base(scene);
-    const dlls::Scene sceneHandle =
-        api.loadScene(svg.data(), svg.size(), baseDir.c_str(), nullptr, 0, folders.allowed);
+    // (The override's strings live in `profiles` for the call.)
+    std::vector<std::pair<std::string, std::string>> shapes;
+    for (const std::string &p : profiles) {
+        const size_t eq = p.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw std::invalid_argument("--profile needs ID=SHAPE, got '" + p + "'");
+        shapes.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+    }
+    std::vector<dlls_profile_override> overrides;
+    for (const auto &[id, shape] : shapes) overrides.push_back({id.c_str(), shape.c_str()});
+    const dlls::Scene sceneHandle = api.loadScene(svg.data(), svg.size(), baseDir.c_str(), nullptr,
+                                                  0, folders.allowed, overrides);
     const dlls_scene_info info = api.info(sceneHandle);
     const double pxPerUnit = info.px_per_unit > 0 ? info.px_per_unit : 1;
     dlls_rect_d area = info.canvas;

@@ -17,6 +17,7 @@ struct RenderOptions {
     std::string quality = "final", samples, seed, scale, dpi, width, height, threads, tile, region;
     DocumentFolders folders;
     bool lightArt = false, report = false;
+    std::vector<std::string> profiles;  // --profile ID=SPEC, repeated
     LightOptions light;
     const CLI::App *command_ = nullptr;  // to tell whether any light option was given
 

@@ -14,13 +14,15 @@ _Static_assert(offsetof(dlls_light_params, alpha_s) == 56, "dlls_light_params.al
 _Static_assert(offsetof(dlls_light_params, ambient) == 112, "dlls_light_params.ambient");
 _Static_assert(sizeof(dlls_light_derived) == 192, "dlls_light_derived");
 _Static_assert(sizeof(dlls_ray_eval) == 48, "dlls_ray_eval");
-_Static_assert(sizeof(dlls_scene_desc) == 56, "dlls_scene_desc");
+_Static_assert(sizeof(dlls_scene_desc) == 72, "dlls_scene_desc");
+_Static_assert(offsetof(dlls_scene_desc, profiles) == 56, "dlls_scene_desc.profiles");
 _Static_assert(offsetof(dlls_scene_desc, allowed_dirs) == 40, "dlls_scene_desc.allowed_dirs");
 _Static_assert(offsetof(dlls_scene_desc, reserved) == 52, "dlls_scene_desc.reserved");
 _Static_assert(offsetof(dlls_scene_desc, base_dir) == 24, "dlls_scene_desc.base_dir");
 _Static_assert(sizeof(dlls_scene_info) == 64, "dlls_scene_info");
 _Static_assert(offsetof(dlls_scene_info, px_per_unit) == 56, "dlls_scene_info.px_per_unit");
-_Static_assert(sizeof(dlls_object_info) == 320, "dlls_object_info");
+_Static_assert(sizeof(dlls_object_info) == 392, "dlls_object_info");
+_Static_assert(offsetof(dlls_object_info, top) == 320, "dlls_object_info.top");
 _Static_assert(offsetof(dlls_object_info, bounds) == 288, "dlls_object_info.bounds");
 _Static_assert(sizeof(dlls_height_override) == 24, "dlls_height_override");
 _Static_assert(sizeof(dlls_image_view) == 32, "dlls_image_view");

@@ -98,8 +98,20 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
             overrides.push_back(
                 {d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
         }
+        requireReserved(d.reserved2, "desc->reserved2");
+        if (d.profile_count > 0) requirePointer(d.profiles, "desc->profiles");
+        std::vector<ProfileOverride> profiles;
+        for (uint32_t i = 0; i < d.profile_count; ++i) {
+            requirePointer(d.profiles[i].id, "desc->profiles[i].id");
+            requirePointer(d.profiles[i].profile, "desc->profiles[i].profile");
+            ProfileOverride p{d.profiles[i].id, {}};
+            std::string why;
+            if (!parseProfile(d.profiles[i].profile, p.profile, why))
+                throwInvalid("profile override for \"" + p.id + "\": " + why);
+            profiles.push_back(std::move(p));
+        }
         auto scene = std::make_unique<dlls_scene_t>(
-            Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides));
+            Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides, profiles));
         registerHandle(scene.get(), HandleKind::Scene);
         *out = scene.release();
     });
@@ -129,7 +141,7 @@ dlls_result DLLS_ABI sceneGetObject(dlls_instance inst, dlls_scene handle, uint3
                                     dlls_object_info *out) {
     return guarded(inst, [&](dlls_instance_t &) {
         const Scene &scene = *requireScene(handle).scene;
-        checkVersionedOutput(out, "out");
+        checkVersionedOutput(out, "out", offsetof(dlls_object_info, top));
         if (index >= scene.objects().size())
             throwInvalid("object index " + std::to_string(index) + " is out of range (" +
                          std::to_string(scene.objects().size()) + " objects)");
@@ -142,6 +154,10 @@ dlls_result DLLS_ABI sceneGetObject(dlls_instance inst, dlls_scene handle, uint3
         info.elevation = o.elevation;
         info.opacity = o.opacity;
         info.bounds = {o.bounds.x, o.bounds.y, o.bounds.width, o.bounds.height};
+        info.top = o.top();
+        const std::string profile = formatProfile(o.profile);
+        std::memcpy(info.profile, profile.data(),
+                    std::min(profile.size(), size_t(DLLS_PROFILE_CAPACITY - 1)));
         writeVersionedOutput(out, info);
     });
 }

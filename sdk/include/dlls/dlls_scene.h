@@ -37,6 +37,13 @@ typedef struct dlls_height_override {
     double elevation; /**< >= 0: the object occupies z in [elevation, elevation + height] */
 } dlls_height_override;
 
+/** ABI 1.9: a raised element's top shape by id, replacing its data-profile: "flat", "bevel W",
+ * "round W", "dome" or "plane SLOPE ANGLE" (docs/scenes.md, "Relief"). */
+typedef struct dlls_profile_override {
+    const char *id;      /**< element id, UTF-8; the element must be raised */
+    const char *profile; /**< data-profile's grammar, UTF-8 */
+} dlls_profile_override;
+
 typedef struct dlls_scene_desc {
     uint32_t struct_size;    /**< sizeof(dlls_scene_desc) */
     uint32_t override_count; /**< entries in overrides */
@@ -50,6 +57,12 @@ typedef struct dlls_scene_desc {
     const char *const *allowed_dirs;
     uint32_t allowed_count;
     uint32_t reserved; /**< 0 */
+    /** ABI 1.9: profiles replacing the data-profile of the raised elements they name.
+     * [optional] [borrowed: during the call] profile_count entries; hosts of 1.8 and before
+     * pass a struct_size without them. */
+    const dlls_profile_override *profiles;
+    uint32_t profile_count;
+    uint32_t reserved2; /**< 0 */
 } dlls_scene_desc;
 
 typedef struct dlls_scene_info {
@@ -66,6 +79,7 @@ typedef struct dlls_scene_info {
 } dlls_scene_info;
 
 #define DLLS_ID_CAPACITY 256
+#define DLLS_PROFILE_CAPACITY 64
 typedef struct dlls_object_info {
     uint32_t struct_size; /**< sizeof(dlls_object_info) */
     uint32_t reserved;
@@ -73,6 +87,11 @@ typedef struct dlls_object_info {
     double height, elevation;
     double opacity;     /**< transmits 1 - opacity */
     dlls_rect_d bounds; /**< ink bounds in canvas units */
+    /** ABI 1.9: the highest point of the top (elevation + height, and a tilted plane's rise),
+     * and the top's shape in data-profile's grammar ("flat" without one), NUL-terminated.
+     * Hosts of 1.8 and before pass a struct_size without them. */
+    double top;
+    char profile[DLLS_PROFILE_CAPACITY];
 } dlls_object_info;
 
 typedef struct dlls_scene_v1 {

@@ -34,6 +34,11 @@
  *          dlls.document/2 (several stored lights).
  *   1.7.0  dlls.light_fields/1: the light's parameters described (name, unit, domain,
  *          default, JSON key), the table the plugin itself validates and converts by.
+ *   1.8.0  dlls.render/2's light map and brighten composites (DLLS_COMPOSITE_LIGHT_MAP,
+ *          DLLS_COMPOSITE_BRIGHTEN).
+ *   1.9.0  height profiles: data-profile (bevel, round, dome, plane) shades, self-shadows and
+ *          casts its shape; dlls_scene_desc gains profiles, profile_count (trailing fields:
+ *          overrides by id), dlls_object_info gains top and profile.
  */
 #ifndef DLLS_VERSION_H
 #define DLLS_VERSION_H
@@ -41,7 +46,7 @@
 #include "dlls_platform.h"
 
 #define DLLS_ABI_VERSION_MAJOR 1u
-#define DLLS_ABI_VERSION_MINOR 8u
+#define DLLS_ABI_VERSION_MINOR 9u
 #define DLLS_ABI_VERSION_PATCH 0u
 
 typedef struct dlls_version {

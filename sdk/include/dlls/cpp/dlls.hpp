@@ -195,10 +195,12 @@ class RenderApi {
           io_(instance.plugin().require<dlls_image_io_v1>(DLLS_IMAGE_IO_ID)),
           io2_(instance.plugin().interface<dlls_image_io_v2>(DLLS_IMAGE_IO_V2_ID)) {}
 
-    /// allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5).
+    /// allowedDirs: folders the document's files may come from besides baseDir (ABI 1.5);
+    /// profiles: top shapes replacing the data-profile of the raised elements they name (1.9).
     Scene loadScene(const void *svg, size_t size, const char *baseDir = nullptr,
                     const dlls_height_override *overrides = nullptr, uint32_t count = 0,
-                    const std::vector<std::string> &allowedDirs = {}) const {
+                    const std::vector<std::string> &allowedDirs = {},
+                    const std::vector<dlls_profile_override> &profiles = {}) const {
         const std::vector<const char *> dirs = cStrings(allowedDirs);
         dlls_scene_desc desc{};
         desc.struct_size = sizeof desc;
@@ -209,6 +211,8 @@ class RenderApi {
         desc.override_count = count;
         desc.allowed_dirs = dirs.empty() ? nullptr : dirs.data();
         desc.allowed_count = uint32_t(dirs.size());
+        desc.profiles = profiles.empty() ? nullptr : profiles.data();
+        desc.profile_count = uint32_t(profiles.size());
         dlls_scene scene = nullptr;
         instance_.check(scene_.create(instance_.get(), &desc, &scene));
         return Scene(&scene_, scene);
