@@ -39,6 +39,7 @@ add_executable(dlls_abi_tests
     abi/light_fields_abi_test.cpp
     abi/light_masks_abi_test.cpp
     abi/light_set_abi_test.cpp
+    abi/relief_abi_test.cpp
     abi/transmission_abi_test.cpp
     abi/loader_test.cpp
     abi/progressive_abi_test.cpp

@@ -290,13 +290,16 @@ bool OccluderMask::segmentHits(Point2 a, Point2 b) const {
 
 OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
     : maskScale_(maskScale), id_(nextGeneration()) {
-    // The height fields share one budget of cells, at most the masks' resolution.
+    // The height fields share one budget of cells, at twice the masks' resolution at most
+    // (a dome's normals follow the distance to the outline, whose cells they show as facets:
+    // half the cell, half the facets).
     double profiledArea = 0;
     for (const SceneObject &o : scene.objects())
         if (o.profile.fromDistance()) profiledArea += o.bounds.width * o.bounds.height;
     const double reliefScale =
-        profiledArea > 0 ? std::min(maskScale, std::sqrt(double(kMaxReliefCells) / profiledArea))
-                         : maskScale;
+        profiledArea > 0
+            ? std::min(2 * maskScale, std::sqrt(double(kMaxReliefCells) / profiledArea))
+            : maskScale;
     // (One move onto librsvg's deep stack for all objects, not one per object and band.)
     runOnDeepStack([&] {
         for (size_t i = 0; i < scene.objects().size(); ++i) {
@@ -314,7 +317,7 @@ OccluderSet::OccluderSet(const Scene &scene, double maskScale, bool outlines)
                 const OccluderMask &mask = *occluder.mask;
                 occluder.relief = std::make_shared<const Relief>(
                     o.profile, o.elevation, o.height, mask.bounds(), reliefScale,
-                    [&](Point2 p) { return mask.binaryAt(p); });
+                    [&](Point2 p) { return mask.inside(p); });
             }
             occluders_.push_back(std::move(occluder));
         }

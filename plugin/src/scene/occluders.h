@@ -204,7 +204,7 @@ class OccluderSet {
 inline constexpr int kMaxMaskSide = 8000;  // x kSubcells fits a Cairo surface
 inline constexpr int64_t kMaxMaskCells = int64_t(1) << 27;
 inline constexpr int64_t kMinMaskBudget = int64_t(1) << 22;
-// Cells of all profiled objects' height fields together (at most the mask resolution).
+// Cells of all profiled objects' height fields together (at most twice the mask resolution).
 inline constexpr int64_t kMaxReliefCells = int64_t(1) << 24;
 double maskScaleFor(const Scene &scene, double outputScale,
                     int64_t outputPixels = int64_t(1) << 30);

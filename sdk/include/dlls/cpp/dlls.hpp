@@ -217,6 +217,13 @@ class RenderApi {
         instance_.check(scene_.create(instance_.get(), &desc, &scene));
         return Scene(&scene_, scene);
     }
+    /// Raised object `index` (< info(scene).object_count), in document order.
+    dlls_object_info object(const Scene &scene, uint32_t index) const {
+        dlls_object_info info{};
+        info.struct_size = sizeof info;
+        instance_.check(scene_.get_object(instance_.get(), scene.get(), index, &info));
+        return info;
+    }
     dlls_scene_info info(const Scene &scene) const {
         dlls_scene_info info{};
         info.struct_size = sizeof info;
