@@ -103,6 +103,38 @@ class Binding(unittest.TestCase):
         e = self.plugin.render(flat, light, quality="draft").array()
         self.assertAlmostEqual(float(e[14, 14, 0]), 1.0, delta=1e-3)
 
+    def test_a_profile_shapes_the_top_its_light_and_its_shadow(self):
+        # A tilted plane rising away from the sun (toward +x, where shadows fall) faces it: its
+        # top gets more than the canvas, by the cosine against its normal; a profile override
+        # by id reshapes it.
+        svg = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 60 40'>"
+               "<rect id='roof' x='10' y='10' width='20' height='20' fill='#fff'"
+               " data-height='6' data-profile='plane 0.5 0'/></svg>")
+        scene = self.plugin.load_scene(data=svg)
+        roof = scene.objects()[0]
+        self.assertEqual(roof["profile"], "plane 0.5 0")
+        self.assertAlmostEqual(roof["top"], 6 + 0.5 * 10)
+        light = self.plugin.default_light(texture_rect=(-100, -100, 260, 240), shadow_dir=(1, 0),
+                                          alpha_s=0.8, ambient=0.0)
+        lit = self.plugin.render(scene, light, quality="preview", light_art=True,
+                                 composite="float").array()
+        tau = 0.6 / 0.8   # gradient (0.5, 0), sigma (-tau, 0): (1 + 0.5 tau) / sqrt(1.25)
+        expected = (1 + 0.5 * tau) / 1.25 ** 0.5
+        self.assertAlmostEqual(float(lit[20, 20, 0]), expected, delta=1e-4)
+        dome = self.plugin.load_scene(data=svg, profiles={"roof": "dome"})
+        self.assertEqual(dome.objects()[0]["profile"], "dome")
+        self.assertAlmostEqual(dome.objects()[0]["top"], 6)
+        # Its peak's shadow (6 x 0.75 beyond the centre) stays on its own base; a flat block
+        # of that height shadows 4.5 units of canvas beside it.
+        e = self.plugin.render(dome, light, quality="preview").array()
+        self.assertAlmostEqual(float(e[20, 32, 0]), 1.0, delta=1e-3)
+        flat = self.plugin.load_scene(data=svg, profiles={"roof": "flat"})
+        e = self.plugin.render(flat, light, quality="preview").array()
+        self.assertEqual(float(e[20, 32, 0]), 0.0)
+        with self.assertRaises(dlls.Error) as caught:
+            self.plugin.load_scene(data=svg, profiles={"roof": "bevel -1"})
+        self.assertEqual(caught.exception.name, "DLLS_ERR_INVALID_ARGUMENT")
+
     def test_a_pythonic_surface(self):
         root = pathlib.Path(__file__).resolve().parents[2]
         pyproject = (root / "sdk" / "python" / "pyproject.toml").read_text()

@@ -205,7 +205,8 @@ class Scene(_Handle):
         self.auto_gel_height = info.auto_gel_height
 
     def objects(self):
-        """The raised objects: dicts of id, height, elevation, opacity, bounds."""
+        """The raised objects: dicts of id, height, elevation, opacity, bounds, top (the
+        highest point) and profile (data-profile's grammar)."""
         out = []
         for k in range(self.object_count):
             o = abi.dlls_object_info(struct_size=C.sizeof(abi.dlls_object_info))
@@ -214,7 +215,8 @@ class Scene(_Handle):
             b = o.bounds
             out.append({"id": o.id.decode("utf-8", "replace"), "height": o.height,
                         "elevation": o.elevation, "opacity": o.opacity,
-                        "bounds": (b.x, b.y, b.width, b.height)})
+                        "bounds": (b.x, b.y, b.width, b.height), "top": o.top,
+                        "profile": o.profile.decode("utf-8", "replace")})
         return out
 
 
@@ -377,9 +379,12 @@ class Plugin:
                        else getattr(d, name)) for name, _ in d._fields_ if name != "struct_size"}
 
     # Scenes and gels.
-    def load_scene(self, path=None, data=None, base_dir=None, allowed_dirs=(), heights=None):
+    def load_scene(self, path=None, data=None, base_dir=None, allowed_dirs=(), heights=None,
+                   profiles=None):
         """A scene from an SVG file (its folder is base_dir unless given) or bytes. heights:
-        {element id: height or (height, elevation)} overriding data-height."""
+        {element id: height or (height, elevation)} overriding data-height; profiles:
+        {element id: "flat" | "bevel W" | "round W" | "dome" | "plane SLOPE ANGLE"} overriding
+        data-profile (ABI 1.9)."""
         if data is None:
             path = os.fspath(path)
             with open(path, "rb") as f:
@@ -402,6 +407,12 @@ class Plugin:
         desc.overrides = table if overrides else None
         desc.allowed_count = len(allowed_dirs)
         desc.allowed_dirs = dirs if allowed_dirs else None
+        shapes = list((profiles or {}).items())
+        shape_table = (abi.dlls_profile_override * max(1, len(shapes)))()
+        for k, (id, shape) in enumerate(shapes):
+            shape_table[k] = abi.dlls_profile_override(_bytes(id), _bytes(shape))
+        desc.profile_count = len(shapes)
+        desc.profiles = shape_table if shapes else None
         handle = abi.scene()
         self._check(self._scene.create(self._inst, C.byref(desc), C.byref(handle)))
         return Scene(self, handle)

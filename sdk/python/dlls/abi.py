@@ -143,12 +143,18 @@ class dlls_height_override(C.Structure):
     _fields_ = [("id", C.c_char_p), ("height", C.c_double), ("elevation", C.c_double)]
 
 
+class dlls_profile_override(C.Structure):
+    _fields_ = [("id", C.c_char_p), ("profile", C.c_char_p)]
+
+
 class dlls_scene_desc(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("override_count", C.c_uint32),
                 ("svg_data", C.c_void_p), ("svg_size", C.c_uint64), ("base_dir", C.c_char_p),
                 ("overrides", C.POINTER(dlls_height_override)),
                 ("allowed_dirs", C.POINTER(C.c_char_p)), ("allowed_count", C.c_uint32),
-                ("reserved", C.c_uint32)]
+                ("reserved", C.c_uint32),
+                ("profiles", C.POINTER(dlls_profile_override)), ("profile_count", C.c_uint32),
+                ("reserved2", C.c_uint32)]
 
 
 class dlls_scene_info(C.Structure):
@@ -160,7 +166,7 @@ class dlls_scene_info(C.Structure):
 class dlls_object_info(C.Structure):
     _fields_ = [("struct_size", C.c_uint32), ("reserved", C.c_uint32), ("id", C.c_char * 256),
                 ("height", C.c_double), ("elevation", C.c_double), ("opacity", C.c_double),
-                ("bounds", dlls_rect_d)]
+                ("bounds", dlls_rect_d), ("top", C.c_double), ("profile", C.c_char * 64)]
 
 
 class dlls_scene_v1(C.Structure):
