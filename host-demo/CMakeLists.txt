@@ -23,7 +23,8 @@ add_dependencies(dlls-demo dlls dlls_demo_editor)
 
 # The editor (GTK 3), loaded by `dlls-demo edit` only (editor/editor_module.h).
 add_library(dlls_demo_editor MODULE
-    editor/editor.cpp editor/editor_module.cpp editor/light_properties.cpp file_io.cpp
+    editor/editor.cpp editor/editor_module.cpp editor/light_properties.cpp
+    editor/profile_editor.cpp file_io.cpp
     light_json.cpp scene_light.cpp)
 target_link_libraries(dlls_demo_editor PRIVATE dlls_demo_options dlls::sdk
     nlohmann_json::nlohmann_json PkgConfig::GTK3)

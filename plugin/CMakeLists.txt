@@ -10,6 +10,7 @@ add_library(dlls_core STATIC
     src/edit/gestures.cpp
     src/edit/handles.cpp
     src/document/light_document.cpp
+    src/document/svg_profiles.cpp
     src/document/svg_light_metadata.cpp
     src/image/color.cpp
     src/image/gel.cpp

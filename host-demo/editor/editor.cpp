@@ -1,4 +1,5 @@
 #include "editor/editor.h"
+#include "editor/profile_editor.h"
 
 #include <dlls/cairo/dlls_overlay_cairo.h>
 #include <gtk/gtk.h>
@@ -44,6 +45,7 @@ class Editor {
         svgDir_ = std::filesystem::absolute(o.scene).parent_path().string();
         scene_ = api_.loadScene(svg_.data(), svg_.size(), svgDir_.c_str());
         info_ = api_.info(scene_);
+        profiles_.setObjects(objectsOf(scene_));
         lights_ = resolveSceneLights(instance_, svg_, svgDir_, info_.canvas, {});
         for (const SceneLight &l : lights_.lights)
             gels_.push_back(std::make_shared<dlls::Gel>(loadSceneGel(api_, l, svg_, svgDir_)));
@@ -108,6 +110,46 @@ class Editor {
     }
 
   private:
+    std::vector<dlls_object_info> objectsOf(const dlls::Scene &scene) const {
+        std::vector<dlls_object_info> out;
+        for (uint32_t k = 0; k < api_.info(scene).object_count; ++k)
+            out.push_back(api_.object(scene, k));
+        return out;
+    }
+
+    // H / J over a raised object: its profile cycled or varied, the scene loaded again with
+    // the edits as overrides (the document itself changes when saved).
+    void editProfile(bool cycle) {
+        const double x = origin_[0] + pointer_[0] / zoom_, y = origin_[1] + pointer_[1] / zoom_;
+        const int k = profiles_.objectAt(x, y);
+        if (k < 0) {
+            setStatus("no raised object under the pointer");
+            return;
+        }
+        const std::string id = api_.object(scene_, uint32_t(k)).id;
+        try {
+            const std::string profile = cycle ? profiles_.cycle(k) : profiles_.vary(k);
+            scene_ = api_.loadScene(svg_.data(), svg_.size(), svgDir_.c_str(), nullptr, 0, {},
+                                    profiles_.overrides());
+            info_ = api_.info(scene_);
+            profiles_.setObjects(objectsOf(scene_));
+            accumulator_ = std::make_unique<dlls::Accumulator>(instance_);
+            modified_ = true;
+            setStatus(id + ": " + profile);
+            if (options_.trace) {
+                nlohmann::json j;
+                j["event"] = "profile";
+                j["object"] = id;
+                j["profile"] = profile;
+                std::printf("%s\n", j.dump().c_str());
+                std::fflush(stdout);
+            }
+            schedule(false);
+        } catch (const std::exception &e) {
+            setStatus(std::string("profile: ") + e.what());
+        }
+    }
+
     // screen = (canvas - origin) * zoom
     dlls_affine view() const {
         return {zoom_, 0, 0, zoom_, -origin_[0] * zoom_, -origin_[1] * zoom_};
@@ -223,6 +265,7 @@ class Editor {
         }
         if (overlayVisible_) {
             const dlls_affine v = view();
+            profiles_.drawOverlay(cr, v);
             // The other lights faint and thin, the selected one over them with its handles.
             for (size_t k = 0; k < lights_.lights.size(); ++k) {
                 if (k == selected()) continue;
@@ -283,6 +326,8 @@ class Editor {
     }
 
     gboolean motion(GdkEventMotion *e) {
+        pointer_[0] = e->x;
+        pointer_[1] = e->y;
         if (dragging_) {
             setEditLight(edit_.update(drag_, e->x, e->y, modifiers(e->state)));
             modified_ = true;
@@ -399,6 +444,13 @@ class Editor {
                 overlayVisible_ = !overlayVisible_;
                 gtk_widget_queue_draw(area_);
                 return TRUE;
+            case GDK_KEY_h:
+            case GDK_KEY_H:
+            case GDK_KEY_j:
+            case GDK_KEY_J:
+                if (dragging_) return FALSE;
+                editProfile(e->keyval == GDK_KEY_h || e->keyval == GDK_KEY_H);
+                return TRUE;
             case GDK_KEY_f:
             case GDK_KEY_F:
                 fit();
@@ -436,7 +488,15 @@ class Editor {
                 for (size_t c = 0; c < 3; ++c) s.color[c] = l.color[c];
                 s.gel_rotation_deg = l.gelRotationDeg;
             }
-            writeFileAtomically(path, documents_.writeSvgLights(svg_, &stored));
+            // The reshaped tops become the document's data-profile.
+            std::vector<char> svg = profiles_.changed()
+                                        ? documents_.writeSvgProfiles(svg_, profiles_.overrides())
+                                        : svg_;
+            writeFileAtomically(path, documents_.writeSvgLights(svg, &stored));
+            if (profiles_.changed()) {
+                svg_ = std::move(svg);
+                profiles_.saved();
+            }
             modified_ = false;
             setStatus("saved " + path);
             trace("saved");
@@ -633,6 +693,8 @@ class Editor {
     std::vector<std::shared_ptr<dlls::Gel>> gels_;  // lights_'s, in its order
     dlls_edit_options editOptions_{};
     std::unique_ptr<dlls::Accumulator> accumulator_;
+    ProfileEditor profiles_;
+    double pointer_[2] = {0, 0};  // the pointer, screen pixels
     std::vector<std::pair<SceneLights, std::vector<std::shared_ptr<dlls::Gel>>>> undo_;
 
     GtkWidget *window_ = nullptr, *area_ = nullptr, *status_ = nullptr;

@@ -8,8 +8,10 @@
 //
 // Keys: Ctrl+S save the light into the SVG, Ctrl+E export the lit design as PNG, Ctrl+Z
 // undo, 1-4 resting quality (draft, preview, final, reference), O overlay on/off, F fit,
-// Esc cancel a drag. With --trace the editor prints one JSON line per event on stdout
-// (frames with handle positions, saves, exports), for tests and scripts.
+// Esc cancel a drag, H over a raised object cycle its top's profile (flat, bevel, round,
+// dome, plane), J vary it (a bevel's width, a plane's direction; editor/profile_editor.h).
+// With --trace the editor prints one JSON line per event on stdout (frames with handle
+// positions, saves, exports, profiles), for tests and scripts.
 #pragma once
 
 #include <string>

@@ -471,3 +471,70 @@ TEST_F(EditorUnderXvfb, ThePropertiesDialogNamesAndColoursALight) {
 }
 
 }  // namespace
+
+namespace {
+
+// H over a raised object cycles its top's profile and the shadow follows; J varies it; Ctrl+S
+// writes data-profile into the document, which then loads with that profile.
+TEST_F(EditorUnderXvfb, HCyclesAnObjectsProfileAndSaveWritesIt) {
+    const std::string scene = (dir_ / "scene.svg").string();
+    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
+                            "<rect width='400' height='300' fill='#e8e8e8'/>"
+                            "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
+                            " data-height='40'/></svg>";
+    const std::string demo = DLLS_DEMO_PATH;
+    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) +
+                           " --shadow-dir 1,0 --alpha-s 0.7 --ambient 0.2")
+                              .c_str()),
+              0);
+    editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
+    json frame = editor_.waitFor("frame", true);
+    ASSERT_FALSE(frame.is_null());
+    const std::string window = editorWindow();
+    ASSERT_FALSE(window.empty());
+    ASSERT_TRUE(x("windowmove " + window + " 0 0"));
+    ASSERT_TRUE(x("windowfocus --sync " + window));
+    const double zoom = frame["view"][0], ox = frame["view"][1], oy = frame["view"][2];
+    auto sx = [&](double cx) { return (cx - ox) * zoom; };
+    auto sy = [&](double cy) { return (cy - oy) * zoom; };
+    auto shadowRight = [&](const std::string &name) {  // the canvas right of the box
+        EXPECT_TRUE(x("key o"));
+        EXPECT_FALSE(editor_.waitForDrawn(false).is_null());
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const double m = screenshot(name).mean(sx(222), sy(125), sx(236), sy(155));
+        EXPECT_TRUE(x("key o"));
+        EXPECT_FALSE(editor_.waitForDrawn(true).is_null());
+        return m;
+    };
+    const double flat = shadowRight("flat.png");
+    // Over the box: H four times, flat -> bevel -> round -> dome -> plane.
+    ASSERT_TRUE(x("mousemove --window " + window + " " + std::to_string(int(sx(180))) + " " +
+                  std::to_string(int(sy(140)))));
+    const char *expected[] = {"bevel 10", "round 10", "dome", "plane 1.333 0"};
+    for (const char *profile : expected) {
+        ASSERT_TRUE(x("key h"));
+        const json j = editor_.waitFor("profile", false, 10000);
+        ASSERT_FALSE(j.is_null());
+        EXPECT_EQ(j["object"], "box");
+        EXPECT_EQ(j["profile"], profile);
+    }
+    ASSERT_TRUE(x("key h"));  // back to flat, then a dome
+    ASSERT_FALSE(editor_.waitFor("profile", false, 10000).is_null());
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_TRUE(x("key h"));
+        ASSERT_FALSE(editor_.waitFor("profile", false, 10000).is_null());
+    }
+    ASSERT_FALSE(editor_.waitFor("frame", true).is_null());
+    // A dome of height 40 over a 60-wide box: its crown's shadow ends 40 tan(theta) past
+    // the centre, and it no longer fills the flat block's shadow beside the box.
+    const double dome = shadowRight("dome.png");
+    EXPECT_GT(dome, flat + 0.1) << flat << " -> " << dome;
+    ASSERT_TRUE(x("key ctrl+s"));
+    ASSERT_FALSE(editor_.waitFor("saved", false, 10000).is_null());
+    std::ifstream in(scene);
+    const std::string saved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(saved.find("data-profile=\"dome\""), std::string::npos) << saved;
+    EXPECT_NE(saved.find("\"alpha_s\":0.7"), std::string::npos);  // the light kept
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include "abi/interfaces.h"
 #include "abi/light_convert.h"
 #include "document/svg_light_metadata.h"
+#include "document/svg_profiles.h"
 
 namespace dlls::abi {
 namespace {
@@ -168,7 +169,33 @@ dlls_result DLLS_ABI svgWriteSet(dlls_instance inst, const uint8_t *svg, size_t 
     });
 }
 
+dlls_result DLLS_ABI svgWriteProfiles(dlls_instance inst, const uint8_t *svg, size_t length,
+                                      const dlls_profile_override *profiles, uint32_t count,
+                                      uint8_t *buffer, size_t capacity, size_t *written) {
+    return guarded(inst, [&](dlls_instance_t &) {
+        if (count > 0) requirePointer(profiles, "profiles");
+        std::vector<ProfileOverride> shapes;
+        for (uint32_t k = 0; k < count; ++k) {
+            requirePointer(profiles[k].id, "profiles[k].id");
+            requirePointer(profiles[k].profile, "profiles[k].profile");
+            ProfileOverride p{profiles[k].id, {}};
+            std::string why;
+            if (!parseProfile(profiles[k].profile, p.profile, why))
+                throwInvalid("profile for \"" + p.id + "\": " + why);
+            shapes.push_back(std::move(p));
+        }
+        deliver(writeSvgProfiles(bytesFromC(svg, length), shapes), buffer, capacity, written,
+                false);
+    });
+}
+
 }  // namespace
+
+const dlls_document_v3 &documentInterfaceV3() {
+    static const dlls_document_v3 table = {setToJson, setFromJson, svgReadSet, svgWriteSet,
+                                           svgWriteProfiles};
+    return table;
+}
 
 const dlls_document_v2 &documentInterfaceV2() {
     static const dlls_document_v2 table = {setToJson, setFromJson, svgReadSet, svgWriteSet};

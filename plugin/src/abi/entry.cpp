@@ -46,6 +46,7 @@ const void *DLLS_ABI pluginGetInterface(const char *id) {
     if (std::strcmp(id, DLLS_EDIT_V2_ID) == 0) return &editInterfaceV2();
     if (std::strcmp(id, DLLS_DOCUMENT_ID) == 0) return &documentInterfaceV1();
     if (std::strcmp(id, DLLS_DOCUMENT_V2_ID) == 0) return &documentInterfaceV2();
+    if (std::strcmp(id, DLLS_DOCUMENT_V3_ID) == 0) return &documentInterfaceV3();
     return nullptr;
 }
 

@@ -23,5 +23,6 @@ const dlls_edit_v1 &editInterfaceV1();
 const dlls_edit_v2 &editInterfaceV2();
 const dlls_document_v1 &documentInterfaceV1();
 const dlls_document_v2 &documentInterfaceV2();
+const dlls_document_v3 &documentInterfaceV3();
 
 }  // namespace dlls::abi

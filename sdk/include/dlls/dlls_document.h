@@ -17,6 +17,7 @@
 #include "dlls_core.h"
 #include "dlls_light.h"
 #include "dlls_light_set.h"
+#include "dlls_scene.h"
 #include "dlls_types.h"
 
 DLLS_EXTERN_C_BEGIN
@@ -112,6 +113,33 @@ typedef struct dlls_document_v2 {
                                             const dlls_stored_light_set *set, uint8_t *buffer,
                                             size_t capacity, size_t *written);
 } dlls_document_v2;
+
+#define DLLS_DOCUMENT_V3_ID "dlls.document/3" /* since ABI 1.9 */
+
+/** "dlls.document/3": dlls.document/2 plus raised elements' profiles written into the SVG. */
+typedef struct dlls_document_v3 {
+    /** [any-thread] As dlls.document/2's. */
+    dlls_result(DLLS_ABI *light_set_to_json)(dlls_instance inst, const dlls_stored_light_set *set,
+                                             char *buffer, size_t capacity, size_t *length);
+    /** [any-thread] As dlls.document/2's. */
+    dlls_result(DLLS_ABI *light_set_from_json)(dlls_instance inst, const char *json, size_t length,
+                                               dlls_stored_light_set *out);
+    /** [any-thread] As dlls.document/2's. */
+    dlls_result(DLLS_ABI *svg_read_lights)(dlls_instance inst, const uint8_t *svg, size_t length,
+                                           dlls_stored_light_set *out, dlls_bool *found);
+    /** [any-thread] As dlls.document/2's. */
+    dlls_result(DLLS_ABI *svg_write_lights)(dlls_instance inst, const uint8_t *svg, size_t length,
+                                            const dlls_stored_light_set *set, uint8_t *buffer,
+                                            size_t capacity, size_t *written);
+    /** [any-thread] The SVG with each named element's data-profile set to its profile
+     * (data-profile's grammar; "flat" removes the attribute). Each element must exist and
+     * carry data-height, else DLLS_ERR_INVALID_ARGUMENT naming it and nothing is written. The
+     * document is parsed and serialized again (its content kept, its bytes not). The
+     * two-call pattern of svg_write_lights. */
+    dlls_result(DLLS_ABI *svg_write_profiles)(dlls_instance inst, const uint8_t *svg, size_t length,
+                                              const dlls_profile_override *profiles, uint32_t count,
+                                              uint8_t *buffer, size_t capacity, size_t *written);
+} dlls_document_v3;
 
 DLLS_EXTERN_C_END
 

@@ -142,7 +142,8 @@ class DocumentApi {
     explicit DocumentApi(const Instance &instance)
         : instance_(instance),
           table_(instance.plugin().require<dlls_document_v1>(DLLS_DOCUMENT_ID)),
-          table2_(instance.plugin().interface<dlls_document_v2>(DLLS_DOCUMENT_V2_ID)) {}
+          table2_(instance.plugin().interface<dlls_document_v2>(DLLS_DOCUMENT_V2_ID)),
+          table3_(instance.plugin().interface<dlls_document_v3>(DLLS_DOCUMENT_V3_ID)) {}
 
     static dlls_stored_light stored(const dlls_light_params &params, const std::string &gel) {
         dlls_stored_light s{};
@@ -259,6 +260,23 @@ class DocumentApi {
         return out;
     }
 
+    /// The SVG with the named raised elements' data-profile set (ABI 1.9).
+    std::vector<char> writeSvgProfiles(const std::vector<char> &svg,
+                                       const std::vector<dlls_profile_override> &profiles) const {
+        if (!table3_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_DOCUMENT_V3_ID);
+        const auto *bytes = reinterpret_cast<const uint8_t *>(svg.data());
+        size_t size = 0;
+        const dlls_result r =
+            table3_->svg_write_profiles(instance_.get(), bytes, svg.size(), profiles.data(),
+                                        uint32_t(profiles.size()), nullptr, 0, &size);
+        if (r != DLLS_ERR_LIMIT) instance_.check(r);
+        std::vector<char> out(size);
+        instance_.check(table3_->svg_write_profiles(
+            instance_.get(), bytes, svg.size(), profiles.data(), uint32_t(profiles.size()),
+            reinterpret_cast<uint8_t *>(out.data()), out.size(), &size));
+        return out;
+    }
+
   private:
     const dlls_document_v2 &require2() const {
         if (!table2_) throw Failure(DLLS_ERR_UNSUPPORTED, "the plugin lacks " DLLS_DOCUMENT_V2_ID);
@@ -267,6 +285,7 @@ class DocumentApi {
     const Instance &instance_;
     const dlls_document_v1 &table_;
     const dlls_document_v2 *table2_;
+    const dlls_document_v3 *table3_;
 };
 
 }  // namespace dlls
