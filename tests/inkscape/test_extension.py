@@ -16,6 +16,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from png_pixels import read_png  # noqa: E402
 
 SOURCE = os.environ.get("DLLS_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(SOURCE, "sdk", "python"))
+import dlls  # noqa: E402
 EXTENSION = os.path.join(SOURCE, "hosts", "inkscape")
 SAMPLE = os.path.join(SOURCE, "samples", "still-life", "scene.svg")
 NS = {"svg": "http://www.w3.org/2000/svg", "dlls": "urn:dlls:light:1",
@@ -385,6 +387,38 @@ class SetHeight(unittest.TestCase):
         status, out, err = run("dlls_height.py", doc.encode(), ["--height=5"])
         self.assertNotEqual(status, 0)
         self.assertIn("Select the objects", err)
+
+    def test_shapes_the_tops_and_the_plugin_reads_them(self):
+        doc = ("<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 40 30'>"
+               "<rect id='a' width='20' height='20'/><rect id='b' x='22' width='8' "
+               "height='8'/></svg>")
+        cases = ((["--profile=bevel", "--width=3"], "bevel 3"),
+                 (["--profile=round", "--width=2.5"], "round 2.5"),
+                 (["--profile=dome"], "dome"),
+                 (["--profile=plane", "--slope=0.25", "--angle=90"], "plane 0.25 90"))
+        plugin = dlls.Plugin()
+        for args, expected in cases:
+            status, out, err = run("dlls_height.py", doc.encode(),
+                                   ["--id=a", "--height=6", *args])
+            self.assertEqual(status, 0, err)
+            a = etree.fromstring(out).xpath("//svg:rect[@id='a']", namespaces=NS)[0]
+            self.assertEqual(a.get("data-profile"), expected)
+            # The plugin reads what the dialog wrote.
+            self.assertEqual(plugin.load_scene(data=out).objects()[0]["profile"], expected)
+        # Flat again removes the attribute; height 0 removes all three.
+        status, out, err = run("dlls_height.py", out, ["--id=a", "--height=6", "--profile=flat"])
+        self.assertEqual(status, 0, err)
+        a = etree.fromstring(out).xpath("//svg:rect[@id='a']", namespaces=NS)[0]
+        self.assertIsNone(a.get("data-profile"))
+        status, out, err = run("dlls_height.py", doc.encode(),
+                               ["--id=a", "--height=6", "--profile=dome"])
+        status, out, err = run("dlls_height.py", out, ["--id=a", "--height=0"])
+        a = etree.fromstring(out).xpath("//svg:rect[@id='a']", namespaces=NS)[0]
+        self.assertIsNone(a.get("data-profile"))
+        status, out, err = run("dlls_height.py", doc.encode(),
+                               ["--id=a", "--profile=bevel", "--width=0"])
+        self.assertNotEqual(status, 0)
+        self.assertIn("width above 0", err)
 
 
 if __name__ == "__main__":
