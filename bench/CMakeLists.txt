@@ -1,6 +1,6 @@
 # dlls-bench: the speed-for-accuracy measurements (docs/performance.md). A host like any
 # other: it loads libdlls through the public ABI only.
-add_executable(dlls-bench main.cpp bench_scene.cpp many_lights_bench.cpp metrics.cpp objects_bench.cpp peers.cpp plot.cpp
+add_executable(dlls-bench main.cpp bench_scene.cpp many_lights_bench.cpp metrics.cpp relief_bench.cpp objects_bench.cpp peers.cpp plot.cpp
     process_bench.cpp)
 target_link_libraries(dlls-bench PRIVATE dlls_demo_options dlls::sdk CLI11::CLI11
     PkgConfig::CAIRO PkgConfig::RSVG)

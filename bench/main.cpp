@@ -19,14 +19,15 @@
 #include <sstream>
 
 #include "bench_scene.h"
+#include "format.h"
 #include "many_lights_bench.h"
 #include "metrics.h"
 #include "objects_bench.h"
 #include "peers.h"
 #include "plot.h"
 #include "plugin_path.h"
-#include "format.h"
 #include "process_bench.h"
+#include "relief_bench.h"
 #include "timing.h"
 
 namespace {
@@ -59,9 +60,10 @@ struct Options {
     std::string scalingCsv;  // non-empty: also measure time against pixel count
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
-    std::vector<std::string> parts{"levels",   "drag",  "final-spp", "reference-spp", "progressive",
-                                   "gestures", "peers", "process",   "lights",        "glass",
-                                   "objects"};
+    std::vector<std::string> parts{"levels",      "drag",     "final-spp", "reference-spp",
+                                   "progressive", "gestures", "peers",     "process",
+                                   "lights",      "glass",    "objects",   "relief"};
+    std::string reliefCsv = DLLS_SOURCE_DIR "/docs/bench-relief.csv";
     std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
     std::string glassCsv = DLLS_SOURCE_DIR "/docs/bench-glass.csv";
     std::string objectsCsv = DLLS_SOURCE_DIR "/docs/bench-objects.csv";
@@ -666,7 +668,7 @@ int main(int argc, char **argv) {
                    "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
     app.add_option("--parts", o.parts,
                    "what to measure: levels,drag,final-spp,reference-spp,progressive,gestures,"
-                   "peers,process,lights,glass (default all)")
+                   "peers,process,lights,glass,objects,relief (default all)")
         ->delimiter(',');
     app.add_option("--lights-csv", o.lightsCsv,
                    "the cost of 1, 2 and 4 lights on the first scene (CSV)");
@@ -675,6 +677,7 @@ int main(int argc, char **argv) {
     app.add_option("--process-csv", o.processCsv,
                    "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
     app.add_option("--objects-csv", o.objectsCsv, "CSV of the objects part");
+    app.add_option("--relief-csv", o.reliefCsv, "shaped tops against flat ones (CSV)");
     app.add_option("--objects-plot", o.objectsPlot, "plot of the objects part");
     app.add_option("--objects", o.objectCounts, "object counts of the objects part")
         ->delimiter(',');
@@ -713,6 +716,11 @@ int main(int argc, char **argv) {
             runLights(instance, first, bench::fillView(first, width, height), o);
         }
         if (o.has("glass")) runGlass(instance, o, width, height);
+        if (o.has("relief")) {
+            std::ofstream csv(o.reliefCsv);
+            if (!csv) throw std::runtime_error("cannot write " + o.reliefCsv);
+            bench::runRelief(instance, o.quick, std::max(3, o.runs), o.threads, csv);
+        }
         if (o.has("objects")) {
             bench::ObjectsBenchOptions objects;
             objects.width = width;
@@ -729,7 +737,8 @@ int main(int argc, char **argv) {
             bench::runObjects(instance, objects);
         }
         const bool perScene = std::any_of(o.parts.begin(), o.parts.end(), [](const std::string &p) {
-            return p != "process" && p != "lights" && p != "glass" && p != "objects";
+            return p != "process" && p != "lights" && p != "glass" && p != "objects" &&
+                   p != "relief";
         });
         for (const std::string &name : o.scenes) {
             if (!perScene) break;

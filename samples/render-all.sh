@@ -9,6 +9,8 @@
 #   business-card  a document in millimetres (Inkscape's form), rendered at 150 dpi
 #   two-lights     a warm key and a cool fill: two lights of different colours, two shadows each
 #   city-map       a city map with hundreds of raised buildings (samples/city-map/generate.py)
+#   embossed-badge shaped tops (data-profile): a bevelled badge, embossed lettering, a dome,
+#                  a bevelled star, a tilted tag, with the art lit at its tops
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -24,4 +26,6 @@ done
     --quality "$quality" --scale 0.5
 "$build/bin/dlls-demo" render "$here/business-card/scene.svg" -o "$docs/business-card.png" \
     --quality "$quality" --dpi 150
-echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,two-lights,city-map,business-card}.png"
+"$build/bin/dlls-demo" render "$here/embossed-badge/scene.svg" -o "$docs/embossed-badge.png" \
+    --quality "$quality" --light-art
+echo "wrote $docs/{still-life,poster,low-sun,overhead-spot,two-lights,city-map,business-card,embossed-badge}.png"

@@ -111,6 +111,55 @@ TEST_F(Relief, ATiltedPlaneUnderASunGetsTheCosineOfItsNormal) {
     }
 }
 
+// A plane that meets its base: the top 4 + 0.5 (x - 40) over [20, 60] x [20, 50] is a wedge
+// from x = 32 on; left of it nothing stands, so the art there is lit like the canvas. The
+// shadow is the wedge's, found by testing the exact solid along each pixel's ray.
+TEST_F(Relief, ATiltedPlanesWedgeCastsItsOwnShadowAndItsFootStandsInTheLight) {
+    const dlls::Scene scene = load(
+        "<rect x='20' y='20' width='40' height='30' fill='#fff' data-height='4' "
+        "data-profile='plane 0.5 0'/>",
+        120, 70);
+    params_.shadow_dir[0] = 1;
+    params_.shadow_dir[1] = 0.5;
+    params_.alpha_s = 0.6;
+    double sigma[2];
+    sunSlope(params_.shadow_dir[0], params_.shadow_dir[1], params_.alpha_s, sigma);
+    auto solid = [](double x, double y, double z) {
+        return x >= 20 && x <= 60 && y >= 20 && y <= 50 && z <= 4 + 0.5 * (x - 40);
+    };
+    auto dark = [&](double px, double py) {
+        for (int k = 0; k <= 4000; ++k) {
+            const double z = 24.0 * k / 4000;
+            if (solid(px + sigma[0] * z, py + sigma[1] * z, z)) return true;
+        }
+        return false;
+    };
+    const double scale = 2;
+    const int w = 240, h = 140;
+    for (size_t q = 0; q < 4; ++q) {
+        const Images out = render(scene, kLevels[q], w, h, scale);
+        for (int j = 44; j < 96; j += 4)
+            for (int i = 44; i < 60; i += 2)  // the foot: x in [22, 30]
+                EXPECT_NEAR(out.lit[(size_t(j) * w + i) * 4], 1.0, 1e-4) << kLevelNames[q];
+        int wrong = 0, checked = 0;
+        for (int j = 1; j < h; j += 3)
+            for (int i = 1; i < w; i += 3) {
+                const double px = (i + 0.5) / scale, py = (j + 0.5) / scale;
+                if (px >= 19 && px <= 61 && py >= 19 && py <= 51) continue;
+                bool edge = false;
+                for (const double dx : {-1.0, 1.0})
+                    for (const double dy : {-1.0, 1.0})
+                        edge = edge || dark(px + dx, py + dy) != dark(px, py);
+                if (edge) continue;
+                ++checked;
+                const float e = out.e[(size_t(j) * w + i) * 3];
+                wrong += dark(px, py) ? e > 0.02f : std::abs(e - 1) > 0.02f;
+            }
+        EXPECT_GT(checked, 2000);
+        EXPECT_EQ(wrong, 0) << kLevelNames[q];
+    }
+}
+
 // A hemisphere of radius R at (cx, cy): a circle with data-height R and a dome.
 struct Hemisphere {
     double cx, cy, r;

@@ -27,10 +27,17 @@ class Relief {
     double heightAt(Point2 p) const;
     // The gradient of heightAt at p (canvas units of height per canvas unit).
     Vector2 gradientAt(Point2 p) const;
-    // The horizontal spacing below which the field has no detail (the grid's cell; for a
-    // plane, a thousandth of the bounds), which a ray's march steps by half of.
+    // The horizontal spacing below which the field has no detail (the grid's cell, which a
+    // ray's march steps by; for a plane, a thousandth of the bounds: its rays are exact).
     double cellSize() const { return cell_; }
     double bottom() const { return elevation_; }
+    // A plane's top over p as base + max(0, lin(p)): lin's value at the origin of canvas
+    // coordinates and its gradient (planeOnly).
+    bool plane() const { return profile_.kind == ProfileKind::Plane; }
+    double planeAt(Point2 p) const {
+        const Vector2 d = p - centre_;
+        return height_ + rise_.x * d.x + rise_.y * d.y;
+    }
     size_t bytes() const { return heights_.capacity() * sizeof(float); }
 
   private:
