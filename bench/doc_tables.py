@@ -4,7 +4,8 @@ Usage: bench/doc_tables.py --update   regenerates every table marked in README.m
        bench/doc_tables.py --check    fails when a marked table differs from its CSVs
        bench/doc_tables.py --NAME CSV...   prints one table (NAME: levels bench.csv regions.csv;
                                            gestures, drags bench.csv; process, lights, glass,
-                                           scaling, objects, objects-memory: their CSV)
+                                           scaling, objects, objects-memory, relief,
+                                           relief-error: their CSV)
 A marked table in a page:  <!-- table: NAME docs/a.csv [docs/b.csv] -->...<!-- /table -->"""
 import contextlib
 import csv
@@ -159,6 +160,8 @@ TABLES = {
     "scaling": (lambda t: scaling_table(t), 1),
     "objects": (lambda t: objects_table(t), 1),
     "objects-memory": (lambda t: objects_memory_table(t), 1),
+    "relief": (lambda t: relief_table(t), 1),
+    "relief-error": (lambda t: relief_error_table(t), 1),
 }
 
 
@@ -235,6 +238,41 @@ def glass_table(table):
         quality = "drag frame (preview)" if r["quality"] == "drag-preview" else r["quality"]
         print(f"| {scene} | {quality} | {measured} | {against} | {fmt_ms(r['ms_tinted'])} | "
               f"{fmt_ms(r['ms_grey'])} | {float(r['ratio']):.2f} |")
+
+
+RELIEF_PROFILES = {"round": "rounded bevel (round 4)", "dome": "dome",
+                   "plane": "tilted plane (plane 0.2 30)"}
+
+
+def relief_table(table):
+    """Shaped tops against the same blocks flat (dlls-bench --parts relief): per profile, level
+    and what is measured (the canvas, or the art lit at its tops), both times and the ratio."""
+    print()
+    print("| document | profile | quality | measured | shaped ms | flat ms | × |")
+    print("|---|---|---|---|---|---|---|")
+    for r in table:
+        _, count, kind = r["scene"].split("-", 2)
+        measured = "art lit at its tops" if r["composite"] == "light-art" else "canvas E"
+        print(f"| {int(count):,} blocks, {r['width']} × {r['height']} | "
+              f"{RELIEF_PROFILES.get(kind, kind)} | {r['quality']} | {measured} | "
+              f"{fmt_ms(r['ms_profiled'])} | {fmt_ms(r['ms_flat'])} | {float(r['ratio']):.2f} |")
+
+
+def relief_error_table(table):
+    """Each level's error against the closed forms and exact solids (dlls-bench --parts
+    relief): the worst over the case's measured points, in the units the case states."""
+    cases = list(dict.fromkeys(r["case"] for r in table))
+    levels = list(dict.fromkeys(r["quality"] for r in table))
+    print("| case (yardstick) | " + " | ".join(levels) + " |")
+    print("|---|" + "---|" * len(levels))
+    for case in cases:
+        rows = {r["quality"]: r for r in table if r["case"] == case}
+        what = rows[levels[0]]["measure"]
+        cells = []
+        for q in levels:
+            r = rows[q]
+            cells.append(f"{float(r['error']):.2g} ({fmt_ms(r['ms'])} ms)")
+        print(f"| {case}: {what} | " + " | ".join(cells) + " |")
 
 
 def lights_table(table):

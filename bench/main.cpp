@@ -64,6 +64,7 @@ struct Options {
                                    "progressive", "gestures", "peers",     "process",
                                    "lights",      "glass",    "objects",   "relief"};
     std::string reliefCsv = DLLS_SOURCE_DIR "/docs/bench-relief.csv";
+    std::string reliefErrorCsv = DLLS_SOURCE_DIR "/docs/bench-relief-error.csv";
     std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
     std::string glassCsv = DLLS_SOURCE_DIR "/docs/bench-glass.csv";
     std::string objectsCsv = DLLS_SOURCE_DIR "/docs/bench-objects.csv";
@@ -668,7 +669,7 @@ int main(int argc, char **argv) {
                    "also time the first scene at 1, 4, 16, 64 Mpx into this CSV");
     app.add_option("--parts", o.parts,
                    "what to measure: levels,drag,final-spp,reference-spp,progressive,gestures,"
-                   "peers,process,lights,glass,objects,relief (default all)")
+                   "peers,process,lights,glass,objects,relief,relief-error (default all)")
         ->delimiter(',');
     app.add_option("--lights-csv", o.lightsCsv,
                    "the cost of 1, 2 and 4 lights on the first scene (CSV)");
@@ -678,6 +679,8 @@ int main(int argc, char **argv) {
                    "whole-process timings (dlls-demo against rsvg-convert, plugin load) CSV");
     app.add_option("--objects-csv", o.objectsCsv, "CSV of the objects part");
     app.add_option("--relief-csv", o.reliefCsv, "shaped tops against flat ones (CSV)");
+    app.add_option("--relief-error-csv", o.reliefErrorCsv,
+                   "each level's error on the relief's closed-form cases (CSV)");
     app.add_option("--objects-plot", o.objectsPlot, "plot of the objects part");
     app.add_option("--objects", o.objectCounts, "object counts of the objects part")
         ->delimiter(',');
@@ -721,6 +724,11 @@ int main(int argc, char **argv) {
             if (!csv) throw std::runtime_error("cannot write " + o.reliefCsv);
             bench::runRelief(instance, o.quick, std::max(3, o.runs), o.threads, csv);
         }
+        if (o.has("relief-error")) {
+            std::ofstream errors(o.reliefErrorCsv);
+            if (!errors) throw std::runtime_error("cannot write " + o.reliefErrorCsv);
+            bench::runReliefErrors(instance, o.threads, errors);
+        }
         if (o.has("objects")) {
             bench::ObjectsBenchOptions objects;
             objects.width = width;
@@ -738,7 +746,7 @@ int main(int argc, char **argv) {
         }
         const bool perScene = std::any_of(o.parts.begin(), o.parts.end(), [](const std::string &p) {
             return p != "process" && p != "lights" && p != "glass" && p != "objects" &&
-                   p != "relief";
+                   p != "relief" && p != "relief-error";
         });
         for (const std::string &name : o.scenes) {
             if (!perScene) break;

@@ -18,3 +18,13 @@ void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t th
                std::ostream &csv);
 
 }  // namespace bench
+
+namespace bench {
+
+// Writes rows case,measure,quality,error,ms: each level's error on the closed-form cases (a
+// tilted plane under a sun, a hemisphere's cap under a sun and under a small lamp, a bevel's
+// self-shadow line at a grazing sun), and the render's time. The closed forms are written out
+// here again, sharing nothing with the renderer.
+void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostream &csv);
+
+}  // namespace bench

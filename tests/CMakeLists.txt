@@ -22,6 +22,7 @@ add_executable(dlls_unit_tests
     unit/ray_batch_test.cpp
     unit/render_test.cpp
     unit/sampler_test.cpp
+    unit/relief_test.cpp
     unit/scene_test.cpp
     unit/svg_safety_test.cpp
 )

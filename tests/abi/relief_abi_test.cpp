@@ -380,6 +380,41 @@ TEST_F(Relief, ABevelsNearRidgeShadowsItsFarFaceUpToTheLine) {
     }
 }
 
+// A dome of coloured glass under two overhead suns, one of which it does not shadow
+// (data-casts): under it the light is the glass's colour (decoded here by the sRGB formula) from
+// the first sun plus the whole of the second, at every level; its own top receives both.
+TEST_F(Relief, AShapedGlassObjectTintsOneLightAndLetsTheOtherPass) {
+    const dlls::Scene scene = load(
+        "<circle cx='30' cy='30' r='12' fill='#fff' data-height='12' data-profile='dome' "
+        "data-transmittance='#ff8040' data-casts='key'/>",
+        60, 60);
+    auto linear = [](int byte) {
+        const double v = byte / 255.0;
+        return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    const double tint[3] = {linear(0xff), linear(0x80), linear(0x40)};
+    params_.alpha_s = 1;  // overhead: every ray vertical
+    params_.texture_rect = {0, 0, 60, 60};
+    dlls::LightSet set;
+    set.ambient = {0, 0, 0};
+    set.add(params_, nullptr, {1, 1, 1}, "key");
+    set.add(params_, nullptr, {1, 1, 1}, "fill");
+    for (size_t q = 0; q < 4; ++q) {
+        std::vector<float> e;
+        dlls_image_view view;
+        const dlls_render_request r = dlls_test::irradianceRequest(
+            e, view, 60, 60, kLevels[q], kLevels[q] == DLLS_QUALITY_REFERENCE ? 16 : 0);
+        api_.render(scene, set, r);
+        for (int c = 0; c < 3; ++c) {
+            // Inside the outline, away from its edge: the rays cross the glass's solid.
+            for (const int i : {22, 30, 37})
+                EXPECT_NEAR(e[(size_t(30) * 60 + i) * 3 + c], tint[c] + 1, 1e-4)
+                    << kLevelNames[q] << " c " << c << " i " << i;
+            EXPECT_NEAR(e[(size_t(5) * 60 + 5) * 3 + c], 2, 1e-4) << kLevelNames[q];
+        }
+    }
+}
+
 TEST_F(Relief, AFlatProfileIsTheFlatPrismBitForBit) {
     const std::string body =
         "<rect x='20' y='20' width='30' height='20' fill='#c33' data-height='8'%s/>"

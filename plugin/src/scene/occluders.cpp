@@ -451,13 +451,14 @@ bool Occluder::reliefHits(Point2 a, Point2 b, double za, double zb, double skip)
     const double step = relief->cellSize();
     const int steps = int(std::min(std::ceil((t1 - t0) * length / step), 65536.0));
     for (int k = 0; k <= steps; ++k) {
-        const double t = steps ? t0 + (t1 - t0) * k / steps : t1;
+        // (A vertical ray is one point: tested at its lowest height.)
+        const double t = steps ? t0 + (t1 - t0) * k / steps : t0;
         if (t * length < skip) continue;
         const Point2 x = a + d * t;
         const double z = za + (zb - za) * t;
         // (Where a plane's top meets its bottom there is no solid.)
-        const double top = relief->heightAt(x);
-        if (z <= top && top > bottom && mask->inside(x)) return true;
+        const double surface = relief->heightAt(x);
+        if (z <= surface && surface > bottom && mask->inside(x)) return true;
     }
     return false;
 }
