@@ -60,9 +60,9 @@ struct Options {
     std::string scalingCsv;  // non-empty: also measure time against pixel count
     std::string processCsv = DLLS_SOURCE_DIR "/docs/bench-process.csv";
     // What to measure (the reference is always computed: every error needs it).
-    std::vector<std::string> parts{"levels",      "drag",     "final-spp", "reference-spp",
-                                   "progressive", "gestures", "peers",     "process",
-                                   "lights",      "glass",    "objects",   "relief"};
+    std::vector<std::string> parts{
+        "levels",  "drag",   "final-spp", "reference-spp", "progressive", "gestures",    "peers",
+        "process", "lights", "glass",     "objects",       "relief",      "relief-error"};
     std::string reliefCsv = DLLS_SOURCE_DIR "/docs/bench-relief.csv";
     std::string reliefErrorCsv = DLLS_SOURCE_DIR "/docs/bench-relief-error.csv";
     std::string lightsCsv = DLLS_SOURCE_DIR "/docs/bench-lights.csv";
@@ -727,7 +727,7 @@ int main(int argc, char **argv) {
         if (o.has("relief-error")) {
             std::ofstream errors(o.reliefErrorCsv);
             if (!errors) throw std::runtime_error("cannot write " + o.reliefErrorCsv);
-            bench::runReliefErrors(instance, o.threads, errors);
+            bench::runReliefErrors(instance, o.quick, o.threads, errors);
         }
         if (o.has("objects")) {
             bench::ObjectsBenchOptions objects;

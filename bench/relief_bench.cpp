@@ -13,17 +13,15 @@
 namespace bench {
 namespace {
 
-constexpr int kWidth = 1280, kHeight = 720;
-
-// count blocks of 28 x 20 on a grid over the canvas, each `profile` (empty: flat).
-std::string blocks(int count, const std::string &profile) {
+// count rounded blocks on a grid over a width x height canvas, each `profile` (empty: flat).
+std::string blocks(int width, int height, int count, const std::string &profile) {
     std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " +
-                      std::to_string(kWidth) + " " + std::to_string(kHeight) +
+                      std::to_string(width) + " " + std::to_string(height) +
                       "'><rect width='100%' height='100%' fill='#eee'/>";
     int columns = 1;
     while (columns * columns * 9 < count * 16) ++columns;  // cells about 16:9
     const int rows = (count + columns - 1) / columns;
-    const double cw = double(kWidth) / columns, ch = double(kHeight) / rows;
+    const double cw = double(width) / columns, ch = double(height) / rows;
     char element[256];
     for (int k = 0; k < count; ++k) {
         const double x = (k % columns + 0.5) * cw - 0.35 * cw,
@@ -45,11 +43,12 @@ void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t th
                std::ostream &csv) {
     csv << "scene,quality,composite,width,height,ms_profiled,ms_flat,ratio\n";
     const dlls::RenderApi api(instance);
-    const int count = quick ? 256 : 1024;
-    const std::string flatSvg = blocks(count, "");
+    // (Quick: a smoke run's size.)
+    const int count = quick ? 64 : 1024, width = quick ? 320 : 1280, height = quick ? 180 : 720;
+    const std::string flatSvg = blocks(width, height, count, "");
     const dlls::Scene flat = api.loadScene(flatSvg.data(), flatSvg.size());
     dlls_light_params p = dlls::LightApi(instance).defaults();
-    p.texture_rect = {0, 0, double(kWidth), double(kHeight)};
+    p.texture_rect = {0, 0, double(width), double(height)};
     p.shadow_dir[0] = 1;
     p.shadow_dir[1] = 0.6;
     p.alpha_s = 0.6;
@@ -58,13 +57,13 @@ void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t th
     dlls::LightSet set;
     set.add(p);
     View view;
-    view.width = kWidth;
-    view.height = kHeight;
-    std::vector<float> e(size_t(kWidth) * kHeight * 3), lit(size_t(kWidth) * kHeight * 4);
-    dlls_image_view ev{e.data(), int64_t(kWidth) * 12, kWidth, kHeight, DLLS_PIXEL_RGB_F32, 0};
-    dlls_image_view lv{lit.data(), int64_t(kWidth) * 16, kWidth, kHeight, DLLS_PIXEL_RGBA_F32, 0};
+    view.width = width;
+    view.height = height;
+    std::vector<float> e(size_t(width) * height * 3), lit(size_t(width) * height * 4);
+    dlls_image_view ev{e.data(), int64_t(width) * 12, width, height, DLLS_PIXEL_RGB_F32, 0};
+    dlls_image_view lv{lit.data(), int64_t(width) * 16, width, height, DLLS_PIXEL_RGBA_F32, 0};
     for (const char *profile : {"round 4", "dome", "plane 0.2 30"}) {
-        const std::string svg = blocks(count, profile);
+        const std::string svg = blocks(width, height, count, profile);
         const dlls::Scene shaped = api.loadScene(svg.data(), svg.size());
         struct Case {
             uint32_t quality;
@@ -74,7 +73,7 @@ void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t th
         for (const Case c : {Case{DLLS_QUALITY_PREVIEW, false, "preview", "canvas"},
                              Case{DLLS_QUALITY_FINAL, false, "final", "canvas"},
                              Case{DLLS_QUALITY_FINAL, true, "final", "light-art"}}) {
-            dlls_render_request r = viewRequest(view, c.quality, {0, 0, kWidth, kHeight}, threads);
+            dlls_render_request r = viewRequest(view, c.quality, {0, 0, width, height}, threads);
             r.irradiance = &ev;
             if (c.lightArt) {
                 r.composite = &lv;
@@ -90,7 +89,7 @@ void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t th
                          count, profile, c.name, c.composite, a, b, a / b);
             csv << "blocks-" << count << "-"
                 << std::string(profile).substr(0, std::string(profile).find(' ')) << ',' << c.name
-                << ',' << c.composite << ',' << kWidth << ',' << kHeight << ',' << number(a) << ','
+                << ',' << c.composite << ',' << width << ',' << height << ',' << number(a) << ','
                 << number(b) << ',' << number(a / b) << '\n';
         }
     }
@@ -146,7 +145,9 @@ Lit litTops(const dlls::RenderApi &api, const std::string &svg, const dlls_light
 
 }  // namespace
 
-void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostream &csv) {
+void runReliefErrors(const dlls::Instance &instance, bool quick, uint32_t threads,
+                     std::ostream &csv) {
+    const size_t levels = quick ? 2 : 4;  // (quick: draft and preview)
     csv << "case,measure,quality,error,ms\n";
     const dlls::RenderApi api(instance);
     const dlls::LightApi lights(instance);
@@ -160,7 +161,7 @@ void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostr
         csv << name << ',' << measure << ',' << kLevelNames[q] << ',' << number(error) << ','
             << number(ms) << '\n';
     };
-    for (size_t q = 0; q < 4; ++q) {
+    for (size_t q = 0; q < levels; ++q) {
         // A plane rising 0.5 per unit along +x, 30 degrees off the shadow direction.
         dlls_light_params p = base;
         p.shadow_dir[0] = std::cos(M_PI / 6);
@@ -183,7 +184,7 @@ void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostr
             worst / expected, plane.ms);
     }
     for (const bool lamp : {false, true})
-        for (size_t q = 0; q < 4; ++q) {
+        for (size_t q = 0; q < levels; ++q) {
             // A hemisphere of radius 20 at (40, 40).
             dlls_light_params p = base;
             p.shadow_dir[0] = 1;
@@ -235,7 +236,7 @@ void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostr
                      : "largest error of E / I on its cap (r < 0.7 R)",
                 q, worst, cap.ms);
         }
-    for (size_t q = 0; q < 4; ++q) {
+    for (size_t q = 0; q < levels; ++q) {
         // A frame bevelled 10 wide, 20 high; a sun from -x with tan(theta) = 4: the left ridge
         // shadows the right bar's inner face up to x = 590 / 9.
         dlls_light_params p = base;

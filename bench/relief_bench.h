@@ -13,7 +13,8 @@
 namespace bench {
 
 // Writes rows scene,quality,composite,width,height,ms_profiled,ms_flat,ratio: scene
-// "blocks-N-PROFILE" for N = 1024 (256 when quick) at 1280 x 720. Medians of `runs`.
+// "blocks-N-PROFILE" for N = 1024 at 1280 x 720 (64 at 320 x 180 when quick). Medians of
+// `runs`.
 void runRelief(const dlls::Instance &instance, bool quick, int runs, uint32_t threads,
                std::ostream &csv);
 
@@ -24,7 +25,8 @@ namespace bench {
 // Writes rows case,measure,quality,error,ms: each level's error on the closed-form cases (a
 // tilted plane under a sun, a hemisphere's cap under a sun and under a small lamp, a bevel's
 // self-shadow line at a grazing sun), and the render's time. The closed forms are written out
-// here again, sharing nothing with the renderer.
-void runReliefErrors(const dlls::Instance &instance, uint32_t threads, std::ostream &csv);
+// here again, sharing nothing with the renderer. Quick: draft and preview only.
+void runReliefErrors(const dlls::Instance &instance, bool quick, uint32_t threads,
+                     std::ostream &csv);
 
 }  // namespace bench

@@ -1,7 +1,8 @@
 # Runs dlls-bench --quick and checks what it writes: the CSV columns docs/performance.md documents, a row
 # for every level, the drags and the write-limit probe, the progressive curve, the passes after
 # gestures, both peers, the whole-process rows and the plugin's load time, the cost of 1, 2 and
-# 4 lights, of coloured glass, of the number of raised objects, and PNG plots. Nothing is
+# 4 lights, of coloured glass, of the number of raised objects, of shaped tops and their
+# errors against closed forms, and PNG plots. Nothing is
 # written outside OUT.
 # Usage: cmake -DBENCH=... -DOUT=dir -P bench_smoke.cmake
 file(REMOVE_RECURSE ${OUT})
@@ -10,7 +11,8 @@ execute_process(COMMAND ${BENCH} --quick --scenes still-life --csv ${OUT}/bench.
                         --regions-csv ${OUT}/regions.csv --plot ${OUT}/bench.png
                         --process-csv ${OUT}/process.csv --lights-csv ${OUT}/lights.csv
                         --glass-csv ${OUT}/glass.csv --objects-csv ${OUT}/objects.csv
-                        --objects-plot ${OUT}/objects.png
+                        --objects-plot ${OUT}/objects.png --relief-csv ${OUT}/relief.csv
+                        --relief-error-csv ${OUT}/relief-error.csv
                 RESULT_VARIABLE status ERROR_VARIABLE log)
 if(NOT status EQUAL 0)
     message(FATAL_ERROR "dlls-bench failed (${status}):\n${log}")
@@ -82,6 +84,30 @@ foreach(needle "city,sun,1,draft,320,200," "city,sun,100,final,320,200," "shapes
     string(FIND "${objects}" "${needle}" at)
     if(at LESS 0)
         message(FATAL_ERROR "no '${needle}' row in the objects CSV")
+    endif()
+endforeach()
+file(STRINGS ${OUT}/relief.csv relief)
+list(GET relief 0 header)
+if(NOT header STREQUAL "scene,quality,composite,width,height,ms_profiled,ms_flat,ratio")
+    message(FATAL_ERROR "unexpected relief CSV header: ${header}")
+endif()
+foreach(needle "blocks-64-dome,preview,canvas," "blocks-64-round,final,light-art,"
+               "blocks-64-plane,final,canvas,")
+    string(FIND "${relief}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the relief CSV")
+    endif()
+endforeach()
+file(STRINGS ${OUT}/relief-error.csv errors)
+list(GET errors 0 header)
+if(NOT header STREQUAL "case,measure,quality,error,ms")
+    message(FATAL_ERROR "unexpected relief error CSV header: ${header}")
+endif()
+foreach(needle "tilted plane under a sun,largest relative error of E on its top,draft,"
+               "hemisphere under a small lamp,")
+    string(FIND "${errors}" "${needle}" at)
+    if(at LESS 0)
+        message(FATAL_ERROR "no '${needle}' row in the relief error CSV")
     endif()
 endforeach()
 file(READ ${OUT}/objects.png magic LIMIT 8 HEX)
