@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -82,6 +83,31 @@ double sunOnSurface(double gx, double gy, const double sigma[2]) {
     return std::max(0.0, cosine) / wz;
 }
 
+// The canvas against an exact shadow: every step-th pixel not skipped and at least `margin`
+// units from the shadow's edge (dark(x, y) the same at 16 points that far around it) should be
+// 0 where dark and lit(x, y) elsewhere, within 2 % (of at least 1). Returns {wrong, checked}.
+template <class Dark, class Lit, class Skip>
+std::pair<int, int> shadowMismatches(const std::vector<float> &e, int w, int h, double scale,
+                                     int step, double margin, Dark &&dark, Lit &&lit, Skip &&skip) {
+    int wrong = 0, checked = 0;
+    for (int j = step / 2; j < h; j += step)
+        for (int i = step / 2; i < w; i += step) {
+            const double px = (i + 0.5) / scale, py = (j + 0.5) / scale;
+            if (skip(px, py)) continue;
+            const bool here = dark(px, py);
+            bool edge = false;
+            for (int k = 0; k < 16 && !edge; ++k)
+                edge = dark(px + margin * std::cos(kPi * k / 8),
+                            py + margin * std::sin(kPi * k / 8)) != here;
+            if (edge) continue;
+            ++checked;
+            const double expected = here ? 0 : lit(px, py);
+            wrong +=
+                std::abs(e[(size_t(j) * w + i) * 3] - expected) > 0.02 * std::max(expected, 1.0);
+        }
+    return {wrong, checked};
+}
+
 TEST_F(Relief, ATiltedPlaneUnderASunGetsTheCosineOfItsNormal) {
     // Rising by 0.5 per unit toward +x (angle 0), 30 degrees off the shadow direction; the
     // white top at height 8 at its centre.
@@ -141,20 +167,9 @@ TEST_F(Relief, ATiltedPlanesWedgeCastsItsOwnShadowAndItsFootStandsInTheLight) {
         for (int j = 44; j < 96; j += 4)
             for (int i = 44; i < 60; i += 2)  // the foot: x in [22, 30]
                 EXPECT_NEAR(out.lit[(size_t(j) * w + i) * 4], 1.0, 1e-4) << kLevelNames[q];
-        int wrong = 0, checked = 0;
-        for (int j = 1; j < h; j += 3)
-            for (int i = 1; i < w; i += 3) {
-                const double px = (i + 0.5) / scale, py = (j + 0.5) / scale;
-                if (px >= 19 && px <= 61 && py >= 19 && py <= 51) continue;
-                bool edge = false;
-                for (const double dx : {-1.0, 1.0})
-                    for (const double dy : {-1.0, 1.0})
-                        edge = edge || dark(px + dx, py + dy) != dark(px, py);
-                if (edge) continue;
-                ++checked;
-                const float e = out.e[(size_t(j) * w + i) * 3];
-                wrong += dark(px, py) ? e > 0.02f : std::abs(e - 1) > 0.02f;
-            }
+        const auto [wrong, checked] = shadowMismatches(
+            out.e, w, h, scale, 3, 1.5, dark, [](double, double) { return 1.0; },
+            [](double px, double py) { return px >= 19 && px <= 61 && py >= 19 && py <= 51; });
         EXPECT_GT(checked, 2000);
         EXPECT_EQ(wrong, 0) << kLevelNames[q];
     }
@@ -179,17 +194,6 @@ struct Hemisphere {
             if ((x - cx) * (x - cx) + (y - cy) * (y - cy) + z * z <= r * r) return true;
         }
         return false;
-    }
-    double distanceToShadowEdge(double px, double py, const double light[3], bool sun,
-                                double margin) const {
-        // Shadowed or lit throughout a circle of radius margin about p (16 points and p).
-        const bool here = shadows(px, py, light, sun);
-        for (int k = 0; k < 16; ++k) {
-            const double a = 2 * kPi * k / 16;
-            if (shadows(px + margin * std::cos(a), py + margin * std::sin(a), light, sun) != here)
-                return 0;
-        }
-        return margin;
     }
 };
 
@@ -230,18 +234,13 @@ TEST_F(Relief, AHemisphereUnderASunIsLitByItsCosineAndCastsItsShadow) {
         EXPECT_LT(capSum / capCount, 0.01) << kLevelNames[q];
         // The canvas: dark where the exact sphere stands between a pixel and the sun, lit
         // elsewhere, away from the shadow's edge (the coarser levels blur it over a pixel or two).
-        int wrong = 0, checked = 0;
-        for (int j = 2; j < h; j += 6)
-            for (int i = 2; i < w; i += 6) {
-                const double px = (i + 0.5) / scale, py = (j + 0.5) / scale;
-                if (std::hypot(px - sphere.cx, py - sphere.cy) < sphere.r + 1) continue;
-                if (sphere.distanceToShadowEdge(px, py, up, true, 1.0) == 0) continue;
-                const bool dark = sphere.shadows(px, py, up, true);
-                const float e = out.e[(size_t(j) * w + i) * 3];
-                ++checked;
-                const bool bad = dark ? e > 0.02f : std::abs(e - 1) > 0.02f;
-                wrong += bad;
-            }
+        const auto [wrong, checked] = shadowMismatches(
+            out.e, w, h, scale, 6, 1.0,
+            [&](double px, double py) { return sphere.shadows(px, py, up, true); },
+            [](double, double) { return 1.0; },
+            [&](double px, double py) {
+                return std::hypot(px - sphere.cx, py - sphere.cy) < sphere.r + 1;
+            });
         EXPECT_GT(checked, 1000);
         EXPECT_EQ(wrong, 0) << kLevelNames[q];
         std::printf(
@@ -300,19 +299,14 @@ TEST_F(Relief, AHemisphereUnderASmallLampFollowsTheInverseSquare) {
                                            std::max(expected, 0.25));
             }
         EXPECT_LT(capWorst, 0.06) << kLevelNames[q];
-        int wrong = 0, checked = 0;
         const double flat[3] = {0, 0, 1};
-        for (int j = 2; j < h; j += 6)
-            for (int i = 2; i < w; i += 6) {
-                const double px = (i + 0.5) / scale, py = (j + 0.5) / scale;
-                if (std::hypot(px - sphere.cx, py - sphere.cy) < sphere.r + 1) continue;
-                if (sphere.distanceToShadowEdge(px, py, lamp, false, 1.0) == 0) continue;
-                const bool dark = sphere.shadows(px, py, lamp, false);
-                const double expected = dark ? 0 : lampOn(px, py, 0, flat);
-                const float e = out.e[(size_t(j) * w + i) * 3];
-                ++checked;
-                wrong += std::abs(e - expected) > 0.02 * std::max(expected, 1.0);
-            }
+        const auto [wrong, checked] = shadowMismatches(
+            out.e, w, h, scale, 6, 1.0,
+            [&](double px, double py) { return sphere.shadows(px, py, lamp, false); },
+            [&](double px, double py) { return lampOn(px, py, 0, flat); },
+            [&](double px, double py) {
+                return std::hypot(px - sphere.cx, py - sphere.cy) < sphere.r + 1;
+            });
         EXPECT_GT(checked, 1000);
         EXPECT_EQ(wrong, 0) << kLevelNames[q];
         std::printf(

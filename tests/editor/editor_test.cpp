@@ -211,6 +211,20 @@ class EditorUnderXvfb : public ::testing::Test {
         ASSERT_TRUE(x("mouseup 1"));
     }
 
+    // A box of height 40 in the middle of a 400 x 300 canvas, under the light `dlls-demo store`
+    // makes of storeArgs; its path.
+    std::string boxScene(const std::string &storeArgs) const {
+        const std::string scene = (dir_ / "scene.svg").string();
+        std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
+                                "<rect width='400' height='300' fill='#e8e8e8'/>"
+                                "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
+                                " data-height='40'/></svg>";
+        EXPECT_EQ(std::system(
+                      (quote(DLLS_DEMO_PATH) + " store " + quote(scene) + " " + storeArgs).c_str()),
+                  0);
+        return scene;
+    }
+
     fs::path dir_;
     std::string display_;
     Child xvfb_, editor_;
@@ -218,18 +232,8 @@ class EditorUnderXvfb : public ::testing::Test {
 
 TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow) {
     // A box of height 40 in the middle; shadows fall to the right (+x) to begin with.
-    const std::string scene = (dir_ / "scene.svg").string();
-    {
-        std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
-                                "<rect width='400' height='300' fill='#e8e8e8'/>"
-                                "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
-                                " data-height='40'/></svg>";
-    }
     const std::string demo = DLLS_DEMO_PATH;
-    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) +
-                           " --shadow-dir 1,0 --alpha-s 0.7 --blur 2,2 --ambient 0.2")
-                              .c_str()),
-              0);
+    const std::string scene = boxScene("--shadow-dir 1,0 --alpha-s 0.7 --blur 2,2 --ambient 0.2");
     editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
     json frame = editor_.waitFor("frame", true);
     ASSERT_FALSE(frame.is_null()) << "the editor showed no converged frame";
@@ -316,16 +320,8 @@ TEST_F(EditorUnderXvfb, DragShadowAndBlurThenSaveStoresTheLightAndMovesTheShadow
 // Several lights: N adds one (selected, named), its handles drag it and not the first,
 // Tab selects the other, Delete removes it, Ctrl+S stores them all.
 TEST_F(EditorUnderXvfb, AddSelectDragAndRemoveLightsThenSaveStoresThemAll) {
-    const std::string scene = (dir_ / "scene.svg").string();
-    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
-                            "<rect width='400' height='300' fill='#e8e8e8'/>"
-                            "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
-                            " data-height='40'/></svg>";
     const std::string demo = DLLS_DEMO_PATH;
-    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) +
-                           " --shadow-dir 1,0 --alpha-s 0.7 --name key")
-                              .c_str()),
-              0);
+    const std::string scene = boxScene("--shadow-dir 1,0 --alpha-s 0.7 --name key");
     editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
     json frame = editor_.waitFor("frame", true);
     ASSERT_FALSE(frame.is_null());
@@ -477,16 +473,8 @@ namespace {
 // H over a raised object cycles its top's profile and the shadow follows; J varies it; Ctrl+S
 // writes data-profile into the document, which then loads with that profile.
 TEST_F(EditorUnderXvfb, HCyclesAnObjectsProfileAndSaveWritesIt) {
-    const std::string scene = (dir_ / "scene.svg").string();
-    std::ofstream(scene) << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 400 300'>"
-                            "<rect width='400' height='300' fill='#e8e8e8'/>"
-                            "<rect id='box' x='150' y='110' width='60' height='60' fill='#335'"
-                            " data-height='40'/></svg>";
     const std::string demo = DLLS_DEMO_PATH;
-    ASSERT_EQ(std::system((quote(demo) + " store " + quote(scene) +
-                           " --shadow-dir 1,0 --alpha-s 0.7 --ambient 0.2")
-                              .c_str()),
-              0);
+    const std::string scene = boxScene("--shadow-dir 1,0 --alpha-s 0.7 --ambient 0.2");
     editor_.start({demo, "edit", scene, "--trace", "--size", "640x480"}, display_);
     json frame = editor_.waitFor("frame", true);
     ASSERT_FALSE(frame.is_null());
