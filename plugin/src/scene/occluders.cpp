@@ -482,15 +482,15 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
     return v;
 }
 
-template <typename Passes, typename Multiply>
-void OccluderSet::forEachHit(int count, const RayColumns &rays, double receiverHeight,
+template <typename Heights, typename Passes, typename Multiply>
+void OccluderSet::forEachHit(int count, const RayColumns &rays, Heights &&heightOf,
                              const OccluderCandidates &candidates, Passes &&passes,
                              Multiply &&multiply) const {
     // Object by object (the scene order of the single-ray form, so the products agree): the
     // segments and the bounds test for all rays in one loop, then the walks of the rays that
     // still pass some light.
     constexpr int kMax = 64;
-    double ax[kMax], ay[kMax], bx[kMax], by[kMax];
+    double ax[kMax], ay[kMax], bx[kMax], by[kMax], z0[kMax], z1[kMax];
     bool near[kMax];
     for (int k0 = 0; k0 < count; k0 += kMax) {
         const int n = std::min(kMax, count - k0);
@@ -501,20 +501,25 @@ void OccluderSet::forEachHit(int count, const RayColumns &rays, double receiverH
         const size_t objects = all ? occluders_.size() : candidates.index.size();
         for (size_t m = 0; m < objects; ++m) {
             const Occluder &o = occluders_[all ? m : candidates.index[m]];
-            double z0, z1;
-            if (!spanAbove(o, receiverHeight, z0, z1)) continue;
             const Rect &r = o.mask->bounds();
+            bool anyAbove = false;
             for (int k = 0; k < n; ++k) {
-                ax[k] = x[k] + sx[k] * z0;
-                ay[k] = y[k] + sy[k] * z0;
-                bx[k] = x[k] + sx[k] * z1;
-                by[k] = y[k] + sy[k] * z1;
+                near[k] = spanAbove(o, heightOf(k0 + k), z0[k], z1[k]);
+                anyAbove = anyAbove || near[k];
+            }
+            if (!anyAbove) continue;
+            for (int k = 0; k < n; ++k) {
+                if (!near[k]) continue;
+                ax[k] = x[k] + sx[k] * z0[k];
+                ay[k] = y[k] + sy[k] * z0[k];
+                bx[k] = x[k] + sx[k] * z1[k];
+                by[k] = y[k] + sy[k] * z1[k];
                 near[k] = !besideRect(r, std::min(ax[k], bx[k]), std::max(ax[k], bx[k]),
                                       std::min(ay[k], by[k]), std::max(ay[k], by[k]));
             }
             for (int k = 0; k < n; ++k)
                 if (near[k] && active[k] && passes(k0 + k) &&
-                    meets(o, {ax[k], ay[k]}, {bx[k], by[k]}, z0, z1, receiverHeight))
+                    meets(o, {ax[k], ay[k]}, {bx[k], by[k]}, z0[k], z1[k], heightOf(k0 + k)))
                     multiply(k0 + k, o);
         }
     }
@@ -525,7 +530,8 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
     for (int k = 0; k < count; ++k)
         if (rays.active[k]) v[k] = 1;
     forEachHit(
-        count, rays, receiverHeight, candidates, [&](int k) { return v[k] != 0; },
+        count, rays, [&](int) { return receiverHeight; }, candidates,
+        [&](int k) { return v[k] != 0; },
         [&](int k, const Occluder &o) { v[k] *= o.transmittance(); });
 }
 
@@ -538,10 +544,26 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
             if (rays.active[k]) g[k] = b[k] = r[k];
         return;
     }
+    channelTransmittance(
+        count, rays, [&](int) { return receiverHeight; }, candidates, v);
+}
+
+void OccluderSet::transmittanceFrom(int count, const RayColumns &rays, const double *heights,
+                                    const OccluderCandidates &candidates,
+                                    double *const v[3]) const {
+    channelTransmittance(
+        count, rays, [&](int k) { return heights[k]; }, candidates, v);
+}
+
+template <typename Heights>
+void OccluderSet::channelTransmittance(int count, const RayColumns &rays, Heights &&heightOf,
+                                       const OccluderCandidates &candidates,
+                                       double *const v[3]) const {
+    double *r = v[0], *g = v[1], *b = v[2];
     for (int k = 0; k < count; ++k)
         if (rays.active[k]) r[k] = g[k] = b[k] = 1;
     forEachHit(
-        count, rays, receiverHeight, candidates,
+        count, rays, heightOf, candidates,
         [&](int k) { return r[k] != 0 || g[k] != 0 || b[k] != 0; },
         [&](int k, const Occluder &o) {
             r[k] *= o.channels[0];
@@ -559,9 +581,16 @@ OccluderCandidates OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sig
 
 void OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
                              double receiverHeight, OccluderCandidates &c) const {
+    candidates(pMin, pMax, sigmaMin, sigmaMax, receiverHeight, receiverHeight, c);
+}
+
+void OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
+                             double lowest, double highest, OccluderCandidates &c) const {
     c.index.clear();
-    // The objects whose bins the rays pass, then each by its own heights and bounds.
-    c.all = !index_.query(pMin, pMax, sigmaMin, sigmaMax, tallestTop_ - receiverHeight, c.index);
+    // The objects whose bins the rays pass, then each by its own heights and bounds: a ray
+    // from height h spans [max(b, h) - h, t - h] above it, within [max(b, highest) - highest,
+    // t - lowest] for every h in [lowest, highest].
+    c.all = !index_.query(pMin, pMax, sigmaMin, sigmaMax, tallestTop_ - lowest, c.index);
     if (c.all) {
         c.index.clear();
         return;
@@ -570,9 +599,11 @@ void OccluderSet::candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2
     for (const uint32_t k : c.index) {
         // Every ray's segment lies in the box of these two: rounding is monotone in each
         // operand, and the rays' segments are computed the same way (z >= 0).
-        Point2 lowA, lowB, highA, highB;
-        if (!segmentThrough(occluders_[k], pMin, sigmaMin, receiverHeight, lowA, lowB)) continue;
-        segmentThrough(occluders_[k], pMax, sigmaMax, receiverHeight, highA, highB);
+        const Occluder &o = occluders_[k];
+        if (o.top <= lowest) continue;
+        const double z0 = std::max(o.bottom, highest) - highest, z1 = o.top - lowest;
+        const Point2 lowA = pMin + sigmaMin * z0, lowB = pMin + sigmaMin * z1;
+        const Point2 highA = pMax + sigmaMax * z0, highB = pMax + sigmaMax * z1;
         if (besideRect(occluders_[k].mask->bounds(), std::min(lowA.x, lowB.x),
                        std::max(highA.x, highB.x), std::min(lowA.y, lowB.y),
                        std::max(highA.y, highB.y)))

@@ -147,6 +147,10 @@ class OccluderSet {
     // of each ray for the three, ended once no channel passes.
     void transmittance(int count, const RayColumns &rays, double receiverHeight,
                        const OccluderCandidates &candidates, double *const v[3]) const;
+    // The same per channel for rays from their own receiver heights, heights[k] (receivers on
+    // shaped tops: each ray starts on its surface).
+    void transmittanceFrom(int count, const RayColumns &rays, const double *heights,
+                           const OccluderCandidates &candidates, double *const v[3]) const;
     // The objects rays from points in [pMin, pMax] with slopes in [sigmaMin, sigmaMax] (per
     // axis) can reach.
     OccluderCandidates candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
@@ -154,6 +158,9 @@ class OccluderSet {
     // The same into `out`, reusing its storage (a sampler asks once per batch of rays).
     void candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax,
                     double receiverHeight, OccluderCandidates &out) const;
+    // The same for receivers at heights in [lowest, highest].
+    void candidates(Point2 pMin, Point2 pMax, Vector2 sigmaMin, Vector2 sigmaMax, double lowest,
+                    double highest, OccluderCandidates &out) const;
 
     // Whether some object transmits the three channels differently (coloured shadows: the
     // hard-shadow passes then run per channel, on forChannel's sets).
@@ -182,11 +189,15 @@ class OccluderSet {
 
   private:
     void buildIndex();
-    // Calls multiply(k, o) for each object o that ray k meets while passes(k), in scene order.
-    template <typename Passes, typename Multiply>
-    void forEachHit(int count, const RayColumns &rays, double receiverHeight,
+    // Calls multiply(k, o) for each object o that ray k (from height heightOf(k)) meets while
+    // passes(k), in scene order.
+    template <typename Heights, typename Passes, typename Multiply>
+    void forEachHit(int count, const RayColumns &rays, Heights &&heightOf,
                     const OccluderCandidates &candidates, Passes &&passes,
                     Multiply &&multiply) const;
+    template <typename Heights>
+    void channelTransmittance(int count, const RayColumns &rays, Heights &&heightOf,
+                              const OccluderCandidates &candidates, double *const v[3]) const;
     std::vector<Occluder> occluders_;
     double maskScale_;
     double tallestTop_ = 0;

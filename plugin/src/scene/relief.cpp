@@ -140,6 +140,20 @@ Relief::Relief(const HeightProfile &profile, double elevation, double height, co
         heights_[k] = float(cells[k] > 0 ? elevation + height * profileFraction(profile.kind, d, w)
                                          : elevation);
     }
+    // (Bilinear values between centres read the neighbours: a block's bound counts them.)
+    blocksX_ = (width_ + kBlock - 1) / kBlock;
+    const int blocksY = (rows_ + kBlock - 1) / kBlock;
+    blockMax_.assign(size_t(blocksX_) * blocksY, float(elevation));
+    for (int j = 0; j < rows_; ++j)
+        for (int i = 0; i < width_; ++i) {
+            const float h = heights_[size_t(j) * width_ + i];
+            for (int b = std::max(0, j - 1) / kBlock; b <= std::min(rows_ - 1, j + 1) / kBlock; ++b)
+                for (int a = std::max(0, i - 1) / kBlock; a <= std::min(width_ - 1, i + 1) / kBlock;
+                     ++a) {
+                    float &m = blockMax_[size_t(b) * blocksX_ + a];
+                    m = std::max(m, h);
+                }
+        }
 }
 
 double Relief::gridHeight(double x, double y) const {

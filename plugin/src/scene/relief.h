@@ -31,8 +31,14 @@ class Relief {
     // ray's march steps by; for a plane, a thousandth of the bounds: its rays are exact).
     double cellSize() const { return cell_; }
     double bottom() const { return elevation_; }
-    // A plane's top over p as base + max(0, lin(p)): lin's value at the origin of canvas
-    // coordinates and its gradient (planeOnly).
+    // An upper bound of heightAt over the 8 x 8 cells about p (a march skips a ray's samples
+    // above it without reading the field). Not for a plane (its rays are solved).
+    double boundNear(Point2 p) const {
+        const double x = (p.x - bounds_.x) * scale_, y = (p.y - bounds_.y) * scale_;
+        if (!(x >= 0 && y >= 0 && x < width_ && y < rows_)) return elevation_;
+        return blockMax_[size_t(int(y) / kBlock) * blocksX_ + size_t(int(x) / kBlock)];
+    }
+    // A plane's top over p is base + max(0, planeAt(p)), planeAt linear (plane() only).
     bool plane() const { return profile_.kind == ProfileKind::Plane; }
     double planeAt(Point2 p) const {
         const Vector2 d = p - centre_;
@@ -50,6 +56,9 @@ class Relief {
     double scale_ = 1, cell_ = 1;
     int width_ = 0, rows_ = 0;
     std::vector<float> heights_;  // row-major cell centres, absolute heights
+    static constexpr int kBlock = 8;
+    int blocksX_ = 0;
+    std::vector<float> blockMax_;  // per block, the most of its cells and their neighbours
 };
 
 // The exact Euclidean distance, in cells, from each cell centre of a width x rows grid to the

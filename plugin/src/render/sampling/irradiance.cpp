@@ -139,20 +139,26 @@ void IrradianceEstimator::samplesOnRelief(const PixelGrid &grid, const PixelSamp
                          at.gelCoord.y <= 1 && batch.geometry[k] > 0;
         batch.v[0][k] = batch.v[1][k] = batch.v[2][k] = 1;
     }
-    if (occluders_) {
-        // Each ray from its own height: one ray per query.
-        thread_local OccluderCandidates reach;
-        for (int k = 0; k < batch.count; ++k) {
-            if (!batch.onGel[k]) continue;
-            const Point2 p{batch.qx[k], batch.qy[k]};
-            const Vector2 s{batch.slopeX[k], batch.slopeY[k]};
-            double *const visibility[3] = {batch.v[0] + k, batch.v[1] + k, batch.v[2] + k};
-            occluders_->candidates(p, p, s, s, height[k], reach);
-            occluders_->transmittance(
-                1,
-                {batch.qx + k, batch.qy + k, batch.slopeX + k, batch.slopeY + k, batch.onGel + k},
-                height[k], reach, visibility);
+    if (occluders_ && batch.count > 0) {
+        // Each ray from its own height: the objects any of them can reach from the lowest to
+        // the highest, then every ray against those from its own.
+        Point2 pMin{batch.qx[0], batch.qy[0]}, pMax = pMin;
+        Vector2 sMin{batch.slopeX[0], batch.slopeY[0]}, sMax = sMin;
+        double lowest = height[0], highest = height[0];
+        for (int k = 1; k < batch.count; ++k) {
+            pMin = {std::min(pMin.x, batch.qx[k]), std::min(pMin.y, batch.qy[k])};
+            pMax = {std::max(pMax.x, batch.qx[k]), std::max(pMax.y, batch.qy[k])};
+            sMin = {std::min(sMin.x, batch.slopeX[k]), std::min(sMin.y, batch.slopeY[k])};
+            sMax = {std::max(sMax.x, batch.slopeX[k]), std::max(sMax.y, batch.slopeY[k])};
+            lowest = std::min(lowest, height[k]);
+            highest = std::max(highest, height[k]);
         }
+        thread_local OccluderCandidates reach;
+        double *const visibility[3] = {batch.v[0], batch.v[1], batch.v[2]};
+        occluders_->candidates(pMin, pMax, sMin, sMax, lowest, highest, reach);
+        occluders_->transmittanceFrom(batch.count,
+                                      {batch.qx, batch.qy, batch.slopeX, batch.slopeY, batch.onGel},
+                                      height, reach, visibility);
     }
     weighByGel(gel_, batch);
 }
