@@ -267,3 +267,45 @@ TEST(FieldShadows, RestingObjectsAddNoMemory) {
 
 }  // namespace
 }  // namespace dlls
+
+namespace dlls {
+namespace {
+
+// Shaped tops: the field's per-cell tops and the sweeps' fallback (each pixel's ray against the
+// solid) both agree with the exact test, one pass at the pixel centres, away from the edges.
+TEST(FieldShadows, ShapedTopsCastTheirSolidsShadowInTheFieldAndInTheFallback) {
+    const auto scene = testing::sceneFrom(
+        "<circle cx='70' cy='80' r='30' data-height='30' data-profile='dome'/>"
+        "<rect x='150' y='40' width='60' height='50' data-height='10' data-profile='bevel 12'/>"
+        "<rect x='160' y='120' width='80' height='40' data-height='8'"
+        " data-profile='plane 0.1 200'/>",
+        300, 200);
+    const OccluderSet set(*scene, 2.0, true);
+    const PixelGrid grid{{0, 0}, 2.0};
+    const TileWindow region{0, 0, 600, 400};
+    for (const double alphaE : {0.0, 0.4})
+        for (const Vector2 direction : kDirections) {
+            const Light light = sun(*scene, direction, 0.6, 0, alphaE);
+            std::vector<double> truth(size_t(600) * 400);
+            for (int j = 0; j < 400; ++j)
+                for (int i = 0; i < 600; ++i) {
+                    const Point2 p = grid.canvasFromPixel(i + 0.5, j + 0.5);
+                    truth[size_t(j) * 600 + i] = set.transmittance(p, light.slope(p, {0, 0}));
+                }
+            const Misses field =
+                missesOf(visibility(light, set, grid, region, 1, true, 2), truth, 600, 400);
+            const Misses fallback =
+                missesOf(visibility(light, set, grid, region, 1, false, 2), truth, 600, 400);
+            SCOPED_TRACE(::testing::Message()
+                         << direction.x << "," << direction.y << " alpha_e " << alphaE << ": field "
+                         << field.all << " (" << field.inside << " inside), fallback "
+                         << fallback.all << " (" << fallback.inside << ")");
+            EXPECT_GT(field.shadowed, 8000);
+            EXPECT_LT(field.all, field.shadowed / 20);
+            EXPECT_LE(field.inside, 8);
+            EXPECT_EQ(fallback.all, 0);  // the same exact test, pixel by pixel
+        }
+}
+
+}  // namespace
+}  // namespace dlls

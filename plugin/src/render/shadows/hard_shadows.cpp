@@ -71,6 +71,10 @@ struct PassObject {
     TileWindow pixels;                    // its pixels in the region
     std::unique_ptr<ShadowSweep> sweep;   // parallel rays (or a fan too narrow to matter)
     std::unique_ptr<RadialSweep> radial;  // rays fanning out from an emitter point
+    // A shaped top has no one height to sweep: each pixel's ray meets its solid exactly
+    // (the path a pass takes only when the field would exceed its budget).
+    bool exact = false;
+    Vector2 slope;  // the rays' w of slope(p) = w - a p
 };
 
 struct Pass {
@@ -95,6 +99,21 @@ Rect shadowBox(const Rect &b, Vector2 w, double a, double z0, double z1) {
                 y1 = std::max(y1, py);
             }
     return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// Multiplies v[q] by o's transmittance where the canvas point (x0 + q dx, y)'s ray of slope
+// w - a p meets o's solid (its exact test: the outline and the shaped top).
+void exactRow(const Occluder &o, Vector2 w, double a, double x0, double dx, double y, int n,
+              float *v) {
+    const double z0 = std::max(o.bottom, 0.0), z1 = o.top;
+    for (int q = 0; q < n; ++q) {
+        if (v[q] == 0) continue;
+        const Point2 p{x0 + q * dx, y};
+        const Vector2 sigma = w - (p - Point2{0, 0}) * a;
+        const Point2 from = p + sigma * z0, to = p + sigma * z1;
+        if (o.mask->segmentHits(from, to) && o.reliefHits(from, to, z0, z1, 0))
+            v[q] *= float(o.transmittance());
+    }
 }
 
 }  // namespace
@@ -309,7 +328,7 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
             const Rect shadow = shadowBox(o.mask->bounds(), w, a, o.bottom, o.top);
             const TileWindow box = pixelsCovering(shadow, grid, region_);
             if (emptyWindow(box)) continue;
-            pass.objects.push_back({&o, shadow, box, nullptr, nullptr});
+            pass.objects.push_back({&o, shadow, box, nullptr, nullptr, false, {}});
             span = unite(span, box);
             markShadowTiles(box, tilesX);
         }
@@ -331,6 +350,11 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
                                   (po.pixels.x1 - po.pixels.x0) / grid.scale,
                                   (po.pixels.y1 - po.pixels.y0) / grid.scale};
                 const Vector2 w = builds[b].slope;
+                if (o.relief) {
+                    po.exact = true;
+                    po.slope = w;
+                    continue;
+                }
                 // A fan whose rays over the whole shadow box stay within a twentieth of a mask
                 // cell of parallel is swept as parallel (also keeps alpha_e -> 0 continuous).
                 // The test and the slope use the whole box, not the region's part of it, so
@@ -394,7 +418,10 @@ bool HardShadows::addPassGroup(const Light &light, const OccluderSet &occluders,
                         const double x0 = grid.origin.x + (po.pixels.x0 + pass.ox) / grid.scale;
                         // Rows beyond the sweep's lines are rejected inside; stay in range:
                         // |coordinates| < 1e9 holds for any window of the pixel budget.
-                        if (po.sweep)
+                        if (po.exact)
+                            exactRow(o, po.slope, parallelRays ? 0.0 : a, x0, 1 / grid.scale, y, n,
+                                     row);
+                        else if (po.sweep)
                             po.sweep->hitRow(x0, 1 / grid.scale, y, n, o.bottom, o.top,
                                              float(o.transmittance()), row);
                         else
