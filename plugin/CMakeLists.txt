@@ -56,6 +56,7 @@ add_library(dlls_core STATIC
     src/scene/packed_edge_cells.cpp
     src/scene/occluder_index.cpp
     src/scene/height_profile.cpp
+    src/scene/occluder_relief.cpp
     src/scene/occluders.cpp
     src/scene/relief.cpp
     src/scene/parsed_batches.cpp
