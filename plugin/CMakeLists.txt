@@ -104,6 +104,7 @@ add_library(dlls MODULE
     src/abi/light_fields_api.cpp
     src/abi/light_convert.cpp
     src/abi/light_set_convert.cpp
+    src/abi/profile_convert.cpp
     src/abi/render_api.cpp
     src/abi/scene_api.cpp
 )

@@ -94,6 +94,18 @@ Misses missesOf(const std::vector<float> &v, const std::vector<double> &truth, i
     return m;
 }
 
+// One pass at the pixel centres (the emitter's centre) by the exact segment test: w x h pixels.
+std::vector<double> exactPass(const OccluderSet &set, const Light &light, const PixelGrid &grid,
+                              int w, int h) {
+    std::vector<double> truth(size_t(w) * h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const Point2 p = grid.canvasFromPixel(i + 0.5, j + 0.5);
+            truth[size_t(j) * w + i] = set.transmittance(p, light.slope(p, {0, 0}));
+        }
+    return truth;
+}
+
 TEST(FieldShadows, OnePassMissesTheExactTestNoMoreThanTheSweepsDo) {
     // The digital lines of both place a ray within a cell of its true line: both miss the exact
     // test at edges (and at a ray grazing a corner); the field no more often.
@@ -105,12 +117,7 @@ TEST(FieldShadows, OnePassMissesTheExactTestNoMoreThanTheSweepsDo) {
     for (const Vector2 direction : kDirections)
         for (const double alphaS : {0.9, 0.5}) {
             const Light light = sun(*scene, direction, alphaS, 0, alphaE);
-            std::vector<double> truth(size_t(600) * 400);
-            for (int j = 0; j < 400; ++j)
-                for (int i = 0; i < 600; ++i) {
-                    const Point2 p = grid.canvasFromPixel(i + 0.5, j + 0.5);
-                    truth[size_t(j) * 600 + i] = exact.transmittance(p, light.slope(p, {0, 0}));
-                }
+            const std::vector<double> truth = exactPass(exact, light, grid, 600, 400);
             const Misses field =
                 missesOf(visibility(light, binary, grid, region, 1, true, 2), truth, 600, 400);
             const Misses sweeps =
@@ -286,12 +293,7 @@ TEST(FieldShadows, ShapedTopsCastTheirSolidsShadowInTheFieldAndInTheFallback) {
     for (const double alphaE : {0.0, 0.4})
         for (const Vector2 direction : kDirections) {
             const Light light = sun(*scene, direction, 0.6, 0, alphaE);
-            std::vector<double> truth(size_t(600) * 400);
-            for (int j = 0; j < 400; ++j)
-                for (int i = 0; i < 600; ++i) {
-                    const Point2 p = grid.canvasFromPixel(i + 0.5, j + 0.5);
-                    truth[size_t(j) * 600 + i] = set.transmittance(p, light.slope(p, {0, 0}));
-                }
+            const std::vector<double> truth = exactPass(set, light, grid, 600, 400);
             const Misses field =
                 missesOf(visibility(light, set, grid, region, 1, true, 2), truth, 600, 400);
             const Misses fallback =

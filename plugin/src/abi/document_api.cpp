@@ -4,6 +4,7 @@
 #include "abi/guard.h"
 #include "abi/interfaces.h"
 #include "abi/light_convert.h"
+#include "abi/profile_convert.h"
 #include "document/svg_light_metadata.h"
 #include "document/svg_profiles.h"
 
@@ -173,19 +174,9 @@ dlls_result DLLS_ABI svgWriteProfiles(dlls_instance inst, const uint8_t *svg, si
                                       const dlls_profile_override *profiles, uint32_t count,
                                       uint8_t *buffer, size_t capacity, size_t *written) {
     return guarded(inst, [&](dlls_instance_t &) {
-        if (count > 0) requirePointer(profiles, "profiles");
-        std::vector<ProfileOverride> shapes;
-        for (uint32_t k = 0; k < count; ++k) {
-            requirePointer(profiles[k].id, "profiles[k].id");
-            requirePointer(profiles[k].profile, "profiles[k].profile");
-            ProfileOverride p{profiles[k].id, {}};
-            std::string why;
-            if (!parseProfile(profiles[k].profile, p.profile, why))
-                throwInvalid("profile for \"" + p.id + "\": " + why);
-            shapes.push_back(std::move(p));
-        }
-        deliver(writeSvgProfiles(bytesFromC(svg, length), shapes), buffer, capacity, written,
-                false);
+        deliver(
+            writeSvgProfiles(bytesFromC(svg, length), profilesFromC(profiles, count, "profiles")),
+            buffer, capacity, written, false);
     });
 }
 

@@ -6,6 +6,7 @@
 #include "abi/guard.h"
 #include "abi/interfaces.h"
 #include "abi/objects.h"
+#include "abi/profile_convert.h"
 #include "core/printable.h"
 #include "image/color.h"
 #include "light/light_params.h"
@@ -99,17 +100,8 @@ dlls_result DLLS_ABI sceneCreate(dlls_instance inst, const dlls_scene_desc *desc
                 {d.overrides[i].id, d.overrides[i].height, d.overrides[i].elevation});
         }
         requireReserved(d.reserved2, "desc->reserved2");
-        if (d.profile_count > 0) requirePointer(d.profiles, "desc->profiles");
-        std::vector<ProfileOverride> profiles;
-        for (uint32_t i = 0; i < d.profile_count; ++i) {
-            requirePointer(d.profiles[i].id, "desc->profiles[i].id");
-            requirePointer(d.profiles[i].profile, "desc->profiles[i].profile");
-            ProfileOverride p{d.profiles[i].id, {}};
-            std::string why;
-            if (!parseProfile(d.profiles[i].profile, p.profile, why))
-                throwInvalid("profile override for \"" + p.id + "\": " + why);
-            profiles.push_back(std::move(p));
-        }
+        const std::vector<ProfileOverride> profiles =
+            profilesFromC(d.profiles, d.profile_count, "desc->profiles");
         auto scene = std::make_unique<dlls_scene_t>(
             Scene::load({d.svg_data, size_t(d.svg_size)}, files, overrides, profiles));
         registerHandle(scene.get(), HandleKind::Scene);

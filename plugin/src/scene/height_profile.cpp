@@ -5,11 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include "core/finite_number.h"
+
 namespace dlls {
 
 Vector2 HeightProfile::riseDirection() const {
-    const double a = angleDegrees * (3.14159265358979323846 / 180);
-    return {std::cos(a), std::sin(a)};
+    return unitFromDegreesExact(angleDegrees);
 }
 
 namespace {
@@ -26,11 +27,6 @@ std::vector<std::string_view> words(std::string_view text) {
         at = end;
     }
     return out;
-}
-
-bool number(std::string_view word, double &out) {
-    const auto r = std::from_chars(word.data(), word.data() + word.size(), out);
-    return r.ec == std::errc() && r.ptr == word.data() + word.size() && std::isfinite(out);
 }
 
 std::string formatNumber17(double v) {
@@ -60,18 +56,18 @@ bool parseProfile(std::string_view text, HeightProfile &out, std::string &why) {
     } else if (kind == "bevel" || kind == "round") {
         if (!arity(1, kind == "bevel" ? "bevel W" : "round W")) return false;
         p.kind = kind == "bevel" ? ProfileKind::Bevel : ProfileKind::Round;
-        if (!number(w[1], p.width) || !(p.width > 0) || p.width > kMaxProfileWidth) {
+        if (!parseFiniteNumber(w[1], p.width) || !(p.width > 0) || p.width > kMaxProfileWidth) {
             why = "the width must be a number in (0, 1e12], got '" + std::string(w[1]) + "'";
             return false;
         }
     } else if (kind == "plane") {
         if (!arity(2, "plane SLOPE ANGLE")) return false;
         p.kind = ProfileKind::Plane;
-        if (!number(w[1], p.slope) || p.slope < 0 || p.slope > kMaxProfileSlope) {
+        if (!parseFiniteNumber(w[1], p.slope) || p.slope < 0 || p.slope > kMaxProfileSlope) {
             why = "the slope must be a number in [0, 1e6], got '" + std::string(w[1]) + "'";
             return false;
         }
-        if (!number(w[2], p.angleDegrees) || std::abs(p.angleDegrees) > 1e6) {
+        if (!parseFiniteNumber(w[2], p.angleDegrees) || std::abs(p.angleDegrees) > 1e6) {
             why = "the angle must be a number of degrees, got '" + std::string(w[2]) + "'";
             return false;
         }

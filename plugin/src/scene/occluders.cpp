@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 
 #include "core/deep_stack.h"
 #include "core/error.h"
@@ -428,12 +429,18 @@ double OccluderSet::transmittance(Point2 p, Vector2 sigma, double receiverHeight
 }
 
 template <typename Heights, typename Passes, typename Multiply>
-void OccluderSet::forEachHit(int count, const RayColumns &rays, Heights &&heightOf,
+void OccluderSet::forEachHit(int count, const RayColumns &rays, Heights heightOf,
                              const OccluderCandidates &candidates, Passes &&passes,
                              Multiply &&multiply) const {
     // Object by object (the scene order of the single-ray form, so the products agree): the
     // segments and the bounds test for all rays in one loop, then the walks of the rays that
     // still pass some light.
+    auto heightAt = [&](int k) {
+        if constexpr (std::is_same_v<Heights, double>)
+            return heightOf;
+        else
+            return heightOf[k];
+    };
     constexpr int kMax = 64;
     double ax[kMax], ay[kMax], bx[kMax], by[kMax], z0[kMax], z1[kMax];
     bool near[kMax];
@@ -447,12 +454,23 @@ void OccluderSet::forEachHit(int count, const RayColumns &rays, Heights &&height
         for (size_t m = 0; m < objects; ++m) {
             const Occluder &o = occluders_[all ? m : candidates.index[m]];
             const Rect &r = o.mask->bounds();
-            bool anyAbove = false;
-            for (int k = 0; k < n; ++k) {
-                near[k] = spanAbove(o, heightOf(k0 + k), z0[k], z1[k]);
-                anyAbove = anyAbove || near[k];
+            if constexpr (std::is_same_v<Heights, double>) {
+                // One receiver height: one span for every ray.
+                double s0, s1;
+                if (!spanAbove(o, heightOf, s0, s1)) continue;
+                for (int k = 0; k < n; ++k) {
+                    near[k] = true;
+                    z0[k] = s0;
+                    z1[k] = s1;
+                }
+            } else {
+                bool anyAbove = false;
+                for (int k = 0; k < n; ++k) {
+                    near[k] = spanAbove(o, heightOf[k0 + k], z0[k], z1[k]);
+                    anyAbove = anyAbove || near[k];
+                }
+                if (!anyAbove) continue;
             }
-            if (!anyAbove) continue;
             for (int k = 0; k < n; ++k) {
                 if (!near[k]) continue;
                 ax[k] = x[k] + sx[k] * z0[k];
@@ -464,7 +482,7 @@ void OccluderSet::forEachHit(int count, const RayColumns &rays, Heights &&height
             }
             for (int k = 0; k < n; ++k)
                 if (near[k] && active[k] && passes(k0 + k) &&
-                    meets(o, {ax[k], ay[k]}, {bx[k], by[k]}, z0[k], z1[k], heightOf(k0 + k)))
+                    meets(o, {ax[k], ay[k]}, {bx[k], by[k]}, z0[k], z1[k], heightAt(k0 + k)))
                     multiply(k0 + k, o);
         }
     }
@@ -475,8 +493,7 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
     for (int k = 0; k < count; ++k)
         if (rays.active[k]) v[k] = 1;
     forEachHit(
-        count, rays, [&](int) { return receiverHeight; }, candidates,
-        [&](int k) { return v[k] != 0; },
+        count, rays, receiverHeight, candidates, [&](int k) { return v[k] != 0; },
         [&](int k, const Occluder &o) { v[k] *= o.transmittance(); });
 }
 
@@ -489,19 +506,17 @@ void OccluderSet::transmittance(int count, const RayColumns &rays, double receiv
             if (rays.active[k]) g[k] = b[k] = r[k];
         return;
     }
-    channelTransmittance(
-        count, rays, [&](int) { return receiverHeight; }, candidates, v);
+    channelTransmittance(count, rays, receiverHeight, candidates, v);
 }
 
 void OccluderSet::transmittanceFrom(int count, const RayColumns &rays, const double *heights,
                                     const OccluderCandidates &candidates,
                                     double *const v[3]) const {
-    channelTransmittance(
-        count, rays, [&](int k) { return heights[k]; }, candidates, v);
+    channelTransmittance(count, rays, heights, candidates, v);
 }
 
 template <typename Heights>
-void OccluderSet::channelTransmittance(int count, const RayColumns &rays, Heights &&heightOf,
+void OccluderSet::channelTransmittance(int count, const RayColumns &rays, Heights heightOf,
                                        const OccluderCandidates &candidates,
                                        double *const v[3]) const {
     double *r = v[0], *g = v[1], *b = v[2];

@@ -189,14 +189,14 @@ class OccluderSet {
 
   private:
     void buildIndex();
-    // Calls multiply(k, o) for each object o that ray k (from height heightOf(k)) meets while
-    // passes(k), in scene order.
+    // Calls multiply(k, o) for each object o that ray k meets while passes(k), in scene order.
+    // heights: one receiver height (a double) for every ray, or one per ray (const double *).
     template <typename Heights, typename Passes, typename Multiply>
-    void forEachHit(int count, const RayColumns &rays, Heights &&heightOf,
+    void forEachHit(int count, const RayColumns &rays, Heights heightOf,
                     const OccluderCandidates &candidates, Passes &&passes,
                     Multiply &&multiply) const;
     template <typename Heights>
-    void channelTransmittance(int count, const RayColumns &rays, Heights &&heightOf,
+    void channelTransmittance(int count, const RayColumns &rays, Heights heightOf,
                               const OccluderCandidates &candidates, double *const v[3]) const;
     std::vector<Occluder> occluders_;
     double maskScale_;

@@ -111,7 +111,7 @@ Relief::Relief(const HeightProfile &profile, double elevation, double height, co
       elevation_(elevation),
       height_(height),
       bounds_(bounds),
-      centre_{bounds.x + bounds.width / 2, bounds.y + bounds.height / 2} {
+      centre_(bounds.center()) {
     if (profile.kind == ProfileKind::Plane) {
         const Vector2 u = profile.riseDirection();
         rise_ = u * profile.slope;

@@ -14,6 +14,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/finite_number.h"
 #include "image/color.h"
 #include "light/light_params.h"
 #include "svg/svg_safety.h"
@@ -27,9 +28,7 @@ bool hasAttribute(xmlNode *node, const char *name) {
 }
 
 bool parseDouble(const std::string &text, double &out) {
-    const std::string t = trimSpace(text);
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
-    return !t.empty() && r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(out);
+    return parseFiniteNumber(trimSpace(text), out);
 }
 
 // A property from its presentation attribute or the inline style (style wins).

@@ -71,6 +71,20 @@ void weighByGel(const Gel *gel, SampleBatch &batch) {
     }
 }
 
+// Adds samples [from, to) of a pixel into sum, in order, each batch filled by
+// fill(n0, count, batch).
+template <class Fill>
+void sumBatches(int from, int to, Fill &&fill, double sum[3]) {
+    SampleBatch batch;
+    for (int n0 = from; n0 < to; n0 += SampleBatch::kSize) {
+        fill(n0, to - n0, batch);
+        for (int k = 0; k < batch.count; ++k) {
+            if (!batch.onGel[k]) continue;
+            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[c][k];
+        }
+    }
+}
+
 // (n . omega) / omega_z for the surface normal n = normalize(-g, 1) and the direction
 // omega ~ (sigma, 1) toward the light: finite for any gradient, zero where the light grazes
 // or lies behind the surface.
@@ -167,14 +181,16 @@ Rgb IrradianceEstimator::pixelOnRelief(const PixelGrid &grid, int64_t i, int64_t
                                        const Relief &relief) const {
     const PixelSampler sampler = samplerFor(i, j);
     double sum[3] = {0, 0, 0};
-    SampleBatch batch;
-    for (int n0 = 0; n0 < samples_; n0 += SampleBatch::kSize) {
-        samplesOnRelief(grid, sampler, i, j, n0, samples_ - n0, relief, batch);
-        for (int k = 0; k < batch.count; ++k) {
-            if (!batch.onGel[k]) continue;
-            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[c][k];
-        }
-    }
+    sumBatches(
+        0, samples_,
+        [&](int n0, int count, SampleBatch &batch) {
+            samplesOnRelief(grid, sampler, i, j, n0, count, relief, batch);
+        },
+        sum);
+    return meanOf(sum);
+}
+
+Rgb IrradianceEstimator::meanOf(const double sum[3]) const {
     const double k = scale_ / samples_;
     return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
 }
@@ -182,22 +198,19 @@ Rgb IrradianceEstimator::pixelOnRelief(const PixelGrid &grid, int64_t i, int64_t
 void IrradianceEstimator::addSamples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i,
                                      int64_t j, int from, int to, double receiverHeight,
                                      double sum[3]) const {
-    SampleBatch batch;
-    for (int n0 = from; n0 < to; n0 += SampleBatch::kSize) {
-        samples(grid, sampler, i, j, n0, to - n0, receiverHeight, batch);
-        for (int k = 0; k < batch.count; ++k) {
-            if (!batch.onGel[k]) continue;
-            for (int c = 0; c < 3; ++c) sum[c] += double(batch.fg[k][c]) * batch.v[c][k];
-        }
-    }
+    sumBatches(
+        from, to,
+        [&](int n0, int count, SampleBatch &batch) {
+            samples(grid, sampler, i, j, n0, count, receiverHeight, batch);
+        },
+        sum);
 }
 
 Rgb IrradianceEstimator::pixel(const PixelGrid &grid, int64_t i, int64_t j,
                                double receiverHeight) const {
     double sum[3] = {0, 0, 0};
     addSamples(grid, samplerFor(i, j), i, j, 0, samples_, receiverHeight, sum);
-    const double k = scale_ / samples_;
-    return {float(sum[0] * k), float(sum[1] * k), float(sum[2] * k)};
+    return meanOf(sum);
 }
 
 IrradianceEstimator::Refined IrradianceEstimator::refinedPixel(const PixelGrid &grid, int64_t i,

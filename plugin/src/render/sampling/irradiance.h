@@ -82,6 +82,8 @@ class IrradianceEstimator {
     double scale() const { return scale_; }
 
   private:
+    // I_c N times the mean of samples_ samples' sum.
+    Rgb meanOf(const double sum[3]) const;
     // Adds samples [from, to) of pixel (i, j) into sum, in order.
     void addSamples(const PixelGrid &grid, const PixelSampler &sampler, int64_t i, int64_t j,
                     int from, int to, double receiverHeight, double sum[3]) const;
